@@ -1,0 +1,8 @@
+file(GLOB SIMAUV_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+foreach(src ${SIMAUV_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE simauv_missions simauv_core benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE SIMAUV_DATA_DIR="${SIMAUV_DATA_DIR}")
+endforeach()

@@ -1,0 +1,84 @@
+// Shared pieces of the subcommands.
+#include "cli/command.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "missions/input_error.h"
+
+namespace simauv::cli {
+
+std::filesystem::path ResolveVehicle(const std::string& arg) {
+  namespace fs = std::filesystem;
+  if (fs::is_directory(arg)) return fs::path(arg);
+  const char* env = std::getenv("SIMAUV_DATA_DIR");
+  const fs::path data = env && *env ? fs::path(env) : fs::path(SIMAUV_DATA_DIR);
+  const fs::path builtin = data / "vehicles" / arg;
+  if (fs::is_directory(builtin)) return builtin;
+  std::string names;
+  if (fs::is_directory(data / "vehicles"))
+    for (const auto& e : fs::directory_iterator(data / "vehicles"))
+      if (e.is_directory()) names += (names.empty() ? "" : ", ") + e.path().filename().string();
+  throw InputError("--vehicle", 0, "", "'" + arg + "' is neither a folder nor a built-in vehicle",
+                   "a vehicle folder or one of: " + names);
+}
+
+std::vector<double> ParseValueList(const std::string& text, const std::string& option) {
+  auto number = [&](const std::string& s) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(s, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != s.size() || !std::isfinite(v))
+      throw InputError(option, 0, "", "'" + s + "' in '" + text + "'", "a number, a list a,b,c or a range first:last:step");
+    return v;
+  };
+  std::vector<double> out;
+  if (text.find(':') != std::string::npos) {
+    std::vector<std::string> parts;
+    std::stringstream ss(text);
+    std::string p;
+    while (std::getline(ss, p, ':')) parts.push_back(p);
+    if (parts.size() != 3)
+      throw InputError(option, 0, "", "'" + text + "'", "a range first:last:step");
+    const double a = number(parts[0]), b = number(parts[1]), h = number(parts[2]);
+    if (!(h > 0) || b < a)
+      throw InputError(option, 0, "", "'" + text + "'", "a range first:last:step with last >= first and step > 0");
+    const long n = std::lround(std::floor((b - a) / h + 1e-9));
+    if (n > 10000) throw InputError(option, 0, "", "'" + text + "'", "at most 10000 values");
+    for (long i = 0; i <= n; ++i) out.push_back(a + i * h);
+    return out;
+  }
+  std::stringstream ss(text);
+  std::string p;
+  while (std::getline(ss, p, ',')) out.push_back(number(p));
+  if (out.empty()) throw InputError(option, 0, "", "empty value", "a number, a list a,b,c or a range first:last:step");
+  return out;
+}
+
+void WriteFileAtomically(const std::filesystem::path& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw InputError(path.string(), 0, "", "cannot write the file", "a writable output folder");
+    out << text;
+    if (!out) throw InputError(path.string(), 0, "", "write failed", "a writable output folder with space");
+  }
+  fs::rename(tmp, path);
+}
+
+nlohmann::json Num(double x, int decimals) {
+  if (!std::isfinite(x)) return nullptr;
+  if (decimals < 0) return x;
+  const double s = std::pow(10.0, decimals);
+  return std::round(x * s) / s;
+}
+
+}  // namespace simauv::cli

@@ -1,0 +1,166 @@
+// The full right-hand side: 6-DOF motion, actuators, shaft, ballast and energy, written once
+// over the scalar type so double, ceres::Jet and nested Jets run the same physics.
+#pragma once
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "core/battery.h"
+#include "core/hull_forces.h"
+#include "core/hydroplanes.h"
+#include "core/motor.h"
+#include "core/propeller.h"
+#include "core/rigid_body.h"
+#include "core/state.h"
+#include "core/vehicle.h"
+
+namespace simauv {
+
+/// Quantities computed on the way to the state derivative, for output and trim.
+template <typename T>
+struct DynamicsOutputs {
+  T thrust_N{0.0};           ///< open-water thrust of the screw
+  T propeller_torque_Nm{0.0};
+  T advance_ratio{0.0};
+  T KT{0.0}, KQ{0.0};
+  T shaft_power_W{0.0};      ///< 2 pi n Q delivered to the propeller
+  T motor_power_W{0.0};      ///< mechanical power at the motor
+  T electrical_power_W{0.0}; ///< drawn from the battery, hotel load included
+  T drag_N{0.0};             ///< -X of hull and planes (resistance), for reporting
+  Vec6T<T> tau_hull = Vec6T<T>::Zero(), tau_planes = Vec6T<T>::Zero(),
+           tau_prop = Vec6T<T>::Zero(), tau_hydrostatic = Vec6T<T>::Zero();
+};
+
+/// Rotation matrix R_NB from a (not necessarily unit) quaternion w-first.
+template <typename T>
+Eigen::Matrix<T, 3, 3> RotationFromQuaternion(const T& w, const T& x, const T& y, const T& z) {
+  using std::sqrt;
+  const T s = T(1.0) / sqrt(w * w + x * x + y * y + z * z);
+  const T a = w * s, b = x * s, c = y * s, d = z * s;
+  Eigen::Matrix<T, 3, 3> R;
+  R << 1.0 - 2.0 * (c * c + d * d), 2.0 * (b * c - a * d), 2.0 * (b * d + a * c),
+      2.0 * (b * c + a * d), 1.0 - 2.0 * (b * b + d * d), 2.0 * (c * d - a * b),
+      2.0 * (b * d - a * c), 2.0 * (c * d + a * b), 1.0 - 2.0 * (b * b + c * c);
+  return R;
+}
+
+/// Propeller force and moment in B, and its load.  Advance speed from the through-water
+/// axial velocity at the screw and the wake fraction; thrust deduction on the net force.
+template <typename T>
+Vec6T<T> PropellerWrench(const PropulsionT<T>& p, const T& n_rps, const Vec6T<T>& nu,
+                         double rho, PropellerLoad<T>* load) {
+  using std::sqrt;
+  const Vec3T<T> r = p.position_m.template cast<T>();
+  const Vec3T<T> v_screw = nu.template head<3>() + nu.template tail<3>().cross(r);
+  const T va = (1.0 - p.wake_fraction) * v_screw(0);
+  const BSeriesScrew<T> screw{p.pitch_ratio, p.area_ratio, p.blades};
+  *load = PropellerThrustTorque<T>(screw, p.diameter_m, n_rps, va, rho);
+  const T cross2 = v_screw(1) * v_screw(1) + v_screw(2) * v_screw(2);
+  const T speed2 = cross2 + v_screw(0) * v_screw(0) + 1e-6;
+  const T sin2beta = cross2 / speed2;
+  const T thrust = load->thrust_N * (1.0 + p.crossflow_thrust_coeff * sin2beta);
+  load->thrust_N = thrust;
+  Vec6T<T> tau = Vec6T<T>::Zero();
+  const Vec3T<T> f(thrust * (1.0 - p.thrust_deduction), T(0.0), T(0.0));
+  tau.template head<3>() = f;
+  tau.template tail<3>() = r.cross(f);
+  tau(3) -= double(p.rotation) * load->torque_Nm;
+  return tau;
+}
+
+/// State derivative xdot = f(x, command) (docs/equations.md).  `out` may be null.
+template <typename T>
+StateVector<T> StateDerivative(const VehicleT<T>& v, const Environment& env,
+                               const StateVector<T>& x, const ActuatorCommand& cmd,
+                               DynamicsOutputs<T>* out = nullptr) {
+  using I = StateIndex;
+  using std::abs;
+  StateVector<T> xd = StateVector<T>::Zero();
+  const double rho = env.rho_kgpm3;
+  const Vec6T<T> nu = x.template segment<6>(I::kU);
+
+  const Eigen::Matrix<T, 3, 3> R =
+      RotationFromQuaternion<T>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
+  const Vec3T<T> down_B = R.transpose().col(2);
+
+  const double payload = cmd.payload_kg >= 0 ? cmd.payload_kg : v.mass.payload_kg;
+  const MassProperties<T> mp = CombinedMass<T>(v, x(I::kFore), x(I::kAft), payload);
+  const Mat6T<T> MA = AddedMassMatrix<T>(v.hull, rho);
+  const Mat6T<T> M = RigidBodyMassMatrix<T>(mp) + MA;
+
+  DynamicsOutputs<T> o;
+  o.tau_hull = HullDerivativeWrench<T>(v.hull, rho, nu) + CrossflowDragWrench<T>(v.hull, rho, nu);
+  const int np = static_cast<int>(v.planes.size());
+  for (int i = 0; i < np; ++i) {
+    o.tau_planes += PlaneWrench<T>(v.planes[i], x(I::kDelta + i), nu, rho);
+  }
+  PropellerLoad<T> load;
+  o.tau_prop = PropellerWrench<T>(v.propulsion, x(I::kPropN), nu, rho, &load);
+  o.tau_hydrostatic = HydrostaticWrench<T>(v, mp, down_B, env);
+
+  const Vec6T<T> tau = o.tau_hull + o.tau_planes + o.tau_prop + o.tau_hydrostatic -
+                       RigidBodyCoriolis<T>(mp, nu) - AddedMassCoriolis<T>(MA, nu);
+  xd.template segment<6>(I::kU) = M.partialPivLu().solve(tau);
+
+  // Kinematics: ground velocity = through-water velocity + current.
+  const Vec3T<T> vel_N = R * nu.template head<3>() + env.current_N_mps.template cast<T>();
+  xd.template segment<3>(I::kNorth) = vel_N;
+  const T qw = x(I::kQw), qx = x(I::kQx), qy = x(I::kQy), qz = x(I::kQz);
+  const T p = nu(3), q = nu(4), r = nu(5);
+  const T norm_err = qw * qw + qx * qx + qy * qy + qz * qz - 1.0;
+  constexpr double kNormGain = 1.0;  // 1/s
+  xd(I::kQw) = 0.5 * (-qx * p - qy * q - qz * r) - kNormGain * norm_err * qw;
+  xd(I::kQx) = 0.5 * (qw * p + qy * r - qz * q) - kNormGain * norm_err * qx;
+  xd(I::kQy) = 0.5 * (qw * q + qz * p - qx * r) - kNormGain * norm_err * qy;
+  xd(I::kQz) = 0.5 * (qw * r + qx * q - qy * p) - kNormGain * norm_err * qz;
+
+  // Actuators.
+  for (int i = 0; i < np; ++i) {
+    xd(I::kDelta + i) = x(I::kDeltaDot + i);
+    xd(I::kDeltaDot + i) =
+        PlaneAcceleration<T>(v.planes[i], cmd.plane_rad[i], x(I::kDelta + i), x(I::kDeltaDot + i));
+  }
+  const PropulsionT<T>& pr = v.propulsion;
+  xd(I::kPropN) = x(I::kPropNDot);
+  xd(I::kPropNDot) = ShaftAcceleration<T>(pr, cmd.rpm, x(I::kPropN), x(I::kPropNDot), load.torque_Nm);
+
+  // Ballast tanks: first order towards the set point, at most the fill rate.
+  auto tank_rate = [](const TankT& tank, double set_kg, const T& m) -> T {
+    if (set_kg < 0) return T(0.0);
+    constexpr double kTankTime = 10.0;  // s
+    const double target = std::clamp(set_kg, 0.0, tank.capacity_kg);
+    T rate = (target - m) / kTankTime;
+    if (rate > tank.fill_rate_kgps) rate = T(tank.fill_rate_kgps);
+    if (rate < -tank.fill_rate_kgps) rate = T(-tank.fill_rate_kgps);
+    return rate;
+  };
+  xd(I::kFore) = tank_rate(v.mass.fore, cmd.fore_fill_kg, x(I::kFore));
+  xd(I::kAft) = tank_rate(v.mass.aft, cmd.aft_fill_kg, x(I::kAft));
+
+  // Power and energy.
+  o.thrust_N = load.thrust_N;
+  o.propeller_torque_Nm = load.torque_Nm;
+  o.advance_ratio = load.advance_ratio;
+  o.KT = load.KT;
+  o.KQ = load.KQ;
+  o.shaft_power_W = 2.0 * M_PI * x(I::kPropN) * load.torque_Nm;
+  o.motor_power_W = MotorMechanicalPower<T>(pr, x(I::kPropN), x(I::kPropNDot), load.torque_Nm);
+  o.electrical_power_W = BatteryPower<T>(v.power, pr.motor_efficiency, o.motor_power_W);
+  o.drag_N = -(o.tau_hull(0) + o.tau_planes(0));
+  xd(I::kEnergy) = o.electrical_power_W;
+  if (out) *out = o;
+  return xd;
+}
+
+/// Kinetic energy 0.5 nu' (M_RB + M_A) nu of the vehicle and its added mass (J).
+template <typename T>
+T KineticEnergy(const VehicleT<T>& v, const Environment& env, const StateVector<T>& x) {
+  using I = StateIndex;
+  const MassProperties<T> mp = CombinedMass<T>(v, x(I::kFore), x(I::kAft), v.mass.payload_kg);
+  const Mat6T<T> M = RigidBodyMassMatrix<T>(mp) + AddedMassMatrix<T>(v.hull, env.rho_kgpm3);
+  const Vec6T<T> nu = x.template segment<6>(I::kU);
+  return 0.5 * nu.dot(M * nu);
+}
+
+}  // namespace simauv

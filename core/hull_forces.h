@@ -1,0 +1,94 @@
+// Hull hydrodynamics: added mass, its Kirchhoff coupling, the derivative sum, crossflow drag.
+#pragma once
+
+#include <cmath>
+
+#include "core/hull_coefficients.h"
+#include "core/rigid_body.h"
+#include "core/state.h"
+#include "core/vehicle.h"
+
+namespace simauv {
+
+/// 0.5 rho L^n.
+inline double PrimeScale(double rho, double L, int n) { return 0.5 * rho * std::pow(L, n); }
+
+/// Added-mass matrix M_A = -[acceleration derivatives], dimensional, in [u v w p q r] order.
+template <typename T>
+Mat6T<T> AddedMassMatrix(const HullT<T>& hull, double rho) {
+  Mat6T<T> M = Mat6T<T>::Zero();
+  for (int i = 0; i < kNumHullTerms; ++i) {
+    const HullTerm& term = kHullTerms[i];
+    if (term.monomial != Monomial::kAccel) continue;
+    M(static_cast<int>(term.dof), term.accel_index) =
+        -hull.prime[i] * PrimeScale(rho, hull.length_m, term.lpow);
+  }
+  return M;
+}
+
+/// C_A(nu) nu of the ideal fluid (Fossen 2011 eq. 6.43): [w x a1 ; v x a1 + w x a2] with
+/// [a1; a2] = M_A nu.  This is the Munk moment and every other inviscid coupling term.
+template <typename T>
+Vec6T<T> AddedMassCoriolis(const Mat6T<T>& MA, const Vec6T<T>& nu) {
+  const Vec6T<T> a = MA * nu;
+  const Vec3T<T> v = nu.template head<3>(), w = nu.template tail<3>();
+  const Vec3T<T> a1 = a.template head<3>(), a2 = a.template tail<3>();
+  Vec6T<T> out;
+  out.template head<3>() = w.cross(a1);
+  out.template tail<3>() = v.cross(a1) + w.cross(a2);
+  return out;
+}
+
+/// Sum of the viscous and lift derivatives (every non-acceleration term of kHullTerms).
+template <typename T>
+Vec6T<T> HullDerivativeWrench(const HullT<T>& hull, double rho, const Vec6T<T>& nu) {
+  Vec6T<T> tau = Vec6T<T>::Zero();
+  for (int i = 0; i < kNumHullTerms; ++i) {
+    const HullTerm& term = kHullTerms[i];
+    if (term.monomial == Monomial::kAccel) continue;
+    if (hull.prime[i] == 0.0) continue;
+    tau(static_cast<int>(term.dof)) +=
+        hull.prime[i] * PrimeScale(rho, hull.length_m, term.lpow) *
+        EvalMonomial<T>(term.monomial, nu(0), nu(1), nu(2), nu(3), nu(4), nu(5));
+  }
+  return tau;
+}
+
+/// Crossflow-drag integral (Feldman 1979 hull integral terms) by the trapezoid rule over
+/// the hull stations.  Local crossflow v + x r, w - x q; moments N = int x dY, M = -int x dZ.
+template <typename T>
+Vec6T<T> CrossflowDragWrench(const HullT<T>& hull, double rho, const Vec6T<T>& nu) {
+  using std::sqrt;
+  Vec6T<T> tau = Vec6T<T>::Zero();
+  const std::size_t n = hull.station_x_m.size();
+  if (n < 2) return tau;
+  constexpr double kEps2 = 1e-6;  // (1 mm/s)^2: keeps d|U|/dv finite at zero crossflow
+  T Y(0.0), Z(0.0), M(0.0), N(0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = hull.station_x_m[k];
+    double w_k;  // trapezoid weight
+    if (k == 0) {
+      w_k = 0.5 * std::abs(hull.station_x_m[1] - x);
+    } else if (k + 1 == n) {
+      w_k = 0.5 * std::abs(x - hull.station_x_m[k - 1]);
+    } else {
+      w_k = 0.5 * std::abs(hull.station_x_m[k + 1] - hull.station_x_m[k - 1]);
+    }
+    const T vx = nu(1) + x * nu(5);
+    const T wx = nu(2) - x * nu(4);
+    const T uc = sqrt(vx * vx + wx * wx + kEps2);
+    const T f = -0.5 * rho * hull.station_cd[k] * hull.station_diameter_m[k] * uc * w_k;
+    const T dY = f * vx, dZ = f * wx;
+    Y += dY;
+    Z += dZ;
+    N += x * dY;
+    M -= x * dZ;
+  }
+  tau(1) = hull.crossflow_scale * Y;
+  tau(2) = hull.crossflow_scale * Z;
+  tau(4) = hull.crossflow_scale * M;
+  tau(5) = hull.crossflow_scale * N;
+  return tau;
+}
+
+}  // namespace simauv

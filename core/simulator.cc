@@ -1,0 +1,232 @@
+// CVODE integration of the vehicle dynamics.
+#include "core/simulator.h"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace simauv {
+
+bool IntegratorOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& s) {
+    if (why) *why = s;
+    return false;
+  };
+  if (!(relative_tolerance > 0 && relative_tolerance < 0.1))
+    return fail("relative_tolerance must be in (0, 0.1)");
+  for (double a : {abs_tol_velocity, abs_tol_position, abs_tol_quaternion, abs_tol_actuator,
+                   abs_tol_tank, abs_tol_energy}) {
+    if (!(a > 0)) return fail("absolute tolerances must be positive");
+  }
+  if (!(max_step_s > 0)) return fail("max_step_s must be positive");
+  if (max_steps_per_call < 1) return fail("max_steps_per_call must be at least 1");
+  return true;
+}
+
+struct Integrator::Impl {
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr;
+  N_Vector abstol = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver LS = nullptr;
+  void* mem = nullptr;
+  std::string last_error;
+  bool initialised = false;
+
+  ~Impl() {
+    if (mem) CVodeFree(&mem);
+    if (LS) SUNLinSolFree(LS);
+    if (A) SUNMatDestroy(A);
+    if (abstol) N_VDestroy(abstol);
+    if (y) N_VDestroy(y);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+namespace {
+
+struct RhsData {
+  const Vehicle* vehicle;
+  const Environment* env;
+  const ActuatorCommand* command;
+};
+
+int Rhs(realtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) {
+  const auto* d = static_cast<const RhsData*>(user_data);
+  Eigen::Map<const StateVector<double>> x(N_VGetArrayPointer(y));
+  const StateVector<double> xd = StateDerivative<double>(*d->vehicle, *d->env, x, *d->command);
+  if (!xd.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
+  Eigen::Map<StateVector<double>>(N_VGetArrayPointer(ydot)) = xd;
+  return 0;
+}
+
+void ErrorHandler(int error_code, const char* module, const char* function, char* msg,
+                  void* eh_data) {
+  auto* impl = static_cast<std::string*>(eh_data);
+  *impl = std::string(module) + "::" + function + " (" + std::to_string(error_code) + "): " + msg;
+}
+
+}  // namespace
+
+Integrator::Integrator(const Vehicle& vehicle, const Environment& env, IntegratorOptions options)
+    : vehicle_(vehicle), env_(env), options_(options), impl_(std::make_unique<Impl>()) {
+  std::string why;
+  if (!options_.IsValid(&why)) throw std::invalid_argument("IntegratorOptions: " + why);
+  x_.setZero();
+  x_(StateIndex::kQw) = 1.0;
+  if (SUNContext_Create(nullptr, &impl_->ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
+  impl_->y = N_VNew_Serial(StateIndex::kSize, impl_->ctx);
+  impl_->abstol = N_VNew_Serial(StateIndex::kSize, impl_->ctx);
+  double* a = N_VGetArrayPointer(impl_->abstol);
+  using I = StateIndex;
+  for (int i = 0; i < I::kSize; ++i) {
+    double tol = options_.abs_tol_actuator;
+    if (i < I::kNorth) tol = options_.abs_tol_velocity;
+    else if (i < I::kQw) tol = options_.abs_tol_position;
+    else if (i < I::kDelta) tol = options_.abs_tol_quaternion;
+    else if (i == I::kFore || i == I::kAft) tol = options_.abs_tol_tank;
+    else if (i == I::kEnergy) tol = options_.abs_tol_energy;
+    a[i] = tol;
+  }
+}
+
+Integrator::~Integrator() = default;
+
+void Integrator::Reset(double t, const StateVector<double>& x) {
+  t_ = t;
+  x_ = x;
+  Eigen::Map<StateVector<double>>(N_VGetArrayPointer(impl_->y)) = x;
+  if (!impl_->initialised) {
+    impl_->mem = CVodeCreate(CV_BDF, impl_->ctx);
+    CVodeInit(impl_->mem, Rhs, t, impl_->y);
+    CVodeSVtolerances(impl_->mem, options_.relative_tolerance, impl_->abstol);
+    impl_->A = SUNDenseMatrix(StateIndex::kSize, StateIndex::kSize, impl_->ctx);
+    impl_->LS = SUNLinSol_Dense(impl_->y, impl_->A, impl_->ctx);
+    CVodeSetLinearSolver(impl_->mem, impl_->LS, impl_->A);
+    CVodeSetErrHandlerFn(impl_->mem, ErrorHandler, &impl_->last_error);
+    CVodeSetMaxStep(impl_->mem, options_.max_step_s);
+    CVodeSetMaxNumSteps(impl_->mem, options_.max_steps_per_call);
+    impl_->initialised = true;
+  } else {
+    CVodeReInit(impl_->mem, t, impl_->y);
+  }
+}
+
+AdvanceResult Integrator::AdvanceTo(double t_end) {
+  AdvanceResult res;
+  if (!impl_->initialised) Reset(t_, x_);
+  if (t_end <= t_) {
+    res.t_reached = t_;
+    return res;
+  }
+  RhsData data{&vehicle_, &env_, &command_};
+  CVodeSetUserData(impl_->mem, &data);
+  CVodeSetStopTime(impl_->mem, t_end);
+  realtype t_out = t_;
+  const int flag = CVode(impl_->mem, t_end, impl_->y, &t_out, CV_NORMAL);
+  CVodeSetUserData(impl_->mem, nullptr);
+  t_ = t_out;
+  x_ = Eigen::Map<const StateVector<double>>(N_VGetArrayPointer(impl_->y));
+  res.t_reached = t_;
+  if (flag < 0) {
+    res.ok = false;
+    res.message = std::string("CVODE ") + CVodeGetReturnFlagName(flag) + " at t = " +
+                  std::to_string(t_) + " s" +
+                  (impl_->last_error.empty() ? "" : ": " + impl_->last_error);
+  } else if (!x_.allFinite()) {
+    res.ok = false;
+    res.message = "state became non-finite at t = " + std::to_string(t_) + " s";
+  }
+  return res;
+}
+
+IntegratorStats Integrator::Stats() const {
+  IntegratorStats s;
+  if (!impl_->initialised) return s;
+  CVodeGetNumSteps(impl_->mem, &s.steps);
+  CVodeGetNumRhsEvals(impl_->mem, &s.rhs_evals);
+  CVodeGetNumJacEvals(impl_->mem, &s.jacobian_evals);
+  CVodeGetNumNonlinSolvIters(impl_->mem, &s.nonlinear_iters);
+  CVodeGetNumErrTestFails(impl_->mem, &s.error_test_fails);
+  CVodeGetNumNonlinSolvConvFails(impl_->mem, &s.convergence_fails);
+  CVodeGetLastStep(impl_->mem, &s.last_step_s);
+  return s;
+}
+
+DynamicsOutputs<double> EvaluateOutputs(const Vehicle& vehicle, const Environment& env,
+                                        const StateVector<double>& x, const ActuatorCommand& cmd) {
+  DynamicsOutputs<double> out;
+  StateDerivative<double>(vehicle, env, x, cmd, &out);
+  return out;
+}
+
+SimulationResult SimulatePilot(const Vehicle& vehicle, const Environment& env,
+                               const StateVector<double>& x0, const PilotSchedule& schedule,
+                               double duration_s, double output_interval_s,
+                               const IntegratorOptions& options) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  if (schedule.t_s.empty() || schedule.t_s.size() != schedule.command.size())
+    throw std::invalid_argument("PilotSchedule: needs one command per time, at least one");
+  if (!(output_interval_s > 0)) throw std::invalid_argument("output interval must be positive");
+  if (!(duration_s > 0)) throw std::invalid_argument("duration must be positive");
+  SimulationResult result;
+  Integrator integ(vehicle, env, options);
+  integ.Reset(0.0, x0);
+  std::size_t k = 0;
+  auto command_at = [&](double t) {
+    while (k + 1 < schedule.t_s.size() && schedule.t_s[k + 1] <= t + 1e-12) ++k;
+    return schedule.command[k];
+  };
+  integ.SetCommand(command_at(0.0));
+  result.samples.push_back({0.0, x0, integ.command(), EvaluateOutputs(vehicle, env, x0, integ.command())});
+  const long n_out = static_cast<long>(std::ceil(duration_s / output_interval_s - 1e-9));
+  for (long i = 1; i <= n_out; ++i) {
+    const double t_next = std::min(duration_s, i * output_interval_s);
+    // Stop at every schedule change inside the interval so the command switches exactly.
+    while (k + 1 < schedule.t_s.size() && schedule.t_s[k + 1] < t_next - 1e-12) {
+      const AdvanceResult r = integ.AdvanceTo(schedule.t_s[k + 1]);
+      if (!r.ok) {
+        result.ok = false;
+        result.message = r.message;
+        break;
+      }
+      integ.SetCommand(command_at(integ.time()));
+    }
+    if (!result.ok) break;
+    const AdvanceResult r = integ.AdvanceTo(t_next);
+    if (!r.ok) {
+      result.ok = false;
+      result.message = r.message;
+      break;
+    }
+    integ.SetCommand(command_at(integ.time()));
+    result.samples.push_back({integ.time(), integ.state(), integ.command(),
+                              EvaluateOutputs(vehicle, env, integ.state(), integ.command())});
+  }
+  result.stats = integ.Stats();
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return result;
+}
+
+StateVector<double> InitialState(const Vehicle& vehicle, double depth_m, double speed_mps,
+                                 double rpm, double heading_rad) {
+  using I = StateIndex;
+  StateVector<double> x = StateVector<double>::Zero();
+  x(I::kU) = speed_mps;
+  x(I::kDown) = depth_m;
+  const Eigen::Vector4d q = QuaternionFromEuler(0.0, 0.0, heading_rad);
+  x.segment<4>(I::kQw) = q;
+  x(I::kPropN) = rpm / 60.0;
+  x(I::kFore) = vehicle.mass.fore.initial_fill_kg;
+  x(I::kAft) = vehicle.mass.aft.initial_fill_kg;
+  return x;
+}
+
+}  // namespace simauv
