@@ -117,7 +117,7 @@ void RegisterTrim(CLI::App& app, Action* action) {
   auto args = std::make_shared<TrimArgs>();
   CLI::App* sub = app.add_subcommand("trim", "Steady, straight, level flight: rpm, attitude, planes, thrust, power");
   sub->add_option("--vehicle", args->vehicle, "vehicle folder or built-in name")->capture_default_str();
-  sub->add_option("--speed", args->speed, "through-water speed, m/s: 2.0 | 1.5,2.0 | 1.0:2.5:0.25")->capture_default_str();
+  sub->add_option("--speed", args->speed, "through-water speed, m/s: 2.0 | 1.5,2.0 | 1.0:2.5:0.25 | 1.534,1.0:2.6:0.4")->capture_default_str();
   sub->add_option("--depth", args->depth_m, "depth, m")->capture_default_str()->check(CLI::Range(0.0, 11000.0));
   sub->add_option("--mode", args->mode, "control mode 1, 2 or 3")->capture_default_str()->check(CLI::Range(1, 3));
   sub->add_option("--rho", args->rho, "water density, kg/m3")->capture_default_str()->check(CLI::Range(900.0, 1100.0));

@@ -16,9 +16,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegPerRad = 180.0 / kPi;
 
-// Hoerner (1965, Fluid-Dynamic Drag ch. 13 / Fluid-Dynamic Lift ch. 19) body-lift slope per
-// degree and per unit fineness ratio, and its centre of pressure as a fraction of the length
-// aft of the nose (Prestero 2001 for REMUS).
+// Hoerner's (Fluid-Dynamic Lift) body-lift slope per degree and per unit fineness ratio, and
+// its centre of pressure as a fraction of the length aft of the nose, as Prestero (2001)
+// applied them to REMUS.
 constexpr double kBodyLiftPerDegPerFineness = 0.003;
 constexpr double kBodyLiftCpFromNose = 0.65;
 // DATCOM section lift-slope factor: a0 = 0.9 of the thin-aerofoil 2 pi.
@@ -234,8 +234,8 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
   std::sort(breaks.begin(), breaks.end());
   breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
 
-  // Strip theory (added mass per unit length of 2-D sections, Newman 1977 s4.13; Blevins
-  // 1979 table 14-1), integrated piece by piece where the profile is linear and the set of
+  // Strip theory (added mass per unit length of 2-D sections; Newman 1977, Blevins 1979, as
+  // Prestero 2001), integrated piece by piece where the profile is linear and the set of
   // panels constant:
   //  * bare circle, heave or sway: m = pi rho R^2;
   //  * circle with a pair of fins of tip radius a, moving normal to them:

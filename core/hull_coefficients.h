@@ -33,7 +33,7 @@ struct HullTerm {
 
 // Index constants into HullCoefficients::prime, in the order of kHullTerms.
 // clang-format off
-inline constexpr std::array<HullTerm, 77> kHullTerms = {{
+inline constexpr std::array<HullTerm, 78> kHullTerms = {{
   // Added mass (14): the acceleration derivatives.
   {"Xudot", Dof::kX, Monomial::kAccel, 3, 0},
   {"Yvdot", Dof::kY, Monomial::kAccel, 3, 1},
@@ -107,7 +107,7 @@ inline constexpr std::array<HullTerm, 77> kHullTerms = {{
   {"Mrr",   Dof::kM, Monomial::kRR, 5, -1},
   {"Mwabsw", Dof::kM, Monomial::kWAbsW, 3, -1},
   {"Mqabsq", Dof::kM, Monomial::kQAbsQ, 5, -1},
-  // Yaw moment (10).
+  // Yaw moment (11).
   {"Nstar", Dof::kN, Monomial::kUStar, 3, -1},
   {"Nv",    Dof::kN, Monomial::kUV, 3, -1},
   {"Nr",    Dof::kN, Monomial::kUR, 4, -1},
@@ -118,6 +118,7 @@ inline constexpr std::array<HullTerm, 77> kHullTerms = {{
   {"Npq",   Dof::kN, Monomial::kPQ, 5, -1},
   {"Nqr",   Dof::kN, Monomial::kQR, 5, -1},
   {"Nvabsv", Dof::kN, Monomial::kVAbsV, 3, -1},
+  {"Nrabsr", Dof::kN, Monomial::kRAbsR, 5, -1},
 }};
 // clang-format on
 

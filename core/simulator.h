@@ -18,7 +18,7 @@ struct IntegratorOptions {
   double abs_tol_velocity = 1e-5;     ///< m/s and rad/s
   double abs_tol_position = 1e-3;     ///< m
   double abs_tol_quaternion = 1e-8;
-  double abs_tol_actuator = 1e-6;     ///< rad, rad/s, rev/s
+  double abs_tol_actuator = 1e-4;     ///< rad, rad/s, rev/s: 0.006 deg, far below plane accuracy
   double abs_tol_tank = 1e-3;         ///< kg
   double abs_tol_energy = 1.0;        ///< J
   double max_step_s = 5.0;

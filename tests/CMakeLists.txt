@@ -4,12 +4,7 @@ file(GLOB_RECURSE SIMAUV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 foreach(src ${SIMAUV_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  # tests/core/ tests the physics alone; everything else may read files through missions/.
-  if(src MATCHES "/tests/core/")
-    target_link_libraries(${name} PRIVATE simauv_core Ceres::ceres GTest::gtest_main)
-  else()
-    target_link_libraries(${name} PRIVATE simauv_missions simauv_core Ceres::ceres GTest::gtest_main)
-  endif()
+  target_link_libraries(${name} PRIVATE simauv_missions simauv_core Ceres::ceres GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SIMAUV_DATA_DIR="${SIMAUV_DATA_DIR}"
                              SIMAUV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
