@@ -71,7 +71,7 @@ Vec6T<T> PropellerWrench(const PropulsionT<T>& p, const T& n_rps, const Vec6T<T>
 
 /// State derivative xdot = f(x, command) (docs/equations.md).  `out` may be null.
 template <typename T>
-StateVector<T> StateDerivative(const VehicleT<T>& v, const Environment& env,
+StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env,
                                const StateVector<T>& x, const ActuatorCommand& cmd,
                                DynamicsOutputs<T>* out = nullptr) {
   using I = StateIndex;
@@ -104,7 +104,7 @@ StateVector<T> StateDerivative(const VehicleT<T>& v, const Environment& env,
   xd.template segment<6>(I::kU) = M.partialPivLu().solve(tau);
 
   // Kinematics: ground velocity = through-water velocity + current.
-  const Vec3T<T> vel_N = R * nu.template head<3>() + env.current_N_mps.template cast<T>();
+  const Vec3T<T> vel_N = R * nu.template head<3>() + env.current_N_mps;
   xd.template segment<3>(I::kNorth) = vel_N;
   const T qw = x(I::kQw), qx = x(I::kQx), qy = x(I::kQy), qz = x(I::kQz);
   const T p = nu(3), q = nu(4), r = nu(5);
@@ -155,7 +155,7 @@ StateVector<T> StateDerivative(const VehicleT<T>& v, const Environment& env,
 
 /// Kinetic energy 0.5 nu' (M_RB + M_A) nu of the vehicle and its added mass (J).
 template <typename T>
-T KineticEnergy(const VehicleT<T>& v, const Environment& env, const StateVector<T>& x) {
+T KineticEnergy(const VehicleT<T>& v, const EnvironmentT<T>& env, const StateVector<T>& x) {
   using I = StateIndex;
   const MassProperties<T> mp = CombinedMass<T>(v, x(I::kFore), x(I::kAft), v.mass.payload_kg);
   const Mat6T<T> M = RigidBodyMassMatrix<T>(mp) + AddedMassMatrix<T>(v.hull, env.rho_kgpm3);

@@ -29,7 +29,9 @@ Vec6T<T> PlaneWrench(const PlaneT<T>& plane, const T& delta, const Vec6T<T>& nu,
   const T q = 0.5 * rho * (va * va + vn * vn) * plane.area_m2;
   const T alpha = plane.effectiveness * (delta + plane.offset_rad) + atan2(vn, va);
   const T cl = plane.lift_slope_per_rad * plane.stall_rad * tanh(alpha / plane.stall_rad);
-  const T cd = plane.cd0 + cl * cl / (M_PI * plane.aspect_ratio);
+  // Induced drag with the hull as a reflection plane (effective aspect ratio 2 AR, the same
+  // assumption as the lift slope) and an Oswald factor of 0.9.
+  const T cd = plane.cd0 + cl * cl / (M_PI * 0.9 * 2.0 * plane.aspect_ratio);
   Vec3T<T> f = q * cl * n;
   f(0) -= q * cd;
   Vec6T<T> out;

@@ -21,7 +21,7 @@ struct AxialBalance {
 /// (no trim angles: the optimiser's quick model; the full simulation checks it).
 /// `hotel_W` < 0 means the vehicle's power.hotel_W.
 template <typename T>
-AxialBalance<T> SteadyAxialBalance(const VehicleT<T>& v, const Environment& env, const T& speed_mps,
+AxialBalance<T> SteadyAxialBalance(const VehicleT<T>& v, const EnvironmentT<T>& env, const T& speed_mps,
                                    const T& n_rps, double hotel_W = -1) {
   const double rho = env.rho_kgpm3;
   Vec6T<T> nu = Vec6T<T>::Zero();

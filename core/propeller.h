@@ -44,6 +44,10 @@ struct BSeriesScrew {
   /// Newton's method from J = P/D.  Value only (double) since it sets a branch point.
   double ZeroThrustJ() const {
     BSeriesScrew<double> d{ToDouble(pitch_ratio), area_ratio, blades};
+    // The same screw is asked again and again by the integrator: remember the last answer.
+    thread_local double last_pd = -1, last_ae = -1, last_j0 = 0;
+    thread_local int last_z = -1;
+    if (d.pitch_ratio == last_pd && area_ratio == last_ae && blades == last_z) return last_j0;
     double J = d.pitch_ratio;
     for (int i = 0; i < 50; ++i) {
       double f = d.KT(J), g = d.dKTdJ(J);
@@ -51,6 +55,10 @@ struct BSeriesScrew {
       J -= step;
       if (std::abs(step) < 1e-12) break;
     }
+    last_pd = d.pitch_ratio;
+    last_ae = area_ratio;
+    last_z = blades;
+    last_j0 = J;
     return J;
   }
 

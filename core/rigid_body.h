@@ -70,7 +70,7 @@ Vec6T<T> RigidBodyCoriolis(const MassProperties<T>& mp, const Vec6T<T>& nu) {
 /// Weight and buoyancy wrench in B.  `down_B` is the NED down axis expressed in B.
 template <typename T>
 Vec6T<T> HydrostaticWrench(const VehicleT<T>& v, const MassProperties<T>& mp,
-                           const Vec3T<T>& down_B, const Environment& env) {
+                           const Vec3T<T>& down_B, const EnvironmentT<T>& env) {
   const T W = mp.mass_kg * env.gravity_mps2;
   const T B = env.rho_kgpm3 * env.gravity_mps2 * v.mass.volume_m3;
   const Vec3T<T> fw = W * down_B, fb = -B * down_B;

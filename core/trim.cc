@@ -38,7 +38,10 @@ struct TrimProblem {
              ActuatorCommand* cmd) const {
     using I = StateIndex;
     const Eigen::Matrix<double, kN, 1> z = z_scaled.cwiseProduct(kScale);
-    const double n = z(0), theta = z(1), ds = z(2), v = z(3), phi = z(4), dr = z(5);
+    const double n = z(0), ds = z(2), v = z(3), dr = z(5);
+    double theta = z(1), phi = z(4);
+    if (opt.controller && HasIntegral(kPitch)) theta = opt.pitch_set_point_rad;
+    if (opt.controller && HasIntegral(kRoll)) phi = opt.roll_set_point_rad;
     // Level flight: the NED vertical velocity vanishes; |v_r| = U.
     const double U = opt.speed_mps;
     const double a = std::tan(theta) / std::cos(phi), b = std::tan(phi);
@@ -56,8 +59,14 @@ struct TrimProblem {
     (*x)(I::kFore) = opt.fore_fill_kg >= 0 ? opt.fore_fill_kg : vehicle.mass.fore.initial_fill_kg;
     (*x)(I::kAft) = opt.aft_fill_kg >= 0 ? opt.aft_fill_kg : vehicle.mass.aft.initial_fill_kg;
     Eigen::Matrix<double, kNumVirtualCommands, 1> virt;
-    virt << dr, ds, opt.bowplane_rad, opt.roll_command_rad;
-    const auto& mix = vehicle.mixing[opt.control_mode];
+    int mode = opt.control_mode;
+    if (opt.controller) {
+      virt = ClosedLoopCommands(z);
+      mode = opt.controller->mode;
+    } else {
+      virt << dr, ds, opt.bowplane_rad, opt.roll_command_rad;
+    }
+    const auto& mix = vehicle.mixing[mode];
     *cmd = ActuatorCommand{};
     cmd->rpm = n * 60.0;
     cmd->fore_fill_kg = (*x)(I::kFore);
@@ -68,6 +77,35 @@ struct TrimProblem {
       cmd->plane_rad[i] = d;
       (*x)(I::kDelta + i) = d;
     }
+  }
+
+  bool HasIntegral(int channel) const {
+    return opt.controller && opt.controller->integral.col(channel).cwiseAbs().sum() > 0;
+  }
+
+  // The controller's steady virtual commands.  Unknown slots: 1 pitch (or its integral),
+  // 2 depth error (or its integral), 4 roll (or its integral), 5 yaw error (or its integral).
+  Eigen::Matrix<double, kNumVirtualCommands, 1> ClosedLoopCommands(const Eigen::Matrix<double, kN, 1>& z,
+                                                                   const StateVector<double>* /*x*/ = nullptr) const {
+    const ControllerGains& g = *opt.controller;
+    Eigen::Matrix<double, kNumChannels, 1> dy = Eigen::Matrix<double, kNumChannels, 1>::Zero(), in = dy;
+    auto slot = [&](int channel, double value, double error_if_p) {
+      if (HasIntegral(channel)) {
+        in(channel) = value;
+      } else {
+        dy(channel) = error_if_p;
+      }
+    };
+    slot(kPitch, z(1), z(1) - opt.pitch_set_point_rad);
+    slot(kRoll, z(4), z(4) - opt.roll_set_point_rad);
+    slot(kDepth, z(2), z(2));
+    slot(kYaw, z(5), z(5));
+    Eigen::Matrix<double, kNumChannels, 1> yp = Eigen::Matrix<double, kNumChannels, 1>::Zero();
+    yp(kPitch) = opt.pitch_set_point_rad;
+    yp(kRoll) = opt.roll_set_point_rad;
+    Eigen::Matrix<double, kNumVirtualCommands, 1> bias = Eigen::Matrix<double, kNumVirtualCommands, 1>::Zero();
+    bias(kSternplane) = -g.feedback(kSternplane, kPitch) * g.pitch_correction_rad;
+    return g.feedback * dy + g.integral * in + g.feedforward * yp + bias;
   }
 
   int operator()(const Eigen::VectorXd& z, Eigen::VectorXd& f) const {
@@ -137,10 +175,20 @@ TrimResult SolveTrim(const Vehicle& vehicle, const Environment& env, const TrimO
   r.roll_rad = eul(0);
   r.pitch_rad = eul(1);
   r.sway_mps = zs(3);
-  r.sternplane_rad = zs(2);
-  r.rudder_rad = zs(5);
-  r.bowplane_rad = options.bowplane_rad;
-  r.roll_command_rad = options.roll_command_rad;
+  if (options.controller) {
+    const Eigen::Matrix<double, kNumVirtualCommands, 1> virt = problem.ClosedLoopCommands(zs);
+    r.rudder_rad = virt(kRudder);
+    r.sternplane_rad = virt(kSternplane);
+    r.bowplane_rad = virt(kBowplane);
+    r.roll_command_rad = virt(kRollCommand);
+    r.depth_error_m = problem.HasIntegral(kDepth) ? 0.0 : zs(2);
+    r.heading_error_rad = problem.HasIntegral(kYaw) ? 0.0 : zs(5);
+  } else {
+    r.sternplane_rad = zs(2);
+    r.rudder_rad = zs(5);
+    r.bowplane_rad = options.bowplane_rad;
+    r.roll_command_rad = options.roll_command_rad;
+  }
   for (std::size_t i = 0; i < vehicle.planes.size(); ++i) r.plane_rad.push_back(cmd.plane_rad[i]);
   r.thrust_N = out.thrust_N;
   r.drag_N = out.thrust_N * (1.0 - p.thrust_deduction);

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "core/controller.h"
 #include "core/dynamics.h"
 #include "core/state.h"
 #include "core/vehicle.h"
@@ -22,6 +23,15 @@ struct TrimOptions {
   double aft_fill_kg = -1;
   double payload_kg = -1;         ///< < 0: the vehicle's payload
   double tolerance = 1e-10;       ///< on the scaled residual
+  /// When set, the trim is the steady state of this control computer (closed loop): the
+  /// sternplane and roll commands follow the controller's law from the steady pitch and
+  /// roll errors (with its pitch-correction bias), channels with integral action hold their
+  /// set point exactly, and the depth and yaw loops take whatever error (or integral) holds
+  /// the bowplane and rudder where the balance needs them.  bowplane_rad, roll_command_rad
+  /// and control_mode are then ignored (the controller's mode is used).
+  const ControllerGains* controller = nullptr;
+  double pitch_set_point_rad = 0;  ///< closed loop only
+  double roll_set_point_rad = 0;   ///< closed loop only
 
   bool IsValid(std::string* why) const;
 };
@@ -34,6 +44,9 @@ struct TrimResult {
   double speed_mps = 0, rpm = 0, pitch_rad = 0, roll_rad = 0, sway_mps = 0;
   double sternplane_rad = 0, rudder_rad = 0, bowplane_rad = 0, roll_command_rad = 0;
   std::vector<double> plane_rad;  ///< each plane's deflection
+  /// Closed loop: the steady depth and heading errors (measured - set point) the P-only
+  /// loops settle at, 0 where the loop integrates.
+  double depth_error_m = 0, heading_error_rad = 0;
   double thrust_N = 0, drag_N = 0, advance_ratio = 0, KT = 0, KQ = 0;
   double propeller_efficiency = 0, hull_efficiency = 0;
   double propeller_torque_Nm = 0, motor_torque_Nm = 0, motor_rpm = 0;

@@ -139,12 +139,25 @@ struct VehicleT {
 
 using Vehicle = VehicleT<double>;
 
-/// Water and gravity; the current is constant in N.
-struct Environment {
+/// Water and gravity; the current is constant in N.  The current is of scalar type T so
+/// identify/ can estimate it with Jets.
+template <typename T>
+struct EnvironmentT {
   double rho_kgpm3 = 1025.0;
   double gravity_mps2 = 9.81;
-  Vec3 current_N_mps = Vec3::Zero();
+  Vec3T<T> current_N_mps = Vec3T<T>::Zero();
+
+  template <typename U>
+  EnvironmentT<U> Cast() const {
+    EnvironmentT<U> e;
+    e.rho_kgpm3 = rho_kgpm3;
+    e.gravity_mps2 = gravity_mps2;
+    e.current_N_mps = current_N_mps.template cast<U>();
+    return e;
+  }
 };
+
+using Environment = EnvironmentT<double>;
 
 template <typename T>
 template <typename U>

@@ -175,7 +175,7 @@ TEST(Dynamics, JetDerivativeMatchesFiniteDifferences) {
   const VehicleT<J> vj = v.Cast<J>();
   StateVector<J> xj;
   for (int i = 0; i < I::kSize; ++i) xj(i) = J(x(i), i);
-  const StateVector<J> fj = StateDerivative<J>(vj, env, xj, cmd);
+  const StateVector<J> fj = StateDerivative<J>(vj, env.Cast<J>(), xj, cmd);
   double worst = 0;
   for (int j = 0; j < I::kSize; ++j) {
     const double h = 1e-6 * std::max(1.0, std::abs(x(j)));
@@ -201,7 +201,7 @@ TEST(Dynamics, JetParameterDerivativeMatchesFiniteDifferences) {
   VehicleT<J> vj = v.Cast<J>();
   vj.propulsion.pitch_ratio = J(v.propulsion.pitch_ratio, 0);
   StateVector<J> xj = x.cast<J>();
-  const double dudot = StateDerivative<J>(vj, env, xj, ActuatorCommand{})(I::kU).v(0);
+  const double dudot = StateDerivative<J>(vj, env.Cast<J>(), xj, ActuatorCommand{})(I::kU).v(0);
   const double h = 1e-6;
   Vehicle vp = v, vm = v;
   vp.propulsion.pitch_ratio += h;
