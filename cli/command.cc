@@ -7,22 +7,13 @@
 #include <sstream>
 
 #include "missions/input_error.h"
+#include "missions/vehicle_locator.h"
 
 namespace simauv::cli {
 
 std::filesystem::path ResolveVehicle(const std::string& arg) {
-  namespace fs = std::filesystem;
-  if (fs::is_directory(arg)) return fs::path(arg);
-  const char* env = std::getenv("SIMAUV_DATA_DIR");
-  const fs::path data = env && *env ? fs::path(env) : fs::path(SIMAUV_DATA_DIR);
-  const fs::path builtin = data / "vehicles" / arg;
-  if (fs::is_directory(builtin)) return builtin;
-  std::string names;
-  if (fs::is_directory(data / "vehicles"))
-    for (const auto& e : fs::directory_iterator(data / "vehicles"))
-      if (e.is_directory()) names += (names.empty() ? "" : ", ") + e.path().filename().string();
-  throw InputError("--vehicle", 0, "", "'" + arg + "' is neither a folder nor a built-in vehicle",
-                   "a vehicle folder or one of: " + names);
+  if (std::optional<std::filesystem::path> folder = FindVehicleFolder(arg)) return *folder;
+  throw InputError("--vehicle", 0, "", "'" + arg + "' is neither a folder nor a built-in vehicle", VehicleExpectation());
 }
 
 std::vector<double> ParseValueList(const std::string& text, const std::string& option) {

@@ -10,8 +10,12 @@
 
 namespace simauv {
 
-/// 0.5 rho L^n.
-inline double PrimeScale(double rho, double L, int n) { return 0.5 * rho * std::pow(L, n); }
+/// 0.5 rho L^n (n = 2..5; by multiplication: this is on the right-hand side's hot path).
+inline double PrimeScale(double rho, double L, int n) {
+  double p = 0.5 * rho;
+  for (int i = 0; i < n; ++i) p *= L;
+  return p;
+}
 
 /// Added-mass matrix M_A = -[acceleration derivatives], dimensional, in [u v w p q r] order.
 template <typename T>

@@ -458,6 +458,38 @@ std::optional<std::string> MapReader::OptionalString(std::string_view key) {
   return String(key);
 }
 
+double MapReader::PlainNumber(std::string_view key, const Interval& range, std::string_view why) {
+  const Impl::Entry& e = impl_->Require(key, WithWhy(range.Describe(), why));
+  return ParseNumber(*impl_->doc, e.value, e.line, impl_->Path(key), range, why);
+}
+
+std::optional<double> MapReader::OptionalPlainNumber(std::string_view key, const Interval& range,
+                                                     std::string_view why) {
+  if (!Has(key)) {
+    impl_->Take(key);
+    return std::nullopt;
+  }
+  return PlainNumber(key, range, why);
+}
+
+bool MapReader::PlainBool(std::string_view key) {
+  const Impl::Entry& e = impl_->Require(key, "true or false");
+  const int line = LineOf(e.value) > 0 ? LineOf(e.value) : e.line;
+  bool b = false;
+  if (!e.value.IsScalar() || IsQuoted(e.value) || !YAML::convert<bool>::decode(e.value, b)) {
+    Throw(*impl_->doc, line, impl_->Path(key), ValueText(e.value), "true or false" + KindSuffix(e.value));
+  }
+  return b;
+}
+
+std::optional<bool> MapReader::OptionalPlainBool(std::string_view key) {
+  if (!Has(key)) {
+    impl_->Take(key);
+    return std::nullopt;
+  }
+  return PlainBool(key);
+}
+
 std::vector<double> MapReader::NumberList(std::string_view key, std::size_t count,
                                           const Interval& range) {
   const Impl::Entry& e = impl_->Require(key, fmt::format("a list of {} numbers", count));

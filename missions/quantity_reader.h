@@ -109,6 +109,18 @@ class MapReader {
   std::string String(std::string_view key);
   /// As String, or nullopt if the key is absent.
   std::optional<std::string> OptionalString(std::string_view key);
+  /// A plain finite number in `range` (not a quantity), for files such as missions whose
+  /// keys carry their unit and need no provenance; `why` is appended to the expectation.
+  double PlainNumber(std::string_view key, const Interval& range = Interval::Any(),
+                     std::string_view why = {});
+  /// As PlainNumber, or nullopt if the key is absent.
+  std::optional<double> OptionalPlainNumber(std::string_view key,
+                                            const Interval& range = Interval::Any(),
+                                            std::string_view why = {});
+  /// A plain YAML boolean: true or false (yaml-cpp also reads yes/no, on/off).
+  bool PlainBool(std::string_view key);
+  /// As PlainBool, or nullopt if the key is absent.
+  std::optional<bool> OptionalPlainBool(std::string_view key);
   /// A plain list of exactly `count` finite numbers in `range`.
   std::vector<double> NumberList(std::string_view key, std::size_t count,
                                  const Interval& range = Interval::Any());

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "missions/control_reader.h"
 #include "missions/vehicle_reader.h"
 
 namespace simauv {
@@ -17,25 +18,16 @@ const Vehicle& Theseus() {
   return v;
 }
 
-// The trials-mode gains of data/vehicles/theseus/control.yaml, with integral action on
-// depth and yaw (and none on pitch, as on Theseus).
+// The shipped trials-mode gains (data/vehicles/theseus/control.yaml): integral action on
+// depth and yaw, none on pitch, as on Theseus.  The heading-rate limit is lowered to 1 deg/s
+// so the tests' turns are gentle.
 ControllerGains Gains() {
-  ControllerGains g;
-  g.rate_hz = 2;
-  g.feedback(kRudder, kYaw) = 1.5;
-  g.feedback(kRudder, kYawRate) = 15;
-  g.feedback(kSternplane, kPitch) = 0.5;
-  g.feedback(kSternplane, kPitchRate) = 4;
-  g.feedback(kBowplane, kDepth) = 0.1;
-  g.feedback(kBowplane, kDepthRate) = 1.0;
-  g.feedback(kRollCommand, kRoll) = -2;
-  g.feedback(kRollCommand, kRollRate) = -5;
-  g.integral(kBowplane, kDepth) = 0.002;
-  g.integral(kRudder, kYaw) = 0.01;
-  g.speed_kp_rpm_per_mps = 60;
-  g.speed_ki_rpm_per_m = 2;
-  g.depth_rate_limit_mps = 0.3;
-  g.heading_rate_limit_radps = 1.0 * kDeg;
+  static const ControllerGains g = [] {
+    ControllerGains r = ReadControllerGains(std::string(SIMAUV_DATA_DIR) + "/vehicles/theseus");
+    r.heading_rate_limit_radps = 1.0 * kDeg;
+    r.depth_rate_limit_mps = 0.3;
+    return r;
+  }();
   return g;
 }
 

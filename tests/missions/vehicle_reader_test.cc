@@ -237,7 +237,7 @@ TEST(VehicleReader, WrittenHydrodynamicsReadsBackEqual) {
 
   int files = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(v.dir())) ++files;
-  EXPECT_EQ(files, 7) << "no temporary file is left behind";
+  EXPECT_EQ(files, 8) << "no temporary file is left behind";
 }
 
 TEST(VehicleReader, FailedWriteLeavesThePreviousFile) {
@@ -254,7 +254,7 @@ TEST(VehicleReader, FailedWriteLeavesThePreviousFile) {
                std::runtime_error);
   int files = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(v.dir())) ++files;
-  EXPECT_EQ(files, 7);
+  EXPECT_EQ(files, 8);
 }
 
 // --- One test per kind of bad input: the whole message is the specification. ----------

@@ -1,0 +1,155 @@
+// Reads control.yaml: the control computer's gains, limits and set-point shaping.
+#include "missions/control_reader.h"
+
+#include <fmt/format.h>
+
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "missions/input_error.h"
+#include "missions/vehicle_reader.h"
+
+namespace simauv {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr const char* kFile = "control.yaml";
+constexpr const char* kChannelNames[kNumChannels] = {"yaw",        "pitch",     "roll",  "yaw_rate",
+                                                      "pitch_rate", "roll_rate", "depth", "depth_rate"};
+
+std::string SourceNames() {
+  std::string s;
+  for (Source src : {Source::kPaper, Source::kPublic, Source::kEmpirical, Source::kCalibration,
+                     Source::kAssumption, Source::kDerived})
+    s += (s.empty() ? "" : ", ") + std::string(SourceName(src));
+  return s;
+}
+
+// A gain row: a quantity whose value is kNumChannels numbers.  MapReader's quantity
+// accessors take scalars and 3-vectors, so the {value, source, note} form is read here.
+void ReadRow(MapReader& matrix, int row, GainMatrix* m, ProvenanceMap* provenance) {
+  const char* key = kGainRowNames[row];
+  const std::string what = fmt::format("a quantity {{value: [{} numbers: {}], source: ...}}", kNumChannels,
+                                       "yaw, pitch, roll, yaw_rate, pitch_rate, roll_rate, depth, depth_rate");
+  std::optional<MapReader> q;
+  try {
+    q.emplace(matrix.Sub(key));
+  } catch (const InputError& e) {
+    throw InputError(e.file(), e.line(), e.key(), e.value(), e.value().empty() ? what : what + ", not a bare value");
+  }
+  const std::vector<double> values = q->NumberList("value", kNumChannels);
+  const std::string source = q->String("source");
+  const std::optional<Source> parsed = ParseSource(source);
+  if (!parsed) q->Fail("source", "one of " + SourceNames());
+  const std::optional<std::string> note = q->OptionalString("note");
+  q->Finish();
+  for (int c = 0; c < kNumChannels; ++c) (*m)(row, c) = values[c];
+  if (provenance) {
+    Provenance p;
+    p.source = *parsed;
+    p.note = note.value_or("");
+    (*provenance)[q->path()] = p;
+  }
+}
+
+// [G], [I] or [F]: `all_rows` requires every row; otherwise a missing row is zero.
+GainMatrix ReadMatrix(MapReader& r, const char* key, bool all_rows, ProvenanceMap* provenance) {
+  GainMatrix m = GainMatrix::Zero();
+  std::optional<MapReader> sub;
+  if (all_rows) {
+    sub.emplace(r.Sub(key));
+  } else {
+    sub = r.OptionalSub(key);
+    if (!sub) return m;
+  }
+  for (int row = 0; row < kNumVirtualCommands; ++row) {
+    if (all_rows || sub->Has(kGainRowNames[row])) {
+      ReadRow(*sub, row, &m, provenance);
+    } else {
+      sub->OptionalSub(kGainRowNames[row]);  // absent: asked for, so a misspelling is named
+    }
+  }
+  sub->Finish();
+  return m;
+}
+
+// The sign senses of core/controller.h on the loops each virtual command closes.
+struct SignSense {
+  int row, channel, sign;
+  const char* why;
+};
+constexpr SignSense kSenses[] = {
+    {kRudder, kYaw, +1, "a positive yaw error (heading to starboard of the set point) wants a positive rudder (turn to port)"},
+    {kRudder, kYawRate, +1, "a positive yaw rate wants a positive rudder"},
+    {kSternplane, kPitch, +1, "a positive pitch error (nose too high) wants a positive sternplane (nose-down moment)"},
+    {kSternplane, kPitchRate, +1, "a positive pitch rate wants a positive sternplane"},
+    {kBowplane, kDepth, +1, "a positive depth error (too deep) wants a positive bowplane (rising)"},
+    {kBowplane, kDepthRate, +1, "a positive depth rate (sinking) wants a positive bowplane"},
+    {kRollCommand, kRoll, -1, "a positive roll error (starboard down) wants a negative roll command"},
+    {kRollCommand, kRollRate, -1, "a positive roll rate wants a negative roll command"},
+};
+
+void CheckSigns(MapReader& r, const char* matrix_key, const GainMatrix& m, bool rates) {
+  for (const SignSense& s : kSenses) {
+    const bool is_rate = s.channel == kYawRate || s.channel == kPitchRate || s.channel == kRollRate || s.channel == kDepthRate;
+    if (is_rate && !rates) continue;
+    const double g = m(s.row, s.channel);
+    if (g * s.sign >= 0) continue;
+    MapReader sub = r.Sub(matrix_key);  // re-opened for the error's line: Fail needs the row's mapping
+    sub.Fail(kGainRowNames[s.row],
+             fmt::format("{} {} 0 in column {} ({}): {} (core/controller.h sign senses)", matrix_key,
+                         s.sign > 0 ? ">=" : "<=", s.channel, kChannelNames[s.channel], s.why));
+  }
+}
+
+}  // namespace
+
+ControllerGains ReadControllerGains(const fs::path& folder, const Vehicle& vehicle, ProvenanceMap* provenance) {
+  MapReader r = OpenYamlMap(folder / kFile);
+  ControllerGains g;
+  g.rate_hz = r.Number("rate_hz", Interval::OpenClosed(0, 1000), "the control computer's update rate");
+  std::vector<std::string> modes(vehicle.mode_names.begin(), vehicle.mode_names.end());
+  g.mode = r.Choice("mode", modes);
+  ProvenanceMap rows;
+  g.feedback = ReadMatrix(r, "feedback", true, &rows);
+  g.integral = ReadMatrix(r, "integral", false, &rows);
+  g.feedforward = ReadMatrix(r, "feedforward", false, &rows);
+  g.pitch_correction_rad = r.Number("pitch_correction_deg", -10, 10) * kRadPerDeg;
+  g.virtual_limit_rad = r.Number("virtual_limit_deg", Interval::OpenClosed(0, 90)) * kRadPerDeg;
+  g.integrator_limit = r.Number("integrator_limit", Interval::Positive(), "rad s or m s of integrated error per channel");
+
+  MapReader speed = r.Sub("speed");
+  g.speed_kp_rpm_per_mps = speed.Number("kp_rpm_per_mps", Interval::NonNegative());
+  g.speed_ki_rpm_per_m = speed.Number("ki_rpm_per_m", Interval::NonNegative());
+  g.speed_kd_rpm_s_per_mps = speed.Number("kd_rpm_s_per_mps", Interval::NonNegative());
+  g.speed_integrator_limit_m = speed.Number("integrator_limit_m", Interval::Positive());
+  speed.Finish();
+
+  MapReader limits = r.Sub("set_point_limits");
+  g.depth_rate_limit_mps = limits.Number("depth_rate_mps", Interval::Positive());
+  g.heading_rate_limit_radps = limits.Number("heading_rate_degps", Interval::Positive()) * kRadPerDeg;
+  g.speed_rate_limit_mps2 = limits.Number("speed_rate_mps2", Interval::Positive());
+  limits.Finish();
+  r.Finish();
+
+  // Sign senses, after the whole file is known to be well formed.
+  CheckSigns(r, "feedback", g.feedback, true);
+  if (r.Has("integral")) CheckSigns(r, "integral", g.integral, false);
+
+  std::string why;
+  if (!g.IsValid(&why)) throw InputError(r.file(), 0, "", "", "controller gains that pass ControllerGains::IsValid (" + why + ")");
+  if (provenance) {
+    *provenance = r.provenance();
+    provenance->insert(rows.begin(), rows.end());
+  }
+  return g;
+}
+
+ControllerGains ReadControllerGains(const fs::path& folder) {
+  return ReadControllerGains(folder, ReadVehicle(folder));
+}
+
+}  // namespace simauv

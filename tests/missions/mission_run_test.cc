@@ -1,0 +1,75 @@
+// End to end through the readers: a tiny waypoint mission of the test vehicle, flown by
+// RunMission and written as the CLI writes it.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "core/mission.h"
+#include "missions/control_reader.h"
+#include "missions/mission_reader.h"
+#include "missions/time_series_log.h"
+#include "missions/vehicle_reader.h"
+#include "tests/missions/scratch_folder.h"
+
+namespace simauv {
+namespace {
+
+namespace fs = std::filesystem;
+
+// 100 m north, a 10 m depth change and a right-angle turn: under a minute of flight.
+std::string TinyMission() {
+  return fmt::format(R"(name: tiny
+vehicle: {}
+origin: {{latitude_deg: 45.0, longitude_deg: -63.0}}
+start: {{north_m: 0, east_m: 0, depth_m: 10, heading_deg: 0, speed_mps: 1.5}}
+navigation:
+  mode: waypoint
+  acceptance_radius_m: 5
+  lookahead_m: 10
+  waypoints:
+    - {{north_m: 100, east_m: 0, depth_m: 12, speed_mps: 1.5}}
+    - {{north_m: 100, east_m: 60}}
+output: {{interval_s: 1}}
+stop: {{max_time_s: 300}}
+)",
+                     (fs::path(SIMAUV_TEST_DATA_DIR) / "vehicles" / "minimal").string());
+}
+
+// Generous bounds for the fixture's untuned loops: the claim is that the mission is flown
+// to its end, not how well.
+constexpr double kMaxCrossTrackM = 10;
+constexpr double kDepthToleranceM = 1.0;
+
+TEST(MissionRun, TinyWaypointMissionReachesItsLastWaypoint) {
+  testing::ScratchFolder scratch;
+  const MissionFile mf = ReadMission(scratch.Write("tiny.yaml", TinyMission()));
+  const Vehicle v = ReadVehicle(mf.vehicle_folder);
+  ControllerGains gains = ReadControllerGains(mf.vehicle_folder, v);
+  mf.controller.ApplyTo(&gains);
+  const MissionResult r = RunMission(v, gains, mf.spec);
+  ASSERT_TRUE(r.ok) << r.stop_reason << ": " << r.message;
+  EXPECT_EQ(r.stop_reason, "last waypoint");
+  ASSERT_FALSE(r.samples.empty());
+  const MissionSample& last = r.samples.back();
+  EXPECT_LT(last.t_s, 300);
+  EXPECT_NEAR(last.x(StateIndex::kDown), 12, kDepthToleranceM);
+  double max_xte = 0;
+  for (const MissionSample& s : r.samples) max_xte = std::max(max_xte, std::abs(s.cross_track_m));
+  EXPECT_LT(max_xte, kMaxCrossTrackM);
+
+  const LocalGeoFrame frame(*mf.origin);
+  const std::string csv = TimeSeriesCsv(v, mf.spec.environment, r, &frame);
+  std::stringstream lines(csv);
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) ++n;
+  EXPECT_EQ(n, static_cast<int>(r.samples.size()) + 1) << "a header and a row per sample";
+
+  // The same mission twice gives the same output.
+  const MissionResult again = RunMission(v, gains, mf.spec);
+  EXPECT_EQ(TimeSeriesCsv(v, mf.spec.environment, again, &frame), csv);
+}
+
+}  // namespace
+}  // namespace simauv
