@@ -1,0 +1,17 @@
+# Theseus transit that starts against a head current: 120 km against 0.4 m/s (say a
+# boundary current), then open water with no current, as far as the battery allows.
+name: Theseus transit, head current on the first leg
+vehicle: theseus
+objective: max_range
+speed_mps: {min: 0.8, max: 2.6}
+battery:
+  reserve_fraction: 0.1
+  model: ideal
+route:
+  legs:
+    - name: against the current
+      length_km: 120
+      current_along_mps: -0.4
+      depth_m: 100
+    - name: open water
+      depth_m: 100

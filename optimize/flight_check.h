@@ -1,0 +1,81 @@
+// Flying a schedule through the 6-DOF model: open loop now, a hook for the closed loop.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/simulator.h"
+#include "core/vehicle.h"
+#include "optimize/discharge.h"
+#include "optimize/schedule.h"
+
+namespace simauv::optimize {
+
+/// The schedule as set points per distance along the route: what a closed-loop speed and
+/// depth controller needs (issue 3).  One entry per schedule row (midpoints included).
+struct SpeedSetpoints {
+  std::vector<double> distance_m;  ///< along the route, non-decreasing (segment ends repeat)
+  std::vector<double> stw_mps;     ///< speed through the water
+  std::vector<double> rpm;         ///< the propeller rpm the steady model gives there
+  std::vector<double> depth_m;
+  std::vector<double> heading_rad;  ///< track over the ground
+  std::vector<double> current_along_mps, current_cross_mps;
+  std::vector<double> hotel_W, payload_kg;
+  std::vector<double> time_s;      ///< the planned mission time there
+};
+
+/// Predicted against simulated, over the route's distance.
+struct FlightCheck {
+  bool ok = false;
+  std::string method;   ///< "open-loop pilot: rpm against time" (or the closed-loop flier's)
+  std::string message;  ///< why not, or notes
+  double distance_m = 0;              ///< the distance compared over
+  double predicted_energy_J = 0;      ///< effective (rated capacity used)
+  double simulated_energy_J = 0;
+  double predicted_electrical_J = 0;  ///< integral of battery power
+  double simulated_electrical_J = 0;
+  double predicted_duration_s = 0;
+  double simulated_duration_s = 0;    ///< to cover the distance
+  double energy_error = 0;            ///< simulated / predicted - 1 (effective energy)
+  double duration_error = 0;
+  double max_pitch_deg = 0;           ///< of the simulated vehicle (open-loop drift)
+  double depth_change_m = 0;          ///< largest excursion from the start depth
+  long integrator_steps = 0;
+  double wall_time_s = 0;
+};
+
+struct FlightCheckOptions {
+  double output_interval_s = 10;  ///< samples for the distance integration
+  double time_margin = 1.3;       ///< simulate up to this times the planned duration
+  int control_mode = 0;           ///< the vehicle's mixing mode used for trim
+  /// Pump ballast to offset each segment's payload (beyond the vehicle file's) in mass and
+  /// fore-aft moment, as the pilot of a cable-laying vehicle does; without it a payload
+  /// change leaves the open-loop vehicle out of trim for hours.
+  bool compensate_payload = true;
+  IntegratorOptions integrator;
+
+  bool IsValid(std::string* why) const;
+};
+
+/// The schedule's rows as set points per distance.
+SpeedSetpoints SetpointsFromSchedule(const Schedule& schedule);
+
+/// The open-loop check (optimize/README.md §6): SolveTrim at the first row, then the core's
+/// SimulatePilot flying the schedule's rpm against time (each interval at its mean rpm),
+/// the plane angles re-trimmed per segment, the segment's hotel load and payload; the ground
+/// distance integrated from the simulated surge speed and the schedule's currents.  The
+/// energy compared is at the moment the simulated vehicle reaches the schedule's end.
+/// Numerical trouble (trim or integrator failure, the end never reached) is reported in the
+/// result.  @throws std::invalid_argument for invalid options or a schedule without rows
+FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env, const DischargeModel& battery,
+                                const Schedule& schedule, const FlightCheckOptions& options = {});
+
+/// The closed-loop check's hook: a flier takes the vehicle and the set points and returns
+/// the simulated energy and time over the route (filling the `simulated_*` fields).
+using ClosedLoopFlier = std::function<FlightCheck(const Vehicle&, const SpeedSetpoints&)>;
+
+/// Runs `flier` on the schedule's set points and fills in the predicted figures and errors.
+FlightCheck FlyScheduleClosedLoop(const Vehicle& vehicle, const Schedule& schedule, const ClosedLoopFlier& flier);
+
+}  // namespace simauv::optimize
