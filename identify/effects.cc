@@ -1,0 +1,434 @@
+// The candidate library and the greedy search with BIC, significance and leave-one-out.
+#include "identify/effects.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+namespace simauv::identify {
+
+const std::vector<CandidateEffect>& CandidateLibrary() {
+  static const std::vector<CandidateEffect> lib = {
+      {"longitudinal cg offset (static trim)", {"cg_x"},
+       "a pitch-moment bias that the planes must hold: pitch bias shrinking with speed in closed loop, plane angle ~ 1/u^2 at held pitch", true},
+      {"lateral cg offset", {"cg_y"}, "a roll bias constant in speed and rpm", true},
+      {"net weight-buoyancy offset", {"net_weight_kg"}, "angle of attack ~ 1/u^2: depth-rate and heave bias with w != 0", true},
+      {"ocean current", {"current_north_mps", "current_east_mps"},
+       "ground track and speed-over-ground residuals ~ cos/sin(heading), none in the water-relative channels", false},
+      {"added drag (towed float or wire)", {"towed_drag_m2"}, "speed low at a given rpm, ~ u^2, heading-independent, slight nose-up moment", true},
+      {"pitch sensor offset", {"pitch_offset_deg"}, "a constant pitch bias inconsistent with the depth rate", true},
+      {"roll sensor offset", {"roll_offset_deg"}, "a constant roll bias with no lateral dynamics behind it", true},
+      {"heading sensor offset", {"heading_offset_deg"}, "a lateral ground-track drift ~ speed, fixed in the body frame", false},
+      {"sternplane zero offset", {"sternplane.offset_deg"}, "a pitch-moment bias ~ u^2 at the logged plane angles", true},
+      {"sternplane effectiveness change", {"tail.effectiveness"}, "pitch and yaw responses to the tail planes scaled", true},
+  };
+  return lib;
+}
+
+bool EffectSearchOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& s) {
+    if (why) *why = s;
+    return false;
+  };
+  if (!(bic_threshold <= 0)) return fail("bic_threshold must be <= 0");
+  if (!(min_significance >= 0)) return fail("min_significance must be >= 0");
+  if (max_effects < 0 || tries_per_round < 1) return fail("max_effects >= 0 and tries_per_round >= 1");
+  return true;
+}
+
+namespace {
+
+bool Considered(const CandidateEffect& c, const EffectSearchOptions& o) {
+  if (o.only.empty()) return true;
+  for (const auto& n : o.only) {
+    if (n == c.name) return true;
+    for (const auto& p : c.parameters)
+      if (p == n) return true;
+  }
+  return false;
+}
+
+bool Overlaps(const CandidateEffect& c, const std::vector<ParameterDef>& defs) {
+  for (const auto& p : c.parameters)
+    for (const auto& d : defs)
+      if (d.name == p) return true;
+  return false;
+}
+
+double Significance(const std::vector<FittedParameter>& ps, std::size_t first) {
+  double best = 0;
+  for (std::size_t k = first; k < ps.size(); ++k) {
+    const double s = ps[k].sigma_inflated;
+    if (s > 0 && std::isfinite(s)) best = std::max(best, std::abs(ps[k].value) / s);
+  }
+  return best;
+}
+
+std::string LogEvidence(const LogFitResult& a, const LogFitResult& b) {
+  struct Drop {
+    int c;
+    double frac;
+  };
+  std::vector<Drop> drops;
+  for (int c = 0; c < kNumLogChannels; ++c)
+    if (a.stats[c].n > 0 && b.stats[c].n > 0 && a.stats[c].rms > 0)
+      drops.push_back({c, 1.0 - b.stats[c].rms / a.stats[c].rms});
+  std::sort(drops.begin(), drops.end(), [](const Drop& x, const Drop& y) { return x.frac > y.frac; });
+  std::string s;
+  for (std::size_t i = 0; i < drops.size() && i < 3; ++i) {
+    if (drops[i].frac < 0.02 && i > 0) break;
+    const int c = drops[i].c;
+    const double f = kChannelFileFactor[c];
+    s += fmt::format("{}{} RMS {:.4g} -> {:.4g} {} (bias {:+.3g} -> {:+.3g})", s.empty() ? "" : "; ", kChannelNames[c],
+                     a.stats[c].rms * f, b.stats[c].rms * f, kChannelUnits[c], a.stats[c].bias * f, b.stats[c].bias * f);
+  }
+  // Per-run bias of the most improved channel: the pattern over the runs.
+  if (!drops.empty() && a.run_stats.size() > 1) {
+    const int c = drops[0].c;
+    const double f = kChannelFileFactor[c];
+    s += fmt::format("; {} bias per run", kChannelNames[c]);
+    for (std::size_t r = 0; r < a.run_stats.size() && r < b.run_stats.size(); ++r)
+      s += fmt::format("{} {} {:+.3g} -> {:+.3g}", r ? "," : ":", a.residuals[r].label, a.run_stats[r][c].bias * f,
+                       b.run_stats[r][c].bias * f);
+  }
+  return s;
+}
+
+int CountParameters(const std::vector<ParameterDef>& d) { return static_cast<int>(d.size()); }
+
+// BIC change of the richer model b over a: each channel's chi-square change deflated by its
+// own N_eff / N (coloured residuals overstate the evidence), plus k ln N_eff.
+double LogDeltaBic(const LogFitResult& a, const LogFitResult& b, int dk) {
+  double d = 0;
+  for (int c = 0; c < kNumLogChannels; ++c) {
+    if (b.n_channel[c] == 0) continue;
+    const double n = static_cast<double>(b.n_channel[c]);
+    d += (b.chi2_channel[c] - a.chi2_channel[c]) * EffectiveSampleSize(n, b.rho1_channel[c]) / n;
+  }
+  return d + dk * std::log(std::max(b.n_eff, 2.0));
+}
+
+// Leave-one-run-out chi-square: shared parameters refit without the run, then the run's own
+// segment states and per-run parameters refit with the shared ones held.
+double LeaveOneRunOut(const LogProblem& P, const std::vector<ParameterDef>& defs, const LogFitState& warm,
+                      const std::array<double, kNumLogChannels>& sigma) {
+  const int nr = static_cast<int>(P.runs().size());
+  if (nr < 2) return std::numeric_limits<double>::quiet_NaN();
+  double total = 0;
+  for (int fold = 0; fold < nr; ++fold) {
+    std::vector<int> train;
+    for (int r = 0; r < nr; ++r)
+      if (r != fold) train.push_back(r);
+    const LogFitResult t = defs.empty() ? LogFitResult{} : P.Fit(defs, &warm, sigma, train);
+    std::vector<bool> held(defs.size(), false);
+    for (std::size_t k = 0; k < defs.size(); ++k) held[k] = !(defs[k].per_run && defs[k].run == fold);
+    const LogFitState& start = defs.empty() ? warm : t.state;
+    const LogFitResult h = P.Fit(defs, &start, sigma, {fold}, held);
+    total += h.chi2;
+  }
+  return total;
+}
+
+}  // namespace
+
+LogEffectSearch SearchLogEffects(const LogProblem& P, const std::vector<ParameterDef>& fit_in, const EffectSearchOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw std::invalid_argument("effect search: " + why);
+  LogEffectSearch out;
+  const std::vector<ParameterDef> fit = P.Expand(fit_in);
+  out.base = P.FitWithNoise(fit, &out.before);
+  out.final = out.base;
+  out.folds = P.runs().size() >= 2 ? fmt::format("leave one run out over {} runs", P.runs().size())
+                                   : "a single run: no leave-one-run-out folds (BIC and significance only)";
+  if (!out.base.ok || o.max_effects == 0) return out;
+  const std::array<double, kNumLogChannels> sigma = out.base.sigma;
+  std::vector<ParameterDef> cur_defs = fit;
+  LogFitResult cur = out.base;
+  double cur_loo = std::numeric_limits<double>::quiet_NaN();
+  bool have_loo = false;
+  std::set<std::string> done;
+  for (int round = 1; round <= o.max_effects; ++round) {
+    // Score test over every remaining candidate at once.
+    std::vector<const CandidateEffect*> cands;
+    std::vector<std::vector<ParameterDef>> cand_defs;
+    std::vector<ParameterDef> extra;
+    std::vector<std::pair<int, int>> span;
+    for (const CandidateEffect& c : CandidateLibrary()) {
+      if (done.count(c.name) || !Considered(c, o) || Overlaps(c, cur_defs)) continue;
+      std::vector<ParameterDef> d;
+      for (const auto& n : c.parameters) d.push_back(ResolveParameter(n, P.vehicle()));
+      d = P.Expand(d);
+      cands.push_back(&c);
+      span.push_back({static_cast<int>(extra.size()), static_cast<int>(d.size())});
+      extra.insert(extra.end(), d.begin(), d.end());
+      cand_defs.push_back(d);
+    }
+    if (cands.empty()) break;
+    const ReducedInformation info = P.Score(cur_defs, cur.state, extra, sigma);
+    const int nc = static_cast<int>(cur_defs.size());
+    std::vector<int> ci;
+    for (int k = 0; k < nc; ++k)
+      if (info.S(k, k) > 0) ci.push_back(k);
+    struct Ranked {
+      int i;
+      double pred;
+    };
+    std::vector<Ranked> ranked;
+    for (std::size_t i = 0; i < cands.size(); ++i) {
+      const int a = nc + span[i].first, m = span[i].second;
+      Eigen::MatrixXd Sgg = info.S.block(a, a, m, m);
+      Eigen::VectorXd gg = info.g.segment(a, m);
+      if (!ci.empty()) {
+        Eigen::MatrixXd Scc(ci.size(), ci.size()), Sgc(m, ci.size());
+        Eigen::VectorXd gc(ci.size());
+        for (std::size_t x = 0; x < ci.size(); ++x) {
+          gc(x) = info.g(ci[x]);
+          for (std::size_t y = 0; y < ci.size(); ++y) Scc(x, y) = info.S(ci[x], ci[y]);
+          for (int y = 0; y < m; ++y) Sgc(y, x) = info.S(a + y, ci[x]);
+        }
+        const Eigen::MatrixXd Sinv = Scc.completeOrthogonalDecomposition().pseudoInverse();
+        Sgg -= Sgc * Sinv * Sgc.transpose();
+        gg -= Sgc * Sinv * gc;
+      }
+      const double drop = std::max(0.0, gg.dot(Sgg.completeOrthogonalDecomposition().pseudoInverse() * gg));
+      const double frac = std::min(drop / std::max(cur.chi2, 1e-300), 0.999999);
+      ranked.push_back({static_cast<int>(i), cur.n_eff * std::log(1 - frac) + m * std::log(cur.n_eff)});
+    }
+    std::sort(ranked.begin(), ranked.end(), [](const Ranked& x, const Ranked& y) { return x.pred < y.pred; });
+    bool accepted = false;
+    int tries = 0;
+    for (const Ranked& rk : ranked) {
+      EffectDecision dec;
+      dec.round = round;
+      dec.effect = cands[rk.i]->name;
+      dec.predicted_delta_bic = rk.pred;
+      if (accepted || tries >= o.tries_per_round || rk.pred > o.bic_threshold) {
+        dec.reason = accepted ? "an effect was accepted this round"
+                              : (rk.pred > o.bic_threshold ? "score test: predicted BIC change above the threshold"
+                                                           : "not refit: tries per round used up");
+        out.decisions.push_back(dec);
+        continue;
+      }
+      ++tries;
+      dec.refit = true;
+      std::vector<ParameterDef> trial = cur_defs;
+      trial.insert(trial.end(), cand_defs[rk.i].begin(), cand_defs[rk.i].end());
+      LogFitState warm = cur.state;
+      warm.s.resize(trial.size(), 0.0);
+      const LogFitResult f = P.Fit(trial, &warm, sigma);
+      if (!f.ok) {
+        dec.reason = "refit failed: " + f.message;
+        out.decisions.push_back(dec);
+        continue;
+      }
+      dec.delta_bic = LogDeltaBic(cur, f, CountParameters(trial) - CountParameters(cur_defs));
+      dec.significance = Significance(f.parameters, cur_defs.size());
+      const bool new_null = f.identifiability.warned && !cur.identifiability.warned;
+      if (dec.delta_bic >= o.bic_threshold) {
+        dec.reason = fmt::format("BIC change {:.1f} not below {:.0f}", dec.delta_bic, o.bic_threshold);
+      } else if (dec.significance < o.min_significance) {
+        dec.reason = fmt::format("not significant: |estimate|/sigma {:.2f} < {:.0f}", dec.significance, o.min_significance);
+      } else if (new_null) {
+        dec.reason = "creates a near-unidentifiable direction: " + f.identifiability.weakest_combination;
+      } else {
+        if (P.runs().size() >= 2) {
+          if (!have_loo) {
+            cur_loo = LeaveOneRunOut(P, cur_defs, cur.state, sigma);
+            have_loo = true;
+          }
+          dec.loo_before = cur_loo;
+          dec.loo_after = LeaveOneRunOut(P, trial, f.state, sigma);
+          if (!(dec.loo_after < dec.loo_before)) {
+            dec.reason = fmt::format("leave-one-run-out chi-square does not improve ({:.1f} -> {:.1f})", dec.loo_before, dec.loo_after);
+            out.decisions.push_back(dec);
+            continue;
+          }
+        }
+        dec.accepted = true;
+        dec.reason = "accepted";
+        AddedEffect e;
+        e.name = cands[rk.i]->name;
+        e.signature = cands[rk.i]->signature;
+        e.parameters.assign(f.parameters.begin() + cur_defs.size(), f.parameters.end());
+        e.evidence = LogEvidence(cur, f);
+        e.delta_bic = dec.delta_bic;
+        e.loo_before = dec.loo_before;
+        e.loo_after = dec.loo_after;
+        out.added.push_back(e);
+        done.insert(e.name);
+        cur_defs = trial;
+        cur = f;
+        cur_loo = dec.loo_after;
+        have_loo = P.runs().size() >= 2;
+        accepted = true;
+      }
+      out.decisions.push_back(dec);
+    }
+    if (!accepted) break;
+  }
+  // Backward check: an effect accepted early may lose its significance once a later one
+  // explains the same residual (they share a signature); drop it and refit.
+  for (std::size_t e = 0; e < out.added.size();) {
+    std::vector<int> idx;
+    double best = 0;
+    for (std::size_t k = 0; k < cur_defs.size(); ++k)
+      for (const auto& p : out.added[e].parameters)
+        if (cur_defs[k].Label() == p.label) {
+          idx.push_back(static_cast<int>(k));
+          const double sg = cur.parameters[k].sigma_inflated;
+          if (sg > 0 && std::isfinite(sg)) best = std::max(best, std::abs(cur.parameters[k].value) / sg);
+        }
+    if (idx.empty() || best >= o.min_significance) {
+      ++e;
+      continue;
+    }
+    std::vector<ParameterDef> kept;
+    LogFitState warm = cur.state;
+    warm.s.clear();
+    for (std::size_t k = 0; k < cur_defs.size(); ++k)
+      if (std::find(idx.begin(), idx.end(), static_cast<int>(k)) == idx.end()) {
+        kept.push_back(cur_defs[k]);
+        warm.s.push_back(cur.state.s[k]);
+      }
+    const LogFitResult f = P.Fit(kept, &warm, sigma);
+    if (!f.ok) break;
+    EffectDecision dec;
+    dec.round = static_cast<int>(out.decisions.empty() ? 0 : out.decisions.back().round) + 1;
+    dec.effect = out.added[e].name;
+    dec.refit = true;
+    dec.significance = best;
+    dec.delta_bic = LogDeltaBic(f, cur, static_cast<int>(idx.size()));
+    dec.reason = fmt::format("removed in the final check: |estimate|/sigma {:.2f} < {:.0f} once the later effects are in", best,
+                             o.min_significance);
+    out.decisions.push_back(dec);
+    out.added.erase(out.added.begin() + static_cast<long>(e));
+    cur_defs = kept;
+    cur = f;
+  }
+  // The accepted effects' parameters as finally estimated.
+  for (AddedEffect& e : out.added)
+    for (FittedParameter& p : e.parameters)
+      for (const FittedParameter& q : cur.parameters)
+        if (q.label == p.label) p = q;
+  out.final = cur;
+  return out;
+}
+
+SteadyEffectSearch SearchSteadyEffects(const Vehicle& vehicle, const ControllerGains& gains, const std::vector<SteadyRun>& runs,
+                                       const std::vector<ParameterDef>& fit, const SteadyFitOptions& fo,
+                                       const EffectSearchOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw std::invalid_argument("effect search: " + why);
+  SteadyEffectSearch out;
+  out.base = FitSteadyRuns(vehicle, gains, runs, fit, fo);
+  out.final = out.base;
+  if (!out.base.ok) return out;
+  bool any_roll = false;
+  for (const auto& r : runs) any_roll = any_roll || r.has_roll;
+  auto loo = [&](const std::vector<ParameterDef>& defs, const std::vector<double>& start) {
+    double total = 0;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      std::vector<int> train;
+      for (std::size_t j = 0; j < runs.size(); ++j)
+        if (j != i) train.push_back(static_cast<int>(j));
+      const SteadyFitResult t = FitSteadyRuns(vehicle, gains, runs, defs, fo, train, start);
+      total += SteadyRowChi2(vehicle, gains, runs[i], defs, t.s, fo);
+    }
+    return total;
+  };
+  std::vector<ParameterDef> cur_defs = fit;
+  SteadyFitResult cur = out.base;
+  const double N = cur.n_residuals;
+  std::set<std::string> done;
+  for (int round = 1; round <= o.max_effects; ++round) {
+    struct Trial {
+      const CandidateEffect* c;
+      std::vector<ParameterDef> defs;
+      SteadyFitResult f;
+      double dbic;
+    };
+    std::vector<Trial> trials;
+    for (const CandidateEffect& c : CandidateLibrary()) {
+      if (!c.for_steady || done.count(c.name) || !Considered(c, o) || Overlaps(c, cur_defs)) continue;
+      if (!any_roll && (c.parameters[0] == "cg_y" || c.parameters[0] == "roll_offset_deg")) continue;
+      std::vector<ParameterDef> d = cur_defs;
+      for (const auto& n : c.parameters) d.push_back(ResolveParameter(n, vehicle));
+      std::vector<double> start = cur.s;
+      start.resize(d.size(), 0.0);
+      SteadyFitResult f = FitSteadyRuns(vehicle, gains, runs, d, fo, {}, start);
+      const double dbic = f.ok ? Bic(f.chi2, N, N, static_cast<int>(d.size())) - Bic(cur.chi2, N, N, static_cast<int>(cur_defs.size()))
+                               : std::numeric_limits<double>::infinity();
+      trials.push_back({&c, d, f, dbic});
+    }
+    if (trials.empty()) break;
+    std::sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.dbic < b.dbic; });
+    bool accepted = false;
+    double cur_loo = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t k = 0; k < trials.size(); ++k) {
+      Trial& t = trials[k];
+      EffectDecision dec;
+      dec.round = round;
+      dec.effect = t.c->name;
+      dec.predicted_delta_bic = t.dbic;
+      dec.delta_bic = t.dbic;
+      dec.refit = true;
+      dec.significance = Significance(t.f.parameters, cur_defs.size());
+      if (accepted) {
+        dec.reason = "an effect was accepted this round";
+      } else if (!t.f.ok) {
+        dec.reason = "refit failed: " + t.f.message;
+      } else if (!(t.dbic < o.bic_threshold)) {
+        dec.reason = fmt::format("BIC change {:.1f} not below {:.0f}", t.dbic, o.bic_threshold);
+      } else if (dec.significance < o.min_significance) {
+        dec.reason = fmt::format("not significant: |estimate|/sigma {:.2f} < {:.0f}", dec.significance, o.min_significance);
+      } else if (t.f.identifiability.warned && !cur.identifiability.warned) {
+        dec.reason = "creates a near-unidentifiable direction: " + t.f.identifiability.weakest_combination;
+      } else if (static_cast<int>(k) >= o.tries_per_round) {
+        dec.reason = "not tried: tries per round used up";
+      } else {
+        if (runs.size() >= 2) {
+          if (!std::isfinite(cur_loo)) cur_loo = loo(cur_defs, cur.s);
+          dec.loo_before = cur_loo;
+          std::vector<double> st = t.f.s;
+          dec.loo_after = loo(t.defs, st);
+        }
+        if (runs.size() >= 2 && !(dec.loo_after < dec.loo_before)) {
+          dec.reason = fmt::format("leave-one-row-out chi-square does not improve ({:.1f} -> {:.1f})", dec.loo_before, dec.loo_after);
+        } else {
+          dec.accepted = true;
+          dec.reason = "accepted";
+          AddedEffect e;
+          e.name = t.c->name;
+          e.signature = t.c->signature;
+          e.parameters.assign(t.f.parameters.begin() + cur_defs.size(), t.f.parameters.end());
+          std::string ev;
+          for (const auto& ea : t.f.errors)
+            for (const auto& eb : cur.errors)
+              if (ea.channel == eb.channel && eb.rms_after > 0 && ea.rms_after < 0.9 * eb.rms_after)
+                ev += fmt::format("{}{} RMS {:.3g} -> {:.3g} {} (bias {:+.3g} -> {:+.3g})", ev.empty() ? "" : "; ", ea.channel,
+                                  eb.rms_after, ea.rms_after, ea.unit, eb.bias_after, ea.bias_after);
+          e.evidence = ev.empty() ? "chi-square " + fmt::format("{:.1f} -> {:.1f}", cur.chi2, t.f.chi2) : ev;
+          e.delta_bic = t.dbic;
+          e.loo_before = dec.loo_before;
+          e.loo_after = dec.loo_after;
+          out.added.push_back(e);
+          done.insert(e.name);
+          cur_defs = t.defs;
+          cur = t.f;
+          accepted = true;
+        }
+      }
+      out.decisions.push_back(dec);
+    }
+    if (!accepted) break;
+  }
+  out.final = cur;
+  return out;
+}
+
+}  // namespace simauv::identify

@@ -1,0 +1,131 @@
+// Prediction-error fit of time-series logs: free-start segments, Jets through a fixed-step
+// RK4 of StateDerivative with the logged plane angles and rpm as inputs (identify/README.md).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/vehicle.h"
+#include "identify/fit_statistics.h"
+#include "identify/parameter_registry.h"
+#include "identify/trials_data.h"
+
+namespace simauv::identify {
+
+/// Settings of the time-series fit.
+struct LogFitOptions {
+  double segment_s = 30;     ///< length of each free-start segment
+  double rk4_step_s = 0.5;   ///< RK4 step (rounded to a whole number of log samples)
+  /// Channel noise sigmas (SI); <= 0 means estimate from the residuals.
+  std::array<double, kNumLogChannels> sigma{};
+  int sigma_passes = 2;      ///< fits with re-estimated sigmas
+  bool robust = false;       ///< Huber loss by iteratively reweighted least squares
+  double huber_k = 2.0;      ///< Huber threshold, sigmas
+  int irls_passes = 3;
+  int max_iterations = 40;
+  int num_threads = 2;
+  IdentifiabilityOptions identifiability;
+
+  bool IsValid(std::string* why) const;
+};
+
+/// Default sigma of each channel before it is estimated (SI): a starting weight only.
+std::array<double, kNumLogChannels> DefaultChannelSigma();
+
+/// Error statistics of one channel (SI): residual = predicted - measured.
+struct ChannelStats {
+  long n = 0;
+  double rms = 0, bias = 0;
+};
+
+/// One run's residuals, per channel, at its samples (SI, predicted - measured); empty for
+/// channels not logged; samples dropped at segment ends are NaN.
+struct RunResiduals {
+  std::string label;
+  std::vector<double> t_s;
+  std::array<std::vector<double>, kNumLogChannels> r;
+  double mean_speed_mps = 0, mean_rpm = 0, mean_depth_m = 0, mean_heading_rad = 0;
+};
+
+/// A fitted parameter in file units.
+struct FittedParameter {
+  std::string label, unit;
+  double initial = 0, value = 0, sigma = 0, sigma_inflated = 0;
+  std::optional<Prior> prior;
+};
+
+/// Warm start of a fit: the solver variables and every segment's start state.
+struct LogFitState {
+  std::vector<double> s;
+  std::vector<std::array<double, 12>> segment_x0;
+};
+
+struct LogFitResult {
+  bool ok = false;
+  std::string message;          ///< Ceres' termination or the failure
+  int iterations = 0;
+  double wall_s = 0;
+  std::vector<ParameterDef> defs;
+  LogFitState state;
+  std::vector<FittedParameter> parameters;
+  Identifiability identifiability;
+  std::array<double, kNumLogChannels> sigma{};  ///< used (SI)
+  std::array<ChannelStats, kNumLogChannels> stats{};  ///< per channel, at the solution
+  std::vector<std::array<ChannelStats, kNumLogChannels>> run_stats;  ///< per run and channel
+  std::vector<RunResiduals> residuals;
+  double chi2 = 0;              ///< whitened, without priors
+  long n_residuals = 0;
+  double rho1 = 0, n_eff = 0;   ///< pooled lag-1 autocorrelation and effective sample size
+  std::array<double, kNumLogChannels> chi2_channel{}, rho1_channel{};  ///< per channel
+  std::array<long, kNumLogChannels> n_channel{};
+  int segments = 0;
+  long dropped_samples = 0;
+};
+
+/// The time-series problem: segments built once from the runs; fits with any parameter set.
+class LogProblem {
+ public:
+  /// @throws std::invalid_argument for invalid options or runs too short for one segment
+  LogProblem(const Vehicle& vehicle, const Environment& environment, std::vector<LoggedRun> runs,
+             LogFitOptions options);
+  ~LogProblem();
+  LogProblem(const LogProblem&) = delete;
+  LogProblem& operator=(const LogProblem&) = delete;
+
+  const std::vector<LoggedRun>& runs() const;
+  const LogFitOptions& options() const;
+  const Vehicle& vehicle() const;
+
+  /// Expands per-run parameters into one per run (labels name the run).
+  std::vector<ParameterDef> Expand(const std::vector<ParameterDef>& defs) const;
+
+  /// Fits the segment states and the free parameters with fixed channel sigmas.
+  /// `runs_used` (empty: all) restricts the data; parameters listed in `held` keep their value
+  /// in `start.s`; per-run parameters of unused runs are held too.  `start` may be empty (zero
+  /// s, states from the log).  Numerical failure is in the result.
+  LogFitResult Fit(const std::vector<ParameterDef>& defs, const LogFitState* start,
+                   const std::array<double, kNumLogChannels>& sigma, const std::vector<int>& runs_used = {},
+                   const std::vector<bool>& held = {}) const;
+
+  /// Fit with sigma estimation (the options' passes) and the robust option, from the
+  /// reference values: what `simauv identify` runs.  `before` receives the fit of the segment
+  /// states alone with every parameter at its reference value (may be null).
+  LogFitResult FitWithNoise(const std::vector<ParameterDef>& defs, LogFitResult* before = nullptr) const;
+
+  /// Score test at `at` (a fit of `defs`): for candidate parameters `extra` (held at
+  /// reference, s = 0), the reduced information and gradient over [defs, extra] with the
+  /// segment states eliminated.
+  ReducedInformation Score(const std::vector<ParameterDef>& defs, const LogFitState& at,
+                           const std::vector<ParameterDef>& extra, const std::array<double, kNumLogChannels>& sigma) const;
+
+ struct Impl;  ///< opaque: segments and data (log_fit.cc)
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace simauv::identify

@@ -1,0 +1,189 @@
+// The parameter registry: names -> what they change, their scales and units.
+#include "identify/parameter_registry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "identify/trials_data.h"
+
+namespace simauv::identify {
+namespace {
+
+constexpr double kRadPerDeg = 1.0 / kDegPerRad;
+
+// Typical sizes: the solver variable s is one of these per unit.
+constexpr double kPrimeScale = 1e-4;
+constexpr double kLengthScale = 1e-3;   // 1 mm of cg or cb shift
+constexpr double kAngleScale = 1e-3;    // rad, 0.057 deg
+constexpr double kCurrentScale = 0.01;  // m/s
+
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const bool same = std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+// Planes selected by `sel`: an exact name, a name prefix, or "planes" for all.
+std::vector<int> SelectPlanes(const std::string& sel, const Vehicle& v) {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < v.planes.size(); ++i) {
+    const std::string& n = v.planes[i].name;
+    if (sel == "planes" || n == sel || n.rfind(sel, 0) == 0) out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+ParameterDef Make(const std::string& name, ParameterKind kind, double reference, double scale,
+                  double file_factor, std::string unit) {
+  ParameterDef d;
+  d.name = name;
+  d.kind = kind;
+  d.reference = reference;
+  d.scale = scale;
+  d.file_factor = file_factor;
+  d.unit = std::move(unit);
+  return d;
+}
+
+}  // namespace
+
+double TowPointZ(const Vehicle& vehicle) {
+  double dmax = 0;
+  for (double d : vehicle.hull.station_diameter_m) dmax = std::max(dmax, d);
+  return -0.5 * dmax;
+}
+
+std::vector<std::string> KnownParameterNames(const Vehicle& v) {
+  std::vector<std::string> names;
+  for (const HullTerm& t : kHullTerms) names.emplace_back(t.name);
+  for (const char* n : {"crossflow_scale", "pitch_ratio", "wake_fraction", "thrust_deduction",
+                        "propeller_diameter_m", "mass_kg", "volume_m3", "cg_x", "cg_y", "cg_z", "cb_x",
+                        "cb_z", "current_north_mps", "current_east_mps", "pitch_offset_deg",
+                        "roll_offset_deg", "heading_offset_deg", "net_weight_kg", "towed_drag_m2",
+                        "sternplane.offset_deg", "bowplane.offset_deg", "rudder.offset_deg"})
+    names.emplace_back(n);
+  std::vector<std::string> groups = {"planes"};
+  for (const auto& p : v.planes) {
+    groups.push_back(p.name);
+    const std::string prefix = p.name.substr(0, p.name.find('_'));
+    if (std::find(groups.begin(), groups.end(), prefix) == groups.end()) groups.push_back(prefix);
+  }
+  for (const auto& g : groups)
+    for (const char* a : {".lift_slope", ".offset_deg", ".effectiveness"}) names.push_back(g + a);
+  return names;
+}
+
+ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
+  if (const std::optional<int> idx = HullTermIndex(name)) {
+    ParameterDef d = Make(name, ParameterKind::kHullPrime, v.hull.prime[*idx], kPrimeScale, 1, "");
+    // Large derivatives (added mass) move in proportion to their size.
+    d.scale = std::max(kPrimeScale, 0.05 * std::abs(d.reference));
+    d.hull_index = *idx;
+    return d;
+  }
+  const PropulsionT<double>& pr = v.propulsion;
+  const MassT<double>& m = v.mass;
+  if (name == "crossflow_scale") return Make(name, ParameterKind::kCrossflowScale, v.hull.crossflow_scale, 0.01, 1, "");
+  if (name == "pitch_ratio") return Make(name, ParameterKind::kPitchRatio, pr.pitch_ratio, 0.01, 1, "");
+  if (name == "wake_fraction") return Make(name, ParameterKind::kWakeFraction, pr.wake_fraction, 0.01, 1, "");
+  if (name == "thrust_deduction") return Make(name, ParameterKind::kThrustDeduction, pr.thrust_deduction, 0.01, 1, "");
+  if (name == "propeller_diameter_m") return Make(name, ParameterKind::kPropellerDiameter, pr.diameter_m, 0.005, 1, "m");
+  if (name == "mass_kg") return Make(name, ParameterKind::kMass, m.mass_kg, 1.0, 1, "kg");
+  if (name == "volume_m3") return Make(name, ParameterKind::kVolume, m.volume_m3, 1e-3, 1, "m^3");
+  if (name == "cg_x") return Make(name, ParameterKind::kCgX, m.cg_m(0), kLengthScale, 1, "m");
+  if (name == "cg_y") return Make(name, ParameterKind::kCgY, m.cg_m(1), kLengthScale, 1, "m");
+  if (name == "cg_z") return Make(name, ParameterKind::kCgZ, m.cg_m(2), kLengthScale, 1, "m");
+  if (name == "cb_x") return Make(name, ParameterKind::kCbX, m.cb_m(0), kLengthScale, 1, "m");
+  if (name == "cb_z") return Make(name, ParameterKind::kCbZ, m.cb_m(2), kLengthScale, 1, "m");
+  if (name == "net_weight_kg") return Make(name, ParameterKind::kNetWeight, 0, 1.0, 1, "kg");
+  if (name == "towed_drag_m2") return Make(name, ParameterKind::kTowedDrag, 0, 0.01, 1, "m^2");
+  if (name == "pitch_offset_deg") return Make(name, ParameterKind::kPitchSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
+  if (name == "roll_offset_deg") return Make(name, ParameterKind::kRollSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
+  if (name == "heading_offset_deg") return Make(name, ParameterKind::kHeadingSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
+  if (name == "current_north_mps" || name == "current_east_mps") {
+    ParameterDef d = Make(name, name == "current_north_mps" ? ParameterKind::kCurrentNorth : ParameterKind::kCurrentEast,
+                          0, kCurrentScale, 1, "m/s");
+    d.per_run = true;
+    return d;
+  }
+  // Virtual-command offsets: along the trials mode's mixing column (the first mode).
+  for (int c = 0; c < kNumVirtualCommands; ++c) {
+    static const char* kVirtual[kNumVirtualCommands] = {"rudder", "sternplane", "bowplane", "roll"};
+    if (name == std::string(kVirtual[c]) + ".offset_deg") {
+      ParameterDef d = Make(name, ParameterKind::kPlaneOffset, 0, kAngleScale, kDegPerRad, "deg");
+      for (std::size_t i = 0; i < v.planes.size(); ++i) {
+        const double w = v.mixing[0](static_cast<int>(i), c);
+        if (w != 0) {
+          d.planes.push_back(static_cast<int>(i));
+          d.plane_weight.push_back(w);
+        }
+      }
+      if (d.planes.empty()) throw std::invalid_argument("parameter '" + name + "': no plane is mixed to that command");
+      return d;
+    }
+  }
+  const auto dot = name.rfind('.');
+  if (dot != std::string::npos) {
+    const std::string sel = name.substr(0, dot), attr = name.substr(dot + 1);
+    const std::vector<int> planes = SelectPlanes(sel, v);
+    if (!planes.empty() && (attr == "lift_slope" || attr == "offset_deg" || attr == "effectiveness")) {
+      const PlaneT<double>& first = v.planes[planes[0]];
+      ParameterDef d;
+      if (attr == "lift_slope") {
+        d = Make(name, ParameterKind::kPlaneLiftSlope, first.lift_slope_per_rad, 0.01 * first.lift_slope_per_rad, 1, "1/rad");
+        for (int i : planes) d.plane_weight.push_back(v.planes[i].lift_slope_per_rad / first.lift_slope_per_rad);
+      } else if (attr == "offset_deg") {
+        d = Make(name, ParameterKind::kPlaneOffset, first.offset_rad, kAngleScale, kDegPerRad, "deg");
+        for (std::size_t i = 0; i < planes.size(); ++i) d.plane_weight.push_back(1.0);
+      } else {
+        d = Make(name, ParameterKind::kPlaneEffectiveness, first.effectiveness, 0.01, 1, "");
+        for (int i : planes) d.plane_weight.push_back(v.planes[i].effectiveness / first.effectiveness);
+      }
+      d.planes = planes;
+      return d;
+    }
+  }
+  const std::vector<std::string> known = KnownParameterNames(v);
+  std::string best;
+  std::size_t best_d = 1000;
+  for (const auto& k : known) {
+    const std::size_t dd = EditDistance(name, k);
+    if (dd < best_d) best_d = dd, best = k;
+  }
+  std::string msg = "unknown parameter '" + name + "'";
+  if (best_d <= 3) msg += " (did you mean '" + best + "'?)";
+  msg += "; known: hull derivatives (Xuu, Zw, Mq, ...), crossflow_scale, pitch_ratio, wake_fraction, "
+         "thrust_deduction, propeller_diameter_m, mass_kg, volume_m3, cg_x, cg_y, cg_z, cb_x, cb_z, "
+         "<planes>.lift_slope|offset_deg|effectiveness, sternplane.offset_deg, current_north_mps, "
+         "current_east_mps, pitch_offset_deg, roll_offset_deg, heading_offset_deg, net_weight_kg, towed_drag_m2";
+  throw std::invalid_argument(msg);
+}
+
+Vehicle VehicleWithValues(const Vehicle& vehicle, const std::vector<ParameterDef>& defs, const std::vector<double>& s) {
+  std::vector<ParameterDef> own;
+  std::vector<double> vals;
+  for (std::size_t k = 0; k < defs.size(); ++k) {
+    const ParameterKind kd = defs[k].kind;
+    if (defs[k].per_run || kd == ParameterKind::kPitchSensorOffset || kd == ParameterKind::kRollSensorOffset ||
+        kd == ParameterKind::kHeadingSensorOffset)
+      continue;
+    own.push_back(defs[k]);
+    vals.push_back(s[k]);
+  }
+  Vehicle out = vehicle;
+  Environment env;
+  SensorOffsets<double> sensors;
+  ApplyParameters<double>(own, vals.data(), -1, TowPointZ(vehicle), &out, &env, &sensors);
+  return out;
+}
+
+}  // namespace simauv::identify

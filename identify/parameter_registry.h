@@ -1,0 +1,143 @@
+// The refittable quantities of a vehicle, environment and sensors, addressed by name.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/hull_coefficients.h"
+#include "core/vehicle.h"
+
+namespace simauv::identify {
+
+/// What a parameter changes.
+enum class ParameterKind {
+  kHullPrime,        ///< a derivative of core/hull_coefficients.h (prime)
+  kCrossflowScale,
+  kPitchRatio, kWakeFraction, kThrustDeduction, kPropellerDiameter,
+  kMass, kVolume, kCgX, kCgY, kCgZ, kCbX, kCbZ,
+  kPlaneLiftSlope,   ///< a group of planes, lift slopes scaled together
+  kPlaneOffset,      ///< per-plane offsets along weights (a group or a virtual command)
+  kPlaneEffectiveness,
+  kCurrentNorth, kCurrentEast,  ///< per run
+  kPitchSensorOffset, kRollSensorOffset, kHeadingSensorOffset,
+  kNetWeight,        ///< weight minus buoyancy added at the hull's cg, kg
+  kTowedDrag,        ///< drag area of a towed float or wire at the top of the hull, m^2
+};
+
+/// A Gaussian prior in file units.
+struct Prior {
+  double mean = 0;
+  double sigma = 1;
+};
+
+/// A resolved parameter.  The solver's variable s is dimensionless:
+/// internal value = reference + scale * s (SI / rad inside; file value = internal * file_factor).
+struct ParameterDef {
+  std::string name;           ///< as registered, e.g. "Xuu", "tail.effectiveness", "current_north_mps"
+  ParameterKind kind = ParameterKind::kHullPrime;
+  int hull_index = -1;
+  std::vector<int> planes;    ///< plane indices (plane kinds)
+  std::vector<double> plane_weight;  ///< offsets: per-plane weight; lift slope/effectiveness: base ratio to the first
+  double reference = 0;       ///< the vehicle's value (internal units)
+  double scale = 1;           ///< internal units per unit of s
+  double file_factor = 1;     ///< file units per internal unit
+  std::string unit;           ///< file unit ("" for prime derivatives)
+  bool per_run = false;
+  int run = -1;               ///< per-run parameters: the run index it belongs to
+  std::string run_label;
+  std::optional<Prior> prior;
+
+  /// Name with the run for per-run parameters: "current_north_mps[trials.csv run 2]".
+  std::string Label() const { return per_run ? name + "[" + run_label + "]" : name; }
+  double FileValue(double s) const { return (reference + scale * s) * file_factor; }
+  double FileSigma(double sigma_s) const { return scale * sigma_s * file_factor; }
+  /// s for a value in file units.
+  double SFromFile(double file_value) const { return (file_value / file_factor - reference) / scale; }
+};
+
+/// Every name the registry knows, for help and errors (plane names expanded).
+std::vector<std::string> KnownParameterNames(const Vehicle& vehicle);
+
+/// Resolves `name` for `vehicle` (see identify/README.md, "Parameter registry").
+/// Per-run parameters come back with run = -1; the fit expands them per run.
+/// @throws std::invalid_argument for an unknown name, naming the nearest known one
+ParameterDef ResolveParameter(const std::string& name, const Vehicle& vehicle);
+
+/// Height of the tow point above the axis used by kTowedDrag: the top of the hull (m, z_B).
+double TowPointZ(const Vehicle& vehicle);
+
+/// Sensor offsets applied to the measured attitude (measured = true + offset), rad.
+template <typename T>
+struct SensorOffsets {
+  T roll{0.0}, pitch{0.0}, heading{0.0};
+};
+
+/// Writes the values `s` of `defs` into a vehicle, environment and sensor offsets already
+/// holding the reference values; per-run parameters apply only when def.run == run.
+/// Setting parameters are applied before additive ones (net weight, towed drag), so those
+/// add to a refit base value.
+template <typename T>
+void ApplyParameters(const std::vector<ParameterDef>& defs, const T* s, int run, double tow_z,
+                     VehicleT<T>* v, EnvironmentT<T>* env, SensorOffsets<T>* sensors) {
+  for (std::size_t k = 0; k < defs.size(); ++k) {
+    const ParameterDef& d = defs[k];
+    if (d.per_run && d.run != run) continue;
+    const T value = T(d.reference) + d.scale * s[k];
+    switch (d.kind) {
+      case ParameterKind::kHullPrime: v->hull.prime[d.hull_index] = value; break;
+      case ParameterKind::kCrossflowScale: v->hull.crossflow_scale = value; break;
+      case ParameterKind::kPitchRatio: v->propulsion.pitch_ratio = value; break;
+      case ParameterKind::kWakeFraction: v->propulsion.wake_fraction = value; break;
+      case ParameterKind::kThrustDeduction: v->propulsion.thrust_deduction = value; break;
+      case ParameterKind::kPropellerDiameter: v->propulsion.diameter_m = value; break;
+      case ParameterKind::kMass: v->mass.mass_kg = value; break;
+      case ParameterKind::kVolume: v->mass.volume_m3 = value; break;
+      case ParameterKind::kCgX: v->mass.cg_m(0) = value; break;
+      case ParameterKind::kCgY: v->mass.cg_m(1) = value; break;
+      case ParameterKind::kCgZ: v->mass.cg_m(2) = value; break;
+      case ParameterKind::kCbX: v->mass.cb_m(0) = value; break;
+      case ParameterKind::kCbZ: v->mass.cb_m(2) = value; break;
+      case ParameterKind::kPlaneLiftSlope:
+        for (std::size_t i = 0; i < d.planes.size(); ++i)
+          v->planes[d.planes[i]].lift_slope_per_rad = value * d.plane_weight[i];
+        break;
+      case ParameterKind::kPlaneOffset:
+        for (std::size_t i = 0; i < d.planes.size(); ++i)
+          v->planes[d.planes[i]].offset_rad = v->planes[d.planes[i]].offset_rad + d.plane_weight[i] * (value - d.reference);
+        break;
+      case ParameterKind::kPlaneEffectiveness:
+        for (std::size_t i = 0; i < d.planes.size(); ++i)
+          v->planes[d.planes[i]].effectiveness = value * d.plane_weight[i];
+        break;
+      case ParameterKind::kCurrentNorth: env->current_N_mps(0) = value; break;
+      case ParameterKind::kCurrentEast: env->current_N_mps(1) = value; break;
+      case ParameterKind::kPitchSensorOffset: sensors->pitch = value; break;
+      case ParameterKind::kRollSensorOffset: sensors->roll = value; break;
+      case ParameterKind::kHeadingSensorOffset: sensors->heading = value; break;
+      case ParameterKind::kNetWeight:
+      case ParameterKind::kTowedDrag: break;  // additive: below
+    }
+  }
+  for (std::size_t k = 0; k < defs.size(); ++k) {
+    const ParameterDef& d = defs[k];
+    if (d.per_run && d.run != run) continue;
+    const T value = T(d.reference) + d.scale * s[k];
+    if (d.kind == ParameterKind::kNetWeight) {
+      v->mass.mass_kg = v->mass.mass_kg + value;
+    } else if (d.kind == ParameterKind::kTowedDrag) {
+      const double L = v->hull.length_m;
+      constexpr int kXuu = HullIdx("Xuu"), kMstar = HullIdx("Mstar");
+      v->hull.prime[kXuu] = v->hull.prime[kXuu] - value / (L * L);
+      v->hull.prime[kMstar] = v->hull.prime[kMstar] - tow_z * value / (L * L * L);
+    }
+  }
+}
+
+/// The vehicle with the parameter values (file units) written in: what the corrected
+/// vehicle folder holds.  Per-run parameters (currents) and sensor offsets do not belong to
+/// the vehicle and are skipped.
+Vehicle VehicleWithValues(const Vehicle& vehicle, const std::vector<ParameterDef>& defs,
+                          const std::vector<double>& s);
+
+}  // namespace simauv::identify

@@ -1,0 +1,89 @@
+// Building fit inputs from log columns and steady-table rows (file units -> SI).
+#include "identify/trials_data.h"
+
+#include <optional>
+#include <stdexcept>
+
+namespace simauv::identify {
+
+LoggedRun LoggedRunFromColumns(std::string label, const std::map<std::string, std::vector<double>>& columns,
+                               const Vehicle& vehicle, int mode, std::vector<int> line) {
+  LoggedRun r;
+  r.label = std::move(label);
+  auto get = [&](const std::string& name) -> const std::vector<double>* {
+    const auto it = columns.find(name);
+    return it == columns.end() ? nullptr : &it->second;
+  };
+  const std::vector<double>* t = get("t_s");
+  const std::vector<double>* rpm = get("rpm");
+  if (!t || !rpm) throw std::invalid_argument(r.label + ": a log needs the columns t_s and rpm");
+  const std::size_t n = t->size();
+  for (const auto& [name, col] : columns)
+    if (col.size() != n) throw std::invalid_argument(r.label + ": column '" + name + "' has a different length");
+  r.t_s = *t;
+  r.rpm = *rpm;
+  for (int c = 0; c < kNumLogChannels; ++c) {
+    if (const auto* col = get(kChannelColumns[c])) {
+      r.y[c].resize(n);
+      for (std::size_t k = 0; k < n; ++k) r.y[c][k] = (*col)[k] / kChannelFileFactor[c];
+    }
+  }
+  const std::size_t np = vehicle.planes.size();
+  bool any_plane = false;
+  for (const auto& p : vehicle.planes) any_plane = any_plane || get(p.name + "_deg");
+  r.plane_rad.assign(np, std::vector<double>(n, 0.0));
+  if (any_plane) {
+    for (std::size_t i = 0; i < np; ++i)
+      if (const auto* col = get(vehicle.planes[i].name + "_deg"))
+        for (std::size_t k = 0; k < n; ++k) r.plane_rad[i][k] = (*col)[k] / kDegPerRad;
+  } else {
+    static const char* kVirtual[kNumVirtualCommands] = {"rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg"};
+    bool any_virtual = false;
+    for (int c = 0; c < kNumVirtualCommands; ++c) {
+      const auto* col = get(kVirtual[c]);
+      if (!col) continue;
+      any_virtual = true;
+      for (std::size_t i = 0; i < np; ++i)
+        for (std::size_t k = 0; k < n; ++k) r.plane_rad[i][k] += vehicle.mixing[mode](static_cast<int>(i), c) * (*col)[k] / kDegPerRad;
+    }
+    if (!any_virtual)
+      throw std::invalid_argument(r.label + ": a log needs the plane angles (<plane>_deg) or the virtual commands");
+  }
+  if (const auto* c = get("fore_kg")) r.fore_kg = *c;
+  if (const auto* c = get("aft_kg")) r.aft_kg = *c;
+  if (const auto* c = get("payload_kg")) r.payload_kg = *c;
+  r.line = std::move(line);
+  return r;
+}
+
+SteadyRun SteadyRunFromValues(std::string label, const std::map<std::string, double>& row, int line) {
+  SteadyRun s;
+  s.label = std::move(label);
+  s.line = line;
+  auto get = [&](const char* name) -> std::optional<double> {
+    const auto it = row.find(name);
+    return it == row.end() ? std::nullopt : std::optional<double>(it->second);
+  };
+  const auto sp = get("speed_setpoint_mps"), speed = get("speed_mps"), rpm = get("rpm");
+  if (!rpm || !(speed || sp)) throw std::invalid_argument(s.label + ": a steady run needs speed_mps and rpm");
+  s.speed_setpoint_mps = sp.value_or(speed.value_or(0));
+  s.speed_mps = speed.value_or(s.speed_setpoint_mps);
+  s.speed_sigma_mps = get("speed_sigma_mps").value_or(0);
+  s.rpm = *rpm;
+  s.rpm_sigma = get("rpm_sigma").value_or(0);
+  if (const auto p = get("pitch_deg")) {
+    s.has_pitch = true;
+    s.pitch_rad = *p / kDegPerRad;
+    s.pitch_sigma_rad = get("pitch_sigma_deg").value_or(0) / kDegPerRad;
+  }
+  if (const auto p = get("roll_deg")) {
+    s.has_roll = true;
+    s.roll_rad = *p / kDegPerRad;
+    s.roll_sigma_rad = get("roll_sigma_deg").value_or(0) / kDegPerRad;
+  }
+  s.depth_m = get("depth_m").value_or(50.0);
+  s.heading_rad = get("heading_deg").value_or(0.0) / kDegPerRad;
+  return s;
+}
+
+}  // namespace simauv::identify

@@ -1,0 +1,187 @@
+// Trials logs and steady-run tables, with errors naming file, line and column.
+#include "missions/trials_reader.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "missions/csv_table.h"
+#include "missions/input_error.h"
+
+namespace simauv {
+namespace {
+
+const std::set<std::string> kUnitSuffixes = {"rad", "deg", "m", "ft", "mps", "kn", "kt", "knots", "kts", "dps", "degps",
+                                             "radps", "rps", "rpm", "s", "ms", "min", "h", "kg", "lb", "mm", "cm", "km"};
+
+// Rereads `line_no` of `file` and names the first column a short row lacks.
+[[noreturn]] void ThrowShortRow(const CsvTable& header_only, const std::string& file, const InputError& e) {
+  std::ifstream in(file);
+  std::string line;
+  for (int k = 1; k <= e.line() && std::getline(in, line); ++k) {
+  }
+  std::size_t cells = 1;
+  for (char c : line) cells += c == ',';
+  if (line.empty()) cells = 0;
+  if (cells < header_only.columns.size())
+    throw InputError(file, e.line(), header_only.columns[cells], "",
+                     fmt::format("a value in every column: the row is cut short after {} of {} cells", cells,
+                                 header_only.columns.size()));
+  throw e;
+}
+
+// The header of a CSV (first non-comment line), for error messages.
+CsvTable ReadHeader(const std::string& file) {
+  CsvTable t;
+  t.file = file;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto b = line.find_first_not_of(" \t");
+    if (b == std::string::npos || line[b] == '#') continue;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) {
+      const auto p = cell.find_first_not_of(" \t"), q = cell.find_last_not_of(" \t");
+      t.columns.push_back(p == std::string::npos ? "" : cell.substr(p, q - p + 1));
+    }
+    break;
+  }
+  return t;
+}
+
+CsvTable ReadTable(const std::filesystem::path& path) {
+  try {
+    return ReadCsvTable(path);
+  } catch (const InputError& e) {
+    if (e.value().find("row has") == 0) ThrowShortRow(ReadHeader(path.string()), path.string(), e);
+    throw;
+  }
+}
+
+// Rejects a column that names a known quantity in another unit.
+void CheckUnits(const CsvTable& t, const std::set<std::string>& known) {
+  std::map<std::string, std::string> by_stem;
+  for (const auto& k : known) {
+    const auto u = k.rfind('_');
+    by_stem[u == std::string::npos ? k : k.substr(0, u)] = k;
+  }
+  for (const auto& c : t.columns) {
+    if (known.count(c)) continue;
+    const auto u = c.rfind('_');
+    if (u == std::string::npos) continue;
+    const std::string stem = c.substr(0, u), unit = c.substr(u + 1);
+    const auto it = by_stem.find(stem);
+    if (it != by_stem.end() && kUnitSuffixes.count(unit) && it->second != stem)
+      throw InputError(t.file, 1, c, "in " + unit,
+                       fmt::format("'{}' with the unit of the schema: column '{}' (wrong unit '{}')", stem, it->second, unit));
+  }
+}
+
+}  // namespace
+
+TrialsLog ReadTrialsLog(const std::filesystem::path& path, const Vehicle& vehicle) {
+  const CsvTable t = ReadTable(path);
+  TrialsLog log;
+  log.file = t.file;
+  std::set<std::string> known = {"t_s", "rpm", "north_m", "east_m", "depth_m", "roll_deg", "pitch_deg", "heading_deg",
+                                 "u_mps", "v_mps", "w_mps", "p_dps", "q_dps", "r_dps", "sog_mps", "stw_mps",
+                                 "rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg", "fore_kg", "aft_kg",
+                                 "payload_kg"};
+  for (const auto& p : vehicle.planes) known.insert(p.name + "_deg");
+  CheckUnits(t, known);
+  const int it = t.Require("t_s");
+  t.Require("rpm");
+  bool any_plane = false, any_virtual = false, any_output = false;
+  for (const auto& p : vehicle.planes) any_plane = any_plane || t.Find(p.name + "_deg") >= 0;
+  for (const char* v : {"rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg"}) any_virtual = any_virtual || t.Find(v) >= 0;
+  for (const char* v : {"north_m", "east_m", "depth_m", "roll_deg", "pitch_deg", "heading_deg", "u_mps", "v_mps", "w_mps",
+                        "p_dps", "q_dps", "r_dps", "sog_mps", "stw_mps"})
+    any_output = any_output || t.Find(v) >= 0;
+  if (!any_plane && !any_virtual) {
+    std::string planes;
+    for (const auto& p : vehicle.planes) planes += (planes.empty() ? "" : ", ") + p.name + "_deg";
+    throw InputError(t.file, 1, "", "no plane-angle column",
+                     "the planes' measured angles (" + planes + ") or the virtual commands rudder_deg, sternplane_deg, bowplane_deg, roll_cmd_deg");
+  }
+  if (!any_output)
+    throw InputError(t.file, 1, "", "no measured output column",
+                     "at least one of north_m, east_m, depth_m, roll_deg, pitch_deg, heading_deg, u_mps, v_mps, w_mps, "
+                     "p_dps, q_dps, r_dps, sog_mps, stw_mps");
+  const int irun = t.Find("run");
+  std::vector<int> used;
+  for (std::size_t c = 0; c < t.columns.size(); ++c) {
+    if (known.count(t.columns[c])) {
+      used.push_back(static_cast<int>(c));
+      log.used_columns.push_back(t.columns[c]);
+    } else if (static_cast<int>(c) != irun) {
+      log.ignored_columns.push_back(t.columns[c]);
+    }
+  }
+  std::set<int> seen;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const auto& row = t.rows[r];
+    int run = 0;
+    if (irun >= 0) {
+      const double v = row[irun];
+      if (v != std::floor(v))
+        throw InputError(t.file, t.row_line[r], "run", fmt::format("{}", v), "an integer run number");
+      run = static_cast<int>(v);
+    }
+    if (log.runs.empty() || log.runs.back().run != run) {
+      if (seen.count(run))
+        throw InputError(t.file, t.row_line[r], "run", fmt::format("{}", run),
+                         "the rows of one run together (run " + std::to_string(run) + " appeared before another run)");
+      seen.insert(run);
+      log.runs.push_back({run, {}, {}});
+    }
+    TrialsLogRun& lr = log.runs.back();
+    if (!lr.line.empty()) {
+      const double prev = lr.columns["t_s"].back();
+      if (!(row[it] > prev))
+        throw InputError(t.file, t.row_line[r], "t_s", fmt::format("{}", row[it]),
+                         fmt::format("a time after the previous row's {} s (time must increase within a run)", prev));
+    }
+    lr.line.push_back(t.row_line[r]);
+    for (int c : used) lr.columns[t.columns[c]].push_back(row[c]);
+  }
+  for (const auto& lr : log.runs)
+    if (lr.line.size() < 3)
+      throw InputError(t.file, lr.line.front(), "t_s", "", fmt::format("at least 3 rows in run {}", lr.run));
+  return log;
+}
+
+SteadyRunTable ReadSteadyRuns(const std::filesystem::path& path) {
+  const CsvTable t = ReadTable(path);
+  const std::set<std::string> known = {"speed_setpoint_mps", "speed_mps", "speed_sigma_mps", "rpm", "rpm_sigma",
+                                       "pitch_deg", "pitch_sigma_deg", "roll_deg", "roll_sigma_deg", "depth_m", "heading_deg"};
+  CheckUnits(t, known);
+  for (const auto& c : t.columns)
+    if (!known.count(c))
+      throw InputError(t.file, 1, c, "", "a steady-run column: speed_setpoint_mps, speed_mps, speed_sigma_mps, rpm, rpm_sigma, "
+                                         "pitch_deg, pitch_sigma_deg, roll_deg, roll_sigma_deg, depth_m, heading_deg");
+  t.Require("rpm");
+  if (t.Find("speed_mps") < 0 && t.Find("speed_setpoint_mps") < 0) t.Require("speed_mps");
+  SteadyRunTable out;
+  out.file = t.file;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    std::map<std::string, double> row;
+    for (std::size_t c = 0; c < t.columns.size(); ++c) {
+      const std::string& name = t.columns[c];
+      const double v = t.rows[r][c];
+      const bool sigma = name.find("sigma") != std::string::npos;
+      if ((sigma && v < 0) || ((name == "speed_mps" || name == "speed_setpoint_mps") && !(v > 0)) || (name == "rpm" && v < 0))
+        throw InputError(t.file, t.row_line[r], name, fmt::format("{}", v), sigma ? "a sigma >= 0 (0: not known)" : "a positive value");
+      row[name] = v;
+    }
+    out.rows.push_back(row);
+    out.line.push_back(t.row_line[r]);
+  }
+  return out;
+}
+
+}  // namespace simauv

@@ -1,0 +1,149 @@
+// The corrected vehicle folder: calibrated quantities rewritten line by line.
+#include "missions/vehicle_writer.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/hull_coefficients.h"
+#include "missions/input_error.h"
+
+namespace simauv {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+std::string Quote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += (c == '\n') ? ' ' : c;
+  }
+  return out + "\"";
+}
+
+std::string Num(double x) { return fmt::format("{}", x); }
+
+// The value text of a key from the vehicle, in file units.
+std::string ValueText(const Vehicle& v, const std::string& key) {
+  const auto plane_index = [&](const std::string& k) {
+    const auto a = k.find('['), b = k.find(']');
+    return std::stoi(k.substr(a + 1, b - a - 1));
+  };
+  if (key.rfind("derivatives.", 0) == 0) {
+    const auto idx = HullTermIndex(key.substr(12));
+    if (!idx) throw std::invalid_argument("unknown derivative key " + key);
+    return Num(v.hull.prime[*idx]);
+  }
+  if (key == "crossflow_scale") return Num(v.hull.crossflow_scale);
+  if (key == "propeller.pitch_ratio") return Num(v.propulsion.pitch_ratio);
+  if (key == "propeller.diameter_m") return Num(v.propulsion.diameter_m);
+  if (key == "hull_interaction.wake_fraction") return Num(v.propulsion.wake_fraction);
+  if (key == "hull_interaction.thrust_deduction") return Num(v.propulsion.thrust_deduction);
+  if (key == "mass_kg") return Num(v.mass.mass_kg);
+  if (key == "volume_m3") return Num(v.mass.volume_m3);
+  if (key == "cg_m") return fmt::format("[{}, {}, {}]", Num(v.mass.cg_m(0)), Num(v.mass.cg_m(1)), Num(v.mass.cg_m(2)));
+  if (key == "cb_m") return fmt::format("[{}, {}, {}]", Num(v.mass.cb_m(0)), Num(v.mass.cb_m(1)), Num(v.mass.cb_m(2)));
+  if (key.rfind("planes[", 0) == 0) {
+    const int i = plane_index(key);
+    const PlaneT<double>& p = v.planes.at(i);
+    if (key.ends_with(".lift_slope_per_rad")) return Num(p.lift_slope_per_rad);
+    if (key.ends_with(".offset_deg")) return Num(p.offset_rad * kDegPerRad);
+    if (key.ends_with(".effectiveness")) return Num(p.effectiveness);
+  }
+  throw std::invalid_argument("not a calibratable vehicle quantity: " + key);
+}
+
+std::vector<std::string> ReadLines(const fs::path& f) {
+  std::ifstream in(f);
+  std::vector<std::string> lines;
+  std::string l;
+  while (std::getline(in, l)) lines.push_back(l);
+  return lines;
+}
+
+void WriteLines(const fs::path& f, const std::vector<std::string>& lines) {
+  std::ofstream out(f, std::ios::trunc);
+  for (const auto& l : lines) out << l << "\n";
+  if (!out) throw std::runtime_error(f.string() + ": cannot write");
+}
+
+std::string Leaf(const std::string& key) {
+  const auto d = key.rfind('.');
+  return d == std::string::npos ? key : key.substr(d + 1);
+}
+
+std::string Indent(const std::string& line) { return line.substr(0, line.find_first_not_of(' ')); }
+
+}  // namespace
+
+CalibratedQuantity VehicleQuantityKey(const std::string& name, const std::string& note) {
+  if (HullTermIndex(name)) return {"hydrodynamics.yaml", "derivatives." + name, note};
+  if (name == "crossflow_scale") return {"hydrodynamics.yaml", name, note};
+  if (name == "pitch_ratio" || name == "diameter_m") return {"propulsion.yaml", "propeller." + name, note};
+  if (name == "propeller_diameter_m") return {"propulsion.yaml", "propeller.diameter_m", note};
+  if (name == "wake_fraction" || name == "thrust_deduction") return {"propulsion.yaml", "hull_interaction." + name, note};
+  if (name == "mass_kg" || name == "volume_m3" || name == "cg_m" || name == "cb_m") return {"mass.yaml", name, note};
+  if (name.rfind("planes[", 0) == 0) return {"planes.yaml", name, note};
+  throw std::invalid_argument("'" + name + "' is not a quantity of a vehicle file");
+}
+
+void WriteVehicleFolder(const fs::path& source, const Vehicle& vehicle, const std::vector<CalibratedQuantity>& calibrated,
+                        const fs::path& out) {
+  FolderProvenance prov;
+  ReadVehicle(source, &prov);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw std::runtime_error(out.string() + ": cannot create the folder: " + ec.message());
+  for (const auto& e : fs::directory_iterator(source))
+    if (e.is_regular_file()) fs::copy_file(e.path(), out / e.path().filename(), fs::copy_options::overwrite_existing);
+  for (const CalibratedQuantity& q : calibrated) {
+    const fs::path f = out / q.file;
+    std::vector<std::string> lines = ReadLines(f);
+    const std::string text = fmt::format("{}: {{value: {}, source: calibration, note: {}}}", Leaf(q.key), ValueText(vehicle, q.key), Quote(q.note));
+    const auto& pm = prov[q.file];
+    const auto it = pm.find(q.key);
+    if (it != pm.end() && it->second.line > 0 && it->second.line <= static_cast<int>(lines.size())) {
+      std::string& l = lines[it->second.line - 1];
+      l = Indent(l) + text;
+      WriteLines(f, lines);
+      continue;
+    }
+    // Absent in the source: insert beside a sibling.
+    if (q.key.rfind("derivatives.", 0) == 0) {
+      for (std::size_t k = 0; k < lines.size(); ++k)
+        if (lines[k].rfind("derivatives:", 0) == 0) {
+          lines.insert(lines.begin() + k + 1, "  " + text);
+          break;
+        }
+    } else if (q.key.rfind("planes[", 0) == 0) {
+      const std::string sibling = q.key.substr(0, q.key.find(']') + 1) + ".lift_slope_per_rad";
+      const auto s = pm.find(sibling);
+      if (s == pm.end()) throw std::runtime_error("cannot place " + q.key + " in " + f.string());
+      lines.insert(lines.begin() + s->second.line, Indent(lines[s->second.line - 1]) + text);
+    } else {
+      lines.push_back(text);
+    }
+    WriteLines(f, lines);
+    prov.clear();
+    ReadVehicle(out, &prov);  // line numbers moved
+  }
+  // The written folder must read back to the calibrated values.
+  Vehicle back;
+  try {
+    back = ReadVehicle(out);
+  } catch (const InputError& e) {
+    throw std::runtime_error(std::string("the corrected vehicle folder does not read back: ") + e.what());
+  }
+  for (const CalibratedQuantity& q : calibrated)
+    if (ValueText(back, q.key) != ValueText(vehicle, q.key))
+      throw std::runtime_error(fmt::format("{}: {} reads back as {}, not {}", out.string(), q.key, ValueText(back, q.key),
+                                           ValueText(vehicle, q.key)));
+}
+
+}  // namespace simauv

@@ -1,0 +1,39 @@
+// Writes a corrected vehicle folder: the source folder's files with the calibrated
+// quantities rewritten in place (docs/vehicle_format.md quantities), everything else kept.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/vehicle.h"
+#include "missions/vehicle_reader.h"
+
+namespace simauv {
+
+/// A quantity whose value changed: its file, its dotted key path as the readers record it
+/// (`derivatives.Xuu`, `propeller.pitch_ratio`, `hull_interaction.wake_fraction`, `cg_m`,
+/// `planes[2].offset_deg`, ...) and the note that replaces the old one (source: calibration).
+struct CalibratedQuantity {
+  std::string file;
+  std::string key;
+  std::string note;
+};
+
+/// The file and key of a refittable vehicle quantity, by identify's registry kind name:
+/// "Xuu" (any derivative), "crossflow_scale", "pitch_ratio", "wake_fraction",
+/// "thrust_deduction", "propeller_diameter_m", "mass_kg", "volume_m3", "cg_m", "cb_m",
+/// "planes[i].lift_slope_per_rad", "planes[i].offset_deg", "planes[i].effectiveness".
+/// @throws std::invalid_argument for a name that is not a vehicle-file quantity
+CalibratedQuantity VehicleQuantityKey(const std::string& name, const std::string& note);
+
+/// Copies every file of `source` to `out` (created), then rewrites each calibrated quantity
+/// from `vehicle` in file units as `{value: V, source: calibration, note: "..."}` on its own
+/// line (inserted beside its siblings if the source file lacks it).  Untouched quantities keep
+/// their text, source and note.  The folder is read back and compared.
+/// @throws InputError if `source` does not read; std::runtime_error if `out` cannot be
+///         written or does not read back to `vehicle`'s calibrated values
+void WriteVehicleFolder(const std::filesystem::path& source, const Vehicle& vehicle,
+                        const std::vector<CalibratedQuantity>& calibrated, const std::filesystem::path& out);
+
+}  // namespace simauv
