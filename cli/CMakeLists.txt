@@ -1,5 +1,5 @@
 file(GLOB SIMAUV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(simauv ${SIMAUV_CLI_SOURCES})
 target_include_directories(simauv PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(simauv PRIVATE simauv_missions simauv_core fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(simauv PRIVATE simauv_identify simauv_report simauv_endurance simauv_missions simauv_optimize simauv_core fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(simauv PRIVATE SIMAUV_DATA_DIR="${SIMAUV_DATA_DIR}")

@@ -26,6 +26,10 @@ using Action = std::function<int()>;
 void RegisterTrim(CLI::App& app, Action* action);
 void RegisterSimulate(CLI::App& app, Action* action);
 void RegisterDerive(CLI::App& app, Action* action);
+void RegisterIdentify(CLI::App& app, Action* action);
+void RegisterOptimize(CLI::App& app, Action* action);
+void RegisterEndurance(CLI::App& app, Action* action);
+void RegisterReport(CLI::App& app, Action* action);
 
 /// A vehicle argument: an existing folder, or the name of a built-in vehicle in
 /// $SIMAUV_DATA_DIR/vehicles (default: the source tree's data/).  Throws InputError.

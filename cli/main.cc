@@ -16,6 +16,10 @@ int main(int argc, char** argv) {
   RegisterTrim(app, &action);
   RegisterSimulate(app, &action);
   RegisterDerive(app, &action);
+  RegisterIdentify(app, &action);
+  RegisterOptimize(app, &action);
+  RegisterEndurance(app, &action);
+  RegisterReport(app, &action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,201 @@
+// The quick model of a cruise: steady power, range equations, the optimal speed.
+#include "endurance/cruise.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "core/motor.h"
+#include "core/powering.h"
+#include "core/trim.h"
+
+namespace simauv::endurance {
+
+namespace {
+
+constexpr int kGridSpeeds = 64;
+constexpr double kSpeedTolerance = 1e-7;   // m/s: the golden-section bracket
+constexpr double kTopSpeedTolerance = 1e-6;
+constexpr double kTorqueSlack = 1e-9;      // relative: as core/trim.cc's motor_limited
+
+std::string Speed(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f m/s", v);
+  return buf;
+}
+
+}  // namespace
+
+CruiseModel::CruiseModel(const Vehicle& vehicle, const Environment& env, QuickModel model,
+                         const ControllerGains& gains, const CaseBallast& ballast, double depth_m)
+    : vehicle_(vehicle), env_(env), model_(model), gains_(gains), ballast_(ballast), depth_m_(depth_m) {}
+
+CruisePoint CruiseModel::At(double speed_mps) const {
+  CruisePoint p;
+  p.speed_mps = speed_mps;
+  const PropulsionT<double>& pr = vehicle_.propulsion;
+  if (!(speed_mps > 0.05)) {
+    p.message = "speed " + Speed(speed_mps) + " is below the 0.05 m/s the models accept";
+    return p;
+  }
+  if (model_ == QuickModel::kSteady) {
+    double n = 0, power = 0;
+    if (!SteadyPropellerSpeed(vehicle_, env_, speed_mps, &n, &power)) {
+      p.message = "the steady thrust balance did not converge at " + Speed(speed_mps);
+      return p;
+    }
+    const AxialBalance<double> b = SteadyAxialBalance<double>(vehicle_, env_, speed_mps, n);
+    p.ok = true;
+    p.rpm = 60.0 * n;
+    p.power_W = power;
+    p.motor_torque_Nm = b.torque_Nm / (pr.gear_ratio * pr.gear_efficiency);
+    p.torque_available_Nm = MotorTorqueAvailable(pr, 2.0 * M_PI * n * pr.gear_ratio);
+    p.within_motor_limits = p.motor_torque_Nm <= p.torque_available_Nm * (1 + kTorqueSlack);
+    return p;
+  }
+  TrimOptions o;
+  o.speed_mps = speed_mps;
+  o.depth_m = depth_m_;
+  o.controller = &gains_;
+  o.payload_kg = ballast_.payload_kg;
+  o.fore_fill_kg = ballast_.fore_fill_kg;
+  o.aft_fill_kg = ballast_.aft_fill_kg;
+  const TrimResult t = SolveTrim(vehicle_, env_, o);
+  if (!t.converged) {
+    p.message = "the closed-loop trim did not converge at " + Speed(speed_mps) + ": " + t.message;
+    return p;
+  }
+  p.ok = true;
+  p.rpm = t.rpm;
+  p.power_W = t.electrical_power_W;
+  p.motor_torque_Nm = t.motor_torque_Nm;
+  p.torque_available_Nm = MotorTorqueAvailable(pr, t.motor_rpm * 2.0 * M_PI / 60.0);
+  p.within_motor_limits = !t.motor_limited;
+  p.pitch_rad = t.pitch_rad;
+  return p;
+}
+
+double CruiseModel::TopSpeed(double lo, double hi) const {
+  auto fits = [&](double v) {
+    const CruisePoint p = At(v);
+    return p.ok && p.within_motor_limits;
+  };
+  if (!fits(lo)) return lo - 1.0;
+  if (fits(hi)) return hi;
+  while (hi - lo > kTopSpeedTolerance) {
+    const double mid = 0.5 * (lo + hi);
+    (fits(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+CruiseFigures EvaluateCruise(const CruisePoint& point, double current_mps, double usable_J, double route_m,
+                             double min_ground_speed_mps) {
+  CruiseFigures f;
+  f.speed_mps = point.speed_mps;
+  f.ground_speed_mps = point.speed_mps + current_mps;
+  f.rpm = point.rpm;
+  f.power_W = point.power_W;
+  if (!point.ok) {
+    f.reason = point.message;
+    return f;
+  }
+  if (!point.within_motor_limits) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "beyond the motor at %.3f m/s: %.2f N m needed, %.2f N m available",
+                  point.speed_mps, point.motor_torque_Nm, point.torque_available_Nm);
+    f.reason = buf;
+    return f;
+  }
+  if (!(f.ground_speed_mps >= min_ground_speed_mps)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "cannot stem the current: %.3f m/s through the water in %.3f m/s gives %.3f m/s over ground",
+                  point.speed_mps, current_mps, f.ground_speed_mps);
+    f.reason = buf;
+    return f;
+  }
+  if (!(point.power_W > 0)) {
+    f.reason = "no power drawn: endurance is unbounded";
+    return f;
+  }
+  f.feasible = true;
+  f.endurance_s = usable_J / point.power_W;
+  f.range_m = f.ground_speed_mps * f.endurance_s;
+  f.energy_per_m_J = point.power_W / f.ground_speed_mps;
+  f.route_energy_J = f.energy_per_m_J * route_m;
+  f.margin_J = usable_J - f.route_energy_J;
+  f.margin_fraction = usable_J > 0 ? f.margin_J / usable_J : -std::numeric_limits<double>::infinity();
+  f.reaches_route = f.margin_J >= 0;
+  return f;
+}
+
+OptimalSpeed OptimalCruiseSpeed(const CruiseModel& model, double current_mps, double speed_min_mps,
+                                double speed_max_mps, double min_ground_speed_mps) {
+  OptimalSpeed o;
+  const double lo = std::max({speed_min_mps, -current_mps + min_ground_speed_mps, 0.06});
+  const double hi = model.TopSpeed(lo, speed_max_mps);
+  o.lower_mps = lo;
+  o.upper_mps = hi;
+  if (!(hi >= lo)) {
+    o.message = "no speed in [" + Speed(lo) + ", " + Speed(speed_max_mps) +
+                "] is within the motor's torque and makes way over ground";
+    return o;
+  }
+  // Energy per metre; +inf where the point fails (kept out of the minimum).
+  auto e = [&](double v) {
+    ++o.evaluations;
+    const CruisePoint p = model.At(v);
+    if (!p.ok || !(p.power_W > 0)) return std::numeric_limits<double>::infinity();
+    return p.power_W / (v + current_mps);
+  };
+  std::vector<double> v(kGridSpeeds), f(kGridSpeeds);
+  int best = 0;
+  for (int i = 0; i < kGridSpeeds; ++i) {
+    v[i] = lo + (hi - lo) * i / (kGridSpeeds - 1);
+    f[i] = e(v[i]);
+    if (f[i] < f[best]) best = i;
+  }
+  if (!std::isfinite(f[best])) {
+    o.message = "the steady model failed at every speed in [" + Speed(lo) + ", " + Speed(hi) + "]";
+    return o;
+  }
+  double a = v[std::max(0, best - 1)], b = v[std::min(kGridSpeeds - 1, best + 1)];
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double c = b - g * (b - a), d = a + g * (b - a), fc = e(c), fd = e(d);
+  while (b - a > kSpeedTolerance) {
+    if (fc < fd) {
+      b = d, d = c, fd = fc, c = b - g * (b - a), fc = e(c);
+    } else {
+      a = c, c = d, fc = fd, d = a + g * (b - a), fd = e(d);
+    }
+  }
+  double vs = 0.5 * (a + b), fs = e(vs);
+  // The bracket's ends can beat its midpoint only at an interval bound.
+  if (f[0] < fs) vs = v[0], fs = f[0];
+  if (f[kGridSpeeds - 1] < fs) vs = v[kGridSpeeds - 1], fs = f[kGridSpeeds - 1];
+  o.ok = std::isfinite(fs);
+  o.speed_mps = vs;
+  o.energy_per_m_J = fs;
+  o.at_bound = vs - lo < 10 * kSpeedTolerance || hi - vs < 10 * kSpeedTolerance;
+  if (!o.ok) o.message = "the steady model failed near the optimum";
+  return o;
+}
+
+double CubicLawOptimalSpeed(double hotel_at_battery_W, double k, double current_mps) {
+  if (!(hotel_at_battery_W > 0) || !(k > 0))
+    throw std::invalid_argument("CubicLawOptimalSpeed: the hotel power and k must be > 0");
+  const double c = current_mps;
+  auto g = [&](double v) { return 2 * k * v * v * v + 3 * k * c * v * v - hotel_at_battery_W; };
+  double lo = std::max(0.0, -c), hi = std::max(lo, 0.0) + 1.0;
+  while (g(hi) < 0) hi = lo + 2 * (hi - lo);
+  // g(lo) < 0 at V = max(0, -c): 2k V^3 + 3k c V^2 = k V^2 (2V + 3c) <= 0 there for c < 0, 0 for c >= 0.
+  while (hi - lo > 1e-12) {
+    const double mid = 0.5 * (lo + hi);
+    (g(mid) < 0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace simauv::endurance

@@ -1,0 +1,111 @@
+// The quick model of a cruise: steady battery power at a speed, range, endurance, energy per
+// distance, margin on a route, and the speed of least energy per metre over the ground.
+#pragma once
+
+#include <string>
+
+#include "core/controller.h"
+#include "core/vehicle.h"
+#include "endurance/study.h"
+
+namespace simauv::endurance {
+
+/// Where the case's payload and ballast are (used by the trim model and the simulation).
+struct CaseBallast {
+  double payload_kg = 0;    ///< in-water payload mass aboard
+  double fore_fill_kg = 0;  ///< tank water (kg)
+  double aft_fill_kg = 0;
+};
+
+/// Steady straight flight at one speed through the water.
+struct CruisePoint {
+  bool ok = false;             ///< the balance (or trim) converged
+  std::string message;         ///< why not
+  double speed_mps = 0;
+  double rpm = 0;              ///< propeller
+  double power_W = 0;          ///< battery power, hotel load included
+  double motor_torque_Nm = 0;
+  double torque_available_Nm = 0;  ///< core/motor.h MotorTorqueAvailable at that motor speed
+  bool within_motor_limits = false;
+  double pitch_rad = 0;        ///< trim model only (0 for steady)
+};
+
+/// P(V) of one vehicle by the chosen quick model (endurance/README.md §2).  Holds references
+/// to the vehicle and gains, which must outlive it.  Each evaluation is independent; one
+/// CruiseModel per thread.
+class CruiseModel {
+ public:
+  /// @param gains    the controller whose steady state the trim model holds (kTrim only)
+  /// @param ballast  payload and tank fills (kTrim only; the steady model has no mass)
+  /// @param depth_m  the trim's depth (kTrim only; it does not enter the core's physics)
+  CruiseModel(const Vehicle& vehicle, const Environment& env, QuickModel model, const ControllerGains& gains,
+              const CaseBallast& ballast, double depth_m = 50.0);
+
+  /// The steady point at speed V (m/s).  Never throws for a speed > 0.05 m/s; a failed
+  /// balance is `ok = false` with the reason.
+  CruisePoint At(double speed_mps) const;
+
+  /// The largest V in [lo, hi] at which the balance holds within the motor's torque, by
+  /// bisection to 1e-6 m/s; returns a value below lo if lo itself is beyond it.
+  double TopSpeed(double lo, double hi) const;
+
+  QuickModel model() const { return model_; }
+  const Vehicle& vehicle() const { return vehicle_; }
+
+ private:
+  const Vehicle& vehicle_;
+  Environment env_;
+  QuickModel model_;
+  const ControllerGains& gains_;
+  CaseBallast ballast_;
+  double depth_m_;
+};
+
+/// A cruise's figures at one speed (endurance/README.md §2), SI units.
+struct CruiseFigures {
+  bool feasible = false;
+  std::string reason;          ///< why not: balance failed, beyond the motor, cannot stem the current
+  double speed_mps = 0;        ///< through the water
+  double ground_speed_mps = 0; ///< V + c
+  double rpm = 0;
+  double power_W = 0;          ///< battery power, hotel included
+  double endurance_s = 0;      ///< E_u / P
+  double range_m = 0;          ///< E_u (V + c) / P
+  double energy_per_m_J = 0;   ///< P / (V + c)
+  double route_energy_J = 0;   ///< e L
+  double margin_J = 0;         ///< E_u - e L (< 0: the route is not reached)
+  double margin_fraction = 0;  ///< margin / E_u
+  bool reaches_route = false;
+};
+
+/// The figures of `point` in an along-track current (m/s, > 0 following) with usable energy
+/// `usable_J` on a route of `route_m`.  Infeasible when the point failed, exceeds the motor,
+/// or the ground speed is below `min_ground_speed_mps`.
+CruiseFigures EvaluateCruise(const CruisePoint& point, double current_mps, double usable_J, double route_m,
+                             double min_ground_speed_mps = 0.05);
+
+/// The speed of least energy per metre over the ground.
+struct OptimalSpeed {
+  bool ok = false;
+  std::string message;
+  double speed_mps = 0;
+  double energy_per_m_J = 0;
+  double lower_mps = 0, upper_mps = 0;  ///< the interval searched
+  bool at_bound = false;       ///< the optimum is at an end of the interval (a speed limit binds)
+  int evaluations = 0;
+};
+
+/// Minimises P(V)/(V + c) over V in [max(speed_min, -c + min_ground), min(speed_max, top
+/// speed)]: a grid of 64 speeds, then golden-section search to 1e-7 m/s around the best.
+/// The function is convex there for the cubic law (optimisation.md §1), so this is the global
+/// minimum for the core's near-cubic model.
+OptimalSpeed OptimalCruiseSpeed(const CruiseModel& model, double current_mps, double speed_min_mps,
+                                double speed_max_mps, double min_ground_speed_mps = 0.05);
+
+/// The closed form for P = P_h + k V^3 (optimisation.md §1): the positive root of
+/// 2k V^3 + 3k c V^2 - P_h = 0 with V > max(0, -c), by bisection to 1e-12 m/s; for c = 0 it is
+/// (P_h / 2k)^(1/3).  P_h is the hotel power at the battery (W), k in W/(m/s)^3.
+/// @throws std::invalid_argument unless P_h > 0 and k > 0
+double CubicLawOptimalSpeed(double hotel_at_battery_W, double k, double current_mps);
+
+}  // namespace simauv::endurance

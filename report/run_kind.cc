@@ -1,0 +1,32 @@
+// Which command wrote a run folder, from the files in it.
+#include "report/run_kind.h"
+
+#include "missions/input_error.h"
+
+namespace simauv::report {
+
+const char* RunKindName(RunKind kind) {
+  switch (kind) {
+    case RunKind::kSimulation: return "simulation";
+    case RunKind::kSchedule: return "schedule";
+    case RunKind::kIdentification: return "identification";
+    case RunKind::kEndurance: return "endurance";
+  }
+  return "?";
+}
+
+RunKind DetectRunKind(const std::filesystem::path& run_dir) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(run_dir))
+    throw InputError(run_dir.string(), 0, "", "not a folder", "the output folder of a simauv run");
+  auto has = [&](const char* name) { return fs::is_regular_file(run_dir / name); };
+  if (has("cases.csv") && has("summary.json")) return RunKind::kEndurance;
+  if (has("schedule.csv") && has("summary.json")) return RunKind::kSchedule;
+  if (has("timeseries.csv") && has("summary.json")) return RunKind::kSimulation;
+  if (has("report.json")) return RunKind::kIdentification;
+  throw InputError(run_dir.string(), 0, "", "no run outputs found",
+                   "cases.csv + summary.json (endurance), schedule.csv + summary.json (optimize), "
+                   "timeseries.csv + summary.json (simulate) or report.json (identify)");
+}
+
+}  // namespace simauv::report

@@ -1,0 +1,312 @@
+// The report of each kind of run: files exist, the HTML is well formed and self-contained,
+// the PNGs are of the stated size, every gnuplot script labels its axes with units; gnuplot
+// failures and folders without outputs are errors.
+#include "report/report.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "missions/input_error.h"
+#include "tests/missions/scratch_folder.h"
+
+namespace simauv::report {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ReadText;
+using testing::ScratchFolder;
+
+bool HaveGnuplot() { return std::system("gnuplot --version > /dev/null 2>&1") == 0; }
+
+#define SKIP_WITHOUT_GNUPLOT() \
+  if (!HaveGnuplot()) GTEST_SKIP() << "gnuplot is not installed (scripts/setup.sh installs gnuplot-nox)"
+
+// --- Synthetic runs, in the formats the commands write ----------------------------------
+
+void WriteSimulation(const ScratchFolder& f, const std::string& dir) {
+  std::ostringstream t;
+  t << "t_s,north_m,east_m,depth_m,roll_deg,pitch_deg,heading_deg,sog_mps,rpm,rpm_cmd,depth_sp_m,speed_sp_mps\n";
+  for (int k = 0; k <= 400; ++k) {
+    const double s = 0.5 * k;
+    t << s << "," << 2 * s * std::cos(s / 200) << "," << 2 * s * std::sin(s / 200) << "," << 5 + 5 * std::sin(s / 30)
+      << "," << 0.5 * std::sin(s / 10) << "," << -3 * std::cos(s / 30) << "," << s / 4 << "," << 2.0 - 0.05 * std::sin(s / 20)
+      << "," << 224 + 3 * std::sin(s / 15) << ",224,10,2.0\n";
+  }
+  f.Write(dir + "/timeseries.csv", t.str());
+  f.Write(dir + "/summary.json", R"({"status": "done", "mission": "figure 3 test", "vehicle": "Testfish",
+    "duration_s": 200, "energy_Wh": 180.5, "steady": {"sog_mps": 2.0}, "config": {"mission_file": "x.yaml"}})");
+}
+
+void WriteSchedule(const ScratchFolder& f, const std::string& dir) {
+  std::ostringstream t;
+  t << "distance_m,time_s,leg,stw_mps,sog_mps,rpm,power_W,energy_Wh,soc,depth_m,heading_deg,outbound,midpoint\n";
+  for (int k = 0; k <= 50; ++k) {
+    const double s = 4000.0 * k, v = k < 25 ? 1.8 : 2.1, c = k < 25 ? 0.2 : -0.2;
+    t << s << "," << s / (v + c) << "," << (k < 25 ? 0 : 1) << "," << v << "," << v + c << ",210,3100,"
+      << 0.43 * s / 1e3 * 1e3 / 1e3 << "," << 1 - 0.004 * k << ",50,0,1,0\n";
+  }
+  f.Write(dir + "/schedule.csv", t.str());
+  f.Write(dir + "/summary.json", R"({"status": "optimal", "solver": "ipopt", "range_m": 200000, "energy_Wh": 86000,
+    "configuration": {"name": "two legs"}})");
+}
+
+void WriteIdentification(const ScratchFolder& f, const std::string& dir) {
+  // As cli/identify_command.cc writes it: RMS per channel before and after, steady rows.
+  f.Write(dir + "/report.json", R"({"status": "done", "effects_added": [{"name": "cg_x"}],
+    "rms_before": {"pitch_deg": 0.8, "depth_m": 0.5}, "rms_after": {"pitch_deg": 0.12, "depth_m": 0.2},
+    "steady": {"rows": [
+      {"row": "a", "speed_measured_mps": 1.5, "rpm_measured": 170, "rpm_before": 165, "rpm_after": 169.5,
+       "pitch_measured_deg": 1.1, "pitch_before_deg": 0.3, "pitch_after_deg": 1.05},
+      {"row": "b", "speed_measured_mps": 2.0, "rpm_measured": 226, "rpm_before": 224, "rpm_after": 225.8,
+       "pitch_measured_deg": 0.9, "pitch_before_deg": 0.2, "pitch_after_deg": 0.92}],
+      "rms_before": {"rpm_rpm": 3.5}, "rms_after": {"rpm_rpm": 0.4}}})");
+  std::ostringstream t;
+  t << "t_s,pitch_deg_measured,pitch_deg_before,pitch_deg_after\n";
+  for (int k = 0; k < 100; ++k) t << k << "," << std::sin(k / 9.0) + 1 << "," << std::sin(k / 9.0) << "," << std::sin(k / 9.0) + 0.95 << "\n";
+  f.Write(dir + "/predictions.csv", t.str());
+}
+
+void WriteEndurance(const ScratchFolder& f, const std::string& dir) {
+  std::ostringstream t;
+  t << "case,label,series,capacity_kWh,capacity_fraction,temperature_factor,usable_kWh,hotel_W,speed_choice,speed_mps,"
+       "current_mps,payload_kg,depth_m,rpm,power_W,ground_speed_mps,range_km,endurance_h,energy_Wh_per_km,"
+       "optimal_speed_mps,optimal_range_km,route_km,route_energy_kWh,margin_kWh,margin_pct,reaches_route,"
+       "optimiser_range_km,confirmed,full_range_km,full_endurance_h,full_energy_Wh_per_km,full_power_W,"
+       "range_difference_pct,status,message\n";
+  int k = 0;
+  auto row = [&](double kWh, double v, const std::string& choice, double full) {
+    const double P = 2041 + 145 * v * v * v, e = P / v / 3.6, range = kWh * 1e3 / e, end = kWh * 1e3 / P;
+    const double vs = 1.917, rs = kWh * 1e3 / ((2041 + 145 * vs * vs * vs) / vs / 3.6);
+    t << k++ << ",\"" << kWh << " kWh, " << v << " m/s\"," << kWh << " kWh," << kWh << ",1,1," << kWh << ",2000," << choice
+      << "," << v << ",0,0,50,220," << P << "," << v << "," << range << "," << end << "," << e << "," << vs << "," << rs
+      << ",450," << 0.45 * e << "," << kWh - 0.45 * e << ",10," << (range > 450) << ",,"
+      << (std::isfinite(full) ? "1," + std::to_string(full) + ",,,,-1.0" : std::string("0,,,,,")) << ",ok,\n";
+  };
+  for (double kWh : {150.0, 250.0})
+    for (double v : {1.0, 1.5, 2.0, 2.5}) row(kWh, v, "fixed", kWh == 250 && v == 2.0 ? 557.0 : NAN);
+  row(250, 1.917, "optimal", NAN);
+  f.Write(dir + "/cases.csv", t.str());
+  f.Write(dir + "/summary.json", R"({"kind": "endurance", "study": "test study", "vehicle": "Testfish",
+    "design_point": {"speed_mps": 2.0, "range_km": 450, "at_design_speed": [{"series": "150 kWh", "range_km": 338,
+      "meets_design_range": false, "range_over_design_pct": -25}]},
+    "counts": {"cases": 9, "ok": 9}, "quick_vs_full": {"confirmed": 1, "max_abs_range_difference_pct": 1.0,
+      "requirement_pct": 2.0}, "configuration": {"quick_model": "steady", "cases": [1, 2]}})");
+}
+
+// --- Checks -----------------------------------------------------------------------------
+
+// Well formed: every tag closed in order (void elements excepted), one <html>, text escaped,
+// every <img> self-contained with alt text.  Returns the number of images.
+int ExpectWellFormedHtml(const std::string& html) {
+  static const std::set<std::string> kVoid = {"meta", "img", "br", "hr", "link", "input"};
+  std::vector<std::string> stack;
+  int html_tags = 0, images = 0;
+  std::size_t i = 0;
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  i = html.find('>') + 1;
+  while (i < html.size()) {
+    const std::size_t lt = html.find('<', i);
+    const std::string text = html.substr(i, lt == std::string::npos ? std::string::npos : lt - i);
+    // Text holds no markup characters but entities.
+    EXPECT_EQ(text.find('>'), std::string::npos) << text.substr(0, 80);
+    for (std::size_t a = text.find('&'); a != std::string::npos; a = text.find('&', a + 1))
+      EXPECT_TRUE(std::regex_search(text.substr(a, 8), std::regex("^&(amp|lt|gt|quot|#39);"))) << text.substr(a, 20);
+    if (lt == std::string::npos) break;
+    // A tag: <name attr="value" ...> or </name> or <name ... />; values hold no < > or ".
+    const std::size_t gt = html.find('>', lt);
+    if (gt == std::string::npos) {
+      ADD_FAILURE() << "unterminated tag at " << lt;
+      return images;
+    }
+    std::string inner = html.substr(lt + 1, gt - lt - 1);
+    EXPECT_EQ(inner.find('<'), std::string::npos) << "'<' inside a tag at " << lt;
+    const bool closing = !inner.empty() && inner[0] == '/';
+    if (closing) inner.erase(0, 1);
+    const bool self = !inner.empty() && inner.back() == '/';
+    if (self) inner.pop_back();
+    const std::size_t name_end = inner.find_first_of(" \n");
+    const std::string name = inner.substr(0, name_end);
+    const std::string attrs = name_end == std::string::npos ? "" : inner.substr(name_end);
+    EXPECT_TRUE(std::regex_match(name, std::regex("[a-zA-Z][a-zA-Z0-9]*"))) << "tag name '" << name << "'";
+    // Attributes: name="value" pairs, quotes balanced.
+    EXPECT_EQ(std::count(attrs.begin(), attrs.end(), '"') % 2, 0) << name << attrs.substr(0, 60);
+    if (name == "html" && !closing) ++html_tags;
+    if (name == "img") {
+      ++images;
+      EXPECT_NE(attrs.find(" src=\"data:image/png;base64,"), std::string::npos) << "an <img> without a data: URI";
+      const std::size_t alt = attrs.find(" alt=\"");
+      EXPECT_TRUE(alt != std::string::npos && attrs[alt + 6] != '"') << "an <img> without alt text";
+    }
+    if (closing) {
+      EXPECT_FALSE(stack.empty()) << "</" << name << "> with nothing open";
+      if (!stack.empty()) {
+        EXPECT_EQ(stack.back(), name) << "</" << name << "> closes <" << stack.back() << ">";
+        stack.pop_back();
+      }
+    } else if (!self && !kVoid.count(name)) {
+      stack.push_back(name);
+    }
+    i = gt + 1;
+  }
+  EXPECT_TRUE(stack.empty()) << "unclosed <" << (stack.empty() ? "" : stack.back()) << ">";
+  EXPECT_EQ(html_tags, 1);
+  return images;
+}
+
+// Width and height from a PNG's IHDR chunk (the first, right after the signature).
+void PngSize(const fs::path& png, int* width, int* height) {
+  const std::string b = ReadText(png);
+  ASSERT_GE(b.size(), 24u) << png;
+  ASSERT_EQ(b.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << png;
+  ASSERT_EQ(b.substr(12, 4), "IHDR") << png;
+  auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(b[at]) << 24) | (static_cast<unsigned char>(b[at + 1]) << 16) |
+           (static_cast<unsigned char>(b[at + 2]) << 8) | static_cast<unsigned char>(b[at + 3]);
+  };
+  *width = static_cast<int>(be32(16));
+  *height = static_cast<int>(be32(20));
+}
+
+void ExpectValidReport(const ReportResult& r, RunKind kind, std::size_t min_figures) {
+  EXPECT_EQ(r.kind, kind);
+  ASSERT_TRUE(fs::is_regular_file(r.html));
+  ASSERT_TRUE(fs::is_regular_file(r.markdown));
+  ASSERT_TRUE(fs::is_regular_file(r.manifest));
+  EXPECT_GE(r.figures.size(), min_figures);
+  const std::string html = ReadText(r.html);
+  EXPECT_EQ(ExpectWellFormedHtml(html), static_cast<int>(r.figures.size()));
+  const nlohmann::json manifest = nlohmann::json::parse(ReadText(r.manifest));
+  ASSERT_EQ(manifest["figures"].size(), r.figures.size());
+  const std::string md = ReadText(r.markdown);
+  for (const auto& f : manifest["figures"]) {
+    const std::string name = f["name"];
+    const fs::path png = r.figures_dir / f["png"].get<std::string>(), svg = r.figures_dir / f["svg"].get<std::string>();
+    const fs::path gp = r.figures_dir / f["script"].get<std::string>();
+    ASSERT_TRUE(fs::is_regular_file(png)) << png;
+    EXPECT_GT(fs::file_size(png), 1000u) << png;
+    int w = 0, h = 0;
+    PngSize(png, &w, &h);
+    EXPECT_EQ(w, f["width_px"].get<int>()) << name;
+    EXPECT_EQ(h, f["height_px"].get<int>()) << name;
+    // The HTML states the same size.
+    EXPECT_NE(html.find("width=\"" + std::to_string(w) + "\" height=\"" + std::to_string(h) + "\""), std::string::npos);
+    ASSERT_TRUE(fs::is_regular_file(svg)) << svg;
+    EXPECT_NE(ReadText(svg).find("<svg"), std::string::npos) << svg;
+    const std::string script = ReadText(gp);
+    EXPECT_TRUE(std::regex_search(script, std::regex(R"(\nset xlabel '[^'\n]*\([^()'\n]+\)')"))) << name;
+    EXPECT_TRUE(std::regex_search(script, std::regex(R"(\nset ylabel '[^'\n]*\([^()'\n]+\)')"))) << name;
+    EXPECT_TRUE(std::regex_search(script, std::regex(R"(\nset title '[^'\n]+')"))) << name;
+    EXPECT_NE(script.find("title '"), std::string::npos) << name << ": no legend entry";
+    for (const auto& d : f["data"]) EXPECT_TRUE(fs::is_regular_file(r.figures_dir / d.get<std::string>())) << d;
+    EXPECT_NE(md.find("(figures/" + name + ".png)"), std::string::npos) << name;
+  }
+}
+
+TEST(Report, SimulationShowsTheFigure3Panels) {
+  SKIP_WITHOUT_GNUPLOT();
+  ScratchFolder f;
+  WriteSimulation(f, "run");
+  const ReportResult r = RenderReport(f.dir() / "run", f.dir() / "run" / "report");
+  ExpectValidReport(r, RunKind::kSimulation, 6);
+  std::set<std::string> names;
+  for (const RenderedFigure& g : r.figures) names.insert(g.spec.name);
+  for (const char* n : {"sim_speed", "sim_track", "sim_rpm", "sim_pitch", "sim_depth", "sim_roll"})
+    EXPECT_TRUE(names.count(n)) << n;
+}
+
+TEST(Report, ScheduleShowsSpeedAndStateOfChargeAlongTheRoute) {
+  SKIP_WITHOUT_GNUPLOT();
+  ScratchFolder f;
+  WriteSchedule(f, "opt");
+  const ReportResult r = RenderReport(f.dir() / "opt", f.dir() / "out");
+  ExpectValidReport(r, RunKind::kSchedule, 2);
+  EXPECT_EQ(r.figures[0].spec.name, "schedule_speed");
+  EXPECT_EQ(r.figures[1].spec.name, "schedule_soc");
+}
+
+TEST(Report, IdentificationShowsMeasuredAgainstModelBeforeAndAfter) {
+  SKIP_WITHOUT_GNUPLOT();
+  ScratchFolder f;
+  WriteIdentification(f, "id");
+  const ReportResult r = RenderReport(f.dir() / "id", f.dir() / "id" / "report");
+  // RMS bars (the fit, the steady fit), the pitch series, the steady rows' rpm and pitch.
+  ExpectValidReport(r, RunKind::kIdentification, 5);
+  std::set<std::string> names;
+  for (const RenderedFigure& g : r.figures) names.insert(g.spec.name);
+  EXPECT_TRUE(names.count("identify_steady_rows_pitch_deg"));
+  EXPECT_TRUE(names.count("identify_pitch_deg"));
+}
+
+TEST(Report, EnduranceShowsRangeAgainstSpeedAndTheEnduranceContour) {
+  SKIP_WITHOUT_GNUPLOT();
+  ScratchFolder f;
+  WriteEndurance(f, "end");
+  const ReportResult r = RenderReport(f.dir() / "end", f.dir() / "end" / "report");
+  ExpectValidReport(r, RunKind::kEndurance, 4);
+  std::set<std::string> names;
+  for (const RenderedFigure& g : r.figures) names.insert(g.spec.name);
+  EXPECT_TRUE(names.count("endurance_range"));
+  EXPECT_TRUE(names.count("endurance_contour"));
+  // The design point is drawn and named in the legend.
+  const std::string script = ReadText(r.figures_dir / "endurance_range.gp");
+  EXPECT_NE(script.find("design point 2.0 m/s, 450 km"), std::string::npos);
+  EXPECT_NE(ReadText(r.figures_dir / "endurance_contour.gp").find("set cblabel 'endurance (h)'"), std::string::npos);
+}
+
+TEST(Report, AFolderWithoutOutputsIsBadInput) {
+  ScratchFolder f;
+  f.Write("empty/notes.txt", "nothing");
+  EXPECT_THROW(RenderReport(f.dir() / "empty", f.dir() / "out"), InputError);
+  EXPECT_THROW(RenderReport(f.dir() / "absent", f.dir() / "out"), InputError);
+}
+
+TEST(Report, AMissingGnuplotIsAnError) {
+  ScratchFolder f;
+  WriteSchedule(f, "opt");
+  ReportOptions o;
+  o.gnuplot = (f.dir() / "no-such-gnuplot").string();
+  EXPECT_THROW(RenderReport(f.dir() / "opt", f.dir() / "out", o), GnuplotError);
+}
+
+TEST(Report, AFailingGnuplotScriptIsAnErrorWithItsMessage) {
+  SKIP_WITHOUT_GNUPLOT();
+  ScratchFolder f;
+  FigureSpec s;
+  s.name = "broken";
+  s.title = "A figure that cannot be drawn";
+  s.xlabel = "x (m)";
+  s.ylabel = "y (m)";
+  s.alt = "nothing";
+  s.commands = "plot 'no-such-file.dat' using 1:2 title 'absent'\n";
+  try {
+    RenderFigure(f.dir(), s);
+    FAIL() << "expected GnuplotError";
+  } catch (const GnuplotError& e) {
+    EXPECT_NE(std::string(e.what()).find("no-such-file.dat"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Report, FiguresWithoutUnitsOnTheirAxesAreRejected) {
+  FigureSpec s;
+  s.name = "f";
+  s.title = "t";
+  s.xlabel = "time";
+  s.ylabel = "depth (m)";
+  s.alt = "a";
+  s.commands = "plot x";
+  std::string why;
+  EXPECT_FALSE(s.IsValid(&why));
+  EXPECT_NE(why.find("no unit"), std::string::npos) << why;
+  s.xlabel = "time (s)";
+  EXPECT_TRUE(s.IsValid(&why)) << why;
+}
+
+}  // namespace
+}  // namespace simauv::report
