@@ -1,8 +1,12 @@
-// Core speed on the Theseus vehicle: one right-hand side, one trim solve, an open-loop run.
+// Core speed on the Theseus vehicle: one right-hand side, one trim solve, an open-loop run,
+// and the whole 1996 Alert mission closed loop (issue 3's bar: 2 s).
 #include <benchmark/benchmark.h>
 
 #include "core/simulator.h"
 #include "core/trim.h"
+#include "core/mission.h"
+#include "missions/control_reader.h"
+#include "missions/mission_reader.h"
 #include "missions/vehicle_reader.h"
 
 namespace {
@@ -54,6 +58,25 @@ void BM_OpenLoopHour(benchmark::State& state) {
   state.counters["cvode_steps"] = steps;
 }
 BENCHMARK(BM_OpenLoopHour)->Unit(benchmark::kMillisecond);
+
+// missions/theseus/alert_1996.yaml: 350 km out under the ice and back with the cable payload,
+// waypoint mode, the 2 Hz control computer; the integrator's counters of the last run.
+void BM_AlertMission(benchmark::State& state) {
+  simauv::MissionFile mf = simauv::ReadMission(std::string(SIMAUV_DATA_DIR) + "/../missions/theseus/alert_1996.yaml");
+  const simauv::Vehicle v = simauv::ReadVehicle(mf.vehicle_folder);
+  simauv::ControllerGains gains = simauv::ReadControllerGains(mf.vehicle_folder, v);
+  mf.controller.ApplyTo(&gains);
+  simauv::MissionResult res;
+  for (auto _ : state) res = simauv::RunMission(v, gains, mf.spec);
+  const double t_end = res.samples.empty() ? 0.0 : res.samples.back().t_s;
+  state.counters["sim_h"] = t_end / 3600;
+  state.counters["cvode_steps"] = static_cast<double>(res.stats.steps);
+  state.counters["rhs_evals"] = static_cast<double>(res.stats.rhs_evals);
+  state.counters["jacobians"] = static_cast<double>(res.stats.jacobian_evals);
+  state.counters["ticks"] = static_cast<double>(res.controller_ticks);
+  state.counters["sim_s_per_wall_s"] = benchmark::Counter(t_end * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_AlertMission)->Unit(benchmark::kSecond)->Iterations(3);
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 
 #include "cli/command.h"
 #include "identify/effects.h"
+#include "identify/residual_analysis.h"
 #include "identify/synthetic_logs.h"
 #include "missions/control_reader.h"
 #include "missions/input_error.h"
@@ -96,7 +97,7 @@ std::vector<ParameterDef> FitDefs(const IdentifyArgs& a, const Vehicle& v) {
 
 nlohmann::json ParamJson(const FittedParameter& p) {
   nlohmann::json j = {{"name", p.label}, {"value", Num(p.value)}, {"sigma", Num(p.sigma)},
-                      {"sigma_inflated", Num(p.sigma_inflated)}, {"initial", Num(p.initial)}, {"unit", p.unit}};
+                      {"sigma_inflated", Num(p.sigma_inflated)}, {"initial", Num(p.initial)}, {"unit", p.unit}, {"at_bound", p.at_bound}};
   if (p.prior) j["prior"] = {{"mean", p.prior->mean}, {"sigma", p.prior->sigma}};
   return j;
 }
@@ -141,6 +142,73 @@ std::vector<std::string> QuantityKeys(const ParameterDef& d) {
 }
 
 std::string Fmt(double x) { return std::isfinite(x) ? fmt::format("{:.5g}", x) : "unbounded"; }
+
+nlohmann::json ResidualJson(const ResidualAnalysis& ra) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const ChannelResiduals& ch : ra.channels) {
+    nlohmann::json trends = nlohmann::json::array();
+    for (const BiasTrend& t : ch.trends) {
+      if (!t.fitted) continue;
+      nlohmann::json jt = {{"regressor", t.regressor}, {"unit", t.unit}, {"slope", Num(t.slope, 6)},
+                           {"sigma", Num(t.sigma, 6)}, {"r2", Num(t.r2, 4)}, {"significant", t.significant}};
+      if (t.regressor == "heading") jt["phase_deg"] = Num(t.phase_deg, 1);
+      trends.push_back(jt);
+    }
+    out[std::string(kChannelNames[ch.channel]) + "_" + kChannelUnits[ch.channel]] = {
+        {"n", ch.n}, {"bias", Num(ch.bias, 6)}, {"rms", Num(ch.rms, 6)}, {"rho1", Num(ch.rho1, 4)},
+        {"ljung_box_q", Num(ch.ljung_box_q, 4)}, {"ljung_box_dof", ch.dof}, {"ljung_box_q95", Num(ch.q_critical, 4)},
+        {"white", ch.white}, {"trends", trends}};
+  }
+  return out;
+}
+
+// The trends across runs that stand out (|slope| > 3 sigma), before and after, and the
+// whiteness test per channel.
+std::string ResidualMarkdown(const ResidualAnalysis& before, const ResidualAnalysis& after) {
+  std::string md = fmt::format("### Residual analysis ({} runs)\n\n", after.runs);
+  md += "Whiteness: Ljung-Box Q over 20 lags per run, summed, against the chi-square 95 % point.\n\n"
+        "| channel | rho1 before | Q before | rho1 after | Q after | Q 95 % | white after |\n|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < after.channels.size(); ++i) {
+    const ChannelResiduals& a = after.channels[i];
+    const ChannelResiduals* b = nullptr;
+    for (const auto& c : before.channels)
+      if (c.channel == a.channel) b = &c;
+    md += fmt::format("| {} ({}) | {} | {} | {:.3f} | {:.4g} | {:.4g} | {} |\n", kChannelNames[a.channel], kChannelUnits[a.channel],
+                      b ? fmt::format("{:.3f}", b->rho1) : "-", b ? fmt::format("{:.4g}", b->ljung_box_q) : "-", a.rho1,
+                      a.ljung_box_q, a.q_critical, a.dof == 0 ? "-" : a.white ? "yes" : "no");
+  }
+  md += "\nRun biases against the runs' mean speed, 1/u², rpm, depth and heading (weighted least squares "
+        "across runs; heading: the amplitude of a cos ψ + b sin ψ and the heading of its maximum). "
+        "Listed: trends beyond 3 sigma, before or after, that change the bias across the runs by at least 0.2 of the channel's noise sigma.\n\n";
+  std::string rows;
+  auto find = [](const ResidualAnalysis& ra, int channel, const std::string& reg) -> const BiasTrend* {
+    for (const auto& c : ra.channels)
+      if (c.channel == channel)
+        for (const auto& t : c.trends)
+          if (t.regressor == reg && t.fitted) return &t;
+    return nullptr;
+  };
+  auto cell = [](const BiasTrend* t) {
+    if (!t) return std::string("-");
+    std::string s = fmt::format("{:+.3g} ± {:.2g} (R² {:.2f})", t->slope, t->sigma, t->r2);
+    if (t->regressor == "heading") s += fmt::format(" max at {:.0f} deg", t->phase_deg);
+    return t->significant ? "**" + s + "**" : s;
+  };
+  for (const ChannelResiduals& ch : after.channels)
+    for (const BiasTrend& t : ch.trends) {
+      const BiasTrend* b = find(before, ch.channel, t.regressor);
+      const BiasTrend* a = t.fitted ? &t : nullptr;
+      if (!(b && b->significant) && !(a && a->significant)) continue;
+      rows += fmt::format("| {} | {} | {} | {} | {} |\n", kChannelNames[ch.channel], t.regressor, t.unit, cell(b), cell(a));
+    }
+  if (after.runs < 3)
+    md += "Too few runs for a trend (at least 3 are needed: a slope and its scatter).\n\n";
+  else if (rows.empty())
+    md += "No such trend in any channel, before or after.\n\n";
+  else
+    md += "| channel | against | slope unit | before | after |\n|---|---|---|---|---|\n" + rows + "\n";
+  return md;
+}
 
 int MakeSynthetic(const IdentifyArgs& a) {
   const fs::path folder = ResolveVehicle(a.vehicle);
@@ -249,7 +317,7 @@ int RunIdentify(const IdentifyArgs& a) {
                       s.final.segments, a.segment_s, s.final.n_residuals, s.folds);
     md += "| parameter | initial | value | sigma | sigma (N_eff) | unit |\n|---|---|---|---|---|---|\n";
     for (const auto& p : s.final.parameters)
-      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", p.label, Fmt(p.initial), Fmt(p.value), Fmt(p.sigma), Fmt(p.sigma_inflated), p.unit);
+      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", p.label, Fmt(p.initial), Fmt(p.value) + (p.at_bound ? " (at its bound)" : ""), Fmt(p.sigma), Fmt(p.sigma_inflated), p.unit);
     md += fmt::format("\nCondition number {:.3g}; weakest combination: {}.\n\n", s.final.identifiability.condition_number,
                       s.final.identifiability.weakest_combination.empty() ? "-" : s.final.identifiability.weakest_combination);
     if (!s.final.parameters.empty()) {
@@ -273,7 +341,7 @@ int RunIdentify(const IdentifyArgs& a) {
                           s.final.stats[c].bias * f, s.final.rho1_channel[c]);
       }
     md += "\n### Effects added\n\n";
-    if (s.added.empty()) md += "None passed (BIC, significance, leave-one-run-out).\n";
+    if (s.added.empty()) md += "None passed (BIC, significance, materiality, leave-one-run-out).\n";
     for (const auto& e : s.added) {
       md += fmt::format("- **{}**: ", e.name);
       for (const auto& p : e.parameters) md += fmt::format("{} = {} ± {} {}; ", p.label, Fmt(p.value), Fmt(p.sigma), p.unit);
@@ -294,6 +362,9 @@ int RunIdentify(const IdentifyArgs& a) {
                           s.before.run_stats[r][c].bias * f, s.final.run_stats[r][c].bias * f, s.final.run_stats[r][c].rms * f);
       }
     md += "\n";
+    const ResidualAnalysis ra_before = AnalyseResiduals(s.before), ra_after = AnalyseResiduals(s.final);
+    j["logs"]["residual_analysis"] = {{"before", ResidualJson(ra_before)}, {"after", ResidualJson(ra_after)}};
+    md += ResidualMarkdown(ra_before, ra_after);
   }
 
   if (!a.steady.empty()) {
@@ -338,7 +409,7 @@ int RunIdentify(const IdentifyArgs& a) {
     if (rms_before.empty()) rms_before = err_b, rms_after = err_a;
     md += fmt::format("## Steady runs ({})\n\n| parameter | initial | value | sigma | unit |\n|---|---|---|---|---|\n", a.steady);
     for (const auto& p : s.final.parameters)
-      md += fmt::format("| {} | {} | {} | {} | {} |\n", p.label, Fmt(p.initial), Fmt(p.value), Fmt(p.sigma), p.unit);
+      md += fmt::format("| {} | {} | {} | {} | {} |\n", p.label, Fmt(p.initial), Fmt(p.value) + (p.at_bound ? " (at its bound)" : ""), Fmt(p.sigma), p.unit);
     md += "\n| row | speed meas / fit | rpm meas | rpm before / after | pitch meas | pitch before / after | sternplane after |\n|---|---|---|---|---|---|---|\n";
     for (const auto& r : s.final.rows)
       md += fmt::format("| {} | {:.3f} / {:.3f} | {:.1f} | {:.2f} / {:.2f} | {:.2f} | {:.2f} / {:.2f} | {:.2f} |\n", r.label, r.speed_measured,
@@ -356,7 +427,8 @@ int RunIdentify(const IdentifyArgs& a) {
     }
     md += "\n| round | effect | ΔBIC | significance | decision |\n|---|---|---|---|---|\n";
     for (const auto& d : s.decisions)
-      md += fmt::format("| {} | {} | {:.1f} | {:.1f} | {} |\n", d.round, d.effect, d.delta_bic, d.significance, d.reason);
+      md += fmt::format("| {} | {} | {:.1f} | {} | {} |\n", d.round, d.effect, d.delta_bic,
+                        d.reason.rfind("not compared", 0) == 0 ? "-" : fmt::format("{:.1f}", d.significance), d.reason);
     md += "\n";
     final_defs.insert(final_defs.end(), s.final.defs.begin(), s.final.defs.end());
     final_s.insert(final_s.end(), s.final.s.begin(), s.final.s.end());

@@ -1,11 +1,13 @@
 // simauv optimize: the speed schedule with the most range or the least energy for a battery.
 #include <fmt/core.h>
 
+#include <cctype>
 #include <cmath>
 #include <memory>
 
 #include "cli/command.h"
 #include "missions/input_error.h"
+#include "missions/control_reader.h"
 #include "missions/problem_reader.h"
 #include "missions/vehicle_reader.h"
 #include "optimize/flight_check.h"
@@ -30,7 +32,8 @@ struct OptimizeArgs {
   int pieces = 1;
   std::string out;  // default: out/<problem file stem>
   bool json = false;
-  bool fly = false;
+  bool fly = false;           // with the vehicle's own controller (control.yaml)
+  bool fly_open_loop = false;  // the open-loop pilot instead
 };
 
 // The vehicle a problem names: a folder relative to the problem file, else ResolveVehicle.
@@ -173,7 +176,7 @@ nlohmann::json FlightJson(const FlightCheck& f) {
           {"energy_error", Num(f.energy_error, 6)},
           {"duration_error", Num(f.duration_error, 6)},
           {"max_pitch_deg", Num(f.max_pitch_deg, 3)},
-          {"depth_change_m", Num(f.depth_change_m, 3)},
+          {"depth_error_m", Num(f.depth_error_m, 3)},
           {"integrator_steps", f.integrator_steps},
           {"wall_time_s", Num(f.wall_time_s, 3)}};
 }
@@ -192,7 +195,15 @@ int RunOptimize(const OptimizeArgs& a) {
   const PlanningProblem plan = BuildPlanningProblem(vehicle, file.problem);
 
   std::unique_ptr<FlightCheck> flight;
-  if (a.fly && s.HasAnswer()) flight = std::make_unique<FlightCheck>(FlyScheduleOpenLoop(vehicle, plan.env, plan.battery, s));
+  if ((a.fly || a.fly_open_loop) && s.HasAnswer()) {
+    if (a.fly_open_loop) {
+      flight = std::make_unique<FlightCheck>(FlyScheduleOpenLoop(vehicle, plan.env, plan.battery, s));
+    } else {
+      // Reads (and validates) control.yaml: a missing or bad one is an InputError, exit 2.
+      const ControllerGains gains = ReadControllerGains(folder, vehicle);
+      flight = std::make_unique<FlightCheck>(FlyScheduleWithController(vehicle, gains, plan.env, plan.battery, s));
+    }
+  }
 
   nlohmann::json j;
   j["problem"] = file.file.string();
@@ -280,7 +291,8 @@ int RunOptimize(const OptimizeArgs& a) {
                                      {"max_cpu_time_s", o.ipopt.max_cpu_time_s}}},
                           {"nlopt", {{"pieces_per_segment", o.nlopt.pieces_per_segment}, {"xtol_rel", o.nlopt.xtol_rel},
                                      {"ftol_rel", o.nlopt.ftol_rel}, {"maxeval", o.nlopt.maxeval}}},
-                          {"fly", a.fly}}}};
+                          {"fly", a.fly},
+                          {"fly_open_loop", a.fly_open_loop}}}};
 
   const fs::path out = a.out.empty() ? fs::path("out") / fs::path(a.problem).stem() : fs::path(a.out);
   WriteFileAtomically(out / "schedule.csv", ScheduleCsv(s));
@@ -295,7 +307,14 @@ int RunOptimize(const OptimizeArgs& a) {
                                           s.solver.hessian.empty() ? "" : ", " + s.solver.hessian + " Hessian");
     fmt::print("{}: {} on {}, {}{}\n", file.problem.name.empty() ? "speed schedule" : file.problem.name,
                ObjectiveName(file.problem.objective), vehicle.name, SolverName(o.solver), how);
-    fmt::print("status: {}: {}\n", PlanStatusName(s.status), s.message);
+    // The solver's own words only when they add to the status ("optimal: Ipopt: optimal" does not).
+    const std::string status = PlanStatusName(s.status);
+    auto lower = [](std::string t) {
+      for (char& ch : t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      return t;
+    };
+    const bool says_the_same = lower(s.message).rfind(lower(SolverName(o.solver)) + ": " + status, 0) == 0;
+    fmt::print("status: {}{}\n", status, s.message.empty() ? "" : says_the_same ? s.message.substr(s.message.find(status) + status.size()) : ": " + s.message);
     if (answer) {
       fmt::print("{} iterations, {:.3f} s; {:.1f} km in {:.2f} h, {:.2f} kWh of the {:.2f} kWh budget, final SOC {:.1f} %\n",
                  s.solver.iterations, s.solver.solve_time_s, s.range_m / 1000, s.duration_s / 3600,
@@ -322,24 +341,36 @@ int RunOptimize(const OptimizeArgs& a) {
         fmt::print("no single constant speed is feasible: {}\n", c.message);
       }
       if (s.defect.computed)
-        fmt::print("re-integration between nodes: max defect {:.2e} (energy {:.3g} Wh, time {:.3g} s); torque beyond the "
-                   "motor's {:.3g} N m, power beyond the ceiling {:.3g} W\n",
+        fmt::print("re-integration between nodes: max defect {:.2e} (energy {:.3g} Wh, time {:.3g} s); motor torque limit "
+                   "exceeded by {:.3g} N m, power ceiling by {:.3g} W\n",
                    s.defect.max_defect, s.defect.max_energy_defect_J / kWh, s.defect.max_time_defect_s,
                    s.defect.max_torque_violation_Nm, s.defect.max_power_violation_W);
       for (const std::string& n : s.notes) fmt::print("note: {}\n", n);
-      if (flight) {
-        if (flight->ok)
-          fmt::print("6-DOF {}: energy {:.3f} kWh simulated vs {:.3f} predicted ({:+.2f} %), time {:.2f} h vs {:.2f} h "
-                     "({:+.2f} %); max pitch {:.2f} deg, depth change {:.1f} m\n",
-                     flight->method, flight->simulated_energy_J / 3.6e6, flight->predicted_energy_J / 3.6e6,
-                     100 * flight->energy_error, flight->simulated_duration_s / 3600, flight->predicted_duration_s / 3600,
-                     100 * flight->duration_error, flight->max_pitch_deg, flight->depth_change_m);
-        else
-          fmt::print("6-DOF check failed: {}\n", flight->message);
+      if (flight && flight->ok) {
+        fmt::print("6-DOF {}: energy {:.3f} kWh simulated vs {:.3f} predicted ({:+.2f} %), time {:.2f} h vs {:.2f} h "
+                   "({:+.2f} %); max pitch {:.2f} deg, largest depth error {:.1f} m\n",
+                   flight->method, flight->simulated_energy_J / 3.6e6, flight->predicted_energy_J / 3.6e6,
+                   100 * flight->energy_error, flight->simulated_duration_s / 3600, flight->predicted_duration_s / 3600,
+                   100 * flight->duration_error, flight->max_pitch_deg, flight->depth_error_m);
+        if (flight->simulated_energy_J > s.budget_J && s.budget_J > 0)
+          fmt::print("note: flown, the schedule needs {:.2f} kWh more than the {:.2f} kWh budget: it would eat into the "
+                     "reserve; plan with a reserve of at least that much more, or a smaller budget\n",
+                     (flight->simulated_energy_J - s.budget_J) / 3.6e6, s.budget_J / 3.6e6);
+      } else if (flight) {
+        fmt::print("6-DOF check failed: {}\n", flight->message);
       }
     }
-    if (!answer)
+    if (!answer) {
+      if (!s.nodes.empty()) {
+        fmt::print("the plan to the farthest point:\n{:>4} {:>5} {:>9} {:>9} {:>7} {:>7} {:>7} {:>7} {:>8} {:>8}\n", "leg",
+                   "way", "from km", "to km", "stw m/s", "sog m/s", "rpm", "kW", "h", "kWh");
+        for (const SegmentSummary& g : Segments(s))
+          fmt::print("{:>4} {:>5} {:9.2f} {:9.2f} {:7.3f} {:7.3f} {:7.1f} {:7.3f} {:8.2f} {:8.3f}\n", g.leg + 1,
+                     g.outbound ? "out" : "home", g.from_m / 1000, g.to_m / 1000, g.stw, g.sog, g.rpm, g.power / 1000,
+                     g.time_s / 3600, g.energy_J / 3.6e6);
+      }
       for (const std::string& n : s.notes) fmt::print("note: {}\n", n);
+    }
     fmt::print("wrote {} and {}\n", (out / "schedule.csv").string(), (out / "summary.json").string());
   }
   if (s.status == PlanStatus::kSolverFailure)
@@ -367,7 +398,10 @@ void RegisterOptimize(CLI::App& app, Action* action) {
   sub->add_option("--pieces", a->pieces, "constant-speed pieces per leg (nlopt)")->capture_default_str()->check(CLI::Range(1, 1000));
   sub->add_option("--out", a->out, "output folder (default: out/<problem file name>)");
   sub->add_flag("--json", a->json, "print the summary JSON instead of the readable summary");
-  sub->add_flag("--fly", a->fly, "fly the schedule through the 6-DOF model (open-loop pilot) and compare");
+  sub->add_flag("--fly", a->fly,
+                "fly the schedule through the 6-DOF model with the vehicle's own controller (control.yaml) and compare");
+  sub->add_flag("--fly-open-loop", a->fly_open_loop, "as --fly, by the open-loop pilot (trim rpm and planes) instead")
+      ->excludes("--fly");
   sub->callback([a, action] { *action = [a] { return RunOptimize(*a); }; });
 }
 

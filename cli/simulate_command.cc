@@ -100,7 +100,7 @@ PilotSchedule ReadPilot(const std::string& path, const Vehicle& v, int mode) {
 nlohmann::json IntegratorJson(const IntegratorStats& s, const IntegratorOptions& o) {
   return {{"method", "CVODE BDF, dense direct"}, {"steps", s.steps}, {"rhs_evals", s.rhs_evals},
           {"jacobian_evals", s.jacobian_evals}, {"nonlinear_iters", s.nonlinear_iters},
-          {"error_test_fails", s.error_test_fails}, {"convergence_fails", s.convergence_fails},
+          {"error_test_fails", s.error_test_fails}, {"convergence_fails", s.convergence_fails}, {"linear_setups", s.linear_setups},
           {"last_step_s", Num(s.last_step_s, 6)}, {"relative_tolerance", o.relative_tolerance},
           {"max_step_s", o.max_step_s}};
 }
@@ -328,7 +328,8 @@ int RunMissionFile(const SimulateArgs& a) {
   const MissionSpec& spec = mf.spec;
   WriteFileAtomically(out / "timeseries.csv", TimeSeriesCsv(v, spec.environment, res, frame ? &*frame : nullptr));
 
-  // Extremes over the output samples.
+  // Extremes: depth, pitch and cross-track over the output samples; the planes' rates and
+  // angles over every controller tick (RunMission tracks them).
   double max_depth = 0, max_pitch = 0, max_xte = 0, max_rate = 0, max_angle = 0;
   std::string rate_plane, angle_plane;
   for (const MissionSample& s : res.samples) {
@@ -336,12 +337,10 @@ int RunMissionFile(const SimulateArgs& a) {
     max_depth = std::max(max_depth, s.x(I::kDown));
     max_pitch = std::max(max_pitch, std::abs(e(1)));
     max_xte = std::max(max_xte, std::abs(s.cross_track_m));
-    for (std::size_t i = 0; i < v.planes.size(); ++i) {
-      const double rate = std::abs(s.x(I::kDeltaDot + static_cast<int>(i)));
-      const double angle = std::abs(s.x(I::kDelta + static_cast<int>(i)));
-      if (rate > max_rate) max_rate = rate, rate_plane = v.planes[i].name;
-      if (angle > max_angle) max_angle = angle, angle_plane = v.planes[i].name;
-    }
+  }
+  for (std::size_t i = 0; i < v.planes.size() && i < res.max_plane_rate_radps.size(); ++i) {
+    if (res.max_plane_rate_radps[i] > max_rate) max_rate = res.max_plane_rate_radps[i], rate_plane = v.planes[i].name;
+    if (res.max_plane_angle_rad[i] > max_angle) max_angle = res.max_plane_angle_rad[i], angle_plane = v.planes[i].name;
   }
   const bool have = !res.samples.empty();
   const MissionSample* last = have ? &res.samples.back() : nullptr;
@@ -377,8 +376,7 @@ int RunMissionFile(const SimulateArgs& a) {
   j["max_depth_m"] = Num(max_depth, 3);
   j["max_abs_pitch_deg"] = Num(max_pitch * kDeg, 3);
   j["max_abs_cross_track_m"] = Num(max_xte, 3);
-  j["max_plane_rate_degps"] = {{"value", Num(max_rate * kDeg, 3)}, {"plane", rate_plane},
-                               {"note", "largest |plane rate| at the output samples"}};
+  j["max_plane_rate_degps"] = {{"value", Num(max_rate * kDeg, 3)}, {"plane", rate_plane}};
   j["max_plane_angle_deg"] = {{"value", Num(max_angle * kDeg, 3)}, {"plane", angle_plane}};
 
   std::optional<DiveClimbMetrics> dc;
@@ -470,12 +468,12 @@ int RunMissionFile(const SimulateArgs& a) {
       fmt::print("  distance {:.0f} m over ground, {:.0f} m through water; energy {:.1f} Wh; final SOC {:.4f}\n",
                  last->distance_ground_m, last->distance_water_m, last->x(I::kEnergy) / 3600.0,
                  StateOfCharge(v.power, last->x(I::kEnergy)));
-      fmt::print("  max depth {:.2f} m, max |pitch| {:.2f} deg, max |cross-track| {:.2f} m, max plane rate {:.2f} deg/s\n",
-                 max_depth, max_pitch * kDeg, max_xte, max_rate * kDeg);
+      fmt::print("  max depth {:.2f} m, max |pitch| {:.2f} deg, max |cross-track| {:.2f} m, max plane rate {:.2f} deg/s, angle {:.1f} deg\n",
+                 max_depth, max_pitch * kDeg, max_xte, max_rate * kDeg, max_angle * kDeg);
     }
     if (dc) {
       if (dc->valid)
-        fmt::print("  dive-climb (6-12 m): dive rate {:.3f} m/s, climb rate {:.3f} m/s, trajectory {:.2f} / {:.2f} deg, "
+        fmt::print("  dive-climb (6-12 m means): dive rate {:.3f} m/s, climb rate {:.3f} m/s, trajectory {:.2f} / {:.2f} deg, "
                    "max pitch {:.2f} / {:.2f} deg\n",
                    dc->dive_rate_mps, dc->climb_rate_mps, dc->dive_trajectory_rad * kDeg, dc->climb_trajectory_rad * kDeg,
                    dc->max_dive_pitch_rad * kDeg, dc->max_climb_pitch_rad * kDeg);

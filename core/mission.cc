@@ -144,6 +144,10 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
     result.samples.push_back(std::move(s));
   };
 
+  result.max_plane_rate_radps.assign(vehicle.planes.size(), 0.0);
+  result.max_plane_angle_rad.assign(vehicle.planes.size(), 0.0);
+  for (std::size_t i = 0; i < vehicle.planes.size(); ++i)
+    result.max_plane_angle_rad[i] = std::abs(x(I::kDelta + static_cast<int>(i)));
   SetPoints sp0 = set_points_at(0.0, x, 0.0);
   controller.Reset(Measure(x, env), sp0);
   controller.Update(Measure(x, env), sp0, dt, &cmd);
@@ -166,6 +170,11 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
     ground_m += (xs.segment<2>(I::kNorth) - x_prev.segment<2>(I::kNorth)).norm();
     water_m += 0.5 * dt * (xs.segment<3>(I::kU).norm() + x_prev.segment<3>(I::kU).norm());
     ++result.controller_ticks;
+    for (std::size_t i = 0; i < vehicle.planes.size(); ++i) {
+      const int k = static_cast<int>(i);
+      result.max_plane_rate_radps[i] = std::max(result.max_plane_rate_radps[i], std::abs(xs(I::kDeltaDot + k)));
+      result.max_plane_angle_rad[i] = std::max(result.max_plane_angle_rad[i], std::abs(xs(I::kDelta + k)));
+    }
 
     const SetPoints sp = set_points_at(t, xs, dt);
     controller.Update(Measure(xs, env), sp, dt, &cmd);

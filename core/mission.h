@@ -83,6 +83,9 @@ struct MissionResult {
   IntegratorStats stats;
   double wall_time_s = 0;
   long controller_ticks = 0;
+  /// Per plane, the largest |rate| (rad/s) and |deflection| (rad) at any controller tick
+  /// (not only at the output samples).
+  std::vector<double> max_plane_rate_radps, max_plane_angle_rad;
 };
 
 /// Flies the mission.  `progress` (may be empty) is called now and then with the fraction

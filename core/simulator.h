@@ -30,7 +30,7 @@ struct IntegratorOptions {
 /// Counters reported by CVODE.
 struct IntegratorStats {
   long steps = 0, rhs_evals = 0, jacobian_evals = 0, nonlinear_iters = 0, error_test_fails = 0,
-       convergence_fails = 0;
+       convergence_fails = 0, linear_setups = 0;  ///< Newton matrix factorisations
   double last_step_s = 0;
 };
 

@@ -37,6 +37,7 @@ bool EffectSearchOptions::IsValid(std::string* why) const {
   };
   if (!(bic_threshold <= 0)) return fail("bic_threshold must be <= 0");
   if (!(min_significance >= 0)) return fail("min_significance must be >= 0");
+  if (!(min_rms_reduction >= 0 && min_rms_reduction < 1)) return fail("min_rms_reduction must be in [0, 1)");
   if (max_effects < 0 || tries_per_round < 1) return fail("max_effects >= 0 and tries_per_round >= 1");
   return true;
 }
@@ -64,8 +65,19 @@ double Significance(const std::vector<FittedParameter>& ps, std::size_t first) {
   double best = 0;
   for (std::size_t k = first; k < ps.size(); ++k) {
     const double s = ps[k].sigma_inflated;
-    if (s > 0 && std::isfinite(s)) best = std::max(best, std::abs(ps[k].value) / s);
+    if (s > 0 && std::isfinite(s)) best = std::max(best, std::abs(ps[k].value - ps[k].initial) / s);
   }
+  return best;
+}
+
+// The channel whose RMS falls most from fit a to fit b, and by what fraction.
+std::pair<int, double> LargestRmsReduction(const LogFitResult& a, const LogFitResult& b) {
+  std::pair<int, double> best{-1, 0.0};
+  for (int c = 0; c < kNumLogChannels; ++c)
+    if (a.stats[c].n > 0 && b.stats[c].n > 0 && a.stats[c].rms > 0) {
+      const double r = 1 - b.stats[c].rms / a.stats[c].rms;
+      if (r > best.second) best = {c, r};
+    }
   return best;
 }
 
@@ -208,7 +220,7 @@ LogEffectSearch SearchLogEffects(const LogProblem& P, const std::vector<Paramete
       dec.effect = cands[rk.i]->name;
       dec.predicted_delta_bic = rk.pred;
       if (accepted || tries >= o.tries_per_round || rk.pred > o.bic_threshold) {
-        dec.reason = accepted ? "an effect was accepted this round"
+        dec.reason = accepted ? "not refit: another effect was accepted this round"
                               : (rk.pred > o.bic_threshold ? "score test: predicted BIC change above the threshold"
                                                            : "not refit: tries per round used up");
         out.decisions.push_back(dec);
@@ -235,6 +247,9 @@ LogEffectSearch SearchLogEffects(const LogProblem& P, const std::vector<Paramete
         dec.reason = fmt::format("not significant: |estimate|/sigma {:.2f} < {:.0f}", dec.significance, o.min_significance);
       } else if (new_null) {
         dec.reason = "creates a near-unidentifiable direction: " + f.identifiability.weakest_combination;
+      } else if (const auto [channel, reduction] = LargestRmsReduction(cur, f); reduction < o.min_rms_reduction) {
+        dec.reason = fmt::format("immaterial: the largest RMS reduction is {:.1f} % ({}), below {:.0f} %", 100 * reduction,
+                                 channel < 0 ? "-" : kChannelNames[channel], 100 * o.min_rms_reduction);
       } else {
         if (P.runs().size() >= 2) {
           if (!have_loo) {
@@ -379,7 +394,7 @@ SteadyEffectSearch SearchSteadyEffects(const Vehicle& vehicle, const ControllerG
       dec.refit = true;
       dec.significance = Significance(t.f.parameters, cur_defs.size());
       if (accepted) {
-        dec.reason = "an effect was accepted this round";
+        dec.reason = "not compared: another effect was accepted this round";
       } else if (!t.f.ok) {
         dec.reason = "refit failed: " + t.f.message;
       } else if (!(t.dbic < o.bic_threshold)) {

@@ -25,6 +25,11 @@ const std::vector<CandidateEffect>& CandidateLibrary();
 struct EffectSearchOptions {
   double bic_threshold = -10;   ///< accept only if BIC falls by more than this
   double min_significance = 3;  ///< |estimate| / inflated sigma of at least one parameter
+  /// Materiality (logs): some channel's RMS must fall by at least this fraction.  With
+  /// thousands of samples a 1 % change of a plane's effectiveness passes BIC and 3 sigma
+  /// on a log that has no effect at all (the identifier's RK4 model is not the simulator's
+  /// CVODE model); an effect worth adding explains a visible part of a residual.
+  double min_rms_reduction = 0.05;
   int max_effects = 4;
   int tries_per_round = 3;      ///< candidates refit per round, best predicted first
   std::vector<std::string> only;  ///< candidate names or parameter names to consider (empty: all)

@@ -400,6 +400,11 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
         psig.push_back(defs[k].prior->sigma / (defs[k].scale * defs[k].file_factor));
       }
     if (!pidx.empty()) problem.AddResidualBlock(new PriorCost(np, pidx, pmean, psig), nullptr, s.data());
+    for (int k = 0; k < np; ++k)
+      if (free[k] && defs[k].Bounded()) {
+        if (std::isfinite(defs[k].lower)) problem.SetParameterLowerBound(s.data(), k, defs[k].SLower());
+        if (std::isfinite(defs[k].upper)) problem.SetParameterUpperBound(s.data(), k, defs[k].SUpper());
+      }
   }
   ceres::Solver::Options so;
   so.minimizer_type = ceres::TRUST_REGION;
@@ -563,6 +568,8 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
     fp.initial = defs[k].FileValue(0.0);
     fp.value = defs[k].FileValue(s[k]);
     fp.prior = defs[k].prior;
+    fp.at_bound = defs[k].Bounded() && (std::abs(s[k] - defs[k].SLower()) < 1e-9 * (1 + std::abs(s[k])) ||
+                                        std::abs(s[k] - defs[k].SUpper()) < 1e-9 * (1 + std::abs(s[k])));
     const auto it = std::find(keep.begin(), keep.end(), k);
     if (it != keep.end() && !extra_for_score && out.identifiability.sigma.size() > 0) {
       const double sg = out.identifiability.sigma(it - keep.begin());

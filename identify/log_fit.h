@@ -56,6 +56,7 @@ struct FittedParameter {
   std::string label, unit;
   double initial = 0, value = 0, sigma = 0, sigma_inflated = 0;
   std::optional<Prior> prior;
+  bool at_bound = false;  ///< stopped at its physical range (ParameterDef::lower/upper): not identified
 };
 
 /// Warm start of a fit: the solver variables and every segment's start state.

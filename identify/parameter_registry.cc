@@ -54,6 +54,12 @@ ParameterDef Make(const std::string& name, ParameterKind kind, double reference,
   return d;
 }
 
+ParameterDef Bounded(ParameterDef d, double lower, double upper) {
+  d.lower = lower;
+  d.upper = upper;
+  return d;
+}
+
 }  // namespace
 
 double TowPointZ(const Vehicle& vehicle) {
@@ -93,10 +99,13 @@ ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
   const PropulsionT<double>& pr = v.propulsion;
   const MassT<double>& m = v.mass;
   if (name == "crossflow_scale") return Make(name, ParameterKind::kCrossflowScale, v.hull.crossflow_scale, 0.01, 1, "");
-  if (name == "pitch_ratio") return Make(name, ParameterKind::kPitchRatio, pr.pitch_ratio, 0.01, 1, "");
-  if (name == "wake_fraction") return Make(name, ParameterKind::kWakeFraction, pr.wake_fraction, 0.01, 1, "");
-  if (name == "thrust_deduction") return Make(name, ParameterKind::kThrustDeduction, pr.thrust_deduction, 0.01, 1, "");
-  if (name == "propeller_diameter_m") return Make(name, ParameterKind::kPropellerDiameter, pr.diameter_m, 0.005, 1, "m");
+  // Ranges as the vehicle reader checks them (missions/vehicle_reader.cc).
+  if (name == "pitch_ratio") return Bounded(Make(name, ParameterKind::kPitchRatio, pr.pitch_ratio, 0.01, 1, ""), 0.5, 1.4);
+  if (name == "wake_fraction") return Bounded(Make(name, ParameterKind::kWakeFraction, pr.wake_fraction, 0.01, 1, ""), 0.0, 0.95);
+  if (name == "thrust_deduction")
+    return Bounded(Make(name, ParameterKind::kThrustDeduction, pr.thrust_deduction, 0.01, 1, ""), 0.0, 0.95);
+  if (name == "propeller_diameter_m")
+    return Bounded(Make(name, ParameterKind::kPropellerDiameter, pr.diameter_m, 0.005, 1, "m"), 0.01, 100.0);
   if (name == "mass_kg") return Make(name, ParameterKind::kMass, m.mass_kg, 1.0, 1, "kg");
   if (name == "volume_m3") return Make(name, ParameterKind::kVolume, m.volume_m3, 1e-3, 1, "m^3");
   if (name == "cg_x") return Make(name, ParameterKind::kCgX, m.cg_m(0), kLengthScale, 1, "m");
@@ -105,7 +114,7 @@ ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
   if (name == "cb_x") return Make(name, ParameterKind::kCbX, m.cb_m(0), kLengthScale, 1, "m");
   if (name == "cb_z") return Make(name, ParameterKind::kCbZ, m.cb_m(2), kLengthScale, 1, "m");
   if (name == "net_weight_kg") return Make(name, ParameterKind::kNetWeight, 0, 1.0, 1, "kg");
-  if (name == "towed_drag_m2") return Make(name, ParameterKind::kTowedDrag, 0, 0.01, 1, "m^2");
+  if (name == "towed_drag_m2") return Bounded(Make(name, ParameterKind::kTowedDrag, 0, 0.01, 1, "m^2"), 0.0, 1e3);
   if (name == "pitch_offset_deg") return Make(name, ParameterKind::kPitchSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
   if (name == "roll_offset_deg") return Make(name, ParameterKind::kRollSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
   if (name == "heading_offset_deg") return Make(name, ParameterKind::kHeadingSensorOffset, 0, kAngleScale, kDegPerRad, "deg");

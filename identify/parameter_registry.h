@@ -1,6 +1,8 @@
 // The refittable quantities of a vehicle, environment and sensors, addressed by name.
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,6 +49,11 @@ struct ParameterDef {
   int run = -1;               ///< per-run parameters: the run index it belongs to
   std::string run_label;
   std::optional<Prior> prior;
+  /// Physical range of the value (internal units): the fits keep it inside, so that a
+  /// poorly identified parameter stops at its bound (and says so) instead of leaving the
+  /// model's validity (the B-series range of P/D, a positive lift slope).
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
 
   /// Name with the run for per-run parameters: "current_north_mps[trials.csv run 2]".
   std::string Label() const { return per_run ? name + "[" + run_label + "]" : name; }
@@ -54,6 +61,10 @@ struct ParameterDef {
   double FileSigma(double sigma_s) const { return scale * sigma_s * file_factor; }
   /// s for a value in file units.
   double SFromFile(double file_value) const { return (file_value / file_factor - reference) / scale; }
+  /// The range of s that keeps the value in [lower, upper] (scale > 0).
+  double SLower() const { return (lower - reference) / scale; }
+  double SUpper() const { return (upper - reference) / scale; }
+  bool Bounded() const { return std::isfinite(lower) || std::isfinite(upper); }
 };
 
 /// Every name the registry knows, for help and errors (plane names expanded).

@@ -159,6 +159,11 @@ SteadyFitResult FitSteadyRuns(const Vehicle& vehicle, const ControllerGains& gai
       psig.push_back(defs[k].prior->sigma / (defs[k].scale * defs[k].file_factor));
     }
   if (!pidx.empty()) rids.push_back(problem.AddResidualBlock(new PriorCost(np, pidx, pmean, psig), nullptr, out.s.data()));
+  for (int k = 0; k < np; ++k)
+    if (defs[k].Bounded()) {
+      if (std::isfinite(defs[k].lower)) problem.SetParameterLowerBound(out.s.data(), k, defs[k].SLower());
+      if (std::isfinite(defs[k].upper)) problem.SetParameterUpperBound(out.s.data(), k, defs[k].SUpper());
+    }
 
   // Error before: reference parameters at the measured speeds.
   for (int i : rows_used) {
@@ -247,6 +252,8 @@ SteadyFitResult FitSteadyRuns(const Vehicle& vehicle, const ControllerGains& gai
     fp.initial = defs[k].FileValue(0.0);
     fp.value = defs[k].FileValue(out.s[k]);
     fp.prior = defs[k].prior;
+    fp.at_bound = defs[k].Bounded() && (std::abs(out.s[k] - defs[k].SLower()) < 1e-9 * (1 + std::abs(out.s[k])) ||
+                                        std::abs(out.s[k] - defs[k].SUpper()) < 1e-9 * (1 + std::abs(out.s[k])));
     const double sg = out.identifiability.sigma.size() > k ? out.identifiability.sigma(k) : 0.0;
     fp.sigma = std::isfinite(sg) ? defs[k].FileSigma(sg) : std::numeric_limits<double>::infinity();
     fp.sigma_inflated = fp.sigma;

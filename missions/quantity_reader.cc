@@ -593,7 +593,14 @@ std::vector<std::string> MapReader::Keys() const {
 
 void MapReader::Fail(std::string_view key, const std::string& expected) const {
   const Impl::Entry* e = impl_->FindEntry(key);
-  if (e == nullptr) Throw(*impl_->doc, impl_->line, impl_->Path(key), "", expected);
+  if (e == nullptr) {
+    // A missing key next to one no accessor asked for that looks like it: say so.
+    for (const Impl::Entry& other : impl_->entries)
+      if (!other.consumed && !NearestName(other.key, {std::string(key)}).empty())
+        Throw(*impl_->doc, impl_->line, impl_->Path(key), "",
+              fmt::format("{} (is '{}' on line {} a misspelling?)", expected, other.key, other.line));
+    Throw(*impl_->doc, impl_->line, impl_->Path(key), "", expected);
+  }
   // Of a quantity, the value is what the check is about.
   const YAML::Node value = e->value.IsMap() && e->value["value"] ? e->value["value"] : e->value;
   Throw(*impl_->doc, e->line, impl_->Path(key), ValueText(value), expected);

@@ -1,4 +1,4 @@
-// Flying a schedule through the 6-DOF model: the open-loop pilot check and the closed-loop hook.
+// Flying a schedule through the 6-DOF model: open loop (pilot rpm) and closed loop (the control computer).
 #include "optimize/flight_check.h"
 
 #include <algorithm>
@@ -6,6 +6,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "core/mission.h"
 #include "core/trim.h"
 #include "optimize/planning_problem.h"
 
@@ -52,6 +55,87 @@ void CompensatingFills(const Vehicle& v, double payload_kg, double* fore_kg, dou
   *aft_kg = std::clamp(a.initial_fill_kg - dm * (xf - xp) / (xf - xa), 0.0, a.capacity_kg);
 }
 
+// The simulated flight, sampled: time from the start, surge speed, electrical energy and
+// power, pitch, depth.
+struct Flown {
+  std::vector<double> t_s, u_mps, e_elec, p_W, pitch, depth, planned_depth;
+
+  void Add(double t, const StateVector<double>& x, double power_W, double planned_depth_m, double energy_offset_J = 0) {
+    t_s.push_back(t);
+    u_mps.push_back(x(StateIndex::kU));
+    e_elec.push_back(energy_offset_J + x(StateIndex::kEnergy));
+    p_W.push_back(power_W);
+    pitch.push_back(EulerFromQuaternion(x(StateIndex::kQw), x(StateIndex::kQx), x(StateIndex::kQy), x(StateIndex::kQz))(1));
+    depth.push_back(x(StateIndex::kDown));
+    planned_depth.push_back(planned_depth_m);
+  }
+};
+
+// Ground distance (surge speed plus the schedule's current) and effective energy along the
+// flown samples, to the schedule's end: fills the simulated figures and the errors of fc.
+void CompareAlongRoute(const std::vector<ScheduleNode>& rows, const DischargeModel& battery, const Flown& flown,
+                       const FlightCheckOptions& options, FlightCheck* fc) {
+  const ScheduleNode& first = rows.front();
+  const ScheduleNode& last = rows.back();
+  double s = first.distance_m, e_eff = 0;
+  const double s_end = last.distance_m;
+  const std::vector<double>& t_s = flown.t_s;
+  for (std::size_t i = 0; i < t_s.size(); ++i) {
+    fc->max_pitch_deg = std::max(fc->max_pitch_deg, std::abs(flown.pitch[i]) * kRadToDeg);
+    fc->depth_error_m = std::max(fc->depth_error_m, std::abs(flown.depth[i] - flown.planned_depth[i]));
+    if (i == 0) continue;
+    const double dt = t_s[i] - t_s[i - 1];
+    double along = 0, cross = 0;
+    CurrentAtDistance(rows, s, &along, &cross);
+    const double w0 = GroundSpeed<double>(std::max(flown.u_mps[i - 1], std::abs(cross)), along, cross);
+    const double w1 = GroundSpeed<double>(std::max(flown.u_mps[i], std::abs(cross)), along, cross);
+    const double ds = 0.5 * (w0 + w1) * dt;
+    const double de = 0.5 * (battery.Drain(flown.p_W[i - 1]) + battery.Drain(flown.p_W[i])) * dt;
+    if (s + ds >= s_end && ds > 0) {
+      const double f = (s_end - s) / ds;
+      fc->simulated_duration_s = t_s[i - 1] + f * dt;
+      fc->simulated_energy_J = e_eff + f * de;
+      fc->simulated_electrical_J = flown.e_elec[i - 1] + f * (flown.e_elec[i] - flown.e_elec[i - 1]);
+      fc->ok = true;
+      break;
+    }
+    s += ds;
+    e_eff += de;
+  }
+  if (!fc->ok) {
+    fc->message = "the simulated vehicle did not reach the end of the route within " +
+                  std::to_string(options.time_margin) + " times the planned time (it covered " +
+                  std::to_string((s - first.distance_m) / 1000) + " km)";
+    return;
+  }
+  fc->energy_error = fc->simulated_energy_J / fc->predicted_energy_J - 1;
+  fc->duration_error = fc->simulated_duration_s / fc->predicted_duration_s - 1;
+}
+
+// The segments in order, each with its rows [begin, end].
+struct Span {
+  std::size_t begin, end;
+};
+
+std::vector<Span> Spans(const std::vector<ScheduleNode>& rows) {
+  std::vector<Span> spans;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (spans.empty() || rows[i].segment != rows[spans.back().begin].segment) spans.push_back({i, i});
+    spans.back().end = i;
+  }
+  return spans;
+}
+
+// The predicted figures over the whole schedule.
+void Predicted(const std::vector<ScheduleNode>& rows, FlightCheck* fc) {
+  const ScheduleNode& first = rows.front();
+  const ScheduleNode& last = rows.back();
+  fc->distance_m = last.distance_m - first.distance_m;
+  fc->predicted_energy_J = last.energy_J - first.energy_J;
+  fc->predicted_electrical_J = last.electrical_energy_J - first.electrical_energy_J;
+  fc->predicted_duration_s = last.time_s - first.time_s;
+}
+
 }  // namespace
 
 bool FlightCheckOptions::IsValid(std::string* why) const {
@@ -65,23 +149,6 @@ bool FlightCheckOptions::IsValid(std::string* why) const {
   return integrator.IsValid(why);
 }
 
-SpeedSetpoints SetpointsFromSchedule(const Schedule& schedule) {
-  SpeedSetpoints sp;
-  for (const ScheduleNode& n : schedule.nodes) {
-    sp.distance_m.push_back(n.distance_m);
-    sp.stw_mps.push_back(n.stw_mps);
-    sp.rpm.push_back(n.rpm);
-    sp.depth_m.push_back(n.depth_m);
-    sp.heading_rad.push_back(n.heading_rad);
-    sp.current_along_mps.push_back(n.current_along_mps);
-    sp.current_cross_mps.push_back(n.current_cross_mps);
-    sp.hotel_W.push_back(n.hotel_W);
-    sp.payload_kg.push_back(n.payload_kg);
-    sp.time_s.push_back(n.time_s);
-  }
-  return sp;
-}
-
 FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env_in, const DischargeModel& battery,
                                 const Schedule& schedule, const FlightCheckOptions& options) {
   std::string why;
@@ -92,29 +159,14 @@ FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env_i
   FlightCheck fc;
   fc.method = std::string("open-loop pilot: rpm against time from SolveTrim, planes re-trimmed per segment") +
               (options.compensate_payload ? ", ballast offsetting the payload" : "");
-  const ScheduleNode& first = rows.front();
-  const ScheduleNode& last = rows.back();
-  fc.distance_m = last.distance_m - first.distance_m;
-  fc.predicted_energy_J = last.energy_J - first.energy_J;
-  fc.predicted_electrical_J = last.electrical_energy_J - first.electrical_energy_J;
-  fc.predicted_duration_s = last.time_s - first.time_s;
+  Predicted(rows, &fc);
   // A uniform current only carries the vehicle along (core/dynamics.h), so the through-water
   // motion is simulated in still water and the ground distance integrated afterwards.
   Environment env = env_in;
   env.current_N_mps.setZero();
 
-  // The segments in order, each with its rows.
-  struct Span {
-    std::size_t begin, end;  // rows [begin, end]
-  };
-  std::vector<Span> spans;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (spans.empty() || rows[i].segment != rows[spans.back().begin].segment) spans.push_back({i, i});
-    spans.back().end = i;
-  }
-
-  // Samples over the whole flight: time from the start, surge speed, energies, power.
-  std::vector<double> t_s, u_mps, e_elec, p_W, pitch, depth;
+  const std::vector<Span> spans = Spans(rows);
+  Flown flown;
   StateVector<double> x;
   double t_offset = 0;
   for (std::size_t k = 0; k < spans.size(); ++k) {
@@ -181,70 +233,104 @@ FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env_i
     }
     for (std::size_t i = 0; i < sim.samples.size(); ++i) {
       const Sample& smp = sim.samples[i];
-      if (!t_s.empty() && i == 0) continue;  // the previous span's last sample
-      t_s.push_back(t_offset + smp.t_s);
-      u_mps.push_back(smp.x(StateIndex::kU));
-      e_elec.push_back(smp.x(StateIndex::kEnergy));
-      p_W.push_back(smp.out.electrical_power_W);
-      const Eigen::Vector3d eul = EulerFromQuaternion(smp.x(StateIndex::kQw), smp.x(StateIndex::kQx),
-                                                      smp.x(StateIndex::kQy), smp.x(StateIndex::kQz));
-      pitch.push_back(eul(1));
-      depth.push_back(smp.x(StateIndex::kDown));
+      if (!flown.t_s.empty() && i == 0) continue;  // the previous span's last sample
+      flown.Add(t_offset + smp.t_s, smp.x, smp.out.electrical_power_W, a.depth_m);
     }
     x = sim.samples.back().x;
     t_offset += duration;
   }
 
-  // Ground distance and effective energy along the samples, to the schedule's end.
-  double s = first.distance_m, e_eff = 0;
-  const double s_end = last.distance_m;
-  for (std::size_t i = 0; i < t_s.size(); ++i) {
-    fc.max_pitch_deg = std::max(fc.max_pitch_deg, std::abs(pitch[i]) * kRadToDeg);
-    fc.depth_change_m = std::max(fc.depth_change_m, std::abs(depth[i] - depth.front()));
-    if (i == 0) continue;
-    const double dt = t_s[i] - t_s[i - 1];
-    double along = 0, cross = 0;
-    CurrentAtDistance(rows, s, &along, &cross);
-    const double w0 = GroundSpeed<double>(std::max(u_mps[i - 1], std::abs(cross)), along, cross);
-    const double w1 = GroundSpeed<double>(std::max(u_mps[i], std::abs(cross)), along, cross);
-    const double ds = 0.5 * (w0 + w1) * dt;
-    const double de = 0.5 * (battery.Drain(p_W[i - 1]) + battery.Drain(p_W[i])) * dt;
-    if (s + ds >= s_end && ds > 0) {
-      const double f = (s_end - s) / ds;
-      fc.simulated_duration_s = t_s[i - 1] + f * dt;
-      fc.simulated_energy_J = e_eff + f * de;
-      fc.simulated_electrical_J = e_elec[i - 1] + f * (e_elec[i] - e_elec[i - 1]);
-      fc.ok = true;
-      break;
-    }
-    s += ds;
-    e_eff += de;
-  }
+  CompareAlongRoute(rows, battery, flown, options, &fc);
   fc.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  if (!fc.ok) {
-    fc.message = "the simulated vehicle did not reach the end of the route within " +
-                 std::to_string(options.time_margin) + " times the planned time (it covered " +
-                 std::to_string((s - first.distance_m) / 1000) + " km)";
-    return fc;
-  }
-  fc.energy_error = fc.simulated_energy_J / fc.predicted_energy_J - 1;
-  fc.duration_error = fc.simulated_duration_s / fc.predicted_duration_s - 1;
   return fc;
 }
 
-FlightCheck FlyScheduleClosedLoop(const Vehicle& vehicle, const Schedule& schedule, const ClosedLoopFlier& flier) {
-  if (schedule.nodes.size() < 2) throw std::invalid_argument("flight check: the schedule has no rows");
-  FlightCheck fc = flier(vehicle, SetpointsFromSchedule(schedule));
-  const ScheduleNode& first = schedule.nodes.front();
-  const ScheduleNode& last = schedule.nodes.back();
-  fc.distance_m = last.distance_m - first.distance_m;
-  fc.predicted_energy_J = last.energy_J - first.energy_J;
-  fc.predicted_electrical_J = last.electrical_energy_J - first.electrical_energy_J;
-  fc.predicted_duration_s = last.time_s - first.time_s;
-  if (fc.ok) {
-    fc.energy_error = fc.simulated_energy_J / fc.predicted_energy_J - 1;
-    fc.duration_error = fc.simulated_duration_s / fc.predicted_duration_s - 1;
+FlightCheck FlyScheduleWithController(const Vehicle& vehicle, const ControllerGains& gains, const Environment& env_in,
+                                      const DischargeModel& battery, const Schedule& schedule,
+                                      const FlightCheckOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument(why);
+  if (!gains.IsValid(&why)) throw std::invalid_argument("flight check: controller gains: " + why);
+  const std::vector<ScheduleNode>& rows = schedule.nodes;
+  if (rows.size() < 2) throw std::invalid_argument("flight check: the schedule has no rows");
+  const auto wall0 = std::chrono::steady_clock::now();
+  FlightCheck fc;
+  fc.method = fmt::format("closed loop: the vehicle's control computer at {:g} Hz holding the schedule's speed, "
+                          "depth and heading (pilot mode){}",
+                          gains.rate_hz, options.compensate_payload ? ", ballast offsetting the payload" : "");
+  Predicted(rows, &fc);
+  // As in the open-loop check, flown in still water (a uniform current only carries the
+  // vehicle), so the speed-over-ground loop holds the schedule's speed through the water.
+  Environment env = env_in;
+  env.current_N_mps.setZero();
+
+  Flown flown;
+  double t_offset = 0, e_offset = 0;
+  const std::vector<Span> spans = Spans(rows);
+  for (std::size_t k = 0; k < spans.size(); ++k) {
+    const ScheduleNode& a = rows[spans[k].begin];
+    const ScheduleNode& b = rows[spans[k].end];
+    Vehicle veh = vehicle;
+    veh.power.hotel_W = a.hotel_W;
+    // The battery is the plan's (DischargeModel); the vehicle's own must not stop the flight.
+    veh.power.battery_capacity_J = std::max(veh.power.battery_capacity_J, 1e3 * battery.capacity_J + 1e12);
+    MissionSpec m;
+    m.name = "schedule segment " + std::to_string(a.segment);
+    m.environment = env;
+    m.mode = NavigationMode::kPilot;
+    m.start_depth_m = a.depth_m;
+    m.start_heading_rad = a.heading_rad;
+    m.start_speed_mps = std::clamp(a.stw_mps, 0.06, 19.9);
+    // One speed set point per interval: its mean (Simpson-weighted over a midpoint).
+    for (std::size_t i = spans[k].begin; i < spans[k].end;) {
+      const bool mid = rows[i + 1].midpoint && i + 2 <= spans[k].end;
+      const std::size_t j = mid ? i + 2 : i + 1;
+      const double v = mid ? (rows[i].stw_mps + 4 * rows[i + 1].stw_mps + rows[j].stw_mps) / 6
+                           : 0.5 * (rows[i].stw_mps + rows[j].stw_mps);
+      const double t = rows[i].time_s - a.time_s;
+      if (m.schedule.empty() || t > m.schedule.back().t_s) {
+        TimedSetPoints ts;
+        ts.t_s = m.schedule.empty() ? 0.0 : t;
+        ts.set_points.depth_m = rows[i].depth_m;
+        ts.set_points.heading_rad = a.heading_rad;
+        ts.set_points.speed_control = true;
+        ts.set_points.speed_mps = v;
+        m.schedule.push_back(ts);
+      }
+      i = j;
+    }
+    if (m.schedule.empty()) continue;
+    m.payload.initial_kg = a.payload_kg;
+    m.payload.compensate = false;
+    if (options.compensate_payload) {
+      BallastCommand fill;
+      CompensatingFills(vehicle, a.payload_kg, &fill.fore_kg, &fill.aft_kg);
+      m.ballast.push_back(fill);
+    }
+    const bool final_span = k + 1 == spans.size();
+    const double span_s = b.time_s - a.time_s;
+    const double duration = final_span ? std::max(span_s, fc.predicted_duration_s * options.time_margin - t_offset) : span_s;
+    if (!(duration > 0)) continue;
+    m.stop.max_time_s = duration;
+    m.stop.at_last_waypoint = false;
+    m.output_interval_s = std::min(options.output_interval_s, duration);
+    const MissionResult run = RunMission(veh, gains, m, options.integrator);
+    fc.integrator_steps += run.stats.steps;
+    if (!run.ok) {
+      fc.message = "the closed-loop flight failed in segment " + std::to_string(a.segment) + " (" + run.stop_reason +
+                   "): " + run.message;
+      return fc;
+    }
+    for (std::size_t i = 0; i < run.samples.size(); ++i) {
+      if (!flown.t_s.empty() && i == 0) continue;  // the previous segment's last sample
+      const MissionSample& smp = run.samples[i];
+      flown.Add(t_offset + smp.t_s, smp.x, smp.out.electrical_power_W, a.depth_m, e_offset);
+    }
+    e_offset = flown.e_elec.back();
+    t_offset += duration;
   }
+  CompareAlongRoute(rows, battery, flown, options, &fc);
+  fc.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return fc;
 }
 

@@ -1,29 +1,16 @@
-// Flying a schedule through the 6-DOF model: open loop now, a hook for the closed loop.
+// Flying a schedule through the 6-DOF model: open loop (pilot rpm) and closed loop (the control computer).
 #pragma once
 
-#include <functional>
 #include <string>
 #include <vector>
 
+#include "core/controller.h"
 #include "core/simulator.h"
 #include "core/vehicle.h"
 #include "optimize/discharge.h"
 #include "optimize/schedule.h"
 
 namespace simauv::optimize {
-
-/// The schedule as set points per distance along the route: what a closed-loop speed and
-/// depth controller needs (issue 3).  One entry per schedule row (midpoints included).
-struct SpeedSetpoints {
-  std::vector<double> distance_m;  ///< along the route, non-decreasing (segment ends repeat)
-  std::vector<double> stw_mps;     ///< speed through the water
-  std::vector<double> rpm;         ///< the propeller rpm the steady model gives there
-  std::vector<double> depth_m;
-  std::vector<double> heading_rad;  ///< track over the ground
-  std::vector<double> current_along_mps, current_cross_mps;
-  std::vector<double> hotel_W, payload_kg;
-  std::vector<double> time_s;      ///< the planned mission time there
-};
 
 /// Predicted against simulated, over the route's distance.
 struct FlightCheck {
@@ -40,7 +27,7 @@ struct FlightCheck {
   double energy_error = 0;            ///< simulated / predicted - 1 (effective energy)
   double duration_error = 0;
   double max_pitch_deg = 0;           ///< of the simulated vehicle (open-loop drift)
-  double depth_change_m = 0;          ///< largest excursion from the start depth
+  double depth_error_m = 0;           ///< largest departure from the schedule's depth
   long integrator_steps = 0;
   double wall_time_s = 0;
 };
@@ -58,9 +45,6 @@ struct FlightCheckOptions {
   bool IsValid(std::string* why) const;
 };
 
-/// The schedule's rows as set points per distance.
-SpeedSetpoints SetpointsFromSchedule(const Schedule& schedule);
-
 /// The open-loop check (optimize/README.md §6): SolveTrim at the first row, then the core's
 /// SimulatePilot flying the schedule's rpm against time (each interval at its mean rpm),
 /// the plane angles re-trimmed per segment, the segment's hotel load and payload; the ground
@@ -71,11 +55,15 @@ SpeedSetpoints SetpointsFromSchedule(const Schedule& schedule);
 FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env, const DischargeModel& battery,
                                 const Schedule& schedule, const FlightCheckOptions& options = {});
 
-/// The closed-loop check's hook: a flier takes the vehicle and the set points and returns
-/// the simulated energy and time over the route (filling the `simulated_*` fields).
-using ClosedLoopFlier = std::function<FlightCheck(const Vehicle&, const SpeedSetpoints&)>;
-
-/// Runs `flier` on the schedule's set points and fills in the predicted figures and errors.
-FlightCheck FlyScheduleClosedLoop(const Vehicle& vehicle, const Schedule& schedule, const ClosedLoopFlier& flier);
+/// The closed-loop check: each segment of the schedule flown by core's RunMission with the
+/// vehicle's own control computer (`gains`) in pilot mode, holding the schedule's speed
+/// (one set point per interval, its mean), depth and heading, with the segment's hotel load
+/// and payload (ballast offsetting it).  Each segment starts from the closed-loop trim at
+/// its first speed.  Flown in still water, the ground distance integrated from the surge
+/// speed and the schedule's currents, as in FlyScheduleOpenLoop.
+/// @throws std::invalid_argument for invalid options or gains, or a schedule without rows
+FlightCheck FlyScheduleWithController(const Vehicle& vehicle, const ControllerGains& gains, const Environment& env,
+                                      const DischargeModel& battery, const Schedule& schedule,
+                                      const FlightCheckOptions& options = {});
 
 }  // namespace simauv::optimize

@@ -185,7 +185,7 @@ void AnswerFarthest(const SpeedProblem& problem, const PlanningProblem& plan, co
     inf.farthest_m = turn;
     inf.farthest_speed_mps = MeanThroughWaterSpeed(far);
     inf.farthest_duration_s = far.duration_s;
-    inf.message += fmt::format("; the farthest turn-around point is {:.1f} km out, in {}: {:.1f} km there and back at {:.2f} m/s",
+    inf.message += fmt::format("; the farthest turn-around point is {:.1f} km out, in {}: {:.1f} km there and back at a mean {:.2f} m/s through the water",
                                turn / 1000, LegLabel(problem, turn_leg), far.range_m / 1000, inf.farthest_speed_mps);
     KeepFarthest(far, out);
   } else {
@@ -197,8 +197,8 @@ void AnswerFarthest(const SpeedProblem& problem, const PlanningProblem& plan, co
     inf.farthest_m = far.end_distance_m;
     inf.farthest_speed_mps = MeanThroughWaterSpeed(far);
     inf.farthest_duration_s = far.duration_s;
-    inf.message += fmt::format("; the farthest it can go is {:.1f} km at {:.2f} m/s", far.end_distance_m / 1000,
-                               inf.farthest_speed_mps);
+    inf.message += fmt::format("; the farthest it can go is {:.1f} km, at a mean {:.2f} m/s through the water",
+                               far.end_distance_m / 1000, inf.farthest_speed_mps);
     KeepFarthest(far, out);
   }
   bool windows = std::isfinite(plan.time_limit_s);
@@ -402,7 +402,7 @@ Schedule OptimizeSpeedSchedule(const Vehicle& vehicle, const SpeedProblem& probl
   }
 
   auto energy_answer = [&](double need_J) {
-    Schedule s = Infeasible("energy", fmt::format("the route needs {:.3g} kWh, the battery gives {:.3g} kWh",
+    Schedule s = Infeasible("energy", fmt::format("the route needs {:.3g} kWh, the battery gives {:.3g} kWh above its reserve",
                                                   need_J / kJPerKWh, plan.battery.budget_J / kJPerKWh));
     s.infeasibility.needed_J = need_J;
     AnswerFarthest(problem, plan, steady, options, &s);

@@ -114,15 +114,44 @@ void SimulationSection(const SectionContext& ctx) {
     s.caption = fmt::format("{} from timeseries.csv{}.", p.what, sp ? ", with the set point the loops track" : "");
     ctx.AddFigure(s);
   }
+  const nlohmann::json cfg = summary.value("config", nlohmann::json::object());
   if (has("north_m") && has("east_m")) {
     FigureSpec s = spec("sim_track", "Track over ground, north against east", "north (m)");
     s.xlabel = "east (m)";
-    s.commands =
-        "set size ratio -1\nset key outside right top\n"
-        "plot 'timeseries.dat' using 5:4 with lines lw 2 lc rgb '#1f5fa8' title 'track over ground', "
-        "'' every ::0::0 using 5:4 with points pt 7 ps 1.5 lc rgb '#2e8b57' title 'start'\n";
-    s.caption = "Position over ground in the local north/east plane, equal scales; the dot is the start.";
+    // The mission's waypoints (summary.json config), drawn where the track should go.
+    std::ostringstream wp;
+    const nlohmann::json mission = cfg.value("mission", nlohmann::json::object());
+    int n_wp = 0;
+    if (mission.contains("waypoints") && mission["waypoints"].is_array())
+      for (const auto& w : mission["waypoints"])
+        if (w.contains("east_m") && w.contains("north_m")) {
+          wp << w["east_m"].get<double>() << ' ' << w["north_m"].get<double>() << '\n';
+          ++n_wp;
+        }
+    if (n_wp > 0) {
+      ctx.WriteData("waypoints.dat", wp.str());
+      s.data_files.push_back("waypoints.dat");
+    }
+    s.commands = fmt::format(
+        "set size ratio -1\nset bmargin 6\nset key outside bottom center horizontal\n"
+        "plot 'timeseries.dat' using {0}:{1} with lines lw 2 lc rgb '#1f5fa8' title 'track over ground', "
+        "'' every ::0::0 using {0}:{1} with points pt 7 ps 1.5 lc rgb '#2e8b57' title 'start'{2}\n",
+        col("east_m"), col("north_m"),
+        n_wp > 0 ? ", 'waypoints.dat' using 1:2 with points pt 6 ps 2 lw 2 lc rgb '#c0392b' title 'waypoints'" : "");
+    s.caption = std::string("Position over ground in the local north/east plane, equal scales; the dot is the start") +
+                (n_wp > 0 ? ", the circles the mission's waypoints." : ".");
     ctx.AddFigure(s);
+  }
+  // What the integrator did, and the configuration as run (to repeat the run exactly).
+  if (summary.contains("integrator") && summary["integrator"].is_object()) {
+    ctx.page->Heading(2, "Integrator");
+    std::vector<std::pair<std::string, std::string>> rows;
+    for (const auto& [k, v] : summary["integrator"].items()) rows.emplace_back(k, ScalarText(v));
+    ctx.page->KeyValues(rows);
+  }
+  if (!cfg.empty()) {
+    ctx.page->Heading(2, "Configuration as run");
+    ctx.page->Preformatted(cfg.dump(2));
   }
 }
 

@@ -24,3 +24,7 @@ foreach(src ${SIMAUV_TEST_SOURCES})
                              SIMAUV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} TEST_PREFIX "${test_prefix}" DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}")
 endforeach()
+
+# The `simauv` executable end to end: every subcommand on the shipped examples, bad input.
+add_test(NAME cli.EndToEnd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_end_to_end_test.sh $<TARGET_FILE:simauv> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.EndToEnd PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 600)

@@ -84,6 +84,9 @@ struct EffectCase {
   std::string effect;     // library name expected
 };
 
+// So that test listings show the case, not its bytes.
+void PrintTo(const EffectCase& c, std::ostream* os) { *os << c.parameter << " = " << c.value; }
+
 class IdentifyEffects : public ::testing::TestWithParam<EffectCase> {};
 
 TEST_P(IdentifyEffects, InjectedEffectIsFoundAndEstimated) {

@@ -1,12 +1,20 @@
-// The schedule flown through the 6-DOF model (open-loop pilot) costs what was predicted.
+// The schedule flown through the 6-DOF model (open-loop pilot, and closed loop by the
+// vehicle's own controller) costs what was predicted.
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 #include "optimize/flight_check.h"
 #include "optimize/speed_optimizer.h"
+#include "missions/control_reader.h"
+#include "missions/vehicle_reader.h"
+#include "optimize/planning_problem.h"
 #include "tests/core/test_vehicle.h"
 
 namespace simauv::optimize {
 namespace {
+
+namespace fs = std::filesystem;
 
 // Issue 4: the flown schedule's energy within 2 % of the prediction.  The open-loop pilot
 // holds the trim, so the difference is the steady model's omission of trim angles and the
@@ -67,28 +75,40 @@ TEST(FlightCheck, AnUncompensatedPayloadCostsWhatTheSteadyModelLeavesOut) {
   EXPECT_GT(f.max_pitch_deg, 2.0);
 }
 
-TEST(FlightCheck, SetpointsCarryTheScheduleForAClosedLoopFlier) {
-  const Vehicle v = testing::MakeTestTorpedo();
+TEST(FlightCheck, TheseusFlownByItsOwnControllerUsesThePredictedEnergy) {
+  // Issue 4's check: the schedule flown by the full 6-DOF model with the vehicle's control
+  // computer (data/vehicles/theseus/control.yaml, 2 Hz), a head-current leg then a
+  // following-current leg with more hotel load.  The controller flies the planes to hold
+  // depth against the vehicle's trim, which the steady model leaves out: that and the
+  // speed transients between legs are the difference.
+  const fs::path dir = fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus";
+  const Vehicle v = ReadVehicle(dir);
+  const ControllerGains gains = ReadControllerGains(dir, v);
+  SpeedProblem p;
+  p.objective = Objective::kMinEnergy;
+  p.speed_max_mps = 2.6;
+  p.battery.capacity_J = 250e3 * 3600;
+  Leg a;
+  a.length_m = 6e3;
+  a.depth_m = 50;
+  a.current_along_mps = -0.2;
+  a.hotel_W = 2000;
+  Leg b = a;
+  b.current_along_mps = 0.2;
+  b.hotel_W = 3000;
+  p.legs = {a, b};
   OptimizeOptions o;
   o.collocation.nodes = 20;
-  const Schedule s = OptimizeSpeedSchedule(v, TwoLegs(), o);
+  const Schedule s = OptimizeSpeedSchedule(v, p, o);
   ASSERT_TRUE(s.HasAnswer()) << s.message;
-  const SpeedSetpoints sp = SetpointsFromSchedule(s);
-  ASSERT_EQ(sp.distance_m.size(), s.nodes.size());
-  for (std::size_t i = 1; i < sp.distance_m.size(); ++i) EXPECT_GE(sp.distance_m[i], sp.distance_m[i - 1]);
-  // A stand-in flier that flies the set points exactly: no error against the prediction.
-  const ClosedLoopFlier exact = [&](const Vehicle&, const SpeedSetpoints& set) {
-    FlightCheck f;
-    f.ok = true;
-    f.method = "exact stand-in";
-    f.simulated_energy_J = s.energy_J;
-    f.simulated_duration_s = set.time_s.back() - set.time_s.front();
-    return f;
-  };
-  const FlightCheck f = FlyScheduleClosedLoop(v, s, exact);
-  EXPECT_TRUE(f.ok);
-  EXPECT_NEAR(f.energy_error, 0.0, 1e-12);
-  EXPECT_NEAR(f.duration_error, 0.0, 1e-12);
+  const PlanningProblem plan = BuildPlanningProblem(v, p);
+  const FlightCheck f = FlyScheduleWithController(v, gains, plan.env, plan.battery, s);
+  ASSERT_TRUE(f.ok) << f.message;
+  EXPECT_NEAR(f.distance_m, 12e3, 1e-6);
+  EXPECT_NEAR(f.energy_error, 0.0, kEnergyTolerance) << f.simulated_energy_J << " J flown, " << f.predicted_energy_J << " predicted";
+  EXPECT_NEAR(f.duration_error, 0.0, kTimeTolerance);
+  EXPECT_LT(f.depth_error_m, 2.0) << "the depth loop held the leg's depth";
+  EXPECT_GT(f.integrator_steps, 0);
 }
 
 }  // namespace

@@ -68,7 +68,7 @@ TEST(Infeasible, EnergyShortfallGivesNeedAvailableAndFarthest) {
   EXPECT_NEAR(f.available_J, 2.0 * 3.6e6, 1e-6);
   EXPECT_NEAR(f.farthest_m / (2.0 * 3.6e6 / per_m), 1.0, 1e-4);
   EXPECT_NEAR(f.farthest_speed_mps, v_star, 1e-3);
-  EXPECT_NE(f.message.find("the route needs 3.42 kWh, the battery gives 2 kWh; the farthest it can go is 58.5 km at 1.24 m/s"),
+  EXPECT_NE(f.message.find("the route needs 3.42 kWh, the battery gives 2 kWh above its reserve; the farthest it can go is 58.5 km, at a mean 1.24 m/s through the water"),
             std::string::npos)
       << f.message;
   EXPECT_EQ(s.message, f.message);

@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# End to end through the `simauv` executable: each subcommand on the shipped examples, the
+# figures its outputs carry against the physics, and bad input giving exit 2 with a message
+# that names the file, line and key.  Usage: cli_end_to_end_test.sh SIMAUV SOURCE_DIR
+set -uo pipefail
+SIMAUV=$1
+SRC=$2
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+pass() { echo "ok: $*"; }
+# json FILE EXPR: evaluates a Python expression on the parsed JSON as `j`.
+json() { python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print($2)" "$1"; }
+near() { python3 -c "import sys; a,b,t=map(float,sys.argv[1:]); sys.exit(0 if abs(a-b)<=t else 1)" "$1" "$2" "$3"; }
+
+# trim at the trials' speeds: inside Table 1's one-sigma rpm band (173.9 and 230.2, sigma 2.1).
+if "$SIMAUV" trim --vehicle theseus --speed 1.534,2.064 --json > "$WORK/trim.json"; then
+  rpm1=$(json "$WORK/trim.json" "j[0]['rpm']")
+  rpm2=$(json "$WORK/trim.json" "j[1]['rpm']")
+  near "$rpm1" 173.9 2.1 && near "$rpm2" 230.2 2.1 && pass "trim rpm $rpm1 $rpm2" || fail "trim rpm $rpm1 $rpm2"
+else
+  fail "trim exited $?"
+fi
+
+# simulate: level flight at 2 m/s for 1500 s: 3 km over the ground within 1 %, energy equal
+# to the battery's drop (SOC), status done.
+if "$SIMAUV" simulate "$SRC/missions/theseus/level_2p0.yaml" --out "$WORK/level" > "$WORK/level.txt"; then
+  d=$(json "$WORK/level/summary.json" "j['distance_over_ground_m']")
+  st=$(json "$WORK/level/summary.json" "j['status']")
+  near "$d" 3000 30 && [ "$st" = done ] && pass "simulate distance $d m" || fail "simulate distance $d status $st"
+  [ -s "$WORK/level/timeseries.csv" ] && head -1 "$WORK/level/timeseries.csv" | grep -q "t_s" && pass "timeseries.csv" || fail "timeseries.csv"
+else
+  fail "simulate exited $?"
+fi
+
+# optimize still water: the optimum is one constant speed, equal to the best constant speed.
+if "$SIMAUV" optimize "$SRC/optimize/examples/theseus_still_water.yaml" --nodes 50 --out "$WORK/opt" --json > "$WORK/opt.json"; then
+  v=$(json "$WORK/opt/summary.json" "j['constant_speed']['speed_mps']")
+  r=$(json "$WORK/opt/summary.json" "j['range_m']")
+  rc=$(json "$WORK/opt/summary.json" "j['constant_speed']['range_m']")
+  near "$r" "$rc" 1 && pass "optimize range $r m = constant speed $v m/s" || fail "optimize range $r against $rc"
+  [ -s "$WORK/opt/schedule.csv" ] && pass "schedule.csv" || fail "schedule.csv"
+else
+  fail "optimize exited $?"
+fi
+
+# identify on Table 1: the pitch residual traced to one effect.
+if "$SIMAUV" identify --vehicle theseus --steady "$SRC/data/trials/theseus_table1.csv" --out "$WORK/id" --json > "$WORK/id.json"; then
+  n=$(json "$WORK/id/report.json" "len(j['effects_added'])")
+  [ "$n" -ge 1 ] && [ -s "$WORK/id/report.md" ] && [ -f "$WORK/id/vehicle/vehicle.yaml" ] && pass "identify: $n effect(s)" || fail "identify effects $n"
+else
+  fail "identify exited $?"
+fi
+
+# endurance and report: the study's table, then an HTML page with its figures.
+if "$SIMAUV" endurance "$SRC/missions/theseus/endurance_study.yaml" --out "$WORK/end" > "$WORK/end.txt" &&
+   "$SIMAUV" report "$WORK/end" > "$WORK/report.txt"; then
+  [ -s "$WORK/end/cases.csv" ] && [ -s "$WORK/end/report/report.html" ] && ls "$WORK/end/report/figures/"*.png > /dev/null &&
+    pass "endurance + report" || fail "endurance + report outputs"
+else
+  fail "endurance or report exited $?"
+fi
+
+# Bad input: exit 2, and the message names what is wrong.
+expect_bad() {  # NAME PATTERN COMMAND...
+  local name=$1 pattern=$2
+  shift 2
+  "$@" > "$WORK/out.txt" 2> "$WORK/err.txt"
+  local rc=$?
+  if [ $rc -eq 2 ] && grep -q -- "$pattern" "$WORK/err.txt"; then pass "$name"; else fail "$name: exit $rc, stderr: $(cat "$WORK/err.txt")"; fi
+}
+sed 's/^output:/outptu:/' "$SRC/missions/theseus/level_2p0.yaml" > "$WORK/misspelt.yaml"
+expect_bad "misspelt mission key" "misspelt.yaml:[0-9]*: key 'outptu'.*did you mean 'output'" \
+  "$SIMAUV" simulate "$WORK/misspelt.yaml" --out "$WORK/bad1"
+[ ! -e "$WORK/bad1" ] && pass "no output folder after bad input" || fail "output written after bad input"
+sed 's/max_time_s/max_tim_s/' "$SRC/missions/theseus/level_2p0.yaml" > "$WORK/missing.yaml"
+expect_bad "misspelt required key" "key 'stop.max_time_s' is missing.*is 'max_tim_s' on line [0-9]* a misspelling" \
+  "$SIMAUV" simulate "$WORK/missing.yaml" --out "$WORK/bad4"
+sed 's/vehicle: theseus/vehicle: thesues/' "$SRC/missions/theseus/level_2p0.yaml" > "$WORK/badveh.yaml"
+expect_bad "unknown vehicle" "key 'vehicle' = thesues" "$SIMAUV" simulate "$WORK/badveh.yaml" --out "$WORK/bad2"
+expect_bad "bad speed list" "speed" "$SIMAUV" trim --vehicle theseus --speed 1.0,abc
+printf 't_s,depth_m,pitch_deg\n0,5,0\n0.5,5,nan\n' > "$WORK/nan.csv"
+expect_bad "NaN in a log" "nan.csv:3" "$SIMAUV" identify --vehicle theseus --log "$WORK/nan.csv" --out "$WORK/bad3"
+
+if [ $failures -ne 0 ]; then
+  echo "$failures check(s) failed"
+  exit 1
+fi
+echo "all checks passed"
