@@ -37,6 +37,7 @@ void BM_RefitTenParametersThirtyMinutes10Hz(benchmark::State& state) {
     state.counters["iterations"] = r.iterations;
     state.counters["residuals"] = static_cast<double>(r.n_residuals);
     state.counters["cond"] = r.identifiability.condition_number;
+    state.SetLabel("weakest: " + r.identifiability.weakest_combination);
   }
 }
 BENCHMARK(BM_RefitTenParametersThirtyMinutes10Hz)->Unit(benchmark::kSecond)->Iterations(1);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include "core/hull_coefficients.h"
 #include "core/rigid_body.h"
@@ -50,7 +51,12 @@ Vec6T<T> HullDerivativeWrench(const HullT<T>& hull, double rho, const Vec6T<T>& 
   for (int i = 0; i < kNumHullTerms; ++i) {
     const HullTerm& term = kHullTerms[i];
     if (term.monomial == Monomial::kAccel) continue;
-    if (hull.prime[i] == 0.0) continue;
+    // Zero terms are skipped only in plain double arithmetic: for a Jet (or any AD type) a
+    // zero-valued coefficient can still carry a derivative (identify refits Mq = 0, say), and
+    // comparing an AD number with 0 looks at its value alone.
+    if constexpr (std::is_same_v<T, double>) {
+      if (hull.prime[i] == 0.0) continue;
+    }
     tau(static_cast<int>(term.dof)) +=
         hull.prime[i] * PrimeScale(rho, hull.length_m, term.lpow) *
         EvalMonomial<T>(term.monomial, nu(0), nu(1), nu(2), nu(3), nu(4), nu(5));

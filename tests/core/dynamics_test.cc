@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "core/hull_coefficients.h"
 #include "core/simulator.h"
 #include "tests/core/test_vehicle.h"
 
@@ -210,6 +211,30 @@ TEST(Dynamics, JetParameterDerivativeMatchesFiniteDifferences) {
                      StateDerivative<double>(vm, env, x, ActuatorCommand{})(I::kU)) / (2 * h);
   EXPECT_NEAR(dudot, fd, 1e-6 * (1 + std::abs(fd)));
   EXPECT_GT(dudot, 0.0);  // more pitch, more thrust
+}
+
+// A coefficient whose value is zero still has a derivative: the refit of Mq = 0 (Theseus's
+// estimate gives no rate derivative) must see dM/dMq = 0.5 rho L^4 u q, not 0.
+TEST(Dynamics, JetDerivativeOfAZeroCoefficientMatchesFiniteDifferences) {
+  Vehicle v = testing::MakeTestTorpedo(0.02);
+  const int mq = *HullTermIndex("Mq");
+  v.hull.prime[mq] = 0.0;
+  Environment env;
+  StateVector<double> x = InitialState(v, 30.0, 1.8, 500.0);
+  x(I::kQ) = 0.05;  // pitching
+  using J = ceres::Jet<double, 1>;
+  VehicleT<J> vj = v.Cast<J>();
+  vj.hull.prime[mq] = J(0.0, 0);
+  StateVector<J> xj = x.cast<J>();
+  const double dqdot = StateDerivative<J>(vj, env.Cast<J>(), xj, ActuatorCommand{})(I::kQ).v(0);
+  const double h = 1e-6;
+  Vehicle vp = v, vm = v;
+  vp.hull.prime[mq] += h;
+  vm.hull.prime[mq] -= h;
+  const double fd = (StateDerivative<double>(vp, env, x, ActuatorCommand{})(I::kQ) -
+                     StateDerivative<double>(vm, env, x, ActuatorCommand{})(I::kQ)) / (2 * h);
+  EXPECT_NEAR(dqdot, fd, 1e-6 * (1 + std::abs(fd)));
+  EXPECT_GT(std::abs(fd), 1e-3) << "Mq acts on a pitching vehicle";
 }
 
 }  // namespace
