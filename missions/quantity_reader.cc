@@ -14,10 +14,12 @@
 #include <sstream>
 #include <utility>
 
+#include "missions/input_error.h"
+#include "missions/yaml_text.h"
+
 namespace simauv {
 namespace {
 
-constexpr std::size_t kMaxValueText = 72;  // longer values are shortened in messages
 
 constexpr std::string_view kSourceNames[] = {"paper",       "public",     "empirical",
                                              "calibration", "assumption", "derived"};
@@ -32,44 +34,6 @@ std::string Join(const std::vector<std::string>& names, std::string_view separat
   std::string s;
   for (const std::string& n : names) s += (s.empty() ? "" : std::string(separator)) + n;
   return s;
-}
-
-// 1-based line of a node, 0 when yaml-cpp has no mark for it.
-int LineOf(const YAML::Node& node) {
-  if (!node.IsDefined()) return 0;
-  const int line = node.Mark().line;
-  return line >= 0 ? line + 1 : 0;
-}
-
-// A quoted scalar has yaml-cpp's non-specific tag "!"; a plain one "?".
-bool IsQuoted(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "!"; }
-
-// The value as written, shortened, for messages.
-std::string ValueText(const YAML::Node& node) {
-  if (!node.IsDefined()) return "";
-  if (node.IsNull()) return "null";
-  std::string text;
-  if (node.IsScalar()) {
-    text = IsQuoted(node) ? "\"" + node.Scalar() + "\"" : node.Scalar();
-  } else {
-    YAML::Emitter emitter;
-    emitter.SetMapFormat(YAML::Flow);
-    emitter.SetSeqFormat(YAML::Flow);
-    emitter << node;
-    text = emitter.c_str();
-  }
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  if (text.size() > kMaxValueText) text = text.substr(0, kMaxValueText - 3) + "...";
-  return text;
-}
-
-// The kind of a non-scalar, for "a number, not a list".
-std::string KindSuffix(const YAML::Node& node) {
-  if (node.IsSequence()) return ", not a list";
-  if (node.IsMap()) return ", not a mapping";
-  if (node.IsNull()) return ", not an empty value";
-  if (IsQuoted(node)) return ", not a quoted string";
-  return "";
 }
 
 std::string WithWhy(std::string expected, std::string_view why) {
@@ -131,7 +95,7 @@ struct Document {
 double ParseNumber(const Document& doc, const YAML::Node& node, int fallback_line,
                    const std::string& path, const Interval& range, std::string_view why,
                    std::string_view noun = "a number") {
-  const int line = LineOf(node) > 0 ? LineOf(node) : fallback_line;
+  const int line = YamlLine(node) > 0 ? YamlLine(node) : fallback_line;
   const std::string expected = WithWhy(range.Describe(noun), why);
   if (!node.IsScalar() || IsQuoted(node)) {
     Throw(doc, line, path, ValueText(node), expected + KindSuffix(node));
@@ -152,7 +116,7 @@ double ParseNumber(const Document& doc, const YAML::Node& node, int fallback_lin
 std::vector<double> ParseList(const Document& doc, const YAML::Node& node, int fallback_line,
                               const std::string& path, std::size_t count, const Interval& range,
                               std::string_view why) {
-  const int line = LineOf(node) > 0 ? LineOf(node) : fallback_line;
+  const int line = YamlLine(node) > 0 ? YamlLine(node) : fallback_line;
   const std::string expected =
       count > 0 ? fmt::format("a list of {} numbers", count) : "a list of numbers";
   if (!node.IsSequence()) {
@@ -245,7 +209,7 @@ struct MapReader::Impl {
       : doc(std::move(document)), path(std::move(map_path)), line(map_line) {
     if (!node.IsMap()) {
       if (path.empty()) {
-        Throw(*doc, LineOf(node), "", "",
+        Throw(*doc, YamlLine(node), "", "",
               "a mapping of keys at the top level" +
                   std::string(node.IsNull() ? " (the file is empty)" : KindSuffix(node)));
       }
@@ -258,14 +222,14 @@ struct MapReader::Impl {
       const YAML::Node key = it->first;
       const YAML::Node value = it->second;
       if (!key.IsScalar()) {
-        Throw(*doc, LineOf(key), path, ValueText(key), "a plain key name");
+        Throw(*doc, YamlLine(key), path, ValueText(key), "a plain key name");
       }
       const Entry* first = FindEntry(key.Scalar());
       if (first != nullptr) {
-        Throw(*doc, LineOf(key), Path(key.Scalar()), ValueText(value),
+        Throw(*doc, YamlLine(key), Path(key.Scalar()), ValueText(value),
               fmt::format("each key once (first given on line {})", first->line));
       }
-      entries.push_back({key.Scalar(), value, LineOf(key)});
+      entries.push_back({key.Scalar(), value, YamlLine(key)});
     }
   }
 
@@ -402,7 +366,7 @@ int MapReader::Integer(std::string_view key, int min, int max, std::string_view 
   const double x = ParseNumber(*impl_->doc, value, impl_->FindEntry(key)->line, impl_->Path(key),
                                range, why, "an integer");
   if (x != std::round(x)) {
-    Throw(*impl_->doc, LineOf(value), impl_->Path(key), ValueText(value),
+    Throw(*impl_->doc, YamlLine(value), impl_->Path(key), ValueText(value),
           WithWhy(range.Describe("an integer"), why));
   }
   return static_cast<int>(x);
@@ -421,7 +385,7 @@ Eigen::Matrix3d MapReader::Matrix3(std::string_view key) {
   const std::string path = impl_->Path(key);
   const std::string expected = "a list of 3 rows of 3 numbers";
   if (!value.IsSequence() || value.size() != 3) {
-    Throw(*impl_->doc, LineOf(value) > 0 ? LineOf(value) : line, path, ValueText(value),
+    Throw(*impl_->doc, YamlLine(value) > 0 ? YamlLine(value) : line, path, ValueText(value),
           expected + (value.IsSequence() ? fmt::format(" (found {} rows)", value.size())
                                          : KindSuffix(value)));
   }
@@ -436,7 +400,7 @@ Eigen::Matrix3d MapReader::Matrix3(std::string_view key) {
 
 int MapReader::Choice(std::string_view key, const std::vector<std::string>& options) {
   const YAML::Node value = impl_->Quantity(key, Join(options, "|"));
-  const int line = LineOf(value) > 0 ? LineOf(value) : impl_->FindEntry(key)->line;
+  const int line = YamlLine(value) > 0 ? YamlLine(value) : impl_->FindEntry(key)->line;
   const std::string expected = "one of " + Join(options);
   if (!value.IsScalar()) {
     Throw(*impl_->doc, line, impl_->Path(key), ValueText(value), expected + KindSuffix(value));
@@ -474,7 +438,7 @@ std::optional<double> MapReader::OptionalPlainNumber(std::string_view key, const
 
 bool MapReader::PlainBool(std::string_view key) {
   const Impl::Entry& e = impl_->Require(key, "true or false");
-  const int line = LineOf(e.value) > 0 ? LineOf(e.value) : e.line;
+  const int line = YamlLine(e.value) > 0 ? YamlLine(e.value) : e.line;
   bool b = false;
   if (!e.value.IsScalar() || IsQuoted(e.value) || !YAML::convert<bool>::decode(e.value, b)) {
     Throw(*impl_->doc, line, impl_->Path(key), ValueText(e.value), "true or false" + KindSuffix(e.value));
@@ -527,7 +491,7 @@ std::vector<MapReader> MapReader::List(std::string_view key, std::size_t min_cou
   std::vector<MapReader> items;
   for (std::size_t i = 0; i < e.value.size(); ++i) {
     const YAML::Node item = e.value[i];
-    const int line = LineOf(item) > 0 ? LineOf(item) : e.line;
+    const int line = YamlLine(item) > 0 ? YamlLine(item) : e.line;
     items.push_back(
         MapReader(std::make_unique<Impl>(impl_->doc, fmt::format("{}[{}]", path, i), line, item)));
   }
@@ -573,7 +537,7 @@ std::vector<double> MapReader::Column(std::string_view key, const Interval& rang
       const bool ok = increasing ? column[i] > column[i - 1] : column[i] < column[i - 1];
       if (!ok) {
         const YAML::Node element = e.value[i];
-        Throw(*t.doc, LineOf(element) > 0 ? LineOf(element) : e.line, path, ValueText(e.value),
+        Throw(*t.doc, YamlLine(element) > 0 ? YamlLine(element) : e.line, path, ValueText(e.value),
               fmt::format("strictly {} numbers ({}[{}] = {} follows {}[{}] = {})",
                           increasing ? "increasing" : "decreasing", key, i, column[i], key, i - 1,
                           column[i - 1]));

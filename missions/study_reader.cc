@@ -18,6 +18,7 @@
 #include "missions/input_error.h"
 #include "missions/quantity_reader.h"
 #include "missions/vehicle_locator.h"
+#include "missions/yaml_text.h"
 
 namespace simauv {
 
@@ -29,56 +30,10 @@ using endurance::SpeedChoice;
 
 constexpr std::size_t kMaxCases = 100000;
 constexpr std::size_t kMaxAxisValues = 10000;
-constexpr std::size_t kMaxValueText = 60;
 constexpr double kLabelRounding = 1e10;  // range values rounded to 1e-10 for clean labels
 
 const std::vector<std::string> kCaseKeys = {"capacity_kWh", "capacity_fraction", "temperature_factor", "hotel_W",
                                             "speed_mps", "current_mps", "payload_kg", "depth_m"};
-
-int NodeLine(const YAML::Node& node) {
-  if (!node.IsDefined()) return 0;
-  const int line = node.Mark().line;
-  return line >= 0 ? line + 1 : 0;
-}
-
-bool IsQuoted(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "!"; }
-
-std::string ValueText(const YAML::Node& node) {
-  if (!node.IsDefined()) return "";
-  if (node.IsNull()) return "null";
-  std::string text;
-  if (node.IsScalar()) {
-    text = IsQuoted(node) ? "\"" + node.Scalar() + "\"" : node.Scalar();
-  } else {
-    YAML::Emitter emitter;
-    emitter.SetMapFormat(YAML::Flow);
-    emitter.SetSeqFormat(YAML::Flow);
-    emitter << node;
-    text = emitter.c_str();
-  }
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  if (text.size() > kMaxValueText) text = text.substr(0, kMaxValueText - 3) + "...";
-  return text;
-}
-
-std::string KindSuffix(const YAML::Node& node) {
-  if (node.IsSequence()) return ", not a list";
-  if (node.IsMap()) return ", not a mapping";
-  if (node.IsNull()) return ", not an empty value";
-  if (IsQuoted(node)) return ", not a quoted string";
-  return "";
-}
-
-// A finite number from a plain scalar, or nullopt.
-std::optional<double> ParsePlainNumber(const YAML::Node& node) {
-  if (!node.IsScalar() || IsQuoted(node)) return std::nullopt;
-  std::string_view s = node.Scalar();
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  double x = 0;
-  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), x);
-  if (s.empty() || end != s.data() + s.size() || error != std::errc() || !std::isfinite(x)) return std::nullopt;
-  return x;
-}
 
 // One YAML mapping, key by key: duplicate keys rejected, every key accounted for by Finish.
 class Map {
@@ -86,14 +41,14 @@ class Map {
   Map(const std::string& file, const YAML::Node& node, std::string path, int line)
       : file_(file), path_(std::move(path)), line_(line) {
     if (!node.IsMap())
-      throw InputError(file_, NodeLine(node) > 0 ? NodeLine(node) : line_, path_, ValueText(node),
+      throw InputError(file_, YamlLine(node) > 0 ? YamlLine(node) : line_, path_, ValueText(node),
                        "a mapping of keys" + KindSuffix(node));
     for (auto it = node.begin(); it != node.end(); ++it) {
       const std::string key = it->first.Scalar();
       if (entries_.count(key))
-        throw InputError(file_, NodeLine(it->first), KeyPath(key), ValueText(it->second),
+        throw InputError(file_, YamlLine(it->first), KeyPath(key), ValueText(it->second),
                          "each key once (this key is given twice)");
-      entries_[key] = {NodeLine(it->first), it->second};
+      entries_[key] = {YamlLine(it->first), it->second};
       order_.push_back(key);
     }
   }
@@ -125,7 +80,7 @@ class Map {
 
   double Number(const std::string& key, double lo, double hi, bool lo_open, const std::string& expected) {
     const YAML::Node n = Get(key);
-    const std::optional<double> x = ParsePlainNumber(n);
+    const std::optional<double> x = PlainFiniteNumber(n);
     if (!x) Fail(key, expected + KindSuffix(n));
     if (*x < lo || *x > hi || (lo_open && *x == lo)) Fail(key, expected);
     return *x;
@@ -255,7 +210,7 @@ KeyValue ReadKeyValue(const std::string& file, const std::string& key, const YAM
   KeyValue kv;
   kv.key = key;
   const Range r = RangeOf(key);
-  const int at = NodeLine(node) > 0 ? NodeLine(node) : line;
+  const int at = YamlLine(node) > 0 ? YamlLine(node) : line;
   if (key == "speed_mps" && node.IsScalar() && !IsQuoted(node)) {
     if (node.Scalar() == "optimal") {
       kv.speed = SpeedChoice::kOptimal;
@@ -266,7 +221,7 @@ KeyValue ReadKeyValue(const std::string& file, const std::string& key, const YAM
       return kv;
     }
   }
-  const std::optional<double> x = ParsePlainNumber(node);
+  const std::optional<double> x = PlainFiniteNumber(node);
   if (!x) throw InputError(file, at, path, ValueText(node), r.expected + KindSuffix(node));
   if (*x < r.lo || *x > r.hi || (r.lo_open && *x == r.lo)) throw InputError(file, at, path, ValueText(node), r.expected);
   kv.number = *x;
@@ -332,7 +287,7 @@ Axis ReadAxis(Map& sweep, const std::string& name) {
         add_scalar(node[i], vpath, sweep.LineOf(name));
         continue;
       }
-      Map item(file, node[i], vpath, NodeLine(node[i]) > 0 ? NodeLine(node[i]) : sweep.LineOf(name));
+      Map item(file, node[i], vpath, YamlLine(node[i]) > 0 ? YamlLine(node[i]) : sweep.LineOf(name));
       AxisValue av;
       av.keys = ReadCaseKeys(item, true);
       if (av.keys.values.empty() && !av.keys.confirm)
@@ -527,7 +482,7 @@ StudyFile ReadStudy(const fs::path& path) {
     if (study.cases.size() + list.size() > kMaxCases) r.Fail("cases", fmt::format("at most {} cases in all", kMaxCases));
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string cpath = fmt::format("cases[{}]", i);
-      Map m(file, list[i], cpath, NodeLine(list[i]) > 0 ? NodeLine(list[i]) : r.LineOf("cases"));
+      Map m(file, list[i], cpath, YamlLine(list[i]) > 0 ? YamlLine(list[i]) : r.LineOf("cases"));
       const CaseKeys keys = ReadCaseKeys(m, true);
       CaseSpec c = base;
       std::vector<std::string> parts;
