@@ -126,6 +126,37 @@ std::vector<Span> Spans(const std::vector<ScheduleNode>& rows) {
   return spans;
 }
 
+// The span's intervals between nodes, a Hermite-Simpson midpoint taken with its neighbours:
+// each interval's start row, its start time from the span's start, and the mean of `field`
+// over it (Simpson-weighted over a midpoint).
+struct SpanInterval {
+  std::size_t row;
+  double t_s, mean;
+};
+
+std::vector<SpanInterval> IntervalMeans(const std::vector<ScheduleNode>& rows, const Span& span,
+                                        double ScheduleNode::*field) {
+  std::vector<SpanInterval> out;
+  for (std::size_t i = span.begin; i < span.end;) {
+    const bool mid = rows[i + 1].midpoint && i + 2 <= span.end;
+    const std::size_t j = mid ? i + 2 : i + 1;
+    const double mean = mid ? (rows[i].*field + 4 * (rows[i + 1].*field) + rows[j].*field) / 6
+                            : 0.5 * (rows[i].*field + rows[j].*field);
+    out.push_back({i, rows[i].time_s - rows[span.begin].time_s, mean});
+    i = j;
+  }
+  return out;
+}
+
+// How long to fly span k: its planned time; the last span up to the margin on the whole plan,
+// so that a slower vehicle still reaches the end.
+double SpanDuration(const std::vector<ScheduleNode>& rows, const std::vector<Span>& spans, std::size_t k,
+                    const FlightCheck& fc, const FlightCheckOptions& options, double t_offset) {
+  const double span_s = rows[spans[k].end].time_s - rows[spans[k].begin].time_s;
+  if (k + 1 < spans.size()) return span_s;
+  return std::max(span_s, fc.predicted_duration_s * options.time_margin - t_offset);
+}
+
 // The predicted figures over the whole schedule.
 void Predicted(const std::vector<ScheduleNode>& rows, FlightCheck* fc) {
   const ScheduleNode& first = rows.front();
@@ -172,7 +203,6 @@ FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env_i
   for (std::size_t k = 0; k < spans.size(); ++k) {
     const Span& sp = spans[k];
     const ScheduleNode& a = rows[sp.begin];
-    const ScheduleNode& b = rows[sp.end];
     // The pilot's trim for this segment: its mean speed, payload and depth.
     double num = 0, den = 0;
     for (std::size_t i = sp.begin; i < sp.end; ++i) {
@@ -201,28 +231,20 @@ FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env_i
     // The pilot schedule: each interval between nodes at its mean rpm (Simpson-weighted
     // over a Hermite-Simpson midpoint).
     PilotSchedule pilot;
-    for (std::size_t i = sp.begin; i < sp.end;) {
-      const bool mid = rows[i + 1].midpoint && i + 2 <= sp.end;
-      const std::size_t j = mid ? i + 2 : i + 1;
-      const double rpm = mid ? (rows[i].rpm + 4 * rows[i + 1].rpm + rows[j].rpm) / 6 : 0.5 * (rows[i].rpm + rows[j].rpm);
-      const double t = rows[i].time_s - a.time_s;
-      if (pilot.t_s.empty() || t > pilot.t_s.back()) {
-        ActuatorCommand cmd = trim.command;
-        cmd.rpm = rpm;
-        cmd.payload_kg = a.payload_kg;
-        if (options.compensate_payload) {
-          cmd.fore_fill_kg = to.fore_fill_kg;
-          cmd.aft_fill_kg = to.aft_fill_kg;
-        }
-        pilot.t_s.push_back(t);
-        pilot.command.push_back(cmd);
+    for (const SpanInterval& iv : IntervalMeans(rows, sp, &ScheduleNode::rpm)) {
+      if (!pilot.t_s.empty() && !(iv.t_s > pilot.t_s.back())) continue;
+      ActuatorCommand cmd = trim.command;
+      cmd.rpm = iv.mean;
+      cmd.payload_kg = a.payload_kg;
+      if (options.compensate_payload) {
+        cmd.fore_fill_kg = to.fore_fill_kg;
+        cmd.aft_fill_kg = to.aft_fill_kg;
       }
-      i = j;
+      pilot.t_s.push_back(iv.t_s);
+      pilot.command.push_back(cmd);
     }
     if (pilot.t_s.empty()) continue;
-    const bool final_span = k + 1 == spans.size();
-    const double span_s = b.time_s - a.time_s;
-    const double duration = final_span ? std::max(span_s, fc.predicted_duration_s * options.time_margin - t_offset) : span_s;
+    const double duration = SpanDuration(rows, spans, k, fc, options, t_offset);
     if (!(duration > 0)) continue;
     const SimulationResult sim =
         SimulatePilot(veh, env, x, pilot, duration, std::min(options.output_interval_s, duration), options.integrator);
@@ -269,7 +291,6 @@ FlightCheck FlyScheduleWithController(const Vehicle& vehicle, const ControllerGa
   const std::vector<Span> spans = Spans(rows);
   for (std::size_t k = 0; k < spans.size(); ++k) {
     const ScheduleNode& a = rows[spans[k].begin];
-    const ScheduleNode& b = rows[spans[k].end];
     Vehicle veh = vehicle;
     veh.power.hotel_W = a.hotel_W;
     // The battery is the plan's (DischargeModel); the vehicle's own must not stop the flight.
@@ -281,23 +302,16 @@ FlightCheck FlyScheduleWithController(const Vehicle& vehicle, const ControllerGa
     m.start_depth_m = a.depth_m;
     m.start_heading_rad = a.heading_rad;
     m.start_speed_mps = std::clamp(a.stw_mps, 0.06, 19.9);
-    // One speed set point per interval: its mean (Simpson-weighted over a midpoint).
-    for (std::size_t i = spans[k].begin; i < spans[k].end;) {
-      const bool mid = rows[i + 1].midpoint && i + 2 <= spans[k].end;
-      const std::size_t j = mid ? i + 2 : i + 1;
-      const double v = mid ? (rows[i].stw_mps + 4 * rows[i + 1].stw_mps + rows[j].stw_mps) / 6
-                           : 0.5 * (rows[i].stw_mps + rows[j].stw_mps);
-      const double t = rows[i].time_s - a.time_s;
-      if (m.schedule.empty() || t > m.schedule.back().t_s) {
-        TimedSetPoints ts;
-        ts.t_s = m.schedule.empty() ? 0.0 : t;
-        ts.set_points.depth_m = rows[i].depth_m;
-        ts.set_points.heading_rad = a.heading_rad;
-        ts.set_points.speed_control = true;
-        ts.set_points.speed_mps = v;
-        m.schedule.push_back(ts);
-      }
-      i = j;
+    // One speed set point per interval: its mean.
+    for (const SpanInterval& iv : IntervalMeans(rows, spans[k], &ScheduleNode::stw_mps)) {
+      if (!m.schedule.empty() && !(iv.t_s > m.schedule.back().t_s)) continue;
+      TimedSetPoints ts;
+      ts.t_s = m.schedule.empty() ? 0.0 : iv.t_s;
+      ts.set_points.depth_m = rows[iv.row].depth_m;
+      ts.set_points.heading_rad = a.heading_rad;
+      ts.set_points.speed_control = true;
+      ts.set_points.speed_mps = iv.mean;
+      m.schedule.push_back(ts);
     }
     if (m.schedule.empty()) continue;
     m.payload.initial_kg = a.payload_kg;
@@ -307,9 +321,7 @@ FlightCheck FlyScheduleWithController(const Vehicle& vehicle, const ControllerGa
       CompensatingFills(vehicle, a.payload_kg, &fill.fore_kg, &fill.aft_kg);
       m.ballast.push_back(fill);
     }
-    const bool final_span = k + 1 == spans.size();
-    const double span_s = b.time_s - a.time_s;
-    const double duration = final_span ? std::max(span_s, fc.predicted_duration_s * options.time_margin - t_offset) : span_s;
+    const double duration = SpanDuration(rows, spans, k, fc, options, t_offset);
     if (!(duration > 0)) continue;
     m.stop.max_time_s = duration;
     m.stop.at_last_waypoint = false;
