@@ -15,7 +15,7 @@ using namespace simauv::optimize;
 namespace fs = std::filesystem;
 
 const fs::path kData(SIMAUV_DATA_DIR);
-const fs::path kExamples = kData.parent_path() / "optimize" / "examples";
+const fs::path kExamples = kData.parent_path() / "missions" / "theseus";
 
 const Vehicle& Theseus() {
   static const Vehicle v = ReadVehicle(kData / "vehicles" / "theseus");
@@ -43,7 +43,7 @@ void Report(benchmark::State& state, const Schedule& s) {
 // Ipopt on the head-current max-range case against N; arg 1: 0 trapezoidal, 1 Hermite-Simpson;
 // arg 2: 0 exact Hessian, 1 limited-memory.  The re-integration is left out of the timing.
 void BM_IpoptNodes(benchmark::State& state) {
-  const SpeedProblem p = Example("theseus_head_current.yaml");
+  const SpeedProblem p = Example("problem_head_current.yaml");
   OptimizeOptions o;
   o.collocation.nodes = static_cast<int>(state.range(0));
   o.collocation.scheme = state.range(1) ? Scheme::kHermiteSimpson : Scheme::kTrapezoidal;
@@ -62,7 +62,7 @@ BENCHMARK(BM_IpoptNodes)
     ->Iterations(3);
 
 void BM_NloptPieces(benchmark::State& state) {
-  const SpeedProblem p = Example("theseus_head_current.yaml");
+  const SpeedProblem p = Example("problem_head_current.yaml");
   OptimizeOptions o;
   o.solver = SolverKind::kNlopt;
   o.nlopt.pieces_per_segment = static_cast<int>(state.range(0));
@@ -83,10 +83,10 @@ void BM_Gain(benchmark::State& state, const char* example) {
   for (auto _ : state) s = OptimizeSpeedSchedule(Theseus(), p, o);
   Report(state, s);
 }
-BENCHMARK_CAPTURE(BM_Gain, still_water, "theseus_still_water.yaml")->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Gain, head_current, "theseus_head_current.yaml")->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Gain, following_current, "theseus_following_current.yaml")->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Gain, alert_round_trip, "alert_round_trip.yaml")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Gain, still_water, "problem_still_water.yaml")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Gain, head_current, "problem_head_current.yaml")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Gain, following_current, "problem_following_current.yaml")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Gain, alert_round_trip, "problem_alert_round_trip.yaml")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 #include "missions/input_error.h"
@@ -52,26 +51,6 @@ std::vector<double> ParseValueList(const std::string& text, const std::string& o
   }
   if (out.empty()) throw InputError(option, 0, "", "empty value", "a number, a list a,b,c or a range first:last:step");
   return out;
-}
-
-void WriteFileAtomically(const std::filesystem::path& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw InputError(path.string(), 0, "", "cannot write the file", "a writable output folder");
-    out << text;
-    if (!out) throw InputError(path.string(), 0, "", "write failed", "a writable output folder with space");
-  }
-  fs::rename(tmp, path);
-}
-
-nlohmann::json Num(double x, int decimals) {
-  if (!std::isfinite(x)) return nullptr;
-  if (decimals < 0) return x;
-  const double s = std::pow(10.0, decimals);
-  return std::round(x * s) / s;
 }
 
 }  // namespace simauv::cli

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "missions/output_files.h"
+
 namespace simauv::cli {
 
 /// Exit codes of the simauv command.
@@ -38,10 +40,8 @@ std::filesystem::path ResolveVehicle(const std::string& arg);
 /// Parses "2.0", "1.5,2.0,2.5" or "1.0:2.5:0.25" (first:last:step) into values.
 std::vector<double> ParseValueList(const std::string& text, const std::string& option);
 
-/// Writes text to path atomically (temporary file, then rename), creating parent folders.
-void WriteFileAtomically(const std::filesystem::path& path, const std::string& text);
-
+using simauv::WriteFileAtomically;
 /// JSON number that is never NaN or infinite in the output (null instead, which readers see).
-nlohmann::json Num(double x, int decimals = -1);
+inline nlohmann::json Num(double x, int decimals = -1) { return JsonNumber(x, decimals); }
 
 }  // namespace simauv::cli

@@ -14,7 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kExamples = fs::path(SIMAUV_DATA_DIR).parent_path() / "optimize" / "examples";
+const fs::path kExamples = fs::path(SIMAUV_DATA_DIR).parent_path() / "missions" / "theseus";
 
 // A valid file to break one key at a time.
 constexpr const char* kBase = R"(name: test
@@ -67,7 +67,7 @@ std::string ErrorOf(const std::string& name, const std::string& text) {
 TEST(ProblemReader, EveryShippedExampleReadsAndValidates) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(kExamples)) {
-    if (e.path().extension() != ".yaml") continue;
+    if (e.path().extension() != ".yaml" || e.path().stem().string().rfind("problem_", 0) != 0) continue;
     SCOPED_TRACE(e.path().string());
     const SpeedProblemFile f = ReadSpeedProblem(e.path());
     std::string why;
