@@ -1,4 +1,4 @@
-// The speed-schedule page: speed and state of charge along the route from schedule.csv.
+// The speed-schedule page: speed, state of charge and power along the route, from the schedule record.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -6,32 +6,59 @@
 
 #include "missions/input_error.h"
 #include "report/sections.h"
-#include "report/text_table.h"
+#include "missions/schedule_io.h"
 
 namespace simauv::report {
 
+namespace {
+
+// The run's facts for the page: status, figures, the constant-speed comparison, the flight check.
+std::vector<std::pair<std::string, std::string>> Facts(const ScheduleRecord& r) {
+  std::vector<std::pair<std::string, std::string>> f = {
+      {"problem", r.problem_file}, {"vehicle", r.vehicle},   {"objective", r.objective},
+      {"solver", r.solver},        {"status", r.status},     {"message", r.message},
+      {"iterations", std::to_string(r.solver_report.iterations)},
+      {"solve time", fmt::format("{:.3f} s", r.solver_report.solve_time_s)}};
+  if (r.has_answer) {
+    f.push_back({"range", fmt::format("{:.3f} km", r.range_m / 1e3)});
+    f.push_back({"duration", fmt::format("{:.3f} h", r.duration_s / 3600)});
+    f.push_back({"energy", fmt::format("{:.3f} kWh of the {:.3f} kWh budget", r.energy_J / 3.6e6, r.budget_J / 3.6e6)});
+    f.push_back({"final state of charge", fmt::format("{:.1f} %", 100 * r.final_soc)});
+  }
+  if (r.constant.feasible)
+    f.push_back({"best constant speed", fmt::format("{:.3f} m/s: {:.3f} km, {:.3f} kWh", r.constant.speed_mps,
+                                                    r.constant.range_m / 1e3, r.constant.energy_J / 3.6e6)});
+  if (!r.gain_measure.empty()) f.push_back({"gain over the constant speed (" + r.gain_measure + ")",
+                                            fmt::format("{:.4f} %", 100 * r.gain_fraction)});
+  if (r.infeasibility) f.push_back({"infeasible", r.infeasibility->message});
+  if (r.flight)
+    f.push_back({"6-DOF flight check", r.flight->ok ? fmt::format("{}: energy {:+.2f} %, time {:+.2f} %", r.flight->method,
+                                                                  100 * r.flight->energy_error, 100 * r.flight->duration_error)
+                                                    : "failed: " + r.flight->message});
+  for (const std::string& n : r.notes) f.push_back({"note", n});
+  return f;
+}
+
+}  // namespace
+
 void ScheduleSection(const SectionContext& ctx) {
-  const TextTable t = ReadTextTable(ctx.run_dir / "schedule.csv");
-  const nlohmann::json summary = ReadJson(ctx.run_dir / "summary.json");
-  const int id = t.Require("distance_m"), istw = t.Require("stw_mps"), isoc = t.Require("soc");
-  const int isog = t.Find("sog_mps"), ipow = t.Find("power_W"), irpm = t.Find("rpm");
-  if (t.rows.empty()) throw InputError(t.file, 0, "", "no rows", "a schedule with at least one row");
-  const std::string name = summary.contains("configuration") && summary["configuration"].contains("name")
-                               ? ScalarText(summary["configuration"]["name"])
-                               : summary.value("name", std::string("speed schedule"));
+  const ScheduleRecord r = ReadScheduleRun(ctx.run_dir);
+  if (r.nodes.empty())
+    throw InputError((ctx.run_dir / "schedule.csv").string(), 0, "", "no rows", "a schedule with at least one row");
+  const std::string name = r.name.empty() ? "speed schedule" : r.name;
 
   std::ostringstream d;
-  d << "# from " << t.file << "\n# 1:distance_km 2:stw_mps 3:sog_mps 4:soc_pct 5:power_kW 6:rpm\n";
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    const double v[] = {t.Number(r, id) / 1e3, t.Number(r, istw), t.Number(r, isog), 100 * t.Number(r, isoc),
-                        t.Number(r, ipow) / 1e3, t.Number(r, irpm)};
+  d << "# from " << (ctx.run_dir / "schedule.csv").string()
+    << "\n# 1:distance_km 2:stw_mps 3:sog_mps 4:soc_pct 5:power_kW 6:rpm\n";
+  for (const optimize::ScheduleNode& n : r.nodes) {
+    const double v[] = {n.distance_m / 1e3, n.stw_mps, n.sog_mps, 100 * n.soc, n.power_W / 1e3, n.rpm};
     for (int k = 0; k < 6; ++k) d << (k ? " " : "") << (std::isfinite(v[k]) ? fmt::format("{:.8g}", v[k]) : "NaN");
     d << "\n";
   }
   ctx.WriteData("schedule.dat", d.str());
 
   ctx.page->Heading(1, name);
-  ctx.page->KeyValues(ScalarRows(summary, {"configuration", "problem"}));
+  ctx.page->KeyValues(Facts(r));
 
   FigureSpec s;
   s.width_px = ctx.options.width_px;
@@ -44,9 +71,8 @@ void ScheduleSection(const SectionContext& ctx) {
   s.ylabel = "speed (m/s)";
   s.alt = "Line plot of the optimised speed through the water and over the ground against distance";
   s.caption = "The optimiser's speed through the water (the set point) and the resulting speed over the ground.";
-  s.commands = "set key bottom right\nplot 'schedule.dat' using 1:2 with lines lw 2 lc rgb '#1f5fa8' title 'through the water'" +
-               std::string(isog >= 0 ? ", '' using 1:3 with lines lw 2 dt 2 lc rgb '#c0392b' title 'over the ground'" : "") +
-               "\n";
+  s.commands = "set key bottom right\nplot 'schedule.dat' using 1:2 with lines lw 2 lc rgb '#1f5fa8' title 'through the water'"
+               ", '' using 1:3 with lines lw 2 dt 2 lc rgb '#c0392b' title 'over the ground'\n";
   ctx.AddFigure(s);
 
   s.name = "schedule_soc";
@@ -58,7 +84,7 @@ void ScheduleSection(const SectionContext& ctx) {
                "plot 'schedule.dat' using 1:4 with lines lw 2 lc rgb '#2e8b57' title 'state of charge'\n";
   ctx.AddFigure(s);
 
-  if (ipow >= 0) {
+  {
     s.name = "schedule_power";
     s.title = "Battery power along the route";
     s.ylabel = "battery power (kW)";
