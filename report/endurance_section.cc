@@ -9,7 +9,7 @@
 #include <tuple>
 
 #include "report/sections.h"
-#include "report/text_table.h"
+#include "missions/study_io.h"
 
 namespace simauv::report {
 
@@ -47,6 +47,39 @@ const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                           "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 const char* Colour(std::size_t i) { return kColours[i % 10]; }
 
+// A case's figures as the page uses them: km, h, Wh/km, kWh; NaN where not applicable.
+struct CaseRow {
+  int index = 0;
+  std::string label, series, choice, status, message;
+  double speed = NAN, range = NAN, endurance = NAN, energy = NAN, usable = NAN, optimal_speed = NAN;
+  double optimal_range = NAN, full = NAN, margin = NAN, margin_pct = NAN;
+  std::tuple<double, double, double, double> conditions;  // hotel, current, payload, depth
+};
+
+std::vector<CaseRow> CaseRows(const StudyRecord& rec) {
+  std::vector<CaseRow> rows;
+  for (const StudyCaseRecord& c : rec.case_records) {
+    CaseRow r;
+    r.index = c.index, r.label = c.label, r.series = c.series, r.choice = c.speed_choice;
+    r.status = c.status, r.message = c.message;
+    r.speed = c.speed_mps > 0 ? c.speed_mps : NAN;
+    r.usable = c.conditions.usable_J / 3.6e6;
+    r.conditions = {c.conditions.hotel_W, c.conditions.current_mps, c.conditions.ballast.payload_kg, c.conditions.depth_m};
+    if (c.quick.feasible) {
+      r.range = c.quick.range_m / 1e3;
+      r.endurance = c.quick.endurance_s / 3600;
+      r.energy = c.quick.energy_per_m_J / 3.6;
+      r.margin = c.quick.margin_J / 3.6e6;
+      r.margin_pct = 100 * c.quick.margin_fraction;
+    }
+    if (c.optimal.ok) r.optimal_speed = c.optimal.speed_mps;
+    if (c.at_optimal.feasible) r.optimal_range = c.at_optimal.range_m / 1e3;
+    if (c.full && c.full->ok) r.full = c.full->range_m / 1e3;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
 std::string ConditionsText(const std::tuple<double, double, double, double>& c) {
   return fmt::format("hotel {:.0f} W, current {:+.2f} m/s", std::get<0>(c), std::get<1>(c));
 }
@@ -54,46 +87,37 @@ std::string ConditionsText(const std::tuple<double, double, double, double>& c) 
 }  // namespace
 
 void EnduranceSection(const SectionContext& ctx) {
-  const TextTable t = ReadTextTable(ctx.run_dir / "cases.csv");
-  const nlohmann::json summary = ReadJson(ctx.run_dir / "summary.json");
-  const int icase = t.Require("case"), ilabel = t.Require("label"), iseries = t.Require("series");
-  const int ichoice = t.Require("speed_choice"), ispeed = t.Require("speed_mps"), irange = t.Require("range_km");
-  const int iend = t.Require("endurance_h"), ie = t.Require("energy_Wh_per_km"), iuse = t.Require("usable_kWh");
-  const int ihotel = t.Require("hotel_W"), icur = t.Require("current_mps"), istatus = t.Require("status");
-  const int ipay = t.Find("payload_kg"), idepth = t.Find("depth_m"), iroute = t.Find("route_km");
-  const int iopt = t.Find("optimal_speed_mps"), ioptr = t.Find("optimal_range_km"), ifull = t.Find("full_range_km");
-  const int imargin = t.Find("margin_kWh"), imarginp = t.Find("margin_pct"), imsg = t.Find("message");
-  const std::string study = summary.value("study", std::string("endurance study"));
-  const std::string vehicle = summary.value("vehicle", std::string("vehicle"));
-  const double route_km = iroute >= 0 && !t.rows.empty() ? t.Number(0, iroute) : NAN;
+  const StudyRecord rec = ReadStudyRun(ctx.run_dir);
+  const std::vector<CaseRow> t = CaseRows(rec);
+  const std::string study = rec.study.empty() ? std::string("endurance study") : rec.study;
+  const std::string vehicle = rec.vehicle.empty() ? std::string("vehicle") : rec.vehicle;
+  const double route_km = rec.route_length_m / 1e3;
   std::optional<std::pair<double, double>> design;
-  if (summary.contains("design_point") && summary["design_point"].contains("speed_mps"))
-    design = std::make_pair(summary["design_point"]["speed_mps"].get<double>(),
-                            summary["design_point"]["range_km"].get<double>());
+  if (rec.design_point) design = std::make_pair(rec.design_point->speed_mps, rec.design_point->range_m / 1e3);
 
   // Series of fixed-speed feasible cases, in order of first appearance.
   std::vector<Series> all;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    if (t.Text(r, ichoice) != "fixed" || !std::isfinite(t.Number(r, irange))) continue;
-    const std::string& name = t.Text(r, iseries);
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    if (t[r].choice != "fixed" || !std::isfinite(t[r].range)) continue;
+    const std::string& name = t[r].series;
     auto it = std::find_if(all.begin(), all.end(), [&](const Series& s) { return s.name == name; });
     if (it == all.end()) {
       Series s;
       s.name = name;
-      s.usable = t.Number(r, iuse);
-      s.conditions = {t.Number(r, ihotel), t.Number(r, icur), t.Number(r, ipay), t.Number(r, idepth)};
-      s.optimal_speed = t.Number(r, iopt);
-      s.optimal_range = t.Number(r, ioptr);
+      s.usable = t[r].usable;
+      s.conditions = t[r].conditions;
+      s.optimal_speed = t[r].optimal_speed;
+      s.optimal_range = t[r].optimal_range;
       all.push_back(s);
       it = all.end() - 1;
     }
     Point p;
-    p.speed = t.Number(r, ispeed);
-    p.range = t.Number(r, irange);
-    p.endurance = t.Number(r, iend);
-    p.energy = t.Number(r, ie);
-    p.usable = t.Number(r, iuse);
-    p.full_range = t.Number(r, ifull);
+    p.speed = t[r].speed;
+    p.range = t[r].range;
+    p.endurance = t[r].endurance;
+    p.energy = t[r].energy;
+    p.usable = t[r].usable;
+    p.full_range = t[r].full;
     it->points.push_back(p);
   }
   std::vector<Series> series;
@@ -110,32 +134,28 @@ void EnduranceSection(const SectionContext& ctx) {
 
   // --- The page's facts ---------------------------------------------------------------
   ctx.page->Heading(1, fmt::format("{} ({})", study, vehicle));
-  if (summary.contains("description")) ctx.page->Paragraph(summary["description"].get<std::string>());
+  if (!rec.description.empty()) ctx.page->Paragraph(rec.description);
   std::vector<std::pair<std::string, std::string>> facts;
-  const nlohmann::json cfg = summary.value("configuration", nlohmann::json::object());
-  facts.push_back({"quick model", ScalarText(cfg.value("quick_model", nlohmann::json("?")))});
+  facts.push_back({"quick model", rec.quick_model});
   facts.push_back({"route", Num(route_km, 0) + " km"});
   if (design) facts.push_back({"design point", fmt::format("{:.2f} m/s, {:.0f} km", design->first, design->second)});
-  if (summary.contains("counts"))
-    for (auto it = summary["counts"].begin(); it != summary["counts"].end(); ++it)
-      facts.push_back({it.key() == "cases" ? std::string("cases") : "cases " + it.key(), ScalarText(*it)});
-  if (summary.contains("longest_range"))
-    facts.push_back({"longest range", fmt::format("{} km: {}", ScalarText(summary["longest_range"]["range_km"]),
-                                                  ScalarText(summary["longest_range"]["label"]))});
-  if (summary.contains("quick_vs_full"))
-    facts.push_back({"quick model vs full simulation",
-                     fmt::format("{} confirmed, largest range difference {} % (requirement {} %)",
-                                 ScalarText(summary["quick_vs_full"]["confirmed"]),
-                                 ScalarText(summary["quick_vs_full"]["max_abs_range_difference_pct"]),
-                                 ScalarText(summary["quick_vs_full"]["requirement_pct"]))});
+  facts.push_back({"cases", std::to_string(rec.cases)});
+  facts.push_back({"cases ok", std::to_string(rec.ok)});
+  facts.push_back({"cases infeasible", std::to_string(rec.infeasible)});
+  facts.push_back({"cases failed", std::to_string(rec.failed)});
+  facts.push_back({"cases confirmed", std::to_string(rec.confirmed)});
+  if (rec.longest_range)
+    facts.push_back({"longest range", fmt::format("{:.3f} km: {}", rec.longest_range->range_m / 1e3, rec.longest_range->label)});
+  facts.push_back({"quick model vs full simulation",
+                   fmt::format("{} confirmed, largest range difference {:.4g} % (requirement {:.4g} %)", rec.confirmed,
+                               100 * rec.max_abs_range_difference, 100 * rec.requirement)});
   ctx.page->KeyValues(facts);
 
-  if (design && summary["design_point"].contains("at_design_speed")) {
+  if (design) {
     std::vector<std::vector<std::string>> rows;
-    for (const auto& s : summary["design_point"]["at_design_speed"])
-      rows.push_back({ScalarText(s.value("series", nlohmann::json(""))), ScalarText(s.value("range_km", nlohmann::json())),
-                      ScalarText(s.value("range_over_design_pct", nlohmann::json())),
-                      s.value("meets_design_range", false) ? "yes" : "no"});
+    for (const endurance::DesignPointCase& c : rec.design_point->at_design_speed)
+      rows.push_back({c.series, c.feasible ? Num(c.range_m / 1e3, 3) : "", c.feasible ? Num(100 * c.range_over_design, 2) : "",
+                      c.feasible && c.meets_design_range ? "yes" : "no"});
     if (!rows.empty()) {
       ctx.page->Heading(2, fmt::format("At the design speed, {:.2f} m/s", design->first));
       ctx.page->Table({"series", "range (km)", "over the design range (%)", "meets it"}, rows);
@@ -182,21 +202,18 @@ void EnduranceSection(const SectionContext& ctx) {
   {
     std::ostringstream d;
     d << "# confirmed cases: 1:speed_mps 2:quick_range_km 3:full_range_km 4:case\n";
-    for (std::size_t r = 0; r < t.rows.size(); ++r) {
-      const double full = t.Number(r, ifull);
+    for (std::size_t r = 0; r < t.size(); ++r) {
+      const double full = t[r].full;
       if (!std::isfinite(full)) continue;
-      const std::tuple<double, double, double, double> cond = {t.Number(r, ihotel), t.Number(r, icur),
-                                                                t.Number(r, ipay), t.Number(r, idepth)};
       const bool on_a_line = std::any_of(series.begin(), series.end(), [&](const Series& x) {
-        return x.conditions == cond && std::abs(x.usable - t.Number(r, iuse)) < 1e-9;
+        return x.conditions == t[r].conditions && std::abs(x.usable - t[r].usable) < 1e-9;
       });
       if (on_a_line) {
-        d << fmt::format("{:.6g} {:.6g} {:.6g} {}\n", t.Number(r, ispeed), t.Number(r, irange), full, t.Text(r, icase));
+        d << fmt::format("{:.6g} {:.6g} {:.6g} {}\n", t[r].speed, t[r].range, full, t[r].index);
         ++full_points;
       }
-      confirmed_rows.push_back({t.Text(r, icase), t.Text(r, ilabel), Num(t.Number(r, ispeed), 3),
-                                Num(t.Number(r, irange), 1), Num(full, 1),
-                                Num(100 * (full / t.Number(r, irange) - 1), 2)});
+      confirmed_rows.push_back({std::to_string(t[r].index), t[r].label, Num(t[r].speed, 3), Num(t[r].range, 1),
+                                Num(full, 1), Num(100 * (full / t[r].range - 1), 2)});
     }
     ctx.WriteData(kFullData, d.str());
   }
@@ -419,20 +436,18 @@ void EnduranceSection(const SectionContext& ctx) {
                     confirmed_rows);
   }
   std::vector<std::vector<std::string>> rows;
-  for (std::size_t r = 0; r < t.rows.size() && r < kMaxCaseRows; ++r)
-    rows.push_back({t.Text(r, icase), t.Text(r, ilabel), Num(t.Number(r, ispeed), 3), Num(t.Number(r, irange), 1),
-                    Num(t.Number(r, iend), 1), Num(t.Number(r, ie), 1), Num(t.Number(r, imargin), 1),
-                    Num(t.Number(r, imarginp), 1), t.Text(r, istatus) + (t.Text(r, imsg).empty() ? "" : ": " + t.Text(r, imsg))});
+  for (std::size_t r = 0; r < t.size() && r < kMaxCaseRows; ++r)
+    rows.push_back({std::to_string(t[r].index), t[r].label, Num(t[r].speed, 3), Num(t[r].range, 1),
+                    Num(t[r].endurance, 1), Num(t[r].energy, 1), Num(t[r].margin, 1), Num(t[r].margin_pct, 1),
+                    t[r].status + (t[r].message.empty() ? "" : ": " + t[r].message)});
   ctx.page->Heading(2, "All cases");
-  if (t.rows.size() > kMaxCaseRows)
-    ctx.page->Paragraph(fmt::format("The first {} of {} cases; all are in cases.csv.", kMaxCaseRows, t.rows.size()));
+  if (t.size() > kMaxCaseRows)
+    ctx.page->Paragraph(fmt::format("The first {} of {} cases; all are in cases.csv.", kMaxCaseRows, t.size()));
   ctx.page->Table({"case", "label", "speed (m/s)", "range (km)", "endurance (h)", "energy (Wh/km)", "margin (kWh)",
                    "margin (%)", "status"},
                   rows);
-  nlohmann::json shown = cfg;
-  if (shown.contains("cases")) shown["cases"] = fmt::format("{} cases: see summary.json", shown["cases"].size());
   ctx.page->Heading(2, "Configuration as run");
-  ctx.page->Preformatted(shown.dump(2));
+  ctx.page->Preformatted(ConfigurationShown(rec));
 }
 
 }  // namespace simauv::report

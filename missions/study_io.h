@@ -1,0 +1,69 @@
+// The endurance command's outputs: cases.csv and summary.json (kind "endurance"), written
+// from a typed record and read back into the same record.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/vehicle.h"
+#include "endurance/study_report.h"
+#include "missions/study_reader.h"
+
+namespace simauv {
+
+/// One case as stored: CaseResult's figures (SI inside) with its enumerations by name.
+struct StudyCaseRecord {
+  int index = 0;
+  std::string label, series;
+  std::string status;        ///< CaseStatusName
+  std::string message;
+  std::string speed_choice;  ///< SpeedChoiceName
+  bool confirm = false;
+  double speed_mps = 0;
+  endurance::CaseConditions conditions;
+  endurance::CruiseFigures quick;
+  endurance::OptimalSpeed optimal;
+  /// Quick figures at the optimal speed: only feasible, range_m and endurance_s are stored.
+  endurance::CruiseFigures at_optimal;
+  std::optional<endurance::ScheduleAnswer> schedule;
+  std::optional<endurance::FullSimulationFigures> full;  ///< wall time and most stats not stored
+  double range_difference = 0;  ///< full / quick range - 1 when full->ok
+};
+
+/// Everything a study run stores.
+struct StudyRecord {
+  std::string study, description, vehicle;
+  std::string status;            ///< "done" or "failed"
+  int cases = 0, ok = 0, infeasible = 0, failed = 0, confirmed = 0;
+  std::string quick_model;       ///< QuickModelName
+  double route_length_m = 0;
+  std::optional<endurance::DesignPointSummary> design_point;
+  std::optional<endurance::LongestRange> longest_range;
+  double max_abs_range_difference = 0;
+  double requirement = endurance::kQuickVsFullRequirement;
+  std::vector<StudyCaseRecord> case_records;
+  /// The effective configuration as run (study file, vehicle defaults, options, cases).
+  nlohmann::json configuration = nlohmann::json::object();
+};
+
+/// The record of a study run from `file` on `vehicle`.
+StudyRecord MakeStudyRecord(const StudyFile& file, const Vehicle& vehicle, const endurance::StudyReport& report);
+
+/// summary.json's text (what `endurance --json` prints).
+std::string StudySummaryJson(const StudyRecord& record);
+
+/// Writes dir/cases.csv and dir/summary.json atomically.  @throws InputError if it cannot
+void WriteStudyRun(const std::filesystem::path& dir, const StudyRecord& record);
+
+/// The configuration as run, as JSON text, its list of cases shortened to their count.
+std::string ConfigurationShown(const StudyRecord& record);
+
+/// Reads dir/summary.json (kind "endurance"; the cases from its "cases").  @throws InputError
+/// naming the file and key for a missing, truncated or wrong-kind file
+StudyRecord ReadStudyRun(const std::filesystem::path& dir);
+
+}  // namespace simauv
