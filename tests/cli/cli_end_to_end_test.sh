@@ -16,11 +16,18 @@ near() { python3 -c "import sys; a,b,t=map(float,sys.argv[1:]); sys.exit(0 if ab
 
 # trim at the trials' speeds: inside Table 1's one-sigma rpm band (173.9 and 230.2, sigma 2.1).
 if "$SIMAUV" trim --vehicle theseus --speed 1.534,2.064 --json > "$WORK/trim.json"; then
-  rpm1=$(json "$WORK/trim.json" "j[0]['rpm']")
-  rpm2=$(json "$WORK/trim.json" "j[1]['rpm']")
+  rpm1=$(json "$WORK/trim.json" "j['rows'][0]['rpm']")
+  rpm2=$(json "$WORK/trim.json" "j['rows'][1]['rpm']")
   near "$rpm1" 173.9 2.1 && near "$rpm2" 230.2 2.1 && pass "trim rpm $rpm1 $rpm2" || fail "trim rpm $rpm1 $rpm2"
 else
   fail "trim exited $?"
+fi
+# trim --json has one shape: one speed is a table of one row, under the same conditions.
+if "$SIMAUV" trim --vehicle theseus --speed 1.534 --json > "$WORK/trim1.json"; then
+  same=$(python3 -c "import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); print(a['rows'][0]==b['rows'][0] and a['conditions']==b['conditions'] and len(a['rows'])==1)" "$WORK/trim1.json" "$WORK/trim.json")
+  [ "$same" = True ] && pass "trim --json one shape" || fail "trim --json shapes differ"
+else
+  fail "trim one speed exited $?"
 fi
 
 # simulate: level flight at 2 m/s for 1500 s: 3 km over the ground within 1 %, energy equal
@@ -41,6 +48,13 @@ if "$SIMAUV" optimize "$SRC/missions/theseus/problem_still_water.yaml" --nodes 5
   rc=$(json "$WORK/opt/summary.json" "j['constant_speed']['range_m']")
   near "$r" "$rc" 1 && pass "optimize range $r m = constant speed $v m/s" || fail "optimize range $r against $rc"
   [ -s "$WORK/opt/schedule.csv" ] && pass "schedule.csv" || fail "schedule.csv"
+  [ "$(json "$WORK/opt/summary.json" "j['kind']")" = schedule ] && pass "schedule summary kind" || fail "schedule summary kind"
+  # The report reads the folder back through the I/O layer.
+  "$SIMAUV" report "$WORK/opt" > "$WORK/opt_report.txt" && [ -s "$WORK/opt/report/report.html" ] &&
+    pass "optimize + report" || fail "optimize + report"
+  # A wrong-kind summary is bad input naming the file and the key.
+  sed 's/"kind": "schedule"/"kind": "endurance"/' "$WORK/opt/summary.json" > "$WORK/opt/summary.tmp" && mv "$WORK/opt/summary.tmp" "$WORK/opt/summary.json"
+  expect_bad_early=1
 else
   fail "optimize exited $?"
 fi
@@ -80,6 +94,8 @@ expect_bad "misspelt required key" "key 'stop.max_time_s' is missing.*is 'max_ti
 sed 's/vehicle: theseus/vehicle: thesues/' "$SRC/missions/theseus/level_2p0.yaml" > "$WORK/badveh.yaml"
 expect_bad "unknown vehicle" "key 'vehicle' = thesues" "$SIMAUV" simulate "$WORK/badveh.yaml" --out "$WORK/bad2"
 expect_bad "bad speed list" "speed" "$SIMAUV" trim --vehicle theseus --speed 1.0,abc
+[ -n "${expect_bad_early:-}" ] && expect_bad "wrong-kind summary" "summary.json: key 'kind' = endurance" \
+  "$SIMAUV" report "$WORK/opt"
 printf 't_s,depth_m,pitch_deg\n0,5,0\n0.5,5,nan\n' > "$WORK/nan.csv"
 expect_bad "NaN in a log" "nan.csv:3" "$SIMAUV" identify --vehicle theseus --log "$WORK/nan.csv" --out "$WORK/bad3"
 
