@@ -35,11 +35,12 @@ class JsonFields {
   std::string Dump(const std::string& key, int indent = 2) const;
 
   const std::string& file() const { return file_; }
+  /// `key`'s dotted path from the file's top ("cases[3].optimal.speed_mps").
+  std::string KeyPath(const std::string& key) const;
 
  private:
   JsonFields(std::string file, std::shared_ptr<const nlohmann::json> root, const nlohmann::json* node, std::string path);
   const nlohmann::json& Get(const std::string& key) const;
-  std::string KeyPath(const std::string& key) const;
   [[noreturn]] void Wrong(const std::string& key, const nlohmann::json& value, const std::string& expected) const;
 
   std::string file_;

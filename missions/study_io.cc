@@ -268,7 +268,7 @@ StudyCaseRecord ReadCase(const JsonFields& j) {
   }
   const std::vector<double> searched = o.Numbers("searched_mps");
   if (searched.size() != 2)
-    throw InputError(o.file(), 0, "cases.optimal.searched_mps", o.Dump("searched_mps", -1), "[lower, upper]");
+    throw InputError(o.file(), 0, o.KeyPath("searched_mps"), o.Dump("searched_mps", -1), "[lower, upper]");
   r.optimal.lower_mps = searched[0], r.optimal.upper_mps = searched[1];
   if (j.Has("optimiser")) {
     const JsonFields s = j.Object("optimiser");
@@ -296,7 +296,7 @@ StudyCaseRecord ReadCase(const JsonFields& j) {
     x.message = f.TextOr("message", "");
     if (x.ok) {
       const std::vector<double> window = f.Numbers("window_s");
-      if (window.size() != 2) throw InputError(f.file(), 0, "cases.full_simulation.window_s", "", "[start, end]");
+      if (window.size() != 2) throw InputError(f.file(), 0, f.KeyPath("window_s"), f.Dump("window_s", -1), "[start, end]");
       x.window_start_s = window[0], x.window_end_s = window[1];
       x.window_m = f.Number("window_km") * 1e3;
       x.window_energy_J = f.Number("window_energy_Wh") * kJPerWh;

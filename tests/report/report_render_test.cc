@@ -14,6 +14,9 @@
 #include <nlohmann/json.hpp>
 
 #include "missions/input_error.h"
+#include "missions/schedule_io.h"
+#include "missions/study_io.h"
+#include "tests/missions/sample_records.h"
 #include "tests/missions/scratch_folder.h"
 
 namespace simauv::report {
@@ -44,17 +47,9 @@ void WriteSimulation(const ScratchFolder& f, const std::string& dir) {
     "duration_s": 200, "energy_Wh": 180.5, "steady": {"sog_mps": 2.0}, "config": {"mission_file": "x.yaml"}})");
 }
 
+// As `simauv optimize` writes it: through the I/O layer, from a small typed record.
 void WriteSchedule(const ScratchFolder& f, const std::string& dir) {
-  std::ostringstream t;
-  t << "distance_m,time_s,leg,stw_mps,sog_mps,rpm,power_W,energy_Wh,soc,depth_m,heading_deg,outbound,midpoint\n";
-  for (int k = 0; k <= 50; ++k) {
-    const double s = 4000.0 * k, v = k < 25 ? 1.8 : 2.1, c = k < 25 ? 0.2 : -0.2;
-    t << s << "," << s / (v + c) << "," << (k < 25 ? 0 : 1) << "," << v << "," << v + c << ",210,3100,"
-      << 0.43 * s / 1e3 * 1e3 / 1e3 << "," << 1 - 0.004 * k << ",50,0,1,0\n";
-  }
-  f.Write(dir + "/schedule.csv", t.str());
-  f.Write(dir + "/summary.json", R"({"status": "optimal", "solver": "ipopt", "range_m": 200000, "energy_Wh": 86000,
-    "configuration": {"name": "two legs"}})");
+  WriteScheduleRun(f.dir() / dir, testing::SampleScheduleRecord());
 }
 
 void WriteIdentification(const ScratchFolder& f, const std::string& dir) {
@@ -73,31 +68,10 @@ void WriteIdentification(const ScratchFolder& f, const std::string& dir) {
   f.Write(dir + "/predictions.csv", t.str());
 }
 
+// As `simauv endurance` writes it: through the I/O layer, from a small typed record (two
+// batteries over four speeds, one optimal-speed case, one confirmed case).
 void WriteEndurance(const ScratchFolder& f, const std::string& dir) {
-  std::ostringstream t;
-  t << "case,label,series,capacity_kWh,capacity_fraction,temperature_factor,usable_kWh,hotel_W,speed_choice,speed_mps,"
-       "current_mps,payload_kg,depth_m,rpm,power_W,ground_speed_mps,range_km,endurance_h,energy_Wh_per_km,"
-       "optimal_speed_mps,optimal_range_km,route_km,route_energy_kWh,margin_kWh,margin_pct,reaches_route,"
-       "optimiser_range_km,confirmed,full_range_km,full_endurance_h,full_energy_Wh_per_km,full_power_W,"
-       "range_difference_pct,status,message\n";
-  int k = 0;
-  auto row = [&](double kWh, double v, const std::string& choice, double full) {
-    const double P = 2041 + 145 * v * v * v, e = P / v / 3.6, range = kWh * 1e3 / e, end = kWh * 1e3 / P;
-    const double vs = 1.917, rs = kWh * 1e3 / ((2041 + 145 * vs * vs * vs) / vs / 3.6);
-    t << k++ << ",\"" << kWh << " kWh, " << v << " m/s\"," << kWh << " kWh," << kWh << ",1,1," << kWh << ",2000," << choice
-      << "," << v << ",0,0,50,220," << P << "," << v << "," << range << "," << end << "," << e << "," << vs << "," << rs
-      << ",450," << 0.45 * e << "," << kWh - 0.45 * e << ",10," << (range > 450) << ",,"
-      << (std::isfinite(full) ? "1," + std::to_string(full) + ",,,,-1.0" : std::string("0,,,,,")) << ",ok,\n";
-  };
-  for (double kWh : {150.0, 250.0})
-    for (double v : {1.0, 1.5, 2.0, 2.5}) row(kWh, v, "fixed", kWh == 250 && v == 2.0 ? 557.0 : NAN);
-  row(250, 1.917, "optimal", NAN);
-  f.Write(dir + "/cases.csv", t.str());
-  f.Write(dir + "/summary.json", R"({"kind": "endurance", "study": "test study", "vehicle": "Testfish",
-    "design_point": {"speed_mps": 2.0, "range_km": 450, "at_design_speed": [{"series": "150 kWh", "range_km": 338,
-      "meets_design_range": false, "range_over_design_pct": -25}]},
-    "counts": {"cases": 9, "ok": 9}, "quick_vs_full": {"confirmed": 1, "max_abs_range_difference_pct": 1.0,
-      "requirement_pct": 2.0}, "configuration": {"quick_model": "steady", "cases": [1, 2]}})");
+  WriteStudyRun(f.dir() / dir, testing::SampleStudyRecord());
 }
 
 // --- Checks -----------------------------------------------------------------------------
@@ -226,9 +200,13 @@ TEST(Report, ScheduleShowsSpeedAndStateOfChargeAlongTheRoute) {
   ScratchFolder f;
   WriteSchedule(f, "opt");
   const ReportResult r = RenderReport(f.dir() / "opt", f.dir() / "out");
-  ExpectValidReport(r, RunKind::kSchedule, 2);
+  ExpectValidReport(r, RunKind::kSchedule, 3);
   EXPECT_EQ(r.figures[0].spec.name, "schedule_speed");
   EXPECT_EQ(r.figures[1].spec.name, "schedule_soc");
+  EXPECT_EQ(r.figures[2].spec.name, "schedule_power");
+  // The page's data: the state of charge in percent against km, as the record has it.
+  const std::string dat = ReadText(r.figures_dir / "schedule.dat");
+  EXPECT_NE(dat.find("\n200 2.1 1.9 "), std::string::npos) << dat.substr(dat.size() - 120);
 }
 
 TEST(Report, IdentificationShowsMeasuredAgainstModelBeforeAndAfter) {
