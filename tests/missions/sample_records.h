@@ -7,10 +7,25 @@
 #include <cmath>
 #include <string>
 
+#include <gtest/gtest.h>
+
+#include "missions/input_error.h"
 #include "missions/schedule_io.h"
 #include "missions/study_io.h"
 
 namespace simauv::testing {
+
+// The InputError `read` throws, or a test failure.
+template <typename Read>
+InputError InputErrorOf(Read read) {
+  try {
+    read();
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return InputError("", 0, "", "", "");
+}
 
 // Two legs of 100 km at 1.8 and 2.1 m/s through the water in a 0.2 m/s current (with, then
 // against), 3.1 kW, the state of charge falling linearly.

@@ -94,15 +94,8 @@ TEST(ScheduleIo, AnInfeasibleRequestKeepsItsAnswerAndNoFigures) {
   EXPECT_TRUE(b.gain_measure.empty());
 }
 
-// The InputError of reading `dir`, or a test failure.
 InputError ReadError(const std::filesystem::path& dir) {
-  try {
-    ReadScheduleRun(dir);
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return InputError("", 0, "", "", "");
+  return testing::InputErrorOf([&] { ReadScheduleRun(dir); });
 }
 
 TEST(ScheduleIo, ATruncatedSummaryIsBadInputNamingTheFile) {

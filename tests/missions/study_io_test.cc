@@ -93,13 +93,7 @@ TEST(StudyIo, CasesCsvCarriesRangeAsUsableEnergyTimesSpeedOverPower) {
 }
 
 InputError ReadError(const std::filesystem::path& dir) {
-  try {
-    ReadStudyRun(dir);
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return InputError("", 0, "", "", "");
+  return testing::InputErrorOf([&] { ReadStudyRun(dir); });
 }
 
 TEST(StudyIo, ATruncatedSummaryIsBadInputNamingTheFile) {
