@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "missions/input_error.h"
 #include "missions/json_fields.h"
@@ -316,6 +317,73 @@ StudyCaseRecord ReadCase(const JsonFields& j) {
   return r;
 }
 
+// The cells of one CSV line; quoted cells may hold commas and doubled quotes.
+std::vector<std::string> CsvCells(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      cells.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      cells.emplace_back();
+    } else {
+      cells.back() += c;
+    }
+  }
+  return cells;
+}
+
+std::vector<StudyCaseRow> ReadCaseRows(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string(), 0, "", "cannot open the file", "cases.csv written by simauv endurance");
+  std::string header, line;
+  std::getline(in, header);
+  std::string expected;
+  for (const char* c : kCsvColumns) expected += std::string(expected.empty() ? "" : ",") + c;
+  if (header != expected) throw InputError(file.string(), 1, "", header.substr(0, 72), "the header " + expected);
+  constexpr std::size_t kColumns = sizeof(kCsvColumns) / sizeof(kCsvColumns[0]);
+  std::vector<StudyCaseRow> rows;
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    const std::vector<std::string> c = CsvCells(line);
+    if (c.size() != kColumns)
+      throw InputError(file.string(), n, "", std::to_string(c.size()) + " cells", std::to_string(kColumns) + " cells");
+    auto number = [&](std::size_t k) {
+      if (c[k].empty()) return static_cast<double>(NAN);
+      std::size_t used = 0;
+      double x = NAN;
+      try {
+        x = std::stod(c[k], &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != c[k].size()) throw InputError(file.string(), n, kCsvColumns[k], c[k], "a number or an empty cell");
+      return x;
+    };
+    StudyCaseRow r;
+    r.index = static_cast<int>(number(0));
+    r.label = c[1], r.series = c[2], r.speed_choice = c[8], r.status = c[33], r.message = c[34];
+    double* fields[] = {&r.capacity_kWh, &r.capacity_fraction, &r.temperature_factor, &r.usable_kWh, &r.hotel_W};
+    for (std::size_t k = 0; k < 5; ++k) *fields[k] = number(3 + k);
+    double* more[] = {&r.speed_mps,         &r.current_mps,       &r.payload_kg,         &r.depth_m,
+                      &r.rpm,               &r.power_W,           &r.ground_speed_mps,   &r.range_km,
+                      &r.endurance_h,       &r.energy_Wh_per_km,  &r.optimal_speed_mps,  &r.optimal_range_km,
+                      &r.route_km,          &r.route_energy_kWh,  &r.margin_kWh,         &r.margin_pct,
+                      &r.reaches_route,     &r.optimiser_range_km};
+    for (std::size_t k = 0; k < 18; ++k) *more[k] = number(9 + k);
+    r.confirmed = number(27) == 1;
+    double* full[] = {&r.full_range_km, &r.full_endurance_h, &r.full_energy_Wh_per_km, &r.full_power_W,
+                      &r.range_difference_pct};
+    for (std::size_t k = 0; k < 5; ++k) *full[k] = number(28 + k);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
 }  // namespace
 
 std::string StudySummaryJson(const StudyRecord& record) { return SummaryJson(record).dump(2); }
@@ -377,6 +445,10 @@ StudyRecord ReadStudyRun(const fs::path& dir) {
   r.max_abs_range_difference = q.Number("max_abs_range_difference_pct") / 100;
   r.requirement = q.Number("requirement_pct") / 100;
   for (const JsonFields& c : j.Objects("cases")) r.case_records.push_back(ReadCase(c));
+  r.case_rows = ReadCaseRows(dir / "cases.csv");
+  if (r.case_rows.size() != r.case_records.size())
+    throw InputError((dir / "cases.csv").string(), 0, "", std::to_string(r.case_rows.size()) + " rows",
+                     "one row per case of summary.json (" + std::to_string(r.case_records.size()) + ")");
   if (static_cast<int>(r.case_records.size()) != r.cases)
     throw InputError(j.file(), 0, "cases", std::to_string(r.case_records.size()) + " cases",
                      "as many as counts.cases (" + std::to_string(r.cases) + ")");

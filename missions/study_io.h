@@ -2,6 +2,7 @@
 // from a typed record and read back into the same record.
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -34,6 +35,20 @@ struct StudyCaseRecord {
   double range_difference = 0;  ///< full / quick range - 1 when full->ok
 };
 
+/// One row of cases.csv as written: the file's units (in each name), NaN for an empty cell.
+struct StudyCaseRow {
+  int index = 0;
+  std::string label, series, speed_choice, status, message;
+  double capacity_kWh = NAN, capacity_fraction = NAN, temperature_factor = NAN, usable_kWh = NAN, hotel_W = NAN;
+  double speed_mps = NAN, current_mps = NAN, payload_kg = NAN, depth_m = NAN, rpm = NAN, power_W = NAN;
+  double ground_speed_mps = NAN, range_km = NAN, endurance_h = NAN, energy_Wh_per_km = NAN;
+  double optimal_speed_mps = NAN, optimal_range_km = NAN, route_km = NAN, route_energy_kWh = NAN;
+  double margin_kWh = NAN, margin_pct = NAN, reaches_route = NAN, optimiser_range_km = NAN;
+  bool confirmed = false;
+  double full_range_km = NAN, full_endurance_h = NAN, full_energy_Wh_per_km = NAN, full_power_W = NAN;
+  double range_difference_pct = NAN;
+};
+
 /// Everything a study run stores.
 struct StudyRecord {
   std::string study, description, vehicle;
@@ -46,6 +61,8 @@ struct StudyRecord {
   double max_abs_range_difference = 0;
   double requirement = endurance::kQuickVsFullRequirement;
   std::vector<StudyCaseRecord> case_records;
+  /// cases.csv as read (empty when written: the writer makes it from case_records).
+  std::vector<StudyCaseRow> case_rows;
   /// The effective configuration as run (study file, vehicle defaults, options, cases).
   nlohmann::json configuration = nlohmann::json::object();
 };
@@ -62,8 +79,9 @@ void WriteStudyRun(const std::filesystem::path& dir, const StudyRecord& record);
 /// The configuration as run, as JSON text, its list of cases shortened to their count.
 std::string ConfigurationShown(const StudyRecord& record);
 
-/// Reads dir/summary.json (kind "endurance"; the cases from its "cases").  @throws InputError
-/// naming the file and key for a missing, truncated or wrong-kind file
+/// Reads dir/summary.json (kind "endurance"; case_records from its "cases") and dir/cases.csv
+/// (case_rows).  @throws InputError naming the file and key (or line and column) for a
+/// missing, truncated or wrong-kind file
 StudyRecord ReadStudyRun(const std::filesystem::path& dir);
 
 }  // namespace simauv

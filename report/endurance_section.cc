@@ -56,29 +56,25 @@ struct CaseRow {
   std::tuple<double, double, double, double> conditions;  // hotel, current, payload, depth
 };
 
+// From cases.csv as read (the figures as the table has them, rounded as written).
 std::vector<CaseRow> CaseRows(const StudyRecord& rec) {
   std::vector<CaseRow> rows;
-  for (const StudyCaseRecord& c : rec.case_records) {
+  for (const StudyCaseRow& c : rec.case_rows) {
     CaseRow r;
     r.index = c.index, r.label = c.label, r.series = c.series, r.choice = c.speed_choice;
     r.status = c.status, r.message = c.message;
-    r.speed = c.speed_mps > 0 ? c.speed_mps : NAN;
-    r.usable = c.conditions.usable_J / 3.6e6;
-    r.conditions = {c.conditions.hotel_W, c.conditions.current_mps, c.conditions.ballast.payload_kg, c.conditions.depth_m};
-    if (c.quick.feasible) {
-      r.range = c.quick.range_m / 1e3;
-      r.endurance = c.quick.endurance_s / 3600;
-      r.energy = c.quick.energy_per_m_J / 3.6;
-      r.margin = c.quick.margin_J / 3.6e6;
-      r.margin_pct = 100 * c.quick.margin_fraction;
-    }
-    if (c.optimal.ok) r.optimal_speed = c.optimal.speed_mps;
-    if (c.at_optimal.feasible) r.optimal_range = c.at_optimal.range_m / 1e3;
-    if (c.full && c.full->ok) r.full = c.full->range_m / 1e3;
+    r.speed = c.speed_mps, r.usable = c.usable_kWh;
+    r.conditions = {c.hotel_W, c.current_mps, c.payload_kg, c.depth_m};
+    r.range = c.range_km, r.endurance = c.endurance_h, r.energy = c.energy_Wh_per_km;
+    r.margin = c.margin_kWh, r.margin_pct = c.margin_pct;
+    r.optimal_speed = c.optimal_speed_mps, r.optimal_range = c.optimal_range_km, r.full = c.full_range_km;
     rows.push_back(r);
   }
   return rows;
 }
+
+// A figure as the summary's numbers are shown: six significant digits.
+std::string Figure(double x) { return std::isfinite(x) ? fmt::format("{:.6g}", x) : "-"; }
 
 std::string ConditionsText(const std::tuple<double, double, double, double>& c) {
   return fmt::format("hotel {:.0f} W, current {:+.2f} m/s", std::get<0>(c), std::get<1>(c));
@@ -91,7 +87,7 @@ void EnduranceSection(const SectionContext& ctx) {
   const std::vector<CaseRow> t = CaseRows(rec);
   const std::string study = rec.study.empty() ? std::string("endurance study") : rec.study;
   const std::string vehicle = rec.vehicle.empty() ? std::string("vehicle") : rec.vehicle;
-  const double route_km = rec.route_length_m / 1e3;
+  const double route_km = rec.case_rows.empty() ? NAN : rec.case_rows.front().route_km;
   std::optional<std::pair<double, double>> design;
   if (rec.design_point) design = std::make_pair(rec.design_point->speed_mps, rec.design_point->range_m / 1e3);
 
@@ -140,21 +136,21 @@ void EnduranceSection(const SectionContext& ctx) {
   facts.push_back({"route", Num(route_km, 0) + " km"});
   if (design) facts.push_back({"design point", fmt::format("{:.2f} m/s, {:.0f} km", design->first, design->second)});
   facts.push_back({"cases", std::to_string(rec.cases)});
-  facts.push_back({"cases ok", std::to_string(rec.ok)});
-  facts.push_back({"cases infeasible", std::to_string(rec.infeasible)});
-  facts.push_back({"cases failed", std::to_string(rec.failed)});
   facts.push_back({"cases confirmed", std::to_string(rec.confirmed)});
+  facts.push_back({"cases failed", std::to_string(rec.failed)});
+  facts.push_back({"cases infeasible", std::to_string(rec.infeasible)});
+  facts.push_back({"cases ok", std::to_string(rec.ok)});
   if (rec.longest_range)
-    facts.push_back({"longest range", fmt::format("{:.3f} km: {}", rec.longest_range->range_m / 1e3, rec.longest_range->label)});
+    facts.push_back({"longest range", fmt::format("{} km: {}", Figure(rec.longest_range->range_m / 1e3), rec.longest_range->label)});
   facts.push_back({"quick model vs full simulation",
-                   fmt::format("{} confirmed, largest range difference {:.4g} % (requirement {:.4g} %)", rec.confirmed,
-                               100 * rec.max_abs_range_difference, 100 * rec.requirement)});
+                   fmt::format("{} confirmed, largest range difference {} % (requirement {} %)", rec.confirmed,
+                               Figure(100 * rec.max_abs_range_difference), Figure(100 * rec.requirement))});
   ctx.page->KeyValues(facts);
 
   if (design) {
     std::vector<std::vector<std::string>> rows;
     for (const endurance::DesignPointCase& c : rec.design_point->at_design_speed)
-      rows.push_back({c.series, c.feasible ? Num(c.range_m / 1e3, 3) : "", c.feasible ? Num(100 * c.range_over_design, 2) : "",
+      rows.push_back({c.series, c.feasible ? Figure(c.range_m / 1e3) : "-", c.feasible ? Figure(100 * c.range_over_design) : "-",
                       c.feasible && c.meets_design_range ? "yes" : "no"});
     if (!rows.empty()) {
       ctx.page->Heading(2, fmt::format("At the design speed, {:.2f} m/s", design->first));

@@ -18,7 +18,12 @@ std::vector<std::pair<std::string, std::string>> Facts(const ScheduleRecord& r) 
       {"problem", r.problem_file}, {"vehicle", r.vehicle},   {"objective", r.objective},
       {"solver", r.solver},        {"status", r.status},     {"message", r.message},
       {"iterations", std::to_string(r.solver_report.iterations)},
-      {"solve time", fmt::format("{:.3f} s", r.solver_report.solve_time_s)}};
+      {"solve time", fmt::format("{:.3f} s", r.solver_report.solve_time_s)},
+      {"transcription", fmt::format("{} {}, {} nodes, {} variables, {} constraints", r.solver_report.scheme,
+                                    r.solver_report.hessian, r.solver_report.nodes, r.solver_report.variables,
+                                    r.solver_report.constraints)},
+      {"max constraint violation", fmt::format("{:.6g}", r.solver_report.max_constraint_violation)}};
+  if (r.defect.computed) f.push_back({"max defect (re-integration)", fmt::format("{:.6g}", r.defect.max_defect)});
   if (r.has_answer) {
     f.push_back({"range", fmt::format("{:.3f} km", r.range_m / 1e3)});
     f.push_back({"duration", fmt::format("{:.3f} h", r.duration_s / 3600)});
@@ -32,9 +37,13 @@ std::vector<std::pair<std::string, std::string>> Facts(const ScheduleRecord& r) 
                                             fmt::format("{:.4f} %", 100 * r.gain_fraction)});
   if (r.infeasibility) f.push_back({"infeasible", r.infeasibility->message});
   if (r.flight)
-    f.push_back({"6-DOF flight check", r.flight->ok ? fmt::format("{}: energy {:+.2f} %, time {:+.2f} %", r.flight->method,
-                                                                  100 * r.flight->energy_error, 100 * r.flight->duration_error)
-                                                    : "failed: " + r.flight->message});
+    f.push_back({"6-DOF flight check",
+                 r.flight->ok ? fmt::format("{}: energy {:.3f} kWh simulated ({:+.2f} %), time {:+.2f} %, max pitch "
+                                            "{:.2f} deg, largest depth error {:.1f} m",
+                                            r.flight->method, r.flight->simulated_energy_J / 3.6e6,
+                                            100 * r.flight->energy_error, 100 * r.flight->duration_error,
+                                            r.flight->max_pitch_deg, r.flight->depth_error_m)
+                              : "failed: " + r.flight->message});
   for (const std::string& n : r.notes) f.push_back({"note", n});
   return f;
 }

@@ -26,6 +26,10 @@ using testing::ScratchFolder;
 constexpr double kRangeTolerance_m = 0.05e-3 * 1e3;
 constexpr double kEnduranceTolerance_s = 0.5e-4 * 3600;
 
+InputError ReadError(const std::filesystem::path& dir) {
+  return testing::InputErrorOf([&] { ReadStudyRun(dir); });
+}
+
 TEST(StudyIo, WhatIsWrittenReadsBackAsTheSameRecord) {
   ScratchFolder f;
   const StudyRecord a = SampleStudyRecord();
@@ -69,31 +73,35 @@ TEST(StudyIo, WhatIsWrittenReadsBackAsTheSameRecord) {
 TEST(StudyIo, CasesCsvCarriesRangeAsUsableEnergyTimesSpeedOverPower) {
   ScratchFolder f;
   WriteStudyRun(f.dir() / "run", SampleStudyRecord());
-  // The text columns (label, series, ...) are not numbers: check the numeric ones by position.
   const std::string csv = ReadText(f.dir() / "run" / "cases.csv");
-  std::istringstream in(csv);
-  std::string header, line;
-  std::getline(in, header);
-  EXPECT_EQ(header.rfind("case,label,series,capacity_kWh,", 0), 0u);
-  int rows = 0;
-  while (std::getline(in, line)) {
-    // label holds a comma and is quoted: "150 kWh, 1 m/s".
-    const std::size_t close = line.find("\",");
-    ASSERT_NE(close, std::string::npos) << line;
-    std::vector<std::string> cells;
-    std::istringstream rest(line.substr(close + 2));
-    for (std::string c; std::getline(rest, c, ',');) cells.push_back(c);
-    // after label: series, capacity_kWh, capacity_fraction, temperature_factor, usable_kWh, hotel_W,
-    // speed_choice, speed_mps, ... range_km at position 14.
-    const double usable_kWh = std::stod(cells[4]), v = std::stod(cells[7]), range_km = std::stod(cells[14]);
-    EXPECT_NEAR(range_km, usable_kWh * 3.6e6 * v / SamplePower_W(v) / 1e3, 0.5e-3) << line;
-    ++rows;
+  EXPECT_EQ(csv.rfind("case,label,series,capacity_kWh,", 0), 0u);
+  // Labels hold a comma and are quoted: "150 kWh, 1 m/s".
+  EXPECT_NE(csv.find(",\"150 kWh, 1 m/s\",150 kWh,"), std::string::npos) << csv.substr(0, 400);
+  const StudyRecord b = ReadStudyRun(f.dir() / "run");
+  ASSERT_EQ(b.case_rows.size(), 9u);
+  for (const StudyCaseRow& r : b.case_rows) {
+    EXPECT_EQ(r.label, b.case_records[r.index].label);
+    // cases.csv rounds ranges to 1 m, energies per km to 0.01 Wh/km.
+    EXPECT_NEAR(r.range_km, r.usable_kWh * 3.6e6 * r.speed_mps / SamplePower_W(r.speed_mps) / 1e3, 0.5e-3) << r.label;
+    EXPECT_NEAR(r.energy_Wh_per_km, SamplePower_W(r.speed_mps) / r.speed_mps / 3.6, 0.5e-2) << r.label;
+    EXPECT_EQ(r.confirmed, r.index == 6) << r.label;
+    EXPECT_EQ(std::isfinite(r.full_range_km), r.index == 6) << r.label;
+    EXPECT_EQ(r.status, "ok");
   }
-  EXPECT_EQ(rows, 9);
+  EXPECT_NEAR(b.case_rows[6].range_difference_pct, -1.0, 0.5e-3);
 }
 
-InputError ReadError(const std::filesystem::path& dir) {
-  return testing::InputErrorOf([&] { ReadStudyRun(dir); });
+TEST(StudyIo, ACasesCsvCellThatIsNotANumberIsBadInputNamingLineAndColumn) {
+  ScratchFolder f;
+  WriteStudyRun(f.dir() / "run", SampleStudyRecord());
+  const std::string csv = ReadText(f.dir() / "run" / "cases.csv");
+  const std::size_t line3 = csv.find('\n', csv.find('\n') + 1) + 1;  // the second case
+  std::string bad = csv;
+  bad.replace(bad.find("kWh,", bad.find("\",", line3)) + 4, 3, "abc");  // capacity_kWh
+  f.Write("run/cases.csv", bad);
+  const InputError e = ReadError(f.dir() / "run");
+  EXPECT_EQ(e.line(), 3) << e.what();
+  EXPECT_EQ(e.key(), "capacity_kWh") << e.what();
 }
 
 TEST(StudyIo, ATruncatedSummaryIsBadInputNamingTheFile) {
