@@ -52,9 +52,9 @@ if "$SIMAUV" optimize "$SRC/missions/theseus/problem_still_water.yaml" --nodes 5
   # The report reads the folder back through the I/O layer.
   "$SIMAUV" report "$WORK/opt" > "$WORK/opt_report.txt" && [ -s "$WORK/opt/report/report.html" ] &&
     pass "optimize + report" || fail "optimize + report"
-  # A wrong-kind summary is bad input naming the file and the key.
-  sed 's/"kind": "schedule"/"kind": "endurance"/' "$WORK/opt/summary.json" > "$WORK/opt/summary.tmp" && mv "$WORK/opt/summary.tmp" "$WORK/opt/summary.json"
-  expect_bad_early=1
+  # A copy with a wrong-kind summary, for the bad-input checks below.
+  mkdir -p "$WORK/wrong_kind" && cp "$WORK/opt/schedule.csv" "$WORK/wrong_kind/" &&
+    sed 's/"kind": "schedule"/"kind": "endurance"/' "$WORK/opt/summary.json" > "$WORK/wrong_kind/summary.json"
 else
   fail "optimize exited $?"
 fi
@@ -94,8 +94,8 @@ expect_bad "misspelt required key" "key 'stop.max_time_s' is missing.*is 'max_ti
 sed 's/vehicle: theseus/vehicle: thesues/' "$SRC/missions/theseus/level_2p0.yaml" > "$WORK/badveh.yaml"
 expect_bad "unknown vehicle" "key 'vehicle' = thesues" "$SIMAUV" simulate "$WORK/badveh.yaml" --out "$WORK/bad2"
 expect_bad "bad speed list" "speed" "$SIMAUV" trim --vehicle theseus --speed 1.0,abc
-[ -n "${expect_bad_early:-}" ] && expect_bad "wrong-kind summary" "summary.json: key 'kind' = endurance" \
-  "$SIMAUV" report "$WORK/opt"
+[ -d "$WORK/wrong_kind" ] && expect_bad "wrong-kind summary" "summary.json: key 'kind' = endurance" \
+  "$SIMAUV" report "$WORK/wrong_kind"
 printf 't_s,depth_m,pitch_deg\n0,5,0\n0.5,5,nan\n' > "$WORK/nan.csv"
 expect_bad "NaN in a log" "nan.csv:3" "$SIMAUV" identify --vehicle theseus --log "$WORK/nan.csv" --out "$WORK/bad3"
 
