@@ -16,15 +16,13 @@ using namespace simauv::optimize;
 constexpr double kJPerWh = 3600.0;
 constexpr double kDeg = 180.0 / M_PI;
 
-json Num(double x, int decimals = -1) { return JsonNumber(x, decimals); }
-
 json ProblemJson(const SpeedProblem& p, const DischargeModel& d) {
   json legs = json::array();
   for (const Leg& l : p.legs) {
     json j = {{"name", l.name},
-              {"length_m", l.open ? json(nullptr) : Num(l.length_m, 3)},
+              {"length_m", l.open ? json(nullptr) : JsonNumber(l.length_m, 3)},
               {"open", l.open},
-              {"heading_deg", Num(l.heading_rad * kDeg, 4)},
+              {"heading_deg", JsonNumber(l.heading_rad * kDeg, 4)},
               {"depth_m", l.depth_m},
               {"current_along_mps", l.current_along_mps},
               {"current_cross_mps", l.current_cross_mps},
@@ -32,8 +30,8 @@ json ProblemJson(const SpeedProblem& p, const DischargeModel& d) {
               {"payload_kg", l.payload_kg},
               {"speed_min_mps", l.speed_min_mps},
               {"speed_max_mps", l.speed_max_mps},
-              {"arrive_after_s", Num(l.arrive_after_s)},
-              {"arrive_by_s", Num(l.arrive_by_s)}};
+              {"arrive_after_s", JsonNumber(l.arrive_after_s)},
+              {"arrive_by_s", JsonNumber(l.arrive_by_s)}};
     if (!l.profile.empty())
       j["current_profile"] = {{"distance_m", l.profile.distance_m},
                               {"along_mps", l.profile.along_mps},
@@ -42,13 +40,13 @@ json ProblemJson(const SpeedProblem& p, const DischargeModel& d) {
   }
   const BatterySpec& b = p.battery;
   json battery = {{"model", BatteryModelName(b.model)},
-                  {"rated_capacity_Wh", Num(d.rated_capacity_J / kJPerWh, 3)},
-                  {"derating_factor", Num(d.derating_factor, 6)},
-                  {"capacity_Wh", Num(d.capacity_J / kJPerWh, 3)},
-                  {"initial_soc", Num(d.initial_soc, 6)},
+                  {"rated_capacity_Wh", JsonNumber(d.rated_capacity_J / kJPerWh, 3)},
+                  {"derating_factor", JsonNumber(d.derating_factor, 6)},
+                  {"capacity_Wh", JsonNumber(d.capacity_J / kJPerWh, 3)},
+                  {"initial_soc", JsonNumber(d.initial_soc, 6)},
                   {"reserve_fraction", b.reserve_fraction},
-                  {"budget_Wh", Num(d.budget_J / kJPerWh, 3)},
-                  {"power_ceiling_W", Num(d.power_ceiling_W)}};
+                  {"budget_Wh", JsonNumber(d.budget_J / kJPerWh, 3)},
+                  {"power_ceiling_W", JsonNumber(d.power_ceiling_W)}};
   if (b.model == BatteryModel::kPeukert) {
     battery["peukert_exponent"] = b.peukert_exponent;
     battery["reference_power_W"] = b.reference_power_W;
@@ -68,7 +66,7 @@ json ProblemJson(const SpeedProblem& p, const DischargeModel& d) {
           {"speed_min_mps", p.speed_min_mps},
           {"speed_max_mps", p.speed_max_mps},
           {"min_ground_speed_mps", p.min_ground_speed_mps},
-          {"time_limit_s", Num(p.time_limit_s)},
+          {"time_limit_s", JsonNumber(p.time_limit_s)},
           {"return_payload_kg", p.return_payload_kg},
           {"start", {{"distance_m", p.start.distance_m}, {"soc", p.start.soc}, {"time_s", p.start.time_s}}},
           {"battery", battery},
