@@ -17,33 +17,38 @@ if(SIMAUV_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+option(SIMAUV_WERROR "Treat compiler warnings as errors (CI turns it on)" OFF)
+if(SIMAUV_WERROR)
+  add_compile_options(-Werror)
+endif()
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(SUNDIALS REQUIRED)
-find_package(yaml-cpp REQUIRED)
-find_package(fmt REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+macro(simauv_dependency)
+  find_package(${ARGV} REQUIRED)
+endmacro()
+include(simauvDependencies)
 find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-# GeographicLib: its own CMake config (target GeographicLib::GeographicLib) when built from
-# source; Debian 12 ships only a find module, which gives variables, so the target is made here.
-find_package(GeographicLib CONFIG QUIET)
-if(NOT GeographicLib_FOUND)
-  list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
-  find_package(GeographicLib MODULE REQUIRED)
-endif()
-if(NOT TARGET GeographicLib::GeographicLib)
-  add_library(GeographicLib::GeographicLib UNKNOWN IMPORTED)
-  set_target_properties(GeographicLib::GeographicLib PROPERTIES
-    IMPORTED_LOCATION "${GeographicLib_LIBRARIES}"
-    INTERFACE_INCLUDE_DIRECTORIES "${GeographicLib_INCLUDE_DIRS}")
-endif()
-find_package(Ceres REQUIRED)
-find_package(NLopt REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+include(simauvLibrary)
 
-# The data folder the CLI falls back on for built-in vehicles.
-set(SIMAUV_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
+# The data folder: data/ in the source tree; installed, share/simauv/ (vehicles/, reference/,
+# trials/ and missions/ with the shipped inputs).  The command finds the installed copy from
+# its own path (missions/vehicle_locator.cc), so it needs the way from bin/ to it.
+set(SIMAUV_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
+set(SIMAUV_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/simauv")
+file(RELATIVE_PATH SIMAUV_DATA_FROM_BIN "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${SIMAUV_INSTALL_DATADIR}")
+
+# The version `simauv --version` prints: the project's, and `git describe` when configured
+# from a git checkout.
+set(SIMAUV_VERSION_TEXT "${PROJECT_VERSION}")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE SIMAUV_GIT_DESCRIBE
+                  RESULT_VARIABLE git_result OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(git_result EQUAL 0 AND SIMAUV_GIT_DESCRIBE)
+    set(SIMAUV_VERSION_TEXT "${PROJECT_VERSION} (git ${SIMAUV_GIT_DESCRIBE})")
+  endif()
+endif()
 
 add_subdirectory(core)
 add_subdirectory(missions)
@@ -61,3 +66,18 @@ if(SIMAUV_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# The package: libraries and headers (cmake/simauvLibrary.cmake), the command (cli/), the
+# data, and the CMake config that find_package(simauv) reads.
+foreach(folder vehicles reference trials)
+  install(DIRECTORY data/${folder} DESTINATION ${SIMAUV_INSTALL_DATADIR})
+endforeach()
+install(DIRECTORY missions/theseus DESTINATION ${SIMAUV_INSTALL_DATADIR}/missions)
+include(CMakePackageConfigHelpers)
+set(SIMAUV_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/simauv)
+install(EXPORT simauvTargets NAMESPACE simauv:: DESTINATION ${SIMAUV_CMAKE_DIR})
+configure_package_config_file(cmake/simauvConfig.cmake.in ${PROJECT_BINARY_DIR}/simauvConfig.cmake
+                              INSTALL_DESTINATION ${SIMAUV_CMAKE_DIR} PATH_VARS SIMAUV_INSTALL_DATADIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/simauvConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/simauvConfig.cmake ${PROJECT_BINARY_DIR}/simauvConfigVersion.cmake
+              cmake/simauvDependencies.cmake DESTINATION ${SIMAUV_CMAKE_DIR})

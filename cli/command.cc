@@ -5,10 +5,93 @@
 #include <cstdlib>
 #include <sstream>
 
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <exception>
+
 #include "missions/input_error.h"
+#include "missions/io_error.h"
+#include "missions/quantity_reader.h"
 #include "missions/vehicle_locator.h"
 
 namespace simauv::cli {
+
+int RunAction(const Action& action) {
+  auto report = [](const char* kind, const std::exception& e, int code) {
+    fmt::print(stderr, "simauv: {}: {}\n", kind, e.what());
+    return code;
+  };
+  try {
+    return action ? action() : kBadInput;
+  } catch (const InputError& e) {
+    return report("bad input", e, kBadInput);
+  } catch (const std::invalid_argument& e) {
+    return report("bad input", e, kBadInput);
+  } catch (const NumericalFailure& e) {
+    return report("numerical failure", e, kNumericalFailure);
+  } catch (const IoError& e) {
+    return report("I/O error", e, kIoError);
+  } catch (const std::filesystem::filesystem_error& e) {
+    return report("I/O error", e, kIoError);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "simauv: internal error: {}\nThis is a bug in simauv: please report it with the command line.\n",
+               e.what());
+    return kInternalError;
+  }
+}
+
+namespace {
+
+// "--name" for every long name of every option of `app` (help and version included).
+std::vector<std::string> FlagNames(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::Option* opt : app.get_options()) {
+    for (const std::string& n : opt->get_lnames()) names.push_back("--" + n);
+    for (const std::string& n : opt->get_snames()) names.push_back("-" + n);
+  }
+  return names;
+}
+
+// The flag part of "--speed=2".
+std::string FlagOf(const std::string& arg) { return arg.substr(0, arg.find('=')); }
+
+}  // namespace
+
+std::string Suggestions(const CLI::App& app) {
+  std::string out;
+  std::vector<const CLI::App*> given;
+  for (const CLI::App* sub : app.get_subcommands()) given.push_back(sub);
+  for (const CLI::App* sub : given) {
+    const std::vector<std::string> names = FlagNames(*sub);
+    for (const std::string& arg : sub->remaining(false)) {
+      if (arg.size() < 2 || arg[0] != '-') continue;
+      const std::string nearest = NearestName(FlagOf(arg), names);
+      if (!nearest.empty())
+        out += fmt::format("simauv {}: unknown flag '{}': did you mean '{}'?\n", sub->get_name(), FlagOf(arg), nearest);
+    }
+  }
+  std::vector<std::string> subcommands;
+  for (const CLI::App* sub : app.get_subcommands({})) subcommands.push_back(sub->get_name());
+  const std::vector<std::string> top_flags = FlagNames(app);
+  for (const std::string& arg : app.remaining(false)) {
+    const bool flag = arg.size() >= 2 && arg[0] == '-';
+    const std::string nearest = NearestName(flag ? FlagOf(arg) : arg, flag ? top_flags : subcommands);
+    if (nearest.empty()) continue;
+    out += flag ? fmt::format("simauv: unknown flag '{}': did you mean '{}'?\n", FlagOf(arg), nearest)
+                : fmt::format("simauv: unknown subcommand '{}': did you mean '{}'?\n", arg, nearest);
+    if (!given.empty() || !flag) break;  // a mistyped subcommand: the rest are its arguments
+  }
+  return out;
+}
+
+std::string BuiltinVehiclesFooter() {
+  const std::vector<std::string> names = BuiltinVehicleNames();
+  if (names.empty()) return "Built-in vehicles: none found (set SIMAUV_DATA_DIR to a data folder with vehicles/).";
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  return "Built-in vehicles (--vehicle NAME): " + list + "\n  in " + (DataDirectory() / "vehicles").string();
+}
 
 std::filesystem::path ResolveVehicle(const std::string& arg) {
   if (std::optional<std::filesystem::path> folder = FindVehicleFolder(arg)) return *folder;

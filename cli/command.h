@@ -13,8 +13,16 @@
 
 namespace simauv::cli {
 
-/// Exit codes of the simauv command.
-enum ExitCode { kDone = 0, kBadInput = 2, kNumericalFailure = 3 };
+/// Exit codes of the simauv command, by the kind of error (RunAction maps exceptions):
+///   0 kDone              the job is done (also --help and --version)
+///   2 kBadInput          bad input: a flag CLI11 rejects, simauv::InputError (a file or flag
+///                        value), std::invalid_argument (options that contradict each other)
+///   3 kNumericalFailure  a solver or integrator failed: NumericalFailure, or a command whose
+///                        result's status says so
+///   4 kIoError           an output cannot be written or a file system call failed:
+///                        simauv::IoError (missions/io_error.h), std::filesystem::filesystem_error
+///   5 kInternalError     anything else: a bug, reported as such ("please report")
+enum ExitCode { kDone = 0, kBadInput = 2, kNumericalFailure = 3, kIoError = 4, kInternalError = 5 };
 
 /// A numerical failure (solver or integrator) with its diagnostics; maps to exit code 3.
 class NumericalFailure : public std::runtime_error {
@@ -33,8 +41,20 @@ void RegisterOptimize(CLI::App& app, Action* action);
 void RegisterEndurance(CLI::App& app, Action* action);
 void RegisterReport(CLI::App& app, Action* action);
 
+/// Runs a parsed subcommand's action, printing any error to stderr as `simauv: KIND: what`
+/// and returning its exit code (above).
+int RunAction(const Action& action);
+
+/// After a ParseError: "did you mean" lines for each unknown flag of the subcommand given
+/// (nearest of its option names) and for an unknown subcommand (nearest subcommand name);
+/// empty if nothing is near.
+std::string Suggestions(const CLI::App& app);
+
+/// The --help footer: the built-in vehicles `--vehicle NAME` accepts and where they are.
+std::string BuiltinVehiclesFooter();
+
 /// A vehicle argument: an existing folder, or the name of a built-in vehicle in
-/// $SIMAUV_DATA_DIR/vehicles (default: the source tree's data/).  Throws InputError.
+/// DataDirectory() / "vehicles" (missions/vehicle_locator.h).  Throws InputError.
 std::filesystem::path ResolveVehicle(const std::string& arg);
 
 /// Parses "2.0", "1.5,2.0,2.5" or "1.0:2.5:0.25" (first:last:step) into values.

@@ -1,17 +1,16 @@
-// The simauv command: one executable, a subcommand per job.
+// The simauv command: one executable, a subcommand per job.  Exit codes: cli/command.h.
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <exception>
 
 #include "cli/command.h"
-#include "missions/input_error.h"
 
 int main(int argc, char** argv) {
   using namespace simauv::cli;
   CLI::App app{"simauv: mission and energy toolkit for autonomous underwater vehicles"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("simauv ") + SIMAUV_VERSION);
   Action action;
   RegisterTrim(app, &action);
   RegisterSimulate(app, &action);
@@ -20,29 +19,16 @@ int main(int argc, char** argv) {
   RegisterOptimize(app, &action);
   RegisterEndurance(app, &action);
   RegisterReport(app, &action);
+  app.footer(BuiltinVehiclesFooter);
+  for (CLI::App* sub : app.get_subcommands({}))
+    if (sub->get_option_no_throw("--vehicle") != nullptr) sub->footer(BuiltinVehiclesFooter);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    const int code = app.exit(e);  // prints help, the version or the error
+    if (code == 0) return kDone;
+    fmt::print(stderr, "{}", Suggestions(app));
     return kBadInput;
   }
-  try {
-    return action ? action() : kBadInput;
-  } catch (const simauv::InputError& e) {
-    fmt::print(stderr, "simauv: bad input: {}\n", e.what());
-    return kBadInput;
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "simauv: bad input: {}\n", e.what());
-    return kBadInput;
-  } catch (const NumericalFailure& e) {
-    fmt::print(stderr, "simauv: numerical failure: {}\n", e.what());
-    return kNumericalFailure;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "simauv: error: {}\n", e.what());
-    return kNumericalFailure;
-  }
+  return RunAction(action);
 }

@@ -1,5 +1,2 @@
-file(GLOB SIMAUV_ENDURANCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_library(simauv_endurance STATIC ${SIMAUV_ENDURANCE_SOURCES})
-target_include_directories(simauv_endurance PUBLIC ${CMAKE_SOURCE_DIR})
-find_package(Threads REQUIRED)
+simauv_add_library(endurance)
 target_link_libraries(simauv_endurance PUBLIC simauv_core PRIVATE simauv_optimize Threads::Threads)

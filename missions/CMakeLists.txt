@@ -1,6 +1,6 @@
-file(GLOB SIMAUV_MISSIONS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_library(simauv_missions STATIC ${SIMAUV_MISSIONS_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/../core/hull_coefficients.h)
-target_include_directories(simauv_missions PUBLIC ${CMAKE_SOURCE_DIR})
+simauv_add_library(missions)
 target_link_libraries(simauv_missions PUBLIC simauv_core PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp fmt::fmt GeographicLib::GeographicLib)
-# The data folder the built-in vehicle names resolve to (vehicle_locator.cc).
-target_compile_definitions(simauv_missions PRIVATE SIMAUV_DATA_DIR="${SIMAUV_DATA_DIR}")
+# Where the built-in vehicles are (vehicle_locator.cc): installed, this path from the
+# executable's folder; in the build tree, the source tree's data/.
+set_source_files_properties(vehicle_locator.cc PROPERTIES COMPILE_DEFINITIONS
+  "SIMAUV_DATA_FROM_BIN=\"${SIMAUV_DATA_FROM_BIN}\";SIMAUV_SOURCE_DATA_DIR=\"${SIMAUV_DATA_DIR}\";SIMAUV_BUILD_DIR=\"${PROJECT_BINARY_DIR}\"")

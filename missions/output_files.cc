@@ -1,24 +1,37 @@
 // Writing output files: atomically, and JSON numbers that are never NaN.
 #include "missions/output_files.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
+#include <system_error>
 
-#include "missions/input_error.h"
+#include "missions/io_error.h"
 
 namespace simauv {
 
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& text) {
   namespace fs = std::filesystem;
-  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  std::error_code ec;
+  if (path.has_parent_path()) {
+    fs::create_directories(path.parent_path(), ec);
+    if (ec) throw IoError(path.parent_path().string(), "cannot create the folder (" + ec.message() + ")");
+  }
   const fs::path tmp = path.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw InputError(path.string(), 0, "", "cannot write the file", "a writable output folder");
+    if (!out) throw IoError(path.string(), std::string("cannot write the file (") + std::strerror(errno) + ")");
     out << text;
-    if (!out) throw InputError(path.string(), 0, "", "write failed", "a writable output folder with space");
+    out.flush();
+    if (!out) throw IoError(path.string(), "write failed (is the disk full?)");
   }
-  fs::rename(tmp, path);
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    const std::string why = ec.message();
+    fs::remove(tmp, ec);
+    throw IoError(path.string(), "cannot replace the file (" + why + ")");
+  }
 }
 
 nlohmann::json JsonNumber(double x, int decimals) {

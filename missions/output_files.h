@@ -8,7 +8,8 @@
 namespace simauv {
 
 /// Writes text to path atomically (a temporary file beside it, then a rename), creating
-/// parent folders.  @throws InputError naming the path when it cannot be written.
+/// parent folders.  @throws IoError (missions/io_error.h) naming the path when it cannot be
+/// written.
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& text);
 
 /// A JSON number rounded to `decimals` (< 0: as is); null for NaN or infinity, which readers

@@ -8,8 +8,13 @@
 
 namespace simauv {
 
-/// The data folder of the built-in vehicles: $SIMAUV_DATA_DIR if set and non-empty, else
-/// the source tree's data/ (compiled in).
+/// The data folder (vehicles/, reference/, trials/), first found of:
+///  1. $SIMAUV_DATA_DIR if set and non-empty (so a user can always point at other data);
+///  2. the installed share/simauv beside the running executable (bin/../share/simauv, from
+///     /proc/self/exe), if it holds vehicles/;
+///  3. the source tree's data/ (compiled in), only for an executable inside the build tree.
+/// Empty if none applies (an installed library linked into another program: that program
+/// passes folders, or sets SIMAUV_DATA_DIR, e.g. to the package's simauv_DATA_DIR).
 std::filesystem::path DataDirectory();
 
 /// The vehicle folder `name` stands for: `base / name` if that is a folder (`base` empty:
