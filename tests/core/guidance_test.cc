@@ -61,7 +61,9 @@ TEST(WaypointGuidance, HeadingTendsToThePathAngleAsCrossTrackVanishes) {
     const GuidanceOutput o = g.Update(150 - 0.8 * y, 200 + 0.6 * y, 0.0);
     const double off = std::abs(o.heading_rad - path);
     EXPECT_LT(off, previous + 1e-15) << y;
-    if (y > 0 && y <= 1.0) EXPECT_NEAR(off / (y / 40.0), 1.0, 1e-3) << y;
+    if (y > 0 && y <= 1.0) {
+      EXPECT_NEAR(off / (y / 40.0), 1.0, 1e-3) << y;
+    }
     previous = off;
   }
   EXPECT_NEAR(previous, 0.0, 1e-15);
