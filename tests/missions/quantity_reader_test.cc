@@ -9,6 +9,7 @@
 #include <functional>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace simauv {
 namespace {
@@ -50,101 +51,75 @@ void ExpectError(const InputError& e, const fs::path& file, int line, const std:
   EXPECT_NE(what.find("expected " + e.expected()), std::string::npos) << what;
 }
 
-TEST(MapReader, NumberOutOfRangeNamesFileLineKeyValueAndRange) {
-  const fs::path f = WriteYaml("name: x\nefficiency: {value: 1.5, source: paper}\n");
-  ExpectError(ErrorOf(f, [](MapReader& r) { r.Number("efficiency", 0.0, 1.0); }), f, 2, "efficiency", "1.5",
-              "a number in [0, 1]");
-}
+// One case per accessor: the file, what is read from it, and the error it must give.
+struct ErrorCase {
+  const char* claim;
+  const char* yaml;
+  std::function<void(MapReader&)> read;
+  int line;
+  const char* key;
+  const char* value;
+  const char* expected_piece;
+};
 
-TEST(MapReader, NumberGivenAsTextSaysNotText) {
-  const fs::path f = WriteYaml("mass_kg: {value: heavy, source: paper}\n");
-  ExpectError(ErrorOf(f, [](MapReader& r) { r.Number("mass_kg", Interval::Positive()); }), f, 1, "mass_kg", "heavy",
-              "not text");
-}
-
-TEST(MapReader, BareValueWhereAQuantityIsExpected) {
-  const fs::path f = WriteYaml("mass_kg: 12\n");
-  ExpectError(ErrorOf(f, [](MapReader& r) { r.Number("mass_kg"); }), f, 1, "mass_kg", "12", "not a bare value");
-}
-
-TEST(MapReader, QuantityWithAnUnknownSourceListsTheSources) {
-  const fs::path f = WriteYaml("mass_kg:\n  value: 12\n  source: folklore\n");
-  ExpectError(ErrorOf(f, [](MapReader& r) { r.Number("mass_kg"); }), f, 3, "mass_kg.source", "folklore", "paper");
-}
-
-TEST(MapReader, IntegerThatIsNotWhole) {
-  const fs::path f = WriteYaml("blades: {value: 4.5, source: paper}\n");
-  ExpectError(ErrorOf(f, [](MapReader& r) { r.Integer("blades", 2, 7); }), f, 1, "blades", "4.5",
-              "an integer in [2, 7]");
-}
-
-TEST(MapReader, Vector3OfTwoNumbers) {
-  const fs::path f = WriteYaml("a: 1\nposition_m: {value: [1, 2], source: paper}\n");
-  const InputError e = ErrorOf(f, [](MapReader& r) { r.Vector3("position_m"); });
-  ExpectError(e, f, 2, "position_m", "[1, 2]", "3");
-}
-
-TEST(MapReader, Matrix3OfTwoRows) {
-  const fs::path f = WriteYaml("inertia: {value: [[1, 0, 0], [0, 1, 0]], source: paper}\n");
-  ExpectError(ErrorOf(f, [](MapReader& r) { r.Matrix3("inertia"); }), f, 1, "inertia", "[", "found 2 rows");
-}
-
-TEST(MapReader, ChoiceOutsideItsOptionsListsThem) {
-  const fs::path f = WriteYaml("rotation: {value: sideways, source: paper}\n");
-  ExpectError(ErrorOf(f, [](MapReader& r) { r.Choice("rotation", {"right", "left"}); }), f, 1, "rotation",
-              "sideways", "one of right, left");
-}
-
-TEST(MapReader, StringGivenAsAMapping) {
-  const fs::path f = WriteYaml("name:\n  first: x\n");
-  ExpectError(ErrorOf(f, [](MapReader& r) { r.String("name"); }), f, 1, "name", "first", "text");
-}
-
-TEST(MapReader, PlainNumberOutOfRangeCarriesTheReason) {
-  const fs::path f = WriteYaml("\ndepth_m: -3\n");
-  ExpectError(ErrorOf(f, [](MapReader& r) { r.PlainNumber("depth_m", Interval::NonNegative(), "depth is down"); }),
-              f, 2, "depth_m", "-3", "depth is down");
-}
-
-TEST(MapReader, PlainBoolGivenAsANumber) {
-  const fs::path f = WriteYaml("compensate: 3\n");
-  ExpectError(ErrorOf(f, [](MapReader& r) { r.PlainBool("compensate"); }), f, 1, "compensate", "3",
-              "true or false");
-}
-
-TEST(MapReader, NumberListOfTheWrongLength) {
-  const fs::path f = WriteYaml("xyz: [1, 2, 3, 4]\n");
-  ExpectError(ErrorOf(f, [](MapReader& r) { r.NumberList("xyz", 3); }), f, 1, "xyz", "[1, 2, 3, 4]", "3");
-}
-
-TEST(MapReader, SubGivenAsASingleValue) {
-  const fs::path f = WriteYaml("hull: 5\n");
-  ExpectError(ErrorOf(f, [](MapReader& r) { r.Sub("hull"); }), f, 1, "hull", "5", "a mapping of keys");
-}
-
-TEST(MapReader, ListWithTooManyElementsCountsThem) {
-  const fs::path f = WriteYaml("planes:\n  - {a: 1}\n  - {a: 2}\n  - {a: 3}\n");
-  ExpectError(ErrorOf(f, [](MapReader& r) { r.List("planes", 1, 2); }), f, 1, "planes", "", "found 3");
-}
-
-TEST(MapReader, NestedKeyPathsAreDottedAndIndexed) {
-  const fs::path f = WriteYaml("planes:\n  - {area_m2: {value: 1, source: paper}}\n  - {area_m2: {value: -1, source: paper}}\n");
-  ExpectError(ErrorOf(f,
-                      [](MapReader& r) {
-                        for (MapReader& p : r.List("planes", 1, 4)) p.Number("area_m2", Interval::Positive());
-                      }),
-              f, 3, "planes[1].area_m2", "-1", "a number > 0");
-}
-
-TEST(MapReader, TableColumnsOfUnequalLength) {
-  const fs::path f = WriteYaml("curve:\n  source: paper\n  speed_mps: [1, 2, 3]\n  rpm: [100, 200]\n");
-  ExpectError(ErrorOf(f,
-                      [](MapReader& r) {
-                        MapReader t = r.Table("curve");
-                        t.Column("speed_mps");
-                        t.Column("rpm");
-                      }),
-              f, 4, "curve.rpm", "[100, 200]", "3");
+TEST(MapReader, EveryAccessorsErrorNamesFileLineKeyValueAndExpectation) {
+  const std::vector<ErrorCase> cases = {
+      {"a number quantity out of range names the range", "name: x\nefficiency: {value: 1.5, source: paper}\n",
+       [](MapReader& r) { r.Number("efficiency", 0.0, 1.0); }, 2, "efficiency", "1.5", "a number in [0, 1]"},
+      {"a number given as text says so", "mass_kg: {value: heavy, source: paper}\n",
+       [](MapReader& r) { r.Number("mass_kg", Interval::Positive()); }, 1, "mass_kg", "heavy", "not text"},
+      {"a bare value where a quantity is expected", "mass_kg: 12\n", [](MapReader& r) { r.Number("mass_kg"); }, 1,
+       "mass_kg", "12", "not a bare value"},
+      {"an unknown source lists the sources", "mass_kg:\n  value: 12\n  source: folklore\n",
+       [](MapReader& r) { r.Number("mass_kg"); }, 3, "mass_kg.source", "folklore", "paper"},
+      {"an integer that is not whole", "blades: {value: 4.5, source: paper}\n",
+       [](MapReader& r) { r.Integer("blades", 2, 7); }, 1, "blades", "4.5", "an integer in [2, 7]"},
+      {"a Vector3 of two numbers", "a: 1\nposition_m: {value: [1, 2], source: paper}\n",
+       [](MapReader& r) { r.Vector3("position_m"); }, 2, "position_m", "[1, 2]", "3"},
+      {"a Matrix3 of two rows", "inertia: {value: [[1, 0, 0], [0, 1, 0]], source: paper}\n",
+       [](MapReader& r) { r.Matrix3("inertia"); }, 1, "inertia", "[", "found 2 rows"},
+      {"a choice outside its options lists them", "rotation: {value: sideways, source: paper}\n",
+       [](MapReader& r) { r.Choice("rotation", {"right", "left"}); }, 1, "rotation", "sideways",
+       "one of right, left"},
+      {"a string given as a mapping", "name:\n  first: x\n", [](MapReader& r) { r.String("name"); }, 1, "name",
+       "first", "text"},
+      {"a plain number out of range carries the reason", "\ndepth_m: -3\n",
+       [](MapReader& r) { r.PlainNumber("depth_m", Interval::NonNegative(), "depth is down"); }, 2, "depth_m", "-3",
+       "depth is down"},
+      {"a plain bool given as a number", "compensate: 3\n", [](MapReader& r) { r.PlainBool("compensate"); }, 1,
+       "compensate", "3", "true or false"},
+      {"a number list of the wrong length", "xyz: [1, 2, 3, 4]\n", [](MapReader& r) { r.NumberList("xyz", 3); }, 1,
+       "xyz", "[1, 2, 3, 4]", "3"},
+      {"a sub-mapping given as a single value", "hull: 5\n", [](MapReader& r) { r.Sub("hull"); }, 1, "hull", "5",
+       "a mapping of keys"},
+      {"a list with too many elements counts them", "planes:\n  - {a: 1}\n  - {a: 2}\n  - {a: 3}\n",
+       [](MapReader& r) { r.List("planes", 1, 2); }, 1, "planes", "", "found 3"},
+      {"nested key paths are dotted and indexed",
+       "planes:\n  - {area_m2: {value: 1, source: paper}}\n  - {area_m2: {value: -1, source: paper}}\n",
+       [](MapReader& r) {
+         for (MapReader& p : r.List("planes", 1, 4)) p.Number("area_m2", Interval::Positive());
+       },
+       3, "planes[1].area_m2", "-1", "a number > 0"},
+      {"table columns of unequal length", "curve:\n  source: paper\n  speed_mps: [1, 2, 3]\n  rpm: [100, 200]\n",
+       [](MapReader& r) {
+         MapReader t = r.Table("curve");
+         t.Column("speed_mps");
+         t.Column("rpm");
+       },
+       4, "curve.rpm", "[100, 200]", "3"},
+      {"an unknown key at Finish suggests the nearest asked-for key", "name: x\nmas_kg: 3\n",
+       [](MapReader& r) {
+         r.String("name");
+         r.OptionalPlainNumber("mass_kg");
+         r.Finish();
+       },
+       2, "mas_kg", "3", "did you mean 'mass_kg'?"},
+  };
+  for (const ErrorCase& c : cases) {
+    SCOPED_TRACE(c.claim);
+    const fs::path f = WriteYaml(c.yaml);
+    ExpectError(ErrorOf(f, c.read), f, c.line, c.key, c.value, c.expected_piece);
+  }
 }
 
 TEST(MapReader, MissingKeyPointsAtALikelyMisspelling) {
@@ -154,17 +129,6 @@ TEST(MapReader, MissingKeyPointsAtALikelyMisspelling) {
   EXPECT_EQ(e.value(), "");
   EXPECT_NE(e.expected().find("'lenght_m' on line 2"), std::string::npos) << e.what();
   EXPECT_NE(std::string(e.what()).find("key 'length_m' is missing"), std::string::npos) << e.what();
-}
-
-TEST(MapReader, UnknownKeyAtFinishSuggestsTheNearestAskedForKey) {
-  const fs::path f = WriteYaml("name: x\nmas_kg: 3\n");
-  ExpectError(ErrorOf(f,
-                      [](MapReader& r) {
-                        r.String("name");
-                        r.OptionalPlainNumber("mass_kg");
-                        r.Finish();
-                      }),
-              f, 2, "mas_kg", "3", "did you mean 'mass_kg'?");
 }
 
 TEST(MapReader, DuplicateKeysAreRejectedWithTheFirstLine) {
