@@ -28,3 +28,7 @@ endforeach()
 # The `simauv` executable end to end: every subcommand on the shipped examples, bad input.
 add_test(NAME cli.EndToEnd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_end_to_end_test.sh $<TARGET_FILE:simauv> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.EndToEnd PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 600)
+
+# The command's habits: --version, "did you mean", --help's vehicles, exit codes by error type.
+add_test(NAME cli.Habits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_habits_test.sh $<TARGET_FILE:simauv> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.Habits PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 120)
