@@ -1,4 +1,4 @@
-// Dive-and-climb analysis by linear interpolation of depth crossings.
+// Dive-and-climb analysis by linear interpolation of depth crossings; level-flight means.
 #include "core/manoeuvre_metrics.h"
 
 #include <algorithm>
@@ -70,6 +70,75 @@ DiveClimbMetrics AnalyseDiveClimb(const VerticalTrack& tr, double dive_order_s, 
     }
   }
   m.valid = true;
+  return m;
+}
+
+void DiveClimbOrdersFromRun(const std::vector<MissionSample>& s, double* dive_order_s, double* climb_order_s) {
+  // A set-point step smaller than this is the shaping's rounding, not an order.
+  constexpr double kStepM = 1e-6;
+  std::size_t k = 1;
+  for (; k < s.size(); ++k)
+    if (s[k].set_points.depth_m > s[k - 1].set_points.depth_m + kStepM) break;
+  if (k >= s.size()) return;
+  *dive_order_s = s[k - 1].t_s;
+  for (++k; k < s.size(); ++k) {
+    if (s[k].set_points.depth_m < s[k - 1].set_points.depth_m - kStepM) {
+      *climb_order_s = s[k - 1].t_s;
+      return;
+    }
+  }
+}
+
+DiveClimbAnalysis AnalyseDiveClimb(const std::vector<MissionSample>& samples, const DiveClimbRequest& request) {
+  using I = StateIndex;
+  DiveClimbAnalysis a;
+  a.upper_m = request.upper_m;
+  a.lower_m = request.lower_m;
+  a.dive_order_s = request.dive_order_s.value_or(-1);
+  a.climb_order_s = request.climb_order_s.value_or(-1);
+  a.orders_from_run = !request.dive_order_s || !request.climb_order_s;
+  if (a.orders_from_run) DiveClimbOrdersFromRun(samples, &a.dive_order_s, &a.climb_order_s);
+  if (!(a.dive_order_s >= 0 && a.climb_order_s > a.dive_order_s)) {
+    a.metrics.message = "the depth set point never went down and then up";
+    return a;
+  }
+  VerticalTrack tr;
+  for (const MissionSample& s : samples) {
+    tr.t_s.push_back(s.t_s);
+    tr.depth_m.push_back(s.x(I::kDown));
+    tr.pitch_rad.push_back(EulerFromQuaternion<double>(s.x(I::kQw), s.x(I::kQx), s.x(I::kQy), s.x(I::kQz))(1));
+    tr.north_m.push_back(s.x(I::kNorth));
+    tr.east_m.push_back(s.x(I::kEast));
+  }
+  a.metrics = AnalyseDiveClimb(tr, a.dive_order_s, a.climb_order_s, request.upper_m, request.lower_m);
+  return a;
+}
+
+SteadyMeans AnalyseSteady(const std::vector<MissionSample>& samples, const Environment& env,
+                          const SteadyRequest& request) {
+  using I = StateIndex;
+  SteadyMeans m;
+  m.from_s = request.from_s;
+  m.to_s = request.to_s;
+  for (const MissionSample& s : samples) {
+    if (s.t_s < request.from_s || s.t_s > request.to_s) continue;
+    const Eigen::Matrix3d R = RotationFromQuaternion<double>(s.x(I::kQw), s.x(I::kQx), s.x(I::kQy), s.x(I::kQz));
+    const Eigen::Vector3d v_ground_N = R * s.x.segment<3>(I::kU) + env.current_N_mps;
+    ++m.samples;
+    m.sog_mps += v_ground_N.head<2>().norm();
+    m.stw_mps += s.x.segment<3>(I::kU).norm();
+    m.rpm += s.x(I::kPropN) * 60;
+    m.pitch_rad += EulerFromQuaternion<double>(s.x(I::kQw), s.x(I::kQx), s.x(I::kQy), s.x(I::kQz))(1);
+    m.electrical_power_W += s.out.electrical_power_W;
+  }
+  if (m.samples > 0) {
+    const double n = m.samples;
+    m.sog_mps /= n;
+    m.stw_mps /= n;
+    m.rpm /= n;
+    m.pitch_rad /= n;
+    m.electrical_power_W /= n;
+  }
   return m;
 }
 

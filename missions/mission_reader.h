@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/controller.h"
+#include "core/manoeuvre_metrics.h"
 #include "core/mission.h"
 #include "missions/geo_frame.h"
 
@@ -19,24 +20,6 @@ struct ControllerOverrides {
 
   /// Replaces the fields that are set.
   void ApplyTo(ControllerGains* gains) const;
-};
-
-/// The dive-and-climb analysis of Table 2 (core/manoeuvre_metrics.h): the times the depth
-/// set point was ordered down and back up, and the crossing depths.  In pilot and heading
-/// modes the times default to the schedule's first deeper and next shallower entries; in
-/// waypoint mode, absent times are left to the caller to take from the run (the leg
-/// changes are known only then).
-struct DiveClimbRequest {
-  std::optional<double> dive_order_s;
-  std::optional<double> climb_order_s;
-  double upper_m = 6.0;
-  double lower_m = 12.0;
-};
-
-/// Averages over a window of steady flight (Table 1: speed, rpm and pitch achieved).
-struct SteadyRequest {
-  double from_s = 0;
-  double to_s = std::numeric_limits<double>::infinity();
 };
 
 /// A mission file as read: the vehicle it names, what to fly, and what to report.

@@ -1,0 +1,79 @@
+// What a run comes to: distances, energy, extremes, manoeuvre metrics, integrator counts.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/manoeuvre_metrics.h"
+#include "core/mission.h"
+#include "core/simulator.h"
+#include "core/vehicle.h"
+
+namespace simauv {
+
+/// The largest value of a per-plane quantity and the plane it was on ("" when none).
+struct PlaneExtreme {
+  double value = 0;
+  std::string plane;
+};
+
+/// Extremes over a run.  Depth, attitude and cross-track over the output samples; the
+/// planes' |rate| (rad/s) and |angle| (rad) over every controller tick in a mission, over the
+/// output samples in open loop.
+struct RunExtremes {
+  double max_depth_m = 0;
+  double min_depth_m = 0;
+  double min_pitch_rad = 0, max_pitch_rad = 0;
+  double max_abs_pitch_rad = 0;
+  double max_abs_roll_rad = 0;
+  double max_abs_cross_track_m = 0;
+  PlaneExtreme max_plane_rate_radps;
+  PlaneExtreme max_plane_angle_rad;
+};
+
+/// The end of a run: where, with how much energy and ballast.
+struct RunFinalState {
+  double north_m = 0, east_m = 0, depth_m = 0;
+  double energy_J = 0;     ///< drawn from the battery since the start
+  double soc = 1;          ///< state of charge (core/battery.h)
+  double payload_kg = 0;
+  double fore_kg = 0, aft_kg = 0;  ///< water in the trim tanks
+};
+
+/// The summary of a closed-loop mission or an open-loop pilot run (Ceres' Solver::Summary
+/// in spirit): every figure `simauv simulate` prints and stores, SI units and radians.
+struct RunSummary {
+  bool ok = true;                 ///< false: trim or integrator failure, or below the maximum depth
+  std::string message;
+  std::string stop_reason;        ///< missions: "time", "last waypoint", ... (core/mission.h)
+  bool has_samples = false;       ///< false when the run never started (trim failure)
+  double duration_s = 0;
+  double distance_over_ground_m = 0, distance_through_water_m = 0;
+  RunFinalState final_state;
+  int waypoints_reached = -1;     ///< waypoint missions; -1 otherwise
+  RunExtremes extremes;
+  std::optional<DiveClimbAnalysis> dive_climb;  ///< Table 2, when the mission asks
+  std::optional<SteadyMeans> steady;            ///< Table 1, when the mission asks
+  IntegratorStats integrator;
+  long controller_ticks = 0;      ///< missions only
+  double wall_time_s = 0;         ///< of the integration
+  /// Simulated seconds per wall-clock second (0 when the wall time is 0).
+  double RealTimeFactor() const { return wall_time_s > 0 ? duration_s / wall_time_s : 0; }
+};
+
+/// Extremes of a mission's output samples and of the per-tick plane maxima in `result`.
+RunExtremes MissionExtremes(const Vehicle& vehicle, const MissionResult& result);
+
+/// Extremes of open-loop samples (planes over the samples too).
+RunExtremes PilotExtremes(const Vehicle& vehicle, const std::vector<Sample>& samples);
+
+/// Summarises a flown mission: the final state, the extremes, and the manoeuvre metrics
+/// `requests` asks for.
+RunSummary SummarizeMission(const Vehicle& vehicle, const MissionSpec& spec, const MissionResult& result,
+                            const ManoeuvreRequests& requests);
+
+/// Summarises an open-loop run; distances by the trapezoid rule over the output samples.
+RunSummary SummarizePilot(const Vehicle& vehicle, const SimulationResult& result);
+
+}  // namespace simauv
