@@ -1,0 +1,493 @@
+// summary.json of a simulate run: written key by key from RunSummary, read back with errors
+// naming file and key.  Degrees and Wh at this boundary only.
+#include "missions/mission_result_io.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "missions/control_reader.h"
+#include "missions/input_error.h"
+#include "missions/output_files.h"
+#include "missions/time_series_log.h"
+
+namespace simauv {
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kJoulesPerWh = 3600.0;
+constexpr char kSimulationKind[] = "simulation";
+constexpr char kIntegratorMethod[] = "CVODE BDF, dense direct";
+
+const char* ModeName(NavigationMode m) {
+  switch (m) {
+    case NavigationMode::kPilot: return "pilot";
+    case NavigationMode::kHeading: return "heading";
+    case NavigationMode::kWaypoint: return "waypoint";
+  }
+  return "?";
+}
+
+json IntegratorJson(const IntegratorStats& s, const IntegratorOptions& o) {
+  return {{"method", kIntegratorMethod}, {"steps", s.steps}, {"rhs_evals", s.rhs_evals},
+          {"jacobian_evals", s.jacobian_evals}, {"nonlinear_iters", s.nonlinear_iters},
+          {"error_test_fails", s.error_test_fails}, {"convergence_fails", s.convergence_fails},
+          {"linear_setups", s.linear_setups}, {"last_step_s", JsonNumber(s.last_step_s, 6)},
+          {"relative_tolerance", o.relative_tolerance}, {"max_step_s", o.max_step_s}};
+}
+
+json GainsJson(const ControllerGains& g, const Vehicle& v) {
+  auto matrix = [](const GainMatrix& m) {
+    json j;
+    for (int r = 0; r < kNumVirtualCommands; ++r) {
+      std::vector<double> row;
+      for (int c = 0; c < kNumChannels; ++c) row.push_back(m(r, c));
+      j[kGainRowNames[r]] = row;
+    }
+    return j;
+  };
+  return {{"rate_hz", g.rate_hz}, {"mode", v.mode_names[g.mode]}, {"mode_index", g.mode},
+          {"channels", {"yaw", "pitch", "roll", "yaw_rate", "pitch_rate", "roll_rate", "depth", "depth_rate"}},
+          {"feedback", matrix(g.feedback)}, {"integral", matrix(g.integral)}, {"feedforward", matrix(g.feedforward)},
+          {"pitch_correction_deg", g.pitch_correction_rad * kDeg}, {"virtual_limit_deg", g.virtual_limit_rad * kDeg},
+          {"integrator_limit", g.integrator_limit},
+          {"speed", {{"kp_rpm_per_mps", g.speed_kp_rpm_per_mps}, {"ki_rpm_per_m", g.speed_ki_rpm_per_m},
+                     {"kd_rpm_s_per_mps", g.speed_kd_rpm_s_per_mps}, {"integrator_limit_m", g.speed_integrator_limit_m}}},
+          {"set_point_limits", {{"depth_rate_mps", g.depth_rate_limit_mps},
+                                {"heading_rate_degps", g.heading_rate_limit_radps * kDeg},
+                                {"speed_rate_mps2", g.speed_rate_limit_mps2}}}};
+}
+
+json SpecJson(const MissionFile& mf, const LocalGeoFrame* frame) {
+  const MissionSpec& s = mf.spec;
+  json j;
+  j["name"] = s.name;
+  j["navigation_mode"] = ModeName(s.mode);
+  j["start"] = {{"north_m", s.start_north_m}, {"east_m", s.start_east_m}, {"depth_m", s.start_depth_m},
+                {"heading_deg", s.start_heading_rad * kDeg}, {"speed_mps", s.start_speed_mps}};
+  if (frame) {
+    j["origin"] = {{"latitude_deg", frame->origin().latitude_deg}, {"longitude_deg", frame->origin().longitude_deg},
+                   {"frame", "GeographicLib::LocalCartesian, WGS84, height 0; north = ENU y, east = ENU x"}};
+    const GeoPoint p = frame->ToGeographic(s.start_north_m, s.start_east_m);
+    j["start"]["latitude_deg"] = p.latitude_deg;
+    j["start"]["longitude_deg"] = p.longitude_deg;
+  }
+  j["environment"] = {{"water_density_kgpm3", s.environment.rho_kgpm3}, {"gravity_mps2", s.environment.gravity_mps2},
+                      {"current_north_mps", s.environment.current_N_mps.x()},
+                      {"current_east_mps", s.environment.current_N_mps.y()}};
+  for (const TimedSetPoints& t : s.schedule) {
+    json e = {{"t_s", t.t_s}, {"depth_m", t.set_points.depth_m}, {"heading_deg", t.set_points.heading_rad * kDeg},
+              {"pitch_deg", t.set_points.pitch_rad * kDeg}, {"roll_deg", t.set_points.roll_rad * kDeg}};
+    if (t.set_points.speed_control) e["speed_mps"] = t.set_points.speed_mps; else e["rpm"] = t.set_points.rpm;
+    j["schedule"].push_back(e);
+  }
+  for (const Waypoint& w : s.waypoints) {
+    json e = {{"north_m", w.north_m}, {"east_m", w.east_m}, {"depth_m", w.depth_m}, {"speed_mps", w.speed_mps}};
+    if (frame) {
+      const GeoPoint p = frame->ToGeographic(w.north_m, w.east_m);
+      e["latitude_deg"] = p.latitude_deg;
+      e["longitude_deg"] = p.longitude_deg;
+    }
+    j["waypoints"].push_back(e);
+  }
+  if (s.mode == NavigationMode::kWaypoint)
+    j["guidance"] = {{"acceptance_radius_m", s.guidance.acceptance_radius_m}, {"lookahead_m", s.guidance.lookahead_m},
+                     {"integral_gain", s.guidance.integral_gain}};
+  j["ballast"] = json::array();
+  for (const BallastCommand& b : s.ballast) {
+    json e = {{"t_s", b.t_s}};
+    if (b.fore_kg >= 0) e["fore_kg"] = b.fore_kg;
+    if (b.aft_kg >= 0) e["aft_kg"] = b.aft_kg;
+    j["ballast"].push_back(e);
+  }
+  j["payload"] = {{"initial_kg", s.payload.initial_kg}, {"rate_kg_per_km", s.payload.rate_kg_per_m * 1000},
+                  {"until_km", JsonNumber(s.payload.until_m / 1000)}, {"compensate", s.payload.compensate}};
+  j["output_interval_s"] = s.output_interval_s;
+  j["stop"] = {{"max_time_s", s.stop.max_time_s}, {"at_last_waypoint", s.stop.at_last_waypoint},
+               {"battery_reserve_soc", s.stop.soc_reserve}, {"max_depth_m", JsonNumber(s.stop.max_depth_m)}};
+  return j;
+}
+
+json IntegratorOptionsJson(const IntegratorOptions& o) {
+  return {{"relative_tolerance", o.relative_tolerance}, {"abs_tol_velocity", o.abs_tol_velocity},
+          {"abs_tol_position", o.abs_tol_position},     {"abs_tol_quaternion", o.abs_tol_quaternion},
+          {"abs_tol_actuator", o.abs_tol_actuator},     {"abs_tol_tank", o.abs_tol_tank},
+          {"abs_tol_energy", o.abs_tol_energy},         {"max_step_s", o.max_step_s},
+          {"max_steps_per_call", o.max_steps_per_call}};
+}
+
+json PlaneExtremeJson(const PlaneExtreme& e) {
+  return {{"value", JsonNumber(e.value * kDeg, 3)}, {"plane", e.plane}};
+}
+
+// The extremes every run has; cross-track only where there is a track to follow.
+void PutExtremes(const RunExtremes& e, bool cross_track, json* j) {
+  (*j)["max_depth_m"] = JsonNumber(e.max_depth_m, 3);
+  (*j)["min_depth_m"] = JsonNumber(e.min_depth_m, 3);
+  (*j)["min_pitch_deg"] = JsonNumber(e.min_pitch_rad * kDeg, 3);
+  (*j)["max_pitch_deg"] = JsonNumber(e.max_pitch_rad * kDeg, 3);
+  (*j)["max_abs_pitch_deg"] = JsonNumber(e.max_abs_pitch_rad * kDeg, 3);
+  (*j)["max_abs_roll_deg"] = JsonNumber(e.max_abs_roll_rad * kDeg, 3);
+  if (cross_track) (*j)["max_abs_cross_track_m"] = JsonNumber(e.max_abs_cross_track_m, 3);
+  (*j)["max_plane_rate_degps"] = PlaneExtremeJson(e.max_plane_rate_radps);
+  (*j)["max_plane_angle_deg"] = PlaneExtremeJson(e.max_plane_angle_rad);
+}
+
+json DiveClimbJson(const DiveClimbAnalysis& a) {
+  const DiveClimbMetrics& m = a.metrics;
+  json d = {{"valid", m.valid}, {"dive_order_s", JsonNumber(a.dive_order_s)},
+            {"climb_order_s", JsonNumber(a.climb_order_s)},
+            {"orders", a.orders_from_run ? "from the run's depth set point" : "from the mission"},
+            {"upper_m", a.upper_m}, {"lower_m", a.lower_m}};
+  if (!m.valid) d["message"] = m.message;
+  if (m.valid) {
+    d["dive_rate_mps"] = JsonNumber(m.dive_rate_mps, 4);
+    d["climb_rate_mps"] = JsonNumber(m.climb_rate_mps, 4);
+    d["dive_trajectory_deg"] = JsonNumber(m.dive_trajectory_rad * kDeg, 3);
+    d["climb_trajectory_deg"] = JsonNumber(m.climb_trajectory_rad * kDeg, 3);
+    d["max_dive_pitch_deg"] = JsonNumber(m.max_dive_pitch_rad * kDeg, 3);
+    d["max_climb_pitch_deg"] = JsonNumber(m.max_climb_pitch_rad * kDeg, 3);
+    d["peak_descent_rate_mps"] = JsonNumber(m.peak_descent_rate_mps, 4);
+    d["peak_ascent_rate_mps"] = JsonNumber(m.peak_ascent_rate_mps, 4);
+  }
+  return d;
+}
+
+json SteadyJson(const SteadyMeans& m) {
+  // samples as a JSON float, as it has always been written
+  json d = {{"from_s", m.from_s}, {"to_s", JsonNumber(m.to_s)}, {"samples", static_cast<double>(m.samples)}};
+  if (m.samples > 0)
+    d.update({{"sog_mps", JsonNumber(m.sog_mps, 4)}, {"stw_mps", JsonNumber(m.stw_mps, 4)},
+              {"rpm", JsonNumber(m.rpm, 3)}, {"pitch_deg", JsonNumber(m.pitch_rad * kDeg, 3)},
+              {"electrical_power_W", JsonNumber(m.electrical_power_W, 2)}});
+  return d;
+}
+
+json SummaryJson(const MissionRun& run) {
+  const RunSummary& s = run.summary;
+  const MissionSpec& spec = run.mission.spec;
+  const RunFinalState& f = s.final_state;
+  json j;
+  j["kind"] = kSimulationKind;
+  j["open_loop"] = false;
+  j["status"] = s.ok ? "done" : "failed";
+  j["stop_reason"] = s.stop_reason;
+  if (!s.message.empty()) j["message"] = s.message;
+  j["mission"] = spec.name;
+  j["vehicle"] = run.vehicle.name;
+  j["navigation_mode"] = ModeName(spec.mode);
+  j["duration_s"] = JsonNumber(s.duration_s, 3);
+  j["duration_h"] = JsonNumber(s.duration_s / 3600, 4);
+  if (s.has_samples) {
+    j["distance_over_ground_m"] = JsonNumber(s.distance_over_ground_m, 2);
+    j["distance_through_water_m"] = JsonNumber(s.distance_through_water_m, 2);
+    j["energy_Wh"] = JsonNumber(f.energy_J / kJoulesPerWh, 3);
+    j["final_soc"] = JsonNumber(f.soc, 6);
+    j["final_position"] = {{"north_m", JsonNumber(f.north_m, 2)}, {"east_m", JsonNumber(f.east_m, 2)},
+                           {"depth_m", JsonNumber(f.depth_m, 3)}};
+    if (run.frame) {
+      const GeoPoint p = run.frame->ToGeographic(f.north_m, f.east_m);
+      j["final_position"]["latitude_deg"] = JsonNumber(p.latitude_deg, 7);
+      j["final_position"]["longitude_deg"] = JsonNumber(p.longitude_deg, 7);
+    }
+    if (s.waypoints_reached >= 0) j["waypoints_reached"] = s.waypoints_reached;
+    j["final_payload_kg"] = JsonNumber(f.payload_kg, 3);
+    j["final_tanks_kg"] = {{"fore", JsonNumber(f.fore_kg, 3)}, {"aft", JsonNumber(f.aft_kg, 3)}};
+  }
+  PutExtremes(s.extremes, true, &j);
+  if (s.dive_climb) j["dive_climb"] = DiveClimbJson(*s.dive_climb);
+  if (s.steady) j["steady"] = SteadyJson(*s.steady);
+  j["integrator"] = IntegratorJson(s.integrator, run.options);
+  j["controller_ticks"] = s.controller_ticks;
+  j["wall_time_s"] = JsonNumber(s.wall_time_s, 4);
+  j["real_time_factor"] = JsonNumber(s.RealTimeFactor(), 1);
+  j["cpu_time_s"] = JsonNumber(run.cpu_time_s, 4);
+  j["config"] = {{"mission_file", fs::absolute(run.mission.file).lexically_normal().string()},
+                 {"vehicle", run.mission.vehicle},
+                 {"vehicle_folder", fs::absolute(run.mission.vehicle_folder).lexically_normal().string()},
+                 {"controller", GainsJson(run.gains, run.vehicle)},
+                 {"mission", SpecJson(run.mission, run.frame ? &*run.frame : nullptr)},
+                 {"integrator_options", IntegratorOptionsJson(run.options)}};
+  j["total_wall_time_s"] = JsonNumber(run.total_wall_time_s, 4);
+  return j;
+}
+
+json SummaryJson(const PilotFlight& flight) {
+  const RunSummary& s = flight.result.summary;
+  const PilotInputs& a = flight.inputs;
+  const TrimResult& trim = flight.result.trim;
+  json j;
+  j["kind"] = kSimulationKind;
+  j["open_loop"] = true;
+  j["status"] = flight.result.status == PilotStatus::kDone ? "done"
+                : flight.result.status == PilotStatus::kTrimFailure ? "trim_failure"
+                                                                     : "integrator_failure";
+  if (!s.ok) j["message"] = s.message;
+  j["vehicle"] = flight.vehicle.name;
+  j["mode"] = "pilot";
+  j["duration_s"] = JsonNumber(s.duration_s, 3);
+  j["distance_over_ground_m"] = JsonNumber(s.distance_over_ground_m, 2);
+  j["distance_through_water_m"] = JsonNumber(s.distance_through_water_m, 2);
+  j["energy_Wh"] = JsonNumber(s.final_state.energy_J / kJoulesPerWh, 3);
+  j["final_soc"] = JsonNumber(s.final_state.soc, 6);
+  PutExtremes(s.extremes, false, &j);
+  j["initial_trim"] = {{"speed_mps", JsonNumber(trim.speed_mps, 4)}, {"rpm", JsonNumber(trim.rpm, 3)},
+                       {"pitch_deg", JsonNumber(trim.pitch_rad * kDeg, 4)}};
+  j["integrator"] = IntegratorJson(s.integrator, IntegratorOptions{});
+  j["wall_time_s"] = JsonNumber(s.wall_time_s, 4);
+  j["real_time_factor"] = JsonNumber(s.RealTimeFactor(), 1);
+  j["config"] = {{"vehicle", a.vehicle}, {"pilot", a.pilot_file}, {"duration_s", a.duration_s},
+                 {"interval_s", a.interval_s}, {"start_speed_mps", a.start_speed_mps}, {"depth_m", a.depth_m},
+                 {"heading_deg", a.heading_deg}, {"mode", a.mode}, {"current_north_mps", a.current_north_mps},
+                 {"current_east_mps", a.current_east_mps}};
+  return j;
+}
+
+// --- Reading -----------------------------------------------------------------------------
+
+// Typed access to one summary.json: every miss names the file and the dotted key.
+class JsonFields {
+ public:
+  JsonFields(std::string file, const json& root) : file_(std::move(file)), root_(root) {}
+
+  const json* Find(const std::string& key) const {
+    const json* j = &root_;
+    std::size_t from = 0;
+    while (true) {
+      const std::size_t dot = key.find('.', from);
+      const std::string part = key.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+      if (!j->is_object() || !j->contains(part)) return nullptr;
+      j = &(*j)[part];
+      if (dot == std::string::npos) return j;
+      from = dot + 1;
+    }
+  }
+  const json& Require(const std::string& key, const char* expected) const {
+    const json* j = Find(key);
+    if (!j) throw InputError(file_, 0, key, "", expected);
+    return *j;
+  }
+  // A number; JSON null (how NaN is written) reads as NaN.
+  double Number(const std::string& key) const {
+    const json& j = Require(key, "a number");
+    if (j.is_null()) return std::numeric_limits<double>::quiet_NaN();
+    if (!j.is_number()) throw InputError(file_, 0, key, Text(j), "a number");
+    return j.get<double>();
+  }
+  double NumberOr(const std::string& key, double fallback) const { return Find(key) ? Number(key) : fallback; }
+  long Integer(const std::string& key) const {
+    const json& j = Require(key, "an integer");
+    if (!j.is_number_integer()) throw InputError(file_, 0, key, Text(j), "an integer");
+    return j.get<long>();
+  }
+  std::string String(const std::string& key) const {
+    const json& j = Require(key, "a string");
+    if (!j.is_string()) throw InputError(file_, 0, key, Text(j), "a string");
+    return j.get<std::string>();
+  }
+  std::string StringOr(const std::string& key, const std::string& fallback) const {
+    return Find(key) ? String(key) : fallback;
+  }
+  bool Bool(const std::string& key) const {
+    const json& j = Require(key, "true or false");
+    if (!j.is_boolean()) throw InputError(file_, 0, key, Text(j), "true or false");
+    return j.get<bool>();
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  static std::string Text(const json& j) {
+    const std::string s = j.dump();
+    return s.size() > 72 ? s.substr(0, 69) + "..." : s;
+  }
+  std::string file_;
+  const json& root_;
+};
+
+json ParseFile(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string(), 0, "", "cannot open the file", "a readable summary.json");
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError(file.string(), 0, "", e.what(), "valid JSON");
+  }
+}
+
+PlaneExtreme ReadPlaneExtreme(const JsonFields& f, const std::string& key) {
+  return {f.Number(key + ".value") / kDeg, f.String(key + ".plane")};
+}
+
+RunExtremes ReadExtremes(const JsonFields& f, bool open_loop) {
+  RunExtremes e;
+  e.max_depth_m = f.Number("max_depth_m");
+  e.min_depth_m = f.Number("min_depth_m");
+  e.min_pitch_rad = f.Number("min_pitch_deg") / kDeg;
+  e.max_pitch_rad = f.Number("max_pitch_deg") / kDeg;
+  e.max_abs_pitch_rad = f.Number("max_abs_pitch_deg") / kDeg;
+  e.max_abs_roll_rad = f.Number("max_abs_roll_deg") / kDeg;
+  if (!open_loop) e.max_abs_cross_track_m = f.Number("max_abs_cross_track_m");
+  e.max_plane_rate_radps = ReadPlaneExtreme(f, "max_plane_rate_degps");
+  e.max_plane_angle_rad = ReadPlaneExtreme(f, "max_plane_angle_deg");
+  return e;
+}
+
+DiveClimbAnalysis ReadDiveClimb(const JsonFields& f) {
+  DiveClimbAnalysis a;
+  DiveClimbMetrics& m = a.metrics;
+  m.valid = f.Bool("dive_climb.valid");
+  a.dive_order_s = f.Number("dive_climb.dive_order_s");
+  a.climb_order_s = f.Number("dive_climb.climb_order_s");
+  a.orders_from_run = f.String("dive_climb.orders") != "from the mission";
+  a.upper_m = f.Number("dive_climb.upper_m");
+  a.lower_m = f.Number("dive_climb.lower_m");
+  if (!m.valid) {
+    m.message = f.String("dive_climb.message");
+    return a;
+  }
+  m.dive_rate_mps = f.Number("dive_climb.dive_rate_mps");
+  m.climb_rate_mps = f.Number("dive_climb.climb_rate_mps");
+  m.dive_trajectory_rad = f.Number("dive_climb.dive_trajectory_deg") / kDeg;
+  m.climb_trajectory_rad = f.Number("dive_climb.climb_trajectory_deg") / kDeg;
+  m.max_dive_pitch_rad = f.Number("dive_climb.max_dive_pitch_deg") / kDeg;
+  m.max_climb_pitch_rad = f.Number("dive_climb.max_climb_pitch_deg") / kDeg;
+  m.peak_descent_rate_mps = f.Number("dive_climb.peak_descent_rate_mps");
+  m.peak_ascent_rate_mps = f.Number("dive_climb.peak_ascent_rate_mps");
+  return a;
+}
+
+SteadyMeans ReadSteady(const JsonFields& f) {
+  SteadyMeans m;
+  m.from_s = f.Number("steady.from_s");
+  m.to_s = f.Number("steady.to_s");
+  if (std::isnan(m.to_s)) m.to_s = std::numeric_limits<double>::infinity();  // written as null
+  m.samples = static_cast<int>(f.Number("steady.samples"));
+  if (m.samples == 0) return m;
+  m.sog_mps = f.Number("steady.sog_mps");
+  m.stw_mps = f.Number("steady.stw_mps");
+  m.rpm = f.Number("steady.rpm");
+  m.pitch_rad = f.Number("steady.pitch_deg") / kDeg;
+  m.electrical_power_W = f.Number("steady.electrical_power_W");
+  return m;
+}
+
+IntegratorStats ReadIntegrator(const JsonFields& f) {
+  IntegratorStats s;
+  s.steps = f.Integer("integrator.steps");
+  s.rhs_evals = f.Integer("integrator.rhs_evals");
+  s.jacobian_evals = f.Integer("integrator.jacobian_evals");
+  s.nonlinear_iters = f.Integer("integrator.nonlinear_iters");
+  s.error_test_fails = f.Integer("integrator.error_test_fails");
+  s.convergence_fails = f.Integer("integrator.convergence_fails");
+  s.linear_setups = f.Integer("integrator.linear_setups");
+  s.last_step_s = f.Number("integrator.last_step_s");
+  return s;
+}
+
+}  // namespace
+
+std::string SummaryJsonText(const MissionRun& run) { return SummaryJson(run).dump(2) + "\n"; }
+std::string SummaryJsonText(const PilotFlight& flight) { return SummaryJson(flight).dump(2) + "\n"; }
+
+void WriteRunFolder(const fs::path& out, const MissionRun& run) {
+  WriteFileAtomically(out / "timeseries.csv", TimeSeriesCsv(run.vehicle, run.mission.spec.environment, run.result,
+                                                            run.frame ? &*run.frame : nullptr));
+  WriteFileAtomically(out / "summary.json", SummaryJsonText(run));
+}
+
+void WriteRunFolder(const fs::path& out, const PilotFlight& flight) {
+  const Environment env = [&] {
+    Environment e;
+    e.current_N_mps = Vec3(flight.inputs.current_north_mps, flight.inputs.current_east_mps, 0);
+    return e;
+  }();
+  WriteFileAtomically(out / "timeseries.csv", TimeSeriesCsv(flight.vehicle, env, flight.result.simulation));
+  WriteFileAtomically(out / "summary.json", SummaryJsonText(flight));
+}
+
+StoredSimulation ReadSimulationSummary(const fs::path& file) {
+  const json root = ParseFile(file);
+  const JsonFields f(file.string(), root);
+  if (!root.is_object()) throw InputError(file.string(), 0, "", "not a JSON object", "the summary.json of simauv simulate");
+  StoredSimulation s;
+  s.kind = f.String("kind");
+  if (s.kind != kSimulationKind)
+    throw InputError(file.string(), 0, "kind", s.kind, std::string("'") + kSimulationKind + "' (simauv simulate)");
+  s.open_loop = f.Bool("open_loop");
+  s.status = f.String("status");
+  s.vehicle = f.String("vehicle");
+  RunSummary& r = s.summary;
+  r.message = f.StringOr("message", "");
+  r.duration_s = f.Number("duration_s");
+  r.has_samples = f.Find("distance_over_ground_m") != nullptr;
+  if (r.has_samples) {
+    r.distance_over_ground_m = f.Number("distance_over_ground_m");
+    r.distance_through_water_m = f.Number("distance_through_water_m");
+    r.final_state.energy_J = f.Number("energy_Wh") * kJoulesPerWh;
+    r.final_state.soc = f.Number("final_soc");
+  }
+  r.extremes = ReadExtremes(f, s.open_loop);
+  r.integrator = ReadIntegrator(f);
+  s.integrator_method = f.String("integrator.method");
+  r.wall_time_s = f.Number("wall_time_s");
+  if (s.open_loop) {
+    s.name = "pilot";
+    r.ok = s.status == "done";
+    r.stop_reason = f.StringOr("stop_reason", r.ok ? "time" : s.status);
+    s.initial_trim = StoredTrim{f.Number("initial_trim.speed_mps"), f.Number("initial_trim.rpm"),
+                                f.Number("initial_trim.pitch_deg") / kDeg};
+  } else {
+    s.name = f.String("mission");
+    s.navigation_mode = f.String("navigation_mode");
+    r.ok = s.status == "done";
+    r.stop_reason = f.String("stop_reason");
+    if (r.has_samples) {
+      r.final_state.north_m = f.Number("final_position.north_m");
+      r.final_state.east_m = f.Number("final_position.east_m");
+      r.final_state.depth_m = f.Number("final_position.depth_m");
+      if (f.Find("final_position.latitude_deg"))
+        s.final_position_geo = GeoPoint{f.Number("final_position.latitude_deg"), f.Number("final_position.longitude_deg")};
+      r.waypoints_reached = f.Find("waypoints_reached") ? static_cast<int>(f.Integer("waypoints_reached")) : -1;
+      r.final_state.payload_kg = f.Number("final_payload_kg");
+      r.final_state.fore_kg = f.Number("final_tanks_kg.fore");
+      r.final_state.aft_kg = f.Number("final_tanks_kg.aft");
+    }
+    if (f.Find("dive_climb")) r.dive_climb = ReadDiveClimb(f);
+    if (f.Find("steady")) r.steady = ReadSteady(f);
+    r.controller_ticks = f.Integer("controller_ticks");
+    s.cpu_time_s = f.Number("cpu_time_s");
+    s.total_wall_time_s = f.Number("total_wall_time_s");
+  }
+  const json& config = f.Require("config", "the run's configuration");
+  if (!config.is_object()) throw InputError(file.string(), 0, "config", "", "an object");
+  s.configuration_text = config.dump(2);
+  if (const json* wps = f.Find("config.mission.waypoints")) {
+    if (!wps->is_array()) throw InputError(file.string(), 0, "config.mission.waypoints", "", "a list of waypoints");
+    for (std::size_t k = 0; k < wps->size(); ++k) {
+      const JsonFields w(file.string(), (*wps)[k]);
+      const std::string at = fmt::format("config.mission.waypoints[{}]", k);
+      auto number = [&](const char* name) {
+        const json* v = w.Find(name);
+        if (!v || !v->is_number()) throw InputError(file.string(), 0, at + "." + name, v ? v->dump() : "", "a number");
+        return v->get<double>();
+      };
+      s.waypoints_ne_m.emplace_back(number("north_m"), number("east_m"));
+    }
+  }
+  return s;
+}
+
+std::optional<std::string> ReadSummaryKind(const fs::path& file) {
+  const json root = ParseFile(file);
+  if (!root.is_object() || !root.contains("kind") || !root["kind"].is_string()) return std::nullopt;
+  return root["kind"].get<std::string>();
+}
+
+}  // namespace simauv

@@ -1,0 +1,47 @@
+// Reading the inputs of a simulate run, flying it and summarising it.
+#include "missions/simulation_run.h"
+
+#include <chrono>
+#include <ctime>
+#include <numbers>
+
+#include "missions/control_reader.h"
+#include "missions/pilot_reader.h"
+#include "missions/vehicle_reader.h"
+
+namespace simauv {
+
+MissionRun FlyMissionFile(const std::filesystem::path& mission_file, const std::function<void(double)>& progress) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  MissionFile mf = ReadMission(mission_file);
+  Vehicle v = ReadVehicle(mf.vehicle_folder);
+  ControllerGains gains = ReadControllerGains(mf.vehicle_folder, v);
+  mf.controller.ApplyTo(&gains);
+  MissionRun run{std::move(mf), std::move(v), gains, IntegratorOptions{}, std::nullopt, {}, {}, 0, 0};
+  if (run.mission.origin) run.frame.emplace(*run.mission.origin);
+  const std::clock_t cpu0 = std::clock();
+  run.result = RunMission(run.vehicle, run.gains, run.mission.spec, run.options, progress);
+  run.cpu_time_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  run.summary = SummarizeMission(run.vehicle, run.mission.spec, run.result,
+                                 ManoeuvreRequests{run.mission.dive_climb, run.mission.steady});
+  run.total_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return run;
+}
+
+PilotFlight FlyPilotInputs(const PilotInputs& in) {
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  PilotFlight f{in, ReadVehicle(in.vehicle_folder), {}};
+  PilotRun run;
+  run.start_speed_mps = in.start_speed_mps;
+  run.depth_m = in.depth_m;
+  run.heading_rad = in.heading_deg / kDeg;
+  run.control_mode = in.mode - 1;
+  run.environment.current_N_mps = Vec3(in.current_north_mps, in.current_east_mps, 0);
+  run.duration_s = in.duration_s;
+  run.output_interval_s = in.interval_s;
+  if (!in.pilot_file.empty()) run.schedule = ReadPilotSchedule(in.pilot_file, f.vehicle, run.control_mode);
+  f.result = FlyPilot(f.vehicle, run);
+  return f;
+}
+
+}  // namespace simauv
