@@ -417,6 +417,9 @@ StoredSimulation ReadSimulationSummary(const fs::path& file) {
   const JsonFields f(file.string(), root);
   if (!root.is_object()) throw InputError(file.string(), 0, "", "not a JSON object", "the summary.json of simauv simulate");
   StoredSimulation s;
+  if (!f.Find("kind"))
+    throw InputError(file.string(), 0, "kind", "",
+                     "'simulation' (every summary.json of simauv simulate declares its kind; older ones: run again)");
   s.kind = f.String("kind");
   if (s.kind != kSimulationKind)
     throw InputError(file.string(), 0, "kind", s.kind, std::string("'") + kSimulationKind + "' (simauv simulate)");

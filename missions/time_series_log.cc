@@ -144,4 +144,10 @@ std::string TimeSeriesCsv(const Vehicle& vehicle, const Environment& env, const 
   return s;
 }
 
+CsvTable ReadTimeSeries(const std::filesystem::path& path) {
+  CsvTable t = ReadCsvTable(path);
+  t.Require("t_s");
+  return t;
+}
+
 }  // namespace simauv

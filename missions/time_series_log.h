@@ -1,13 +1,15 @@
 // The time-history CSV of `simauv simulate` (timeseries.csv): one column table for the
-// open-loop and the mission runs.
+// open-loop and the mission runs, written and read back.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "core/mission.h"
 #include "core/simulator.h"
 #include "core/vehicle.h"
+#include "missions/csv_table.h"
 #include "missions/geo_frame.h"
 
 namespace simauv {
@@ -34,5 +36,10 @@ std::string TimeSeriesCsv(const Vehicle& vehicle, const Environment& env, const 
 /// Header and one row per sample of a mission; with a frame, the geographic group too.
 std::string TimeSeriesCsv(const Vehicle& vehicle, const Environment& env, const MissionResult& result,
                           const LocalGeoFrame* frame = nullptr);
+
+/// Reads a timeseries.csv back: the columns it has (any of the groups above), one row per
+/// sample.  @throws InputError for the CSV's errors (missions/csv_table.h: no rows, a cell
+///         that is not a finite number, ...) or no t_s column
+CsvTable ReadTimeSeries(const std::filesystem::path& path);
 
 }  // namespace simauv

@@ -1,7 +1,11 @@
 // Which command wrote a run folder, from the files in it.
 #include "report/run_kind.h"
 
+#include <optional>
+#include <string>
+
 #include "missions/input_error.h"
+#include "missions/mission_result_io.h"
 
 namespace simauv::report {
 
@@ -20,6 +24,17 @@ RunKind DetectRunKind(const std::filesystem::path& run_dir) {
   if (!fs::is_directory(run_dir))
     throw InputError(run_dir.string(), 0, "", "not a folder", "the output folder of a simauv run");
   auto has = [&](const char* name) { return fs::is_regular_file(run_dir / name); };
+  // The kind summary.json declares, where it does; an unreadable file is left to the section
+  // that reads it, which names the problem.
+  if (has("summary.json")) {
+    std::optional<std::string> kind;
+    try {
+      kind = ReadSummaryKind(run_dir / "summary.json");
+    } catch (const InputError&) {
+    }
+    for (RunKind k : {RunKind::kSimulation, RunKind::kSchedule, RunKind::kIdentification, RunKind::kEndurance})
+      if (kind && *kind == RunKindName(k)) return k;
+  }
   if (has("cases.csv") && has("summary.json")) return RunKind::kEndurance;
   if (has("schedule.csv") && has("summary.json")) return RunKind::kSchedule;
   if (has("timeseries.csv") && has("summary.json")) return RunKind::kSimulation;

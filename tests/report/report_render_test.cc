@@ -3,6 +3,7 @@
 // failures and folders without outputs are errors.
 #include "report/report.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "missions/input_error.h"
+#include "missions/mission_result_io.h"
+#include "missions/simulation_run.h"
 #include "tests/missions/scratch_folder.h"
 
 namespace simauv::report {
@@ -30,18 +33,23 @@ bool HaveGnuplot() { return std::system("gnuplot --version > /dev/null 2>&1") ==
 
 // --- Synthetic runs, in the formats the commands write ----------------------------------
 
+// A short waypoint mission of the test vehicle, flown and written by the I/O layer as
+// `simauv simulate` writes it: a real run folder, not a hand-made one.
 void WriteSimulation(const ScratchFolder& f, const std::string& dir) {
-  std::ostringstream t;
-  t << "t_s,north_m,east_m,depth_m,roll_deg,pitch_deg,heading_deg,sog_mps,rpm,rpm_cmd,depth_sp_m,speed_sp_mps\n";
-  for (int k = 0; k <= 400; ++k) {
-    const double s = 0.5 * k;
-    t << s << "," << 2 * s * std::cos(s / 200) << "," << 2 * s * std::sin(s / 200) << "," << 5 + 5 * std::sin(s / 30)
-      << "," << 0.5 * std::sin(s / 10) << "," << -3 * std::cos(s / 30) << "," << s / 4 << "," << 2.0 - 0.05 * std::sin(s / 20)
-      << "," << 224 + 3 * std::sin(s / 15) << ",224,10,2.0\n";
-  }
-  f.Write(dir + "/timeseries.csv", t.str());
-  f.Write(dir + "/summary.json", R"({"status": "done", "mission": "figure 3 test", "vehicle": "Testfish",
-    "duration_s": 200, "energy_Wh": 180.5, "steady": {"sog_mps": 2.0}, "config": {"mission_file": "x.yaml"}})");
+  const fs::path mission = f.Write(dir + ".yaml", fmt::format(R"(name: figure 3 test
+vehicle: {}
+start: {{north_m: 0, east_m: 0, depth_m: 10, heading_deg: 0, speed_mps: 1.5}}
+navigation:
+  mode: waypoint
+  acceptance_radius_m: 5
+  lookahead_m: 10
+  waypoints:
+    - {{north_m: 60, east_m: 0, depth_m: 12, speed_mps: 1.5}}
+    - {{north_m: 60, east_m: 40}}
+output: {{interval_s: 1}}
+stop: {{max_time_s: 200}}
+)", (fs::path(SIMAUV_TEST_DATA_DIR) / "vehicles" / "minimal").string()));
+  WriteRunFolder(f.dir() / dir, FlyMissionFile(mission));
 }
 
 void WriteSchedule(const ScratchFolder& f, const std::string& dir) {
