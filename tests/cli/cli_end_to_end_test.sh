@@ -34,6 +34,19 @@ else
   fail "simulate exited $?"
 fi
 
+# simulate open loop: a pilot file from the trim at 2 m/s, then its report from the folder.
+printf 't_s,rpm,sternplane_deg\n0,224,0\n30,224,2\n' > "$WORK/pilot.csv"
+if "$SIMAUV" simulate --vehicle theseus --pilot "$WORK/pilot.csv" --duration 60 --interval 0.5 --out "$WORK/pilot" > "$WORK/pilot.txt" &&
+   "$SIMAUV" report "$WORK/pilot" > "$WORK/pilot_report.txt"; then
+  k=$(json "$WORK/pilot/summary.json" "j['kind'] + ' ' + str(j['open_loop'])")
+  t=$(json "$WORK/pilot/summary.json" "j['duration_s']")
+  rows=$(($(wc -l < "$WORK/pilot/timeseries.csv") - 1))
+  [ "$k" = "simulation True" ] && near "$t" 60 1e-9 && [ "$rows" -eq 121 ] && [ -s "$WORK/pilot/report/report.html" ] &&
+    pass "simulate open loop + report ($rows rows)" || fail "simulate open loop: kind '$k', duration $t, $rows rows"
+else
+  fail "simulate open loop or its report exited $?"
+fi
+
 # optimize still water: the optimum is one constant speed, equal to the best constant speed.
 if "$SIMAUV" optimize "$SRC/missions/theseus/problem_still_water.yaml" --nodes 50 --out "$WORK/opt" --json > "$WORK/opt.json"; then
   v=$(json "$WORK/opt/summary.json" "j['constant_speed']['speed_mps']")
@@ -79,6 +92,11 @@ expect_bad "misspelt required key" "key 'stop.max_time_s' is missing.*is 'max_ti
   "$SIMAUV" simulate "$WORK/missing.yaml" --out "$WORK/bad4"
 sed 's/vehicle: theseus/vehicle: thesues/' "$SRC/missions/theseus/level_2p0.yaml" > "$WORK/badveh.yaml"
 expect_bad "unknown vehicle" "key 'vehicle' = thesues" "$SIMAUV" simulate "$WORK/badveh.yaml" --out "$WORK/bad2"
+expect_bad "simulate with no mission" "needs a mission file.*--pilot" "$SIMAUV" simulate --out "$WORK/bad5"
+[ ! -e "$WORK/bad5" ] && pass "no output folder without a mission" || fail "output written without a mission"
+printf 't_s,rpm,stenplane_deg\n0,200,1\n' > "$WORK/badpilot.csv"
+expect_bad "unknown pilot column" "badpilot.csv:1: unknown column 'stenplane_deg'" \
+  "$SIMAUV" simulate --vehicle theseus --pilot "$WORK/badpilot.csv" --out "$WORK/bad6"
 expect_bad "bad speed list" "speed" "$SIMAUV" trim --vehicle theseus --speed 1.0,abc
 printf 't_s,depth_m,pitch_deg\n0,5,0\n0.5,5,nan\n' > "$WORK/nan.csv"
 expect_bad "NaN in a log" "nan.csv:3" "$SIMAUV" identify --vehicle theseus --log "$WORK/nan.csv" --out "$WORK/bad3"
