@@ -1,5 +1,5 @@
 // End to end through the readers: a tiny waypoint mission of the test vehicle, flown by
-// RunMission and written as the CLI writes it.
+// FlyMissionFile (what `simauv simulate` calls) and written as the CLI writes it.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -8,6 +8,7 @@
 #include "core/mission.h"
 #include "missions/control_reader.h"
 #include "missions/mission_reader.h"
+#include "missions/simulation_run.h"
 #include "missions/time_series_log.h"
 #include "missions/vehicle_reader.h"
 #include "tests/missions/scratch_folder.h"
@@ -43,11 +44,8 @@ constexpr double kDepthToleranceM = 1.0;
 
 TEST(MissionRun, TinyWaypointMissionReachesItsLastWaypoint) {
   testing::ScratchFolder scratch;
-  const MissionFile mf = ReadMission(scratch.Write("tiny.yaml", TinyMission()));
-  const Vehicle v = ReadVehicle(mf.vehicle_folder);
-  ControllerGains gains = ReadControllerGains(mf.vehicle_folder, v);
-  mf.controller.ApplyTo(&gains);
-  const MissionResult r = RunMission(v, gains, mf.spec);
+  const MissionRun run = FlyMissionFile(scratch.Write("tiny.yaml", TinyMission()));
+  const MissionResult& r = run.result;
   ASSERT_TRUE(r.ok) << r.stop_reason << ": " << r.message;
   EXPECT_EQ(r.stop_reason, "last waypoint");
   ASSERT_FALSE(r.samples.empty());
@@ -58,8 +56,14 @@ TEST(MissionRun, TinyWaypointMissionReachesItsLastWaypoint) {
   for (const MissionSample& s : r.samples) max_xte = std::max(max_xte, std::abs(s.cross_track_m));
   EXPECT_LT(max_xte, kMaxCrossTrackM);
 
-  const LocalGeoFrame frame(*mf.origin);
-  const std::string csv = TimeSeriesCsv(v, mf.spec.environment, r, &frame);
+  // The summary the command prints and stores: both waypoints, the same extremes.
+  EXPECT_TRUE(run.summary.ok);
+  EXPECT_EQ(run.summary.waypoints_reached, 2);
+  EXPECT_DOUBLE_EQ(run.summary.extremes.max_abs_cross_track_m, max_xte);
+  EXPECT_DOUBLE_EQ(run.summary.duration_s, last.t_s);
+  ASSERT_TRUE(run.frame.has_value());
+
+  const std::string csv = TimeSeriesCsv(run.vehicle, run.mission.spec.environment, r, &*run.frame);
   std::stringstream lines(csv);
   std::string line;
   int n = 0;
@@ -67,8 +71,8 @@ TEST(MissionRun, TinyWaypointMissionReachesItsLastWaypoint) {
   EXPECT_EQ(n, static_cast<int>(r.samples.size()) + 1) << "a header and a row per sample";
 
   // The same mission twice gives the same output.
-  const MissionResult again = RunMission(v, gains, mf.spec);
-  EXPECT_EQ(TimeSeriesCsv(v, mf.spec.environment, again, &frame), csv);
+  const MissionResult again = RunMission(run.vehicle, run.gains, run.mission.spec);
+  EXPECT_EQ(TimeSeriesCsv(run.vehicle, run.mission.spec.environment, again, &*run.frame), csv);
 }
 
 }  // namespace

@@ -5,7 +5,9 @@
 
 #include <sstream>
 
+#include "missions/input_error.h"
 #include "missions/vehicle_reader.h"
+#include "tests/missions/scratch_folder.h"
 
 namespace simauv {
 namespace {
@@ -79,6 +81,37 @@ TEST(TimeSeriesLog, EveryRowHasTheHeadersCells) {
   EXPECT_EQ(SplitLine(line), kPlant);
   std::getline(open_csv, line);
   EXPECT_EQ(SplitLine(line).size(), kPlant.size());
+}
+
+TEST(TimeSeriesLog, WrittenCsvReadsBackToItsDecimals) {
+  const Vehicle v = Fixture();
+  MissionResult mission;
+  MissionSample s;
+  s.x = InitialState(v, 10.0, 1.5, 600.0, 0.5);
+  s.x(StateIndex::kDown) = 12.345678;  // written with 4 decimals
+  s.t_s = 2.5;
+  s.leg = 1;
+  mission.samples = {s};
+  testing::ScratchFolder f;
+  const fs::path p = f.Write("timeseries.csv", TimeSeriesCsv(v, Environment{}, mission));
+  const CsvTable t = ReadTimeSeries(p);
+  EXPECT_EQ(t.columns, Concat(kPlant, kClosedLoop));
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0][t.Find("t_s")], 2.5);
+  EXPECT_EQ(t.rows[0][t.Find("depth_m")], 12.3457);
+  EXPECT_EQ(t.rows[0][t.Find("leg")], 1);
+}
+
+TEST(TimeSeriesLog, ATableWithoutTimeIsBadInput) {
+  testing::ScratchFolder f;
+  const fs::path p = f.Write("timeseries.csv", "depth_m,pitch_deg\n5,0\n");
+  try {
+    ReadTimeSeries(p);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), p.string());
+    EXPECT_NE(std::string(e.what()).find("t_s"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
