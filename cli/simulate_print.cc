@@ -21,15 +21,6 @@ double NowS() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-const char* ModeName(NavigationMode m) {
-  switch (m) {
-    case NavigationMode::kPilot: return "pilot";
-    case NavigationMode::kHeading: return "heading";
-    case NavigationMode::kWaypoint: return "waypoint";
-  }
-  return "?";
-}
-
 }  // namespace
 
 ProgressBar::ProgressBar() : start_s_(NowS()) {}
@@ -52,7 +43,7 @@ void PrintMissionRun(const MissionRun& run, const std::filesystem::path& out) {
   const RunExtremes& e = s.extremes;
   const double duration = s.duration_s, wall = s.wall_time_s;
   fmt::print("{} ({}, {} mode): {}, stopped at {} after {:.1f} s ({:.2f} h)\n", run.mission.spec.name,
-             run.vehicle.name, ModeName(run.mission.spec.mode), s.ok ? "done" : "FAILED", s.stop_reason, duration,
+             run.vehicle.name, NavigationModeName(run.mission.spec.mode), s.ok ? "done" : "FAILED", s.stop_reason, duration,
              duration / 3600);
   if (!s.message.empty()) fmt::print("  {}\n", s.message);
   if (s.has_samples) {

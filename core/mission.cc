@@ -10,6 +10,15 @@
 
 namespace simauv {
 
+const char* NavigationModeName(NavigationMode mode) {
+  switch (mode) {
+    case NavigationMode::kPilot: return "pilot";
+    case NavigationMode::kHeading: return "heading";
+    case NavigationMode::kWaypoint: return "waypoint";
+  }
+  return "?";
+}
+
 bool MissionSpec::IsValid(std::string* why) const {
   auto fail = [&](const std::string& s) {
     if (why) *why = s;

@@ -14,6 +14,9 @@ namespace simauv {
 
 enum class NavigationMode { kPilot, kHeading, kWaypoint };
 
+/// `pilot`, `heading`, `waypoint`: the mode's name in mission files and outputs.
+const char* NavigationModeName(NavigationMode mode);
+
 /// A set-point change at a time (pilot and heading modes): holds until the next one.
 struct TimedSetPoints {
   double t_s = 0;

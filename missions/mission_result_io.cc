@@ -26,15 +26,6 @@ constexpr double kJoulesPerWh = 3600.0;
 constexpr char kSimulationKind[] = "simulation";
 constexpr char kIntegratorMethod[] = "CVODE BDF, dense direct";
 
-const char* ModeName(NavigationMode m) {
-  switch (m) {
-    case NavigationMode::kPilot: return "pilot";
-    case NavigationMode::kHeading: return "heading";
-    case NavigationMode::kWaypoint: return "waypoint";
-  }
-  return "?";
-}
-
 json IntegratorJson(const IntegratorStats& s, const IntegratorOptions& o) {
   return {{"method", kIntegratorMethod}, {"steps", s.steps}, {"rhs_evals", s.rhs_evals},
           {"jacobian_evals", s.jacobian_evals}, {"nonlinear_iters", s.nonlinear_iters},
@@ -69,7 +60,7 @@ json SpecJson(const MissionFile& mf, const LocalGeoFrame* frame) {
   const MissionSpec& s = mf.spec;
   json j;
   j["name"] = s.name;
-  j["navigation_mode"] = ModeName(s.mode);
+  j["navigation_mode"] = NavigationModeName(s.mode);
   j["start"] = {{"north_m", s.start_north_m}, {"east_m", s.start_east_m}, {"depth_m", s.start_depth_m},
                 {"heading_deg", s.start_heading_rad * kDeg}, {"speed_mps", s.start_speed_mps}};
   if (frame) {
@@ -182,7 +173,7 @@ json SummaryJson(const MissionRun& run) {
   if (!s.message.empty()) j["message"] = s.message;
   j["mission"] = spec.name;
   j["vehicle"] = run.vehicle.name;
-  j["navigation_mode"] = ModeName(spec.mode);
+  j["navigation_mode"] = NavigationModeName(spec.mode);
   j["duration_s"] = JsonNumber(s.duration_s, 3);
   j["duration_h"] = JsonNumber(s.duration_s / 3600, 4);
   if (s.has_samples) {

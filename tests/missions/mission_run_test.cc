@@ -12,30 +12,14 @@
 #include "missions/time_series_log.h"
 #include "missions/vehicle_reader.h"
 #include "tests/missions/scratch_folder.h"
+#include "tests/missions/tiny_mission.h"
 
 namespace simauv {
 namespace {
 
 namespace fs = std::filesystem;
 
-// 100 m north, a 10 m depth change and a right-angle turn: under a minute of flight.
-std::string TinyMission() {
-  return fmt::format(R"(name: tiny
-vehicle: {}
-origin: {{latitude_deg: 45.0, longitude_deg: -63.0}}
-start: {{north_m: 0, east_m: 0, depth_m: 10, heading_deg: 0, speed_mps: 1.5}}
-navigation:
-  mode: waypoint
-  acceptance_radius_m: 5
-  lookahead_m: 10
-  waypoints:
-    - {{north_m: 100, east_m: 0, depth_m: 12, speed_mps: 1.5}}
-    - {{north_m: 100, east_m: 60}}
-output: {{interval_s: 1}}
-stop: {{max_time_s: 300}}
-)",
-                     (fs::path(SIMAUV_TEST_DATA_DIR) / "vehicles" / "minimal").string());
-}
+using testing::TinyMission;
 
 // Generous bounds for the fixture's untuned loops: the claim is that the mission is flown
 // to its end, not how well.

@@ -3,7 +3,6 @@
 // failures and folders without outputs are errors.
 #include "report/report.h"
 
-#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +17,7 @@
 #include "missions/mission_result_io.h"
 #include "missions/simulation_run.h"
 #include "tests/missions/scratch_folder.h"
+#include "tests/missions/tiny_mission.h"
 
 namespace simauv::report {
 namespace {
@@ -36,20 +36,7 @@ bool HaveGnuplot() { return std::system("gnuplot --version > /dev/null 2>&1") ==
 // A short waypoint mission of the test vehicle, flown and written by the I/O layer as
 // `simauv simulate` writes it: a real run folder, not a hand-made one.
 void WriteSimulation(const ScratchFolder& f, const std::string& dir) {
-  const fs::path mission = f.Write(dir + ".yaml", fmt::format(R"(name: figure 3 test
-vehicle: {}
-start: {{north_m: 0, east_m: 0, depth_m: 10, heading_deg: 0, speed_mps: 1.5}}
-navigation:
-  mode: waypoint
-  acceptance_radius_m: 5
-  lookahead_m: 10
-  waypoints:
-    - {{north_m: 60, east_m: 0, depth_m: 12, speed_mps: 1.5}}
-    - {{north_m: 60, east_m: 40}}
-output: {{interval_s: 1}}
-stop: {{max_time_s: 200}}
-)", (fs::path(SIMAUV_TEST_DATA_DIR) / "vehicles" / "minimal").string()));
-  WriteRunFolder(f.dir() / dir, FlyMissionFile(mission));
+  WriteRunFolder(f.dir() / dir, FlyMissionFile(f.Write(dir + ".yaml", testing::TinyMission())));
 }
 
 void WriteSchedule(const ScratchFolder& f, const std::string& dir) {
