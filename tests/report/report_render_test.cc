@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <regex>
@@ -214,6 +215,29 @@ TEST(Report, SimulationShowsTheFigure3Panels) {
   for (const RenderedFigure& g : r.figures) names.insert(g.spec.name);
   for (const char* n : {"sim_speed", "sim_track", "sim_rpm", "sim_pitch", "sim_depth", "sim_roll"})
     EXPECT_TRUE(names.count(n)) << n;
+  // The mission's two waypoints are drawn on the track, from the stored configuration.
+  const std::string waypoints = ReadText(r.figures_dir / "waypoints.dat");
+  EXPECT_EQ(std::count(waypoints.begin(), waypoints.end(), '\n'), 2) << waypoints;
+  const std::string md = ReadText(r.markdown);
+  EXPECT_NE(md.find("| waypoints reached | 2 |"), std::string::npos) << md;
+}
+
+TEST(Report, OpenLoopSimulationShowsItsTrimAndNoWaypoints) {
+  SKIP_WITHOUT_GNUPLOT();
+  ScratchFolder f;
+  PilotInputs in;
+  in.vehicle = "minimal";
+  in.vehicle_folder = fs::path(SIMAUV_TEST_DATA_DIR) / "vehicles" / "minimal";
+  in.duration_s = 30;
+  in.start_speed_mps = 1.5;
+  in.depth_m = 10;
+  WriteRunFolder(f.dir() / "pilot", FlyPilotInputs(in));
+  const ReportResult r = RenderReport(f.dir() / "pilot", f.dir() / "pilot" / "report");
+  ExpectValidReport(r, RunKind::kSimulation, 6);
+  EXPECT_FALSE(fs::exists(r.figures_dir / "waypoints.dat"));
+  const std::string md = ReadText(r.markdown);
+  EXPECT_NE(md.find("## minimal: open loop"), std::string::npos) << md;
+  EXPECT_NE(md.find("| initial trim | 1.5 m/s"), std::string::npos) << md;
 }
 
 TEST(Report, ScheduleShowsSpeedAndStateOfChargeAlongTheRoute) {
