@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "missions/control_reader.h"
 #include "missions/input_error.h"
 #include "missions/output_files.h"
+#include "missions/run_configuration.h"
 #include "missions/time_series_log.h"
 
 namespace simauv {
@@ -32,86 +32,6 @@ json IntegratorJson(const IntegratorStats& s, const IntegratorOptions& o) {
           {"error_test_fails", s.error_test_fails}, {"convergence_fails", s.convergence_fails},
           {"linear_setups", s.linear_setups}, {"last_step_s", JsonNumber(s.last_step_s, 6)},
           {"relative_tolerance", o.relative_tolerance}, {"max_step_s", o.max_step_s}};
-}
-
-json GainsJson(const ControllerGains& g, const Vehicle& v) {
-  auto matrix = [](const GainMatrix& m) {
-    json j;
-    for (int r = 0; r < kNumVirtualCommands; ++r) {
-      std::vector<double> row;
-      for (int c = 0; c < kNumChannels; ++c) row.push_back(m(r, c));
-      j[kGainRowNames[r]] = row;
-    }
-    return j;
-  };
-  return {{"rate_hz", g.rate_hz}, {"mode", v.mode_names[g.mode]}, {"mode_index", g.mode},
-          {"channels", {"yaw", "pitch", "roll", "yaw_rate", "pitch_rate", "roll_rate", "depth", "depth_rate"}},
-          {"feedback", matrix(g.feedback)}, {"integral", matrix(g.integral)}, {"feedforward", matrix(g.feedforward)},
-          {"pitch_correction_deg", g.pitch_correction_rad * kDeg}, {"virtual_limit_deg", g.virtual_limit_rad * kDeg},
-          {"integrator_limit", g.integrator_limit},
-          {"speed", {{"kp_rpm_per_mps", g.speed_kp_rpm_per_mps}, {"ki_rpm_per_m", g.speed_ki_rpm_per_m},
-                     {"kd_rpm_s_per_mps", g.speed_kd_rpm_s_per_mps}, {"integrator_limit_m", g.speed_integrator_limit_m}}},
-          {"set_point_limits", {{"depth_rate_mps", g.depth_rate_limit_mps},
-                                {"heading_rate_degps", g.heading_rate_limit_radps * kDeg},
-                                {"speed_rate_mps2", g.speed_rate_limit_mps2}}}};
-}
-
-json SpecJson(const MissionFile& mf, const LocalGeoFrame* frame) {
-  const MissionSpec& s = mf.spec;
-  json j;
-  j["name"] = s.name;
-  j["navigation_mode"] = NavigationModeName(s.mode);
-  j["start"] = {{"north_m", s.start_north_m}, {"east_m", s.start_east_m}, {"depth_m", s.start_depth_m},
-                {"heading_deg", s.start_heading_rad * kDeg}, {"speed_mps", s.start_speed_mps}};
-  if (frame) {
-    j["origin"] = {{"latitude_deg", frame->origin().latitude_deg}, {"longitude_deg", frame->origin().longitude_deg},
-                   {"frame", "GeographicLib::LocalCartesian, WGS84, height 0; north = ENU y, east = ENU x"}};
-    const GeoPoint p = frame->ToGeographic(s.start_north_m, s.start_east_m);
-    j["start"]["latitude_deg"] = p.latitude_deg;
-    j["start"]["longitude_deg"] = p.longitude_deg;
-  }
-  j["environment"] = {{"water_density_kgpm3", s.environment.rho_kgpm3}, {"gravity_mps2", s.environment.gravity_mps2},
-                      {"current_north_mps", s.environment.current_N_mps.x()},
-                      {"current_east_mps", s.environment.current_N_mps.y()}};
-  for (const TimedSetPoints& t : s.schedule) {
-    json e = {{"t_s", t.t_s}, {"depth_m", t.set_points.depth_m}, {"heading_deg", t.set_points.heading_rad * kDeg},
-              {"pitch_deg", t.set_points.pitch_rad * kDeg}, {"roll_deg", t.set_points.roll_rad * kDeg}};
-    if (t.set_points.speed_control) e["speed_mps"] = t.set_points.speed_mps; else e["rpm"] = t.set_points.rpm;
-    j["schedule"].push_back(e);
-  }
-  for (const Waypoint& w : s.waypoints) {
-    json e = {{"north_m", w.north_m}, {"east_m", w.east_m}, {"depth_m", w.depth_m}, {"speed_mps", w.speed_mps}};
-    if (frame) {
-      const GeoPoint p = frame->ToGeographic(w.north_m, w.east_m);
-      e["latitude_deg"] = p.latitude_deg;
-      e["longitude_deg"] = p.longitude_deg;
-    }
-    j["waypoints"].push_back(e);
-  }
-  if (s.mode == NavigationMode::kWaypoint)
-    j["guidance"] = {{"acceptance_radius_m", s.guidance.acceptance_radius_m}, {"lookahead_m", s.guidance.lookahead_m},
-                     {"integral_gain", s.guidance.integral_gain}};
-  j["ballast"] = json::array();
-  for (const BallastCommand& b : s.ballast) {
-    json e = {{"t_s", b.t_s}};
-    if (b.fore_kg >= 0) e["fore_kg"] = b.fore_kg;
-    if (b.aft_kg >= 0) e["aft_kg"] = b.aft_kg;
-    j["ballast"].push_back(e);
-  }
-  j["payload"] = {{"initial_kg", s.payload.initial_kg}, {"rate_kg_per_km", s.payload.rate_kg_per_m * 1000},
-                  {"until_km", JsonNumber(s.payload.until_m / 1000)}, {"compensate", s.payload.compensate}};
-  j["output_interval_s"] = s.output_interval_s;
-  j["stop"] = {{"max_time_s", s.stop.max_time_s}, {"at_last_waypoint", s.stop.at_last_waypoint},
-               {"battery_reserve_soc", s.stop.soc_reserve}, {"max_depth_m", JsonNumber(s.stop.max_depth_m)}};
-  return j;
-}
-
-json IntegratorOptionsJson(const IntegratorOptions& o) {
-  return {{"relative_tolerance", o.relative_tolerance}, {"abs_tol_velocity", o.abs_tol_velocity},
-          {"abs_tol_position", o.abs_tol_position},     {"abs_tol_quaternion", o.abs_tol_quaternion},
-          {"abs_tol_actuator", o.abs_tol_actuator},     {"abs_tol_tank", o.abs_tol_tank},
-          {"abs_tol_energy", o.abs_tol_energy},         {"max_step_s", o.max_step_s},
-          {"max_steps_per_call", o.max_steps_per_call}};
 }
 
 json PlaneExtremeJson(const PlaneExtreme& e) {
@@ -200,19 +120,13 @@ json SummaryJson(const MissionRun& run) {
   j["wall_time_s"] = JsonNumber(s.wall_time_s, 4);
   j["real_time_factor"] = JsonNumber(s.RealTimeFactor(), 1);
   j["cpu_time_s"] = JsonNumber(run.cpu_time_s, 4);
-  j["config"] = {{"mission_file", fs::absolute(run.mission.file).lexically_normal().string()},
-                 {"vehicle", run.mission.vehicle},
-                 {"vehicle_folder", fs::absolute(run.mission.vehicle_folder).lexically_normal().string()},
-                 {"controller", GainsJson(run.gains, run.vehicle)},
-                 {"mission", SpecJson(run.mission, run.frame ? &*run.frame : nullptr)},
-                 {"integrator_options", IntegratorOptionsJson(run.options)}};
+  j["config"] = MissionConfigurationJson(run);
   j["total_wall_time_s"] = JsonNumber(run.total_wall_time_s, 4);
   return j;
 }
 
 json SummaryJson(const PilotFlight& flight) {
   const RunSummary& s = flight.result.summary;
-  const PilotInputs& a = flight.inputs;
   const TrimResult& trim = flight.result.trim;
   json j;
   j["kind"] = kSimulationKind;
@@ -234,10 +148,7 @@ json SummaryJson(const PilotFlight& flight) {
   j["integrator"] = IntegratorJson(s.integrator, IntegratorOptions{});
   j["wall_time_s"] = JsonNumber(s.wall_time_s, 4);
   j["real_time_factor"] = JsonNumber(s.RealTimeFactor(), 1);
-  j["config"] = {{"vehicle", a.vehicle}, {"pilot", a.pilot_file}, {"duration_s", a.duration_s},
-                 {"interval_s", a.interval_s}, {"start_speed_mps", a.start_speed_mps}, {"depth_m", a.depth_m},
-                 {"heading_deg", a.heading_deg}, {"mode", a.mode}, {"current_north_mps", a.current_north_mps},
-                 {"current_east_mps", a.current_east_mps}};
+  j["config"] = PilotConfigurationJson(flight.inputs);
   return j;
 }
 
