@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <regex>
@@ -14,10 +15,13 @@
 #include <nlohmann/json.hpp>
 
 #include "missions/input_error.h"
+#include "missions/mission_result_io.h"
 #include "missions/schedule_io.h"
+#include "missions/simulation_run.h"
 #include "missions/study_io.h"
 #include "tests/missions/sample_records.h"
 #include "tests/missions/scratch_folder.h"
+#include "tests/missions/tiny_mission.h"
 
 namespace simauv::report {
 namespace {
@@ -33,18 +37,10 @@ bool HaveGnuplot() { return std::system("gnuplot --version > /dev/null 2>&1") ==
 
 // --- Synthetic runs, in the formats the commands write ----------------------------------
 
+// A short waypoint mission of the test vehicle, flown and written by the I/O layer as
+// `simauv simulate` writes it: a real run folder, not a hand-made one.
 void WriteSimulation(const ScratchFolder& f, const std::string& dir) {
-  std::ostringstream t;
-  t << "t_s,north_m,east_m,depth_m,roll_deg,pitch_deg,heading_deg,sog_mps,rpm,rpm_cmd,depth_sp_m,speed_sp_mps\n";
-  for (int k = 0; k <= 400; ++k) {
-    const double s = 0.5 * k;
-    t << s << "," << 2 * s * std::cos(s / 200) << "," << 2 * s * std::sin(s / 200) << "," << 5 + 5 * std::sin(s / 30)
-      << "," << 0.5 * std::sin(s / 10) << "," << -3 * std::cos(s / 30) << "," << s / 4 << "," << 2.0 - 0.05 * std::sin(s / 20)
-      << "," << 224 + 3 * std::sin(s / 15) << ",224,10,2.0\n";
-  }
-  f.Write(dir + "/timeseries.csv", t.str());
-  f.Write(dir + "/summary.json", R"({"status": "done", "mission": "figure 3 test", "vehicle": "Testfish",
-    "duration_s": 200, "energy_Wh": 180.5, "steady": {"sog_mps": 2.0}, "config": {"mission_file": "x.yaml"}})");
+  WriteRunFolder(f.dir() / dir, FlyMissionFile(f.Write(dir + ".yaml", testing::TinyMission())));
 }
 
 // As `simauv optimize` writes it: through the I/O layer, from a small typed record.
@@ -193,6 +189,29 @@ TEST(Report, SimulationShowsTheFigure3Panels) {
   for (const RenderedFigure& g : r.figures) names.insert(g.spec.name);
   for (const char* n : {"sim_speed", "sim_track", "sim_rpm", "sim_pitch", "sim_depth", "sim_roll"})
     EXPECT_TRUE(names.count(n)) << n;
+  // The mission's two waypoints are drawn on the track, from the stored configuration.
+  const std::string waypoints = ReadText(r.figures_dir / "waypoints.dat");
+  EXPECT_EQ(std::count(waypoints.begin(), waypoints.end(), '\n'), 2) << waypoints;
+  const std::string md = ReadText(r.markdown);
+  EXPECT_NE(md.find("| waypoints reached | 2 |"), std::string::npos) << md;
+}
+
+TEST(Report, OpenLoopSimulationShowsItsTrimAndNoWaypoints) {
+  SKIP_WITHOUT_GNUPLOT();
+  ScratchFolder f;
+  PilotInputs in;
+  in.vehicle = "minimal";
+  in.vehicle_folder = fs::path(SIMAUV_TEST_DATA_DIR) / "vehicles" / "minimal";
+  in.duration_s = 30;
+  in.start_speed_mps = 1.5;
+  in.depth_m = 10;
+  WriteRunFolder(f.dir() / "pilot", FlyPilotInputs(in));
+  const ReportResult r = RenderReport(f.dir() / "pilot", f.dir() / "pilot" / "report");
+  ExpectValidReport(r, RunKind::kSimulation, 6);
+  EXPECT_FALSE(fs::exists(r.figures_dir / "waypoints.dat"));
+  const std::string md = ReadText(r.markdown);
+  EXPECT_NE(md.find("## minimal: open loop"), std::string::npos) << md;
+  EXPECT_NE(md.find("| initial trim | 1.5 m/s"), std::string::npos) << md;
 }
 
 TEST(Report, ScheduleShowsSpeedAndStateOfChargeAlongTheRoute) {
