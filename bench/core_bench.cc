@@ -12,7 +12,8 @@
 namespace {
 
 const simauv::Vehicle& Theseus() {
-  static const simauv::Vehicle v = simauv::ReadVehicle(std::string(SIMAUV_DATA_DIR) + "/vehicles/theseus");
+  static const simauv::Vehicle v =
+      simauv::ReadVehicle(std::string(SIMAUV_DATA_DIR) + "/vehicles/theseus");
   return v;
 }
 
@@ -62,7 +63,8 @@ BENCHMARK(BM_OpenLoopHour)->Unit(benchmark::kMillisecond);
 // missions/theseus/alert_1996.yaml: 350 km out under the ice and back with the cable payload,
 // waypoint mode, the 2 Hz control computer; the integrator's counters of the last run.
 void BM_AlertMission(benchmark::State& state) {
-  simauv::MissionFile mf = simauv::ReadMission(std::string(SIMAUV_DATA_DIR) + "/../missions/theseus/alert_1996.yaml");
+  simauv::MissionFile mf =
+      simauv::ReadMission(std::string(SIMAUV_DATA_DIR) + "/../missions/theseus/alert_1996.yaml");
   const simauv::Vehicle v = simauv::ReadVehicle(mf.vehicle_folder);
   simauv::ControllerGains gains = simauv::ReadControllerGains(mf.vehicle_folder, v);
   mf.controller.ApplyTo(&gains);
@@ -74,7 +76,8 @@ void BM_AlertMission(benchmark::State& state) {
   state.counters["rhs_evals"] = static_cast<double>(res.stats.rhs_evals);
   state.counters["jacobians"] = static_cast<double>(res.stats.jacobian_evals);
   state.counters["ticks"] = static_cast<double>(res.controller_ticks);
-  state.counters["sim_s_per_wall_s"] = benchmark::Counter(t_end * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["sim_s_per_wall_s"] =
+      benchmark::Counter(t_end * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_AlertMission)->Unit(benchmark::kSecond)->Iterations(3);
 

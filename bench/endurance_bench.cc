@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 
 struct Theseus {
   Vehicle vehicle = ReadVehicle(fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus");
-  ControllerGains gains = ReadControllerGains(fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus", vehicle);
+  ControllerGains gains =
+      ReadControllerGains(fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus", vehicle);
 };
 
 const Theseus& Vehicle_() {
@@ -71,7 +72,12 @@ void BM_QuickModelCases(benchmark::State& state) { Run(state, QuickStudy()); }
 void BM_FullSimulationCases(benchmark::State& state) { Run(state, FullStudy()); }
 
 BENCHMARK(BM_QuickModelCases)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_FullSimulationCases)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_FullSimulationCases)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 }  // namespace
 }  // namespace simauv::endurance

@@ -27,7 +27,8 @@ void BM_RefitTenParametersThirtyMinutes10Hz(benchmark::State& state) {
     state.SkipWithError(log.message.c_str());
     return;
   }
-  const char* names[] = {"Xuu", "Zw", "Mw", "Yv", "Nv", "Mq", "Nr", "cg_x", "tail.lift_slope", "bow.lift_slope"};
+  const char* names[] = {
+      "Xuu", "Zw", "Mw", "Yv", "Nv", "Mq", "Nr", "cg_x", "tail.lift_slope", "bow.lift_slope"};
   std::vector<ParameterDef> defs;
   for (const char* n : names) defs.push_back(ResolveParameter(n, v));
   const LogProblem P(v, Environment{}, log.runs, LogFitOptions{});

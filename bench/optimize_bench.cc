@@ -55,9 +55,14 @@ void BM_IpoptNodes(benchmark::State& state) {
 }
 BENCHMARK(BM_IpoptNodes)
     ->ArgNames({"N", "hermite_simpson", "lbfgs"})
-    ->Args({100, 0, 0})->Args({1000, 0, 0})->Args({5000, 0, 0})
-    ->Args({100, 1, 0})->Args({1000, 1, 0})->Args({5000, 1, 0})
-    ->Args({1000, 0, 1})->Args({1000, 1, 1})
+    ->Args({100, 0, 0})
+    ->Args({1000, 0, 0})
+    ->Args({5000, 0, 0})
+    ->Args({100, 1, 0})
+    ->Args({1000, 1, 0})
+    ->Args({5000, 1, 0})
+    ->Args({1000, 0, 1})
+    ->Args({1000, 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
@@ -83,10 +88,18 @@ void BM_Gain(benchmark::State& state, const char* example) {
   for (auto _ : state) s = OptimizeSpeedSchedule(Theseus(), p, o);
   Report(state, s);
 }
-BENCHMARK_CAPTURE(BM_Gain, still_water, "problem_still_water.yaml")->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Gain, head_current, "problem_head_current.yaml")->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Gain, following_current, "problem_following_current.yaml")->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Gain, alert_round_trip, "problem_alert_round_trip.yaml")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Gain, still_water, "problem_still_water.yaml")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_Gain, head_current, "problem_head_current.yaml")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_Gain, following_current, "problem_following_current.yaml")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_Gain, alert_round_trip, "problem_alert_round_trip.yaml")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 

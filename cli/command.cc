@@ -35,8 +35,9 @@ int RunAction(const Action& action) {
   } catch (const std::filesystem::filesystem_error& e) {
     return report("I/O error", e, kIoError);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "simauv: internal error: {}\nThis is a bug in simauv: please report it with the command line.\n",
-               e.what());
+    fmt::print(stderr,
+        "simauv: internal error: {}\nThis is a bug in simauv: please report it with the command line.\n",
+        e.what());
     return kInternalError;
   }
 }
@@ -68,7 +69,8 @@ std::string Suggestions(const CLI::App& app) {
       if (arg.size() < 2 || arg[0] != '-') continue;
       const std::string nearest = NearestName(FlagOf(arg), names);
       if (!nearest.empty())
-        out += fmt::format("simauv {}: unknown flag '{}': did you mean '{}'?\n", sub->get_name(), FlagOf(arg), nearest);
+        out += fmt::format(
+            "simauv {}: unknown flag '{}': did you mean '{}'?\n", sub->get_name(), FlagOf(arg), nearest);
     }
   }
   std::vector<std::string> subcommands;
@@ -87,15 +89,18 @@ std::string Suggestions(const CLI::App& app) {
 
 std::string BuiltinVehiclesFooter() {
   const std::vector<std::string> names = BuiltinVehicleNames();
-  if (names.empty()) return "Built-in vehicles: none found (set SIMAUV_DATA_DIR to a data folder with vehicles/).";
+  if (names.empty())
+    return "Built-in vehicles: none found (set SIMAUV_DATA_DIR to a data folder with vehicles/).";
   std::string list;
   for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-  return "Built-in vehicles (--vehicle NAME): " + list + "\n  in " + (DataDirectory() / "vehicles").string();
+  return "Built-in vehicles (--vehicle NAME): " + list + "\n  in " +
+         (DataDirectory() / "vehicles").string();
 }
 
 std::filesystem::path ResolveVehicle(const std::string& arg) {
   if (std::optional<std::filesystem::path> folder = FindVehicleFolder(arg)) return *folder;
-  throw InputError("--vehicle", 0, "", "'" + arg + "' is neither a folder nor a built-in vehicle", VehicleExpectation());
+  throw InputError("--vehicle", 0, "", "'" + arg + "' is neither a folder nor a built-in vehicle",
+      VehicleExpectation());
 }
 
 std::vector<double> ParseValueList(const std::string& text, const std::string& option) {
@@ -108,7 +113,8 @@ std::vector<double> ParseValueList(const std::string& text, const std::string& o
       used = 0;
     }
     if (used != s.size() || !std::isfinite(v))
-      throw InputError(option, 0, "", "'" + s + "' in '" + text + "'", "a number, a list a,b,c or a range first:last:step");
+      throw InputError(option, 0, "", "'" + s + "' in '" + text + "'",
+          "a number, a list a,b,c or a range first:last:step");
     return v;
   };
   // Comma-separated items, each a number or a range first:last:step.
@@ -127,12 +133,14 @@ std::vector<double> ParseValueList(const std::string& text, const std::string& o
     if (parts.size() != 3) throw InputError(option, 0, "", "'" + item + "'", "a range first:last:step");
     const double a = number(parts[0]), b = number(parts[1]), h = number(parts[2]);
     if (!(h > 0) || b < a)
-      throw InputError(option, 0, "", "'" + item + "'", "a range first:last:step with last >= first and step > 0");
+      throw InputError(
+          option, 0, "", "'" + item + "'", "a range first:last:step with last >= first and step > 0");
     const long n = std::lround(std::floor((b - a) / h + 1e-9));
     if (n > 10000) throw InputError(option, 0, "", "'" + item + "'", "at most 10000 values");
     for (long i = 0; i <= n; ++i) out.push_back(a + i * h);
   }
-  if (out.empty()) throw InputError(option, 0, "", "empty value", "a number, a list a,b,c or a range first:last:step");
+  if (out.empty())
+    throw InputError(option, 0, "", "empty value", "a number, a list a,b,c or a range first:last:step");
   return out;
 }
 

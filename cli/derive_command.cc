@@ -22,14 +22,15 @@ int RunDerive(const DeriveArgs& a) {
   const Vehicle v = ReadVehicle(folder);
   const auto geometry = ReadHullGeometry(folder);
   if (!geometry)
-    throw InputError((folder / "geometry.yaml").string(), 0, "", "no geometry.yaml in the vehicle folder",
-                     "a hull profile (docs/vehicle_format.md, geometry.yaml)");
+    throw InputError((folder / "geometry.yaml").string(), 0, "",
+        "no geometry.yaml in the vehicle folder",
+        "a hull profile (docs/vehicle_format.md, geometry.yaml)");
   EstimateOptions opt;
   opt.rho_kgpm3 = a.rho;
   opt.speed_mps = a.speed_mps;
   const DerivativeEstimate est = EstimateDerivatives(*geometry, v.planes, opt);
   fmt::print("{}: derivatives estimated from geometry (L = {:.3f} m, rho = {:.0f} kg/m3)\n", v.name,
-             est.hull.length_m, a.rho);
+      est.hull.length_m, a.rho);
   fmt::print("{:<8} {:>13}  {}\n", "name", "prime", "method");
   for (int i = 0; i < kNumHullTerms; ++i) {
     const double c = est.hull.prime[i];
@@ -40,7 +41,7 @@ int RunDerive(const DeriveArgs& a) {
   }
   for (std::size_t i = 0; i < v.planes.size(); ++i)
     fmt::print("plane {:<16} lift slope {:.3f} /rad (aspect ratio {:.2f})\n", v.planes[i].name,
-               est.plane_lift_slope_per_rad[i], v.planes[i].aspect_ratio);
+        est.plane_lift_slope_per_rad[i], v.planes[i].aspect_ratio);
   if (!a.out.empty()) {
     WriteHydrodynamicsYaml(est.hull, est.method, a.out);
     fmt::print("wrote {}\n", a.out);
@@ -52,11 +53,16 @@ int RunDerive(const DeriveArgs& a) {
 
 void RegisterDerive(CLI::App& app, Action* action) {
   auto a = std::make_shared<DeriveArgs>();
-  CLI::App* sub = app.add_subcommand("derive", "Estimate hull derivatives and plane lift slopes from the vehicle's geometry.yaml");
+  CLI::App* sub = app.add_subcommand(
+      "derive", "Estimate hull derivatives and plane lift slopes from the vehicle's geometry.yaml");
   sub->add_option("--vehicle", a->vehicle, "vehicle folder or built-in name")->required();
   sub->add_option("--out", a->out, "write a hydrodynamics.yaml here");
-  sub->add_option("--speed", a->speed_mps, "speed for Reynolds-number-dependent terms, m/s")->capture_default_str()->check(CLI::Range(0.1, 20.0));
-  sub->add_option("--rho", a->rho, "water density, kg/m3")->capture_default_str()->check(CLI::Range(900.0, 1100.0));
+  sub->add_option("--speed", a->speed_mps, "speed for Reynolds-number-dependent terms, m/s")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 20.0));
+  sub->add_option("--rho", a->rho, "water density, kg/m3")
+      ->capture_default_str()
+      ->check(CLI::Range(900.0, 1100.0));
   sub->callback([a, action] { *action = [a] { return RunDerive(*a); }; });
 }
 

@@ -47,14 +47,15 @@ int RunEndurance(const EnduranceArgs& a) {
     fmt::print("{}\n", StudySummaryJson(record));
   } else {
     PrintStudy(sf.study.options, v.name, report);
-    fmt::print("\n{} cases in {:.2f} s wall on {} thread(s) ({:.1f} cases/s); wrote {} and {}\n", res.cases.size(),
-               res.wall_time_s, res.threads, res.wall_time_s > 0 ? res.cases.size() / res.wall_time_s : 0.0,
-               (out / "cases.csv").string(), (out / "summary.json").string());
+    fmt::print("\n{} cases in {:.2f} s wall on {} thread(s) ({:.1f} cases/s); wrote {} and {}\n",
+        res.cases.size(), res.wall_time_s, res.threads,
+        res.wall_time_s > 0 ? res.cases.size() / res.wall_time_s : 0.0, (out / "cases.csv").string(),
+        (out / "summary.json").string());
   }
   for (const CaseResult& r : res.cases)
     if (r.status == CaseStatus::kFailed)
-      throw NumericalFailure(fmt::format("{} of {} cases failed; case {} ({}): {}", res.failed, res.cases.size(),
-                                         r.index, r.spec.label, r.message));
+      throw NumericalFailure(fmt::format("{} of {} cases failed; case {} ({}): {}", res.failed,
+          res.cases.size(), r.index, r.spec.label, r.message));
   return kDone;
 }
 
@@ -62,11 +63,16 @@ int RunEndurance(const EnduranceArgs& a) {
 
 void RegisterEndurance(CLI::App& app, Action* action) {
   auto a = std::make_shared<EnduranceArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "endurance", "What-if study of range, endurance, energy per km, optimal speed and route margin (endurance/README.md)");
-  sub->add_option("study", a->study, "study YAML file (endurance/README.md §6)")->required()->check(CLI::ExistingFile);
+  CLI::App* sub = app.add_subcommand("endurance",
+      "What-if study of range, endurance, energy per km, optimal speed and route margin "
+      "(endurance/README.md)");
+  sub->add_option("study", a->study, "study YAML file (endurance/README.md §6)")
+      ->required()
+      ->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "output folder (default: out/<study file name>)");
-  sub->add_option("--threads", a->threads, "worker threads (0: all cores)")->capture_default_str()->check(CLI::Range(0, 1024));
+  sub->add_option("--threads", a->threads, "worker threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
   sub->add_flag("--json", a->json, "print the summary JSON instead of the table");
   sub->callback([a, action] { *action = [a] { return RunEndurance(*a); }; });
 }

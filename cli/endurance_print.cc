@@ -24,23 +24,26 @@ std::string Fixed(double x, int width, int decimals, bool applies = true) {
 }
 
 void PrintCases(const StudyResult& res, std::size_t w) {
-  fmt::print("{:>4}  {:<{}} {:>7} {:>6} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>8} {:>7} {:>8} {:>6}\n", "case",
-             "label", w, "usable", "hotel", "speed", "curr", "power", "range", "endur", "e", "v*", "margin", "margin",
-             "full", "diff");
-  fmt::print("{:>4}  {:<{}} {:>7} {:>6} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>8} {:>7} {:>8} {:>6}\n", "", "", w,
-             "kWh", "W", "m/s", "m/s", "W", "km", "h", "Wh/km", "m/s", "kWh", "%", "km", "%");
+  fmt::print(
+      "{:>4}  {:<{}} {:>7} {:>6} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>8} {:>7} {:>8} {:>6}\n",
+      "case", "label", w, "usable", "hotel", "speed", "curr", "power", "range", "endur", "e", "v*",
+      "margin", "margin", "full", "diff");
+  fmt::print(
+      "{:>4}  {:<{}} {:>7} {:>6} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>8} {:>7} {:>8} {:>6}\n",
+      "", "", w, "kWh", "W", "m/s", "m/s", "W", "km", "h", "Wh/km", "m/s", "kWh", "%", "km", "%");
   for (const CaseResult& r : res.cases) {
     const CruiseFigures& q = r.quick;
     const bool f = q.feasible, full = r.full && r.full->ok;
     std::string label = r.spec.label.size() > w ? r.spec.label.substr(0, w - 3) + "..." : r.spec.label;
     fmt::print("{:>4}  {:<{}} {} {} {} {} {} {} {} {} {} {} {} {} {}{}\n", r.index, label, w,
-               Fixed(r.conditions.usable_J / kJPerKWh, 7, 1), Fixed(r.conditions.hotel_W, 6, 0),
-               Fixed(r.speed_mps, 6, 3, r.speed_mps > 0), Fixed(r.conditions.current_mps, 6, 2),
-               Fixed(q.power_W, 7, 0, f), Fixed(q.range_m / 1e3, 7, 1, f), Fixed(q.endurance_s / 3600, 7, 1, f),
-               Fixed(q.energy_per_m_J * 1e3 / kJPerWh, 7, 1, f), Fixed(r.optimal.speed_mps, 6, 3, r.optimal.ok),
-               Fixed(q.margin_J / kJPerKWh, 8, 1, f), Fixed(100 * q.margin_fraction, 7, 1, f),
-               Fixed(full ? r.full->range_m / 1e3 : NAN, 8, 1, full), Fixed(100 * r.range_difference, 6, 2, full),
-               r.status == CaseStatus::kOk ? "" : fmt::format("  {}: {}", CaseStatusName(r.status), r.message));
+        Fixed(r.conditions.usable_J / kJPerKWh, 7, 1), Fixed(r.conditions.hotel_W, 6, 0),
+        Fixed(r.speed_mps, 6, 3, r.speed_mps > 0), Fixed(r.conditions.current_mps, 6, 2),
+        Fixed(q.power_W, 7, 0, f), Fixed(q.range_m / 1e3, 7, 1, f), Fixed(q.endurance_s / 3600, 7, 1, f),
+        Fixed(q.energy_per_m_J * 1e3 / kJPerWh, 7, 1, f), Fixed(r.optimal.speed_mps, 6, 3, r.optimal.ok),
+        Fixed(q.margin_J / kJPerKWh, 8, 1, f), Fixed(100 * q.margin_fraction, 7, 1, f),
+        Fixed(full ? r.full->range_m / 1e3 : NAN, 8, 1, full),
+        Fixed(100 * r.range_difference, 6, 2, full),
+        r.status == CaseStatus::kOk ? "" : fmt::format("  {}: {}", CaseStatusName(r.status), r.message));
   }
 }
 
@@ -63,7 +66,8 @@ void PrintRangeTable(const StudyOptions& o, const StudyReport& report) {
     fmt::print("{}\n", t.at_design_speed[i] ? "  <- design speed" : "");
   }
   if (o.design_point)
-    fmt::print("design point: {:.2f} m/s, {:.0f} km\n", o.design_point->speed_mps, o.design_point->range_m / 1e3);
+    fmt::print("design point: {:.2f} m/s, {:.0f} km\n", o.design_point->speed_mps,
+        o.design_point->range_m / 1e3);
 }
 
 }  // namespace
@@ -71,14 +75,16 @@ void PrintRangeTable(const StudyOptions& o, const StudyReport& report) {
 void PrintStudy(const StudyOptions& o, const std::string& vehicle, const StudyReport& report) {
   const StudyResult& res = report.result;
   fmt::print("{} ({}): {} cases, quick model {}, route {:.0f} km\n", o.name, vehicle, res.cases.size(),
-             QuickModelName(o.quick_model), o.route_length_m / 1e3);
+      QuickModelName(o.quick_model), o.route_length_m / 1e3);
   std::size_t w = 5;
   for (const CaseResult& r : res.cases) w = std::max(w, r.spec.label.size());
   PrintCases(res, std::min(w, kMaxLabel));
   PrintRangeTable(o, report);
   if (res.confirmed > 0)
-    fmt::print("\nquick model against the full simulation: {} case(s) confirmed, largest range difference {:.2f} %\n",
-               res.confirmed, 100 * res.max_abs_range_difference);
+    fmt::print(
+        "\nquick model against the full simulation: {} case(s) confirmed, largest range difference "
+        "{:.2f} %\n",
+        res.confirmed, 100 * res.max_abs_range_difference);
 }
 
 }  // namespace simauv::cli

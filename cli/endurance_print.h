@@ -8,6 +8,7 @@
 namespace simauv::cli {
 
 /// Prints the cases, the range table against speed and the quick-vs-full agreement.
-void PrintStudy(const endurance::StudyOptions& options, const std::string& vehicle, const endurance::StudyReport& report);
+void PrintStudy(const endurance::StudyOptions& options, const std::string& vehicle,
+    const endurance::StudyReport& report);
 
 }  // namespace simauv::cli

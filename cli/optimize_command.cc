@@ -28,7 +28,7 @@ struct OptimizeArgs {
   int pieces = 1;
   std::string out;  // default: out/<problem file stem>
   bool json = false;
-  bool fly = false;           // with the vehicle's own controller (control.yaml)
+  bool fly = false;            // with the vehicle's own controller (control.yaml)
   bool fly_open_loop = false;  // the open-loop pilot instead
 };
 
@@ -40,7 +40,7 @@ fs::path VehicleFolder(const SpeedProblemFile& f) {
     return ResolveVehicle(f.vehicle);
   } catch (const InputError& e) {
     throw InputError(f.file.string(), 0, "vehicle", f.vehicle,
-                     "a folder relative to the problem file, " + e.expected());
+        "a folder relative to the problem file, " + e.expected());
   }
 }
 
@@ -55,7 +55,9 @@ int RunOptimize(const OptimizeArgs& a) {
   o.collocation.scheme = a.scheme == "trapezoidal" ? Scheme::kTrapezoidal : Scheme::kHermiteSimpson;
   o.ipopt.hessian = a.hessian == "limited-memory" ? HessianMode::kLimitedMemory : HessianMode::kExact;
   o.nlopt.pieces_per_segment = a.pieces;
-  p.fly = a.fly_open_loop ? FlightCheckChoice::kOpenLoop : a.fly ? FlightCheckChoice::kController : FlightCheckChoice::kNone;
+  p.fly = a.fly_open_loop ? FlightCheckChoice::kOpenLoop
+          : a.fly         ? FlightCheckChoice::kController
+                          : FlightCheckChoice::kNone;
   // Reads (and validates) control.yaml: a missing or bad one is an InputError, exit 2.
   if (a.fly) p.gains = ReadControllerGains(folder, vehicle);
 
@@ -72,8 +74,8 @@ int RunOptimize(const OptimizeArgs& a) {
   }
   const Schedule& s = r.schedule;
   if (s.status == PlanStatus::kSolverFailure)
-    throw NumericalFailure(fmt::format("{}: {} ({} iterations, status {})", SolverName(o.solver), s.message,
-                                       s.solver.iterations, s.solver.status));
+    throw NumericalFailure(fmt::format("{}: {} ({} iterations, status {})", SolverName(o.solver),
+        s.message, s.solver.iterations, s.solver.status));
   return kDone;
 }
 
@@ -81,24 +83,34 @@ int RunOptimize(const OptimizeArgs& a) {
 
 void RegisterOptimize(CLI::App& app, Action* action) {
   auto a = std::make_shared<OptimizeArgs>();
-  CLI::App* sub = app.add_subcommand("optimize", "Speed schedule with the most range or the least energy (optimize/README.md)");
-  sub->add_option("problem", a->problem, "problem YAML file (optimize/README.md §8)")->required()->check(CLI::ExistingFile);
-  sub->add_option("--solver", a->solver, "ipopt (collocation) or nlopt (piecewise-constant speeds, SLSQP)")
+  CLI::App* sub = app.add_subcommand(
+      "optimize", "Speed schedule with the most range or the least energy (optimize/README.md)");
+  sub->add_option("problem", a->problem, "problem YAML file (optimize/README.md §8)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option(
+         "--solver", a->solver, "ipopt (collocation) or nlopt (piecewise-constant speeds, SLSQP)")
       ->capture_default_str()
       ->check(CLI::IsMember({"ipopt", "nlopt"}));
-  sub->add_option("--nodes", a->nodes, "collocation nodes (ipopt)")->capture_default_str()->check(CLI::Range(3, 1000000));
+  sub->add_option("--nodes", a->nodes, "collocation nodes (ipopt)")
+      ->capture_default_str()
+      ->check(CLI::Range(3, 1000000));
   sub->add_option("--scheme", a->scheme, "trapezoidal or hermite-simpson (ipopt)")
       ->capture_default_str()
       ->check(CLI::IsMember({"trapezoidal", "hermite-simpson"}));
   sub->add_option("--hessian", a->hessian, "exact or limited-memory (ipopt)")
       ->capture_default_str()
       ->check(CLI::IsMember({"exact", "limited-memory"}));
-  sub->add_option("--pieces", a->pieces, "constant-speed pieces per leg (nlopt)")->capture_default_str()->check(CLI::Range(1, 1000));
+  sub->add_option("--pieces", a->pieces, "constant-speed pieces per leg (nlopt)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   sub->add_option("--out", a->out, "output folder (default: out/<problem file name>)");
   sub->add_flag("--json", a->json, "print the summary JSON instead of the readable summary");
   sub->add_flag("--fly", a->fly,
-                "fly the schedule through the 6-DOF model with the vehicle's own controller (control.yaml) and compare");
-  sub->add_flag("--fly-open-loop", a->fly_open_loop, "as --fly, by the open-loop pilot (trim rpm and planes) instead")
+      "fly the schedule through the 6-DOF model with the vehicle's own controller (control.yaml) and "
+      "compare");
+  sub->add_flag("--fly-open-loop", a->fly_open_loop,
+         "as --fly, by the open-loop pilot (trim rpm and planes) instead")
       ->excludes("--fly");
   sub->callback([a, action] { *action = [a] { return RunOptimize(*a); }; });
 }

@@ -21,8 +21,8 @@ class ProgressBar {
     const double fraction = total > 0 ? static_cast<double>(done) / total : 1.0;
     const int filled = static_cast<int>(std::lround(fraction * kWidth));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    fmt::print(stderr, "\r[{}{}] {}/{} cases  {:.1f} s", std::string(filled, '#'), std::string(kWidth - filled, '.'),
-               done, total, wall);
+    fmt::print(stderr, "\r[{}{}] {}/{} cases  {:.1f} s", std::string(filled, '#'),
+        std::string(kWidth - filled, '.'), done, total, wall);
     std::fflush(stderr);
     drawn_ = true;
   }

@@ -33,7 +33,7 @@ int RunReport(const ReportArgs& a) {
     fmt::print("  {:<24} {}\n", f.spec.name, f.spec.title);
   for (const std::string& n : r.notes) fmt::print("  note: {}\n", n);
   fmt::print("wrote {} and {} (figures, scripts and data in {})\n", r.html.string(), r.markdown.string(),
-             r.figures_dir.string());
+      r.figures_dir.string());
   return kDone;
 }
 
@@ -41,15 +41,21 @@ int RunReport(const ReportArgs& a) {
 
 void RegisterReport(CLI::App& app, Action* action) {
   auto a = std::make_shared<ReportArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "report",
-      "Render a run folder (simulate, optimize, identify or endurance outputs) as one self-contained HTML page and "
+  CLI::App* sub = app.add_subcommand("report",
+      "Render a run folder (simulate, optimize, identify or endurance outputs) as one self-contained "
+      "HTML page and "
       "Markdown, with gnuplot figures (SVG and PNG)");
-  sub->add_option("run_dir", a->run_dir, "the run's output folder")->required()->check(CLI::ExistingDirectory);
+  sub->add_option("run_dir", a->run_dir, "the run's output folder")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   sub->add_option("--out", a->out, "output folder (default: RUN_DIR/report)");
   sub->add_option("--gnuplot", a->gnuplot, "the gnuplot executable")->capture_default_str();
-  sub->add_option("--width", a->width_px, "figure width, px")->capture_default_str()->check(CLI::Range(200, 4000));
-  sub->add_option("--height", a->height_px, "figure height, px")->capture_default_str()->check(CLI::Range(200, 4000));
+  sub->add_option("--width", a->width_px, "figure width, px")
+      ->capture_default_str()
+      ->check(CLI::Range(200, 4000));
+  sub->add_option("--height", a->height_px, "figure height, px")
+      ->capture_default_str()
+      ->check(CLI::Range(200, 4000));
   sub->callback([a, action] { *action = [a] { return RunReport(*a); }; });
 }
 

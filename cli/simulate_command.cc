@@ -39,7 +39,8 @@ int RunOpenLoop(SimulateArgs a) {
   if (r.status == PilotStatus::kTrimFailure) return FinishedCode(false, r.message);
   const fs::path out(a.out.empty() ? "out/simulate" : a.out);
   WriteRunFolder(out, flight);
-  if (a.json) fmt::print("{}", SummaryJsonText(flight)); else PrintPilotFlight(flight, out);
+  if (a.json) fmt::print("{}", SummaryJsonText(flight));
+  else PrintPilotFlight(flight, out);
   return FinishedCode(r.status == PilotStatus::kDone, r.message);
 }
 
@@ -52,7 +53,8 @@ int RunMissionFile(const SimulateArgs& a) {
   if (tty) bar.Clear();
   const fs::path out(a.out.empty() ? fs::path("out") / fs::path(a.mission).stem() : fs::path(a.out));
   WriteRunFolder(out, run);
-  if (a.json) fmt::print("{}", SummaryJsonText(run)); else PrintMissionRun(run, out);
+  if (a.json) fmt::print("{}", SummaryJsonText(run));
+  else PrintMissionRun(run, out);
   const RunSummary& s = run.summary;
   return FinishedCode(s.ok, s.stop_reason + (s.message.empty() ? "" : ": " + s.message));
 }
@@ -61,7 +63,8 @@ int Run(const SimulateArgs& a) {
   if (!a.mission.empty()) return RunMissionFile(a);
   if (a.pilot.pilot_file.empty() && !a.hold_trim)
     throw std::invalid_argument(
-        "simulate needs a mission file (simauv simulate MISSION.yaml) or an open-loop run: --pilot FILE.csv, "
+        "simulate needs a mission file (simauv simulate MISSION.yaml) or an open-loop run: --pilot "
+        "FILE.csv, "
         "or --hold-trim to hold the initial trim");
   return RunOpenLoop(a);
 }
@@ -71,26 +74,46 @@ int Run(const SimulateArgs& a) {
 void RegisterSimulate(CLI::App& app, Action* action) {
   auto a = std::make_shared<SimulateArgs>();
   PilotInputs& p = a->pilot;
-  CLI::App* sub = app.add_subcommand(
-      "simulate",
-      "Fly a mission file closed loop (simauv simulate MISSION.yaml), or a time history of the vehicle under "
+  CLI::App* sub = app.add_subcommand("simulate",
+      "Fly a mission file closed loop (simauv simulate MISSION.yaml), or a time history of the vehicle "
+      "under "
       "commanded rpm and planes (open-loop pilot mode: --pilot FILE.csv or --hold-trim)");
-  CLI::Option* mission = sub->add_option("mission", a->mission, "mission YAML file (missions/README.md)")->check(CLI::ExistingFile);
+  CLI::Option* mission = sub->add_option("mission", a->mission, "mission YAML file (missions/README.md)")
+                             ->check(CLI::ExistingFile);
   std::vector<CLI::Option*> open_loop = {
-      sub->add_option("--vehicle", p.vehicle, "open loop: vehicle folder or built-in name")->capture_default_str(),
-      sub->add_option("--pilot", p.pilot_file, "open loop: pilot CSV: t_s, rpm, [rudder_deg, sternplane_deg, bowplane_deg, roll_deg], [<plane>_deg]"),
-      sub->add_flag("--hold-trim", a->hold_trim, "open loop without a pilot file: hold the initial trim's command"),
-      sub->add_option("--duration", p.duration_s, "open loop: simulated time, s")->capture_default_str()->check(CLI::Range(1e-3, 1e7)),
-      sub->add_option("--interval", p.interval_s, "open loop: output interval, s")->capture_default_str()->check(CLI::Range(1e-3, 3600.0)),
-      sub->add_option("--start-speed", p.start_speed_mps, "open loop: initial trimmed speed through the water, m/s")->capture_default_str()->check(CLI::Range(0.1, 10.0)),
-      sub->add_option("--depth", p.depth_m, "open loop: initial depth, m")->capture_default_str()->check(CLI::Range(0.0, 11000.0)),
-      sub->add_option("--heading", p.heading_deg, "open loop: initial heading, deg")->capture_default_str(),
-      sub->add_option("--mode", p.mode, "open loop: control mode 1, 2 or 3 (mixing of virtual commands)")->capture_default_str()->check(CLI::Range(1, 3)),
-      sub->add_option("--current-north", p.current_north_mps, "open loop: current towards north, m/s")->capture_default_str(),
-      sub->add_option("--current-east", p.current_east_mps, "open loop: current towards east, m/s")->capture_default_str()};
+      sub->add_option("--vehicle", p.vehicle, "open loop: vehicle folder or built-in name")
+          ->capture_default_str(),
+      sub->add_option("--pilot", p.pilot_file,
+          "open loop: pilot CSV: t_s, rpm, [rudder_deg, sternplane_deg, bowplane_deg, roll_deg], "
+          "[<plane>_deg]"),
+      sub->add_flag("--hold-trim", a->hold_trim,
+          "open loop without a pilot file: hold the initial trim's command"),
+      sub->add_option("--duration", p.duration_s, "open loop: simulated time, s")
+          ->capture_default_str()
+          ->check(CLI::Range(1e-3, 1e7)),
+      sub->add_option("--interval", p.interval_s, "open loop: output interval, s")
+          ->capture_default_str()
+          ->check(CLI::Range(1e-3, 3600.0)),
+      sub->add_option("--start-speed", p.start_speed_mps,
+             "open loop: initial trimmed speed through the water, m/s")
+          ->capture_default_str()
+          ->check(CLI::Range(0.1, 10.0)),
+      sub->add_option("--depth", p.depth_m, "open loop: initial depth, m")
+          ->capture_default_str()
+          ->check(CLI::Range(0.0, 11000.0)),
+      sub->add_option("--heading", p.heading_deg, "open loop: initial heading, deg")
+          ->capture_default_str(),
+      sub->add_option("--mode", p.mode, "open loop: control mode 1, 2 or 3 (mixing of virtual commands)")
+          ->capture_default_str()
+          ->check(CLI::Range(1, 3)),
+      sub->add_option("--current-north", p.current_north_mps, "open loop: current towards north, m/s")
+          ->capture_default_str(),
+      sub->add_option("--current-east", p.current_east_mps, "open loop: current towards east, m/s")
+          ->capture_default_str()};
   for (CLI::Option* o : open_loop) mission->excludes(o);
   sub->get_option("--pilot")->excludes("--hold-trim");
-  sub->add_option("--out", a->out, "output folder (default: out/<mission file name>, or out/simulate in open loop)");
+  sub->add_option(
+      "--out", a->out, "output folder (default: out/<mission file name>, or out/simulate in open loop)");
   sub->add_flag("--json", a->json, "print the summary JSON");
   sub->callback([a, action] { *action = [a] { return Run(*a); }; });
 }

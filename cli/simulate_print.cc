@@ -28,8 +28,8 @@ ProgressBar::ProgressBar() : start_s_(NowS()) {}
 void ProgressBar::Draw(double fraction) {
   constexpr int kWidth = 40;
   const int filled = static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * kWidth));
-  fmt::print(stderr, "\r[{}{}] {:5.1f} %  {:.1f} s", std::string(filled, '#'), std::string(kWidth - filled, '.'),
-             100 * fraction, NowS() - start_s_);
+  fmt::print(stderr, "\r[{}{}] {:5.1f} %  {:.1f} s", std::string(filled, '#'),
+      std::string(kWidth - filled, '.'), 100 * fraction, NowS() - start_s_);
   std::fflush(stderr);
   drawn_ = true;
 }
@@ -43,46 +43,55 @@ void PrintMissionRun(const MissionRun& run, const std::filesystem::path& out) {
   const RunExtremes& e = s.extremes;
   const double duration = s.duration_s, wall = s.wall_time_s;
   fmt::print("{} ({}, {} mode): {}, stopped at {} after {:.1f} s ({:.2f} h)\n", run.mission.spec.name,
-             run.vehicle.name, NavigationModeName(run.mission.spec.mode), s.ok ? "done" : "FAILED", s.stop_reason, duration,
-             duration / 3600);
+      run.vehicle.name, NavigationModeName(run.mission.spec.mode), s.ok ? "done" : "FAILED",
+      s.stop_reason, duration, duration / 3600);
   if (!s.message.empty()) fmt::print("  {}\n", s.message);
   if (s.has_samples) {
-    fmt::print("  distance {:.0f} m over ground, {:.0f} m through water; energy {:.1f} Wh; final SOC {:.4f}\n",
-               s.distance_over_ground_m, s.distance_through_water_m, s.final_state.energy_J / kJoulesPerWh,
-               s.final_state.soc);
-    fmt::print("  max depth {:.2f} m, max |pitch| {:.2f} deg, max |cross-track| {:.2f} m, max plane rate {:.2f} deg/s, angle {:.1f} deg\n",
-               e.max_depth_m, e.max_abs_pitch_rad * kDeg, e.max_abs_cross_track_m,
-               e.max_plane_rate_radps.value * kDeg, e.max_plane_angle_rad.value * kDeg);
+    fmt::print(
+        "  distance {:.0f} m over ground, {:.0f} m through water; energy {:.1f} Wh; final SOC {:.4f}\n",
+        s.distance_over_ground_m, s.distance_through_water_m, s.final_state.energy_J / kJoulesPerWh,
+        s.final_state.soc);
+    fmt::print(
+        "  max depth {:.2f} m, max |pitch| {:.2f} deg, max |cross-track| {:.2f} m, max plane rate "
+        "{:.2f} deg/s, angle {:.1f} deg\n",
+        e.max_depth_m, e.max_abs_pitch_rad * kDeg, e.max_abs_cross_track_m,
+        e.max_plane_rate_radps.value * kDeg, e.max_plane_angle_rad.value * kDeg);
   }
   if (s.dive_climb) {
     const DiveClimbMetrics& d = s.dive_climb->metrics;
     if (d.valid)
-      fmt::print("  dive-climb (6-12 m means): dive rate {:.3f} m/s, climb rate {:.3f} m/s, trajectory {:.2f} / {:.2f} deg, "
-                 "max pitch {:.2f} / {:.2f} deg\n",
-                 d.dive_rate_mps, d.climb_rate_mps, d.dive_trajectory_rad * kDeg, d.climb_trajectory_rad * kDeg,
-                 d.max_dive_pitch_rad * kDeg, d.max_climb_pitch_rad * kDeg);
-    else
-      fmt::print("  dive-climb analysis: {}\n", d.message);
+      fmt::print(
+          "  dive-climb (6-12 m means): dive rate {:.3f} m/s, climb rate {:.3f} m/s, trajectory {:.2f} "
+          "/ {:.2f} deg, "
+          "max pitch {:.2f} / {:.2f} deg\n",
+          d.dive_rate_mps, d.climb_rate_mps, d.dive_trajectory_rad * kDeg, d.climb_trajectory_rad * kDeg,
+          d.max_dive_pitch_rad * kDeg, d.max_climb_pitch_rad * kDeg);
+    else fmt::print("  dive-climb analysis: {}\n", d.message);
   }
   if (s.steady && s.steady->samples > 0)
-    fmt::print("  steady from {} s: SOG {:.3f} m/s, STW {:.3f} m/s, {:.1f} rpm, pitch {:.2f} deg\n", s.steady->from_s,
-               s.steady->sog_mps, s.steady->stw_mps, s.steady->rpm, s.steady->pitch_rad * kDeg);
-  fmt::print("  {:.2f} s wall ({:.0f}x real time), {:.2f} s CPU; {} CVODE steps, {} RHS evaluations, {} controller ticks\n",
-             wall, s.RealTimeFactor(), run.cpu_time_s, s.integrator.steps, s.integrator.rhs_evals, s.controller_ticks);
+    fmt::print("  steady from {} s: SOG {:.3f} m/s, STW {:.3f} m/s, {:.1f} rpm, pitch {:.2f} deg\n",
+        s.steady->from_s, s.steady->sog_mps, s.steady->stw_mps, s.steady->rpm,
+        s.steady->pitch_rad * kDeg);
+  fmt::print(
+      "  {:.2f} s wall ({:.0f}x real time), {:.2f} s CPU; {} CVODE steps, {} RHS evaluations, {} "
+      "controller ticks\n",
+      wall, s.RealTimeFactor(), run.cpu_time_s, s.integrator.steps, s.integrator.rhs_evals,
+      s.controller_ticks);
   fmt::print("  wrote {} and {}\n", (out / "timeseries.csv").string(), (out / "summary.json").string());
 }
 
 void PrintPilotFlight(const PilotFlight& flight, const std::filesystem::path& out) {
   const RunSummary& s = flight.result.summary;
   const RunExtremes& e = s.extremes;
-  fmt::print("{}: {:.0f} s simulated in {:.2f} s wall ({:.0f}x real time), {} CVODE steps\n", flight.vehicle.name,
-             s.duration_s, s.wall_time_s, s.RealTimeFactor(), s.integrator.steps);
-  fmt::print("distance {:.0f} m over ground, {:.0f} m through water; energy {:.1f} Wh; final SOC {:.4f}\n",
-             s.distance_over_ground_m, s.distance_through_water_m, s.final_state.energy_J / kJoulesPerWh,
-             s.final_state.soc);
+  fmt::print("{}: {:.0f} s simulated in {:.2f} s wall ({:.0f}x real time), {} CVODE steps\n",
+      flight.vehicle.name, s.duration_s, s.wall_time_s, s.RealTimeFactor(), s.integrator.steps);
+  fmt::print(
+      "distance {:.0f} m over ground, {:.0f} m through water; energy {:.1f} Wh; final SOC {:.4f}\n",
+      s.distance_over_ground_m, s.distance_through_water_m, s.final_state.energy_J / kJoulesPerWh,
+      s.final_state.soc);
   fmt::print("depth max {:.2f} m; pitch {:.2f} to {:.2f} deg\nwrote {} and {}\n", e.max_depth_m,
-             e.min_pitch_rad * kDeg, e.max_pitch_rad * kDeg, (out / "timeseries.csv").string(),
-             (out / "summary.json").string());
+      e.min_pitch_rad * kDeg, e.max_pitch_rad * kDeg, (out / "timeseries.csv").string(),
+      (out / "summary.json").string());
 }
 
 }  // namespace simauv::cli

@@ -8,7 +8,8 @@ namespace simauv {
 /// Power drawn from the battery (W): P_motor / (eta_m eta_drive eta_dist) + P_hotel / eta_dist.
 template <typename T>
 T BatteryPower(const PowerT& power, double motor_efficiency, const T& motor_mechanical_W) {
-  return motor_mechanical_W / (motor_efficiency * power.drive_efficiency * power.distribution_efficiency) +
+  return motor_mechanical_W /
+             (motor_efficiency * power.drive_efficiency * power.distribution_efficiency) +
          power.hotel_W / power.distribution_efficiency;
 }
 

@@ -16,7 +16,8 @@ bool ControllerGains::IsValid(std::string* why) const {
   };
   if (!(rate_hz > 0 && rate_hz <= 1000)) return fail("rate_hz must be in (0, 1000]");
   if (mode < 0 || mode >= kNumControlModes) return fail("mode must be 0, 1 or 2");
-  if (!feedback.allFinite() || !integral.allFinite() || !feedforward.allFinite()) return fail("gains must be finite");
+  if (!feedback.allFinite() || !integral.allFinite() || !feedforward.allFinite())
+    return fail("gains must be finite");
   if (!(virtual_limit_rad > 0)) return fail("virtual_limit_rad must be positive");
   if (!(integrator_limit > 0)) return fail("integrator_limit must be positive");
   if (!(depth_rate_limit_mps > 0 && heading_rate_limit_radps > 0 && speed_rate_limit_mps2 > 0))
@@ -49,7 +50,7 @@ Measurements Measure(const StateVector<double>& x, const Environment& env) {
 }
 
 void SpeedFeedForward(const Vehicle& vehicle, const Environment& env, std::vector<double>* speed_mps,
-                      std::vector<double>* rpm) {
+    std::vector<double>* rpm) {
   Environment still = env;
   still.current_N_mps.setZero();
   speed_mps->clear();
@@ -67,7 +68,7 @@ void SpeedFeedForward(const Vehicle& vehicle, const Environment& env, std::vecto
 }
 
 Controller::Controller(const Vehicle& vehicle, ControllerGains gains, std::vector<double> ff_speed_mps,
-                       std::vector<double> ff_rpm)
+    std::vector<double> ff_rpm)
     : vehicle_(vehicle), gains_(gains), ff_speed_(std::move(ff_speed_mps)), ff_rpm_(std::move(ff_rpm)) {
   std::string why;
   if (!gains_.IsValid(&why)) throw std::invalid_argument("controller gains: " + why);
@@ -106,9 +107,10 @@ void Controller::Update(const Measurements& m, const SetPoints& sp, double dt, A
   shaped_.depth_m = approach(shaped_.depth_m, sp.depth_m, gains_.depth_rate_limit_mps * dt);
   // The shaped depth set point's own rate is the depth-rate set point.
   const double depth_rate_sp = dt > 0 ? (shaped_.depth_m - depth_before) / dt : 0.0;
-  shaped_.heading_rad = WrapAngle(shaped_.heading_rad +
-                                  std::clamp(WrapAngle(sp.heading_rad - shaped_.heading_rad),
-                                             -gains_.heading_rate_limit_radps * dt, gains_.heading_rate_limit_radps * dt));
+  shaped_.heading_rad =
+      WrapAngle(shaped_.heading_rad + std::clamp(WrapAngle(sp.heading_rad - shaped_.heading_rad),
+                                          -gains_.heading_rate_limit_radps * dt,
+                                          gains_.heading_rate_limit_radps * dt));
   shaped_.speed_mps = approach(shaped_.speed_mps, sp.speed_mps, gains_.speed_rate_limit_mps2 * dt);
   shaped_.pitch_rad = sp.pitch_rad;
   shaped_.roll_rad = sp.roll_rad;
@@ -135,9 +137,11 @@ void Controller::Update(const Measurements& m, const SetPoints& sp, double dt, A
 
   const GainMatrix& G = gains_.feedback;
   const GainMatrix& Ig = gains_.integral;
-  Eigen::Matrix<double, kNumVirtualCommands, 1> bias = Eigen::Matrix<double, kNumVirtualCommands, 1>::Zero();
+  Eigen::Matrix<double, kNumVirtualCommands, 1> bias =
+      Eigen::Matrix<double, kNumVirtualCommands, 1>::Zero();
   bias(kSternplane) = -G(kSternplane, kPitch) * gains_.pitch_correction_rad;
-  const Eigen::Matrix<double, kNumVirtualCommands, 1> without_integral = G * dy + gains_.feedforward * yp + bias;
+  const Eigen::Matrix<double, kNumVirtualCommands, 1> without_integral =
+      G * dy + gains_.feedforward * yp + bias;
   const double lim = gains_.virtual_limit_rad;
 
   // Anti-windup by conditional integration: a channel's error is integrated only if no
@@ -150,7 +154,9 @@ void Controller::Update(const Measurements& m, const SetPoints& sp, double dt, A
       const double push = Ig(k, c) * dy(c);
       if ((trial(k) >= lim && push > 0) || (trial(k) <= -lim && push < 0)) allowed = false;
     }
-    if (allowed) integral_(c) = std::clamp(integral_(c) + dy(c) * dt, -gains_.integrator_limit, gains_.integrator_limit);
+    if (allowed)
+      integral_(c) =
+          std::clamp(integral_(c) + dy(c) * dt, -gains_.integrator_limit, gains_.integrator_limit);
   }
   virt_ = (without_integral + Ig * integral_).cwiseMax(-lim).cwiseMin(lim);
 
@@ -175,7 +181,8 @@ void Controller::Update(const Measurements& m, const SetPoints& sp, double dt, A
   const double pd = gains_.speed_kp_rpm_per_mps * e + gains_.speed_kd_rpm_s_per_mps * de;
   const double trial_rpm = ff + pd + gains_.speed_ki_rpm_per_m * speed_integral_;
   if (!((trial_rpm >= rpm_max && e > 0) || (trial_rpm <= 0 && e < 0)))
-    speed_integral_ = std::clamp(speed_integral_ + e * dt, -gains_.speed_integrator_limit_m, gains_.speed_integrator_limit_m);
+    speed_integral_ = std::clamp(
+        speed_integral_ + e * dt, -gains_.speed_integrator_limit_m, gains_.speed_integrator_limit_m);
   cmd->rpm = std::clamp(ff + pd + gains_.speed_ki_rpm_per_m * speed_integral_, 0.0, rpm_max);
 }
 

@@ -16,7 +16,15 @@ namespace simauv {
 /// yaw, pitch, roll (rad), yaw rate, pitch rate, roll rate (rad/s), depth (m), depth rate (m/s).
 /// Errors are measured minus set point (yaw wrapped to [-pi, pi)).
 enum ControlChannel {
-  kYaw = 0, kPitch, kRoll, kYawRate, kPitchRate, kRollRate, kDepth, kDepthRate, kNumChannels
+  kYaw = 0,
+  kPitch,
+  kRoll,
+  kYawRate,
+  kPitchRate,
+  kRollRate,
+  kDepth,
+  kDepthRate,
+  kNumChannels
 };
 
 using GainMatrix = Eigen::Matrix<double, kNumVirtualCommands, kNumChannels>;
@@ -28,8 +36,8 @@ using GainMatrix = Eigen::Matrix<double, kNumVirtualCommands, kNumChannels>;
 /// positive rudder (turn to port), G(rudder, yaw) > 0; a positive roll error (starboard down)
 /// wants a negative roll command, G(roll, roll) < 0.
 struct ControllerGains {
-  double rate_hz = 5.0;              ///< control computer update rate
-  int mode = 0;                      ///< plane mixing mode 0, 1, 2
+  double rate_hz = 5.0;                         ///< control computer update rate
+  int mode = 0;                                 ///< plane mixing mode 0, 1, 2
   GainMatrix feedback = GainMatrix::Zero();     ///< [G]: P and D gains
   GainMatrix integral = GainMatrix::Zero();     ///< [I]: on the integrated error, per second
   GainMatrix feedforward = GainMatrix::Zero();  ///< [F]: on the commanded set points
@@ -37,8 +45,8 @@ struct ControllerGains {
   /// pitch gain commands for this many radians of pitch error, regardless of speed:
   /// sternplane bias = -G(sternplane, pitch) * pitch_correction_rad (corrects nose-down trim).
   double pitch_correction_rad = 0.0;
-  double virtual_limit_rad = 0.44;   ///< clamp on each virtual command
-  double integrator_limit = 1.0;     ///< |integrated error| clamp per channel (rad s or m s)
+  double virtual_limit_rad = 0.44;  ///< clamp on each virtual command
+  double integrator_limit = 1.0;    ///< |integrated error| clamp per channel (rad s or m s)
   // Speed over ground: rpm = rpm_ff(V_set) + kp e + ki int e + kd de/dt, e = V_set - SOG.
   double speed_kp_rpm_per_mps = 20.0;
   double speed_ki_rpm_per_m = 0.5;
@@ -77,7 +85,7 @@ class Controller {
   /// `rpm_feedforward` gives propeller rpm for a steady speed (m/s) in still water, from
   /// the core's own propulsion model (see SpeedFeedForward).
   Controller(const Vehicle& vehicle, ControllerGains gains, std::vector<double> ff_speed_mps,
-             std::vector<double> ff_rpm);
+      std::vector<double> ff_rpm);
 
   /// Starts the set-point shapers at the vehicle's present condition.
   void Reset(const Measurements& m, const SetPoints& sp);
@@ -97,7 +105,8 @@ class Controller {
   ControllerGains gains_;
   std::vector<double> ff_speed_, ff_rpm_;
   Eigen::Matrix<double, kNumChannels, 1> integral_ = Eigen::Matrix<double, kNumChannels, 1>::Zero();
-  Eigen::Matrix<double, kNumVirtualCommands, 1> virt_ = Eigen::Matrix<double, kNumVirtualCommands, 1>::Zero();
+  Eigen::Matrix<double, kNumVirtualCommands, 1> virt_ =
+      Eigen::Matrix<double, kNumVirtualCommands, 1>::Zero();
   double speed_integral_ = 0, last_speed_error_ = 0;
   bool have_last_speed_error_ = false;
   SetPoints shaped_;
@@ -106,7 +115,7 @@ class Controller {
 /// Feed-forward table: rpm that holds each speed in steady level flight in still water,
 /// from SteadyPropellerSpeed over [0.1, max] m/s (max where the motor saturates).
 void SpeedFeedForward(const Vehicle& vehicle, const Environment& env, std::vector<double>* speed_mps,
-                      std::vector<double>* rpm);
+    std::vector<double>* rpm);
 
 /// Angle wrapped to [-pi, pi).
 double WrapAngle(double a);

@@ -58,11 +58,10 @@ struct Panel {
 
 // 5-point Gauss-Legendre on [-1, 1]: exact to degree 9, so every strip integrand below
 // (polynomials of degree <= 6 on a piece where the profile is linear) is integrated exactly.
-constexpr std::array<double, 5> kGaussX = {0.0, -0.5384693101056831, 0.5384693101056831,
-                                           -0.9061798459386640, 0.9061798459386640};
-constexpr std::array<double, 5> kGaussW = {0.5688888888888889, 0.4786286704993665,
-                                           0.4786286704993665, 0.2369268850561891,
-                                           0.2369268850561891};
+constexpr std::array<double, 5> kGaussX = {
+    0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640, 0.9061798459386640};
+constexpr std::array<double, 5> kGaussW = {
+    0.5688888888888889, 0.4786286704993665, 0.4786286704993665, 0.2369268850561891, 0.2369268850561891};
 
 void ValidateGeometry(const HullGeometry& g) {
   CheckFinitePositive(g.length_m, "geometry.length_m");
@@ -141,15 +140,14 @@ LambAddedMass LambCoefficients(double length_m, double diameter_m) {
   LambAddedMass k;
   k.k1 = alpha0 / (2.0 - alpha0);
   k.k2 = beta0 / (2.0 - beta0);
-  k.k_prime = e2 * e2 * (beta0 - alpha0) /
-              ((2.0 - e2) * (2.0 * e2 - (2.0 - e2) * (beta0 - alpha0)));
+  k.k_prime = e2 * e2 * (beta0 - alpha0) / ((2.0 - e2) * (2.0 * e2 - (2.0 - e2) * (beta0 - alpha0)));
   return k;
 }
 
 double PlaneLiftSlope(double aspect_ratio) {
   if (!std::isfinite(aspect_ratio) || aspect_ratio <= 0) {
-    throw std::invalid_argument("PlaneLiftSlope: aspect_ratio = " + Num(aspect_ratio) +
-                                " (expected a finite value > 0)");
+    throw std::invalid_argument(
+        "PlaneLiftSlope: aspect_ratio = " + Num(aspect_ratio) + " (expected a finite value > 0)");
   }
   const double ar_effective = 2.0 * aspect_ratio;  // the hull as a reflection plane
   return 1.0 / (1.0 / (2.0 * kPi * kSectionLiftFactor) + 1.0 / (kPi * ar_effective));
@@ -180,8 +178,7 @@ CrossflowIntegrals IntegrateCrossflow(const HullT<double>& hull, double rho_kgpm
 }
 
 DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
-                                       const std::vector<PlaneT<double>>& planes,
-                                       const EstimateOptions& options) {
+    const std::vector<PlaneT<double>>& planes, const EstimateOptions& options) {
   ValidateGeometry(geometry);
   ValidatePlanes(planes);
   ValidateOptions(options);
@@ -303,9 +300,9 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
   // the profile's own displaced mass (a parallel midbody holds more fluid than the spheroid).
   const double displaced_kg = rho * volume;
   set(HullIdx("Xudot"), -dg.lamb.k1 * displaced_kg / half_rho_L(3),
-      "Lamb k1 = " + Num(dg.lamb.k1) + " (spheroid l/d = " +
-          Num(dg.profile_length_m / dg.max_diameter_m) + ") x profile displaced mass " +
-          Num(displaced_kg) + " kg");
+      "Lamb k1 = " + Num(dg.lamb.k1) +
+          " (spheroid l/d = " + Num(dg.profile_length_m / dg.max_diameter_m) +
+          ") x profile displaced mass " + Num(displaced_kg) + " kg");
   // Sway/heave of the section at x: local acceleration vdot + x rdot, wdot - x qdot
   // (rigid-body kinematics).  dY = -m_s (vdot + x rdot) dx, dZ = -m_h (wdot - x qdot) dx,
   // N = int x dY, M = -int x dZ, hence from first principles
@@ -315,7 +312,8 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
   // Zqdot = -1.93, fins aft); M_A is symmetric by construction and positive definite by
   // Cauchy-Schwarz on each (force, moment) pair.
   const std::string strip = "strip theory on the profile, 2-D circle pi rho R^2";
-  const std::string fins = panels.empty() ? std::string() : " with the fin-span correction over the plane chords";
+  const std::string fins =
+      panels.empty() ? std::string() : " with the fin-span correction over the plane chords";
   set(HullIdx("Yvdot"), -dg.int_ms / half_rho_L(3), strip + fins + " (sway)");
   set(HullIdx("Zwdot"), -dg.int_mh / half_rho_L(3),
       strip + fins + " (heave; differs from Yvdot only by planes that are not a cruciform)");
@@ -344,15 +342,15 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
   if (geometry.axial_cd > 0) {
     dg.axial_cd = geometry.axial_cd;
     set(HullIdx("Xuu"), -dg.axial_cd * dg.frontal_area_m2 / (L * L),
-        "given axial Cd = " + Num(dg.axial_cd) + " on the frontal area " +
-            Num(dg.frontal_area_m2) + " m^2");
+        "given axial Cd = " + Num(dg.axial_cd) + " on the frontal area " + Num(dg.frontal_area_m2) +
+            " m^2");
   } else {
     dg.axial_cd = dg.friction_cf * dg.form_factor * dg.wetted_area_m2 / dg.frontal_area_m2;
     set(HullIdx("Xuu"), -dg.axial_cd * dg.frontal_area_m2 / (L * L),
         "ITTC-57 Cf " + Num(dg.friction_cf - geometry.roughness_allowance) + " at Re " +
             Num(dg.reynolds, 3) + " + roughness " + Num(geometry.roughness_allowance) +
-            ", Hoerner form factor " + Num(dg.form_factor) + ", wetted area " +
-            Num(dg.wetted_area_m2) + " m^2: Cd = " + Num(dg.axial_cd) + " on the frontal area");
+            ", Hoerner form factor " + Num(dg.form_factor) + ", wetted area " + Num(dg.wetted_area_m2) +
+            " m^2: Cd = " + Num(dg.axial_cd) + " on the frontal area");
   }
 
   // --- Viscous body lift (Hoerner): Z = -1/2 rho d^2 c_ydbeta u w at 0.65 l aft of the nose.
@@ -362,14 +360,13 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
   dg.body_lift_cp_x_m = dg.nose_x_m - kBodyLiftCpFromNose * dg.profile_length_m;
   const double zw = -(dg.max_diameter_m / L) * (dg.max_diameter_m / L) * dg.body_lift_per_rad;
   const double mw = -(dg.body_lift_cp_x_m / L) * zw;
-  const std::string lift = "Hoerner body lift c_ydbeta = 0.003 l/d per deg = " +
-                           Num(dg.body_lift_per_rad) + "/rad on d^2";
+  const std::string lift =
+      "Hoerner body lift c_ydbeta = 0.003 l/d per deg = " + Num(dg.body_lift_per_rad) + "/rad on d^2";
   set(HullIdx("Zw"), zw, lift);
   set(HullIdx("Yv"), zw, lift + " (= Zw, axisymmetric)");
-  set(HullIdx("Mw"), mw, lift + ", centre of pressure 0.65 l aft of the nose, x = " +
-                             Num(dg.body_lift_cp_x_m) + " m");
-  set(HullIdx("Nv"), -mw, lift + ", centre of pressure x = " + Num(dg.body_lift_cp_x_m) +
-                              " m (= -Mw)");
+  set(HullIdx("Mw"), mw,
+      lift + ", centre of pressure 0.65 l aft of the nose, x = " + Num(dg.body_lift_cp_x_m) + " m");
+  set(HullIdx("Nv"), -mw, lift + ", centre of pressure x = " + Num(dg.body_lift_cp_x_m) + " m (= -Mw)");
   // Hoerner's method gives no rate derivatives: Zq, Mq, Yr, Nr stay zero.  Their damping
   // comes from the planes' local inflow, the crossflow stations and the Kirchhoff terms.
   for (const char* name : {"Yr", "Zq", "Mq", "Nr"}) {

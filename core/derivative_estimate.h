@@ -11,19 +11,19 @@ namespace simauv {
 
 /// Axisymmetric hull profile in the body frame (origin at the body reference point).
 struct HullGeometry {
-  std::vector<double> x_m;          ///< stations, strictly monotonic (nose first or tail first)
-  std::vector<double> diameter_m;   ///< local diameter at each station, >= 0
-  double length_m = 0;              ///< reference length L for the primes (overall length)
-  double crossflow_cd = 1.1;        ///< 2-D crossflow drag coefficient of a hull section
-  double axial_cd = -1;             ///< if > 0, overrides Hoerner's axial drag estimate
+  std::vector<double> x_m;              ///< stations, strictly monotonic (nose first or tail first)
+  std::vector<double> diameter_m;       ///< local diameter at each station, >= 0
+  double length_m = 0;                  ///< reference length L for the primes (overall length)
+  double crossflow_cd = 1.1;            ///< 2-D crossflow drag coefficient of a hull section
+  double axial_cd = -1;                 ///< if > 0, overrides Hoerner's axial drag estimate
   double roughness_allowance = 0.0004;  ///< added to ITTC-57 Cf (appendages, roughness)
 };
 
 /// Options of the estimate.
 struct EstimateOptions {
   double rho_kgpm3 = 1025.0;
-  double speed_mps = 2.0;           ///< speed at which Reynolds-dependent terms are taken
-  double nu_m2ps = 1.19e-6;         ///< kinematic viscosity (15 C seawater)
+  double speed_mps = 2.0;    ///< speed at which Reynolds-dependent terms are taken
+  double nu_m2ps = 1.19e-6;  ///< kinematic viscosity (15 C seawater)
   /// Roll inertia of the vehicle (kg m^2).  Used only when no plane spans the hull: then
   /// Kpdot = -0.3 Ixx (Fossen, PythonVehicleSimulator torpedo.py).  0: Kpdot stays zero.
   double ixx_kgm2 = 0.0;
@@ -53,10 +53,10 @@ double PlaneLiftSlope(double aspect_ratio);
 /// would list them: Y = Yvv v|v|, M = Mww w|w|, Y = Yrr r|r|, M = Mqq q|q|.  By axisymmetry
 /// Zww = Yvv, Nvv = -Mww, Zqq = -Yrr, Nrr = Mqq.
 struct CrossflowIntegrals {
-  double Yvv_kgpm = 0;   ///< -1/2 rho int cd D dx
-  double Mww_kg = 0;     ///< +1/2 rho int cd D x dx
-  double Yrr_kgm = 0;    ///< -1/2 rho int cd D x|x| dx
-  double Mqq_kgm2 = 0;   ///< -1/2 rho int cd D |x|^3 dx
+  double Yvv_kgpm = 0;  ///< -1/2 rho int cd D dx
+  double Mww_kg = 0;    ///< +1/2 rho int cd D x dx
+  double Yrr_kgm = 0;   ///< -1/2 rho int cd D x|x| dx
+  double Mqq_kgm2 = 0;  ///< -1/2 rho int cd D |x|^3 dx
 };
 /// Integrates `hull`'s stations (station_x_m, station_diameter_m, station_cd,
 /// crossflow_scale) at density `rho_kgpm3`.
@@ -64,7 +64,7 @@ CrossflowIntegrals IntegrateCrossflow(const HullT<double>& hull, double rho_kgpm
 
 /// Geometry and intermediate numbers of an estimate (SI), for reports and notes.
 struct EstimateDiagnostics {
-  double profile_length_m = 0;   ///< extent of the stations
+  double profile_length_m = 0;  ///< extent of the stations
   double max_diameter_m = 0;
   double nose_x_m = 0;           ///< largest station x (the nose end)
   double volume_m3 = 0;          ///< int pi R^2 dx of the piecewise-linear profile
@@ -110,7 +110,6 @@ struct DerivativeEstimate {
 /// (unequal lists, fewer than 2 stations, negative or non-finite diameter, non-monotonic x,
 /// L <= 0), planes (area or aspect ratio <= 0) or options (rho, speed, nu <= 0).
 DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
-                                       const std::vector<PlaneT<double>>& planes,
-                                       const EstimateOptions& options);
+    const std::vector<PlaneT<double>>& planes, const EstimateOptions& options);
 
 }  // namespace simauv

@@ -20,16 +20,16 @@ namespace simauv {
 /// Quantities computed on the way to the state derivative, for output and trim.
 template <typename T>
 struct DynamicsOutputs {
-  T thrust_N{0.0};           ///< open-water thrust of the screw
+  T thrust_N{0.0};  ///< open-water thrust of the screw
   T propeller_torque_Nm{0.0};
   T advance_ratio{0.0};
   T KT{0.0}, KQ{0.0};
-  T shaft_power_W{0.0};      ///< 2 pi n Q delivered to the propeller
-  T motor_power_W{0.0};      ///< mechanical power at the motor
-  T electrical_power_W{0.0}; ///< drawn from the battery, hotel load included
-  T drag_N{0.0};             ///< -X of hull and planes (resistance), for reporting
-  Vec6T<T> tau_hull = Vec6T<T>::Zero(), tau_planes = Vec6T<T>::Zero(),
-           tau_prop = Vec6T<T>::Zero(), tau_hydrostatic = Vec6T<T>::Zero();
+  T shaft_power_W{0.0};       ///< 2 pi n Q delivered to the propeller
+  T motor_power_W{0.0};       ///< mechanical power at the motor
+  T electrical_power_W{0.0};  ///< drawn from the battery, hotel load included
+  T drag_N{0.0};              ///< -X of hull and planes (resistance), for reporting
+  Vec6T<T> tau_hull = Vec6T<T>::Zero(), tau_planes = Vec6T<T>::Zero(), tau_prop = Vec6T<T>::Zero(),
+           tau_hydrostatic = Vec6T<T>::Zero();
 };
 
 /// Rotation matrix R_NB from a (not necessarily unit) quaternion w-first.
@@ -39,17 +39,17 @@ Eigen::Matrix<T, 3, 3> RotationFromQuaternion(const T& w, const T& x, const T& y
   const T s = T(1.0) / sqrt(w * w + x * x + y * y + z * z);
   const T a = w * s, b = x * s, c = y * s, d = z * s;
   Eigen::Matrix<T, 3, 3> R;
-  R << 1.0 - 2.0 * (c * c + d * d), 2.0 * (b * c - a * d), 2.0 * (b * d + a * c),
-      2.0 * (b * c + a * d), 1.0 - 2.0 * (b * b + d * d), 2.0 * (c * d - a * b),
-      2.0 * (b * d - a * c), 2.0 * (c * d + a * b), 1.0 - 2.0 * (b * b + c * c);
+  R << 1.0 - 2.0 * (c * c + d * d), 2.0 * (b * c - a * d), 2.0 * (b * d + a * c), 2.0 * (b * c + a * d),
+      1.0 - 2.0 * (b * b + d * d), 2.0 * (c * d - a * b), 2.0 * (b * d - a * c), 2.0 * (c * d + a * b),
+      1.0 - 2.0 * (b * b + c * c);
   return R;
 }
 
 /// Propeller force and moment in B, and its load.  Advance speed from the through-water
 /// axial velocity at the screw and the wake fraction; thrust deduction on the net force.
 template <typename T>
-Vec6T<T> PropellerWrench(const PropulsionT<T>& p, const T& n_rps, const Vec6T<T>& nu,
-                         double rho, PropellerLoad<T>* load) {
+Vec6T<T> PropellerWrench(
+    const PropulsionT<T>& p, const T& n_rps, const Vec6T<T>& nu, double rho, PropellerLoad<T>* load) {
   using std::sqrt;
   const Vec3T<T> r = p.position_m.template cast<T>();
   const Vec3T<T> v_screw = nu.template head<3>() + nu.template tail<3>().cross(r);
@@ -71,17 +71,15 @@ Vec6T<T> PropellerWrench(const PropulsionT<T>& p, const T& n_rps, const Vec6T<T>
 
 /// State derivative xdot = f(x, command) (docs/equations.md).  `out` may be null.
 template <typename T>
-StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env,
-                               const StateVector<T>& x, const ActuatorCommand& cmd,
-                               DynamicsOutputs<T>* out = nullptr) {
+StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env, const StateVector<T>& x,
+    const ActuatorCommand& cmd, DynamicsOutputs<T>* out = nullptr) {
   using I = StateIndex;
   using std::abs;
   StateVector<T> xd = StateVector<T>::Zero();
   const double rho = env.rho_kgpm3;
   const Vec6T<T> nu = x.template segment<6>(I::kU);
 
-  const Eigen::Matrix<T, 3, 3> R =
-      RotationFromQuaternion<T>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
+  const Eigen::Matrix<T, 3, 3> R = RotationFromQuaternion<T>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
   const Vec3T<T> down_B = R.transpose().col(2);
 
   const double payload = cmd.payload_kg >= 0 ? cmd.payload_kg : v.mass.payload_kg;

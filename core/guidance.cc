@@ -6,12 +6,13 @@
 
 namespace simauv {
 
-WaypointGuidance::WaypointGuidance(double start_north_m, double start_east_m,
-                                   std::vector<Waypoint> waypoints, GuidanceOptions options)
+WaypointGuidance::WaypointGuidance(
+    double start_north_m, double start_east_m, std::vector<Waypoint> waypoints, GuidanceOptions options)
     : start_n_(start_north_m), start_e_(start_east_m), wp_(std::move(waypoints)), opt_(options) {
   if (wp_.empty()) throw std::invalid_argument("waypoint guidance needs at least one waypoint");
   if (!(opt_.acceptance_radius_m > 0) || !(opt_.lookahead_m > 0) || !(opt_.integral_gain >= 0))
-    throw std::invalid_argument("guidance: acceptance radius and lookahead must be positive, integral gain >= 0");
+    throw std::invalid_argument(
+        "guidance: acceptance radius and lookahead must be positive, integral gain >= 0");
 }
 
 GuidanceOutput WaypointGuidance::Update(double n, double e, double dt) {
@@ -27,7 +28,8 @@ GuidanceOutput WaypointGuidance::Update(double n, double e, double dt) {
     const double rn = n - n0, re = e - e0;
     const double along = std::cos(path) * rn + std::sin(path) * re;
     const double cross = -std::sin(path) * rn + std::cos(path) * re;
-    const bool arrived = std::hypot(w.north_m - n, w.east_m - e) < opt_.acceptance_radius_m || along >= len;
+    const bool arrived =
+        std::hypot(w.north_m - n, w.east_m - e) < opt_.acceptance_radius_m || along >= len;
     if (arrived && !finished_) {
       if (leg_ + 1 < static_cast<int>(wp_.size())) {
         ++leg_;

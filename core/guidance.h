@@ -22,11 +22,11 @@ struct GuidanceOptions {
 
 /// Where the vehicle is on its route, and the heading it should steer.
 struct GuidanceOutput {
-  int leg = 0;                  ///< index of the waypoint being approached
-  bool finished = false;        ///< the last waypoint has been reached
-  double heading_rad = 0;       ///< desired heading
-  double cross_track_m = 0;     ///< signed distance from the leg's line, + to starboard
-  double along_track_m = 0;     ///< distance along the leg from its start
+  int leg = 0;               ///< index of the waypoint being approached
+  bool finished = false;     ///< the last waypoint has been reached
+  double heading_rad = 0;    ///< desired heading
+  double cross_track_m = 0;  ///< signed distance from the leg's line, + to starboard
+  double along_track_m = 0;  ///< distance along the leg from its start
   double leg_length_m = 0;
   double depth_m = 0, speed_mps = 0;
 };
@@ -35,7 +35,7 @@ struct GuidanceOutput {
 class WaypointGuidance {
  public:
   WaypointGuidance(double start_north_m, double start_east_m, std::vector<Waypoint> waypoints,
-                   GuidanceOptions options);
+      GuidanceOptions options);
   /// Advances to the next leg when the vehicle is inside the acceptance radius or past the
   /// leg's end; integrates the ILOS state over dt_s; returns the steering demand.
   GuidanceOutput Update(double north_m, double east_m, double dt_s);

@@ -13,10 +13,34 @@ enum class Dof { kX = 0, kY = 1, kZ = 2, kK = 3, kM = 4, kN = 5 };
 /// The velocity monomial a derivative multiplies (u v w p q r are through-water body values).
 enum class Monomial {
   kAccel,  // acceleration derivative: enters the added-mass matrix, not the force sum
-  kUU, kVV, kWW, kPP, kQQ, kRR, kRP, kVR, kWQ, kPQ, kQR, kWP, kWR, kVW, kVP,
-  kUAbsU, kPAbsP, kVAbsV, kWAbsW, kQAbsQ, kRAbsR, kUAbsW,
+  kUU,
+  kVV,
+  kWW,
+  kPP,
+  kQQ,
+  kRR,
+  kRP,
+  kVR,
+  kWQ,
+  kPQ,
+  kQR,
+  kWP,
+  kWR,
+  kVW,
+  kVP,
+  kUAbsU,
+  kPAbsP,
+  kVAbsV,
+  kWAbsW,
+  kQAbsQ,
+  kRAbsR,
+  kUAbsW,
   kUStar,  // u^2: asymmetry terms Y*, Z*, K*, M*, N*
-  kUV, kUW, kUP, kUQ, kUR
+  kUV,
+  kUW,
+  kUP,
+  kUQ,
+  kUR
 };
 
 /// One derivative of the Feldman (1979) form.  The dimensional force is
@@ -142,39 +166,67 @@ consteval int HullIdx(std::string_view name) {
 
 /// The monomial's value for body velocities nu = [u v w p q r] (through the water).
 template <typename T>
-T EvalMonomial(Monomial m, const T& u, const T& v, const T& w, const T& p, const T& q,
-               const T& r) {
+T EvalMonomial(Monomial m, const T& u, const T& v, const T& w, const T& p, const T& q, const T& r) {
   using std::abs;
   switch (m) {
-    case Monomial::kUU: return u * u;
-    case Monomial::kVV: return v * v;
-    case Monomial::kWW: return w * w;
-    case Monomial::kPP: return p * p;
-    case Monomial::kQQ: return q * q;
-    case Monomial::kRR: return r * r;
-    case Monomial::kRP: return r * p;
-    case Monomial::kVR: return v * r;
-    case Monomial::kWQ: return w * q;
-    case Monomial::kPQ: return p * q;
-    case Monomial::kQR: return q * r;
-    case Monomial::kWP: return w * p;
-    case Monomial::kWR: return w * r;
-    case Monomial::kVW: return v * w;
-    case Monomial::kVP: return v * p;
-    case Monomial::kUAbsU: return u * abs(u);
-    case Monomial::kPAbsP: return p * abs(p);
-    case Monomial::kVAbsV: return v * abs(v);
-    case Monomial::kWAbsW: return w * abs(w);
-    case Monomial::kQAbsQ: return q * abs(q);
-    case Monomial::kRAbsR: return r * abs(r);
-    case Monomial::kUAbsW: return u * abs(w);
-    case Monomial::kUStar: return u * u;
-    case Monomial::kUV: return u * v;
-    case Monomial::kUW: return u * w;
-    case Monomial::kUP: return u * p;
-    case Monomial::kUQ: return u * q;
-    case Monomial::kUR: return u * r;
-    case Monomial::kAccel: break;
+    case Monomial::kUU:
+      return u * u;
+    case Monomial::kVV:
+      return v * v;
+    case Monomial::kWW:
+      return w * w;
+    case Monomial::kPP:
+      return p * p;
+    case Monomial::kQQ:
+      return q * q;
+    case Monomial::kRR:
+      return r * r;
+    case Monomial::kRP:
+      return r * p;
+    case Monomial::kVR:
+      return v * r;
+    case Monomial::kWQ:
+      return w * q;
+    case Monomial::kPQ:
+      return p * q;
+    case Monomial::kQR:
+      return q * r;
+    case Monomial::kWP:
+      return w * p;
+    case Monomial::kWR:
+      return w * r;
+    case Monomial::kVW:
+      return v * w;
+    case Monomial::kVP:
+      return v * p;
+    case Monomial::kUAbsU:
+      return u * abs(u);
+    case Monomial::kPAbsP:
+      return p * abs(p);
+    case Monomial::kVAbsV:
+      return v * abs(v);
+    case Monomial::kWAbsW:
+      return w * abs(w);
+    case Monomial::kQAbsQ:
+      return q * abs(q);
+    case Monomial::kRAbsR:
+      return r * abs(r);
+    case Monomial::kUAbsW:
+      return u * abs(w);
+    case Monomial::kUStar:
+      return u * u;
+    case Monomial::kUV:
+      return u * v;
+    case Monomial::kUW:
+      return u * w;
+    case Monomial::kUP:
+      return u * p;
+    case Monomial::kUQ:
+      return u * q;
+    case Monomial::kUR:
+      return u * r;
+    case Monomial::kAccel:
+      break;
   }
   return T(0.0);
 }

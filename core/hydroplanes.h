@@ -24,8 +24,8 @@ Vec6T<T> PlaneWrench(const PlaneT<T>& plane, const T& delta, const Vec6T<T>& nu,
   const Vec3T<T> r = plane.position_m.template cast<T>();
   const Vec3T<T> n = PlaneNormal(plane.dihedral_rad).template cast<T>();
   const Vec3T<T> v_plane = nu.template head<3>() + nu.template tail<3>().cross(r);
-  const T va = v_plane(0);                  // axial speed of the plane through the water
-  const T vn = -v_plane.dot(n);             // water's velocity along +n relative to the plane
+  const T va = v_plane(0);       // axial speed of the plane through the water
+  const T vn = -v_plane.dot(n);  // water's velocity along +n relative to the plane
   const T q = 0.5 * rho * (va * va + vn * vn) * plane.area_m2;
   const T alpha = plane.effectiveness * (delta + plane.offset_rad) + atan2(vn, va);
   const T cl = plane.lift_slope_per_rad * plane.stall_rad * tanh(alpha / plane.stall_rad);
@@ -52,8 +52,7 @@ inline double SecondOrderOvershoot(double zeta) {
 /// overshoot) so the response never passes the stop.  Smooth, so implicit integrators and
 /// Jets see no switching.
 template <typename T>
-T PlaneAcceleration(const PlaneT<T>& plane, double command_rad, const T& delta,
-                    const T& delta_dot) {
+T PlaneAcceleration(const PlaneT<T>& plane, double command_rad, const T& delta, const T& delta_dot) {
   using std::tanh;
   const double lim = plane.max_deflection_rad / (1.0 + SecondOrderOvershoot(plane.damping_ratio));
   const double cmd = std::clamp(command_rad, -lim, lim);

@@ -10,8 +10,8 @@ namespace {
 
 // First time at or after t_from when depth crosses level going in direction sign (+1 down),
 // with the horizontal track distance travelled up to then; false if it never does.
-bool Crossing(const VerticalTrack& tr, const std::vector<double>& dist, double t_from, double level, int sign,
-              double* t_cross, double* d_cross) {
+bool Crossing(const VerticalTrack& tr, const std::vector<double>& dist, double t_from, double level,
+    int sign, double* t_cross, double* d_cross) {
   for (std::size_t k = 1; k < tr.t_s.size(); ++k) {
     if (tr.t_s[k] < t_from) continue;
     const double a = sign * (tr.depth_m[k - 1] - level), b = sign * (tr.depth_m[k] - level);
@@ -27,23 +27,28 @@ bool Crossing(const VerticalTrack& tr, const std::vector<double>& dist, double t
 
 }  // namespace
 
-DiveClimbMetrics AnalyseDiveClimb(const VerticalTrack& tr, double dive_order_s, double climb_order_s,
-                                  double upper_m, double lower_m) {
+DiveClimbMetrics AnalyseDiveClimb(
+    const VerticalTrack& tr, double dive_order_s, double climb_order_s, double upper_m, double lower_m) {
   DiveClimbMetrics m;
   const std::size_t n = tr.t_s.size();
-  if (n < 3 || tr.depth_m.size() != n || tr.pitch_rad.size() != n || tr.north_m.size() != n || tr.east_m.size() != n) {
+  if (n < 3 || tr.depth_m.size() != n || tr.pitch_rad.size() != n || tr.north_m.size() != n ||
+      tr.east_m.size() != n) {
     m.message = "the track needs at least 3 samples of t, depth, pitch, north, east";
     return m;
   }
   std::vector<double> dist(n, 0.0);
   for (std::size_t k = 1; k < n; ++k)
-    dist[k] = dist[k - 1] + std::hypot(tr.north_m[k] - tr.north_m[k - 1], tr.east_m[k] - tr.east_m[k - 1]);
+    dist[k] =
+        dist[k - 1] + std::hypot(tr.north_m[k] - tr.north_m[k - 1], tr.east_m[k] - tr.east_m[k - 1]);
   double t6, d6, t12, d12, t12c, d12c, t6c, d6c;
-  if (!Crossing(tr, dist, dive_order_s, upper_m, +1, &t6, &d6) || !Crossing(tr, dist, t6, lower_m, +1, &t12, &d12)) {
-    m.message = "the dive never crossed both " + std::to_string(upper_m) + " and " + std::to_string(lower_m) + " m";
+  if (!Crossing(tr, dist, dive_order_s, upper_m, +1, &t6, &d6) ||
+      !Crossing(tr, dist, t6, lower_m, +1, &t12, &d12)) {
+    m.message = "the dive never crossed both " + std::to_string(upper_m) + " and " +
+                std::to_string(lower_m) + " m";
     return m;
   }
-  if (!Crossing(tr, dist, climb_order_s, lower_m, -1, &t12c, &d12c) || !Crossing(tr, dist, t12c, upper_m, -1, &t6c, &d6c)) {
+  if (!Crossing(tr, dist, climb_order_s, lower_m, -1, &t12c, &d12c) ||
+      !Crossing(tr, dist, t12c, upper_m, -1, &t6c, &d6c)) {
     m.message = "the climb never crossed both depths";
     return m;
   }
@@ -57,10 +62,12 @@ DiveClimbMetrics AnalyseDiveClimb(const VerticalTrack& tr, double dive_order_s, 
   bool first_dive = true, first_climb = true;
   for (std::size_t k = 0; k < n; ++k) {
     if (tr.t_s[k] >= dive_order_s && tr.t_s[k] < climb_order_s) {
-      m.max_dive_pitch_rad = first_dive ? tr.pitch_rad[k] : std::min(m.max_dive_pitch_rad, tr.pitch_rad[k]);
+      m.max_dive_pitch_rad =
+          first_dive ? tr.pitch_rad[k] : std::min(m.max_dive_pitch_rad, tr.pitch_rad[k]);
       first_dive = false;
     } else if (tr.t_s[k] >= climb_order_s) {
-      m.max_climb_pitch_rad = first_climb ? tr.pitch_rad[k] : std::max(m.max_climb_pitch_rad, tr.pitch_rad[k]);
+      m.max_climb_pitch_rad =
+          first_climb ? tr.pitch_rad[k] : std::max(m.max_climb_pitch_rad, tr.pitch_rad[k]);
       first_climb = false;
     }
     if (k > 0) {
@@ -73,7 +80,8 @@ DiveClimbMetrics AnalyseDiveClimb(const VerticalTrack& tr, double dive_order_s, 
   return m;
 }
 
-void DiveClimbOrdersFromRun(const std::vector<MissionSample>& s, double* dive_order_s, double* climb_order_s) {
+void DiveClimbOrdersFromRun(
+    const std::vector<MissionSample>& s, double* dive_order_s, double* climb_order_s) {
   // A set-point step smaller than this is the shaping's rounding, not an order.
   constexpr double kStepM = 1e-6;
   std::size_t k = 1;
@@ -89,7 +97,8 @@ void DiveClimbOrdersFromRun(const std::vector<MissionSample>& s, double* dive_or
   }
 }
 
-DiveClimbAnalysis AnalyseDiveClimb(const std::vector<MissionSample>& samples, const DiveClimbRequest& request) {
+DiveClimbAnalysis AnalyseDiveClimb(
+    const std::vector<MissionSample>& samples, const DiveClimbRequest& request) {
   using I = StateIndex;
   DiveClimbAnalysis a;
   a.upper_m = request.upper_m;
@@ -106,7 +115,8 @@ DiveClimbAnalysis AnalyseDiveClimb(const std::vector<MissionSample>& samples, co
   for (const MissionSample& s : samples) {
     tr.t_s.push_back(s.t_s);
     tr.depth_m.push_back(s.x(I::kDown));
-    tr.pitch_rad.push_back(EulerFromQuaternion<double>(s.x(I::kQw), s.x(I::kQx), s.x(I::kQy), s.x(I::kQz))(1));
+    tr.pitch_rad.push_back(
+        EulerFromQuaternion<double>(s.x(I::kQw), s.x(I::kQx), s.x(I::kQy), s.x(I::kQz))(1));
     tr.north_m.push_back(s.x(I::kNorth));
     tr.east_m.push_back(s.x(I::kEast));
   }
@@ -114,15 +124,16 @@ DiveClimbAnalysis AnalyseDiveClimb(const std::vector<MissionSample>& samples, co
   return a;
 }
 
-SteadyMeans AnalyseSteady(const std::vector<MissionSample>& samples, const Environment& env,
-                          const SteadyRequest& request) {
+SteadyMeans AnalyseSteady(
+    const std::vector<MissionSample>& samples, const Environment& env, const SteadyRequest& request) {
   using I = StateIndex;
   SteadyMeans m;
   m.from_s = request.from_s;
   m.to_s = request.to_s;
   for (const MissionSample& s : samples) {
     if (s.t_s < request.from_s || s.t_s > request.to_s) continue;
-    const Eigen::Matrix3d R = RotationFromQuaternion<double>(s.x(I::kQw), s.x(I::kQx), s.x(I::kQy), s.x(I::kQz));
+    const Eigen::Matrix3d R =
+        RotationFromQuaternion<double>(s.x(I::kQw), s.x(I::kQx), s.x(I::kQy), s.x(I::kQz));
     const Eigen::Vector3d v_ground_N = R * s.x.segment<3>(I::kU) + env.current_N_mps;
     ++m.samples;
     m.sog_mps += v_ground_N.head<2>().norm();

@@ -22,14 +22,14 @@ struct VerticalTrack {
 /// signed like the paper's (dive negative, climb positive), angles from the horizontal.
 struct DiveClimbMetrics {
   bool valid = false;
-  std::string message;                  ///< why not, when invalid
-  double dive_rate_mps = 0;             ///< -(12 - 6 m) / (t12 - t6): Table 2 "max dive rate"
-  double climb_rate_mps = 0;            ///< (12 - 6 m) / (t6' - t12')
-  double dive_trajectory_rad = 0;       ///< -atan(6 m / horizontal distance, 6 -> 12 m)
+  std::string message;             ///< why not, when invalid
+  double dive_rate_mps = 0;        ///< -(12 - 6 m) / (t12 - t6): Table 2 "max dive rate"
+  double climb_rate_mps = 0;       ///< (12 - 6 m) / (t6' - t12')
+  double dive_trajectory_rad = 0;  ///< -atan(6 m / horizontal distance, 6 -> 12 m)
   double climb_trajectory_rad = 0;
-  double max_dive_pitch_rad = 0;        ///< most nose-down pitch from the dive order to the climb order
-  double max_climb_pitch_rad = 0;       ///< most nose-up pitch from the climb order on
-  double peak_descent_rate_mps = 0;     ///< instantaneous extremes, for reference
+  double max_dive_pitch_rad = 0;     ///< most nose-down pitch from the dive order to the climb order
+  double max_climb_pitch_rad = 0;    ///< most nose-up pitch from the climb order on
+  double peak_descent_rate_mps = 0;  ///< instantaneous extremes, for reference
   double peak_ascent_rate_mps = 0;
 };
 
@@ -77,19 +77,21 @@ struct SteadyMeans {
 /// Analyses the track; dive_order_s and climb_order_s are the times the depth set point
 /// changed.  The crossing depths default to the paper's 6 and 12 m.
 DiveClimbMetrics AnalyseDiveClimb(const VerticalTrack& track, double dive_order_s, double climb_order_s,
-                                  double upper_m = 6.0, double lower_m = 12.0);
+    double upper_m = 6.0, double lower_m = 12.0);
 
 /// The first times the (shaped) depth set point starts down and, after that, up: the dive
 /// and climb orders of a waypoint mission.  -1 where there is none.
-void DiveClimbOrdersFromRun(const std::vector<MissionSample>& samples, double* dive_order_s, double* climb_order_s);
+void DiveClimbOrdersFromRun(
+    const std::vector<MissionSample>& samples, double* dive_order_s, double* climb_order_s);
 
 /// The Table 2 analysis of a mission run: the request's orders, or those of the run where the
 /// request has none; invalid (with a message) when the set point never went down and up.
-DiveClimbAnalysis AnalyseDiveClimb(const std::vector<MissionSample>& samples, const DiveClimbRequest& request);
+DiveClimbAnalysis AnalyseDiveClimb(
+    const std::vector<MissionSample>& samples, const DiveClimbRequest& request);
 
 /// The Table 1 means over [from_s, to_s] of a mission run in `env` (its current gives the
 /// speed over ground).
-SteadyMeans AnalyseSteady(const std::vector<MissionSample>& samples, const Environment& env,
-                          const SteadyRequest& request);
+SteadyMeans AnalyseSteady(
+    const std::vector<MissionSample>& samples, const Environment& env, const SteadyRequest& request);
 
 }  // namespace simauv

@@ -12,9 +12,12 @@ namespace simauv {
 
 const char* NavigationModeName(NavigationMode mode) {
   switch (mode) {
-    case NavigationMode::kPilot: return "pilot";
-    case NavigationMode::kHeading: return "heading";
-    case NavigationMode::kWaypoint: return "waypoint";
+    case NavigationMode::kPilot:
+      return "pilot";
+    case NavigationMode::kHeading:
+      return "heading";
+    case NavigationMode::kWaypoint:
+      return "waypoint";
   }
   return "?";
 }
@@ -28,8 +31,10 @@ bool MissionSpec::IsValid(std::string* why) const {
   if (!(start_speed_mps > 0.05)) return fail("start speed must be above 0.05 m/s");
   if (!(output_interval_s > 0)) return fail("output interval must be positive");
   if (!(stop.max_time_s > 0)) return fail("the time limit must be positive");
-  if (!(stop.soc_reserve >= 0 && stop.soc_reserve < 1)) return fail("the battery reserve must be in [0, 1)");
-  if (mode == NavigationMode::kWaypoint && waypoints.empty()) return fail("waypoint mode needs waypoints");
+  if (!(stop.soc_reserve >= 0 && stop.soc_reserve < 1))
+    return fail("the battery reserve must be in [0, 1)");
+  if (mode == NavigationMode::kWaypoint && waypoints.empty())
+    return fail("waypoint mode needs waypoints");
   if (mode != NavigationMode::kWaypoint) {
     if (schedule.empty()) return fail("pilot and heading modes need a set-point schedule");
     if (schedule.front().t_s > 0) return fail("the set-point schedule must start at t = 0");
@@ -44,7 +49,7 @@ bool MissionSpec::IsValid(std::string* why) const {
 }
 
 MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, const MissionSpec& spec,
-                         const IntegratorOptions& options, const std::function<void(double)>& progress) {
+    const IntegratorOptions& options, const std::function<void(double)>& progress) {
   using I = StateIndex;
   const auto wall0 = std::chrono::steady_clock::now();
   std::string why;
@@ -53,7 +58,8 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
 
   // Payload and its compensation split: a fore, 1 - a aft keeps the cg where it was.
   const MassT<double>& mass = vehicle.mass;
-  const double xf = mass.fore.position_m.x(), xa = mass.aft.position_m.x(), xp = mass.payload_position_m.x();
+  const double xf = mass.fore.position_m.x(), xa = mass.aft.position_m.x(),
+               xp = mass.payload_position_m.x();
   const double fore_share = std::abs(xf - xa) > 1e-9 ? (xp - xa) / (xf - xa) : 0.5;
   auto payload_at = [&](double ground_m) {
     const double paid = spec.payload.rate_kg_per_m * std::min(ground_m, spec.payload.until_m);
@@ -92,7 +98,8 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
   Controller controller(vehicle, gains, ff_v, ff_rpm);
   std::unique_ptr<WaypointGuidance> guidance;
   if (spec.mode == NavigationMode::kWaypoint)
-    guidance = std::make_unique<WaypointGuidance>(spec.start_north_m, spec.start_east_m, spec.waypoints, spec.guidance);
+    guidance = std::make_unique<WaypointGuidance>(
+        spec.start_north_m, spec.start_east_m, spec.waypoints, spec.guidance);
 
   const double dt = 1.0 / gains.rate_hz;
   const long ticks_per_sample = std::max(1L, std::lround(spec.output_interval_s * gains.rate_hz));
@@ -181,8 +188,10 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
     ++result.controller_ticks;
     for (std::size_t i = 0; i < vehicle.planes.size(); ++i) {
       const int k = static_cast<int>(i);
-      result.max_plane_rate_radps[i] = std::max(result.max_plane_rate_radps[i], std::abs(xs(I::kDeltaDot + k)));
-      result.max_plane_angle_rad[i] = std::max(result.max_plane_angle_rad[i], std::abs(xs(I::kDelta + k)));
+      result.max_plane_rate_radps[i] =
+          std::max(result.max_plane_rate_radps[i], std::abs(xs(I::kDeltaDot + k)));
+      result.max_plane_angle_rad[i] =
+          std::max(result.max_plane_angle_rad[i], std::abs(xs(I::kDelta + k)));
     }
 
     const SetPoints sp = set_points_at(t, xs, dt);

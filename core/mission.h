@@ -43,14 +43,14 @@ struct PayloadPayout {
 struct StopConditions {
   double max_time_s = 3600;
   bool at_last_waypoint = true;
-  double soc_reserve = 0.0;   ///< stop when the state of charge falls to this
-  double max_depth_m = 1e9;   ///< stop (as a failure) below this depth
+  double soc_reserve = 0.0;  ///< stop when the state of charge falls to this
+  double max_depth_m = 1e9;  ///< stop (as a failure) below this depth
 };
 
 struct MissionSpec {
   std::string name;
   double start_north_m = 0, start_east_m = 0, start_depth_m = 0, start_heading_rad = 0;
-  double start_speed_mps = 0;     ///< through the water, trimmed at the start
+  double start_speed_mps = 0;  ///< through the water, trimmed at the start
   Environment environment;
   NavigationMode mode = NavigationMode::kPilot;
   std::vector<TimedSetPoints> schedule;  ///< pilot and heading modes (first at t = 0)
@@ -69,7 +69,7 @@ struct MissionSample {
   double t_s = 0;
   StateVector<double> x;
   ActuatorCommand command;
-  SetPoints set_points;           ///< shaped, as the loops track them
+  SetPoints set_points;  ///< shaped, as the loops track them
   Eigen::Vector4d virtual_command = Eigen::Vector4d::Zero();
   double payload_kg = 0;
   double cross_track_m = 0;
@@ -79,9 +79,10 @@ struct MissionSample {
 };
 
 struct MissionResult {
-  bool ok = true;                 ///< false: the integrator failed (message says why)
+  bool ok = true;  ///< false: the integrator failed (message says why)
   std::string message;
-  std::string stop_reason;        ///< "time", "last waypoint", "battery reserve", "max depth", "integrator failure"
+  std::string
+      stop_reason;  ///< "time", "last waypoint", "battery reserve", "max depth", "integrator failure"
   std::vector<MissionSample> samples;
   IntegratorStats stats;
   double wall_time_s = 0;
@@ -94,7 +95,6 @@ struct MissionResult {
 /// Flies the mission.  `progress` (may be empty) is called now and then with the fraction
 /// done.  Invalid specs throw std::invalid_argument; numerical failure is in the result.
 MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, const MissionSpec& spec,
-                         const IntegratorOptions& options = {},
-                         const std::function<void(double)>& progress = {});
+    const IntegratorOptions& options = {}, const std::function<void(double)>& progress = {});
 
 }  // namespace simauv

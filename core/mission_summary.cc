@@ -89,7 +89,7 @@ RunExtremes PilotExtremes(const Vehicle& vehicle, const std::vector<Sample>& sam
 }
 
 RunSummary SummarizeMission(const Vehicle& vehicle, const MissionSpec& spec, const MissionResult& result,
-                            const ManoeuvreRequests& requests) {
+    const ManoeuvreRequests& requests) {
   RunSummary s;
   s.ok = result.ok;
   s.message = result.message;
@@ -106,7 +106,8 @@ RunSummary SummarizeMission(const Vehicle& vehicle, const MissionSpec& spec, con
   s.distance_through_water_m = last.distance_water_m;
   s.final_state = FinalState(vehicle, last.x, last.payload_kg);
   if (spec.mode == NavigationMode::kWaypoint)
-    s.waypoints_reached = result.stop_reason == "last waypoint" ? static_cast<int>(spec.waypoints.size()) : last.leg;
+    s.waypoints_reached =
+        result.stop_reason == "last waypoint" ? static_cast<int>(spec.waypoints.size()) : last.leg;
   if (requests.dive_climb) s.dive_climb = AnalyseDiveClimb(result.samples, *requests.dive_climb);
   if (requests.steady) s.steady = AnalyseSteady(result.samples, spec.environment, *requests.steady);
   return s;

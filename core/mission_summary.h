@@ -35,8 +35,8 @@ struct RunExtremes {
 /// The end of a run: where, with how much energy and ballast.
 struct RunFinalState {
   double north_m = 0, east_m = 0, depth_m = 0;
-  double energy_J = 0;     ///< drawn from the battery since the start
-  double soc = 1;          ///< state of charge (core/battery.h)
+  double energy_J = 0;  ///< drawn from the battery since the start
+  double soc = 1;       ///< state of charge (core/battery.h)
   double payload_kg = 0;
   double fore_kg = 0, aft_kg = 0;  ///< water in the trim tanks
 };
@@ -44,20 +44,20 @@ struct RunFinalState {
 /// The summary of a closed-loop mission or an open-loop pilot run (Ceres' Solver::Summary
 /// in spirit): every figure `simauv simulate` prints and stores, SI units and radians.
 struct RunSummary {
-  bool ok = true;                 ///< false: trim or integrator failure, or below the maximum depth
+  bool ok = true;  ///< false: trim or integrator failure, or below the maximum depth
   std::string message;
-  std::string stop_reason;        ///< missions: "time", "last waypoint", ... (core/mission.h)
-  bool has_samples = false;       ///< false when the run never started (trim failure)
+  std::string stop_reason;   ///< missions: "time", "last waypoint", ... (core/mission.h)
+  bool has_samples = false;  ///< false when the run never started (trim failure)
   double duration_s = 0;
   double distance_over_ground_m = 0, distance_through_water_m = 0;
   RunFinalState final_state;
-  int waypoints_reached = -1;     ///< waypoint missions; -1 otherwise
+  int waypoints_reached = -1;  ///< waypoint missions; -1 otherwise
   RunExtremes extremes;
   std::optional<DiveClimbAnalysis> dive_climb;  ///< Table 2, when the mission asks
   std::optional<SteadyMeans> steady;            ///< Table 1, when the mission asks
   IntegratorStats integrator;
-  long controller_ticks = 0;      ///< missions only
-  double wall_time_s = 0;         ///< of the integration
+  long controller_ticks = 0;  ///< missions only
+  double wall_time_s = 0;     ///< of the integration
   /// Simulated seconds per wall-clock second (0 when the wall time is 0).
   double RealTimeFactor() const { return wall_time_s > 0 ? duration_s / wall_time_s : 0; }
 };
@@ -71,7 +71,7 @@ RunExtremes PilotExtremes(const Vehicle& vehicle, const std::vector<Sample>& sam
 /// Summarises a flown mission: the final state, the extremes, and the manoeuvre metrics
 /// `requests` asks for.
 RunSummary SummarizeMission(const Vehicle& vehicle, const MissionSpec& spec, const MissionResult& result,
-                            const ManoeuvreRequests& requests);
+    const ManoeuvreRequests& requests);
 
 /// Summarises an open-loop run; distances by the trapezoid rule over the output samples.
 RunSummary SummarizePilot(const Vehicle& vehicle, const SimulationResult& result);

@@ -36,7 +36,7 @@ double ValueOf(const T& x) {
 /// bound, so the torque limit binds without switching the right-hand side.
 template <typename T>
 T ShaftAcceleration(const PropulsionT<T>& p, double rpm_command, const T& n, const T& n_dot,
-                    const T& propeller_torque_Nm) {
+    const T& propeller_torque_Nm) {
   constexpr double kLimitTime = 0.01;  // s: relaxation onto the torque-limited acceleration
   const double n_c = std::clamp(rpm_command, 0.0, p.motor_speed_max_rpm / p.gear_ratio) / 60.0;
   const double wn = p.rpm_natural_frequency_radps, zeta = p.rpm_damping_ratio;
@@ -60,8 +60,8 @@ T ShaftAcceleration(const PropulsionT<T>& p, double rpm_command, const T& n, con
 /// Mechanical power the motor delivers (W) to turn the shaft at n (rev/s) accelerating at
 /// n_dot against propeller torque Q; negative (braking) power is not recovered (returns 0).
 template <typename T>
-T MotorMechanicalPower(const PropulsionT<T>& p, const T& n, const T& n_dot,
-                       const T& propeller_torque_Nm) {
+T MotorMechanicalPower(
+    const PropulsionT<T>& p, const T& n, const T& n_dot, const T& propeller_torque_Nm) {
   const T shaft_torque = 2.0 * M_PI * p.shaft_inertia_kgm2 * n_dot + propeller_torque_Nm;
   const T shaft_power = shaft_torque * 2.0 * M_PI * n;
   if (shaft_power <= 0.0) return T(0.0);

@@ -16,7 +16,8 @@ bool PilotRun::IsValid(std::string* why) const {
   if (control_mode < 0 || control_mode > 2) return fail("the control mode must be 0, 1 or 2");
   if (!(duration_s > 0)) return fail("the duration must be positive");
   if (!(output_interval_s > 0)) return fail("the output interval must be positive");
-  if (schedule.t_s.size() != schedule.command.size()) return fail("the schedule needs one command per time");
+  if (schedule.t_s.size() != schedule.command.size())
+    return fail("the schedule needs one command per time");
   return true;
 }
 
@@ -48,7 +49,8 @@ PilotResult FlyPilot(const Vehicle& vehicle, const PilotRun& run, const Integrat
     schedule.t_s = {0.0};
     schedule.command = {r.trim.command};
   }
-  r.simulation = SimulatePilot(vehicle, run.environment, x0, schedule, run.duration_s, run.output_interval_s, options);
+  r.simulation = SimulatePilot(
+      vehicle, run.environment, x0, schedule, run.duration_s, run.output_interval_s, options);
   if (!r.simulation.ok) {
     r.status = PilotStatus::kIntegratorFailure;
     r.message = r.simulation.message;

@@ -10,8 +10,8 @@ namespace simauv {
 /// planes at zero deflection: speed V through the water (m/s), propeller n (rev/s).
 template <typename T>
 struct AxialBalance {
-  T surplus_N;           ///< (1 - t) T - resistance: zero in steady flight
-  T resistance_N;        ///< -X of hull and planes at speed V
+  T surplus_N;     ///< (1 - t) T - resistance: zero in steady flight
+  T resistance_N;  ///< -X of hull and planes at speed V
   T thrust_N;
   T torque_Nm;
   T electrical_power_W;  ///< battery power, hotel load included
@@ -22,11 +22,12 @@ struct AxialBalance {
 /// `hotel_W` < 0 means the vehicle's power.hotel_W.
 template <typename T>
 AxialBalance<T> SteadyAxialBalance(const VehicleT<T>& v, const EnvironmentT<T>& env, const T& speed_mps,
-                                   const T& n_rps, double hotel_W = -1) {
+    const T& n_rps, double hotel_W = -1) {
   const double rho = env.rho_kgpm3;
   Vec6T<T> nu = Vec6T<T>::Zero();
   nu(0) = speed_mps;
-  const Vec6T<T> hull = HullDerivativeWrench<T>(v.hull, rho, nu) + CrossflowDragWrench<T>(v.hull, rho, nu);
+  const Vec6T<T> hull =
+      HullDerivativeWrench<T>(v.hull, rho, nu) + CrossflowDragWrench<T>(v.hull, rho, nu);
   T planes_x(0.0);
   for (const auto& p : v.planes) planes_x += PlaneWrench<T>(p, T(0.0), nu, rho)(0);
   PropellerLoad<T> load;
@@ -46,7 +47,7 @@ AxialBalance<T> SteadyAxialBalance(const VehicleT<T>& v, const EnvironmentT<T>& 
 /// Propeller speed (rev/s) that balances resistance at speed V, by Newton's method on the
 /// double model; and the electrical power there.  Returns false if it does not converge.
 inline bool SteadyPropellerSpeed(const Vehicle& v, const Environment& env, double speed_mps,
-                                 double* n_rps, double* electrical_W, double hotel_W = -1) {
+    double* n_rps, double* electrical_W, double hotel_W = -1) {
   const double D = v.propulsion.diameter_m;
   double n = speed_mps * (1 - v.propulsion.wake_fraction) / (0.6 * D);
   for (int it = 0; it < 60; ++it) {

@@ -11,8 +11,8 @@ namespace simauv {
 /// The polynomial sum over `terms` at advance ratio J and pitch ratio P/D (scalar T),
 /// blade area ratio and blade count fixed.  Oosterveld & van Oossanen (1975).
 template <typename T, std::size_t N>
-T BSeriesPolynomial(const std::array<bseries::Term, N>& terms, const T& J, const T& pd,
-                    double area_ratio, int blades) {
+T BSeriesPolynomial(
+    const std::array<bseries::Term, N>& terms, const T& J, const T& pd, double area_ratio, int blades) {
   std::array<T, 4> jp{T(1.0), J, J * J, J * J * J};
   T pd2 = pd * pd, pd3 = pd2 * pd;
   std::array<T, 7> pp{T(1.0), pd, pd2, pd3, pd3 * pd, pd3 * pd2, pd3 * pd3};
@@ -64,7 +64,9 @@ struct BSeriesScrew {
 
   static double ToDouble(double x) { return x; }
   template <typename J>
-  static double ToDouble(const J& x) { return ToDouble(x.a); }
+  static double ToDouble(const J& x) {
+    return ToDouble(x.a);
+  }
 };
 
 /// Thrust and torque of the screw, both continuous in J, n and V_a.
@@ -84,8 +86,8 @@ struct PropellerLoad {
 /// J = 0 are used (bollard), and for n < 0 the quadratic T = rho D^4 KT(0) n|n| fallback of
 /// propulsion.md §1.5 (four-quadrant data are not sourced).
 template <typename T>
-PropellerLoad<T> PropellerThrustTorque(const BSeriesScrew<T>& screw, const T& diameter_m,
-                                       const T& n_rps, const T& va_mps, double rho_kgpm3) {
+PropellerLoad<T> PropellerThrustTorque(const BSeriesScrew<T>& screw, const T& diameter_m, const T& n_rps,
+    const T& va_mps, double rho_kgpm3) {
   using std::abs;
   const T D = diameter_m;
   const T D4 = D * D * D * D;

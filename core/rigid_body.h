@@ -26,8 +26,8 @@ struct MassProperties {
 /// Combines the hull's mass with the tank water (fore_kg, aft_kg) and the payload, all as
 /// point masses except the hull (parallel-axis theorem about the body origin).
 template <typename T>
-MassProperties<T> CombinedMass(const VehicleT<T>& v, const T& fore_kg, const T& aft_kg,
-                               double payload_kg) {
+MassProperties<T> CombinedMass(
+    const VehicleT<T>& v, const T& fore_kg, const T& aft_kg, double payload_kg) {
   const MassT<T>& m = v.mass;
   MassProperties<T> out;
   const Vec3T<T> rf = m.fore.position_m.template cast<T>();
@@ -69,8 +69,8 @@ Vec6T<T> RigidBodyCoriolis(const MassProperties<T>& mp, const Vec6T<T>& nu) {
 
 /// Weight and buoyancy wrench in B.  `down_B` is the NED down axis expressed in B.
 template <typename T>
-Vec6T<T> HydrostaticWrench(const VehicleT<T>& v, const MassProperties<T>& mp,
-                           const Vec3T<T>& down_B, const EnvironmentT<T>& env) {
+Vec6T<T> HydrostaticWrench(const VehicleT<T>& v, const MassProperties<T>& mp, const Vec3T<T>& down_B,
+    const EnvironmentT<T>& env) {
   const T W = mp.mass_kg * env.gravity_mps2;
   const T B = env.rho_kgpm3 * env.gravity_mps2 * v.mass.volume_m3;
   const Vec3T<T> fw = W * down_B, fb = -B * down_B;

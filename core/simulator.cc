@@ -23,7 +23,7 @@ bool IntegratorOptions::IsValid(std::string* why) const {
   if (!(relative_tolerance > 0 && relative_tolerance < 0.1))
     return fail("relative_tolerance must be in (0, 0.1)");
   for (double a : {abs_tol_velocity, abs_tol_position, abs_tol_quaternion, abs_tol_actuator,
-                   abs_tol_tank, abs_tol_energy}) {
+           abs_tol_tank, abs_tol_energy}) {
     if (!(a > 0)) return fail("absolute tolerances must be positive");
   }
   if (!(max_step_s > 0)) return fail("max_step_s must be positive");
@@ -80,7 +80,8 @@ SUNLinearSolver_Type LuType(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
 
 int LuSetup(SUNLinearSolver S, SUNMatrix A) {
   auto* c = static_cast<FixedLu*>(S->content);
-  c->lu.compute(Eigen::Map<const Eigen::Matrix<double, StateIndex::kSize, StateIndex::kSize>>(SUNDenseMatrix_Data(A)));
+  c->lu.compute(Eigen::Map<const Eigen::Matrix<double, StateIndex::kSize, StateIndex::kSize>>(
+      SUNDenseMatrix_Data(A)));
   // A zero pivot: recoverable, CVODE retries with a smaller step.
   if (!(c->lu.matrixLU().diagonal().cwiseAbs().minCoeff() > 0)) return SUNLS_LUFACT_FAIL;
   return SUNLS_SUCCESS;
@@ -112,8 +113,7 @@ SUNLinearSolver NewFixedLu(SUNContext ctx) {
   return S;
 }
 
-void ErrorHandler(int error_code, const char* module, const char* function, char* msg,
-                  void* eh_data) {
+void ErrorHandler(int error_code, const char* module, const char* function, char* msg, void* eh_data) {
   auto* impl = static_cast<std::string*>(eh_data);
   *impl = std::string(module) + "::" + function + " (" + std::to_string(error_code) + "): " + msg;
 }
@@ -189,8 +189,8 @@ AdvanceResult Integrator::AdvanceTo(double t_end) {
   res.t_reached = t_;
   if (flag < 0) {
     res.ok = false;
-    res.message = std::string("CVODE ") + CVodeGetReturnFlagName(flag) + " at t = " +
-                  std::to_string(t_) + " s" +
+    res.message = std::string("CVODE ") + CVodeGetReturnFlagName(flag) +
+                  " at t = " + std::to_string(t_) + " s" +
                   (impl_->last_error.empty() ? "" : ": " + impl_->last_error);
   } else if (!x_.allFinite()) {
     res.ok = false;
@@ -214,16 +214,15 @@ IntegratorStats Integrator::Stats() const {
 }
 
 DynamicsOutputs<double> EvaluateOutputs(const Vehicle& vehicle, const Environment& env,
-                                        const StateVector<double>& x, const ActuatorCommand& cmd) {
+    const StateVector<double>& x, const ActuatorCommand& cmd) {
   DynamicsOutputs<double> out;
   StateDerivative<double>(vehicle, env, x, cmd, &out);
   return out;
 }
 
 SimulationResult SimulatePilot(const Vehicle& vehicle, const Environment& env,
-                               const StateVector<double>& x0, const PilotSchedule& schedule,
-                               double duration_s, double output_interval_s,
-                               const IntegratorOptions& options) {
+    const StateVector<double>& x0, const PilotSchedule& schedule, double duration_s,
+    double output_interval_s, const IntegratorOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
   if (schedule.t_s.empty() || schedule.t_s.size() != schedule.command.size())
     throw std::invalid_argument("PilotSchedule: needs one command per time, at least one");
@@ -238,7 +237,8 @@ SimulationResult SimulatePilot(const Vehicle& vehicle, const Environment& env,
     return schedule.command[k];
   };
   integ.SetCommand(command_at(0.0));
-  result.samples.push_back({0.0, x0, integ.command(), EvaluateOutputs(vehicle, env, x0, integ.command())});
+  result.samples.push_back(
+      {0.0, x0, integ.command(), EvaluateOutputs(vehicle, env, x0, integ.command())});
   const long n_out = static_cast<long>(std::ceil(duration_s / output_interval_s - 1e-9));
   for (long i = 1; i <= n_out; ++i) {
     const double t_next = std::min(duration_s, i * output_interval_s);
@@ -261,16 +261,15 @@ SimulationResult SimulatePilot(const Vehicle& vehicle, const Environment& env,
     }
     integ.SetCommand(command_at(integ.time()));
     result.samples.push_back({integ.time(), integ.state(), integ.command(),
-                              EvaluateOutputs(vehicle, env, integ.state(), integ.command())});
+        EvaluateOutputs(vehicle, env, integ.state(), integ.command())});
   }
   result.stats = integ.Stats();
-  result.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return result;
 }
 
-StateVector<double> InitialState(const Vehicle& vehicle, double depth_m, double speed_mps,
-                                 double rpm, double heading_rad) {
+StateVector<double> InitialState(
+    const Vehicle& vehicle, double depth_m, double speed_mps, double rpm, double heading_rad) {
   using I = StateIndex;
   StateVector<double> x = StateVector<double>::Zero();
   x(I::kU) = speed_mps;

@@ -15,12 +15,12 @@ namespace simauv {
 /// Integrator settings.  The absolute tolerances are per state group (units of the state).
 struct IntegratorOptions {
   double relative_tolerance = 1e-6;
-  double abs_tol_velocity = 1e-5;     ///< m/s and rad/s
-  double abs_tol_position = 1e-3;     ///< m
+  double abs_tol_velocity = 1e-5;  ///< m/s and rad/s
+  double abs_tol_position = 1e-3;  ///< m
   double abs_tol_quaternion = 1e-8;
-  double abs_tol_actuator = 1e-4;     ///< rad, rad/s, rev/s: 0.006 deg, far below plane accuracy
-  double abs_tol_tank = 1e-3;         ///< kg
-  double abs_tol_energy = 1.0;        ///< J
+  double abs_tol_actuator = 1e-4;  ///< rad, rad/s, rev/s: 0.006 deg, far below plane accuracy
+  double abs_tol_tank = 1e-3;      ///< kg
+  double abs_tol_energy = 1.0;     ///< J
   double max_step_s = 5.0;
   long max_steps_per_call = 100000;
 
@@ -99,12 +99,11 @@ struct SimulationResult {
 
 /// Runs the schedule from x0 over [0, duration] and samples every output_interval_s.
 SimulationResult SimulatePilot(const Vehicle& vehicle, const Environment& env,
-                               const StateVector<double>& x0, const PilotSchedule& schedule,
-                               double duration_s, double output_interval_s,
-                               const IntegratorOptions& options = {});
+    const StateVector<double>& x0, const PilotSchedule& schedule, double duration_s,
+    double output_interval_s, const IntegratorOptions& options = {});
 
 /// Evaluates the outputs (thrust, powers, ...) at a state.
 DynamicsOutputs<double> EvaluateOutputs(const Vehicle& vehicle, const Environment& env,
-                                        const StateVector<double>& x, const ActuatorCommand& cmd);
+    const StateVector<double>& x, const ActuatorCommand& cmd);
 
 }  // namespace simauv

@@ -17,13 +17,13 @@ struct StateIndex {
   static constexpr int kU = 0, kV = 1, kW = 2, kP = 3, kQ = 4, kR = 5;
   static constexpr int kNorth = 6, kEast = 7, kDown = 8;
   static constexpr int kQw = 9, kQx = 10, kQy = 11, kQz = 12;
-  static constexpr int kDelta = 13;                     // kMaxPlanes deflections, rad
+  static constexpr int kDelta = 13;                      // kMaxPlanes deflections, rad
   static constexpr int kDeltaDot = kDelta + kMaxPlanes;  // kMaxPlanes rates, rad/s
   static constexpr int kPropN = kDeltaDot + kMaxPlanes;  // rev/s
   static constexpr int kPropNDot = kPropN + 1;           // rev/s^2
   static constexpr int kFore = kPropNDot + 1;            // kg of water
   static constexpr int kAft = kFore + 1;
-  static constexpr int kEnergy = kAft + 1;               // J drawn from the battery
+  static constexpr int kEnergy = kAft + 1;  // J drawn from the battery
   static constexpr int kSize = kEnergy + 1;
 };
 
@@ -36,17 +36,16 @@ using Mat6T = Eigen::Matrix<T, 6, 6>;
 
 /// What the vehicle's actuators are told to do (after the controller, before the actuators).
 struct ActuatorCommand {
-  double rpm = 0;                                  ///< propeller shaft rpm
-  std::array<double, kMaxPlanes> plane_rad{};     ///< each plane's deflection set point
-  double fore_fill_kg = -1;                        ///< tank set points; < 0 means hold
+  double rpm = 0;                              ///< propeller shaft rpm
+  std::array<double, kMaxPlanes> plane_rad{};  ///< each plane's deflection set point
+  double fore_fill_kg = -1;                    ///< tank set points; < 0 means hold
   double aft_fill_kg = -1;
-  double payload_kg = -1;                          ///< < 0 means the vehicle file's payload
+  double payload_kg = -1;  ///< < 0 means the vehicle file's payload
 };
 
 /// Euler angles (roll, pitch, yaw; ZYX) of a unit quaternion q_NB, radians.
 template <typename T>
-Eigen::Matrix<T, 3, 1> EulerFromQuaternion(const T& qw, const T& qx, const T& qy,
-                                           const T& qz) {
+Eigen::Matrix<T, 3, 1> EulerFromQuaternion(const T& qw, const T& qx, const T& qy, const T& qz) {
   using std::asin;
   using std::atan2;
   const T sinp = T(2.0) * (qw * qy - qz * qx);
@@ -66,7 +65,7 @@ inline Eigen::Vector4d QuaternionFromEuler(double roll, double pitch, double yaw
 
 /// A state at rest at the vehicle's initial tank fills, level, at the given depth and
 /// through-water surge speed, propeller at `rpm`.
-StateVector<double> InitialState(const Vehicle& vehicle, double depth_m, double speed_mps,
-                                 double rpm, double heading_rad = 0.0);
+StateVector<double> InitialState(
+    const Vehicle& vehicle, double depth_m, double speed_mps, double rpm, double heading_rad = 0.0);
 
 }  // namespace simauv

@@ -16,7 +16,8 @@ bool TrimOptions::IsValid(std::string* why) const {
   };
   if (!(speed_mps > 0.05 && speed_mps < 20)) return fail("speed_mps must be in (0.05, 20) m/s");
   if (!(depth_m >= 0)) return fail("depth_m must be >= 0");
-  if (control_mode < 0 || control_mode >= kNumControlModes) return fail("control_mode must be 0, 1 or 2");
+  if (control_mode < 0 || control_mode >= kNumControlModes)
+    return fail("control_mode must be 0, 1 or 2");
   if (!(tolerance > 0)) return fail("tolerance must be positive");
   return true;
 }
@@ -25,7 +26,8 @@ namespace {
 
 // Unknowns z = [n (rev/s), theta, sternplane, v (m/s), phi, rudder], scaled to order one.
 constexpr int kN = 6;
-const Eigen::Matrix<double, kN, 1> kScale = (Eigen::Matrix<double, kN, 1>() << 1.0, 0.05, 0.05, 0.05, 0.05, 0.05).finished();
+const Eigen::Matrix<double, kN, 1> kScale =
+    (Eigen::Matrix<double, kN, 1>() << 1.0, 0.05, 0.05, 0.05, 0.05, 0.05).finished();
 
 struct TrimProblem {
   const Vehicle& vehicle;
@@ -34,8 +36,8 @@ struct TrimProblem {
   mutable int evaluations = 0;
 
   // Builds the state and command for the unknowns.
-  void Build(const Eigen::Matrix<double, kN, 1>& z_scaled, StateVector<double>* x,
-             ActuatorCommand* cmd) const {
+  void Build(
+      const Eigen::Matrix<double, kN, 1>& z_scaled, StateVector<double>* x, ActuatorCommand* cmd) const {
     using I = StateIndex;
     const Eigen::Matrix<double, kN, 1> z = z_scaled.cwiseProduct(kScale);
     const double n = z(0), ds = z(2), v = z(3), dr = z(5);
@@ -85,8 +87,8 @@ struct TrimProblem {
 
   // The controller's steady virtual commands.  Unknown slots: 1 pitch (or its integral),
   // 2 depth error (or its integral), 4 roll (or its integral), 5 yaw error (or its integral).
-  Eigen::Matrix<double, kNumVirtualCommands, 1> ClosedLoopCommands(const Eigen::Matrix<double, kN, 1>& z,
-                                                                   const StateVector<double>* /*x*/ = nullptr) const {
+  Eigen::Matrix<double, kNumVirtualCommands, 1> ClosedLoopCommands(
+      const Eigen::Matrix<double, kN, 1>& z, const StateVector<double>* /*x*/ = nullptr) const {
     const ControllerGains& g = *opt.controller;
     Eigen::Matrix<double, kNumChannels, 1> dy = Eigen::Matrix<double, kNumChannels, 1>::Zero(), in = dy;
     auto slot = [&](int channel, double value, double error_if_p) {
@@ -103,7 +105,8 @@ struct TrimProblem {
     Eigen::Matrix<double, kNumChannels, 1> yp = Eigen::Matrix<double, kNumChannels, 1>::Zero();
     yp(kPitch) = opt.pitch_set_point_rad;
     yp(kRoll) = opt.roll_set_point_rad;
-    Eigen::Matrix<double, kNumVirtualCommands, 1> bias = Eigen::Matrix<double, kNumVirtualCommands, 1>::Zero();
+    Eigen::Matrix<double, kNumVirtualCommands, 1> bias =
+        Eigen::Matrix<double, kNumVirtualCommands, 1>::Zero();
     bias(kSternplane) = -g.feedback(kSternplane, kPitch) * g.pitch_correction_rad;
     return g.feedback * dy + g.integral * in + g.feedforward * yp + bias;
   }
@@ -161,7 +164,8 @@ TrimResult SolveTrim(const Vehicle& vehicle, const Environment& env, const TrimO
     default:
       r.message = "solver status " + std::to_string(status);
   }
-  if (!r.converged && r.message == "converged") r.message = "stopped with residual " + std::to_string(r.residual_norm);
+  if (!r.converged && r.message == "converged")
+    r.message = "stopped with residual " + std::to_string(r.residual_norm);
   if (r.converged) r.message = "converged";
 
   const Eigen::Matrix<double, kN, 1> zs = z.cwiseProduct(kScale);
@@ -170,8 +174,8 @@ TrimResult SolveTrim(const Vehicle& vehicle, const Environment& env, const TrimO
   const PropulsionT<double>& p = vehicle.propulsion;
   r.speed_mps = options.speed_mps;
   r.rpm = zs(0) * 60.0;
-  const Eigen::Vector3d eul = EulerFromQuaternion<double>(x(StateIndex::kQw), x(StateIndex::kQx),
-                                                          x(StateIndex::kQy), x(StateIndex::kQz));
+  const Eigen::Vector3d eul = EulerFromQuaternion<double>(
+      x(StateIndex::kQw), x(StateIndex::kQx), x(StateIndex::kQy), x(StateIndex::kQz));
   r.roll_rad = eul(0);
   r.pitch_rad = eul(1);
   r.sway_mps = zs(3);

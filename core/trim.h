@@ -14,15 +14,15 @@ namespace simauv {
 /// and virtual rudder; the bowplane and roll commands are given (their controllers' steady
 /// values), as is the tank state.
 struct TrimOptions {
-  double speed_mps = 2.0;         ///< through the water
+  double speed_mps = 2.0;  ///< through the water
   double depth_m = 50.0;
-  int control_mode = 0;           ///< 0, 1, 2: the vehicle's mixing modes
+  int control_mode = 0;  ///< 0, 1, 2: the vehicle's mixing modes
   double bowplane_rad = 0.0;
   double roll_command_rad = 0.0;
-  double fore_fill_kg = -1;       ///< < 0: the vehicle's initial fill
+  double fore_fill_kg = -1;  ///< < 0: the vehicle's initial fill
   double aft_fill_kg = -1;
-  double payload_kg = -1;         ///< < 0: the vehicle's payload
-  double tolerance = 1e-10;       ///< on the scaled residual
+  double payload_kg = -1;    ///< < 0: the vehicle's payload
+  double tolerance = 1e-10;  ///< on the scaled residual
   /// When set, the trim is the steady state of this control computer (closed loop): the
   /// sternplane and roll commands follow the controller's law from the steady pitch and
   /// roll errors (with its pitch-correction bias), channels with integral action hold their
@@ -39,7 +39,7 @@ struct TrimOptions {
 struct TrimResult {
   bool converged = false;
   std::string message;
-  double residual_norm = 0;       ///< |nu_dot| at the solution, m/s^2 and rad/s^2
+  double residual_norm = 0;  ///< |nu_dot| at the solution, m/s^2 and rad/s^2
   int evaluations = 0;
   double speed_mps = 0, rpm = 0, pitch_rad = 0, roll_rad = 0, sway_mps = 0;
   double sternplane_rad = 0, rudder_rad = 0, bowplane_rad = 0, roll_command_rad = 0;
@@ -51,8 +51,8 @@ struct TrimResult {
   double propeller_efficiency = 0, hull_efficiency = 0;
   double propeller_torque_Nm = 0, motor_torque_Nm = 0, motor_rpm = 0;
   double shaft_power_W = 0, electrical_power_W = 0;
-  bool motor_limited = false;     ///< the motor cannot give the torque this needs
-  StateVector<double> state;      ///< the trimmed state (at the origin, heading north)
+  bool motor_limited = false;  ///< the motor cannot give the torque this needs
+  StateVector<double> state;   ///< the trimmed state (at the origin, heading north)
   ActuatorCommand command;
 };
 

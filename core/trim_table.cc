@@ -10,7 +10,7 @@ bool TrimTable::AllConverged() const {
 }
 
 TrimTable SolveTrimTable(const Vehicle& vehicle, const std::vector<double>& speeds_mps, double depth_m,
-                         int control_mode, double rho_kgpm3) {
+    int control_mode, double rho_kgpm3) {
   TrimTable t;
   TrimConditions& c = t.conditions;
   c.vehicle = vehicle.name;

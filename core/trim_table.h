@@ -14,7 +14,7 @@ struct TrimConditions {
   std::string vehicle;
   double depth_m = 50.0;
   double water_density_kgpm3 = 1025.0;
-  int control_mode = 0;                ///< 0, 1, 2
+  int control_mode = 0;  ///< 0, 1, 2
   std::string control_mode_name;
   double hotel_W = 0;
   double battery_capacity_J = 0;
@@ -33,7 +33,7 @@ struct TrimRow {
 
 struct TrimTable {
   TrimConditions conditions;
-  std::vector<TrimRow> rows;   ///< in the order of the speeds asked
+  std::vector<TrimRow> rows;  ///< in the order of the speeds asked
 
   bool AllConverged() const;
 };
@@ -42,6 +42,6 @@ struct TrimTable {
 /// `control_mode` (0, 1, 2), water density `rho_kgpm3`.  Failures to converge are in the
 /// rows.  @throws std::invalid_argument for invalid trim options
 TrimTable SolveTrimTable(const Vehicle& vehicle, const std::vector<double>& speeds_mps, double depth_m,
-                         int control_mode, double rho_kgpm3);
+    int control_mode, double rho_kgpm3);
 
 }  // namespace simauv

@@ -33,13 +33,13 @@ inline constexpr int kNumControlModes = 3;
 /// dynamics derive from the added-mass matrix; see docs/equations.md.
 template <typename T>
 struct HullT {
-  double length_m = 1.0;         ///< reference length L of the prime system
-  double rho_ref_kgpm3 = 1025;   ///< density the primes were made with (informational)
+  double length_m = 1.0;                 ///< reference length L of the prime system
+  double rho_ref_kgpm3 = 1025;           ///< density the primes were made with (informational)
   std::array<T, kNumHullTerms> prime{};  ///< nondimensional derivatives, index by HullIdx
   /// Crossflow-drag integral stations (body x, local diameter, 2-D drag coefficient).
   std::vector<double> station_x_m, station_diameter_m;
   std::vector<T> station_cd;
-  T crossflow_scale = T(1.0);    ///< multiplies the whole crossflow integral (refit knob)
+  T crossflow_scale = T(1.0);  ///< multiplies the whole crossflow integral (refit knob)
 };
 
 /// One hydroplane, actuated on its own.  Span direction s = [0, cos(dihedral), sin(dihedral)]
@@ -58,8 +58,8 @@ struct PlaneT {
   double max_rate_radps = 0.5;
   double natural_frequency_radps = 10;
   double damping_ratio = 0.8;
-  T offset_rad = T(0);             ///< zero error of the plane (identify: hydroplane offset)
-  T effectiveness = T(1);          ///< lift multiplier (identify: effectiveness change)
+  T offset_rad = T(0);     ///< zero error of the plane (identify: hydroplane offset)
+  T effectiveness = T(1);  ///< lift multiplier (identify: effectiveness change)
 };
 
 /// Propeller, hull interaction, gearbox and motor.
@@ -74,8 +74,8 @@ struct PropulsionT {
   /// Thrust multiplier 1 + k sin^2(beta) for inflow at crossflow angle beta at the screw.
   double crossflow_thrust_coeff = 0.0;
   Vec3 position_m = Vec3::Zero();
-  int rotation = 1;                 ///< +1 right-handed (clockwise seen from aft)
-  double gear_ratio = 5.5;          ///< motor speed / propeller speed
+  int rotation = 1;         ///< +1 right-handed (clockwise seen from aft)
+  double gear_ratio = 5.5;  ///< motor speed / propeller speed
   double gear_efficiency = 0.96;
   double shaft_inertia_kgm2 = 1.0;  ///< at the propeller shaft, incl. entrained water
   double motor_torque_max_Nm = 30;  ///< up to motor_base_speed_rpm
@@ -92,17 +92,17 @@ struct TankT {
   std::string name;
   Vec3 position_m = Vec3::Zero();
   double capacity_kg = 0;
-  double fill_rate_kgps = 0;   ///< pump or flood rate, either way
+  double fill_rate_kgps = 0;  ///< pump or flood rate, either way
   double initial_fill_kg = 0;
 };
 
 /// Rigid-body mass properties, hydrostatics and ballast.
 template <typename T>
 struct MassT {
-  T mass_kg = T(0);            ///< everything moving with the hull except ballast and payload
+  T mass_kg = T(0);  ///< everything moving with the hull except ballast and payload
   Vec3T<T> cg_m = Vec3T<T>::Zero();
   Eigen::Matrix3d inertia_cg_kgm2 = Eigen::Matrix3d::Identity();  ///< about cg, body axes
-  T volume_m3 = T(0);          ///< displaced volume of the envelope
+  T volume_m3 = T(0);                                             ///< displaced volume of the envelope
   Vec3T<T> cb_m = Vec3T<T>::Zero();
   TankT fore, aft;
   double payload_kg = 0;

@@ -17,10 +17,10 @@ constexpr double kTimeMargin_s = 120.0;
 
 }  // namespace
 
-FullSimulationFigures ConfirmByMission(const Vehicle& vehicle, const ControllerGains& gains, const Environment& env,
-                                       const CaseBallast& ballast, double speed_mps, double current_mps,
-                                       double depth_m, double usable_J, const ConfirmOptions& options,
-                                       const IntegratorOptions& integrator) {
+FullSimulationFigures ConfirmByMission(const Vehicle& vehicle, const ControllerGains& gains,
+    const Environment& env, const CaseBallast& ballast, double speed_mps, double current_mps,
+    double depth_m, double usable_J, const ConfirmOptions& options,
+    const IntegratorOptions& integrator) {
   using I = StateIndex;
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("confirmation: " + why);
@@ -64,7 +64,8 @@ FullSimulationFigures ConfirmByMission(const Vehicle& vehicle, const ControllerG
   f.wall_time_s = r.wall_time_s;
   if (!r.samples.empty()) f.simulated_s = r.samples.back().t_s;
   if (!r.ok) {
-    f.message = "the mission failed (" + r.stop_reason + ")" + (r.message.empty() ? "" : ": " + r.message);
+    f.message =
+        "the mission failed (" + r.stop_reason + ")" + (r.message.empty() ? "" : ": " + r.message);
     return f;
   }
   // The window: the first sample at or after settle_s, to the first that has covered length_m.
@@ -76,7 +77,9 @@ FullSimulationFigures ConfirmByMission(const Vehicle& vehicle, const ControllerG
   }
   const MissionSample& s0 = r.samples[k0];
   std::size_t k1 = k0 + 1;
-  while (k1 < r.samples.size() && r.samples[k1].distance_ground_m - s0.distance_ground_m < options.length_m) ++k1;
+  while (
+      k1 < r.samples.size() && r.samples[k1].distance_ground_m - s0.distance_ground_m < options.length_m)
+    ++k1;
   if (k1 >= r.samples.size()) {
     f.message = "the mission ended (" + r.stop_reason + ") before the measured length was flown";
     return f;

@@ -16,9 +16,9 @@ namespace simauv::endurance {
 namespace {
 
 constexpr int kGridSpeeds = 64;
-constexpr double kSpeedTolerance = 1e-7;   // m/s: the golden-section bracket
+constexpr double kSpeedTolerance = 1e-7;  // m/s: the golden-section bracket
 constexpr double kTopSpeedTolerance = 1e-6;
-constexpr double kTorqueSlack = 1e-9;      // relative: as core/trim.cc's motor_limited
+constexpr double kTorqueSlack = 1e-9;  // relative: as core/trim.cc's motor_limited
 
 std::string Speed(double v) {
   char buf[32];
@@ -29,7 +29,7 @@ std::string Speed(double v) {
 }  // namespace
 
 CruiseModel::CruiseModel(const Vehicle& vehicle, const Environment& env, QuickModel model,
-                         const ControllerGains& gains, const CaseBallast& ballast, double depth_m)
+    const ControllerGains& gains, const CaseBallast& ballast, double depth_m)
     : vehicle_(vehicle), env_(env), model_(model), gains_(gains), ballast_(ballast), depth_m_(depth_m) {}
 
 CruisePoint CruiseModel::At(double speed_mps) const {
@@ -91,8 +91,8 @@ double CruiseModel::TopSpeed(double lo, double hi) const {
   return lo;
 }
 
-CruiseFigures EvaluateCruise(const CruisePoint& point, double current_mps, double usable_J, double route_m,
-                             double min_ground_speed_mps) {
+CruiseFigures EvaluateCruise(const CruisePoint& point, double current_mps, double usable_J,
+    double route_m, double min_ground_speed_mps) {
   CruiseFigures f;
   f.speed_mps = point.speed_mps;
   f.ground_speed_mps = point.speed_mps + current_mps;
@@ -105,14 +105,15 @@ CruiseFigures EvaluateCruise(const CruisePoint& point, double current_mps, doubl
   if (!point.within_motor_limits) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "beyond the motor at %.3f m/s: %.2f N m needed, %.2f N m available",
-                  point.speed_mps, point.motor_torque_Nm, point.torque_available_Nm);
+        point.speed_mps, point.motor_torque_Nm, point.torque_available_Nm);
     f.reason = buf;
     return f;
   }
   if (!(f.ground_speed_mps >= min_ground_speed_mps)) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "cannot stem the current: %.3f m/s through the water in %.3f m/s gives %.3f m/s over ground",
-                  point.speed_mps, current_mps, f.ground_speed_mps);
+    std::snprintf(buf, sizeof buf,
+        "cannot stem the current: %.3f m/s through the water in %.3f m/s gives %.3f m/s over ground",
+        point.speed_mps, current_mps, f.ground_speed_mps);
     f.reason = buf;
     return f;
   }
@@ -132,7 +133,7 @@ CruiseFigures EvaluateCruise(const CruisePoint& point, double current_mps, doubl
 }
 
 OptimalSpeed OptimalCruiseSpeed(const CruiseModel& model, double current_mps, double speed_min_mps,
-                                double speed_max_mps, double min_ground_speed_mps) {
+    double speed_max_mps, double min_ground_speed_mps) {
   OptimalSpeed o;
   const double lo = std::max({speed_min_mps, -current_mps + min_ground_speed_mps, 0.06});
   const double hi = model.TopSpeed(lo, speed_max_mps);

@@ -19,15 +19,15 @@ struct CaseBallast {
 
 /// Steady straight flight at one speed through the water.
 struct CruisePoint {
-  bool ok = false;             ///< the balance (or trim) converged
-  std::string message;         ///< why not
+  bool ok = false;      ///< the balance (or trim) converged
+  std::string message;  ///< why not
   double speed_mps = 0;
-  double rpm = 0;              ///< propeller
-  double power_W = 0;          ///< battery power, hotel load included
+  double rpm = 0;      ///< propeller
+  double power_W = 0;  ///< battery power, hotel load included
   double motor_torque_Nm = 0;
   double torque_available_Nm = 0;  ///< core/motor.h MotorTorqueAvailable at that motor speed
   bool within_motor_limits = false;
-  double pitch_rad = 0;        ///< trim model only (0 for steady)
+  double pitch_rad = 0;  ///< trim model only (0 for steady)
 };
 
 /// P(V) of one vehicle by the chosen quick model (endurance/README.md §2).  Holds references
@@ -38,8 +38,8 @@ class CruiseModel {
   /// @param gains    the controller whose steady state the trim model holds (kTrim only)
   /// @param ballast  payload and tank fills (kTrim only; the steady model has no mass)
   /// @param depth_m  the trim's depth (kTrim only; it does not enter the core's physics)
-  CruiseModel(const Vehicle& vehicle, const Environment& env, QuickModel model, const ControllerGains& gains,
-              const CaseBallast& ballast, double depth_m = 50.0);
+  CruiseModel(const Vehicle& vehicle, const Environment& env, QuickModel model,
+      const ControllerGains& gains, const CaseBallast& ballast, double depth_m = 50.0);
 
   /// The steady point at speed V (m/s).  Never throws for a speed > 0.05 m/s; a failed
   /// balance is `ok = false` with the reason.
@@ -64,9 +64,9 @@ class CruiseModel {
 /// A cruise's figures at one speed (endurance/README.md §2), SI units.
 struct CruiseFigures {
   bool feasible = false;
-  std::string reason;          ///< why not: balance failed, beyond the motor, cannot stem the current
-  double speed_mps = 0;        ///< through the water
-  double ground_speed_mps = 0; ///< V + c
+  std::string reason;           ///< why not: balance failed, beyond the motor, cannot stem the current
+  double speed_mps = 0;         ///< through the water
+  double ground_speed_mps = 0;  ///< V + c
   double rpm = 0;
   double power_W = 0;          ///< battery power, hotel included
   double endurance_s = 0;      ///< E_u / P
@@ -81,8 +81,8 @@ struct CruiseFigures {
 /// The figures of `point` in an along-track current (m/s, > 0 following) with usable energy
 /// `usable_J` on a route of `route_m`.  Infeasible when the point failed, exceeds the motor,
 /// or the ground speed is below `min_ground_speed_mps`.
-CruiseFigures EvaluateCruise(const CruisePoint& point, double current_mps, double usable_J, double route_m,
-                             double min_ground_speed_mps = 0.05);
+CruiseFigures EvaluateCruise(const CruisePoint& point, double current_mps, double usable_J,
+    double route_m, double min_ground_speed_mps = 0.05);
 
 /// The speed of least energy per metre over the ground.
 struct OptimalSpeed {
@@ -91,7 +91,7 @@ struct OptimalSpeed {
   double speed_mps = 0;
   double energy_per_m_J = 0;
   double lower_mps = 0, upper_mps = 0;  ///< the interval searched
-  bool at_bound = false;       ///< the optimum is at an end of the interval (a speed limit binds)
+  bool at_bound = false;  ///< the optimum is at an end of the interval (a speed limit binds)
   int evaluations = 0;
 };
 
@@ -100,7 +100,7 @@ struct OptimalSpeed {
 /// The function is convex there for the cubic law (optimisation.md §1), so this is the global
 /// minimum for the core's near-cubic model.
 OptimalSpeed OptimalCruiseSpeed(const CruiseModel& model, double current_mps, double speed_min_mps,
-                                double speed_max_mps, double min_ground_speed_mps = 0.05);
+    double speed_max_mps, double min_ground_speed_mps = 0.05);
 
 /// The closed form for P = P_h + k V^3 (optimisation.md §1): the positive root of
 /// 2k V^3 + 3k c V^2 - P_h = 0 with V > max(0, -c), by bisection to 1e-12 m/s; for c = 0 it is

@@ -20,8 +20,8 @@ std::mutex& OptimiserMutex() {
 }  // namespace
 
 ScheduleAnswer ScheduleSpeed(const Vehicle& vehicle, double current_mps, double reserve_fraction,
-                             double speed_min_mps, double speed_max_mps, double min_ground_speed_mps,
-                             double water_density_kgpm3) {
+    double speed_min_mps, double speed_max_mps, double min_ground_speed_mps,
+    double water_density_kgpm3) {
   optimize::SpeedProblem p;
   p.name = "endurance case";
   p.objective = optimize::Objective::kMaxRange;

@@ -16,25 +16,32 @@ bool Fail(std::string* why, const std::string& s) {
 
 const char* SpeedChoiceName(SpeedChoice choice) {
   switch (choice) {
-    case SpeedChoice::kFixed: return "fixed";
-    case SpeedChoice::kOptimal: return "optimal";
-    case SpeedChoice::kSchedule: return "schedule";
+    case SpeedChoice::kFixed:
+      return "fixed";
+    case SpeedChoice::kOptimal:
+      return "optimal";
+    case SpeedChoice::kSchedule:
+      return "schedule";
   }
   return "?";
 }
 
 const char* QuickModelName(QuickModel model) {
   switch (model) {
-    case QuickModel::kSteady: return "steady";
-    case QuickModel::kTrim: return "trim";
+    case QuickModel::kSteady:
+      return "steady";
+    case QuickModel::kTrim:
+      return "trim";
   }
   return "?";
 }
 
 const char* PayloadBallastName(PayloadBallast ballast) {
   switch (ballast) {
-    case PayloadBallast::kUncompensated: return "uncompensated";
-    case PayloadBallast::kCompensated: return "compensated";
+    case PayloadBallast::kUncompensated:
+      return "uncompensated";
+    case PayloadBallast::kCompensated:
+      return "compensated";
   }
   return "?";
 }
@@ -42,7 +49,8 @@ const char* PayloadBallastName(PayloadBallast ballast) {
 bool CaseSpec::IsValid(std::string* why) const {
   if (!(capacity_kWh < 0 || (capacity_kWh > 0 && std::isfinite(capacity_kWh))))
     return Fail(why, "capacity_kWh must be > 0 (or < 0 for the vehicle's)");
-  if (!(capacity_fraction > 0 && capacity_fraction <= 1)) return Fail(why, "capacity_fraction must be in (0, 1]");
+  if (!(capacity_fraction > 0 && capacity_fraction <= 1))
+    return Fail(why, "capacity_fraction must be in (0, 1]");
   if (!(temperature_factor > 0 && temperature_factor <= 1.2))
     return Fail(why, "temperature_factor must be in (0, 1.2]");
   if (!std::isfinite(hotel_W)) return Fail(why, "hotel_W must be finite");
@@ -56,20 +64,24 @@ bool CaseSpec::IsValid(std::string* why) const {
 
 bool ConfirmOptions::IsValid(std::string* why) const {
   if (!(settle_s >= 0 && settle_s <= 1e6)) return Fail(why, "settle_s must be in [0, 1e6] s");
-  if (!(length_m >= 10 && length_m <= 1e7)) return Fail(why, "the measured length must be in [10 m, 10000 km]");
-  if (!(output_interval_s > 0 && output_interval_s <= 600)) return Fail(why, "output_interval_s must be in (0, 600] s");
+  if (!(length_m >= 10 && length_m <= 1e7))
+    return Fail(why, "the measured length must be in [10 m, 10000 km]");
+  if (!(output_interval_s > 0 && output_interval_s <= 600))
+    return Fail(why, "output_interval_s must be in (0, 600] s");
   return true;
 }
 
 bool StudyOptions::IsValid(std::string* why) const {
-  if (!(route_length_m > 0 && std::isfinite(route_length_m))) return Fail(why, "the route length must be > 0");
+  if (!(route_length_m > 0 && std::isfinite(route_length_m)))
+    return Fail(why, "the route length must be > 0");
   if (design_point && !(design_point->speed_mps > 0 && design_point->range_m > 0))
     return Fail(why, "the design point's speed and range must be > 0");
   if (!(water_density_kgpm3 >= 900 && water_density_kgpm3 <= 1100))
     return Fail(why, "the water density must be in [900, 1100] kg/m3");
   if (!(initial_soc < 0 || (initial_soc > 0 && initial_soc <= 1)))
     return Fail(why, "initial_soc must be in (0, 1] (or < 0 for the vehicle's)");
-  if (!(reserve_fraction >= 0 && reserve_fraction < 1)) return Fail(why, "reserve_fraction must be in [0, 1)");
+  if (!(reserve_fraction >= 0 && reserve_fraction < 1))
+    return Fail(why, "reserve_fraction must be in [0, 1)");
   if (!(speed_min_mps > 0.05 && speed_max_mps > speed_min_mps && speed_max_mps <= 10))
     return Fail(why, "the speed limits must satisfy 0.05 < min < max <= 10 m/s");
   if (!(min_ground_speed_mps > 0)) return Fail(why, "the least ground speed must be > 0");
@@ -81,7 +93,8 @@ bool Study::IsValid(std::string* why) const {
   if (cases.empty()) return Fail(why, "the study has no cases");
   for (std::size_t i = 0; i < cases.size(); ++i) {
     std::string w;
-    if (!cases[i].IsValid(&w)) return Fail(why, "case " + std::to_string(i) + " (" + cases[i].label + "): " + w);
+    if (!cases[i].IsValid(&w))
+      return Fail(why, "case " + std::to_string(i) + " (" + cases[i].label + "): " + w);
   }
   return true;
 }

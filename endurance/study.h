@@ -34,18 +34,18 @@ const char* PayloadBallastName(PayloadBallast ballast);
 
 /// One case's conditions.  Negative capacity, hotel and payload mean "the vehicle's".
 struct CaseSpec {
-  std::string label;               ///< axis values joined, or the file's label
-  std::string series;              ///< the label without the speed axis: one line in a plot
-  double capacity_kWh = -1;        ///< nominal (rated) capacity; < 0: the vehicle's
-  double capacity_fraction = 1.0;  ///< state of health, (0, 1]
-  double temperature_factor = 1.0; ///< cold-water capacity derating, (0, 1.2]
-  double hotel_W = -1;             ///< < 0: the vehicle's power.hotel_W
+  std::string label;                ///< axis values joined, or the file's label
+  std::string series;               ///< the label without the speed axis: one line in a plot
+  double capacity_kWh = -1;         ///< nominal (rated) capacity; < 0: the vehicle's
+  double capacity_fraction = 1.0;   ///< state of health, (0, 1]
+  double temperature_factor = 1.0;  ///< cold-water capacity derating, (0, 1.2]
+  double hotel_W = -1;              ///< < 0: the vehicle's power.hotel_W
   SpeedChoice speed = SpeedChoice::kFixed;
-  double speed_mps = 2.0;          ///< through the water, kFixed only
-  double current_mps = 0.0;        ///< along-track, > 0 following
-  double payload_kg = -1;          ///< in-water payload mass; < 0: the vehicle's
+  double speed_mps = 2.0;    ///< through the water, kFixed only
+  double current_mps = 0.0;  ///< along-track, > 0 following
+  double payload_kg = -1;    ///< in-water payload mass; < 0: the vehicle's
   double depth_m = 50.0;
-  bool confirm = false;            ///< also fly it by the full simulation
+  bool confirm = false;  ///< also fly it by the full simulation
 
   /// False with the reason for a value out of its range (the ranges of §6).
   bool IsValid(std::string* why) const;
@@ -53,8 +53,8 @@ struct CaseSpec {
 
 /// The shortened full simulation of a confirmed case (endurance/README.md §3).
 struct ConfirmOptions {
-  double settle_s = 300.0;      ///< flown before the measurement window
-  double length_m = 10e3;       ///< over ground, measured
+  double settle_s = 300.0;  ///< flown before the measurement window
+  double length_m = 10e3;   ///< over ground, measured
   double output_interval_s = 10.0;
 
   bool IsValid(std::string* why) const;
@@ -70,13 +70,13 @@ struct DesignPoint {
 struct StudyOptions {
   std::string name;
   std::string description;
-  double route_length_m = 450e3;   ///< the route whose end margin is reported
+  double route_length_m = 450e3;  ///< the route whose end margin is reported
   std::optional<DesignPoint> design_point;
   QuickModel quick_model = QuickModel::kSteady;
   double water_density_kgpm3 = 1025.0;
-  double initial_soc = -1;         ///< < 0: the vehicle's power.initial_soc
-  double reserve_fraction = 0.0;   ///< of capacity, kept back
-  double speed_min_mps = 0.3;      ///< the optimal-speed search and the optimiser
+  double initial_soc = -1;        ///< < 0: the vehicle's power.initial_soc
+  double reserve_fraction = 0.0;  ///< of capacity, kept back
+  double speed_min_mps = 0.3;     ///< the optimal-speed search and the optimiser
   double speed_max_mps = 3.0;
   double min_ground_speed_mps = 0.05;
   PayloadBallast payload_ballast = PayloadBallast::kUncompensated;
@@ -94,9 +94,9 @@ struct SweepAxis {
 /// The study: its options and the cases to run, in order.
 struct Study {
   StudyOptions options;
-  CaseSpec base;                    ///< the conditions every case starts from
-  std::vector<SweepAxis> axes;      ///< the sweep, outermost first
-  std::vector<CaseSpec> cases;      ///< the sweep's product, then the explicit cases
+  CaseSpec base;                ///< the conditions every case starts from
+  std::vector<SweepAxis> axes;  ///< the sweep, outermost first
+  std::vector<CaseSpec> cases;  ///< the sweep's product, then the explicit cases
 
   /// False with the reason for invalid options, no cases, or an invalid case (named).
   bool IsValid(std::string* why) const;

@@ -17,7 +17,8 @@ std::optional<DesignPointSummary> SummarizeDesignPoint(const Study& study, const
   d.speed_mps = o.design_point->speed_mps;
   d.range_m = o.design_point->range_m;
   for (const CaseResult& r : res.cases) {
-    if (r.spec.speed != SpeedChoice::kFixed || std::abs(r.speed_mps - d.speed_mps) > kSameSpeed_mps) continue;
+    if (r.spec.speed != SpeedChoice::kFixed || std::abs(r.speed_mps - d.speed_mps) > kSameSpeed_mps)
+      continue;
     DesignPointCase c;
     c.series = r.spec.series;
     c.case_index = r.index;
@@ -39,8 +40,10 @@ RangeTable SummarizeRangeTable(const Study& study, const StudyResult& res) {
   for (std::size_t i = 0; i < res.cases.size(); ++i) {
     const CaseResult& r = res.cases[i];
     if (r.spec.speed != SpeedChoice::kFixed || !r.quick.feasible) continue;
-    if (std::find(series.begin(), series.end(), r.spec.series) == series.end()) series.push_back(r.spec.series);
-    if (std::find(speeds.begin(), speeds.end(), r.speed_mps) == speeds.end()) speeds.push_back(r.speed_mps);
+    if (std::find(series.begin(), series.end(), r.spec.series) == series.end())
+      series.push_back(r.spec.series);
+    if (std::find(speeds.begin(), speeds.end(), r.speed_mps) == speeds.end())
+      speeds.push_back(r.speed_mps);
     cell[{r.spec.series, r.speed_mps}] = static_cast<int>(i);
   }
   std::sort(speeds.begin(), speeds.end());
@@ -53,7 +56,8 @@ RangeTable SummarizeRangeTable(const Study& study, const StudyResult& res) {
   }
   for (double sp : speeds)
     for (const std::string& s : t.series)
-      if (cell.count({s, sp}) && (t.speeds_mps.empty() || t.speeds_mps.back() != sp)) t.speeds_mps.push_back(sp);
+      if (cell.count({s, sp}) && (t.speeds_mps.empty() || t.speeds_mps.back() != sp))
+        t.speeds_mps.push_back(sp);
   const auto& design = study.options.design_point;
   for (double sp : t.speeds_mps) {
     std::vector<int> row;
@@ -77,14 +81,15 @@ StudyReport SummarizeStudy(const Study& study, StudyResult result) {
   const CaseResult* best = nullptr;
   for (const CaseResult& c : res.cases)
     if (c.quick.feasible && (!best || c.quick.range_m > best->quick.range_m)) best = &c;
-  if (best) r.longest_range = LongestRange{best->index, best->spec.label, best->quick.range_m, best->speed_mps};
+  if (best)
+    r.longest_range = LongestRange{best->index, best->spec.label, best->quick.range_m, best->speed_mps};
   r.range_table = SummarizeRangeTable(study, res);
   r.failed = res.failed > 0;
   return r;
 }
 
 StudyReport RunStudyReport(const Vehicle& vehicle, const ControllerGains& gains, const Study& study,
-                           const RunOptions& options) {
+    const RunOptions& options) {
   return SummarizeStudy(study, RunStudy(vehicle, gains, study, options));
 }
 

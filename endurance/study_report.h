@@ -22,10 +22,10 @@ constexpr double kSameSpeed_mps = 1e-6;
 struct DesignPointCase {
   std::string series;
   int case_index = 0;
-  bool feasible = false;          ///< the quick figures exist: the three below are set
-  double range_m = 0;             ///< quick range
+  bool feasible = false;  ///< the quick figures exist: the three below are set
+  double range_m = 0;     ///< quick range
   bool meets_design_range = false;
-  double range_over_design = 0;   ///< range / design range - 1
+  double range_over_design = 0;  ///< range / design range - 1
 };
 
 /// The design point, and the fixed-speed cases flown at its speed.
@@ -46,10 +46,10 @@ struct LongestRange {
 /// Quick range against speed, one column per series swept over two or more fixed speeds.
 struct RangeTable {
   std::vector<std::string> series;
-  std::vector<double> speeds_mps;          ///< ascending
+  std::vector<double> speeds_mps;  ///< ascending
   /// cell[speed][series]: the position in StudyResult::cases, or -1.
   std::vector<std::vector<int>> cell;
-  std::vector<bool> at_design_speed;       ///< per speed
+  std::vector<bool> at_design_speed;  ///< per speed
 };
 
 /// A study's answer as reported.
@@ -67,6 +67,6 @@ StudyReport SummarizeStudy(const Study& study, StudyResult result);
 /// RunStudy, then SummarizeStudy.
 /// @throws std::invalid_argument if the study or the options are invalid
 StudyReport RunStudyReport(const Vehicle& vehicle, const ControllerGains& gains, const Study& study,
-                           const RunOptions& options = {});
+    const RunOptions& options = {});
 
 }  // namespace simauv::endurance

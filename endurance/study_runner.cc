@@ -26,9 +26,12 @@ std::string Format(const char* fmt, double a, double b = 0, double c = 0) {
 
 const char* CaseStatusName(CaseStatus status) {
   switch (status) {
-    case CaseStatus::kOk: return "ok";
-    case CaseStatus::kInfeasible: return "infeasible";
-    case CaseStatus::kFailed: return "failed";
+    case CaseStatus::kOk:
+      return "ok";
+    case CaseStatus::kInfeasible:
+      return "infeasible";
+    case CaseStatus::kFailed:
+      return "failed";
   }
   return "?";
 }
@@ -41,8 +44,8 @@ bool RunOptions::IsValid(std::string* why) const {
   return integrator.IsValid(why);
 }
 
-Vehicle CaseVehicle(const Vehicle& base, const StudyOptions& options, const CaseSpec& spec,
-                    CaseConditions* conditions) {
+Vehicle CaseVehicle(
+    const Vehicle& base, const StudyOptions& options, const CaseSpec& spec, CaseConditions* conditions) {
   Vehicle v = base;
   CaseConditions c;
   c.capacity_J = spec.capacity_kWh >= 0 ? spec.capacity_kWh * kJPerKWh : base.power.battery_capacity_J;
@@ -68,8 +71,9 @@ Vehicle CaseVehicle(const Vehicle& base, const StudyOptions& options, const Case
     const bool fits = c.ballast.fore_fill_kg >= 0 && c.ballast.fore_fill_kg <= m.fore.capacity_kg &&
                       c.ballast.aft_fill_kg >= 0 && c.ballast.aft_fill_kg <= m.aft.capacity_kg;
     if (!fits)
-      throw std::invalid_argument(Format("the tanks cannot take up a %.1f kg payload: fore %.1f kg, aft %.1f kg needed",
-                                         c.ballast.payload_kg, c.ballast.fore_fill_kg, c.ballast.aft_fill_kg));
+      throw std::invalid_argument(
+          Format("the tanks cannot take up a %.1f kg payload: fore %.1f kg, aft %.1f kg needed",
+              c.ballast.payload_kg, c.ballast.fore_fill_kg, c.ballast.aft_fill_kg));
   }
   v.power.battery_capacity_J = c.effective_capacity_J;
   v.power.initial_soc = c.initial_soc;
@@ -79,7 +83,7 @@ Vehicle CaseVehicle(const Vehicle& base, const StudyOptions& options, const Case
 }
 
 CaseResult RunCase(const Vehicle& base, const ControllerGains& gains, const StudyOptions& options,
-                   const CaseSpec& spec, int index, const IntegratorOptions& integrator) {
+    const CaseSpec& spec, int index, const IntegratorOptions& integrator) {
   CaseResult r;
   r.index = index;
   r.spec = spec;
@@ -99,9 +103,11 @@ CaseResult RunCase(const Vehicle& base, const ControllerGains& gains, const Stud
   const double route_m = options.route_length_m;
   const double wmin = options.min_ground_speed_mps;
 
-  r.optimal = OptimalCruiseSpeed(model, c.current_mps, options.speed_min_mps, options.speed_max_mps, wmin);
+  r.optimal =
+      OptimalCruiseSpeed(model, c.current_mps, options.speed_min_mps, options.speed_max_mps, wmin);
   if (r.optimal.ok)
-    r.at_optimal = EvaluateCruise(model.At(r.optimal.speed_mps), c.current_mps, c.usable_J, route_m, wmin);
+    r.at_optimal =
+        EvaluateCruise(model.At(r.optimal.speed_mps), c.current_mps, c.usable_J, route_m, wmin);
 
   switch (spec.speed) {
     case SpeedChoice::kFixed:
@@ -117,7 +123,7 @@ CaseResult RunCase(const Vehicle& base, const ControllerGains& gains, const Stud
       break;
     case SpeedChoice::kSchedule:
       r.schedule = ScheduleSpeed(v, c.current_mps, c.reserve_fraction, options.speed_min_mps,
-                                 options.speed_max_mps, wmin, options.water_density_kgpm3);
+          options.speed_max_mps, wmin, options.water_density_kgpm3);
       if (!r.schedule->ok) {
         r.status = r.schedule->status == "infeasible" ? CaseStatus::kInfeasible : CaseStatus::kFailed;
         r.message = "optimiser (" + r.schedule->status + "): " + r.schedule->message;
@@ -135,8 +141,8 @@ CaseResult RunCase(const Vehicle& base, const ControllerGains& gains, const Stud
     return r;
   }
   if (spec.confirm) {
-    r.full = ConfirmByMission(v, gains, env, c.ballast, r.speed_mps, c.current_mps, c.depth_m, c.usable_J,
-                              options.confirmation, integrator);
+    r.full = ConfirmByMission(v, gains, env, c.ballast, r.speed_mps, c.current_mps, c.depth_m,
+        c.usable_J, options.confirmation, integrator);
     if (!r.full->ok) {
       r.status = CaseStatus::kFailed;
       r.message = "full simulation: " + r.full->message;
@@ -146,19 +152,20 @@ CaseResult RunCase(const Vehicle& base, const ControllerGains& gains, const Stud
   }
   r.status = CaseStatus::kOk;
   if (r.optimal.ok && r.optimal.at_bound)
-    r.message = Format("the optimal speed %.3f m/s is at a limit of [%.3f, %.3f] m/s", r.optimal.speed_mps,
-                       r.optimal.lower_mps, r.optimal.upper_mps);
+    r.message = Format("the optimal speed %.3f m/s is at a limit of [%.3f, %.3f] m/s",
+        r.optimal.speed_mps, r.optimal.lower_mps, r.optimal.upper_mps);
   return r;
 }
 
 StudyResult RunStudy(const Vehicle& vehicle, const ControllerGains& gains, const Study& study,
-                     const RunOptions& options) {
+    const RunOptions& options) {
   std::string why;
   if (!study.IsValid(&why)) throw std::invalid_argument("study: " + why);
   if (!options.IsValid(&why)) throw std::invalid_argument("run options: " + why);
   const auto wall0 = std::chrono::steady_clock::now();
   const int total = static_cast<int>(study.cases.size());
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  int threads =
+      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   threads = std::clamp(threads, 1, total);
 
   StudyResult result;
@@ -200,7 +207,8 @@ StudyResult RunStudy(const Vehicle& vehicle, const ControllerGains& gains, const
     if (r.full && r.full->ok) {
       ++result.confirmed;
       if (std::isfinite(r.range_difference))
-        result.max_abs_range_difference = std::max(result.max_abs_range_difference, std::abs(r.range_difference));
+        result.max_abs_range_difference =
+            std::max(result.max_abs_range_difference, std::abs(r.range_difference));
     }
   }
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

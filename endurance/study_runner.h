@@ -18,17 +18,17 @@ namespace simauv::endurance {
 
 /// A case's conditions with every default filled in from the vehicle, SI units.
 struct CaseConditions {
-  double capacity_J = 0;           ///< nominal (rated)
+  double capacity_J = 0;  ///< nominal (rated)
   double capacity_fraction = 1;
   double temperature_factor = 1;
-  double effective_capacity_J = 0; ///< capacity x health x cold derating
+  double effective_capacity_J = 0;  ///< capacity x health x cold derating
   double initial_soc = 1;
   double reserve_fraction = 0;
-  double usable_J = 0;             ///< effective capacity x (initial SOC - reserve)
+  double usable_J = 0;  ///< effective capacity x (initial SOC - reserve)
   double hotel_W = 0;
   double current_mps = 0;
   double depth_m = 50;
-  CaseBallast ballast;             ///< payload and tank fills
+  CaseBallast ballast;  ///< payload and tank fills
 };
 
 /// What became of a case.
@@ -46,12 +46,12 @@ struct CaseResult {
   CaseSpec spec;
   CaseConditions conditions;
   CaseStatus status = CaseStatus::kFailed;
-  std::string message;                    ///< why not ok; notes otherwise
-  double speed_mps = 0;                   ///< flown (fixed, optimal or the schedule's mean)
-  CruiseFigures quick;                    ///< at speed_mps, by the quick model
-  OptimalSpeed optimal;                   ///< least energy per metre for the same conditions
-  CruiseFigures at_optimal;               ///< the quick figures at the optimal speed
-  std::optional<ScheduleAnswer> schedule; ///< SpeedChoice::kSchedule
+  std::string message;                        ///< why not ok; notes otherwise
+  double speed_mps = 0;                       ///< flown (fixed, optimal or the schedule's mean)
+  CruiseFigures quick;                        ///< at speed_mps, by the quick model
+  OptimalSpeed optimal;                       ///< least energy per metre for the same conditions
+  CruiseFigures at_optimal;                   ///< the quick figures at the optimal speed
+  std::optional<ScheduleAnswer> schedule;     ///< SpeedChoice::kSchedule
   std::optional<FullSimulationFigures> full;  ///< confirmed cases
   /// full range / quick range - 1 (confirmed and both feasible), else NaN.
   double range_difference = 0;
@@ -59,11 +59,11 @@ struct CaseResult {
 
 /// How RunStudy runs.
 struct RunOptions {
-  int threads = 0;                        ///< 0: std::thread::hardware_concurrency()
+  int threads = 0;  ///< 0: std::thread::hardware_concurrency()
   /// Called with (cases done, total) after each case, under a lock (one call at a time,
   /// from worker threads); may be empty.
   std::function<void(int, int)> progress;
-  IntegratorOptions integrator;           ///< for confirmations
+  IntegratorOptions integrator;  ///< for confirmations
 
   bool IsValid(std::string* why) const;
 };
@@ -71,10 +71,10 @@ struct RunOptions {
 /// All cases, in case order.
 struct StudyResult {
   std::vector<CaseResult> cases;
-  int threads = 1;                        ///< used
+  int threads = 1;  ///< used
   double wall_time_s = 0;
   int ok = 0, infeasible = 0, failed = 0, confirmed = 0;
-  double max_abs_range_difference = 0;    ///< over confirmed cases (NaN-free); 0 if none
+  double max_abs_range_difference = 0;  ///< over confirmed cases (NaN-free); 0 if none
 };
 
 /// The case's vehicle: `base` with the case's rated capacity x health x cold derating as
@@ -82,17 +82,17 @@ struct StudyResult {
 /// case's payload, and the tanks at the vehicle's initial fill, or (compensated) less the
 /// payload's mass split fore and aft so the cg does not move.
 /// @throws std::invalid_argument if a compensated payload exceeds what the tanks hold
-Vehicle CaseVehicle(const Vehicle& base, const StudyOptions& options, const CaseSpec& spec,
-                    CaseConditions* conditions);
+Vehicle CaseVehicle(
+    const Vehicle& base, const StudyOptions& options, const CaseSpec& spec, CaseConditions* conditions);
 
 /// One case (what a worker runs).  Never throws for a valid study: failures are in the result.
 CaseResult RunCase(const Vehicle& base, const ControllerGains& gains, const StudyOptions& options,
-                   const CaseSpec& spec, int index, const IntegratorOptions& integrator = {});
+    const CaseSpec& spec, int index, const IntegratorOptions& integrator = {});
 
 /// Runs every case of `study` on a pool of threads; results by case index, so the output
 /// does not depend on the thread count.
 /// @throws std::invalid_argument if the study or the options are invalid
 StudyResult RunStudy(const Vehicle& vehicle, const ControllerGains& gains, const Study& study,
-                     const RunOptions& options = {});
+    const RunOptions& options = {});
 
 }  // namespace simauv::endurance

@@ -15,17 +15,28 @@ namespace simauv::identify {
 const std::vector<CandidateEffect>& CandidateLibrary() {
   static const std::vector<CandidateEffect> lib = {
       {"longitudinal cg offset (static trim)", {"cg_x"},
-       "a pitch-moment bias that the planes must hold: pitch bias shrinking with speed in closed loop, plane angle ~ 1/u^2 at held pitch", true},
+          "a pitch-moment bias that the planes must hold: pitch bias shrinking with speed in closed "
+          "loop, plane angle ~ 1/u^2 at held pitch",
+          true},
       {"lateral cg offset", {"cg_y"}, "a roll bias constant in speed and rpm", true},
-      {"net weight-buoyancy offset", {"net_weight_kg"}, "angle of attack ~ 1/u^2: depth-rate and heave bias with w != 0", true},
+      {"net weight-buoyancy offset", {"net_weight_kg"},
+          "angle of attack ~ 1/u^2: depth-rate and heave bias with w != 0", true},
       {"ocean current", {"current_north_mps", "current_east_mps"},
-       "ground track and speed-over-ground residuals ~ cos/sin(heading), none in the water-relative channels", false},
-      {"added drag (towed float or wire)", {"towed_drag_m2"}, "speed low at a given rpm, ~ u^2, heading-independent, slight nose-up moment", true},
-      {"pitch sensor offset", {"pitch_offset_deg"}, "a constant pitch bias inconsistent with the depth rate", true},
-      {"roll sensor offset", {"roll_offset_deg"}, "a constant roll bias with no lateral dynamics behind it", true},
-      {"heading sensor offset", {"heading_offset_deg"}, "a lateral ground-track drift ~ speed, fixed in the body frame", false},
-      {"sternplane zero offset", {"sternplane.offset_deg"}, "a pitch-moment bias ~ u^2 at the logged plane angles", true},
-      {"sternplane effectiveness change", {"tail.effectiveness"}, "pitch and yaw responses to the tail planes scaled", true},
+          "ground track and speed-over-ground residuals ~ cos/sin(heading), none in the water-relative "
+          "channels",
+          false},
+      {"added drag (towed float or wire)", {"towed_drag_m2"},
+          "speed low at a given rpm, ~ u^2, heading-independent, slight nose-up moment", true},
+      {"pitch sensor offset", {"pitch_offset_deg"},
+          "a constant pitch bias inconsistent with the depth rate", true},
+      {"roll sensor offset", {"roll_offset_deg"},
+          "a constant roll bias with no lateral dynamics behind it", true},
+      {"heading sensor offset", {"heading_offset_deg"},
+          "a lateral ground-track drift ~ speed, fixed in the body frame", false},
+      {"sternplane zero offset", {"sternplane.offset_deg"},
+          "a pitch-moment bias ~ u^2 at the logged plane angles", true},
+      {"sternplane effectiveness change", {"tail.effectiveness"},
+          "pitch and yaw responses to the tail planes scaled", true},
   };
   return lib;
 }
@@ -37,7 +48,8 @@ bool EffectSearchOptions::IsValid(std::string* why) const {
   };
   if (!(bic_threshold <= 0)) return fail("bic_threshold must be <= 0");
   if (!(min_significance >= 0)) return fail("min_significance must be >= 0");
-  if (!(min_rms_reduction >= 0 && min_rms_reduction < 1)) return fail("min_rms_reduction must be in [0, 1)");
+  if (!(min_rms_reduction >= 0 && min_rms_reduction < 1))
+    return fail("min_rms_reduction must be in [0, 1)");
   if (max_effects < 0 || tries_per_round < 1) return fail("max_effects >= 0 and tries_per_round >= 1");
   return true;
 }
@@ -96,8 +108,9 @@ std::string LogEvidence(const LogFitResult& a, const LogFitResult& b) {
     if (drops[i].frac < 0.02 && i > 0) break;
     const int c = drops[i].c;
     const double f = kChannelFileFactor[c];
-    s += fmt::format("{}{} RMS {:.4g} -> {:.4g} {} (bias {:+.3g} -> {:+.3g})", s.empty() ? "" : "; ", kChannelNames[c],
-                     a.stats[c].rms * f, b.stats[c].rms * f, kChannelUnits[c], a.stats[c].bias * f, b.stats[c].bias * f);
+    s += fmt::format("{}{} RMS {:.4g} -> {:.4g} {} (bias {:+.3g} -> {:+.3g})", s.empty() ? "" : "; ",
+        kChannelNames[c], a.stats[c].rms * f, b.stats[c].rms * f, kChannelUnits[c], a.stats[c].bias * f,
+        b.stats[c].bias * f);
   }
   // Per-run bias of the most improved channel: the pattern over the runs.
   if (!drops.empty() && a.run_stats.size() > 1) {
@@ -105,8 +118,8 @@ std::string LogEvidence(const LogFitResult& a, const LogFitResult& b) {
     const double f = kChannelFileFactor[c];
     s += fmt::format("; {} bias per run", kChannelNames[c]);
     for (std::size_t r = 0; r < a.run_stats.size() && r < b.run_stats.size(); ++r)
-      s += fmt::format("{} {} {:+.3g} -> {:+.3g}", r ? "," : ":", a.residuals[r].label, a.run_stats[r][c].bias * f,
-                       b.run_stats[r][c].bias * f);
+      s += fmt::format("{} {} {:+.3g} -> {:+.3g}", r ? "," : ":", a.residuals[r].label,
+          a.run_stats[r][c].bias * f, b.run_stats[r][c].bias * f);
   }
   return s;
 }
@@ -127,8 +140,8 @@ double LogDeltaBic(const LogFitResult& a, const LogFitResult& b, int dk) {
 
 // Leave-one-run-out chi-square: shared parameters refit without the run, then the run's own
 // segment states and per-run parameters refit with the shared ones held.
-double LeaveOneRunOut(const LogProblem& P, const std::vector<ParameterDef>& defs, const LogFitState& warm,
-                      const std::array<double, kNumLogChannels>& sigma) {
+double LeaveOneRunOut(const LogProblem& P, const std::vector<ParameterDef>& defs,
+    const LogFitState& warm, const std::array<double, kNumLogChannels>& sigma) {
   const int nr = static_cast<int>(P.runs().size());
   if (nr < 2) return std::numeric_limits<double>::quiet_NaN();
   double total = 0;
@@ -148,15 +161,17 @@ double LeaveOneRunOut(const LogProblem& P, const std::vector<ParameterDef>& defs
 
 }  // namespace
 
-LogEffectSearch SearchLogEffects(const LogProblem& P, const std::vector<ParameterDef>& fit_in, const EffectSearchOptions& o) {
+LogEffectSearch SearchLogEffects(
+    const LogProblem& P, const std::vector<ParameterDef>& fit_in, const EffectSearchOptions& o) {
   std::string why;
   if (!o.IsValid(&why)) throw std::invalid_argument("effect search: " + why);
   LogEffectSearch out;
   const std::vector<ParameterDef> fit = P.Expand(fit_in);
   out.base = P.FitWithNoise(fit, &out.before);
   out.final = out.base;
-  out.folds = P.runs().size() >= 2 ? fmt::format("leave one run out over {} runs", P.runs().size())
-                                   : "a single run: no leave-one-run-out folds (BIC and significance only)";
+  out.folds = P.runs().size() >= 2
+                  ? fmt::format("leave one run out over {} runs", P.runs().size())
+                  : "a single run: no leave-one-run-out folds (BIC and significance only)";
   if (!out.base.ok || o.max_effects == 0) return out;
   const std::array<double, kNumLogChannels> sigma = out.base.sigma;
   std::vector<ParameterDef> cur_defs = fit;
@@ -207,11 +222,13 @@ LogEffectSearch SearchLogEffects(const LogProblem& P, const std::vector<Paramete
         Sgg -= Sgc * Sinv * Sgc.transpose();
         gg -= Sgc * Sinv * gc;
       }
-      const double drop = std::max(0.0, gg.dot(Sgg.completeOrthogonalDecomposition().pseudoInverse() * gg));
+      const double drop =
+          std::max(0.0, gg.dot(Sgg.completeOrthogonalDecomposition().pseudoInverse() * gg));
       const double frac = std::min(drop / std::max(cur.chi2, 1e-300), 0.999999);
       ranked.push_back({static_cast<int>(i), cur.n_eff * std::log(1 - frac) + m * std::log(cur.n_eff)});
     }
-    std::sort(ranked.begin(), ranked.end(), [](const Ranked& x, const Ranked& y) { return x.pred < y.pred; });
+    std::sort(
+        ranked.begin(), ranked.end(), [](const Ranked& x, const Ranked& y) { return x.pred < y.pred; });
     bool accepted = false;
     int tries = 0;
     for (const Ranked& rk : ranked) {
@@ -221,8 +238,9 @@ LogEffectSearch SearchLogEffects(const LogProblem& P, const std::vector<Paramete
       dec.predicted_delta_bic = rk.pred;
       if (accepted || tries >= o.tries_per_round || rk.pred > o.bic_threshold) {
         dec.reason = accepted ? "not refit: another effect was accepted this round"
-                              : (rk.pred > o.bic_threshold ? "score test: predicted BIC change above the threshold"
-                                                           : "not refit: tries per round used up");
+                              : (rk.pred > o.bic_threshold
+                                        ? "score test: predicted BIC change above the threshold"
+                                        : "not refit: tries per round used up");
         out.decisions.push_back(dec);
         continue;
       }
@@ -244,12 +262,15 @@ LogEffectSearch SearchLogEffects(const LogProblem& P, const std::vector<Paramete
       if (dec.delta_bic >= o.bic_threshold) {
         dec.reason = fmt::format("BIC change {:.1f} not below {:.0f}", dec.delta_bic, o.bic_threshold);
       } else if (dec.significance < o.min_significance) {
-        dec.reason = fmt::format("not significant: |estimate|/sigma {:.2f} < {:.0f}", dec.significance, o.min_significance);
+        dec.reason = fmt::format(
+            "not significant: |estimate|/sigma {:.2f} < {:.0f}", dec.significance, o.min_significance);
       } else if (new_null) {
         dec.reason = "creates a near-unidentifiable direction: " + f.identifiability.weakest_combination;
-      } else if (const auto [channel, reduction] = LargestRmsReduction(cur, f); reduction < o.min_rms_reduction) {
-        dec.reason = fmt::format("immaterial: the largest RMS reduction is {:.1f} % ({}), below {:.0f} %", 100 * reduction,
-                                 channel < 0 ? "-" : kChannelNames[channel], 100 * o.min_rms_reduction);
+      } else if (const auto [channel, reduction] = LargestRmsReduction(cur, f);
+                 reduction < o.min_rms_reduction) {
+        dec.reason =
+            fmt::format("immaterial: the largest RMS reduction is {:.1f} % ({}), below {:.0f} %",
+                100 * reduction, channel < 0 ? "-" : kChannelNames[channel], 100 * o.min_rms_reduction);
       } else {
         if (P.runs().size() >= 2) {
           if (!have_loo) {
@@ -259,7 +280,8 @@ LogEffectSearch SearchLogEffects(const LogProblem& P, const std::vector<Paramete
           dec.loo_before = cur_loo;
           dec.loo_after = LeaveOneRunOut(P, trial, f.state, sigma);
           if (!(dec.loo_after < dec.loo_before)) {
-            dec.reason = fmt::format("leave-one-run-out chi-square does not improve ({:.1f} -> {:.1f})", dec.loo_before, dec.loo_after);
+            dec.reason = fmt::format("leave-one-run-out chi-square does not improve ({:.1f} -> {:.1f})",
+                dec.loo_before, dec.loo_after);
             out.decisions.push_back(dec);
             continue;
           }
@@ -318,8 +340,9 @@ LogEffectSearch SearchLogEffects(const LogProblem& P, const std::vector<Paramete
     dec.refit = true;
     dec.significance = best;
     dec.delta_bic = LogDeltaBic(f, cur, static_cast<int>(idx.size()));
-    dec.reason = fmt::format("removed in the final check: |estimate|/sigma {:.2f} < {:.0f} once the later effects are in", best,
-                             o.min_significance);
+    dec.reason = fmt::format(
+        "removed in the final check: |estimate|/sigma {:.2f} < {:.0f} once the later effects are in",
+        best, o.min_significance);
     out.decisions.push_back(dec);
     out.added.erase(out.added.begin() + static_cast<long>(e));
     cur_defs = kept;
@@ -334,9 +357,9 @@ LogEffectSearch SearchLogEffects(const LogProblem& P, const std::vector<Paramete
   return out;
 }
 
-SteadyEffectSearch SearchSteadyEffects(const Vehicle& vehicle, const ControllerGains& gains, const std::vector<SteadyRun>& runs,
-                                       const std::vector<ParameterDef>& fit, const SteadyFitOptions& fo,
-                                       const EffectSearchOptions& o) {
+SteadyEffectSearch SearchSteadyEffects(const Vehicle& vehicle, const ControllerGains& gains,
+    const std::vector<SteadyRun>& runs, const std::vector<ParameterDef>& fit, const SteadyFitOptions& fo,
+    const EffectSearchOptions& o) {
   std::string why;
   if (!o.IsValid(&why)) throw std::invalid_argument("effect search: " + why);
   SteadyEffectSearch out;
@@ -376,12 +399,14 @@ SteadyEffectSearch SearchSteadyEffects(const Vehicle& vehicle, const ControllerG
       std::vector<double> start = cur.s;
       start.resize(d.size(), 0.0);
       SteadyFitResult f = FitSteadyRuns(vehicle, gains, runs, d, fo, {}, start);
-      const double dbic = f.ok ? Bic(f.chi2, N, N, static_cast<int>(d.size())) - Bic(cur.chi2, N, N, static_cast<int>(cur_defs.size()))
+      const double dbic = f.ok ? Bic(f.chi2, N, N, static_cast<int>(d.size())) -
+                                     Bic(cur.chi2, N, N, static_cast<int>(cur_defs.size()))
                                : std::numeric_limits<double>::infinity();
       trials.push_back({&c, d, f, dbic});
     }
     if (trials.empty()) break;
-    std::sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.dbic < b.dbic; });
+    std::sort(
+        trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.dbic < b.dbic; });
     bool accepted = false;
     double cur_loo = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t k = 0; k < trials.size(); ++k) {
@@ -400,9 +425,11 @@ SteadyEffectSearch SearchSteadyEffects(const Vehicle& vehicle, const ControllerG
       } else if (!(t.dbic < o.bic_threshold)) {
         dec.reason = fmt::format("BIC change {:.1f} not below {:.0f}", t.dbic, o.bic_threshold);
       } else if (dec.significance < o.min_significance) {
-        dec.reason = fmt::format("not significant: |estimate|/sigma {:.2f} < {:.0f}", dec.significance, o.min_significance);
+        dec.reason = fmt::format(
+            "not significant: |estimate|/sigma {:.2f} < {:.0f}", dec.significance, o.min_significance);
       } else if (t.f.identifiability.warned && !cur.identifiability.warned) {
-        dec.reason = "creates a near-unidentifiable direction: " + t.f.identifiability.weakest_combination;
+        dec.reason =
+            "creates a near-unidentifiable direction: " + t.f.identifiability.weakest_combination;
       } else if (static_cast<int>(k) >= o.tries_per_round) {
         dec.reason = "not tried: tries per round used up";
       } else {
@@ -413,7 +440,8 @@ SteadyEffectSearch SearchSteadyEffects(const Vehicle& vehicle, const ControllerG
           dec.loo_after = loo(t.defs, st);
         }
         if (runs.size() >= 2 && !(dec.loo_after < dec.loo_before)) {
-          dec.reason = fmt::format("leave-one-row-out chi-square does not improve ({:.1f} -> {:.1f})", dec.loo_before, dec.loo_after);
+          dec.reason = fmt::format("leave-one-row-out chi-square does not improve ({:.1f} -> {:.1f})",
+              dec.loo_before, dec.loo_after);
         } else {
           dec.accepted = true;
           dec.reason = "accepted";
@@ -425,9 +453,11 @@ SteadyEffectSearch SearchSteadyEffects(const Vehicle& vehicle, const ControllerG
           for (const auto& ea : t.f.errors)
             for (const auto& eb : cur.errors)
               if (ea.channel == eb.channel && eb.rms_after > 0 && ea.rms_after < 0.9 * eb.rms_after)
-                ev += fmt::format("{}{} RMS {:.3g} -> {:.3g} {} (bias {:+.3g} -> {:+.3g})", ev.empty() ? "" : "; ", ea.channel,
-                                  eb.rms_after, ea.rms_after, ea.unit, eb.bias_after, ea.bias_after);
-          e.evidence = ev.empty() ? "chi-square " + fmt::format("{:.1f} -> {:.1f}", cur.chi2, t.f.chi2) : ev;
+                ev += fmt::format("{}{} RMS {:.3g} -> {:.3g} {} (bias {:+.3g} -> {:+.3g})",
+                    ev.empty() ? "" : "; ", ea.channel, eb.rms_after, ea.rms_after, ea.unit,
+                    eb.bias_after, ea.bias_after);
+          e.evidence =
+              ev.empty() ? "chi-square " + fmt::format("{:.1f} -> {:.1f}", cur.chi2, t.f.chi2) : ev;
           e.delta_bic = t.dbic;
           e.loo_before = dec.loo_before;
           e.loo_after = dec.loo_after;

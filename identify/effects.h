@@ -31,7 +31,7 @@ struct EffectSearchOptions {
   /// CVODE model); an effect worth adding explains a visible part of a residual.
   double min_rms_reduction = 0.05;
   int max_effects = 4;
-  int tries_per_round = 3;      ///< candidates refit per round, best predicted first
+  int tries_per_round = 3;        ///< candidates refit per round, best predicted first
   std::vector<std::string> only;  ///< candidate names or parameter names to consider (empty: all)
 
   bool IsValid(std::string* why) const;
@@ -59,17 +59,17 @@ struct AddedEffect {
 };
 
 struct LogEffectSearch {
-  LogFitResult before;   ///< segment states only, reference parameters
-  LogFitResult base;     ///< the requested refit
-  LogFitResult final;    ///< with the accepted effects
+  LogFitResult before;  ///< segment states only, reference parameters
+  LogFitResult base;    ///< the requested refit
+  LogFitResult final;   ///< with the accepted effects
   std::vector<AddedEffect> added;
   std::vector<EffectDecision> decisions;
-  std::string folds;     ///< what the leave-one-out folds were
+  std::string folds;  ///< what the leave-one-out folds were
 };
 
 /// Fits `fit` (registry names, priors set) to the problem's runs, then searches the library.
-LogEffectSearch SearchLogEffects(const LogProblem& problem, const std::vector<ParameterDef>& fit,
-                                 const EffectSearchOptions& options);
+LogEffectSearch SearchLogEffects(
+    const LogProblem& problem, const std::vector<ParameterDef>& fit, const EffectSearchOptions& options);
 
 struct SteadyEffectSearch {
   SteadyFitResult base, final;
@@ -79,7 +79,7 @@ struct SteadyEffectSearch {
 
 /// The same search on steady rows (leave-one-row-out).
 SteadyEffectSearch SearchSteadyEffects(const Vehicle& vehicle, const ControllerGains& gains,
-                                       const std::vector<SteadyRun>& runs, const std::vector<ParameterDef>& fit,
-                                       const SteadyFitOptions& fit_options, const EffectSearchOptions& options);
+    const std::vector<SteadyRun>& runs, const std::vector<ParameterDef>& fit,
+    const SteadyFitOptions& fit_options, const EffectSearchOptions& options);
 
 }  // namespace simauv::identify

@@ -9,8 +9,8 @@
 
 namespace simauv::identify {
 
-Identifiability AnalyseInformation(const Eigen::MatrixXd& S, const std::vector<std::string>& names,
-                                   const IdentifiabilityOptions& o) {
+Identifiability AnalyseInformation(
+    const Eigen::MatrixXd& S, const std::vector<std::string>& names, const IdentifiabilityOptions& o) {
   Identifiability out;
   const int p = static_cast<int>(S.rows());
   out.covariance = Eigen::MatrixXd::Zero(p, p);
@@ -21,7 +21,8 @@ Identifiability AnalyseInformation(const Eigen::MatrixXd& S, const std::vector<s
   for (int i = 0; i < p; ++i) d(i) = S(i, i) > 0 ? 1.0 / std::sqrt(S(i, i)) : 0.0;
   for (int i = 0; i < p; ++i) {
     if (d(i) == 0) {
-      out.warnings.push_back(fmt::format("'{}' does not affect any residual: it cannot be identified from these data", names[i]));
+      out.warnings.push_back(fmt::format(
+          "'{}' does not affect any residual: it cannot be identified from these data", names[i]));
       out.warned = true;
     }
   }
@@ -47,7 +48,8 @@ Identifiability AnalyseInformation(const Eigen::MatrixXd& S, const std::vector<s
   for (int i = 0; i < p; ++i) {
     bool in_null = d(i) == 0;
     for (int k : null_dirs) in_null = in_null || std::abs(V(i, k)) > 1e-3;
-    out.sigma(i) = in_null ? std::numeric_limits<double>::infinity() : std::sqrt(std::max(0.0, out.covariance(i, i)));
+    out.sigma(i) = in_null ? std::numeric_limits<double>::infinity()
+                           : std::sqrt(std::max(0.0, out.covariance(i, i)));
   }
   for (int i = 0; i < p; ++i)
     for (int j = 0; j < p; ++j) {
@@ -57,26 +59,31 @@ Identifiability AnalyseInformation(const Eigen::MatrixXd& S, const std::vector<s
   // The weakest combination, in equilibrated parameters (each scaled by its own sigma-free size).
   std::vector<int> order(p);
   for (int i = 0; i < p; ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return std::abs(V(a, 0)) > std::abs(V(b, 0)); });
+  std::sort(
+      order.begin(), order.end(), [&](int a, int b) { return std::abs(V(a, 0)) > std::abs(V(b, 0)); });
   std::string combo;
   for (int i : order) {
     if (std::abs(V(i, 0)) < 0.1) break;
     const double c = V(i, 0) * (V(order[0], 0) < 0 ? -1 : 1);
-    combo += fmt::format("{}{:.2f} {}", combo.empty() ? (c < 0 ? "-" : "") : (c < 0 ? " - " : " + "), std::abs(c), names[i]);
+    combo += fmt::format("{}{:.2f} {}", combo.empty() ? (c < 0 ? "-" : "") : (c < 0 ? " - " : " + "),
+        std::abs(c), names[i]);
   }
   out.weakest_combination = combo;
   if (p >= 2 && out.condition_number > o.max_condition) {
     out.warned = true;
-    out.warnings.push_back(fmt::format(
-        "near-unidentifiable combination: {} (condition number {:.3g} > {:.0f} after equilibration; the data "
-        "fix only the orthogonal combinations: add a prior, fix one of them, or excite the vehicle differently)",
-        combo, out.condition_number, o.max_condition));
+    out.warnings.push_back(
+        fmt::format("near-unidentifiable combination: {} (condition number {:.3g} > {:.0f} after "
+                    "equilibration; the data "
+                    "fix only the orthogonal combinations: add a prior, fix one of them, or excite the "
+                    "vehicle differently)",
+            combo, out.condition_number, o.max_condition));
   }
   for (int i = 0; i < p; ++i)
     for (int j = i + 1; j < p; ++j)
       if (std::isfinite(out.correlation(i, j)) && std::abs(out.correlation(i, j)) > o.max_correlation) {
         out.warned = true;
-        out.warnings.push_back(fmt::format("'{}' and '{}' are correlated {:+.4f}", names[i], names[j], out.correlation(i, j)));
+        out.warnings.push_back(fmt::format(
+            "'{}' and '{}' are correlated {:+.4f}", names[i], names[j], out.correlation(i, j)));
       }
   return out;
 }

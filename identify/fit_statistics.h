@@ -27,20 +27,20 @@ struct IdentifiabilityOptions {
 
 /// Results of the analysis of S, in the solver variables s and in file units via `scale`.
 struct Identifiability {
-  Eigen::MatrixXd covariance;       ///< of s: pseudo-inverse of S
+  Eigen::MatrixXd covariance;  ///< of s: pseudo-inverse of S
   Eigen::MatrixXd correlation;
-  Eigen::VectorXd sigma;            ///< sqrt(diag(covariance)); +inf on null directions
+  Eigen::VectorXd sigma;                     ///< sqrt(diag(covariance)); +inf on null directions
   Eigen::VectorXd equilibrated_eigenvalues;  ///< ascending
-  double condition_number = 1;      ///< cond(J) = sqrt(lambda_max / lambda_min) after equilibration
+  double condition_number = 1;        ///< cond(J) = sqrt(lambda_max / lambda_min) after equilibration
   Eigen::VectorXd weakest_direction;  ///< eigenvector of the smallest eigenvalue (equilibrated)
-  std::string weakest_combination;  ///< "0.71 Xuu + 0.70 pitch_ratio"
+  std::string weakest_combination;    ///< "0.71 Xuu + 0.70 pitch_ratio"
   std::vector<std::string> warnings;
   bool warned = false;
 };
 
 /// Analyses S for parameters named `names`.
 Identifiability AnalyseInformation(const Eigen::MatrixXd& S, const std::vector<std::string>& names,
-                                   const IdentifiabilityOptions& options = {});
+    const IdentifiabilityOptions& options = {});
 
 /// Lag-1 autocorrelation pooled over series (each series a contiguous vector of residuals).
 double PooledLag1(const std::vector<std::vector<double>>& series);

@@ -63,7 +63,7 @@ struct Segment {
   std::vector<int> node;     // per sample: node index
   std::vector<double> tau;   // per sample: position in the step after the node, [0, 1)
   std::array<double, 12> guess{};
-  std::vector<int> fixed;    // start components not observed: held
+  std::vector<int> fixed;  // start components not observed: held
   std::vector<int> channels;
   int num_residuals = 0;
 };
@@ -85,10 +85,13 @@ struct LogProblem::Impl {
     if (k + 1 >= r.t_s.size()) k = r.t_s.size() >= 2 ? r.t_s.size() - 2 : 0;
     const double span = r.t_s.size() >= 2 ? r.t_s[k + 1] - r.t_s[k] : 1.0;
     const double f = r.t_s.size() >= 2 ? std::clamp((t - r.t_s[k]) / span, 0.0, 1.0) : 0.0;
-    auto lerp = [&](const std::vector<double>& v) { return v.size() < 2 ? (v.empty() ? 0.0 : v[0]) : v[k] + f * (v[k + 1] - v[k]); };
+    auto lerp = [&](const std::vector<double>& v) {
+      return v.size() < 2 ? (v.empty() ? 0.0 : v[0]) : v[k] + f * (v[k + 1] - v[k]);
+    };
     InputSample in;
     in.n_rps = lerp(r.rpm) / 60.0;
-    for (std::size_t i = 0; i < r.plane_rad.size() && i < kMaxPlanes; ++i) in.plane_rad[i] = lerp(r.plane_rad[i]);
+    for (std::size_t i = 0; i < r.plane_rad.size() && i < kMaxPlanes; ++i)
+      in.plane_rad[i] = lerp(r.plane_rad[i]);
     in.fore_kg = r.fore_kg.empty() ? vehicle.mass.fore.initial_fill_kg : lerp(r.fore_kg);
     in.aft_kg = r.aft_kg.empty() ? vehicle.mass.aft.initial_fill_kg : lerp(r.aft_kg);
     in.payload_kg = r.payload_kg.empty() ? -1.0 : lerp(r.payload_kg);
@@ -111,7 +114,8 @@ struct LogProblem::Impl {
       } else {
         stride = std::max(1, static_cast<int>(std::lround(opt.rk4_step_s / dt)));
       }
-      const int per_seg_steps = std::max(1, static_cast<int>(std::floor(opt.segment_s / (dt * stride) + 1e-9)));
+      const int per_seg_steps =
+          std::max(1, static_cast<int>(std::floor(opt.segment_s / (dt * stride) + 1e-9)));
       std::vector<int> channels;
       for (int c = 0; c < kNumLogChannels; ++c)
         if (r.Has(static_cast<Channel>(c))) channels.push_back(c);
@@ -124,7 +128,8 @@ struct LogProblem::Impl {
         // Samples a..b evenly spaced: cut into segments of per_seg_steps * stride intervals.
         std::size_t s0 = a;
         while (s0 + stride <= b) {
-          const std::size_t intervals = std::min<std::size_t>(per_seg_steps * stride, ((b - s0) / stride) * stride);
+          const std::size_t intervals =
+              std::min<std::size_t>(per_seg_steps * stride, ((b - s0) / stride) * stride);
           Segment seg;
           seg.run = static_cast<int>(ri);
           seg.first = static_cast<int>(s0);
@@ -158,8 +163,9 @@ struct LogProblem::Impl {
           const std::size_t j = s0;
           auto val = [&](Channel c, double fallback) { return r.Has(c) ? r.y[c][j] : fallback; };
           const double u = val(kChU, val(kChStw, val(kChSog, 1.0)));
-          seg.guess = {u, val(kChV, 0), val(kChW, 0), val(kChP, 0), val(kChQ, 0), val(kChR, 0), val(kChNorth, 0), val(kChEast, 0),
-                       val(kChDepth, 0), val(kChRoll, 0), val(kChPitch, 0), val(kChHeading, 0)};
+          seg.guess = {u, val(kChV, 0), val(kChW, 0), val(kChP, 0), val(kChQ, 0), val(kChR, 0),
+              val(kChNorth, 0), val(kChEast, 0), val(kChDepth, 0), val(kChRoll, 0), val(kChPitch, 0),
+              val(kChHeading, 0)};
           if (!r.Has(kChNorth)) seg.fixed.push_back(6);
           if (!r.Has(kChEast)) seg.fixed.push_back(7);
           if (!r.Has(kChDepth)) seg.fixed.push_back(8);
@@ -212,7 +218,8 @@ struct SegmentCost {
     for (int j = 0; j < S.count; ++j) {
       const int nd = S.node[j];
       const double tau = S.tau[j];
-      const RigidState<T> xs = tau == 0.0 ? X[nd] : Hermite<T>(X[nd], F[nd], X[nd + 1], F[nd + 1], S.steps[nd].h, tau);
+      const RigidState<T> xs =
+          tau == 0.0 ? X[nd] : Hermite<T>(X[nd], F[nd], X[nd + 1], F[nd + 1], S.steps[nd].h, tau);
       const std::size_t sample = static_cast<std::size_t>(S.first + j);
       for (int c : S.channels) {
         T d = PredictChannel<T>(c, xs, env, off) - run.y[c][sample];
@@ -253,7 +260,7 @@ struct Accumulated {
 // Reduces the CRS Jacobian J (columns: 12 per active segment, then np parameters) and the
 // residuals onto the parameter columns `keep`, eliminating the segment states.
 Accumulated Reduce(const ceres::CRSMatrix& J, const std::vector<double>& res, int nseg,
-                   const std::vector<std::vector<int>>& fixed, const std::vector<int>& keep, int np) {
+    const std::vector<std::vector<int>>& fixed, const std::vector<int>& keep, int np) {
   const int p = static_cast<int>(keep.size());
   std::vector<int> pos(np, -1);
   for (int i = 0; i < p; ++i) pos[keep[i]] = i;
@@ -298,7 +305,8 @@ Accumulated Reduce(const ceres::CRSMatrix& J, const std::vector<double>& res, in
     const double lmax = std::max(es.eigenvalues()(11), 1e-300);
     Eigen::Matrix<double, 12, 12> Ainv = Eigen::Matrix<double, 12, 12>::Zero();
     for (int k = 0; k < 12; ++k)
-      if (es.eigenvalues()(k) > 1e-12 * lmax) Ainv += es.eigenvectors().col(k) * es.eigenvectors().col(k).transpose() / es.eigenvalues()(k);
+      if (es.eigenvalues()(k) > 1e-12 * lmax)
+        Ainv += es.eigenvectors().col(k) * es.eigenvectors().col(k).transpose() / es.eigenvalues()(k);
     out.S.noalias() -= B[s].transpose() * Ainv * B[s];
     out.g.noalias() -= B[s].transpose() * (Ainv * ga[s]);
   }
@@ -308,8 +316,8 @@ Accumulated Reduce(const ceres::CRSMatrix& J, const std::vector<double>& res, in
 
 }  // namespace
 
-LogProblem::LogProblem(const Vehicle& vehicle, const Environment& environment, std::vector<LoggedRun> runs,
-                       LogFitOptions options)
+LogProblem::LogProblem(const Vehicle& vehicle, const Environment& environment,
+    std::vector<LoggedRun> runs, LogFitOptions options)
     : impl_(std::make_unique<Impl>()) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("log fit options: " + why);
@@ -345,11 +353,11 @@ std::vector<ParameterDef> LogProblem::Expand(const std::vector<ParameterDef>& de
 }
 
 // The fit itself (with optional IRLS weights per residual, concatenated over all segments).
-static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<ParameterDef>& defs, const LogFitState* start,
-                            const std::array<double, kNumLogChannels>& sigma, const std::vector<int>& runs_used_in,
-                            const std::vector<bool>& held_in, const std::vector<std::vector<double>>* weights,
-                            const std::vector<ParameterDef>* extra_for_score, ReducedInformation* score,
-                            bool solve = true) {
+static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<ParameterDef>& defs,
+    const LogFitState* start, const std::array<double, kNumLogChannels>& sigma,
+    const std::vector<int>& runs_used_in, const std::vector<bool>& held_in,
+    const std::vector<std::vector<double>>* weights, const std::vector<ParameterDef>* extra_for_score,
+    ReducedInformation* score, bool solve = true) {
   const auto wall0 = std::chrono::steady_clock::now();
   LogFitResult out;
   out.defs = defs;
@@ -358,7 +366,9 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
   std::vector<int> runs_used = runs_used_in;
   if (runs_used.empty())
     for (std::size_t r = 0; r < P.runs.size(); ++r) runs_used.push_back(static_cast<int>(r));
-  auto run_active = [&](int r) { return std::find(runs_used.begin(), runs_used.end(), r) != runs_used.end(); };
+  auto run_active = [&](int r) {
+    return std::find(runs_used.begin(), runs_used.end(), r) != runs_used.end();
+  };
   std::vector<double> s(np, 0.0);
   if (start && static_cast<int>(start->s.size()) == np) s = start->s;
   std::vector<std::array<double, 12>> x0(P.segs.size());
@@ -380,11 +390,14 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
   ceres::Problem::Options po;
   ceres::Problem problem(po);
   for (int k : active) {
-    SegmentCost* f = new SegmentCost{&P, k, &out.defs, s, any_free, inv_sigma, weights ? &(*weights)[k] : nullptr};
+    SegmentCost* f =
+        new SegmentCost{&P, k, &out.defs, s, any_free, inv_sigma, weights ? &(*weights)[k] : nullptr};
     std::vector<double*> blocks = {x0[k].data()};
     if (any_free) blocks.push_back(s.data());
-    problem.AddResidualBlock(MakeCostFor(f, P.segs[k].num_residuals, any_free ? np : 0), nullptr, blocks);
-    if (!P.segs[k].fixed.empty()) problem.SetManifold(x0[k].data(), new ceres::SubsetManifold(12, P.segs[k].fixed));
+    problem.AddResidualBlock(
+        MakeCostFor(f, P.segs[k].num_residuals, any_free ? np : 0), nullptr, blocks);
+    if (!P.segs[k].fixed.empty())
+      problem.SetManifold(x0[k].data(), new ceres::SubsetManifold(12, P.segs[k].fixed));
   }
   std::vector<int> pidx;
   std::vector<double> pmean, psig;
@@ -441,10 +454,12 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
     rr.label = r.label;
     rr.t_s = r.t_s;
     for (int c = 0; c < kNumLogChannels; ++c)
-      if (r.Has(static_cast<Channel>(c))) rr.r[c].assign(r.size(), std::numeric_limits<double>::quiet_NaN());
+      if (r.Has(static_cast<Channel>(c)))
+        rr.r[c].assign(r.size(), std::numeric_limits<double>::quiet_NaN());
     double su = 0, srpm = 0, sd = 0, sc = 0, ss = 0;
     for (std::size_t j = 0; j < r.size(); ++j) {
-      su += r.Has(kChU) ? r.y[kChU][j] : (r.Has(kChStw) ? r.y[kChStw][j] : (r.Has(kChSog) ? r.y[kChSog][j] : 0.0));
+      su += r.Has(kChU) ? r.y[kChU][j]
+                        : (r.Has(kChStw) ? r.y[kChStw][j] : (r.Has(kChSog) ? r.y[kChSog][j] : 0.0));
       srpm += r.rpm[j];
       sd += r.Has(kChDepth) ? r.y[kChDepth][j] : 0.0;
       if (r.Has(kChHeading)) sc += std::cos(r.y[kChHeading][j]), ss += std::sin(r.y[kChHeading][j]);
@@ -521,7 +536,8 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
     std::vector<ceres::ResidualBlockId> rids;
     for (int k : active) {
       SegmentCost* f = new SegmentCost{&P, k, &all, s_all, true, inv_sigma, nullptr};
-      rids.push_back(ep.AddResidualBlock(MakeCostFor(f, P.segs[k].num_residuals, na), nullptr, x0[k].data(), s_all.data()));
+      rids.push_back(ep.AddResidualBlock(
+          MakeCostFor(f, P.segs[k].num_residuals, na), nullptr, x0[k].data(), s_all.data()));
       blocks_order.push_back(x0[k].data());
     }
     blocks_order.push_back(s_all.data());
@@ -560,7 +576,8 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
       out.identifiability = AnalyseInformation(acc.S, names, P.opt.identifiability);
     }
   }
-  const double inflate = out.n_eff > 0 ? std::sqrt(static_cast<double>(out.n_residuals) / out.n_eff) : 1.0;
+  const double inflate =
+      out.n_eff > 0 ? std::sqrt(static_cast<double>(out.n_residuals) / out.n_eff) : 1.0;
   for (int k = 0; k < np; ++k) {
     FittedParameter fp;
     fp.label = defs[k].Label();
@@ -568,8 +585,9 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
     fp.initial = defs[k].FileValue(0.0);
     fp.value = defs[k].FileValue(s[k]);
     fp.prior = defs[k].prior;
-    fp.at_bound = defs[k].Bounded() && (std::abs(s[k] - defs[k].SLower()) < 1e-9 * (1 + std::abs(s[k])) ||
-                                        std::abs(s[k] - defs[k].SUpper()) < 1e-9 * (1 + std::abs(s[k])));
+    fp.at_bound =
+        defs[k].Bounded() && (std::abs(s[k] - defs[k].SLower()) < 1e-9 * (1 + std::abs(s[k])) ||
+                                 std::abs(s[k] - defs[k].SUpper()) < 1e-9 * (1 + std::abs(s[k])));
     const auto it = std::find(keep.begin(), keep.end(), k);
     if (it != keep.end() && !extra_for_score && out.identifiability.sigma.size() > 0) {
       const double sg = out.identifiability.sigma(it - keep.begin());
@@ -583,21 +601,21 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
 }
 
 LogFitResult LogProblem::Fit(const std::vector<ParameterDef>& defs, const LogFitState* start,
-                             const std::array<double, kNumLogChannels>& sigma, const std::vector<int>& runs_used,
-                             const std::vector<bool>& held) const {
+    const std::array<double, kNumLogChannels>& sigma, const std::vector<int>& runs_used,
+    const std::vector<bool>& held) const {
   return FitImpl(*impl_, defs, start, sigma, runs_used, held, nullptr, nullptr, nullptr);
 }
 
 ReducedInformation LogProblem::Score(const std::vector<ParameterDef>& defs, const LogFitState& at,
-                                     const std::vector<ParameterDef>& extra,
-                                     const std::array<double, kNumLogChannels>& sigma) const {
+    const std::vector<ParameterDef>& extra, const std::array<double, kNumLogChannels>& sigma) const {
   ReducedInformation info;
   LogFitState start = at;
   FitImpl(*impl_, defs, &start, sigma, {}, {}, nullptr, &extra, &info, /*solve=*/false);
   return info;
 }
 
-LogFitResult LogProblem::FitWithNoise(const std::vector<ParameterDef>& defs, LogFitResult* before) const {
+LogFitResult LogProblem::FitWithNoise(
+    const std::vector<ParameterDef>& defs, LogFitResult* before) const {
   const LogFitOptions& o = impl_->opt;
   std::array<double, kNumLogChannels> sigma = DefaultChannelSigma();
   for (int c = 0; c < kNumLogChannels; ++c)

@@ -18,13 +18,13 @@ namespace simauv::identify {
 
 /// Settings of the time-series fit.
 struct LogFitOptions {
-  double segment_s = 30;     ///< length of each free-start segment
-  double rk4_step_s = 0.5;   ///< RK4 step (rounded to a whole number of log samples)
+  double segment_s = 30;    ///< length of each free-start segment
+  double rk4_step_s = 0.5;  ///< RK4 step (rounded to a whole number of log samples)
   /// Channel noise sigmas (SI); <= 0 means estimate from the residuals.
   std::array<double, kNumLogChannels> sigma{};
-  int sigma_passes = 2;      ///< fits with re-estimated sigmas
-  bool robust = false;       ///< Huber loss by iteratively reweighted least squares
-  double huber_k = 2.0;      ///< Huber threshold, sigmas
+  int sigma_passes = 2;  ///< fits with re-estimated sigmas
+  bool robust = false;   ///< Huber loss by iteratively reweighted least squares
+  double huber_k = 2.0;  ///< Huber threshold, sigmas
   int irls_passes = 3;
   int max_iterations = 40;
   int num_threads = 2;
@@ -67,20 +67,20 @@ struct LogFitState {
 
 struct LogFitResult {
   bool ok = false;
-  std::string message;          ///< Ceres' termination or the failure
+  std::string message;  ///< Ceres' termination or the failure
   int iterations = 0;
   double wall_s = 0;
   std::vector<ParameterDef> defs;
   LogFitState state;
   std::vector<FittedParameter> parameters;
   Identifiability identifiability;
-  std::array<double, kNumLogChannels> sigma{};  ///< used (SI)
-  std::array<ChannelStats, kNumLogChannels> stats{};  ///< per channel, at the solution
+  std::array<double, kNumLogChannels> sigma{};                       ///< used (SI)
+  std::array<ChannelStats, kNumLogChannels> stats{};                 ///< per channel, at the solution
   std::vector<std::array<ChannelStats, kNumLogChannels>> run_stats;  ///< per run and channel
   std::vector<RunResiduals> residuals;
-  double chi2 = 0;              ///< whitened, without priors
+  double chi2 = 0;  ///< whitened, without priors
   long n_residuals = 0;
-  double rho1 = 0, n_eff = 0;   ///< pooled lag-1 autocorrelation and effective sample size
+  double rho1 = 0, n_eff = 0;  ///< pooled lag-1 autocorrelation and effective sample size
   std::array<double, kNumLogChannels> chi2_channel{}, rho1_channel{};  ///< per channel
   std::array<long, kNumLogChannels> n_channel{};
   int segments = 0;
@@ -92,7 +92,7 @@ class LogProblem {
  public:
   /// @throws std::invalid_argument for invalid options or runs too short for one segment
   LogProblem(const Vehicle& vehicle, const Environment& environment, std::vector<LoggedRun> runs,
-             LogFitOptions options);
+      LogFitOptions options);
   ~LogProblem();
   LogProblem(const LogProblem&) = delete;
   LogProblem& operator=(const LogProblem&) = delete;
@@ -109,8 +109,8 @@ class LogProblem {
   /// in `start.s`; per-run parameters of unused runs are held too.  `start` may be empty (zero
   /// s, states from the log).  Numerical failure is in the result.
   LogFitResult Fit(const std::vector<ParameterDef>& defs, const LogFitState* start,
-                   const std::array<double, kNumLogChannels>& sigma, const std::vector<int>& runs_used = {},
-                   const std::vector<bool>& held = {}) const;
+      const std::array<double, kNumLogChannels>& sigma, const std::vector<int>& runs_used = {},
+      const std::vector<bool>& held = {}) const;
 
   /// Fit with sigma estimation (the options' passes) and the robust option, from the
   /// reference values: what `simauv identify` runs.  `before` receives the fit of the segment
@@ -121,9 +121,9 @@ class LogProblem {
   /// reference, s = 0), the reduced information and gradient over [defs, extra] with the
   /// segment states eliminated.
   ReducedInformation Score(const std::vector<ParameterDef>& defs, const LogFitState& at,
-                           const std::vector<ParameterDef>& extra, const std::array<double, kNumLogChannels>& sigma) const;
+      const std::vector<ParameterDef>& extra, const std::array<double, kNumLogChannels>& sigma) const;
 
- struct Impl;  ///< opaque: segments and data (log_fit.cc)
+  struct Impl;  ///< opaque: segments and data (log_fit.cc)
 
  private:
   std::unique_ptr<Impl> impl_;

@@ -43,7 +43,7 @@ std::vector<int> SelectPlanes(const std::string& sel, const Vehicle& v) {
 }
 
 ParameterDef Make(const std::string& name, ParameterKind kind, double reference, double scale,
-                  double file_factor, std::string unit) {
+    double file_factor, std::string unit) {
   ParameterDef d;
   d.name = name;
   d.kind = kind;
@@ -72,10 +72,10 @@ std::vector<std::string> KnownParameterNames(const Vehicle& v) {
   std::vector<std::string> names;
   for (const HullTerm& t : kHullTerms) names.emplace_back(t.name);
   for (const char* n : {"crossflow_scale", "pitch_ratio", "wake_fraction", "thrust_deduction",
-                        "propeller_diameter_m", "mass_kg", "volume_m3", "cg_x", "cg_y", "cg_z", "cb_x",
-                        "cb_z", "current_north_mps", "current_east_mps", "pitch_offset_deg",
-                        "roll_offset_deg", "heading_offset_deg", "net_weight_kg", "towed_drag_m2",
-                        "sternplane.offset_deg", "bowplane.offset_deg", "rudder.offset_deg"})
+           "propeller_diameter_m", "mass_kg", "volume_m3", "cg_x", "cg_y", "cg_z", "cb_x", "cb_z",
+           "current_north_mps", "current_east_mps", "pitch_offset_deg", "roll_offset_deg",
+           "heading_offset_deg", "net_weight_kg", "towed_drag_m2", "sternplane.offset_deg",
+           "bowplane.offset_deg", "rudder.offset_deg"})
     names.emplace_back(n);
   std::vector<std::string> groups = {"planes"};
   for (const auto& p : v.planes) {
@@ -98,14 +98,19 @@ ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
   }
   const PropulsionT<double>& pr = v.propulsion;
   const MassT<double>& m = v.mass;
-  if (name == "crossflow_scale") return Make(name, ParameterKind::kCrossflowScale, v.hull.crossflow_scale, 0.01, 1, "");
+  if (name == "crossflow_scale")
+    return Make(name, ParameterKind::kCrossflowScale, v.hull.crossflow_scale, 0.01, 1, "");
   // Ranges as the vehicle reader checks them (missions/vehicle_reader.cc).
-  if (name == "pitch_ratio") return Bounded(Make(name, ParameterKind::kPitchRatio, pr.pitch_ratio, 0.01, 1, ""), 0.5, 1.4);
-  if (name == "wake_fraction") return Bounded(Make(name, ParameterKind::kWakeFraction, pr.wake_fraction, 0.01, 1, ""), 0.0, 0.95);
+  if (name == "pitch_ratio")
+    return Bounded(Make(name, ParameterKind::kPitchRatio, pr.pitch_ratio, 0.01, 1, ""), 0.5, 1.4);
+  if (name == "wake_fraction")
+    return Bounded(Make(name, ParameterKind::kWakeFraction, pr.wake_fraction, 0.01, 1, ""), 0.0, 0.95);
   if (name == "thrust_deduction")
-    return Bounded(Make(name, ParameterKind::kThrustDeduction, pr.thrust_deduction, 0.01, 1, ""), 0.0, 0.95);
+    return Bounded(
+        Make(name, ParameterKind::kThrustDeduction, pr.thrust_deduction, 0.01, 1, ""), 0.0, 0.95);
   if (name == "propeller_diameter_m")
-    return Bounded(Make(name, ParameterKind::kPropellerDiameter, pr.diameter_m, 0.005, 1, "m"), 0.01, 100.0);
+    return Bounded(
+        Make(name, ParameterKind::kPropellerDiameter, pr.diameter_m, 0.005, 1, "m"), 0.01, 100.0);
   if (name == "mass_kg") return Make(name, ParameterKind::kMass, m.mass_kg, 1.0, 1, "kg");
   if (name == "volume_m3") return Make(name, ParameterKind::kVolume, m.volume_m3, 1e-3, 1, "m^3");
   if (name == "cg_x") return Make(name, ParameterKind::kCgX, m.cg_m(0), kLengthScale, 1, "m");
@@ -114,13 +119,18 @@ ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
   if (name == "cb_x") return Make(name, ParameterKind::kCbX, m.cb_m(0), kLengthScale, 1, "m");
   if (name == "cb_z") return Make(name, ParameterKind::kCbZ, m.cb_m(2), kLengthScale, 1, "m");
   if (name == "net_weight_kg") return Make(name, ParameterKind::kNetWeight, 0, 1.0, 1, "kg");
-  if (name == "towed_drag_m2") return Bounded(Make(name, ParameterKind::kTowedDrag, 0, 0.01, 1, "m^2"), 0.0, 1e3);
-  if (name == "pitch_offset_deg") return Make(name, ParameterKind::kPitchSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
-  if (name == "roll_offset_deg") return Make(name, ParameterKind::kRollSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
-  if (name == "heading_offset_deg") return Make(name, ParameterKind::kHeadingSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
+  if (name == "towed_drag_m2")
+    return Bounded(Make(name, ParameterKind::kTowedDrag, 0, 0.01, 1, "m^2"), 0.0, 1e3);
+  if (name == "pitch_offset_deg")
+    return Make(name, ParameterKind::kPitchSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
+  if (name == "roll_offset_deg")
+    return Make(name, ParameterKind::kRollSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
+  if (name == "heading_offset_deg")
+    return Make(name, ParameterKind::kHeadingSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
   if (name == "current_north_mps" || name == "current_east_mps") {
-    ParameterDef d = Make(name, name == "current_north_mps" ? ParameterKind::kCurrentNorth : ParameterKind::kCurrentEast,
-                          0, kCurrentScale, 1, "m/s");
+    ParameterDef d = Make(name,
+        name == "current_north_mps" ? ParameterKind::kCurrentNorth : ParameterKind::kCurrentEast, 0,
+        kCurrentScale, 1, "m/s");
     d.per_run = true;
     return d;
   }
@@ -136,7 +146,8 @@ ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
           d.plane_weight.push_back(w);
         }
       }
-      if (d.planes.empty()) throw std::invalid_argument("parameter '" + name + "': no plane is mixed to that command");
+      if (d.planes.empty())
+        throw std::invalid_argument("parameter '" + name + "': no plane is mixed to that command");
       return d;
     }
   }
@@ -148,8 +159,10 @@ ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
       const PlaneT<double>& first = v.planes[planes[0]];
       ParameterDef d;
       if (attr == "lift_slope") {
-        d = Make(name, ParameterKind::kPlaneLiftSlope, first.lift_slope_per_rad, 0.01 * first.lift_slope_per_rad, 1, "1/rad");
-        for (int i : planes) d.plane_weight.push_back(v.planes[i].lift_slope_per_rad / first.lift_slope_per_rad);
+        d = Make(name, ParameterKind::kPlaneLiftSlope, first.lift_slope_per_rad,
+            0.01 * first.lift_slope_per_rad, 1, "1/rad");
+        for (int i : planes)
+          d.plane_weight.push_back(v.planes[i].lift_slope_per_rad / first.lift_slope_per_rad);
       } else if (attr == "offset_deg") {
         d = Make(name, ParameterKind::kPlaneOffset, first.offset_rad, kAngleScale, kDegPerRad, "deg");
         for (std::size_t i = 0; i < planes.size(); ++i) d.plane_weight.push_back(1.0);
@@ -170,20 +183,23 @@ ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
   }
   std::string msg = "unknown parameter '" + name + "'";
   if (best_d <= 3) msg += " (did you mean '" + best + "'?)";
-  msg += "; known: hull derivatives (Xuu, Zw, Mq, ...), crossflow_scale, pitch_ratio, wake_fraction, "
-         "thrust_deduction, propeller_diameter_m, mass_kg, volume_m3, cg_x, cg_y, cg_z, cb_x, cb_z, "
-         "<planes>.lift_slope|offset_deg|effectiveness, sternplane.offset_deg, current_north_mps, "
-         "current_east_mps, pitch_offset_deg, roll_offset_deg, heading_offset_deg, net_weight_kg, towed_drag_m2";
+  msg +=
+      "; known: hull derivatives (Xuu, Zw, Mq, ...), crossflow_scale, pitch_ratio, wake_fraction, "
+      "thrust_deduction, propeller_diameter_m, mass_kg, volume_m3, cg_x, cg_y, cg_z, cb_x, cb_z, "
+      "<planes>.lift_slope|offset_deg|effectiveness, sternplane.offset_deg, current_north_mps, "
+      "current_east_mps, pitch_offset_deg, roll_offset_deg, heading_offset_deg, net_weight_kg, "
+      "towed_drag_m2";
   throw std::invalid_argument(msg);
 }
 
-Vehicle VehicleWithValues(const Vehicle& vehicle, const std::vector<ParameterDef>& defs, const std::vector<double>& s) {
+Vehicle VehicleWithValues(
+    const Vehicle& vehicle, const std::vector<ParameterDef>& defs, const std::vector<double>& s) {
   std::vector<ParameterDef> own;
   std::vector<double> vals;
   for (std::size_t k = 0; k < defs.size(); ++k) {
     const ParameterKind kd = defs[k].kind;
-    if (defs[k].per_run || kd == ParameterKind::kPitchSensorOffset || kd == ParameterKind::kRollSensorOffset ||
-        kd == ParameterKind::kHeadingSensorOffset)
+    if (defs[k].per_run || kd == ParameterKind::kPitchSensorOffset ||
+        kd == ParameterKind::kRollSensorOffset || kd == ParameterKind::kHeadingSensorOffset)
       continue;
     own.push_back(defs[k]);
     vals.push_back(s[k]);

@@ -14,17 +14,29 @@ namespace simauv::identify {
 
 /// What a parameter changes.
 enum class ParameterKind {
-  kHullPrime,        ///< a derivative of core/hull_coefficients.h (prime)
+  kHullPrime,  ///< a derivative of core/hull_coefficients.h (prime)
   kCrossflowScale,
-  kPitchRatio, kWakeFraction, kThrustDeduction, kPropellerDiameter,
-  kMass, kVolume, kCgX, kCgY, kCgZ, kCbX, kCbZ,
-  kPlaneLiftSlope,   ///< a group of planes, lift slopes scaled together
-  kPlaneOffset,      ///< per-plane offsets along weights (a group or a virtual command)
+  kPitchRatio,
+  kWakeFraction,
+  kThrustDeduction,
+  kPropellerDiameter,
+  kMass,
+  kVolume,
+  kCgX,
+  kCgY,
+  kCgZ,
+  kCbX,
+  kCbZ,
+  kPlaneLiftSlope,  ///< a group of planes, lift slopes scaled together
+  kPlaneOffset,     ///< per-plane offsets along weights (a group or a virtual command)
   kPlaneEffectiveness,
-  kCurrentNorth, kCurrentEast,  ///< per run
-  kPitchSensorOffset, kRollSensorOffset, kHeadingSensorOffset,
-  kNetWeight,        ///< weight minus buoyancy added at the hull's cg, kg
-  kTowedDrag,        ///< drag area of a towed float or wire at the top of the hull, m^2
+  kCurrentNorth,
+  kCurrentEast,  ///< per run
+  kPitchSensorOffset,
+  kRollSensorOffset,
+  kHeadingSensorOffset,
+  kNetWeight,  ///< weight minus buoyancy added at the hull's cg, kg
+  kTowedDrag,  ///< drag area of a towed float or wire at the top of the hull, m^2
 };
 
 /// A Gaussian prior in file units.
@@ -36,17 +48,18 @@ struct Prior {
 /// A resolved parameter.  The solver's variable s is dimensionless:
 /// internal value = reference + scale * s (SI / rad inside; file value = internal * file_factor).
 struct ParameterDef {
-  std::string name;           ///< as registered, e.g. "Xuu", "tail.effectiveness", "current_north_mps"
+  std::string name;  ///< as registered, e.g. "Xuu", "tail.effectiveness", "current_north_mps"
   ParameterKind kind = ParameterKind::kHullPrime;
   int hull_index = -1;
-  std::vector<int> planes;    ///< plane indices (plane kinds)
-  std::vector<double> plane_weight;  ///< offsets: per-plane weight; lift slope/effectiveness: base ratio to the first
-  double reference = 0;       ///< the vehicle's value (internal units)
-  double scale = 1;           ///< internal units per unit of s
-  double file_factor = 1;     ///< file units per internal unit
-  std::string unit;           ///< file unit ("" for prime derivatives)
+  std::vector<int> planes;  ///< plane indices (plane kinds)
+  std::vector<double>
+      plane_weight;  ///< offsets: per-plane weight; lift slope/effectiveness: base ratio to the first
+  double reference = 0;    ///< the vehicle's value (internal units)
+  double scale = 1;        ///< internal units per unit of s
+  double file_factor = 1;  ///< file units per internal unit
+  std::string unit;        ///< file unit ("" for prime derivatives)
   bool per_run = false;
-  int run = -1;               ///< per-run parameters: the run index it belongs to
+  int run = -1;  ///< per-run parameters: the run index it belongs to
   std::string run_label;
   std::optional<Prior> prior;
   /// Physical range of the value (internal units): the fits keep it inside, so that a
@@ -90,44 +103,82 @@ struct SensorOffsets {
 /// add to a refit base value.
 template <typename T>
 void ApplyParameters(const std::vector<ParameterDef>& defs, const T* s, int run, double tow_z,
-                     VehicleT<T>* v, EnvironmentT<T>* env, SensorOffsets<T>* sensors) {
+    VehicleT<T>* v, EnvironmentT<T>* env, SensorOffsets<T>* sensors) {
   for (std::size_t k = 0; k < defs.size(); ++k) {
     const ParameterDef& d = defs[k];
     if (d.per_run && d.run != run) continue;
     const T value = T(d.reference) + d.scale * s[k];
     switch (d.kind) {
-      case ParameterKind::kHullPrime: v->hull.prime[d.hull_index] = value; break;
-      case ParameterKind::kCrossflowScale: v->hull.crossflow_scale = value; break;
-      case ParameterKind::kPitchRatio: v->propulsion.pitch_ratio = value; break;
-      case ParameterKind::kWakeFraction: v->propulsion.wake_fraction = value; break;
-      case ParameterKind::kThrustDeduction: v->propulsion.thrust_deduction = value; break;
-      case ParameterKind::kPropellerDiameter: v->propulsion.diameter_m = value; break;
-      case ParameterKind::kMass: v->mass.mass_kg = value; break;
-      case ParameterKind::kVolume: v->mass.volume_m3 = value; break;
-      case ParameterKind::kCgX: v->mass.cg_m(0) = value; break;
-      case ParameterKind::kCgY: v->mass.cg_m(1) = value; break;
-      case ParameterKind::kCgZ: v->mass.cg_m(2) = value; break;
-      case ParameterKind::kCbX: v->mass.cb_m(0) = value; break;
-      case ParameterKind::kCbZ: v->mass.cb_m(2) = value; break;
+      case ParameterKind::kHullPrime:
+        v->hull.prime[d.hull_index] = value;
+        break;
+      case ParameterKind::kCrossflowScale:
+        v->hull.crossflow_scale = value;
+        break;
+      case ParameterKind::kPitchRatio:
+        v->propulsion.pitch_ratio = value;
+        break;
+      case ParameterKind::kWakeFraction:
+        v->propulsion.wake_fraction = value;
+        break;
+      case ParameterKind::kThrustDeduction:
+        v->propulsion.thrust_deduction = value;
+        break;
+      case ParameterKind::kPropellerDiameter:
+        v->propulsion.diameter_m = value;
+        break;
+      case ParameterKind::kMass:
+        v->mass.mass_kg = value;
+        break;
+      case ParameterKind::kVolume:
+        v->mass.volume_m3 = value;
+        break;
+      case ParameterKind::kCgX:
+        v->mass.cg_m(0) = value;
+        break;
+      case ParameterKind::kCgY:
+        v->mass.cg_m(1) = value;
+        break;
+      case ParameterKind::kCgZ:
+        v->mass.cg_m(2) = value;
+        break;
+      case ParameterKind::kCbX:
+        v->mass.cb_m(0) = value;
+        break;
+      case ParameterKind::kCbZ:
+        v->mass.cb_m(2) = value;
+        break;
       case ParameterKind::kPlaneLiftSlope:
         for (std::size_t i = 0; i < d.planes.size(); ++i)
           v->planes[d.planes[i]].lift_slope_per_rad = value * d.plane_weight[i];
         break;
       case ParameterKind::kPlaneOffset:
         for (std::size_t i = 0; i < d.planes.size(); ++i)
-          v->planes[d.planes[i]].offset_rad = v->planes[d.planes[i]].offset_rad + d.plane_weight[i] * (value - d.reference);
+          v->planes[d.planes[i]].offset_rad =
+              v->planes[d.planes[i]].offset_rad + d.plane_weight[i] * (value - d.reference);
         break;
       case ParameterKind::kPlaneEffectiveness:
         for (std::size_t i = 0; i < d.planes.size(); ++i)
           v->planes[d.planes[i]].effectiveness = value * d.plane_weight[i];
         break;
-      case ParameterKind::kCurrentNorth: env->current_N_mps(0) = value; break;
-      case ParameterKind::kCurrentEast: env->current_N_mps(1) = value; break;
-      case ParameterKind::kPitchSensorOffset: sensors->pitch = value; break;
-      case ParameterKind::kRollSensorOffset: sensors->roll = value; break;
-      case ParameterKind::kHeadingSensorOffset: sensors->heading = value; break;
+      case ParameterKind::kCurrentNorth:
+        env->current_N_mps(0) = value;
+        break;
+      case ParameterKind::kCurrentEast:
+        env->current_N_mps(1) = value;
+        break;
+      case ParameterKind::kPitchSensorOffset:
+        sensors->pitch = value;
+        break;
+      case ParameterKind::kRollSensorOffset:
+        sensors->roll = value;
+        break;
+      case ParameterKind::kHeadingSensorOffset:
+        sensors->heading = value;
+        break;
       case ParameterKind::kNetWeight:
-      case ParameterKind::kTowedDrag: break;  // additive: below
+      case ParameterKind::kTowedDrag:
+        break;  // additive: below
     }
   }
   for (std::size_t k = 0; k < defs.size(); ++k) {
@@ -148,7 +199,7 @@ void ApplyParameters(const std::vector<ParameterDef>& defs, const T* s, int run,
 /// The vehicle with the parameter values (file units) written in: what the corrected
 /// vehicle folder holds.  Per-run parameters (currents) and sensor offsets do not belong to
 /// the vehicle and are skipped.
-Vehicle VehicleWithValues(const Vehicle& vehicle, const std::vector<ParameterDef>& defs,
-                          const std::vector<double>& s);
+Vehicle VehicleWithValues(
+    const Vehicle& vehicle, const std::vector<ParameterDef>& defs, const std::vector<double>& s);
 
 }  // namespace simauv::identify

@@ -15,8 +15,8 @@ constexpr double kRadToDeg = 57.295779513082323;
 
 // Weighted least squares of y on the columns of X; fills slope (column 1, or the amplitude
 // of columns 1 and 2), its sigma and r2.  Needs more rows than columns for a sigma.
-void FitTrend(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::VectorXd& w, double threshold,
-              double min_change, BiasTrend* t) {
+void FitTrend(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::VectorXd& w,
+    double threshold, double min_change, BiasTrend* t) {
   const int n = static_cast<int>(y.size()), k = static_cast<int>(X.cols());
   if (n < k) return;
   const Eigen::VectorXd sw = w.cwiseSqrt();
@@ -50,8 +50,10 @@ void FitTrend(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::V
       t->sigma = std::sqrt(std::max(0.0, cov(1, 1)));
     }
   }
-  t->change = k == 2 ? std::abs(t->slope) * (X.col(1).maxCoeff() - X.col(1).minCoeff()) : 2 * std::abs(t->slope);
-  t->significant = dof > 0 && t->sigma > 0 && std::abs(t->slope) > threshold * t->sigma && t->change >= min_change;
+  t->change =
+      k == 2 ? std::abs(t->slope) * (X.col(1).maxCoeff() - X.col(1).minCoeff()) : 2 * std::abs(t->slope);
+  t->significant =
+      dof > 0 && t->sigma > 0 && std::abs(t->slope) > threshold * t->sigma && t->change >= min_change;
 }
 
 }  // namespace
@@ -82,7 +84,8 @@ ResidualAnalysis AnalyseResiduals(const LogFitResult& fit, const ResidualAnalysi
       for (double v : x) sum += v, sum2 += v * v;
       ch.n += static_cast<long>(x.size());
       if (static_cast<int>(x.size()) > 2 * options.ljung_box_lags) {
-        ch.ljung_box_q += LjungBox(Autocorrelation(x, options.ljung_box_lags), x.size(), options.ljung_box_lags);
+        ch.ljung_box_q +=
+            LjungBox(Autocorrelation(x, options.ljung_box_lags), x.size(), options.ljung_box_lags);
         ch.dof += options.ljung_box_lags;
       }
       if (!x.empty()) series.push_back(std::move(x));

@@ -18,7 +18,8 @@ struct BiasTrend {
   double sigma = 0;       ///< its standard error from the scatter about the fit
   double phase_deg = 0;   ///< heading only: the heading of the largest positive bias
   double r2 = 0;          ///< share of the bias variance across runs it explains
-  double change = 0;      ///< the bias change it implies across the runs (slope x spread; heading: 2 x amplitude)
+  double change =
+      0;  ///< the bias change it implies across the runs (slope x spread; heading: 2 x amplitude)
   /// |slope| / sigma above the threshold with at least one residual degree of freedom, and a
   /// change across the runs that matters against the channel's noise: worth a look.
   bool significant = false;
@@ -29,12 +30,12 @@ struct ChannelResiduals {
   int channel = 0;
   long n = 0;
   double bias = 0, rms = 0;
-  double rho1 = 0;          ///< pooled lag-1 autocorrelation
-  int lags = 0;             ///< Ljung-Box lags h (per run)
-  double ljung_box_q = 0;   ///< summed over runs
-  int dof = 0;              ///< h per run, summed
-  double q_critical = 0;    ///< the chi-square 95 % point for dof
-  bool white = false;       ///< Q below the critical value
+  double rho1 = 0;         ///< pooled lag-1 autocorrelation
+  int lags = 0;            ///< Ljung-Box lags h (per run)
+  double ljung_box_q = 0;  ///< summed over runs
+  int dof = 0;             ///< h per run, summed
+  double q_critical = 0;   ///< the chi-square 95 % point for dof
+  bool white = false;      ///< Q below the critical value
   std::vector<BiasTrend> trends;
 };
 

@@ -53,8 +53,8 @@ RigidState<T> RigidFromStart(const T* x0) {
 
 /// d/dt of the rigid-body states: StateDerivative with the actuator states set from the input.
 template <typename T>
-RigidState<T> RigidDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env, const RigidState<T>& x,
-                              const InputSample& in) {
+RigidState<T> RigidDerivative(
+    const VehicleT<T>& v, const EnvironmentT<T>& env, const RigidState<T>& x, const InputSample& in) {
   using I = StateIndex;
   StateVector<T> full = StateVector<T>::Zero();
   full.template head<kRigidStates>() = x;
@@ -76,8 +76,8 @@ RigidState<T> RigidDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env, 
 /// middle and end of the step.
 template <typename T>
 RigidState<T> Rk4Step(const VehicleT<T>& v, const EnvironmentT<T>& env, const RigidState<T>& x,
-                      const RigidState<T>& f0, const InputSample& in0, const InputSample& in_mid,
-                      const InputSample& in1, double h) {
+    const RigidState<T>& f0, const InputSample& in0, const InputSample& in_mid, const InputSample& in1,
+    double h) {
   const RigidState<T> k2 = RigidDerivative<T>(v, env, RigidState<T>(x + (0.5 * h) * f0), in_mid);
   const RigidState<T> k3 = RigidDerivative<T>(v, env, RigidState<T>(x + (0.5 * h) * k2), in_mid);
   const RigidState<T> k4 = RigidDerivative<T>(v, env, RigidState<T>(x + h * k3), in1);
@@ -88,7 +88,7 @@ RigidState<T> Rk4Step(const VehicleT<T>& v, const EnvironmentT<T>& env, const Ri
 /// Cubic Hermite interpolation between nodes (x0, f0) and (x1, f1) a step h apart, at tau in [0, 1].
 template <typename T>
 RigidState<T> Hermite(const RigidState<T>& x0, const RigidState<T>& f0, const RigidState<T>& x1,
-                      const RigidState<T>& f1, double h, double tau) {
+    const RigidState<T>& f1, double h, double tau) {
   const double t2 = tau * tau, t3 = t2 * tau;
   const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + tau, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
   return h00 * x0 + (h10 * h) * f0 + h01 * x1 + (h11 * h) * f1;
@@ -96,20 +96,32 @@ RigidState<T> Hermite(const RigidState<T>& x0, const RigidState<T>& f0, const Ri
 
 /// Predicted measurement of channel c from the rigid-body state (SI; heading not wrapped).
 template <typename T>
-T PredictChannel(int c, const RigidState<T>& x, const EnvironmentT<T>& env, const SensorOffsets<T>& off) {
+T PredictChannel(
+    int c, const RigidState<T>& x, const EnvironmentT<T>& env, const SensorOffsets<T>& off) {
   using std::sqrt;
   switch (c) {
-    case kChNorth: return x(6);
-    case kChEast: return x(7);
-    case kChDepth: return x(8);
-    case kChU: return x(0);
-    case kChV: return x(1);
-    case kChW: return x(2);
-    case kChP: return x(3);
-    case kChQ: return x(4);
-    case kChR: return x(5);
-    case kChStw: return sqrt(x(0) * x(0) + x(1) * x(1) + x(2) * x(2));
-    default: break;
+    case kChNorth:
+      return x(6);
+    case kChEast:
+      return x(7);
+    case kChDepth:
+      return x(8);
+    case kChU:
+      return x(0);
+    case kChV:
+      return x(1);
+    case kChW:
+      return x(2);
+    case kChP:
+      return x(3);
+    case kChQ:
+      return x(4);
+    case kChR:
+      return x(5);
+    case kChStw:
+      return sqrt(x(0) * x(0) + x(1) * x(1) + x(2) * x(2));
+    default:
+      break;
   }
   const Eigen::Matrix<T, 3, 1> e = EulerFromQuaternion<T>(x(9), x(10), x(11), x(12));
   if (c == kChRoll) return e(0) + off.roll;

@@ -27,8 +27,8 @@ bool SteadyFitOptions::IsValid(std::string* why) const {
 }
 
 SteadyPrediction PredictSteady(const Vehicle& vehicle, const ControllerGains& gains,
-                               const std::vector<ParameterDef>& defs, const std::vector<double>& s,
-                               double speed_mps, const SteadyRun& row) {
+    const std::vector<ParameterDef>& defs, const std::vector<double>& s, double speed_mps,
+    const SteadyRun& row) {
   Vehicle v = vehicle;
   Environment env;
   SensorOffsets<double> off;
@@ -64,11 +64,12 @@ struct Sigmas {
 };
 
 Sigmas RowSigmas(const SteadyRun& r, const SteadyFitOptions& o) {
-  Sigmas s{r.speed_sigma_mps > 0 ? r.speed_sigma_mps : o.speed_sigma_mps, r.rpm_sigma > 0 ? r.rpm_sigma : o.rpm_sigma,
-           r.pitch_sigma_rad > 0 ? r.pitch_sigma_rad : o.pitch_sigma_rad,
-           r.roll_sigma_rad > 0 ? r.roll_sigma_rad : o.roll_sigma_rad, false};
-  s.assumed = !(r.speed_sigma_mps > 0) || !(r.rpm_sigma > 0) || (r.has_pitch && !(r.pitch_sigma_rad > 0)) ||
-              (r.has_roll && !(r.roll_sigma_rad > 0));
+  Sigmas s{r.speed_sigma_mps > 0 ? r.speed_sigma_mps : o.speed_sigma_mps,
+      r.rpm_sigma > 0 ? r.rpm_sigma : o.rpm_sigma,
+      r.pitch_sigma_rad > 0 ? r.pitch_sigma_rad : o.pitch_sigma_rad,
+      r.roll_sigma_rad > 0 ? r.roll_sigma_rad : o.roll_sigma_rad, false};
+  s.assumed = !(r.speed_sigma_mps > 0) || !(r.rpm_sigma > 0) ||
+              (r.has_pitch && !(r.pitch_sigma_rad > 0)) || (r.has_roll && !(r.roll_sigma_rad > 0));
   return s;
 }
 
@@ -101,7 +102,8 @@ struct RowCost {
 ceres::CostFunction* MakeRowCost(RowCost* f, int np, const SteadyFitOptions& o) {
   ceres::NumericDiffOptions nd;
   nd.relative_step_size = o.relative_step;
-  auto* c = new ceres::DynamicNumericDiffCostFunction<RowCost, ceres::CENTRAL>(f, ceres::TAKE_OWNERSHIP, nd);
+  auto* c =
+      new ceres::DynamicNumericDiffCostFunction<RowCost, ceres::CENTRAL>(f, ceres::TAKE_OWNERSHIP, nd);
   c->AddParameterBlock(1);
   if (np > 0) c->AddParameterBlock(np);
   c->SetNumResiduals(RowResiduals(*f->row));
@@ -111,7 +113,7 @@ ceres::CostFunction* MakeRowCost(RowCost* f, int np, const SteadyFitOptions& o) 
 }  // namespace
 
 double SteadyRowChi2(const Vehicle& vehicle, const ControllerGains& gains, const SteadyRun& row,
-                     const std::vector<ParameterDef>& defs, const std::vector<double>& s, const SteadyFitOptions& o) {
+    const std::vector<ParameterDef>& defs, const std::vector<double>& s, const SteadyFitOptions& o) {
   double speed = row.speed_mps;
   ceres::Problem problem;
   RowCost* f = new RowCost{&vehicle, &gains, &row, &defs, RowSigmas(row, o), false, s};
@@ -124,9 +126,9 @@ double SteadyRowChi2(const Vehicle& vehicle, const ControllerGains& gains, const
   return sum.IsSolutionUsable() ? 2 * sum.final_cost : std::numeric_limits<double>::infinity();
 }
 
-SteadyFitResult FitSteadyRuns(const Vehicle& vehicle, const ControllerGains& gains, const std::vector<SteadyRun>& runs,
-                              const std::vector<ParameterDef>& defs, const SteadyFitOptions& o,
-                              const std::vector<int>& rows_used_in, const std::vector<double>& start) {
+SteadyFitResult FitSteadyRuns(const Vehicle& vehicle, const ControllerGains& gains,
+    const std::vector<SteadyRun>& runs, const std::vector<ParameterDef>& defs, const SteadyFitOptions& o,
+    const std::vector<int>& rows_used_in, const std::vector<double>& start) {
   std::string why;
   if (!o.IsValid(&why)) throw std::invalid_argument("steady fit options: " + why);
   if (runs.empty()) throw std::invalid_argument("no steady runs to fit");
@@ -158,11 +160,15 @@ SteadyFitResult FitSteadyRuns(const Vehicle& vehicle, const ControllerGains& gai
       pmean.push_back(defs[k].SFromFile(defs[k].prior->mean));
       psig.push_back(defs[k].prior->sigma / (defs[k].scale * defs[k].file_factor));
     }
-  if (!pidx.empty()) rids.push_back(problem.AddResidualBlock(new PriorCost(np, pidx, pmean, psig), nullptr, out.s.data()));
+  if (!pidx.empty())
+    rids.push_back(
+        problem.AddResidualBlock(new PriorCost(np, pidx, pmean, psig), nullptr, out.s.data()));
   for (int k = 0; k < np; ++k)
     if (defs[k].Bounded()) {
-      if (std::isfinite(defs[k].lower)) problem.SetParameterLowerBound(out.s.data(), k, defs[k].SLower());
-      if (std::isfinite(defs[k].upper)) problem.SetParameterUpperBound(out.s.data(), k, defs[k].SUpper());
+      if (std::isfinite(defs[k].lower))
+        problem.SetParameterLowerBound(out.s.data(), k, defs[k].SLower());
+      if (std::isfinite(defs[k].upper))
+        problem.SetParameterUpperBound(out.s.data(), k, defs[k].SUpper());
     }
 
   // Error before: reference parameters at the measured speeds.
@@ -227,7 +233,8 @@ SteadyFitResult FitSteadyRuns(const Vehicle& vehicle, const ControllerGains& gai
       for (int k = crs.rows[r]; k < crs.rows[r + 1]; ++k) J(r, crs.cols[k]) = crs.values[k];
     const Eigen::MatrixXd Jv = J.leftCols(nv), Jt = J.rightCols(np);
     const Eigen::MatrixXd Avv = Jv.transpose() * Jv;
-    const Eigen::MatrixXd S = Jt.transpose() * Jt - Jt.transpose() * Jv * Avv.ldlt().solve(Jv.transpose() * Jt);
+    const Eigen::MatrixXd S =
+        Jt.transpose() * Jt - Jt.transpose() * Jv * Avv.ldlt().solve(Jv.transpose() * Jt);
     std::vector<std::string> names;
     for (const auto& d : defs) names.push_back(d.Label());
     out.identifiability = AnalyseInformation(0.5 * (S + S.transpose()), names, o.identifiability);
@@ -242,7 +249,8 @@ SteadyFitResult FitSteadyRuns(const Vehicle& vehicle, const ControllerGains& gai
       out.ceres_covariance_ok = true;
       C.transposeInPlace();  // row-major from Ceres
       for (int k = 0; k < np; ++k)
-        if (std::isfinite(out.identifiability.sigma(k))) out.identifiability.sigma(k) = std::sqrt(std::max(0.0, C(k, k)));
+        if (std::isfinite(out.identifiability.sigma(k)))
+          out.identifiability.sigma(k) = std::sqrt(std::max(0.0, C(k, k)));
     }
   }
   for (int k = 0; k < np; ++k) {
@@ -252,8 +260,9 @@ SteadyFitResult FitSteadyRuns(const Vehicle& vehicle, const ControllerGains& gai
     fp.initial = defs[k].FileValue(0.0);
     fp.value = defs[k].FileValue(out.s[k]);
     fp.prior = defs[k].prior;
-    fp.at_bound = defs[k].Bounded() && (std::abs(out.s[k] - defs[k].SLower()) < 1e-9 * (1 + std::abs(out.s[k])) ||
-                                        std::abs(out.s[k] - defs[k].SUpper()) < 1e-9 * (1 + std::abs(out.s[k])));
+    fp.at_bound = defs[k].Bounded() &&
+                  (std::abs(out.s[k] - defs[k].SLower()) < 1e-9 * (1 + std::abs(out.s[k])) ||
+                      std::abs(out.s[k] - defs[k].SUpper()) < 1e-9 * (1 + std::abs(out.s[k])));
     const double sg = out.identifiability.sigma.size() > k ? out.identifiability.sigma(k) : 0.0;
     fp.sigma = std::isfinite(sg) ? defs[k].FileSigma(sg) : std::numeric_limits<double>::infinity();
     fp.sigma_inflated = fp.sigma;
@@ -270,8 +279,8 @@ SteadyFitResult FitSteadyRuns(const Vehicle& vehicle, const ControllerGains& gai
     rr.sternplane_after = a.sternplane_rad;
   }
   // Per-channel errors (file units).
-  auto add = [&](const std::string& name, const std::string& unit, double factor, auto meas, auto before, auto after,
-                 auto has) {
+  auto add = [&](const std::string& name, const std::string& unit, double factor, auto meas, auto before,
+                 auto after, auto has) {
     SteadyChannelError e{name, unit};
     double sb = 0, sb2 = 0, sa = 0, sa2 = 0;
     for (const auto& rr : out.rows) {
@@ -287,14 +296,20 @@ SteadyFitResult FitSteadyRuns(const Vehicle& vehicle, const ControllerGains& gai
     out.errors.push_back(e);
   };
   auto yes = [](const SteadyRowResult&) { return true; };
-  add("rpm", "rpm", 1.0, [](const auto& r) { return r.rpm_measured; }, [](const auto& r) { return r.rpm_before; },
-      [](const auto& r) { return r.rpm_after; }, yes);
-  add("pitch", "deg", kDegPerRad, [](const auto& r) { return r.pitch_measured; }, [](const auto& r) { return r.pitch_before; },
-      [](const auto& r) { return r.pitch_after; }, [](const auto& r) { return r.has_pitch; });
-  add("roll", "deg", kDegPerRad, [](const auto& r) { return r.roll_measured; }, [](const auto& r) { return r.roll_before; },
-      [](const auto& r) { return r.roll_after; }, [](const auto& r) { return r.has_roll; });
-  add("speed", "m/s", 1.0, [](const auto& r) { return r.speed_measured; }, [](const auto& r) { return r.speed_measured; },
-      [](const auto& r) { return r.speed_fitted; }, yes);
+  add(
+      "rpm", "rpm", 1.0, [](const auto& r) { return r.rpm_measured; },
+      [](const auto& r) { return r.rpm_before; }, [](const auto& r) { return r.rpm_after; }, yes);
+  add(
+      "pitch", "deg", kDegPerRad, [](const auto& r) { return r.pitch_measured; },
+      [](const auto& r) { return r.pitch_before; }, [](const auto& r) { return r.pitch_after; },
+      [](const auto& r) { return r.has_pitch; });
+  add(
+      "roll", "deg", kDegPerRad, [](const auto& r) { return r.roll_measured; },
+      [](const auto& r) { return r.roll_before; }, [](const auto& r) { return r.roll_after; },
+      [](const auto& r) { return r.has_roll; });
+  add(
+      "speed", "m/s", 1.0, [](const auto& r) { return r.speed_measured; },
+      [](const auto& r) { return r.speed_measured; }, [](const auto& r) { return r.speed_fitted; }, yes);
   return out;
 }
 

@@ -37,8 +37,8 @@ struct SteadyPrediction {
 /// The closed-loop steady state at through-water `speed_mps` with the parameters applied
 /// (sensor offsets added to the predicted attitude).
 SteadyPrediction PredictSteady(const Vehicle& vehicle, const ControllerGains& gains,
-                               const std::vector<ParameterDef>& defs, const std::vector<double>& s,
-                               double speed_mps, const SteadyRun& row);
+    const std::vector<ParameterDef>& defs, const std::vector<double>& s, double speed_mps,
+    const SteadyRun& row);
 
 struct SteadyRowResult {
   std::string label;
@@ -76,12 +76,14 @@ struct SteadyFitResult {
 /// Fits `defs` to the rows `rows_used` (empty: all) of `runs`; `start` (may be empty) is the
 /// starting s.  Invalid options throw std::invalid_argument; a failed trim or solve is in
 /// the result.
-SteadyFitResult FitSteadyRuns(const Vehicle& vehicle, const ControllerGains& gains, const std::vector<SteadyRun>& runs,
-                              const std::vector<ParameterDef>& defs, const SteadyFitOptions& options,
-                              const std::vector<int>& rows_used = {}, const std::vector<double>& start = {});
+SteadyFitResult FitSteadyRuns(const Vehicle& vehicle, const ControllerGains& gains,
+    const std::vector<SteadyRun>& runs, const std::vector<ParameterDef>& defs,
+    const SteadyFitOptions& options, const std::vector<int>& rows_used = {},
+    const std::vector<double>& start = {});
 
 /// Chi-square of one row with the parameters held and its speed refit: the held-out error.
 double SteadyRowChi2(const Vehicle& vehicle, const ControllerGains& gains, const SteadyRun& row,
-                     const std::vector<ParameterDef>& defs, const std::vector<double>& s, const SteadyFitOptions& options);
+    const std::vector<ParameterDef>& defs, const std::vector<double>& s,
+    const SteadyFitOptions& options);
 
 }  // namespace simauv::identify

@@ -19,8 +19,10 @@ bool SyntheticLogOptions::IsValid(std::string* why) const {
   };
   if (runs.empty()) return fail("at least one run");
   for (const auto& r : runs)
-    if (!(r.speed_mps > 0.3 && r.duration_s > 10 && r.depth_m >= 0)) return fail("runs need speed > 0.3 m/s, duration > 10 s, depth >= 0");
-  if (!(output_interval_s > 0 && output_interval_s <= 10)) return fail("output_interval_s must be in (0, 10]");
+    if (!(r.speed_mps > 0.3 && r.duration_s > 10 && r.depth_m >= 0))
+      return fail("runs need speed > 0.3 m/s, duration > 10 s, depth >= 0");
+  if (!(output_interval_s > 0 && output_interval_s <= 10))
+    return fail("output_interval_s must be in (0, 10]");
   for (double s : noise)
     if (!(s >= 0)) return fail("noise sigmas must be >= 0");
   return true;
@@ -38,7 +40,8 @@ std::array<double, kNumLogChannels> RealisticNoise() {
   return s;
 }
 
-SyntheticLog MakeSyntheticLog(const Vehicle& declared, const ControllerGains& gains_in, const SyntheticLogOptions& o) {
+SyntheticLog MakeSyntheticLog(
+    const Vehicle& declared, const ControllerGains& gains_in, const SyntheticLogOptions& o) {
   std::string why;
   if (!o.IsValid(&why)) throw std::invalid_argument("synthetic log: " + why);
   std::vector<ParameterDef> defs;
@@ -78,10 +81,10 @@ SyntheticLog MakeSyntheticLog(const Vehicle& declared, const ControllerGains& ga
     };
     const double T = r.duration_s;
     m.schedule = {sp(0, r.depth_m, r.heading_deg, r.speed_mps),
-                  sp(0.2 * T, r.depth_m + r.depth_step_m, r.heading_deg, r.speed_mps),
-                  sp(0.4 * T, r.depth_m + r.depth_step_m, r.heading_deg + r.heading_step_deg, r.speed_mps),
-                  sp(0.6 * T, r.depth_m, r.heading_deg + r.heading_step_deg, r.speed_mps),
-                  sp(0.75 * T, r.depth_m, r.heading_deg + r.heading_step_deg, r.speed_mps + r.speed_step_mps)};
+        sp(0.2 * T, r.depth_m + r.depth_step_m, r.heading_deg, r.speed_mps),
+        sp(0.4 * T, r.depth_m + r.depth_step_m, r.heading_deg + r.heading_step_deg, r.speed_mps),
+        sp(0.6 * T, r.depth_m, r.heading_deg + r.heading_step_deg, r.speed_mps),
+        sp(0.75 * T, r.depth_m, r.heading_deg + r.heading_step_deg, r.speed_mps + r.speed_step_mps)};
     m.output_interval_s = o.output_interval_s;
     m.stop.max_time_s = T;
     const MissionResult res = RunMission(truth, gains, m);
@@ -99,12 +102,13 @@ SyntheticLog MakeSyntheticLog(const Vehicle& declared, const ControllerGains& ga
     for (const MissionSample& smp : res.samples) {
       const auto& x = smp.x;
       const Eigen::Vector3d e = EulerFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
-      const Eigen::Matrix3d R = RotationFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
+      const Eigen::Matrix3d R =
+          RotationFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
       const Eigen::Vector3d vg = R * x.segment<3>(I::kU) + env.current_N_mps;
       lr.t_s.push_back(smp.t_s);
-      const double y[kNumLogChannels] = {x(I::kNorth), x(I::kEast), x(I::kDown), e(0) + off.roll, e(1) + off.pitch,
-                                      e(2) + off.heading, x(I::kU), x(I::kV), x(I::kW), x(I::kP), x(I::kQ), x(I::kR),
-                                      vg.head<2>().norm(), x.segment<3>(I::kU).norm()};
+      const double y[kNumLogChannels] = {x(I::kNorth), x(I::kEast), x(I::kDown), e(0) + off.roll,
+          e(1) + off.pitch, e(2) + off.heading, x(I::kU), x(I::kV), x(I::kW), x(I::kP), x(I::kQ),
+          x(I::kR), vg.head<2>().norm(), x.segment<3>(I::kU).norm()};
       for (int c = 0; c < kNumLogChannels; ++c) lr.y[c].push_back(y[c]);
       for (std::size_t i = 0; i < np; ++i) lr.plane_rad[i].push_back(x(I::kDelta + static_cast<int>(i)));
       lr.rpm.push_back(x(I::kPropN) * 60.0);
@@ -118,7 +122,8 @@ SyntheticLog MakeSyntheticLog(const Vehicle& declared, const ControllerGains& ga
   return out;
 }
 
-std::vector<LoggedRun> AddNoise(const std::vector<LoggedRun>& clean, const SyntheticLogOptions& o, unsigned long seed) {
+std::vector<LoggedRun> AddNoise(
+    const std::vector<LoggedRun>& clean, const SyntheticLogOptions& o, unsigned long seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n01(0.0, 1.0);
   std::vector<LoggedRun> out = clean;
@@ -133,7 +138,8 @@ std::vector<LoggedRun> AddNoise(const std::vector<LoggedRun>& clean, const Synth
   return out;
 }
 
-std::string LogCsv(const std::vector<LoggedRun>& runs, const Vehicle& vehicle, const std::string& comment) {
+std::string LogCsv(
+    const std::vector<LoggedRun>& runs, const Vehicle& vehicle, const std::string& comment) {
   std::string s;
   std::string c = comment;
   std::size_t pos = 0;
@@ -153,11 +159,14 @@ std::string LogCsv(const std::vector<LoggedRun>& runs, const Vehicle& vehicle, c
     for (std::size_t j = 0; j < r.size(); ++j) {
       s += fmt::format("{:.2f},{}", r.t_s[j], k + 1);
       for (int ch = 0; ch < kNumLogChannels; ++ch)
-        s += r.Has(static_cast<Channel>(ch)) ? fmt::format(",{:.{}f}", r.y[ch][j] * kChannelFileFactor[ch], kDecimals[ch]) : ",0";
+        s += r.Has(static_cast<Channel>(ch))
+                 ? fmt::format(",{:.{}f}", r.y[ch][j] * kChannelFileFactor[ch], kDecimals[ch])
+                 : ",0";
       for (const auto& p : r.plane_rad) s += fmt::format(",{:.3f}", p[j] * kDegPerRad);
       s += fmt::format(",{:.2f}", r.rpm[j]);
-      s += fmt::format(",{:.2f},{:.2f}\n", r.fore_kg.empty() ? vehicle.mass.fore.initial_fill_kg : r.fore_kg[j],
-                       r.aft_kg.empty() ? vehicle.mass.aft.initial_fill_kg : r.aft_kg[j]);
+      s += fmt::format(",{:.2f},{:.2f}\n",
+          r.fore_kg.empty() ? vehicle.mass.fore.initial_fill_kg : r.fore_kg[j],
+          r.aft_kg.empty() ? vehicle.mass.aft.initial_fill_kg : r.aft_kg[j]);
     }
   }
   return s;

@@ -16,7 +16,7 @@ namespace simauv::identify {
 /// One run: a level leg at a speed, heading and depth, with a depth step down and back and a
 /// heading change (excitation for the vertical and horizontal planes) and a speed change.
 struct SyntheticRunSpec {
-  double speed_mps = 2.0;        ///< speed-over-ground set point
+  double speed_mps = 2.0;  ///< speed-over-ground set point
   double heading_deg = 0;
   double depth_m = 50;
   double duration_s = 300;
@@ -54,13 +54,15 @@ struct SyntheticLog {
 
 /// Flies every run closed loop with `gains` on the truth vehicle and samples it.
 /// @throws std::invalid_argument for invalid options or an unknown parameter name
-SyntheticLog MakeSyntheticLog(const Vehicle& declared, const ControllerGains& gains, const SyntheticLogOptions& options);
+SyntheticLog MakeSyntheticLog(
+    const Vehicle& declared, const ControllerGains& gains, const SyntheticLogOptions& options);
 
 /// The clean runs with fresh noise of `seed` (for Monte Carlo over seeds on one truth).
-std::vector<LoggedRun> AddNoise(const std::vector<LoggedRun>& clean, const SyntheticLogOptions& options,
-                                unsigned long seed);
+std::vector<LoggedRun> AddNoise(
+    const std::vector<LoggedRun>& clean, const SyntheticLogOptions& options, unsigned long seed);
 
 /// The runs as a log CSV (the schema of missions/trials_reader.h), with a `run` column.
-std::string LogCsv(const std::vector<LoggedRun>& runs, const Vehicle& vehicle, const std::string& comment);
+std::string LogCsv(
+    const std::vector<LoggedRun>& runs, const Vehicle& vehicle, const std::string& comment);
 
 }  // namespace simauv::identify

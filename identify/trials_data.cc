@@ -6,8 +6,9 @@
 
 namespace simauv::identify {
 
-LoggedRun LoggedRunFromColumns(std::string label, const std::map<std::string, std::vector<double>>& columns,
-                               const Vehicle& vehicle, int mode, std::vector<int> line) {
+LoggedRun LoggedRunFromColumns(std::string label,
+    const std::map<std::string, std::vector<double>>& columns, const Vehicle& vehicle, int mode,
+    std::vector<int> line) {
   LoggedRun r;
   r.label = std::move(label);
   auto get = [&](const std::string& name) -> const std::vector<double>* {
@@ -19,7 +20,8 @@ LoggedRun LoggedRunFromColumns(std::string label, const std::map<std::string, st
   if (!t || !rpm) throw std::invalid_argument(r.label + ": a log needs the columns t_s and rpm");
   const std::size_t n = t->size();
   for (const auto& [name, col] : columns)
-    if (col.size() != n) throw std::invalid_argument(r.label + ": column '" + name + "' has a different length");
+    if (col.size() != n)
+      throw std::invalid_argument(r.label + ": column '" + name + "' has a different length");
   r.t_s = *t;
   r.rpm = *rpm;
   for (int c = 0; c < kNumLogChannels; ++c) {
@@ -37,17 +39,20 @@ LoggedRun LoggedRunFromColumns(std::string label, const std::map<std::string, st
       if (const auto* col = get(vehicle.planes[i].name + "_deg"))
         for (std::size_t k = 0; k < n; ++k) r.plane_rad[i][k] = (*col)[k] / kDegPerRad;
   } else {
-    static const char* kVirtual[kNumVirtualCommands] = {"rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg"};
+    static const char* kVirtual[kNumVirtualCommands] = {
+        "rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg"};
     bool any_virtual = false;
     for (int c = 0; c < kNumVirtualCommands; ++c) {
       const auto* col = get(kVirtual[c]);
       if (!col) continue;
       any_virtual = true;
       for (std::size_t i = 0; i < np; ++i)
-        for (std::size_t k = 0; k < n; ++k) r.plane_rad[i][k] += vehicle.mixing[mode](static_cast<int>(i), c) * (*col)[k] / kDegPerRad;
+        for (std::size_t k = 0; k < n; ++k)
+          r.plane_rad[i][k] += vehicle.mixing[mode](static_cast<int>(i), c) * (*col)[k] / kDegPerRad;
     }
     if (!any_virtual)
-      throw std::invalid_argument(r.label + ": a log needs the plane angles (<plane>_deg) or the virtual commands");
+      throw std::invalid_argument(
+          r.label + ": a log needs the plane angles (<plane>_deg) or the virtual commands");
   }
   if (const auto* c = get("fore_kg")) r.fore_kg = *c;
   if (const auto* c = get("aft_kg")) r.aft_kg = *c;
@@ -65,7 +70,8 @@ SteadyRun SteadyRunFromValues(std::string label, const std::map<std::string, dou
     return it == row.end() ? std::nullopt : std::optional<double>(it->second);
   };
   const auto sp = get("speed_setpoint_mps"), speed = get("speed_mps"), rpm = get("rpm");
-  if (!rpm || !(speed || sp)) throw std::invalid_argument(s.label + ": a steady run needs speed_mps and rpm");
+  if (!rpm || !(speed || sp))
+    throw std::invalid_argument(s.label + ": a steady run needs speed_mps and rpm");
   s.speed_setpoint_mps = sp.value_or(speed.value_or(0));
   s.speed_mps = speed.value_or(s.speed_setpoint_mps);
   s.speed_sigma_mps = get("speed_sigma_mps").value_or(0);

@@ -12,15 +12,28 @@ namespace simauv::identify {
 
 /// Measured output channels of a time-series log, SI inside (rad, rad/s, m, m/s).
 enum Channel {
-  kChNorth = 0, kChEast, kChDepth, kChRoll, kChPitch, kChHeading, kChU, kChV, kChW, kChP, kChQ, kChR, kChSog, kChStw,
+  kChNorth = 0,
+  kChEast,
+  kChDepth,
+  kChRoll,
+  kChPitch,
+  kChHeading,
+  kChU,
+  kChV,
+  kChW,
+  kChP,
+  kChQ,
+  kChR,
+  kChSog,
+  kChStw,
   kNumLogChannels
 };
 
 /// The log column of each channel (file units: deg, deg/s, m, m/s); missions/trials_reader.h
 /// reads these names.
-inline constexpr const char* kChannelColumns[kNumLogChannels] = {
-    "north_m", "east_m", "depth_m", "roll_deg", "pitch_deg", "heading_deg", "u_mps",
-    "v_mps",   "w_mps",  "p_dps",   "q_dps",    "r_dps",     "sog_mps",     "stw_mps"};
+inline constexpr const char* kChannelColumns[kNumLogChannels] = {"north_m", "east_m", "depth_m",
+    "roll_deg", "pitch_deg", "heading_deg", "u_mps", "v_mps", "w_mps", "p_dps", "q_dps", "r_dps",
+    "sog_mps", "stw_mps"};
 /// Short channel names for reports (the column without its unit).
 inline constexpr const char* kChannelNames[kNumLogChannels] = {
     "north", "east", "depth", "roll", "pitch", "heading", "u", "v", "w", "p", "q", "r", "sog", "stw"};
@@ -33,13 +46,13 @@ inline constexpr const char* kChannelUnits[kNumLogChannels] = {
 
 /// One run of a time-series log: uniform-ish samples of inputs and measured outputs.
 struct LoggedRun {
-  std::string label;                             ///< e.g. "trials.csv run 3", for reports
-  std::vector<double> t_s;                       ///< strictly increasing
+  std::string label;                                   ///< e.g. "trials.csv run 3", for reports
+  std::vector<double> t_s;                             ///< strictly increasing
   std::array<std::vector<double>, kNumLogChannels> y;  ///< SI; an empty vector: not logged
-  std::vector<std::vector<double>> plane_rad;    ///< [plane][sample]: each plane's deflection
-  std::vector<double> rpm;                       ///< propeller rev/min
-  std::vector<double> fore_kg, aft_kg, payload_kg;  ///< empty: the vehicle's value
-  std::vector<int> line;                         ///< file line of each sample (0 if synthetic)
+  std::vector<std::vector<double>> plane_rad;          ///< [plane][sample]: each plane's deflection
+  std::vector<double> rpm;                             ///< propeller rev/min
+  std::vector<double> fore_kg, aft_kg, payload_kg;     ///< empty: the vehicle's value
+  std::vector<int> line;                               ///< file line of each sample (0 if synthetic)
 
   std::size_t size() const { return t_s.size(); }
   bool Has(Channel c) const { return !y[c].empty(); }
@@ -51,8 +64,9 @@ struct LoggedRun {
 /// vehicle's `mode`), `fore_kg`, `aft_kg`, `payload_kg`.  `line` may be empty.
 /// @throws std::invalid_argument if t_s, rpm or every plane input is missing, or the
 ///         columns differ in length
-LoggedRun LoggedRunFromColumns(std::string label, const std::map<std::string, std::vector<double>>& columns,
-                               const Vehicle& vehicle, int mode, std::vector<int> line = {});
+LoggedRun LoggedRunFromColumns(std::string label,
+    const std::map<std::string, std::vector<double>>& columns, const Vehicle& vehicle, int mode,
+    std::vector<int> line = {});
 
 /// One steady, straight, level run (or the mean of many): SI inside; a sigma <= 0 means
 /// "not given" (estimated from the residuals, or assumed, as the report says).

@@ -17,13 +17,13 @@ namespace fs = std::filesystem;
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr const char* kFile = "control.yaml";
-constexpr const char* kChannelNames[kNumChannels] = {"yaw",        "pitch",     "roll",  "yaw_rate",
-                                                      "pitch_rate", "roll_rate", "depth", "depth_rate"};
+constexpr const char* kChannelNames[kNumChannels] = {
+    "yaw", "pitch", "roll", "yaw_rate", "pitch_rate", "roll_rate", "depth", "depth_rate"};
 
 std::string SourceNames() {
   std::string s;
   for (Source src : {Source::kPaper, Source::kPublic, Source::kEmpirical, Source::kCalibration,
-                     Source::kAssumption, Source::kDerived})
+           Source::kAssumption, Source::kDerived})
     s += (s.empty() ? "" : ", ") + std::string(SourceName(src));
   return s;
 }
@@ -32,13 +32,14 @@ std::string SourceNames() {
 // accessors take scalars and 3-vectors, so the {value, source, note} form is read here.
 void ReadRow(MapReader& matrix, int row, GainMatrix* m, ProvenanceMap* provenance) {
   const char* key = kGainRowNames[row];
-  const std::string what = fmt::format("a quantity {{value: [{} numbers: {}], source: ...}}", kNumChannels,
-                                       "yaw, pitch, roll, yaw_rate, pitch_rate, roll_rate, depth, depth_rate");
+  const std::string what = fmt::format("a quantity {{value: [{} numbers: {}], source: ...}}",
+      kNumChannels, "yaw, pitch, roll, yaw_rate, pitch_rate, roll_rate, depth, depth_rate");
   std::optional<MapReader> q;
   try {
     q.emplace(matrix.Sub(key));
   } catch (const InputError& e) {
-    throw InputError(e.file(), e.line(), e.key(), e.value(), e.value().empty() ? what : what + ", not a bare value");
+    throw InputError(
+        e.file(), e.line(), e.key(), e.value(), e.value().empty() ? what : what + ", not a bare value");
   }
   const std::vector<double> values = q->NumberList("value", kNumChannels);
   const std::string source = q->String("source");
@@ -82,9 +83,12 @@ struct SignSense {
   const char* why;
 };
 constexpr SignSense kSenses[] = {
-    {kRudder, kYaw, +1, "a positive yaw error (heading to starboard of the set point) wants a positive rudder (turn to port)"},
+    {kRudder, kYaw, +1,
+        "a positive yaw error (heading to starboard of the set point) wants a positive rudder (turn to "
+        "port)"},
     {kRudder, kYawRate, +1, "a positive yaw rate wants a positive rudder"},
-    {kSternplane, kPitch, +1, "a positive pitch error (nose too high) wants a positive sternplane (nose-down moment)"},
+    {kSternplane, kPitch, +1,
+        "a positive pitch error (nose too high) wants a positive sternplane (nose-down moment)"},
     {kSternplane, kPitchRate, +1, "a positive pitch rate wants a positive sternplane"},
     {kBowplane, kDepth, +1, "a positive depth error (too deep) wants a positive bowplane (rising)"},
     {kBowplane, kDepthRate, +1, "a positive depth rate (sinking) wants a positive bowplane"},
@@ -94,20 +98,22 @@ constexpr SignSense kSenses[] = {
 
 void CheckSigns(MapReader& r, const char* matrix_key, const GainMatrix& m, bool rates) {
   for (const SignSense& s : kSenses) {
-    const bool is_rate = s.channel == kYawRate || s.channel == kPitchRate || s.channel == kRollRate || s.channel == kDepthRate;
+    const bool is_rate = s.channel == kYawRate || s.channel == kPitchRate || s.channel == kRollRate ||
+                         s.channel == kDepthRate;
     if (is_rate && !rates) continue;
     const double g = m(s.row, s.channel);
     if (g * s.sign >= 0) continue;
     MapReader sub = r.Sub(matrix_key);  // re-opened for the error's line: Fail needs the row's mapping
     sub.Fail(kGainRowNames[s.row],
-             fmt::format("{} {} 0 in column {} ({}): {} (core/controller.h sign senses)", matrix_key,
-                         s.sign > 0 ? ">=" : "<=", s.channel, kChannelNames[s.channel], s.why));
+        fmt::format("{} {} 0 in column {} ({}): {} (core/controller.h sign senses)", matrix_key,
+            s.sign > 0 ? ">=" : "<=", s.channel, kChannelNames[s.channel], s.why));
   }
 }
 
 }  // namespace
 
-ControllerGains ReadControllerGains(const fs::path& folder, const Vehicle& vehicle, ProvenanceMap* provenance) {
+ControllerGains ReadControllerGains(
+    const fs::path& folder, const Vehicle& vehicle, ProvenanceMap* provenance) {
   MapReader r = OpenYamlMap(folder / kFile);
   ControllerGains g;
   g.rate_hz = r.Number("rate_hz", Interval::OpenClosed(0, 1000), "the control computer's update rate");
@@ -119,7 +125,8 @@ ControllerGains ReadControllerGains(const fs::path& folder, const Vehicle& vehic
   g.feedforward = ReadMatrix(r, "feedforward", false, &rows);
   g.pitch_correction_rad = r.Number("pitch_correction_deg", -10, 10) * kRadPerDeg;
   g.virtual_limit_rad = r.Number("virtual_limit_deg", Interval::OpenClosed(0, 90)) * kRadPerDeg;
-  g.integrator_limit = r.Number("integrator_limit", Interval::Positive(), "rad s or m s of integrated error per channel");
+  g.integrator_limit =
+      r.Number("integrator_limit", Interval::Positive(), "rad s or m s of integrated error per channel");
 
   MapReader speed = r.Sub("speed");
   g.speed_kp_rpm_per_mps = speed.Number("kp_rpm_per_mps", Interval::NonNegative());
@@ -140,7 +147,9 @@ ControllerGains ReadControllerGains(const fs::path& folder, const Vehicle& vehic
   if (r.Has("integral")) CheckSigns(r, "integral", g.integral, false);
 
   std::string why;
-  if (!g.IsValid(&why)) throw InputError(r.file(), 0, "", "", "controller gains that pass ControllerGains::IsValid (" + why + ")");
+  if (!g.IsValid(&why))
+    throw InputError(
+        r.file(), 0, "", "", "controller gains that pass ControllerGains::IsValid (" + why + ")");
   if (provenance) {
     *provenance = r.provenance();
     provenance->insert(rows.begin(), rows.end());

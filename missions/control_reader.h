@@ -10,7 +10,8 @@
 namespace simauv {
 
 /// The file spelling of the gain-matrix rows, in VirtualCommand order.
-inline constexpr const char* kGainRowNames[kNumVirtualCommands] = {"rudder", "sternplane", "bowplane", "roll"};
+inline constexpr const char* kGainRowNames[kNumVirtualCommands] = {
+    "rudder", "sternplane", "bowplane", "roll"};
 
 /// Reads `folder`/control.yaml, the vehicle's control computer: rate_hz, mode (a name of
 /// `vehicle.mode_names`), the [G], [I], [F] matrices of the paper's set-point law (one
@@ -22,8 +23,8 @@ inline constexpr const char* kGainRowNames[kNumVirtualCommands] = {"rudder", "st
 ///                    as `feedback.rudder`, with line 0: their lines are not recorded)
 /// @throws InputError naming file, line, key, value and expectation for any bad input,
 ///         including a missing file
-ControllerGains ReadControllerGains(const std::filesystem::path& folder, const Vehicle& vehicle,
-                                    ProvenanceMap* provenance = nullptr);
+ControllerGains ReadControllerGains(
+    const std::filesystem::path& folder, const Vehicle& vehicle, ProvenanceMap* provenance = nullptr);
 
 /// As above, reading the vehicle folder first for its mode names.
 ControllerGains ReadControllerGains(const std::filesystem::path& folder);

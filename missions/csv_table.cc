@@ -38,7 +38,7 @@ int CsvTable::Require(const std::string& name) const {
     std::string have;
     for (const auto& c : columns) have += (have.empty() ? "" : ", ") + c;
     throw InputError(file, 1, "", "column '" + name + "' is missing",
-                     "a header with '" + name + "' (have: " + have + ")");
+        "a header with '" + name + "' (have: " + have + ")");
   }
   return i;
 }
@@ -60,10 +60,12 @@ CsvTable ReadCsvTable(const std::filesystem::path& path) {
     if (!have_header) {
       for (std::size_t i = 0; i < cells.size(); ++i) {
         if (cells[i].empty())
-          throw InputError(t.file, line_no, "", "empty column name in column " + std::to_string(i + 1), "a named column");
+          throw InputError(t.file, line_no, "", "empty column name in column " + std::to_string(i + 1),
+              "a named column");
         for (std::size_t j = 0; j < i; ++j)
           if (cells[j] == cells[i])
-            throw InputError(t.file, line_no, "", "column '" + cells[i] + "' appears twice", "unique column names");
+            throw InputError(
+                t.file, line_no, "", "column '" + cells[i] + "' appears twice", "unique column names");
       }
       t.columns = cells;
       have_header = true;
@@ -71,7 +73,7 @@ CsvTable ReadCsvTable(const std::filesystem::path& path) {
     }
     if (cells.size() != t.columns.size())
       throw InputError(t.file, line_no, "", "row has " + std::to_string(cells.size()) + " cells",
-                       std::to_string(t.columns.size()) + " cells, one per column of the header");
+          std::to_string(t.columns.size()) + " cells, one per column of the header");
     std::vector<double> row(cells.size());
     for (std::size_t i = 0; i < cells.size(); ++i) {
       std::size_t used = 0;
@@ -82,7 +84,8 @@ CsvTable ReadCsvTable(const std::filesystem::path& path) {
         used = 0;
       }
       if (used != cells[i].size() || cells[i].empty() || !std::isfinite(v))
-        throw InputError(t.file, line_no, t.columns[i], "'" + cells[i] + "'", "a finite number in column '" + t.columns[i] + "'");
+        throw InputError(t.file, line_no, t.columns[i], "'" + cells[i] + "'",
+            "a finite number in column '" + t.columns[i] + "'");
       row[i] = v;
     }
     t.rows.push_back(std::move(row));

@@ -22,13 +22,16 @@ struct LocalGeoFrame::Impl {
 LocalGeoFrame::LocalGeoFrame(GeoPoint origin) : origin_(origin) {
   if (!std::isfinite(origin.latitude_deg) || !std::isfinite(origin.longitude_deg) ||
       std::abs(origin.latitude_deg) > 90)
-    throw std::invalid_argument("geographic origin: latitude must be in [-90, 90] deg, longitude finite (got " +
-                                std::to_string(origin.latitude_deg) + ", " + std::to_string(origin.longitude_deg) + ")");
-  impl_ = std::make_unique<Impl>(Impl{GeographicLib::LocalCartesian(origin.latitude_deg, origin.longitude_deg, 0.0)});
+    throw std::invalid_argument(
+        "geographic origin: latitude must be in [-90, 90] deg, longitude finite (got " +
+        std::to_string(origin.latitude_deg) + ", " + std::to_string(origin.longitude_deg) + ")");
+  impl_ = std::make_unique<Impl>(
+      Impl{GeographicLib::LocalCartesian(origin.latitude_deg, origin.longitude_deg, 0.0)});
 }
 
 LocalGeoFrame::~LocalGeoFrame() = default;
-LocalGeoFrame::LocalGeoFrame(const LocalGeoFrame& o) : origin_(o.origin_), impl_(std::make_unique<Impl>(*o.impl_)) {}
+LocalGeoFrame::LocalGeoFrame(const LocalGeoFrame& o)
+    : origin_(o.origin_), impl_(std::make_unique<Impl>(*o.impl_)) {}
 LocalGeoFrame& LocalGeoFrame::operator=(const LocalGeoFrame& o) {
   if (this != &o) {
     origin_ = o.origin_;

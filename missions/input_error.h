@@ -36,7 +36,7 @@ class InputError : public std::runtime_error {
 
  private:
   static std::string Format(const std::string& file, int line, const std::string& key,
-                            const std::string& value, const std::string& expected) {
+      const std::string& value, const std::string& expected) {
     // Appends only: GCC 12 warns falsely (-Wrestrict) on `s += "x" + std::string`.
     std::string s = file;
     if (line > 0) s.append(":").append(std::to_string(line));

@@ -19,29 +19,34 @@ std::string Shown(const nlohmann::json& v) {
 
 }  // namespace
 
-JsonFields::JsonFields(std::string file, std::shared_ptr<const nlohmann::json> root, const nlohmann::json* node,
-                       std::string path)
+JsonFields::JsonFields(std::string file, std::shared_ptr<const nlohmann::json> root,
+    const nlohmann::json* node, std::string path)
     : file_(std::move(file)), root_(std::move(root)), node_(node), path_(std::move(path)) {}
 
 JsonFields JsonFields::Read(const std::filesystem::path& file) {
   std::ifstream in(file);
-  if (!in) throw InputError(file.string(), 0, "", "cannot open the file", "a JSON file written by simauv");
+  if (!in)
+    throw InputError(file.string(), 0, "", "cannot open the file", "a JSON file written by simauv");
   std::stringstream text;
   text << in.rdbuf();
   auto root = std::make_shared<nlohmann::json>();
   try {
     *root = nlohmann::json::parse(text.str());
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(file.string(), 0, "", e.what(), "well-formed JSON (a complete file written by simauv)");
+    throw InputError(
+        file.string(), 0, "", e.what(), "well-formed JSON (a complete file written by simauv)");
   }
   if (!root->is_object()) throw InputError(file.string(), 0, "", Shown(*root), "a JSON object");
   const nlohmann::json* node = root.get();
   return JsonFields(file.string(), std::move(root), node, "");
 }
 
-std::string JsonFields::KeyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+std::string JsonFields::KeyPath(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
 
-void JsonFields::Wrong(const std::string& key, const nlohmann::json& value, const std::string& expected) const {
+void JsonFields::Wrong(
+    const std::string& key, const nlohmann::json& value, const std::string& expected) const {
   throw InputError(file_, 0, KeyPath(key), Shown(value), expected);
 }
 

@@ -39,9 +39,11 @@ class JsonFields {
   std::string KeyPath(const std::string& key) const;
 
  private:
-  JsonFields(std::string file, std::shared_ptr<const nlohmann::json> root, const nlohmann::json* node, std::string path);
+  JsonFields(std::string file, std::shared_ptr<const nlohmann::json> root, const nlohmann::json* node,
+      std::string path);
   const nlohmann::json& Get(const std::string& key) const;
-  [[noreturn]] void Wrong(const std::string& key, const nlohmann::json& value, const std::string& expected) const;
+  [[noreturn]] void Wrong(
+      const std::string& key, const nlohmann::json& value, const std::string& expected) const;
 
   std::string file_;
   std::shared_ptr<const nlohmann::json> root_;

@@ -34,8 +34,8 @@ const Interval kAttitude = Interval::Closed(-kMaxAttitudeDeg, kMaxAttitudeDeg);
 
 // Exactly one of two alternatives, by the first key of each: 1 or 2; 0 if neither and
 // neither is required.
-int OneOf(MapReader& m, const char* a, const char* b, const std::string& a_words, const std::string& b_words,
-          bool required) {
+int OneOf(MapReader& m, const char* a, const char* b, const std::string& a_words,
+    const std::string& b_words, bool required) {
   const bool has_a = m.Has(a), has_b = m.Has(b);
   if (has_a && has_b) m.Fail(b, fmt::format("either {} or {}, not both", a_words, b_words));
   if (!has_a && !has_b) {
@@ -53,13 +53,15 @@ GeoPoint ReadLatLon(MapReader& m) {
 }
 
 // A north/east or latitude/longitude position (both keys of one pair).
-void ReadPosition(MapReader& m, const std::optional<LocalGeoFrame>& frame, double* north_m, double* east_m) {
-  const int which = OneOf(m, "latitude_deg", "north_m", "latitude_deg and longitude_deg", "north_m and east_m", true);
+void ReadPosition(
+    MapReader& m, const std::optional<LocalGeoFrame>& frame, double* north_m, double* east_m) {
+  const int which =
+      OneOf(m, "latitude_deg", "north_m", "latitude_deg and longitude_deg", "north_m and east_m", true);
   if (which == 1) {
     if (!frame)
       m.Fail("latitude_deg",
-             "north_m and east_m: the mission is not geographic (give the start as latitude_deg and "
-             "longitude_deg, or an origin)");
+          "north_m and east_m: the mission is not geographic (give the start as latitude_deg and "
+          "longitude_deg, or an origin)");
     frame->ToLocal(ReadLatLon(m), north_m, east_m);
   } else {
     *north_m = m.PlainNumber("north_m");
@@ -68,15 +70,19 @@ void ReadPosition(MapReader& m, const std::optional<LocalGeoFrame>& frame, doubl
 }
 
 void ReadEnvironment(MapReader& e, Environment* env) {
-  env->rho_kgpm3 = e.OptionalPlainNumber("water_density_kgpm3", Interval::Closed(980, 1100), "fresh to dense sea water")
+  env->rho_kgpm3 = e.OptionalPlainNumber(
+                        "water_density_kgpm3", Interval::Closed(980, 1100), "fresh to dense sea water")
                        .value_or(env->rho_kgpm3);
   if (std::optional<MapReader> c = e.OptionalSub("current")) {
     const Interval range = Interval::Closed(-kMaxCurrentMps, kMaxCurrentMps);
-    if (OneOf(*c, "north_mps", "speed_mps", "north_mps and east_mps", "speed_mps and towards_deg", true) == 1) {
-      env->current_N_mps = Vec3(c->PlainNumber("north_mps", range), c->PlainNumber("east_mps", range), 0);
+    if (OneOf(*c, "north_mps", "speed_mps", "north_mps and east_mps", "speed_mps and towards_deg",
+            true) == 1) {
+      env->current_N_mps =
+          Vec3(c->PlainNumber("north_mps", range), c->PlainNumber("east_mps", range), 0);
     } else {
       const double speed = c->PlainNumber("speed_mps", Interval::Closed(0, kMaxCurrentMps));
-      const double towards = c->PlainNumber("towards_deg", kHeading, "the direction the water flows to") * kRadPerDeg;
+      const double towards =
+          c->PlainNumber("towards_deg", kHeading, "the direction the water flows to") * kRadPerDeg;
       env->current_N_mps = Vec3(speed * std::cos(towards), speed * std::sin(towards), 0);
     }
     c->Finish();
@@ -85,7 +91,8 @@ void ReadEnvironment(MapReader& e, Environment* env) {
 }
 
 // A value given on the first entry of a list and inherited by later entries that omit it.
-double Inherited(MapReader& m, std::size_t index, const char* key, double previous, const Interval& range) {
+double Inherited(
+    MapReader& m, std::size_t index, const char* key, double previous, const Interval& range) {
   if (index == 0) return m.PlainNumber(key, range);
   return m.OptionalPlainNumber(key, range).value_or(previous);
 }
@@ -93,8 +100,10 @@ double Inherited(MapReader& m, std::size_t index, const char* key, double previo
 // Strictly increasing times, the first at `first` when given.
 double ReadTime(MapReader& m, std::size_t index, double previous, bool first_at_zero) {
   const double t = m.PlainNumber("t_s", Interval::NonNegative());
-  if (index == 0 && first_at_zero && t != 0) m.Fail("t_s", "0: the first entry holds from the start, t_s = 0");
-  if (index > 0 && !(t > previous)) m.Fail("t_s", fmt::format("a time after the previous entry's {} s", previous));
+  if (index == 0 && first_at_zero && t != 0)
+    m.Fail("t_s", "0: the first entry holds from the start, t_s = 0");
+  if (index > 0 && !(t > previous))
+    m.Fail("t_s", fmt::format("a time after the previous entry's {} s", previous));
   return t;
 }
 
@@ -114,13 +123,14 @@ void ReadSchedule(MapReader& nav, MissionSpec* s) {
     if (auto p = e.OptionalPlainNumber("pitch_deg", kAttitude)) sp.pitch_rad = *p * kRadPerDeg;
     if (auto r = e.OptionalPlainNumber("roll_deg", kAttitude)) sp.roll_rad = *r * kRadPerDeg;
     const int which = OneOf(e, "speed_mps", "rpm", "speed_mps (a speed-over-ground set point)",
-                            "rpm (a direct propeller command)", i == 0);
+        "rpm (a direct propeller command)", i == 0);
     if (which == 1) {
       sp.speed_control = true;
       sp.speed_mps = e.PlainNumber("speed_mps", Interval::Closed(0, kMaxSpeedMps));
     } else if (which == 2) {
       sp.speed_control = false;
-      sp.rpm = e.PlainNumber("rpm", Interval::Closed(0, kMaxRpm), "propeller rpm; astern is not modelled");
+      sp.rpm =
+          e.PlainNumber("rpm", Interval::Closed(0, kMaxRpm), "propeller rpm; astern is not modelled");
     }
     e.Finish();
     ts.set_points = sp;
@@ -148,17 +158,21 @@ void ReadNavigation(MapReader& nav, const std::optional<LocalGeoFrame>& frame, M
   if (mode == "waypoint") {
     s->mode = NavigationMode::kWaypoint;
     if (nav.Has("schedule"))
-      nav.Fail("schedule", "no schedule in waypoint mode: each waypoint gives its leg's depth_m and speed_mps");
+      nav.Fail("schedule",
+          "no schedule in waypoint mode: each waypoint gives its leg's depth_m and speed_mps");
     ReadWaypoints(nav, frame, s);
     GuidanceOptions& g = s->guidance;
-    g.acceptance_radius_m = nav.OptionalPlainNumber("acceptance_radius_m", Interval::Positive()).value_or(g.acceptance_radius_m);
+    g.acceptance_radius_m = nav.OptionalPlainNumber("acceptance_radius_m", Interval::Positive())
+                                .value_or(g.acceptance_radius_m);
     g.lookahead_m = nav.OptionalPlainNumber("lookahead_m", Interval::Positive()).value_or(g.lookahead_m);
-    g.integral_gain = nav.OptionalPlainNumber("integral_gain", Interval::NonNegative(), "ILOS sigma; 0 for plain LOS")
-                          .value_or(g.integral_gain);
+    g.integral_gain =
+        nav.OptionalPlainNumber("integral_gain", Interval::NonNegative(), "ILOS sigma; 0 for plain LOS")
+            .value_or(g.integral_gain);
   } else if (mode == "pilot" || mode == "heading") {
     s->mode = mode == "pilot" ? NavigationMode::kPilot : NavigationMode::kHeading;
     if (nav.Has("waypoints"))
-      nav.Fail("waypoints", fmt::format("no waypoints in {} mode (they belong to navigation mode: waypoint)", mode));
+      nav.Fail("waypoints",
+          fmt::format("no waypoints in {} mode (they belong to navigation mode: waypoint)", mode));
     for (const char* k : guidance_keys)
       if (nav.Has(k)) nav.Fail(k, fmt::format("no {} in {} mode (waypoint mode only)", k, mode));
     ReadSchedule(nav, s);
@@ -178,7 +192,8 @@ void ReadBallast(MapReader& r, const Vehicle& v, MissionSpec* s) {
     if (!e.Has("fore_kg") && !e.Has("aft_kg"))
       e.Fail("fore_kg", "fore_kg and/or aft_kg: the tank fill from this time on");
     const auto capacity = [](const TankT& t) {
-      return std::pair{Interval::Closed(0, t.capacity_kg), fmt::format("the {} tank holds {} kg", t.name, t.capacity_kg)};
+      return std::pair{Interval::Closed(0, t.capacity_kg),
+          fmt::format("the {} tank holds {} kg", t.name, t.capacity_kg)};
     };
     const auto [fore_range, fore_why] = capacity(v.mass.fore);
     const auto [aft_range, aft_why] = capacity(v.mass.aft);
@@ -191,16 +206,20 @@ void ReadBallast(MapReader& r, const Vehicle& v, MissionSpec* s) {
 
 void ReadPayload(MapReader& p, const Vehicle& v, MissionSpec* s) {
   PayloadPayout& pay = s->payload;
-  pay.initial_kg = p.PlainNumber("initial_kg", Interval::NonNegative(), "net in-water mass aboard at the start");
+  pay.initial_kg =
+      p.PlainNumber("initial_kg", Interval::NonNegative(), "net in-water mass aboard at the start");
   // Paid out at `rate_kg_per_km` until `until_km` or until gone; with only `until_km`,
   // evenly over that distance.
-  const std::optional<double> rate_kg_per_km = p.OptionalPlainNumber("rate_kg_per_km", Interval::NonNegative());
+  const std::optional<double> rate_kg_per_km =
+      p.OptionalPlainNumber("rate_kg_per_km", Interval::NonNegative());
   const std::optional<double> until_km = p.OptionalPlainNumber("until_km", Interval::NonNegative());
   if (rate_kg_per_km) {
     pay.rate_kg_per_m = *rate_kg_per_km / 1000.0;
-    pay.until_m = until_km ? *until_km * 1000.0 : (pay.rate_kg_per_m > 0 ? pay.initial_kg / pay.rate_kg_per_m : 0.0);
+    pay.until_m = until_km ? *until_km * 1000.0
+                           : (pay.rate_kg_per_m > 0 ? pay.initial_kg / pay.rate_kg_per_m : 0.0);
   } else if (until_km) {
-    if (!(*until_km > 0)) p.Fail("until_km", "a distance > 0 to pay the payload out over (or give rate_kg_per_km)");
+    if (!(*until_km > 0))
+      p.Fail("until_km", "a distance > 0 to pay the payload out over (or give rate_kg_per_km)");
     pay.until_m = *until_km * 1000.0;
     pay.rate_kg_per_m = pay.initial_kg / pay.until_m;
   } else {
@@ -218,29 +237,33 @@ void ReadPayload(MapReader& p, const Vehicle& v, MissionSpec* s) {
     if (s->ballast.front().fore_kg >= 0) fore = s->ballast.front().fore_kg;
     if (s->ballast.front().aft_kg >= 0) aft = s->ballast.front().aft_kg;
   }
-  const double xf = v.mass.fore.position_m.x(), xa = v.mass.aft.position_m.x(), xp = v.mass.payload_position_m.x();
+  const double xf = v.mass.fore.position_m.x(), xa = v.mass.aft.position_m.x(),
+               xp = v.mass.payload_position_m.x();
   const double fore_share = std::abs(xf - xa) > 1e-9 ? (xp - xa) / (xf - xa) : 0.5;
   const double paid = std::min(pay.initial_kg, pay.rate_kg_per_m * pay.until_m);
   const double fore_end = fore + fore_share * paid, aft_end = aft + (1 - fore_share) * paid;
   const double slack_kg = 1e-6;
   if (fore_end > v.mass.fore.capacity_kg + slack_kg || aft_end > v.mass.aft.capacity_kg + slack_kg)
     p.Fail("initial_kg",
-           fmt::format("a payout the tanks can compensate: paying out {:.1f} kg fills the fore tank from {:.1f} to {:.1f} kg "
-                       "(capacity {:.1f}) and the aft tank from {:.1f} to {:.1f} kg (capacity {:.1f}); empty the tanks "
-                       "at t_s = 0 in `ballast` or set compensate: false",
-                       paid, fore, fore_end, v.mass.fore.capacity_kg, aft, aft_end, v.mass.aft.capacity_kg));
+        fmt::format("a payout the tanks can compensate: paying out {:.1f} kg fills the fore tank from "
+                    "{:.1f} to {:.1f} kg "
+                    "(capacity {:.1f}) and the aft tank from {:.1f} to {:.1f} kg (capacity {:.1f}); "
+                    "empty the tanks "
+                    "at t_s = 0 in `ballast` or set compensate: false",
+            paid, fore, fore_end, v.mass.fore.capacity_kg, aft, aft_end, v.mass.aft.capacity_kg));
 }
 
 void ReadStop(MapReader& st, MissionSpec* s) {
   StopConditions& stop = s->stop;
   if (OneOf(st, "max_time_s", "max_time_h", "max_time_s", "max_time_h", true) == 1)
     stop.max_time_s = st.PlainNumber("max_time_s", Interval::Positive());
-  else
-    stop.max_time_s = st.PlainNumber("max_time_h", Interval::Positive()) * 3600.0;
+  else stop.max_time_s = st.PlainNumber("max_time_h", Interval::Positive()) * 3600.0;
   stop.at_last_waypoint = st.OptionalPlainBool("at_last_waypoint").value_or(stop.at_last_waypoint);
   stop.soc_reserve =
-      st.OptionalPlainNumber("battery_reserve_soc", Interval::ClosedOpen(0, 1), "state of charge").value_or(stop.soc_reserve);
-  stop.max_depth_m = st.OptionalPlainNumber("max_depth_m", Interval::Positive()).value_or(stop.max_depth_m);
+      st.OptionalPlainNumber("battery_reserve_soc", Interval::ClosedOpen(0, 1), "state of charge")
+          .value_or(stop.soc_reserve);
+  stop.max_depth_m =
+      st.OptionalPlainNumber("max_depth_m", Interval::Positive()).value_or(stop.max_depth_m);
   st.Finish();
 }
 
@@ -271,7 +294,7 @@ void ReadAnalysis(MapReader& a, MissionFile* mf) {
     if (!waypoint && (!req.dive_order_s || !req.climb_order_s)) {
       if (!from_schedule)
         dc->Fail(req.dive_order_s ? "climb_order_s" : "dive_order_s",
-                 "dive_order_s and climb_order_s, or a schedule whose depth set point goes down and then up");
+            "dive_order_s and climb_order_s, or a schedule whose depth set point goes down and then up");
       if (!req.dive_order_s) req.dive_order_s = dive;
       if (!req.climb_order_s) req.climb_order_s = climb;
     }
@@ -288,7 +311,8 @@ void ReadAnalysis(MapReader& a, MissionFile* mf) {
     SteadyRequest req;
     req.from_s = st->PlainNumber("from_s", Interval::NonNegative());
     req.to_s = st->OptionalPlainNumber("to_s", Interval::Positive()).value_or(req.to_s);
-    if (!(req.to_s > req.from_s)) st->Fail("to_s", fmt::format("a time after from_s = {} s", req.from_s));
+    if (!(req.to_s > req.from_s))
+      st->Fail("to_s", fmt::format("a time after from_s = {} s", req.from_s));
     st->Finish();
     mf->steady = req;
   }
@@ -318,7 +342,8 @@ MissionFile ReadMission(const fs::path& path) {
   const Vehicle v = ReadVehicle(*folder);
 
   if (std::optional<MapReader> c = r.OptionalSub("controller")) {
-    mf.controller.rate_hz = c->OptionalPlainNumber("rate_hz", Interval::OpenClosed(0, 1000), "control computer rate");
+    mf.controller.rate_hz =
+        c->OptionalPlainNumber("rate_hz", Interval::OpenClosed(0, 1000), "control computer rate");
     if (std::optional<std::string> mode = c->OptionalString("mode")) {
       const auto it = std::find(v.mode_names.begin(), v.mode_names.end(), *mode);
       if (it == v.mode_names.end()) {
@@ -339,7 +364,8 @@ MissionFile ReadMission(const fs::path& path) {
     frame.emplace(*mf.origin);
   }
   MapReader st = r.Sub("start");
-  if (OneOf(st, "latitude_deg", "north_m", "latitude_deg and longitude_deg", "north_m and east_m", false) == 1) {
+  if (OneOf(st, "latitude_deg", "north_m", "latitude_deg and longitude_deg", "north_m and east_m",
+          false) == 1) {
     const GeoPoint p = ReadLatLon(st);
     if (!mf.origin) {
       mf.origin = p;
@@ -361,7 +387,7 @@ MissionFile ReadMission(const fs::path& path) {
   s.start_depth_m = st.PlainNumber("depth_m", kDepthRange);
   s.start_heading_rad = WrapAngle(st.PlainNumber("heading_deg", kHeading) * kRadPerDeg);
   s.start_speed_mps = st.PlainNumber("speed_mps", Interval{0.05, kMaxSpeedMps, true, false},
-                                     "through the water; the vehicle starts trimmed at it");
+      "through the water; the vehicle starts trimmed at it");
   st.Finish();
 
   if (std::optional<MapReader> e = r.OptionalSub("environment")) ReadEnvironment(*e, &s.environment);
@@ -390,7 +416,8 @@ MissionFile ReadMission(const fs::path& path) {
   r.Finish();
 
   std::string why;
-  if (!s.IsValid(&why)) throw InputError(r.file(), 0, "", "", "a mission that passes MissionSpec::IsValid (" + why + ")");
+  if (!s.IsValid(&why))
+    throw InputError(r.file(), 0, "", "", "a mission that passes MissionSpec::IsValid (" + why + ")");
   return mf;
 }
 

@@ -28,10 +28,10 @@ constexpr char kIntegratorMethod[] = "CVODE BDF, dense direct";
 
 json IntegratorJson(const IntegratorStats& s, const IntegratorOptions& o) {
   return {{"method", kIntegratorMethod}, {"steps", s.steps}, {"rhs_evals", s.rhs_evals},
-          {"jacobian_evals", s.jacobian_evals}, {"nonlinear_iters", s.nonlinear_iters},
-          {"error_test_fails", s.error_test_fails}, {"convergence_fails", s.convergence_fails},
-          {"linear_setups", s.linear_setups}, {"last_step_s", JsonNumber(s.last_step_s, 6)},
-          {"relative_tolerance", o.relative_tolerance}, {"max_step_s", o.max_step_s}};
+      {"jacobian_evals", s.jacobian_evals}, {"nonlinear_iters", s.nonlinear_iters},
+      {"error_test_fails", s.error_test_fails}, {"convergence_fails", s.convergence_fails},
+      {"linear_setups", s.linear_setups}, {"last_step_s", JsonNumber(s.last_step_s, 6)},
+      {"relative_tolerance", o.relative_tolerance}, {"max_step_s", o.max_step_s}};
 }
 
 json PlaneExtremeJson(const PlaneExtreme& e) {
@@ -54,9 +54,9 @@ void PutExtremes(const RunExtremes& e, bool cross_track, json* j) {
 json DiveClimbJson(const DiveClimbAnalysis& a) {
   const DiveClimbMetrics& m = a.metrics;
   json d = {{"valid", m.valid}, {"dive_order_s", JsonNumber(a.dive_order_s)},
-            {"climb_order_s", JsonNumber(a.climb_order_s)},
-            {"orders", a.orders_from_run ? "from the run's depth set point" : "from the mission"},
-            {"upper_m", a.upper_m}, {"lower_m", a.lower_m}};
+      {"climb_order_s", JsonNumber(a.climb_order_s)},
+      {"orders", a.orders_from_run ? "from the run's depth set point" : "from the mission"},
+      {"upper_m", a.upper_m}, {"lower_m", a.lower_m}};
   if (!m.valid) d["message"] = m.message;
   if (m.valid) {
     d["dive_rate_mps"] = JsonNumber(m.dive_rate_mps, 4);
@@ -73,11 +73,12 @@ json DiveClimbJson(const DiveClimbAnalysis& a) {
 
 json SteadyJson(const SteadyMeans& m) {
   // samples as a JSON float, as it has always been written
-  json d = {{"from_s", m.from_s}, {"to_s", JsonNumber(m.to_s)}, {"samples", static_cast<double>(m.samples)}};
+  json d = {
+      {"from_s", m.from_s}, {"to_s", JsonNumber(m.to_s)}, {"samples", static_cast<double>(m.samples)}};
   if (m.samples > 0)
     d.update({{"sog_mps", JsonNumber(m.sog_mps, 4)}, {"stw_mps", JsonNumber(m.stw_mps, 4)},
-              {"rpm", JsonNumber(m.rpm, 3)}, {"pitch_deg", JsonNumber(m.pitch_rad * kDeg, 3)},
-              {"electrical_power_W", JsonNumber(m.electrical_power_W, 2)}});
+        {"rpm", JsonNumber(m.rpm, 3)}, {"pitch_deg", JsonNumber(m.pitch_rad * kDeg, 3)},
+        {"electrical_power_W", JsonNumber(m.electrical_power_W, 2)}});
   return d;
 }
 
@@ -102,7 +103,7 @@ json SummaryJson(const MissionRun& run) {
     j["energy_Wh"] = JsonNumber(f.energy_J / kJoulesPerWh, 3);
     j["final_soc"] = JsonNumber(f.soc, 6);
     j["final_position"] = {{"north_m", JsonNumber(f.north_m, 2)}, {"east_m", JsonNumber(f.east_m, 2)},
-                           {"depth_m", JsonNumber(f.depth_m, 3)}};
+        {"depth_m", JsonNumber(f.depth_m, 3)}};
     if (run.frame) {
       const GeoPoint p = run.frame->ToGeographic(f.north_m, f.east_m);
       j["final_position"]["latitude_deg"] = JsonNumber(p.latitude_deg, 7);
@@ -131,9 +132,9 @@ json SummaryJson(const PilotFlight& flight) {
   json j;
   j["kind"] = kSimulationKind;
   j["open_loop"] = true;
-  j["status"] = flight.result.status == PilotStatus::kDone ? "done"
+  j["status"] = flight.result.status == PilotStatus::kDone          ? "done"
                 : flight.result.status == PilotStatus::kTrimFailure ? "trim_failure"
-                                                                     : "integrator_failure";
+                                                                    : "integrator_failure";
   if (!s.ok) j["message"] = s.message;
   j["vehicle"] = flight.vehicle.name;
   j["mode"] = "pilot";
@@ -144,7 +145,7 @@ json SummaryJson(const PilotFlight& flight) {
   j["final_soc"] = JsonNumber(s.final_state.soc, 6);
   PutExtremes(s.extremes, false, &j);
   j["initial_trim"] = {{"speed_mps", JsonNumber(trim.speed_mps, 4)}, {"rpm", JsonNumber(trim.rpm, 3)},
-                       {"pitch_deg", JsonNumber(trim.pitch_rad * kDeg, 4)}};
+      {"pitch_deg", JsonNumber(trim.pitch_rad * kDeg, 4)}};
   j["integrator"] = IntegratorJson(s.integrator, IntegratorOptions{});
   j["wall_time_s"] = JsonNumber(s.wall_time_s, 4);
   j["real_time_factor"] = JsonNumber(s.RealTimeFactor(), 1);
@@ -164,7 +165,8 @@ class JsonFields {
     std::size_t from = 0;
     while (true) {
       const std::size_t dot = key.find('.', from);
-      const std::string part = key.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+      const std::string part =
+          key.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
       if (!j->is_object() || !j->contains(part)) return nullptr;
       j = &(*j)[part];
       if (dot == std::string::npos) return j;
@@ -183,7 +185,9 @@ class JsonFields {
     if (!j.is_number()) throw InputError(file_, 0, key, Text(j), "a number");
     return j.get<double>();
   }
-  double NumberOr(const std::string& key, double fallback) const { return Find(key) ? Number(key) : fallback; }
+  double NumberOr(const std::string& key, double fallback) const {
+    return Find(key) ? Number(key) : fallback;
+  }
   long Integer(const std::string& key) const {
     const json& j = Require(key, "an integer");
     if (!j.is_number_integer()) throw InputError(file_, 0, key, Text(j), "an integer");
@@ -299,8 +303,8 @@ std::string SummaryJsonText(const MissionRun& run) { return SummaryJson(run).dum
 std::string SummaryJsonText(const PilotFlight& flight) { return SummaryJson(flight).dump(2) + "\n"; }
 
 void WriteRunFolder(const fs::path& out, const MissionRun& run) {
-  WriteFileAtomically(out / "timeseries.csv", TimeSeriesCsv(run.vehicle, run.mission.spec.environment, run.result,
-                                                            run.frame ? &*run.frame : nullptr));
+  WriteFileAtomically(out / "timeseries.csv", TimeSeriesCsv(run.vehicle, run.mission.spec.environment,
+                                                  run.result, run.frame ? &*run.frame : nullptr));
   WriteFileAtomically(out / "summary.json", SummaryJsonText(run));
 }
 
@@ -310,21 +314,24 @@ void WriteRunFolder(const fs::path& out, const PilotFlight& flight) {
     e.current_N_mps = Vec3(flight.inputs.current_north_mps, flight.inputs.current_east_mps, 0);
     return e;
   }();
-  WriteFileAtomically(out / "timeseries.csv", TimeSeriesCsv(flight.vehicle, env, flight.result.simulation));
+  WriteFileAtomically(
+      out / "timeseries.csv", TimeSeriesCsv(flight.vehicle, env, flight.result.simulation));
   WriteFileAtomically(out / "summary.json", SummaryJsonText(flight));
 }
 
 StoredSimulation ReadSimulationSummary(const fs::path& file) {
   const json root = ParseFile(file);
   const JsonFields f(file.string(), root);
-  if (!root.is_object()) throw InputError(file.string(), 0, "", "not a JSON object", "the summary.json of simauv simulate");
+  if (!root.is_object())
+    throw InputError(file.string(), 0, "", "not a JSON object", "the summary.json of simauv simulate");
   StoredSimulation s;
   if (!f.Find("kind"))
     throw InputError(file.string(), 0, "kind", "",
-                     "'simulation' (every summary.json of simauv simulate declares its kind; older ones: run again)");
+        "'simulation' (every summary.json of simauv simulate declares its kind; older ones: run again)");
   s.kind = f.String("kind");
   if (s.kind != kSimulationKind)
-    throw InputError(file.string(), 0, "kind", s.kind, std::string("'") + kSimulationKind + "' (simauv simulate)");
+    throw InputError(
+        file.string(), 0, "kind", s.kind, std::string("'") + kSimulationKind + "' (simauv simulate)");
   s.open_loop = f.Bool("open_loop");
   s.status = f.String("status");
   s.vehicle = f.String("vehicle");
@@ -347,7 +354,7 @@ StoredSimulation ReadSimulationSummary(const fs::path& file) {
     r.ok = s.status == "done";
     r.stop_reason = f.StringOr("stop_reason", r.ok ? "time" : s.status);
     s.initial_trim = StoredTrim{f.Number("initial_trim.speed_mps"), f.Number("initial_trim.rpm"),
-                                f.Number("initial_trim.pitch_deg") / kDeg};
+        f.Number("initial_trim.pitch_deg") / kDeg};
   } else {
     s.name = f.String("mission");
     s.navigation_mode = f.String("navigation_mode");
@@ -358,8 +365,10 @@ StoredSimulation ReadSimulationSummary(const fs::path& file) {
       r.final_state.east_m = f.Number("final_position.east_m");
       r.final_state.depth_m = f.Number("final_position.depth_m");
       if (f.Find("final_position.latitude_deg"))
-        s.final_position_geo = GeoPoint{f.Number("final_position.latitude_deg"), f.Number("final_position.longitude_deg")};
-      r.waypoints_reached = f.Find("waypoints_reached") ? static_cast<int>(f.Integer("waypoints_reached")) : -1;
+        s.final_position_geo =
+            GeoPoint{f.Number("final_position.latitude_deg"), f.Number("final_position.longitude_deg")};
+      r.waypoints_reached =
+          f.Find("waypoints_reached") ? static_cast<int>(f.Integer("waypoints_reached")) : -1;
       r.final_state.payload_kg = f.Number("final_payload_kg");
       r.final_state.fore_kg = f.Number("final_tanks_kg.fore");
       r.final_state.aft_kg = f.Number("final_tanks_kg.aft");
@@ -374,13 +383,15 @@ StoredSimulation ReadSimulationSummary(const fs::path& file) {
   if (!config.is_object()) throw InputError(file.string(), 0, "config", "", "an object");
   s.configuration_text = config.dump(2);
   if (const json* wps = f.Find("config.mission.waypoints")) {
-    if (!wps->is_array()) throw InputError(file.string(), 0, "config.mission.waypoints", "", "a list of waypoints");
+    if (!wps->is_array())
+      throw InputError(file.string(), 0, "config.mission.waypoints", "", "a list of waypoints");
     for (std::size_t k = 0; k < wps->size(); ++k) {
       const JsonFields w(file.string(), (*wps)[k]);
       const std::string at = fmt::format("config.mission.waypoints[{}]", k);
       auto number = [&](const char* name) {
         const json* v = w.Find(name);
-        if (!v || !v->is_number()) throw InputError(file.string(), 0, at + "." + name, v ? v->dump() : "", "a number");
+        if (!v || !v->is_number())
+          throw InputError(file.string(), 0, at + "." + name, v ? v->dump() : "", "a number");
         return v->get<double>();
       };
       s.waypoints_ne_m.emplace_back(number("north_m"), number("east_m"));

@@ -31,13 +31,13 @@ struct StoredTrim {
 /// summary.json of a simulate run as read back: SI units and radians again (the stored
 /// figures are rounded as written).
 struct StoredSimulation {
-  std::string kind;               ///< "simulation"
+  std::string kind;  ///< "simulation"
   bool open_loop = false;
-  std::string status;             ///< "done", "failed" (missions), "integrator_failure" (open loop)
-  std::string name;               ///< the mission's name; "pilot" in open loop
+  std::string status;  ///< "done", "failed" (missions), "integrator_failure" (open loop)
+  std::string name;    ///< the mission's name; "pilot" in open loop
   std::string vehicle;
-  std::string navigation_mode;    ///< missions: pilot, heading, waypoint
-  RunSummary summary;             ///< ok, message, stop_reason and the figures
+  std::string navigation_mode;  ///< missions: pilot, heading, waypoint
+  RunSummary summary;           ///< ok, message, stop_reason and the figures
   std::optional<GeoPoint> final_position_geo;
   std::optional<StoredTrim> initial_trim;  ///< open loop
   std::string integrator_method;

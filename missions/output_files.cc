@@ -16,12 +16,14 @@ void WriteFileAtomically(const std::filesystem::path& path, const std::string& t
   std::error_code ec;
   if (path.has_parent_path()) {
     fs::create_directories(path.parent_path(), ec);
-    if (ec) throw IoError(path.parent_path().string(), "cannot create the folder (" + ec.message() + ")");
+    if (ec)
+      throw IoError(path.parent_path().string(), "cannot create the folder (" + ec.message() + ")");
   }
   const fs::path tmp = path.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw IoError(path.string(), std::string("cannot write the file (") + std::strerror(errno) + ")");
+    if (!out)
+      throw IoError(path.string(), std::string("cannot write the file (") + std::strerror(errno) + ")");
     out << text;
     out.flush();
     if (!out) throw IoError(path.string(), "write failed (is the disk full?)");

@@ -16,7 +16,8 @@ PilotSchedule ReadPilotSchedule(const std::filesystem::path& path, const Vehicle
   const std::string file = path.string();
   const CsvTable t = ReadCsvTable(path);
   const int it = t.Require("t_s"), irpm = t.Require("rpm");
-  const char* virt_names[kNumVirtualCommands] = {"rudder_deg", "sternplane_deg", "bowplane_deg", "roll_deg"};
+  const char* virt_names[kNumVirtualCommands] = {
+      "rudder_deg", "sternplane_deg", "bowplane_deg", "roll_deg"};
   int ivirt[kNumVirtualCommands];
   for (int k = 0; k < kNumVirtualCommands; ++k) ivirt[k] = t.Find(virt_names[k]);
   std::vector<int> iplane;
@@ -31,7 +32,8 @@ PilotSchedule ReadPilotSchedule(const std::filesystem::path& path, const Vehicle
       std::string planes;
       for (const auto& p : v.planes) planes += ", " + p.name + "_deg";
       throw InputError(file, 1, "", "unknown column '" + name + "'",
-                       "t_s, rpm, rudder_deg, sternplane_deg, bowplane_deg, roll_deg, fore_fill_kg, aft_fill_kg" + planes);
+          "t_s, rpm, rudder_deg, sternplane_deg, bowplane_deg, roll_deg, fore_fill_kg, aft_fill_kg" +
+              planes);
     }
   }
   PilotSchedule s;
@@ -39,9 +41,10 @@ PilotSchedule ReadPilotSchedule(const std::filesystem::path& path, const Vehicle
     const auto& row = t.rows[r];
     if (!s.t_s.empty() && row[it] <= s.t_s.back())
       throw InputError(file, t.row_line[r], "t_s", fmt::format("{}", row[it]),
-                       fmt::format("a time after the previous row's {} s", s.t_s.back()));
+          fmt::format("a time after the previous row's {} s", s.t_s.back()));
     if (row[irpm] < 0)
-      throw InputError(file, t.row_line[r], "rpm", fmt::format("{}", row[irpm]), "rpm >= 0 (astern is not modelled)");
+      throw InputError(
+          file, t.row_line[r], "rpm", fmt::format("{}", row[irpm]), "rpm >= 0 (astern is not modelled)");
     ActuatorCommand c;
     c.rpm = row[irpm];
     Eigen::Vector4d virt = Eigen::Vector4d::Zero();
@@ -57,7 +60,8 @@ PilotSchedule ReadPilotSchedule(const std::filesystem::path& path, const Vehicle
     s.command.push_back(c);
   }
   if (s.t_s.front() > 0)
-    throw InputError(file, t.row_line[0], "t_s", fmt::format("{}", s.t_s.front()), "the first row at t_s = 0");
+    throw InputError(
+        file, t.row_line[0], "t_s", fmt::format("{}", s.t_s.front()), "the first row at t_s = 0");
   return s;
 }
 

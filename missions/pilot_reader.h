@@ -15,6 +15,7 @@ namespace simauv {
 /// @throws InputError naming file, line and column for an unknown column, times that do not
 ///         increase or do not start at 0, a negative rpm, and the CSV's own errors
 ///         (missions/csv_table.h)
-PilotSchedule ReadPilotSchedule(const std::filesystem::path& path, const Vehicle& vehicle, int control_mode);
+PilotSchedule ReadPilotSchedule(
+    const std::filesystem::path& path, const Vehicle& vehicle, int control_mode);
 
 }  // namespace simauv

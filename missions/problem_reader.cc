@@ -47,14 +47,15 @@ double Plain(MapReader& r, std::string_view key, const Interval& range, std::str
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
   double x = 0;
   const auto [end, err] = std::from_chars(s.data(), s.data() + s.size(), x);
-  if (s.empty() || err != std::errc() || end != s.data() + s.size()) r.Fail(key, expected + ", not text");
+  if (s.empty() || err != std::errc() || end != s.data() + s.size())
+    r.Fail(key, expected + ", not text");
   if (!std::isfinite(x)) r.Fail(key, "a finite number");
   if (!range.Contains(x)) r.Fail(key, expected);
   return x;
 }
 
-std::optional<double> OptionalPlain(MapReader& r, std::string_view key, const Interval& range,
-                                    std::string_view why = {}) {
+std::optional<double> OptionalPlain(
+    MapReader& r, std::string_view key, const Interval& range, std::string_view why = {}) {
   if (!r.Has(key)) {
     r.OptionalString(key);  // records the key as known, for misspelling hints
     return std::nullopt;
@@ -79,10 +80,9 @@ int Choice(MapReader& r, std::string_view key, const std::vector<std::string>& o
 
 // Two equal-length lists of a mapping (the first strictly increasing if `increasing`).
 void Lists(MapReader& m, std::string_view x_key, std::string_view y_key, const Interval& x_range,
-           const Interval& y_range, bool increasing, std::vector<double>* x, std::vector<double>* y) {
+    const Interval& y_range, bool increasing, std::vector<double>* x, std::vector<double>* y) {
   *x = m.Column(x_key, x_range, {}, increasing ? Order::kStrictlyMonotonic : Order::kAny);
-  if (increasing && x->size() >= 2 && (*x)[1] < (*x)[0])
-    m.Fail(x_key, "strictly increasing numbers");
+  if (increasing && x->size() >= 2 && (*x)[1] < (*x)[0]) m.Fail(x_key, "strictly increasing numbers");
   *y = m.Column(y_key, y_range);
   if (y->size() != x->size())
     m.Fail(y_key, fmt::format("a list as long as '{}' ({} numbers)", x_key, x->size()));
@@ -96,19 +96,22 @@ void ReadSpeedBounds(MapReader& parent, std::string_view key, double* lo, double
   b->Finish();
   if (mn) *lo = *mn;
   if (mx) *hi = *mx;
-  if (*lo > 0 && *hi > 0 && !(*hi > *lo)) b->Fail("max", fmt::format("a speed above min ({:g} m/s)", *lo));
+  if (*lo > 0 && *hi > 0 && !(*hi > *lo))
+    b->Fail("max", fmt::format("a speed above min ({:g} m/s)", *lo));
 }
 
 void ReadBattery(MapReader& b, optimize::BatterySpec* out) {
   if (auto c = OptionalPlain(b, "capacity_kWh", Interval::Positive())) out->capacity_J = *c * kKWh;
   if (auto soc = OptionalPlain(b, "initial_soc", Interval::OpenClosed(0, 1))) out->initial_soc = *soc;
-  if (auto r = OptionalPlain(b, "reserve_fraction", Interval::ClosedOpen(0, 1))) out->reserve_fraction = *r;
+  if (auto r = OptionalPlain(b, "reserve_fraction", Interval::ClosedOpen(0, 1)))
+    out->reserve_fraction = *r;
   const int model = Choice(b, "model", {"ideal", "peukert", "ocv_resistance"});
   out->model = static_cast<BatteryModel>(model);
   const bool peukert = out->model == BatteryModel::kPeukert;
   const bool ocv = out->model == BatteryModel::kOcvResistance;
   auto only = [&](std::string_view key, bool allowed, const char* model_name) {
-    if (b.Has(key) && !allowed) b.Fail(key, std::string("no such key for this model (only for model ") + model_name + ")");
+    if (b.Has(key) && !allowed)
+      b.Fail(key, std::string("no such key for this model (only for model ") + model_name + ")");
   };
   only("peukert_exponent", peukert, "peukert");
   only("reference_power_W", peukert, "peukert");
@@ -116,8 +119,10 @@ void ReadBattery(MapReader& b, optimize::BatterySpec* out) {
   only("resistance_ohm", ocv, "ocv_resistance");
   only("power_ceiling_fraction", ocv, "ocv_resistance");
   if (peukert) {
-    out->peukert_exponent = Plain(b, "peukert_exponent", Interval::Closed(1, 2), "Peukert exponents lie in 1 to 2");
-    out->reference_power_W = Plain(b, "reference_power_W", Interval::Positive(), "the rated discharge power");
+    out->peukert_exponent =
+        Plain(b, "peukert_exponent", Interval::Closed(1, 2), "Peukert exponents lie in 1 to 2");
+    out->reference_power_W =
+        Plain(b, "reference_power_W", Interval::Positive(), "the rated discharge power");
   } else {
     OptionalPlain(b, "peukert_exponent", Interval::Any());
     OptionalPlain(b, "reference_power_W", Interval::Any());
@@ -125,7 +130,8 @@ void ReadBattery(MapReader& b, optimize::BatterySpec* out) {
   if (ocv) {
     out->open_circuit_V = Plain(b, "open_circuit_V", Interval::Positive());
     out->resistance_ohm = Plain(b, "resistance_ohm", Interval::Positive());
-    if (auto f = OptionalPlain(b, "power_ceiling_fraction", {0, 1, true, true})) out->power_ceiling_fraction = *f;
+    if (auto f = OptionalPlain(b, "power_ceiling_fraction", {0, 1, true, true}))
+      out->power_ceiling_fraction = *f;
   } else {
     OptionalPlain(b, "open_circuit_V", Interval::Any());
     OptionalPlain(b, "resistance_ohm", Interval::Any());
@@ -136,13 +142,14 @@ void ReadBattery(MapReader& b, optimize::BatterySpec* out) {
     out->derating.enabled = true;
     out->derating.water_temperature_C = Plain(*d, "water_temperature_C", Interval::Closed(-5, 40));
     Lists(*d, "temperature_C", "capacity_factor", Interval::Closed(-60, 80), {0, 2, true, false}, true,
-          &out->derating.temperature_C, &out->derating.capacity_factor);
+        &out->derating.temperature_C, &out->derating.capacity_factor);
     d->Finish();
   }
   b.Finish();
 }
 
-Leg ReadLeg(MapReader& l, const Eigen::Vector2d& from, Eigen::Vector2d* to, bool may_be_open, bool* open) {
+Leg ReadLeg(
+    MapReader& l, const Eigen::Vector2d& from, Eigen::Vector2d* to, bool may_be_open, bool* open) {
   Leg leg;
   if (auto name = l.OptionalString("name")) leg.name = *name;
   const bool has_length = l.Has("length_km"), has_to = l.Has("to_km");
@@ -166,7 +173,8 @@ Leg ReadLeg(MapReader& l, const Eigen::Vector2d& from, Eigen::Vector2d* to, bool
     OptionalPlain(l, "length_km", Interval::Any());
     l.OptionalString("to_km");
   } else {
-    l.Fail("length_km", "a leg length (length_km or to_km; only the last leg of a max_range problem may have neither)");
+    l.Fail("length_km",
+        "a leg length (length_km or to_km; only the last leg of a max_range problem may have neither)");
   }
   if (auto d = OptionalPlain(l, "depth_m", Interval::Closed(0, 11000))) leg.depth_m = *d;
   const bool constants = l.Has("current_along_mps") || l.Has("current_cross_mps");
@@ -174,12 +182,15 @@ Leg ReadLeg(MapReader& l, const Eigen::Vector2d& from, Eigen::Vector2d* to, bool
   const bool profile = l.Has("current_profile");
   if (int(constants) + int(ne) + int(profile) > 1)
     l.Fail(profile ? "current_profile" : "current_north_east_mps",
-           "one way to give the current: current_along_mps/current_cross_mps, current_north_east_mps or current_profile");
+        "one way to give the current: current_along_mps/current_cross_mps, current_north_east_mps or "
+        "current_profile");
   const Interval current = Interval::Closed(-5, 5);
   if (auto a = OptionalPlain(l, "current_along_mps", current)) leg.current_along_mps = *a;
   if (auto c = OptionalPlain(l, "current_cross_mps", current)) leg.current_cross_mps = *c;
   if (ne) {
-    if (!has_to) l.Fail("current_north_east_mps", "a leg given by to_km (the heading is needed to resolve the current)");
+    if (!has_to)
+      l.Fail("current_north_east_mps",
+          "a leg given by to_km (the heading is needed to resolve the current)");
     const std::vector<double> c = l.NumberList("current_north_east_mps", 2, current);
     const double h = leg.heading_rad;
     leg.current_along_mps = c[0] * std::cos(h) + c[1] * std::sin(h);
@@ -188,16 +199,20 @@ Leg ReadLeg(MapReader& l, const Eigen::Vector2d& from, Eigen::Vector2d* to, bool
     l.OptionalString("current_north_east_mps");
   }
   if (std::optional<MapReader> p = l.OptionalSub("current_profile")) {
-    if (*open) l.Fail("current_profile", "a leg with a length (an open-ended leg has a constant current)");
+    if (*open)
+      l.Fail("current_profile", "a leg with a length (an open-ended leg has a constant current)");
     std::vector<double> x;
-    Lists(*p, "distance_km", "along_mps", Interval::NonNegative(), current, true, &x, &leg.profile.along_mps);
+    Lists(*p, "distance_km", "along_mps", Interval::NonNegative(), current, true, &x,
+        &leg.profile.along_mps);
     for (double& v : x) v *= kKm;
     leg.profile.distance_m = x;
     if (x.back() > leg.length_m * (1 + 1e-9))
-      p->Fail("distance_km", fmt::format("distances within the leg (its length is {:g} km)", leg.length_m / kKm));
+      p->Fail("distance_km",
+          fmt::format("distances within the leg (its length is {:g} km)", leg.length_m / kKm));
     if (p->Has("cross_mps")) {
       leg.profile.cross_mps = p->Column("cross_mps", current);
-      if (leg.profile.cross_mps.size() != x.size()) p->Fail("cross_mps", "a list as long as 'distance_km'");
+      if (leg.profile.cross_mps.size() != x.size())
+        p->Fail("cross_mps", "a list as long as 'distance_km'");
     } else {
       p->OptionalString("cross_mps");
     }
@@ -210,7 +225,8 @@ Leg ReadLeg(MapReader& l, const Eigen::Vector2d& from, Eigen::Vector2d* to, bool
   if (auto b = OptionalPlain(l, "arrive_by_h", Interval::Any())) leg.arrive_by_s = *b * kHour;
   if (leg.arrive_after_s > leg.arrive_by_s) l.Fail("arrive_by_h", "a time at or after arrive_after_h");
   if (*open && (std::isfinite(leg.arrive_by_s) || std::isfinite(leg.arrive_after_s)))
-    l.Fail(l.Has("arrive_by_h") ? "arrive_by_h" : "arrive_after_h", "no window on an open-ended leg (it has no end)");
+    l.Fail(l.Has("arrive_by_h") ? "arrive_by_h" : "arrive_after_h",
+        "no window on an open-ended leg (it has no end)");
   l.Finish();
   return leg;
 }
@@ -224,10 +240,13 @@ SpeedProblemFile ReadSpeedProblem(const std::filesystem::path& file) {
   SpeedProblem& p = out.problem;
   if (auto name = root.OptionalString("name")) p.name = *name;
   out.vehicle = root.String("vehicle");
-  p.objective = static_cast<Objective>(Choice(root, "objective", {"max_range", "min_energy", "min_time", "round_trip"}));
-  if (auto rho = OptionalPlain(root, "water_density_kgpm3", Interval::Closed(900, 1100))) p.water_density_kgpm3 = *rho;
+  p.objective = static_cast<Objective>(
+      Choice(root, "objective", {"max_range", "min_energy", "min_time", "round_trip"}));
+  if (auto rho = OptionalPlain(root, "water_density_kgpm3", Interval::Closed(900, 1100)))
+    p.water_density_kgpm3 = *rho;
   ReadSpeedBounds(root, "speed_mps", &p.speed_min_mps, &p.speed_max_mps);
-  if (auto w = OptionalPlain(root, "min_ground_speed_mps", Interval::Positive())) p.min_ground_speed_mps = *w;
+  if (auto w = OptionalPlain(root, "min_ground_speed_mps", Interval::Positive()))
+    p.min_ground_speed_mps = *w;
   if (auto t = OptionalPlain(root, "time_limit_h", Interval::Positive())) p.time_limit_s = *t * kHour;
   {
     MapReader b = root.Sub("battery");
@@ -253,18 +272,22 @@ SpeedProblemFile ReadSpeedProblem(const std::filesystem::path& file) {
     route.Finish();
   }
   if (std::optional<MapReader> rt = root.OptionalSub("round_trip")) {
-    if (p.objective != Objective::kRoundTrip) root.Fail("round_trip", "no round_trip section unless objective is round_trip");
-    if (auto m = OptionalPlain(*rt, "return_payload_kg", Interval::NonNegative())) p.return_payload_kg = *m;
+    if (p.objective != Objective::kRoundTrip)
+      root.Fail("round_trip", "no round_trip section unless objective is round_trip");
+    if (auto m = OptionalPlain(*rt, "return_payload_kg", Interval::NonNegative()))
+      p.return_payload_kg = *m;
     rt->Finish();
   }
   if (std::optional<MapReader> st = root.OptionalSub("start")) {
-    if (auto d = OptionalPlain(*st, "distance_km", Interval::NonNegative())) p.start.distance_m = *d * kKm;
+    if (auto d = OptionalPlain(*st, "distance_km", Interval::NonNegative()))
+      p.start.distance_m = *d * kKm;
     if (auto soc = OptionalPlain(*st, "soc", Interval::OpenClosed(0, 1))) p.start.soc = *soc;
     if (auto t = OptionalPlain(*st, "time_h", Interval::Any())) p.start.time_s = *t * kHour;
     const bool open = p.legs.back().open;
     if (!open && p.start.distance_m >= p.RouteLength())
-      st->Fail("distance_km", fmt::format("a distance before the end of the route ({:g} km{})", p.RouteLength() / kKm,
-                                          p.objective == Objective::kRoundTrip ? " out and back" : ""));
+      st->Fail("distance_km",
+          fmt::format("a distance before the end of the route ({:g} km{})", p.RouteLength() / kKm,
+              p.objective == Objective::kRoundTrip ? " out and back" : ""));
     st->Finish();
   }
   root.Finish();

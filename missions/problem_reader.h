@@ -11,8 +11,8 @@ namespace simauv {
 /// A problem file as read: the problem, and the vehicle as the file names it.
 struct SpeedProblemFile {
   optimize::SpeedProblem problem;
-  std::string vehicle;          ///< a built-in vehicle name or a folder, as written
-  std::filesystem::path file;   ///< the file read
+  std::string vehicle;         ///< a built-in vehicle name or a folder, as written
+  std::filesystem::path file;  ///< the file read
 };
 
 /// Reads `file` (YAML, plain numbers, units in the keys: `_km`, `_h`, `_kWh`, `_mps`, `_W`,

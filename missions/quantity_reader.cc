@@ -20,9 +20,8 @@
 namespace simauv {
 namespace {
 
-
-constexpr std::string_view kSourceNames[] = {"paper",       "public",     "empirical",
-                                             "calibration", "assumption", "derived"};
+constexpr std::string_view kSourceNames[] = {
+    "paper", "public", "empirical", "calibration", "assumption", "derived"};
 
 std::string SourceList() {
   std::string s;
@@ -86,15 +85,15 @@ struct Document {
   ProvenanceMap provenance;
 };
 
-[[noreturn]] void Throw(const Document& doc, int line, const std::string& key,
-                        const std::string& value, const std::string& expected) {
+[[noreturn]] void Throw(const Document& doc, int line, const std::string& key, const std::string& value,
+    const std::string& expected) {
   throw InputError(doc.file, line, key, value, expected);
 }
 
 // A finite number in range from a scalar node; `noun` is "a number" or "an integer".
 double ParseNumber(const Document& doc, const YAML::Node& node, int fallback_line,
-                   const std::string& path, const Interval& range, std::string_view why,
-                   std::string_view noun = "a number") {
+    const std::string& path, const Interval& range, std::string_view why,
+    std::string_view noun = "a number") {
   const int line = YamlLine(node) > 0 ? YamlLine(node) : fallback_line;
   const std::string expected = WithWhy(range.Describe(noun), why);
   if (!node.IsScalar() || IsQuoted(node)) {
@@ -106,7 +105,8 @@ double ParseNumber(const Document& doc, const YAML::Node& node, int fallback_lin
       Throw(doc, line, path, ValueText(node), expected + ", not text");
     case NumberStatus::kNonFinite:
       Throw(doc, line, path, ValueText(node), WithWhy("a finite number", why));
-    case NumberStatus::kOk: break;
+    case NumberStatus::kOk:
+      break;
   }
   if (!range.Contains(x)) Throw(doc, line, path, ValueText(node), expected);
   return x;
@@ -114,14 +114,13 @@ double ParseNumber(const Document& doc, const YAML::Node& node, int fallback_lin
 
 // A plain list of finite numbers in range; `count` 0 accepts any non-empty length.
 std::vector<double> ParseList(const Document& doc, const YAML::Node& node, int fallback_line,
-                              const std::string& path, std::size_t count, const Interval& range,
-                              std::string_view why) {
+    const std::string& path, std::size_t count, const Interval& range, std::string_view why) {
   const int line = YamlLine(node) > 0 ? YamlLine(node) : fallback_line;
   const std::string expected =
       count > 0 ? fmt::format("a list of {} numbers", count) : "a list of numbers";
   if (!node.IsSequence()) {
     Throw(doc, line, path, ValueText(node),
-          expected + (node.IsScalar() ? ", not a single value" : KindSuffix(node)));
+        expected + (node.IsScalar() ? ", not a single value" : KindSuffix(node)));
   }
   if ((count > 0 && node.size() != count) || node.size() == 0) {
     Throw(doc, line, path, ValueText(node), fmt::format("{} (found {})", expected, node.size()));
@@ -154,8 +153,7 @@ std::string Interval::Describe(std::string_view noun) const {
   const bool has_min = std::isfinite(min);
   const bool has_max = std::isfinite(max);
   if (has_min && has_max) {
-    return fmt::format("{} in {}{}, {}{}", noun, min_open ? "(" : "[", min, max,
-                       max_open ? ")" : "]");
+    return fmt::format("{} in {}{}, {}{}", noun, min_open ? "(" : "[", min, max, max_open ? ")" : "]");
   }
   if (has_min) return fmt::format("{} {} {}", noun, min_open ? ">" : ">=", min);
   if (has_max) return fmt::format("{} {} {}", noun, max_open ? "<" : "<=", max);
@@ -204,18 +202,17 @@ struct MapReader::Impl {
   std::size_t column_length = 0;
 
   // Checks the node is a mapping of scalar keys, each given once.
-  Impl(std::shared_ptr<Document> document, std::string map_path, int map_line,
-       const YAML::Node& node)
+  Impl(std::shared_ptr<Document> document, std::string map_path, int map_line, const YAML::Node& node)
       : doc(std::move(document)), path(std::move(map_path)), line(map_line) {
     if (!node.IsMap()) {
       if (path.empty()) {
         Throw(*doc, YamlLine(node), "", "",
-              "a mapping of keys at the top level" +
-                  std::string(node.IsNull() ? " (the file is empty)" : KindSuffix(node)));
+            "a mapping of keys at the top level" +
+                std::string(node.IsNull() ? " (the file is empty)" : KindSuffix(node)));
       }
       Throw(*doc, line, path, ValueText(node),
-            "a mapping of keys" +
-                std::string(node.IsScalar() ? ", not a single value" : KindSuffix(node)));
+          "a mapping of keys" +
+              std::string(node.IsScalar() ? ", not a single value" : KindSuffix(node)));
     }
     for (auto it = node.begin(); it != node.end(); ++it) {
       // Copies: the iterator's pair is a temporary.
@@ -227,7 +224,7 @@ struct MapReader::Impl {
       const Entry* first = FindEntry(key.Scalar());
       if (first != nullptr) {
         Throw(*doc, YamlLine(key), Path(key.Scalar()), ValueText(value),
-              fmt::format("each key once (first given on line {})", first->line));
+            fmt::format("each key once (first given on line {})", first->line));
       }
       entries.push_back({key.Scalar(), value, YamlLine(key)});
     }
@@ -264,7 +261,7 @@ struct MapReader::Impl {
     for (const Entry& other : entries) {
       if (!other.consumed && !NearestName(other.key, {std::string(key)}).empty()) {
         Throw(*doc, line, Path(key), "",
-              fmt::format("{} (is '{}' on line {} a misspelling?)", what, other.key, other.line));
+            fmt::format("{} (is '{}' on line {} a misspelling?)", what, other.key, other.line));
       }
     }
     Throw(*doc, line, Path(key), "", what);
@@ -277,7 +274,7 @@ struct MapReader::Impl {
     const std::string key_path = Path(key);
     if (!e.value.IsMap()) {
       Throw(*doc, e.line, key_path, ValueText(e.value),
-            what + (e.value.IsScalar() ? ", not a bare value" : KindSuffix(e.value)));
+          what + (e.value.IsScalar() ? ", not a bare value" : KindSuffix(e.value)));
     }
     Impl q(doc, key_path, e.line, e.value);
     Entry* value = q.Take("value");
@@ -289,7 +286,7 @@ struct MapReader::Impl {
     }
     if (source == nullptr) {
       Throw(*doc, e.line, key_path, ValueText(e.value),
-            "a quantity with a 'source': one of " + SourceList());
+          "a quantity with a 'source': one of " + SourceList());
     }
     Provenance provenance;
     provenance.line = e.line;
@@ -351,8 +348,8 @@ double MapReader::Number(std::string_view key, const Interval& range, std::strin
   return ParseNumber(*impl_->doc, value, impl_->FindEntry(key)->line, impl_->Path(key), range, why);
 }
 
-std::optional<double> MapReader::OptionalNumber(std::string_view key, const Interval& range,
-                                                std::string_view why) {
+std::optional<double> MapReader::OptionalNumber(
+    std::string_view key, const Interval& range, std::string_view why) {
   if (!Has(key)) {
     impl_->Take(key);
     return std::nullopt;
@@ -363,19 +360,19 @@ std::optional<double> MapReader::OptionalNumber(std::string_view key, const Inte
 int MapReader::Integer(std::string_view key, int min, int max, std::string_view why) {
   const YAML::Node value = impl_->Quantity(key, "<integer>");
   const Interval range = Interval::Closed(min, max);
-  const double x = ParseNumber(*impl_->doc, value, impl_->FindEntry(key)->line, impl_->Path(key),
-                               range, why, "an integer");
+  const double x = ParseNumber(
+      *impl_->doc, value, impl_->FindEntry(key)->line, impl_->Path(key), range, why, "an integer");
   if (x != std::round(x)) {
     Throw(*impl_->doc, YamlLine(value), impl_->Path(key), ValueText(value),
-          WithWhy(range.Describe("an integer"), why));
+        WithWhy(range.Describe("an integer"), why));
   }
   return static_cast<int>(x);
 }
 
 Eigen::Vector3d MapReader::Vector3(std::string_view key) {
   const YAML::Node value = impl_->Quantity(key, "[x, y, z]");
-  const std::vector<double> v = ParseList(*impl_->doc, value, impl_->FindEntry(key)->line,
-                                          impl_->Path(key), 3, Interval::Any(), {});
+  const std::vector<double> v = ParseList(
+      *impl_->doc, value, impl_->FindEntry(key)->line, impl_->Path(key), 3, Interval::Any(), {});
   return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
@@ -386,13 +383,13 @@ Eigen::Matrix3d MapReader::Matrix3(std::string_view key) {
   const std::string expected = "a list of 3 rows of 3 numbers";
   if (!value.IsSequence() || value.size() != 3) {
     Throw(*impl_->doc, YamlLine(value) > 0 ? YamlLine(value) : line, path, ValueText(value),
-          expected + (value.IsSequence() ? fmt::format(" (found {} rows)", value.size())
-                                         : KindSuffix(value)));
+        expected +
+            (value.IsSequence() ? fmt::format(" (found {} rows)", value.size()) : KindSuffix(value)));
   }
   Eigen::Matrix3d m;
   for (int i = 0; i < 3; ++i) {
-    const std::vector<double> row = ParseList(
-        *impl_->doc, value[i], line, fmt::format("{}[{}]", path, i), 3, Interval::Any(), {});
+    const std::vector<double> row =
+        ParseList(*impl_->doc, value[i], line, fmt::format("{}[{}]", path, i), 3, Interval::Any(), {});
     for (int j = 0; j < 3; ++j) m(i, j) = row[j];
   }
   return m;
@@ -427,8 +424,8 @@ double MapReader::PlainNumber(std::string_view key, const Interval& range, std::
   return ParseNumber(*impl_->doc, e.value, e.line, impl_->Path(key), range, why);
 }
 
-std::optional<double> MapReader::OptionalPlainNumber(std::string_view key, const Interval& range,
-                                                     std::string_view why) {
+std::optional<double> MapReader::OptionalPlainNumber(
+    std::string_view key, const Interval& range, std::string_view why) {
   if (!Has(key)) {
     impl_->Take(key);
     return std::nullopt;
@@ -441,7 +438,8 @@ bool MapReader::PlainBool(std::string_view key) {
   const int line = YamlLine(e.value) > 0 ? YamlLine(e.value) : e.line;
   bool b = false;
   if (!e.value.IsScalar() || IsQuoted(e.value) || !YAML::convert<bool>::decode(e.value, b)) {
-    Throw(*impl_->doc, line, impl_->Path(key), ValueText(e.value), "true or false" + KindSuffix(e.value));
+    Throw(
+        *impl_->doc, line, impl_->Path(key), ValueText(e.value), "true or false" + KindSuffix(e.value));
   }
   return b;
 }
@@ -454,8 +452,8 @@ std::optional<bool> MapReader::OptionalPlainBool(std::string_view key) {
   return PlainBool(key);
 }
 
-std::vector<double> MapReader::NumberList(std::string_view key, std::size_t count,
-                                          const Interval& range) {
+std::vector<double> MapReader::NumberList(
+    std::string_view key, std::size_t count, const Interval& range) {
   const Impl::Entry& e = impl_->Require(key, fmt::format("a list of {} numbers", count));
   return ParseList(*impl_->doc, e.value, e.line, impl_->Path(key), count, range, {});
 }
@@ -473,8 +471,8 @@ std::optional<MapReader> MapReader::OptionalSub(std::string_view key) {
   return Sub(key);
 }
 
-std::vector<MapReader> MapReader::List(std::string_view key, std::size_t min_count,
-                                       std::size_t max_count) {
+std::vector<MapReader> MapReader::List(
+    std::string_view key, std::size_t min_count, std::size_t max_count) {
   const Impl::Entry& e = impl_->Require(key, "a list of mappings");
   const std::string path = impl_->Path(key);
   const std::string count = min_count == max_count ? fmt::format("{}", min_count)
@@ -482,11 +480,11 @@ std::vector<MapReader> MapReader::List(std::string_view key, std::size_t min_cou
   const std::string expected = "a list of " + count + " mappings";
   if (!e.value.IsSequence()) {
     Throw(*impl_->doc, e.line, path, ValueText(e.value),
-          expected + (e.value.IsScalar() ? ", not a single value" : KindSuffix(e.value)));
+        expected + (e.value.IsScalar() ? ", not a single value" : KindSuffix(e.value)));
   }
   if (e.value.size() < min_count || e.value.size() > max_count) {
     Throw(*impl_->doc, e.line, path, ValueText(e.value),
-          fmt::format("{} (found {})", expected, e.value.size()));
+        fmt::format("{} (found {})", expected, e.value.size()));
   }
   std::vector<MapReader> items;
   for (std::size_t i = 0; i < e.value.size(); ++i) {
@@ -501,8 +499,7 @@ std::vector<MapReader> MapReader::List(std::string_view key, std::size_t min_cou
 MapReader MapReader::Table(std::string_view key) {
   MapReader table = Sub(key);
   Impl& t = *table.impl_;
-  const Impl::Entry& source =
-      t.Require("source", "a 'source' for the table: one of " + SourceList());
+  const Impl::Entry& source = t.Require("source", "a 'source' for the table: one of " + SourceList());
   Provenance provenance;
   provenance.line = t.line;
   provenance.source = t.ReadSource(source);
@@ -512,16 +509,16 @@ MapReader MapReader::Table(std::string_view key) {
   return table;
 }
 
-std::vector<double> MapReader::Column(std::string_view key, const Interval& range,
-                                      std::string_view why, Order order) {
+std::vector<double> MapReader::Column(
+    std::string_view key, const Interval& range, std::string_view why, Order order) {
   Impl& t = *impl_;
   const Impl::Entry& e = t.Require(key, "a list of numbers");
   const std::string path = t.Path(key);
   std::vector<double> column = ParseList(*t.doc, e.value, e.line, path, 0, range, why);
   if (t.is_table && !t.first_column.empty() && column.size() != t.column_length) {
     Throw(*t.doc, e.line, path, ValueText(e.value),
-          fmt::format("a list of {} numbers, as many as '{}' (found {})", t.column_length,
-                      t.Path(t.first_column), column.size()));
+        fmt::format("a list of {} numbers, as many as '{}' (found {})", t.column_length,
+            t.Path(t.first_column), column.size()));
   }
   if (t.first_column.empty()) {
     t.first_column = std::string(key);
@@ -530,7 +527,7 @@ std::vector<double> MapReader::Column(std::string_view key, const Interval& rang
   if (order == Order::kStrictlyMonotonic) {
     if (column.size() < 2) {
       Throw(*t.doc, e.line, path, ValueText(e.value),
-            fmt::format("at least 2 strictly monotonic numbers (found {})", column.size()));
+          fmt::format("at least 2 strictly monotonic numbers (found {})", column.size()));
     }
     const bool increasing = column[1] > column[0];
     for (std::size_t i = 1; i < column.size(); ++i) {
@@ -538,9 +535,8 @@ std::vector<double> MapReader::Column(std::string_view key, const Interval& rang
       if (!ok) {
         const YAML::Node element = e.value[i];
         Throw(*t.doc, YamlLine(element) > 0 ? YamlLine(element) : e.line, path, ValueText(e.value),
-              fmt::format("strictly {} numbers ({}[{}] = {} follows {}[{}] = {})",
-                          increasing ? "increasing" : "decreasing", key, i, column[i], key, i - 1,
-                          column[i - 1]));
+            fmt::format("strictly {} numbers ({}[{}] = {} follows {}[{}] = {})",
+                increasing ? "increasing" : "decreasing", key, i, column[i], key, i - 1, column[i - 1]));
       }
     }
   }
@@ -562,7 +558,7 @@ void MapReader::Fail(std::string_view key, const std::string& expected) const {
     for (const Impl::Entry& other : impl_->entries)
       if (!other.consumed && !NearestName(other.key, {std::string(key)}).empty())
         Throw(*impl_->doc, impl_->line, impl_->Path(key), "",
-              fmt::format("{} (is '{}' on line {} a misspelling?)", expected, other.key, other.line));
+            fmt::format("{} (is '{}' on line {} a misspelling?)", expected, other.key, other.line));
     Throw(*impl_->doc, impl_->line, impl_->Path(key), "", expected);
   }
   // Of a quantity, the value is what the check is about.
@@ -585,10 +581,9 @@ MapReader OpenYamlMap(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     const std::string reason = std::strerror(errno);
-    Throw(
-        *doc, 0, "", "",
-        "a readable file" + (std::filesystem::exists(file) ? " (" + reason + ")"
-                                                           : std::string(" (it does not exist)")));
+    Throw(*doc, 0, "", "",
+        "a readable file" +
+            (std::filesystem::exists(file) ? " (" + reason + ")" : std::string(" (it does not exist)")));
   }
   std::stringstream text;
   text << in.rdbuf();
@@ -597,7 +592,7 @@ MapReader OpenYamlMap(const std::filesystem::path& file) {
     root = YAML::Load(text.str());
   } catch (const YAML::ParserException& e) {
     Throw(*doc, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "",
-          fmt::format("valid YAML (yaml-cpp: {}, column {})", e.msg, e.mark.column + 1));
+        fmt::format("valid YAML (yaml-cpp: {}, column {})", e.msg, e.mark.column + 1));
   }
   return MapReader(std::make_unique<MapReader::Impl>(doc, "", 0, root));
 }

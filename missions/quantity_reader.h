@@ -89,12 +89,11 @@ class MapReader {
   /// A number quantity in the closed range [min, max]; `why` is appended to the expectation.
   double Number(std::string_view key, double min, double max, std::string_view why = {});
   /// A finite number quantity in `range`.
-  double Number(std::string_view key, const Interval& range = Interval::Any(),
-                std::string_view why = {});
+  double Number(
+      std::string_view key, const Interval& range = Interval::Any(), std::string_view why = {});
   /// As Number, or nullopt if the key is absent.
-  std::optional<double> OptionalNumber(std::string_view key,
-                                       const Interval& range = Interval::Any(),
-                                       std::string_view why = {});
+  std::optional<double> OptionalNumber(
+      std::string_view key, const Interval& range = Interval::Any(), std::string_view why = {});
   /// An integer-valued quantity in [min, max].
   int Integer(std::string_view key, int min, int max, std::string_view why = {});
   /// A quantity whose value is a list of 3 finite numbers.
@@ -111,19 +110,18 @@ class MapReader {
   std::optional<std::string> OptionalString(std::string_view key);
   /// A plain finite number in `range` (not a quantity), for files such as missions whose
   /// keys carry their unit and need no provenance; `why` is appended to the expectation.
-  double PlainNumber(std::string_view key, const Interval& range = Interval::Any(),
-                     std::string_view why = {});
+  double PlainNumber(
+      std::string_view key, const Interval& range = Interval::Any(), std::string_view why = {});
   /// As PlainNumber, or nullopt if the key is absent.
-  std::optional<double> OptionalPlainNumber(std::string_view key,
-                                            const Interval& range = Interval::Any(),
-                                            std::string_view why = {});
+  std::optional<double> OptionalPlainNumber(
+      std::string_view key, const Interval& range = Interval::Any(), std::string_view why = {});
   /// A plain YAML boolean: true or false (yaml-cpp also reads yes/no, on/off).
   bool PlainBool(std::string_view key);
   /// As PlainBool, or nullopt if the key is absent.
   std::optional<bool> OptionalPlainBool(std::string_view key);
   /// A plain list of exactly `count` finite numbers in `range`.
-  std::vector<double> NumberList(std::string_view key, std::size_t count,
-                                 const Interval& range = Interval::Any());
+  std::vector<double> NumberList(
+      std::string_view key, std::size_t count, const Interval& range = Interval::Any());
   /// A nested mapping.
   MapReader Sub(std::string_view key);
   /// As Sub, or nullopt if the key is absent.
@@ -136,7 +134,7 @@ class MapReader {
   /// A column of a Table(): a plain list of finite numbers in `range`, as long as the
   /// table's first column read (at least 2 entries when `order` asks for monotonic ones).
   std::vector<double> Column(std::string_view key, const Interval& range = Interval::Any(),
-                             std::string_view why = {}, Order order = Order::kAny);
+      std::string_view why = {}, Order order = Order::kAny);
 
   /// True if the mapping has the key (whether or not it was read).
   bool Has(std::string_view key) const;

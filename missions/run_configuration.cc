@@ -25,15 +25,17 @@ json GainsJson(const ControllerGains& g, const Vehicle& v) {
     return j;
   };
   return {{"rate_hz", g.rate_hz}, {"mode", v.mode_names[g.mode]}, {"mode_index", g.mode},
-          {"channels", {"yaw", "pitch", "roll", "yaw_rate", "pitch_rate", "roll_rate", "depth", "depth_rate"}},
-          {"feedback", matrix(g.feedback)}, {"integral", matrix(g.integral)}, {"feedforward", matrix(g.feedforward)},
-          {"pitch_correction_deg", g.pitch_correction_rad * kDeg}, {"virtual_limit_deg", g.virtual_limit_rad * kDeg},
-          {"integrator_limit", g.integrator_limit},
-          {"speed", {{"kp_rpm_per_mps", g.speed_kp_rpm_per_mps}, {"ki_rpm_per_m", g.speed_ki_rpm_per_m},
-                     {"kd_rpm_s_per_mps", g.speed_kd_rpm_s_per_mps}, {"integrator_limit_m", g.speed_integrator_limit_m}}},
-          {"set_point_limits", {{"depth_rate_mps", g.depth_rate_limit_mps},
-                                {"heading_rate_degps", g.heading_rate_limit_radps * kDeg},
-                                {"speed_rate_mps2", g.speed_rate_limit_mps2}}}};
+      {"channels",
+          {"yaw", "pitch", "roll", "yaw_rate", "pitch_rate", "roll_rate", "depth", "depth_rate"}},
+      {"feedback", matrix(g.feedback)}, {"integral", matrix(g.integral)},
+      {"feedforward", matrix(g.feedforward)}, {"pitch_correction_deg", g.pitch_correction_rad * kDeg},
+      {"virtual_limit_deg", g.virtual_limit_rad * kDeg}, {"integrator_limit", g.integrator_limit},
+      {"speed", {{"kp_rpm_per_mps", g.speed_kp_rpm_per_mps}, {"ki_rpm_per_m", g.speed_ki_rpm_per_m},
+                    {"kd_rpm_s_per_mps", g.speed_kd_rpm_s_per_mps},
+                    {"integrator_limit_m", g.speed_integrator_limit_m}}},
+      {"set_point_limits", {{"depth_rate_mps", g.depth_rate_limit_mps},
+                               {"heading_rate_degps", g.heading_rate_limit_radps * kDeg},
+                               {"speed_rate_mps2", g.speed_rate_limit_mps2}}}};
 }
 
 json SpecJson(const MissionFile& mf, const LocalGeoFrame* frame) {
@@ -42,25 +44,30 @@ json SpecJson(const MissionFile& mf, const LocalGeoFrame* frame) {
   j["name"] = s.name;
   j["navigation_mode"] = NavigationModeName(s.mode);
   j["start"] = {{"north_m", s.start_north_m}, {"east_m", s.start_east_m}, {"depth_m", s.start_depth_m},
-                {"heading_deg", s.start_heading_rad * kDeg}, {"speed_mps", s.start_speed_mps}};
+      {"heading_deg", s.start_heading_rad * kDeg}, {"speed_mps", s.start_speed_mps}};
   if (frame) {
-    j["origin"] = {{"latitude_deg", frame->origin().latitude_deg}, {"longitude_deg", frame->origin().longitude_deg},
-                   {"frame", "GeographicLib::LocalCartesian, WGS84, height 0; north = ENU y, east = ENU x"}};
+    j["origin"] = {{"latitude_deg", frame->origin().latitude_deg},
+        {"longitude_deg", frame->origin().longitude_deg},
+        {"frame", "GeographicLib::LocalCartesian, WGS84, height 0; north = ENU y, east = ENU x"}};
     const GeoPoint p = frame->ToGeographic(s.start_north_m, s.start_east_m);
     j["start"]["latitude_deg"] = p.latitude_deg;
     j["start"]["longitude_deg"] = p.longitude_deg;
   }
-  j["environment"] = {{"water_density_kgpm3", s.environment.rho_kgpm3}, {"gravity_mps2", s.environment.gravity_mps2},
-                      {"current_north_mps", s.environment.current_N_mps.x()},
-                      {"current_east_mps", s.environment.current_N_mps.y()}};
+  j["environment"] = {{"water_density_kgpm3", s.environment.rho_kgpm3},
+      {"gravity_mps2", s.environment.gravity_mps2},
+      {"current_north_mps", s.environment.current_N_mps.x()},
+      {"current_east_mps", s.environment.current_N_mps.y()}};
   for (const TimedSetPoints& t : s.schedule) {
-    json e = {{"t_s", t.t_s}, {"depth_m", t.set_points.depth_m}, {"heading_deg", t.set_points.heading_rad * kDeg},
-              {"pitch_deg", t.set_points.pitch_rad * kDeg}, {"roll_deg", t.set_points.roll_rad * kDeg}};
-    if (t.set_points.speed_control) e["speed_mps"] = t.set_points.speed_mps; else e["rpm"] = t.set_points.rpm;
+    json e = {{"t_s", t.t_s}, {"depth_m", t.set_points.depth_m},
+        {"heading_deg", t.set_points.heading_rad * kDeg}, {"pitch_deg", t.set_points.pitch_rad * kDeg},
+        {"roll_deg", t.set_points.roll_rad * kDeg}};
+    if (t.set_points.speed_control) e["speed_mps"] = t.set_points.speed_mps;
+    else e["rpm"] = t.set_points.rpm;
     j["schedule"].push_back(e);
   }
   for (const Waypoint& w : s.waypoints) {
-    json e = {{"north_m", w.north_m}, {"east_m", w.east_m}, {"depth_m", w.depth_m}, {"speed_mps", w.speed_mps}};
+    json e = {{"north_m", w.north_m}, {"east_m", w.east_m}, {"depth_m", w.depth_m},
+        {"speed_mps", w.speed_mps}};
     if (frame) {
       const GeoPoint p = frame->ToGeographic(w.north_m, w.east_m);
       e["latitude_deg"] = p.latitude_deg;
@@ -69,8 +76,8 @@ json SpecJson(const MissionFile& mf, const LocalGeoFrame* frame) {
     j["waypoints"].push_back(e);
   }
   if (s.mode == NavigationMode::kWaypoint)
-    j["guidance"] = {{"acceptance_radius_m", s.guidance.acceptance_radius_m}, {"lookahead_m", s.guidance.lookahead_m},
-                     {"integral_gain", s.guidance.integral_gain}};
+    j["guidance"] = {{"acceptance_radius_m", s.guidance.acceptance_radius_m},
+        {"lookahead_m", s.guidance.lookahead_m}, {"integral_gain", s.guidance.integral_gain}};
   j["ballast"] = json::array();
   for (const BallastCommand& b : s.ballast) {
     json e = {{"t_s", b.t_s}};
@@ -78,38 +85,39 @@ json SpecJson(const MissionFile& mf, const LocalGeoFrame* frame) {
     if (b.aft_kg >= 0) e["aft_kg"] = b.aft_kg;
     j["ballast"].push_back(e);
   }
-  j["payload"] = {{"initial_kg", s.payload.initial_kg}, {"rate_kg_per_km", s.payload.rate_kg_per_m * 1000},
-                  {"until_km", JsonNumber(s.payload.until_m / 1000)}, {"compensate", s.payload.compensate}};
+  j["payload"] = {{"initial_kg", s.payload.initial_kg},
+      {"rate_kg_per_km", s.payload.rate_kg_per_m * 1000},
+      {"until_km", JsonNumber(s.payload.until_m / 1000)}, {"compensate", s.payload.compensate}};
   j["output_interval_s"] = s.output_interval_s;
   j["stop"] = {{"max_time_s", s.stop.max_time_s}, {"at_last_waypoint", s.stop.at_last_waypoint},
-               {"battery_reserve_soc", s.stop.soc_reserve}, {"max_depth_m", JsonNumber(s.stop.max_depth_m)}};
+      {"battery_reserve_soc", s.stop.soc_reserve}, {"max_depth_m", JsonNumber(s.stop.max_depth_m)}};
   return j;
 }
 
 json IntegratorOptionsJson(const IntegratorOptions& o) {
   return {{"relative_tolerance", o.relative_tolerance}, {"abs_tol_velocity", o.abs_tol_velocity},
-          {"abs_tol_position", o.abs_tol_position},     {"abs_tol_quaternion", o.abs_tol_quaternion},
-          {"abs_tol_actuator", o.abs_tol_actuator},     {"abs_tol_tank", o.abs_tol_tank},
-          {"abs_tol_energy", o.abs_tol_energy},         {"max_step_s", o.max_step_s},
-          {"max_steps_per_call", o.max_steps_per_call}};
+      {"abs_tol_position", o.abs_tol_position}, {"abs_tol_quaternion", o.abs_tol_quaternion},
+      {"abs_tol_actuator", o.abs_tol_actuator}, {"abs_tol_tank", o.abs_tol_tank},
+      {"abs_tol_energy", o.abs_tol_energy}, {"max_step_s", o.max_step_s},
+      {"max_steps_per_call", o.max_steps_per_call}};
 }
 
 }  // namespace
 
 json MissionConfigurationJson(const MissionRun& run) {
   return {{"mission_file", fs::absolute(run.mission.file).lexically_normal().string()},
-          {"vehicle", run.mission.vehicle},
-          {"vehicle_folder", fs::absolute(run.mission.vehicle_folder).lexically_normal().string()},
-          {"controller", GainsJson(run.gains, run.vehicle)},
-          {"mission", SpecJson(run.mission, run.frame ? &*run.frame : nullptr)},
-          {"integrator_options", IntegratorOptionsJson(run.options)}};
+      {"vehicle", run.mission.vehicle},
+      {"vehicle_folder", fs::absolute(run.mission.vehicle_folder).lexically_normal().string()},
+      {"controller", GainsJson(run.gains, run.vehicle)},
+      {"mission", SpecJson(run.mission, run.frame ? &*run.frame : nullptr)},
+      {"integrator_options", IntegratorOptionsJson(run.options)}};
 }
 
 json PilotConfigurationJson(const PilotInputs& a) {
   return {{"vehicle", a.vehicle}, {"pilot", a.pilot_file}, {"duration_s", a.duration_s},
-          {"interval_s", a.interval_s}, {"start_speed_mps", a.start_speed_mps}, {"depth_m", a.depth_m},
-          {"heading_deg", a.heading_deg}, {"mode", a.mode}, {"current_north_mps", a.current_north_mps},
-          {"current_east_mps", a.current_east_mps}};
+      {"interval_s", a.interval_s}, {"start_speed_mps", a.start_speed_mps}, {"depth_m", a.depth_m},
+      {"heading_deg", a.heading_deg}, {"mode", a.mode}, {"current_north_mps", a.current_north_mps},
+      {"current_east_mps", a.current_east_mps}};
 }
 
 }  // namespace simauv

@@ -22,43 +22,40 @@ constexpr double kJPerWh = 3600.0;
 constexpr double kDeg = 180.0 / M_PI;
 constexpr const char* kKind = "schedule";
 constexpr const char* kCsvHeader =
-    "distance_m,time_s,leg,stw_mps,sog_mps,rpm,power_W,energy_Wh,soc,depth_m,heading_deg,outbound,midpoint";
+    "distance_m,time_s,leg,stw_mps,sog_mps,rpm,power_W,energy_Wh,soc,depth_m,heading_deg,outbound,"
+    "midpoint";
 
 json Num(double x, int decimals = -1) { return JsonNumber(x, decimals); }
 
 std::string ScheduleCsv(const ScheduleRecord& r) {
   std::string csv = std::string(kCsvHeader) + "\n";
   for (const ScheduleNode& n : r.nodes) {
-    csv += fmt::format("{:.3f},{:.3f},{},{:.6f},{:.6f},{:.4f},{:.4f},{:.6f},{:.8f},{:.2f},{:.3f},{},{}\n", n.distance_m,
-                       n.time_s, n.leg + 1, n.stw_mps, n.sog_mps, n.rpm, n.power_W, n.energy_J / kJPerWh, n.soc,
-                       n.depth_m, n.heading_rad * kDeg, n.outbound ? 1 : 0, n.midpoint ? 1 : 0);
+    csv += fmt::format(
+        "{:.3f},{:.3f},{},{:.6f},{:.6f},{:.4f},{:.4f},{:.6f},{:.8f},{:.2f},{:.3f},{},{}\n", n.distance_m,
+        n.time_s, n.leg + 1, n.stw_mps, n.sog_mps, n.rpm, n.power_W, n.energy_J / kJPerWh, n.soc,
+        n.depth_m, n.heading_rad * kDeg, n.outbound ? 1 : 0, n.midpoint ? 1 : 0);
   }
   return csv;
 }
 
 json ConstantJson(const ConstantSpeedPlan& c) {
-  return {{"feasible", c.feasible},        {"speed_mps", Num(c.speed_mps, 6)},   {"rpm", Num(c.rpm_first, 3)},
-          {"range_m", Num(c.range_m, 3)},  {"energy_Wh", Num(c.energy_J / kJPerWh, 4)},
-          {"duration_s", Num(c.duration_s, 3)}, {"message", c.message}};
+  return {{"feasible", c.feasible}, {"speed_mps", Num(c.speed_mps, 6)}, {"rpm", Num(c.rpm_first, 3)},
+      {"range_m", Num(c.range_m, 3)}, {"energy_Wh", Num(c.energy_J / kJPerWh, 4)},
+      {"duration_s", Num(c.duration_s, 3)}, {"message", c.message}};
 }
 
 json FlightJson(const FlightCheck& f) {
-  return {{"ok", f.ok},
-          {"method", f.method},
-          {"message", f.message},
-          {"distance_m", Num(f.distance_m, 3)},
-          {"predicted_energy_Wh", Num(f.predicted_energy_J / kJPerWh, 4)},
-          {"simulated_energy_Wh", Num(f.simulated_energy_J / kJPerWh, 4)},
-          {"predicted_electrical_Wh", Num(f.predicted_electrical_J / kJPerWh, 4)},
-          {"simulated_electrical_Wh", Num(f.simulated_electrical_J / kJPerWh, 4)},
-          {"predicted_duration_s", Num(f.predicted_duration_s, 3)},
-          {"simulated_duration_s", Num(f.simulated_duration_s, 3)},
-          {"energy_error", Num(f.energy_error, 6)},
-          {"duration_error", Num(f.duration_error, 6)},
-          {"max_pitch_deg", Num(f.max_pitch_deg, 3)},
-          {"depth_error_m", Num(f.depth_error_m, 3)},
-          {"integrator_steps", f.integrator_steps},
-          {"wall_time_s", Num(f.wall_time_s, 3)}};
+  return {{"ok", f.ok}, {"method", f.method}, {"message", f.message},
+      {"distance_m", Num(f.distance_m, 3)},
+      {"predicted_energy_Wh", Num(f.predicted_energy_J / kJPerWh, 4)},
+      {"simulated_energy_Wh", Num(f.simulated_energy_J / kJPerWh, 4)},
+      {"predicted_electrical_Wh", Num(f.predicted_electrical_J / kJPerWh, 4)},
+      {"simulated_electrical_Wh", Num(f.simulated_electrical_J / kJPerWh, 4)},
+      {"predicted_duration_s", Num(f.predicted_duration_s, 3)},
+      {"simulated_duration_s", Num(f.simulated_duration_s, 3)}, {"energy_error", Num(f.energy_error, 6)},
+      {"duration_error", Num(f.duration_error, 6)}, {"max_pitch_deg", Num(f.max_pitch_deg, 3)},
+      {"depth_error_m", Num(f.depth_error_m, 3)}, {"integrator_steps", f.integrator_steps},
+      {"wall_time_s", Num(f.wall_time_s, 3)}};
 }
 
 json SummaryJson(const ScheduleRecord& r) {
@@ -94,40 +91,29 @@ json SummaryJson(const ScheduleRecord& r) {
   const DefectReport& d = r.defect;
   j["max_defect"] = d.computed ? Num(d.max_defect) : json(nullptr);
   j["defect"] = {{"max_energy_defect_Wh", Num(d.max_energy_defect_J / kJPerWh)},
-                 {"max_time_defect_s", Num(d.max_time_defect_s)},
-                 {"end_energy_drift_Wh", Num(d.end_energy_drift_J / kJPerWh)},
-                 {"end_time_drift_s", Num(d.end_time_drift_s)},
-                 {"max_torque_violation_Nm", Num(d.max_torque_violation_Nm)},
-                 {"max_power_violation_W", Num(d.max_power_violation_W)},
-                 {"substeps", d.substeps}};
+      {"max_time_defect_s", Num(d.max_time_defect_s)},
+      {"end_energy_drift_Wh", Num(d.end_energy_drift_J / kJPerWh)},
+      {"end_time_drift_s", Num(d.end_time_drift_s)},
+      {"max_torque_violation_Nm", Num(d.max_torque_violation_Nm)},
+      {"max_power_violation_W", Num(d.max_power_violation_W)}, {"substeps", d.substeps}};
   j["constant_speed"] = ConstantJson(r.constant);
   if (!r.gain_measure.empty()) j["gain_over_constant"] = {{r.gain_measure, Num(r.gain_fraction, 6)}};
   if (r.infeasibility) {
     const Infeasibility& f = *r.infeasibility;
-    j["infeasibility"] = {{"reason", f.reason},
-                          {"message", f.message},
-                          {"needed_Wh", Num(f.needed_J / kJPerWh, 3)},
-                          {"available_Wh", Num(f.available_J / kJPerWh, 3)},
-                          {"farthest_m", Num(f.farthest_m, 3)},
-                          {"farthest_speed_mps", Num(f.farthest_speed_mps, 4)},
-                          {"farthest_duration_s", Num(f.farthest_duration_s, 3)}};
+    j["infeasibility"] = {{"reason", f.reason}, {"message", f.message},
+        {"needed_Wh", Num(f.needed_J / kJPerWh, 3)}, {"available_Wh", Num(f.available_J / kJPerWh, 3)},
+        {"farthest_m", Num(f.farthest_m, 3)}, {"farthest_speed_mps", Num(f.farthest_speed_mps, 4)},
+        {"farthest_duration_s", Num(f.farthest_duration_s, 3)}};
   }
   if (r.flight) j["flight_check"] = FlightJson(*r.flight);
   j["notes"] = r.notes;
   json legs = json::array();
   for (const SegmentSummary& g : r.segments) {
-    legs.push_back({{"leg", g.leg + 1},
-                    {"outbound", g.outbound},
-                    {"from_m", Num(g.from_m, 3)},
-                    {"to_m", Num(g.to_m, 3)},
-                    {"stw_mps", Num(g.stw_mps, 5)},
-                    {"stw_min_mps", Num(g.stw_min_mps, 5)},
-                    {"stw_max_mps", Num(g.stw_max_mps, 5)},
-                    {"sog_mps", Num(g.sog_mps, 5)},
-                    {"rpm", Num(g.rpm, 3)},
-                    {"power_W", Num(g.power_W, 3)},
-                    {"duration_s", Num(g.duration_s, 3)},
-                    {"energy_Wh", Num(g.energy_J / kJPerWh, 4)}});
+    legs.push_back({{"leg", g.leg + 1}, {"outbound", g.outbound}, {"from_m", Num(g.from_m, 3)},
+        {"to_m", Num(g.to_m, 3)}, {"stw_mps", Num(g.stw_mps, 5)}, {"stw_min_mps", Num(g.stw_min_mps, 5)},
+        {"stw_max_mps", Num(g.stw_max_mps, 5)}, {"sog_mps", Num(g.sog_mps, 5)}, {"rpm", Num(g.rpm, 3)},
+        {"power_W", Num(g.power_W, 3)}, {"duration_s", Num(g.duration_s, 3)},
+        {"energy_Wh", Num(g.energy_J / kJPerWh, 4)}});
   }
   j["segments"] = legs;
   j["configuration"] = r.configuration;
@@ -164,7 +150,8 @@ std::vector<ScheduleNode> ReadNodes(const fs::path& file) {
     for (const std::string& c : t.columns) h += (h.empty() ? "" : ",") + c;
     return h;
   }();
-  if (header != kCsvHeader) throw InputError(t.file, 1, "", header, std::string("the header ") + kCsvHeader);
+  if (header != kCsvHeader)
+    throw InputError(t.file, 1, "", header, std::string("the header ") + kCsvHeader);
   std::vector<ScheduleNode> nodes;
   for (const std::vector<double>& row : t.rows) {
     ScheduleNode n;
@@ -198,7 +185,8 @@ void WriteScheduleRun(const fs::path& dir, const ScheduleRecord& record) {
 ScheduleRecord ReadScheduleRun(const fs::path& dir) {
   const JsonFields j = JsonFields::Read(dir / "summary.json");
   const std::string kind = j.Text("kind");
-  if (kind != kKind) throw InputError(j.file(), 0, "kind", kind, "\"schedule\" (the summary of simauv optimize)");
+  if (kind != kKind)
+    throw InputError(j.file(), 0, "kind", kind, "\"schedule\" (the summary of simauv optimize)");
   ScheduleRecord r;
   r.problem_file = j.Text("problem");
   r.name = j.Text("name");
@@ -252,7 +240,7 @@ ScheduleRecord ReadScheduleRun(const fs::path& dir) {
       if (g.Has(measure)) r.gain_measure = measure, r.gain_fraction = g.Number(measure);
     if (r.gain_measure.empty())
       throw InputError(j.file(), 0, "gain_over_constant.range_fraction", "",
-                       "range_fraction, time_fraction or energy_fraction");
+          "range_fraction, time_fraction or energy_fraction");
   }
   if (j.Has("infeasibility")) {
     const JsonFields f = j.Object("infeasibility");

@@ -19,15 +19,16 @@ namespace simauv {
 /// by their names, as written.
 struct ScheduleRecord {
   std::string problem_file;
-  std::string name;                    ///< the problem's name
+  std::string name;  ///< the problem's name
   std::string vehicle;
-  std::string objective;               ///< ObjectiveName
-  std::string solver;                  ///< SolverName
-  std::string status;                  ///< PlanStatusName
+  std::string objective;  ///< ObjectiveName
+  std::string solver;     ///< SolverName
+  std::string status;     ///< PlanStatusName
   std::string message;
-  bool has_answer = false;             ///< optimal or acceptable: the figures below are set
+  bool has_answer = false;  ///< optimal or acceptable: the figures below are set
   optimize::SolverReport solver_report;
-  double range_m = 0, end_distance_m = 0, energy_J = 0, electrical_energy_J = 0, duration_s = 0, final_soc = 0;
+  double range_m = 0, end_distance_m = 0, energy_J = 0, electrical_energy_J = 0, duration_s = 0,
+         final_soc = 0;
   double budget_J = 0;
   optimize::DefectReport defect;
   optimize::ConstantSpeedPlan constant;
@@ -44,9 +45,9 @@ struct ScheduleRecord {
 };
 
 /// The record of a solved problem: `file` as read, the vehicle folder it named, the options.
-ScheduleRecord MakeScheduleRecord(const SpeedProblemFile& file, const std::filesystem::path& vehicle_folder,
-                                  const std::string& vehicle_name, const optimize::PlanOptions& options,
-                                  const optimize::PlanResult& result);
+ScheduleRecord MakeScheduleRecord(const SpeedProblemFile& file,
+    const std::filesystem::path& vehicle_folder, const std::string& vehicle_name,
+    const optimize::PlanOptions& options, const optimize::PlanResult& result);
 
 /// summary.json's text (what `optimize --json` prints).
 std::string ScheduleSummaryJson(const ScheduleRecord& record);

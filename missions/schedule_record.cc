@@ -19,34 +19,25 @@ constexpr double kDeg = 180.0 / M_PI;
 json ProblemJson(const SpeedProblem& p, const DischargeModel& d) {
   json legs = json::array();
   for (const Leg& l : p.legs) {
-    json j = {{"name", l.name},
-              {"length_m", l.open ? json(nullptr) : JsonNumber(l.length_m, 3)},
-              {"open", l.open},
-              {"heading_deg", JsonNumber(l.heading_rad * kDeg, 4)},
-              {"depth_m", l.depth_m},
-              {"current_along_mps", l.current_along_mps},
-              {"current_cross_mps", l.current_cross_mps},
-              {"hotel_W", l.hotel_W},
-              {"payload_kg", l.payload_kg},
-              {"speed_min_mps", l.speed_min_mps},
-              {"speed_max_mps", l.speed_max_mps},
-              {"arrive_after_s", JsonNumber(l.arrive_after_s)},
-              {"arrive_by_s", JsonNumber(l.arrive_by_s)}};
+    json j = {{"name", l.name}, {"length_m", l.open ? json(nullptr) : JsonNumber(l.length_m, 3)},
+        {"open", l.open}, {"heading_deg", JsonNumber(l.heading_rad * kDeg, 4)}, {"depth_m", l.depth_m},
+        {"current_along_mps", l.current_along_mps}, {"current_cross_mps", l.current_cross_mps},
+        {"hotel_W", l.hotel_W}, {"payload_kg", l.payload_kg}, {"speed_min_mps", l.speed_min_mps},
+        {"speed_max_mps", l.speed_max_mps}, {"arrive_after_s", JsonNumber(l.arrive_after_s)},
+        {"arrive_by_s", JsonNumber(l.arrive_by_s)}};
     if (!l.profile.empty())
-      j["current_profile"] = {{"distance_m", l.profile.distance_m},
-                              {"along_mps", l.profile.along_mps},
-                              {"cross_mps", l.profile.cross_mps}};
+      j["current_profile"] = {{"distance_m", l.profile.distance_m}, {"along_mps", l.profile.along_mps},
+          {"cross_mps", l.profile.cross_mps}};
     legs.push_back(j);
   }
   const BatterySpec& b = p.battery;
   json battery = {{"model", BatteryModelName(b.model)},
-                  {"rated_capacity_Wh", JsonNumber(d.rated_capacity_J / kJPerWh, 3)},
-                  {"derating_factor", JsonNumber(d.derating_factor, 6)},
-                  {"capacity_Wh", JsonNumber(d.capacity_J / kJPerWh, 3)},
-                  {"initial_soc", JsonNumber(d.initial_soc, 6)},
-                  {"reserve_fraction", b.reserve_fraction},
-                  {"budget_Wh", JsonNumber(d.budget_J / kJPerWh, 3)},
-                  {"power_ceiling_W", JsonNumber(d.power_ceiling_W)}};
+      {"rated_capacity_Wh", JsonNumber(d.rated_capacity_J / kJPerWh, 3)},
+      {"derating_factor", JsonNumber(d.derating_factor, 6)},
+      {"capacity_Wh", JsonNumber(d.capacity_J / kJPerWh, 3)},
+      {"initial_soc", JsonNumber(d.initial_soc, 6)}, {"reserve_fraction", b.reserve_fraction},
+      {"budget_Wh", JsonNumber(d.budget_J / kJPerWh, 3)},
+      {"power_ceiling_W", JsonNumber(d.power_ceiling_W)}};
   if (b.model == BatteryModel::kPeukert) {
     battery["peukert_exponent"] = b.peukert_exponent;
     battery["reference_power_W"] = b.reference_power_W;
@@ -58,34 +49,30 @@ json ProblemJson(const SpeedProblem& p, const DischargeModel& d) {
   }
   if (b.derating.enabled)
     battery["temperature_derating"] = {{"water_temperature_C", b.derating.water_temperature_C},
-                                       {"temperature_C", b.derating.temperature_C},
-                                       {"capacity_factor", b.derating.capacity_factor}};
-  return {{"name", p.name},
-          {"objective", ObjectiveName(p.objective)},
-          {"water_density_kgpm3", p.water_density_kgpm3},
-          {"speed_min_mps", p.speed_min_mps},
-          {"speed_max_mps", p.speed_max_mps},
-          {"min_ground_speed_mps", p.min_ground_speed_mps},
-          {"time_limit_s", JsonNumber(p.time_limit_s)},
-          {"return_payload_kg", p.return_payload_kg},
-          {"start", {{"distance_m", p.start.distance_m}, {"soc", p.start.soc}, {"time_s", p.start.time_s}}},
-          {"battery", battery},
-          {"legs", legs}};
+        {"temperature_C", b.derating.temperature_C}, {"capacity_factor", b.derating.capacity_factor}};
+  return {{"name", p.name}, {"objective", ObjectiveName(p.objective)},
+      {"water_density_kgpm3", p.water_density_kgpm3}, {"speed_min_mps", p.speed_min_mps},
+      {"speed_max_mps", p.speed_max_mps}, {"min_ground_speed_mps", p.min_ground_speed_mps},
+      {"time_limit_s", JsonNumber(p.time_limit_s)}, {"return_payload_kg", p.return_payload_kg},
+      {"start", {{"distance_m", p.start.distance_m}, {"soc", p.start.soc}, {"time_s", p.start.time_s}}},
+      {"battery", battery}, {"legs", legs}};
 }
 
 const char* GainMeasure(Objective objective) {
   switch (objective) {
-    case Objective::kMaxRange: return "range_fraction";
-    case Objective::kMinTime: return "time_fraction";
-    default: return "energy_fraction";
+    case Objective::kMaxRange:
+      return "range_fraction";
+    case Objective::kMinTime:
+      return "time_fraction";
+    default:
+      return "energy_fraction";
   }
 }
 
 }  // namespace
 
 ScheduleRecord MakeScheduleRecord(const SpeedProblemFile& file, const fs::path& vehicle_folder,
-                                  const std::string& vehicle_name, const PlanOptions& options,
-                                  const PlanResult& result) {
+    const std::string& vehicle_name, const PlanOptions& options, const PlanResult& result) {
   const Schedule& s = result.schedule;
   const OptimizeOptions& o = options.optimize;
   ScheduleRecord r;
@@ -117,27 +104,20 @@ ScheduleRecord MakeScheduleRecord(const SpeedProblemFile& file, const fs::path& 
   r.segments = result.segments;
   r.nodes = s.nodes;
   const bool exact = o.ipopt.hessian == HessianMode::kExact;
-  r.configuration = {
-      {"problem", ProblemJson(file.problem, result.battery)},
+  r.configuration = {{"problem", ProblemJson(file.problem, result.battery)},
       {"vehicle_folder", vehicle_folder.string()},
       {"options",
-       {{"solver", SolverName(o.solver)},
-        {"nodes", o.collocation.nodes},
-        {"scheme", SchemeName(o.collocation.scheme)},
-        {"hessian", exact ? "exact" : "limited-memory"},
-        {"ipopt",
-         {{"tol", o.ipopt.tol},
-          {"acceptable_tol", o.ipopt.acceptable_tol},
-          {"constr_viol_tol", o.ipopt.constr_viol_tol},
-          {"max_iter", o.ipopt.max_iter},
-          {"max_cpu_time_s", o.ipopt.max_cpu_time_s}}},
-        {"nlopt",
-         {{"pieces_per_segment", o.nlopt.pieces_per_segment},
-          {"xtol_rel", o.nlopt.xtol_rel},
-          {"ftol_rel", o.nlopt.ftol_rel},
-          {"maxeval", o.nlopt.maxeval}}},
-        {"fly", options.fly == FlightCheckChoice::kController},
-        {"fly_open_loop", options.fly == FlightCheckChoice::kOpenLoop}}}};
+          {{"solver", SolverName(o.solver)}, {"nodes", o.collocation.nodes},
+              {"scheme", SchemeName(o.collocation.scheme)},
+              {"hessian", exact ? "exact" : "limited-memory"},
+              {"ipopt", {{"tol", o.ipopt.tol}, {"acceptable_tol", o.ipopt.acceptable_tol},
+                            {"constr_viol_tol", o.ipopt.constr_viol_tol}, {"max_iter", o.ipopt.max_iter},
+                            {"max_cpu_time_s", o.ipopt.max_cpu_time_s}}},
+              {"nlopt",
+                  {{"pieces_per_segment", o.nlopt.pieces_per_segment}, {"xtol_rel", o.nlopt.xtol_rel},
+                      {"ftol_rel", o.nlopt.ftol_rel}, {"maxeval", o.nlopt.maxeval}}},
+              {"fly", options.fly == FlightCheckChoice::kController},
+              {"fly_open_loop", options.fly == FlightCheckChoice::kOpenLoop}}}};
   return r;
 }
 

@@ -11,7 +11,8 @@
 
 namespace simauv {
 
-MissionRun FlyMissionFile(const std::filesystem::path& mission_file, const std::function<void(double)>& progress) {
+MissionRun FlyMissionFile(
+    const std::filesystem::path& mission_file, const std::function<void(double)>& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   MissionFile mf = ReadMission(mission_file);
   Vehicle v = ReadVehicle(mf.vehicle_folder);
@@ -23,8 +24,9 @@ MissionRun FlyMissionFile(const std::filesystem::path& mission_file, const std::
   run.result = RunMission(run.vehicle, run.gains, run.mission.spec, run.options, progress);
   run.cpu_time_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   run.summary = SummarizeMission(run.vehicle, run.mission.spec, run.result,
-                                 ManoeuvreRequests{run.mission.dive_climb, run.mission.steady});
-  run.total_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      ManoeuvreRequests{run.mission.dive_climb, run.mission.steady});
+  run.total_wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return run;
 }
 
@@ -39,7 +41,8 @@ PilotFlight FlyPilotInputs(const PilotInputs& in) {
   run.environment.current_N_mps = Vec3(in.current_north_mps, in.current_east_mps, 0);
   run.duration_s = in.duration_s;
   run.output_interval_s = in.interval_s;
-  if (!in.pilot_file.empty()) run.schedule = ReadPilotSchedule(in.pilot_file, f.vehicle, run.control_mode);
+  if (!in.pilot_file.empty())
+    run.schedule = ReadPilotSchedule(in.pilot_file, f.vehicle, run.control_mode);
   f.result = FlyPilot(f.vehicle, run);
   return f;
 }

@@ -21,32 +21,32 @@ namespace simauv {
 struct MissionRun {
   MissionFile mission;
   Vehicle vehicle;
-  ControllerGains gains;          ///< control.yaml with the mission's overrides
+  ControllerGains gains;  ///< control.yaml with the mission's overrides
   IntegratorOptions options;
   std::optional<LocalGeoFrame> frame;  ///< geographic missions
   MissionResult result;
   RunSummary summary;
-  double cpu_time_s = 0;          ///< of RunMission; below the wall time on a loaded machine
-  double total_wall_time_s = 0;   ///< reading, flying and summarising
+  double cpu_time_s = 0;         ///< of RunMission; below the wall time on a loaded machine
+  double total_wall_time_s = 0;  ///< reading, flying and summarising
 };
 
 /// Reads the mission file and its vehicle, flies it (core/mission.h) and summarises it with
 /// the manoeuvre metrics it asks for.  `progress` as for RunMission.
 /// @throws InputError for bad input files; numerical failure is in the result's summary
-MissionRun FlyMissionFile(const std::filesystem::path& mission_file,
-                          const std::function<void(double)>& progress = {});
+MissionRun FlyMissionFile(
+    const std::filesystem::path& mission_file, const std::function<void(double)>& progress = {});
 
 /// The open-loop inputs as given on the command line (degrees, 1-based mode).
 struct PilotInputs {
-  std::string vehicle = "theseus";      ///< as given
+  std::string vehicle = "theseus";       ///< as given
   std::filesystem::path vehicle_folder;  ///< resolved
-  std::string pilot_file;               ///< empty: hold the initial trim
+  std::string pilot_file;                ///< empty: hold the initial trim
   double duration_s = 300;
-  double interval_s = 1.0;              ///< output interval
-  double start_speed_mps = 2.0;         ///< through the water
+  double interval_s = 1.0;       ///< output interval
+  double start_speed_mps = 2.0;  ///< through the water
   double depth_m = 50;
   double heading_deg = 0;
-  int mode = 1;                         ///< control mode 1, 2 or 3
+  int mode = 1;  ///< control mode 1, 2 or 3
   double current_north_mps = 0, current_east_mps = 0;
 };
 

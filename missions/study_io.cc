@@ -38,16 +38,17 @@ std::string CsvText(const std::string& s) {
 std::string Cell(double x, int decimals, bool applies = true) {
   if (!applies || !std::isfinite(x)) return "";
   std::string s = fmt::format("{:.{}f}", x, decimals);
-  if (s.find_first_not_of("-0.") == std::string::npos) s = fmt::format("{:.{}f}", 0.0, decimals);  // no "-0.000"
+  if (s.find_first_not_of("-0.") == std::string::npos)
+    s = fmt::format("{:.{}f}", 0.0, decimals);  // no "-0.000"
   return s;
 }
 
-const char* kCsvColumns[] = {
-    "case", "label", "series", "capacity_kWh", "capacity_fraction", "temperature_factor", "usable_kWh", "hotel_W",
-    "speed_choice", "speed_mps", "current_mps", "payload_kg", "depth_m", "rpm", "power_W", "ground_speed_mps",
-    "range_km", "endurance_h", "energy_Wh_per_km", "optimal_speed_mps", "optimal_range_km", "route_km",
-    "route_energy_kWh", "margin_kWh", "margin_pct", "reaches_route", "optimiser_range_km", "confirmed",
-    "full_range_km", "full_endurance_h", "full_energy_Wh_per_km", "full_power_W", "range_difference_pct", "status",
+const char* kCsvColumns[] = {"case", "label", "series", "capacity_kWh", "capacity_fraction",
+    "temperature_factor", "usable_kWh", "hotel_W", "speed_choice", "speed_mps", "current_mps",
+    "payload_kg", "depth_m", "rpm", "power_W", "ground_speed_mps", "range_km", "endurance_h",
+    "energy_Wh_per_km", "optimal_speed_mps", "optimal_range_km", "route_km", "route_energy_kWh",
+    "margin_kWh", "margin_pct", "reaches_route", "optimiser_range_km", "confirmed", "full_range_km",
+    "full_endurance_h", "full_energy_Wh_per_km", "full_power_W", "range_difference_pct", "status",
     "message"};
 
 std::string CasesCsv(const StudyRecord& rec) {
@@ -60,20 +61,23 @@ std::string CasesCsv(const StudyRecord& rec) {
     const CruiseFigures& q = r.quick;
     const bool have = q.feasible;
     const bool full = r.full && r.full->ok;
-    std::vector<std::string> cells = {
-        std::to_string(r.index), CsvText(r.label), CsvText(r.series), Cell(c.capacity_J / kJPerKWh, 3),
-        Cell(c.capacity_fraction, 4), Cell(c.temperature_factor, 4), Cell(c.usable_J / kJPerKWh, 3),
-        Cell(c.hotel_W, 1), r.speed_choice, Cell(r.speed_mps, 4, r.speed_mps > 0),
-        Cell(c.current_mps, 3), Cell(c.ballast.payload_kg, 1), Cell(c.depth_m, 1), Cell(q.rpm, 2, have),
-        Cell(q.power_W, 1, have), Cell(q.ground_speed_mps, 4, have), Cell(q.range_m / 1e3, 3, have),
+    std::vector<std::string> cells = {std::to_string(r.index), CsvText(r.label), CsvText(r.series),
+        Cell(c.capacity_J / kJPerKWh, 3), Cell(c.capacity_fraction, 4), Cell(c.temperature_factor, 4),
+        Cell(c.usable_J / kJPerKWh, 3), Cell(c.hotel_W, 1), r.speed_choice,
+        Cell(r.speed_mps, 4, r.speed_mps > 0), Cell(c.current_mps, 3), Cell(c.ballast.payload_kg, 1),
+        Cell(c.depth_m, 1), Cell(q.rpm, 2, have), Cell(q.power_W, 1, have),
+        Cell(q.ground_speed_mps, 4, have), Cell(q.range_m / 1e3, 3, have),
         Cell(q.endurance_s / 3600, 3, have), Cell(q.energy_per_m_J * 1e3 / kJPerWh, 2, have),
-        Cell(r.optimal.speed_mps, 4, r.optimal.ok), Cell(r.at_optimal.range_m / 1e3, 3, r.at_optimal.feasible),
-        Cell(route_km, 3), Cell(q.route_energy_J / kJPerKWh, 3, have), Cell(q.margin_J / kJPerKWh, 3, have),
+        Cell(r.optimal.speed_mps, 4, r.optimal.ok),
+        Cell(r.at_optimal.range_m / 1e3, 3, r.at_optimal.feasible), Cell(route_km, 3),
+        Cell(q.route_energy_J / kJPerKWh, 3, have), Cell(q.margin_J / kJPerKWh, 3, have),
         Cell(100 * q.margin_fraction, 2, have), have ? (q.reaches_route ? "1" : "0") : "",
-        Cell(r.schedule ? r.schedule->range_m / 1e3 : NAN, 3, r.schedule && r.schedule->ok), full ? "1" : "0",
-        Cell(full ? r.full->range_m / 1e3 : NAN, 3, full), Cell(full ? r.full->endurance_s / 3600 : NAN, 3, full),
-        Cell(full ? r.full->energy_per_m_J * 1e3 / kJPerWh : NAN, 2, full), Cell(full ? r.full->power_W : NAN, 1, full),
-        Cell(100 * r.range_difference, 3, full), r.status, CsvText(r.message)};
+        Cell(r.schedule ? r.schedule->range_m / 1e3 : NAN, 3, r.schedule && r.schedule->ok),
+        full ? "1" : "0", Cell(full ? r.full->range_m / 1e3 : NAN, 3, full),
+        Cell(full ? r.full->endurance_s / 3600 : NAN, 3, full),
+        Cell(full ? r.full->energy_per_m_J * 1e3 / kJPerWh : NAN, 2, full),
+        Cell(full ? r.full->power_W : NAN, 1, full), Cell(100 * r.range_difference, 3, full), r.status,
+        CsvText(r.message)};
     std::string line;
     for (const std::string& cell : cells) line += (line.empty() ? "" : ",") + cell;
     s += line + "\n";
@@ -85,18 +89,14 @@ std::string CasesCsv(const StudyRecord& rec) {
 
 json CruiseJson(const CruiseFigures& f) {
   if (!f.feasible) return {{"feasible", false}, {"reason", f.reason}};
-  return {{"feasible", true},
-          {"speed_mps", Num(f.speed_mps, 6)},
-          {"ground_speed_mps", Num(f.ground_speed_mps, 6)},
-          {"rpm", Num(f.rpm, 3)},
-          {"power_W", Num(f.power_W, 2)},
-          {"range_km", Num(f.range_m / 1e3, 4)},
-          {"endurance_h", Num(f.endurance_s / 3600, 4)},
-          {"energy_Wh_per_km", Num(f.energy_per_m_J * 1e3 / kJPerWh, 3)},
-          {"route_energy_kWh", Num(f.route_energy_J / kJPerKWh, 4)},
-          {"margin_kWh", Num(f.margin_J / kJPerKWh, 4)},
-          {"margin_pct", Num(100 * f.margin_fraction, 3)},
-          {"reaches_route", f.reaches_route}};
+  return {{"feasible", true}, {"speed_mps", Num(f.speed_mps, 6)},
+      {"ground_speed_mps", Num(f.ground_speed_mps, 6)}, {"rpm", Num(f.rpm, 3)},
+      {"power_W", Num(f.power_W, 2)}, {"range_km", Num(f.range_m / 1e3, 4)},
+      {"endurance_h", Num(f.endurance_s / 3600, 4)},
+      {"energy_Wh_per_km", Num(f.energy_per_m_J * 1e3 / kJPerWh, 3)},
+      {"route_energy_kWh", Num(f.route_energy_J / kJPerKWh, 4)},
+      {"margin_kWh", Num(f.margin_J / kJPerKWh, 4)}, {"margin_pct", Num(100 * f.margin_fraction, 3)},
+      {"reaches_route", f.reaches_route}};
 }
 
 json CaseJson(const StudyCaseRecord& r) {
@@ -110,19 +110,13 @@ json CaseJson(const StudyCaseRecord& r) {
   j["speed_choice"] = r.speed_choice;
   j["speed_mps"] = Num(r.speed_mps, 6);
   j["conditions"] = {{"capacity_kWh", Num(c.capacity_J / kJPerKWh, 6)},
-                     {"capacity_fraction", c.capacity_fraction},
-                     {"temperature_factor", c.temperature_factor},
-                     {"effective_capacity_kWh", Num(c.effective_capacity_J / kJPerKWh, 6)},
-                     {"initial_soc", c.initial_soc},
-                     {"reserve_fraction", c.reserve_fraction},
-                     {"usable_kWh", Num(c.usable_J / kJPerKWh, 6)},
-                     {"hotel_W", c.hotel_W},
-                     {"current_mps", c.current_mps},
-                     {"payload_kg", c.ballast.payload_kg},
-                     {"fore_fill_kg", Num(c.ballast.fore_fill_kg, 3)},
-                     {"aft_fill_kg", Num(c.ballast.aft_fill_kg, 3)},
-                     {"depth_m", c.depth_m},
-                     {"confirm", r.confirm}};
+      {"capacity_fraction", c.capacity_fraction}, {"temperature_factor", c.temperature_factor},
+      {"effective_capacity_kWh", Num(c.effective_capacity_J / kJPerKWh, 6)},
+      {"initial_soc", c.initial_soc}, {"reserve_fraction", c.reserve_fraction},
+      {"usable_kWh", Num(c.usable_J / kJPerKWh, 6)}, {"hotel_W", c.hotel_W},
+      {"current_mps", c.current_mps}, {"payload_kg", c.ballast.payload_kg},
+      {"fore_fill_kg", Num(c.ballast.fore_fill_kg, 3)}, {"aft_fill_kg", Num(c.ballast.aft_fill_kg, 3)},
+      {"depth_m", c.depth_m}, {"confirm", r.confirm}};
   j["quick"] = CruiseJson(r.quick);
   json o = {{"ok", r.optimal.ok}};
   if (r.optimal.ok) {
@@ -139,10 +133,10 @@ json CaseJson(const StudyCaseRecord& r) {
   if (r.schedule) {
     const ScheduleAnswer& s = *r.schedule;
     j["optimiser"] = {{"ok", s.ok}, {"solver", s.solver}, {"status", s.status}, {"message", s.message},
-                      {"iterations", s.iterations}, {"nodes", s.nodes}, {"mean_speed_mps", Num(s.mean_speed_mps, 6)},
-                      {"min_speed_mps", Num(s.min_speed_mps, 6)}, {"max_speed_mps", Num(s.max_speed_mps, 6)},
-                      {"range_km", Num(s.range_m / 1e3, 4)}, {"energy_kWh", Num(s.energy_J / kJPerKWh, 4)},
-                      {"duration_h", Num(s.duration_s / 3600, 4)}};
+        {"iterations", s.iterations}, {"nodes", s.nodes}, {"mean_speed_mps", Num(s.mean_speed_mps, 6)},
+        {"min_speed_mps", Num(s.min_speed_mps, 6)}, {"max_speed_mps", Num(s.max_speed_mps, 6)},
+        {"range_km", Num(s.range_m / 1e3, 4)}, {"energy_kWh", Num(s.energy_J / kJPerKWh, 4)},
+        {"duration_h", Num(s.duration_s / 3600, 4)}};
   }
   if (r.full) {
     const FullSimulationFigures& f = *r.full;
@@ -150,16 +144,13 @@ json CaseJson(const StudyCaseRecord& r) {
     if (!f.message.empty()) fj["message"] = f.message;
     if (f.ok) {
       fj.update({{"window_s", {Num(f.window_start_s, 3), Num(f.window_end_s, 3)}},
-                 {"window_km", Num(f.window_m / 1e3, 6)},
-                 {"window_energy_Wh", Num(f.window_energy_J / kJPerWh, 4)},
-                 {"energy_Wh_per_km", Num(f.energy_per_m_J * 1e3 / kJPerWh, 4)},
-                 {"power_W", Num(f.power_W, 3)},
-                 {"ground_speed_mps", Num(f.ground_speed_mps, 6)},
-                 {"mean_rpm", Num(f.mean_rpm, 3)},
-                 {"mean_pitch_deg", Num(f.mean_pitch_rad * kDeg, 4)},
-                 {"range_km", Num(f.range_m / 1e3, 4)},
-                 {"endurance_h", Num(f.endurance_s / 3600, 4)},
-                 {"range_difference_pct", Num(100 * r.range_difference, 4)}});
+          {"window_km", Num(f.window_m / 1e3, 6)},
+          {"window_energy_Wh", Num(f.window_energy_J / kJPerWh, 4)},
+          {"energy_Wh_per_km", Num(f.energy_per_m_J * 1e3 / kJPerWh, 4)}, {"power_W", Num(f.power_W, 3)},
+          {"ground_speed_mps", Num(f.ground_speed_mps, 6)}, {"mean_rpm", Num(f.mean_rpm, 3)},
+          {"mean_pitch_deg", Num(f.mean_pitch_rad * kDeg, 4)}, {"range_km", Num(f.range_m / 1e3, 4)},
+          {"endurance_h", Num(f.endurance_s / 3600, 4)},
+          {"range_difference_pct", Num(100 * r.range_difference, 4)}});
     }
     fj["simulated_s"] = Num(f.simulated_s, 3);
     fj["cvode_steps"] = f.stats.steps;
@@ -175,8 +166,8 @@ json SummaryJson(const StudyRecord& r) {
   if (!r.description.empty()) j["description"] = r.description;
   j["vehicle"] = r.vehicle;
   j["status"] = r.status;
-  j["counts"] = {{"cases", r.cases}, {"ok", r.ok}, {"infeasible", r.infeasible},
-                 {"failed", r.failed}, {"confirmed", r.confirmed}};
+  j["counts"] = {{"cases", r.cases}, {"ok", r.ok}, {"infeasible", r.infeasible}, {"failed", r.failed},
+      {"confirmed", r.confirmed}};
   j["configuration"] = r.configuration;
   if (r.design_point) {
     const DesignPointSummary& d = *r.design_point;
@@ -190,16 +181,16 @@ json SummaryJson(const StudyRecord& r) {
       }
       series.push_back(s);
     }
-    j["design_point"] = {{"speed_mps", d.speed_mps}, {"range_km", d.range_m / 1e3}, {"at_design_speed", series}};
+    j["design_point"] = {
+        {"speed_mps", d.speed_mps}, {"range_km", d.range_m / 1e3}, {"at_design_speed", series}};
   }
   if (r.longest_range)
-    j["longest_range"] = {{"case", r.longest_range->case_index},
-                          {"label", r.longest_range->label},
-                          {"range_km", Num(r.longest_range->range_m / 1e3, 3)},
-                          {"speed_mps", Num(r.longest_range->speed_mps, 4)}};
+    j["longest_range"] = {{"case", r.longest_range->case_index}, {"label", r.longest_range->label},
+        {"range_km", Num(r.longest_range->range_m / 1e3, 3)},
+        {"speed_mps", Num(r.longest_range->speed_mps, 4)}};
   j["quick_vs_full"] = {{"confirmed", r.confirmed},
-                        {"max_abs_range_difference_pct", Num(100 * r.max_abs_range_difference, 4)},
-                        {"requirement_pct", Num(100 * r.requirement, 6)}};
+      {"max_abs_range_difference_pct", Num(100 * r.max_abs_range_difference, 4)},
+      {"requirement_pct", Num(100 * r.requirement, 6)}};
   json cases = json::array();
   for (const StudyCaseRecord& c : r.case_records) cases.push_back(CaseJson(c));
   j["cases"] = cases;
@@ -269,7 +260,8 @@ StudyCaseRecord ReadCase(const JsonFields& j) {
   }
   const std::vector<double> searched = o.Numbers("searched_mps");
   if (searched.size() != 2)
-    throw InputError(o.file(), 0, o.KeyPath("searched_mps"), o.Dump("searched_mps", -1), "[lower, upper]");
+    throw InputError(
+        o.file(), 0, o.KeyPath("searched_mps"), o.Dump("searched_mps", -1), "[lower, upper]");
   r.optimal.lower_mps = searched[0], r.optimal.upper_mps = searched[1];
   if (j.Has("optimiser")) {
     const JsonFields s = j.Object("optimiser");
@@ -297,7 +289,8 @@ StudyCaseRecord ReadCase(const JsonFields& j) {
     x.message = f.TextOr("message", "");
     if (x.ok) {
       const std::vector<double> window = f.Numbers("window_s");
-      if (window.size() != 2) throw InputError(f.file(), 0, f.KeyPath("window_s"), f.Dump("window_s", -1), "[start, end]");
+      if (window.size() != 2)
+        throw InputError(f.file(), 0, f.KeyPath("window_s"), f.Dump("window_s", -1), "[start, end]");
       x.window_start_s = window[0], x.window_end_s = window[1];
       x.window_m = f.Number("window_km") * 1e3;
       x.window_energy_J = f.Number("window_energy_Wh") * kJPerWh;
@@ -339,19 +332,23 @@ std::vector<std::string> CsvCells(const std::string& line) {
 
 std::vector<StudyCaseRow> ReadCaseRows(const fs::path& file) {
   std::ifstream in(file);
-  if (!in) throw InputError(file.string(), 0, "", "cannot open the file", "cases.csv written by simauv endurance");
+  if (!in)
+    throw InputError(
+        file.string(), 0, "", "cannot open the file", "cases.csv written by simauv endurance");
   std::string header, line;
   std::getline(in, header);
   std::string expected;
   for (const char* c : kCsvColumns) expected += std::string(expected.empty() ? "" : ",") + c;
-  if (header != expected) throw InputError(file.string(), 1, "", header.substr(0, 72), "the header " + expected);
+  if (header != expected)
+    throw InputError(file.string(), 1, "", header.substr(0, 72), "the header " + expected);
   constexpr std::size_t kColumns = sizeof(kCsvColumns) / sizeof(kCsvColumns[0]);
   std::vector<StudyCaseRow> rows;
   for (int n = 2; std::getline(in, line); ++n) {
     if (line.empty()) continue;
     const std::vector<std::string> c = CsvCells(line);
     if (c.size() != kColumns)
-      throw InputError(file.string(), n, "", std::to_string(c.size()) + " cells", std::to_string(kColumns) + " cells");
+      throw InputError(file.string(), n, "", std::to_string(c.size()) + " cells",
+          std::to_string(kColumns) + " cells");
     auto number = [&](std::size_t k) {
       if (c[k].empty()) return static_cast<double>(NAN);
       std::size_t used = 0;
@@ -361,23 +358,24 @@ std::vector<StudyCaseRow> ReadCaseRows(const fs::path& file) {
       } catch (const std::exception&) {
         used = 0;
       }
-      if (used != c[k].size()) throw InputError(file.string(), n, kCsvColumns[k], c[k], "a number or an empty cell");
+      if (used != c[k].size())
+        throw InputError(file.string(), n, kCsvColumns[k], c[k], "a number or an empty cell");
       return x;
     };
     StudyCaseRow r;
     r.index = static_cast<int>(number(0));
     r.label = c[1], r.series = c[2], r.speed_choice = c[8], r.status = c[33], r.message = c[34];
-    double* fields[] = {&r.capacity_kWh, &r.capacity_fraction, &r.temperature_factor, &r.usable_kWh, &r.hotel_W};
+    double* fields[] = {
+        &r.capacity_kWh, &r.capacity_fraction, &r.temperature_factor, &r.usable_kWh, &r.hotel_W};
     for (std::size_t k = 0; k < 5; ++k) *fields[k] = number(3 + k);
-    double* more[] = {&r.speed_mps,         &r.current_mps,       &r.payload_kg,         &r.depth_m,
-                      &r.rpm,               &r.power_W,           &r.ground_speed_mps,   &r.range_km,
-                      &r.endurance_h,       &r.energy_Wh_per_km,  &r.optimal_speed_mps,  &r.optimal_range_km,
-                      &r.route_km,          &r.route_energy_kWh,  &r.margin_kWh,         &r.margin_pct,
-                      &r.reaches_route,     &r.optimiser_range_km};
+    double* more[] = {&r.speed_mps, &r.current_mps, &r.payload_kg, &r.depth_m, &r.rpm, &r.power_W,
+        &r.ground_speed_mps, &r.range_km, &r.endurance_h, &r.energy_Wh_per_km, &r.optimal_speed_mps,
+        &r.optimal_range_km, &r.route_km, &r.route_energy_kWh, &r.margin_kWh, &r.margin_pct,
+        &r.reaches_route, &r.optimiser_range_km};
     for (std::size_t k = 0; k < 18; ++k) *more[k] = number(9 + k);
     r.confirmed = number(27) == 1;
     double* full[] = {&r.full_range_km, &r.full_endurance_h, &r.full_energy_Wh_per_km, &r.full_power_W,
-                      &r.range_difference_pct};
+        &r.range_difference_pct};
     for (std::size_t k = 0; k < 5; ++k) *full[k] = number(28 + k);
     rows.push_back(r);
   }
@@ -390,7 +388,8 @@ std::string StudySummaryJson(const StudyRecord& record) { return SummaryJson(rec
 
 std::string ConfigurationShown(const StudyRecord& record) {
   json shown = record.configuration;
-  if (shown.contains("cases")) shown["cases"] = fmt::format("{} cases: see summary.json", shown["cases"].size());
+  if (shown.contains("cases"))
+    shown["cases"] = fmt::format("{} cases: see summary.json", shown["cases"].size());
   return shown.dump(2);
 }
 
@@ -402,7 +401,8 @@ void WriteStudyRun(const fs::path& dir, const StudyRecord& record) {
 StudyRecord ReadStudyRun(const fs::path& dir) {
   const JsonFields j = JsonFields::Read(dir / "summary.json");
   const std::string kind = j.Text("kind");
-  if (kind != kKind) throw InputError(j.file(), 0, "kind", kind, "\"endurance\" (the summary of simauv endurance)");
+  if (kind != kKind)
+    throw InputError(j.file(), 0, "kind", kind, "\"endurance\" (the summary of simauv endurance)");
   StudyRecord r;
   r.study = j.Text("study");
   r.description = j.TextOr("description", "");
@@ -439,7 +439,8 @@ StudyRecord ReadStudyRun(const fs::path& dir) {
   }
   if (j.Has("longest_range")) {
     const JsonFields l = j.Object("longest_range");
-    r.longest_range = LongestRange{l.Integer("case"), l.Text("label"), l.Number("range_km") * 1e3, l.Number("speed_mps")};
+    r.longest_range = LongestRange{
+        l.Integer("case"), l.Text("label"), l.Number("range_km") * 1e3, l.Number("speed_mps")};
   }
   const JsonFields q = j.Object("quick_vs_full");
   r.max_abs_range_difference = q.Number("max_abs_range_difference_pct") / 100;
@@ -448,10 +449,10 @@ StudyRecord ReadStudyRun(const fs::path& dir) {
   r.case_rows = ReadCaseRows(dir / "cases.csv");
   if (r.case_rows.size() != r.case_records.size())
     throw InputError((dir / "cases.csv").string(), 0, "", std::to_string(r.case_rows.size()) + " rows",
-                     "one row per case of summary.json (" + std::to_string(r.case_records.size()) + ")");
+        "one row per case of summary.json (" + std::to_string(r.case_records.size()) + ")");
   if (static_cast<int>(r.case_records.size()) != r.cases)
     throw InputError(j.file(), 0, "cases", std::to_string(r.case_records.size()) + " cases",
-                     "as many as counts.cases (" + std::to_string(r.cases) + ")");
+        "as many as counts.cases (" + std::to_string(r.cases) + ")");
   return r;
 }
 

@@ -20,7 +20,7 @@ namespace simauv {
 struct StudyCaseRecord {
   int index = 0;
   std::string label, series;
-  std::string status;        ///< CaseStatusName
+  std::string status;  ///< CaseStatusName
   std::string message;
   std::string speed_choice;  ///< SpeedChoiceName
   bool confirm = false;
@@ -32,14 +32,15 @@ struct StudyCaseRecord {
   endurance::CruiseFigures at_optimal;
   std::optional<endurance::ScheduleAnswer> schedule;
   std::optional<endurance::FullSimulationFigures> full;  ///< wall time and most stats not stored
-  double range_difference = 0;  ///< full / quick range - 1 when full->ok
+  double range_difference = 0;                           ///< full / quick range - 1 when full->ok
 };
 
 /// One row of cases.csv as written: the file's units (in each name), NaN for an empty cell.
 struct StudyCaseRow {
   int index = 0;
   std::string label, series, speed_choice, status, message;
-  double capacity_kWh = NAN, capacity_fraction = NAN, temperature_factor = NAN, usable_kWh = NAN, hotel_W = NAN;
+  double capacity_kWh = NAN, capacity_fraction = NAN, temperature_factor = NAN, usable_kWh = NAN,
+         hotel_W = NAN;
   double speed_mps = NAN, current_mps = NAN, payload_kg = NAN, depth_m = NAN, rpm = NAN, power_W = NAN;
   double ground_speed_mps = NAN, range_km = NAN, endurance_h = NAN, energy_Wh_per_km = NAN;
   double optimal_speed_mps = NAN, optimal_range_km = NAN, route_km = NAN, route_energy_kWh = NAN;
@@ -52,9 +53,9 @@ struct StudyCaseRow {
 /// Everything a study run stores.
 struct StudyRecord {
   std::string study, description, vehicle;
-  std::string status;            ///< "done" or "failed"
+  std::string status;  ///< "done" or "failed"
   int cases = 0, ok = 0, infeasible = 0, failed = 0, confirmed = 0;
-  std::string quick_model;       ///< QuickModelName
+  std::string quick_model;  ///< QuickModelName
   double route_length_m = 0;
   std::optional<endurance::DesignPointSummary> design_point;
   std::optional<endurance::LongestRange> longest_range;
@@ -68,7 +69,8 @@ struct StudyRecord {
 };
 
 /// The record of a study run from `file` on `vehicle`.
-StudyRecord MakeStudyRecord(const StudyFile& file, const Vehicle& vehicle, const endurance::StudyReport& report);
+StudyRecord MakeStudyRecord(
+    const StudyFile& file, const Vehicle& vehicle, const endurance::StudyReport& report);
 
 /// summary.json's text (what `endurance --json` prints).
 std::string StudySummaryJson(const StudyRecord& record);

@@ -32,8 +32,8 @@ constexpr std::size_t kMaxCases = 100000;
 constexpr std::size_t kMaxAxisValues = 10000;
 constexpr double kLabelRounding = 1e10;  // range values rounded to 1e-10 for clean labels
 
-const std::vector<std::string> kCaseKeys = {"capacity_kWh", "capacity_fraction", "temperature_factor", "hotel_W",
-                                            "speed_mps", "current_mps", "payload_kg", "depth_m"};
+const std::vector<std::string> kCaseKeys = {"capacity_kWh", "capacity_fraction", "temperature_factor",
+    "hotel_W", "speed_mps", "current_mps", "payload_kg", "depth_m"};
 
 // One YAML mapping, key by key: duplicate keys rejected, every key accounted for by Finish.
 class Map {
@@ -42,12 +42,12 @@ class Map {
       : file_(file), path_(std::move(path)), line_(line) {
     if (!node.IsMap())
       throw InputError(file_, YamlLine(node) > 0 ? YamlLine(node) : line_, path_, ValueText(node),
-                       "a mapping of keys" + KindSuffix(node));
+          "a mapping of keys" + KindSuffix(node));
     for (auto it = node.begin(); it != node.end(); ++it) {
       const std::string key = it->first.Scalar();
       if (entries_.count(key))
         throw InputError(file_, YamlLine(it->first), KeyPath(key), ValueText(it->second),
-                         "each key once (this key is given twice)");
+            "each key once (this key is given twice)");
       entries_[key] = {YamlLine(it->first), it->second};
       order_.push_back(key);
     }
@@ -78,15 +78,16 @@ class Map {
     throw InputError(file_, line_, KeyPath(key), "", expected);
   }
 
-  double Number(const std::string& key, double lo, double hi, bool lo_open, const std::string& expected) {
+  double Number(
+      const std::string& key, double lo, double hi, bool lo_open, const std::string& expected) {
     const YAML::Node n = Get(key);
     const std::optional<double> x = PlainFiniteNumber(n);
     if (!x) Fail(key, expected + KindSuffix(n));
     if (*x < lo || *x > hi || (lo_open && *x == lo)) Fail(key, expected);
     return *x;
   }
-  std::optional<double> OptionalNumber(const std::string& key, double lo, double hi, bool lo_open,
-                                       const std::string& expected) {
+  std::optional<double> OptionalNumber(
+      const std::string& key, double lo, double hi, bool lo_open, const std::string& expected) {
     if (!Has(key)) return std::nullopt;
     return Number(key, lo, hi, lo_open, expected);
   }
@@ -106,7 +107,8 @@ class Map {
   bool Bool(const std::string& key) {
     const YAML::Node n = Get(key);
     bool b = false;
-    if (!n.IsScalar() || IsQuoted(n) || !YAML::convert<bool>::decode(n, b)) Fail(key, "true or false" + KindSuffix(n));
+    if (!n.IsScalar() || IsQuoted(n) || !YAML::convert<bool>::decode(n, b))
+      Fail(key, "true or false" + KindSuffix(n));
     return b;
   }
   Map Sub(const std::string& key) { return Map(file_, Get(key), KeyPath(key), LineOf(key)); }
@@ -121,13 +123,15 @@ class Map {
  private:
   void Check(const std::vector<std::string>& allowed, bool unused) const {
     for (const std::string& key : order_) {
-      if (unused ? used_.count(key) > 0 : std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      if (unused ? used_.count(key) > 0
+                 : std::find(allowed.begin(), allowed.end(), key) != allowed.end())
+        continue;
       const std::string nearest = NearestName(key, allowed);
       std::string list;
       for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
       throw InputError(file_, entries_.at(key).line, KeyPath(key), ValueText(entries_.at(key).node),
-                       nearest.empty() ? "no such key here (known: " + list + ")"
-                                       : "no such key (did you mean '" + nearest + "'?)");
+          nearest.empty() ? "no such key here (known: " + list + ")"
+                          : "no such key (did you mean '" + nearest + "'?)");
     }
   }
 
@@ -197,8 +201,10 @@ Range RangeOf(const std::string& key) {
   if (key == "capacity_fraction") return {0, 1, true, "a state-of-health fraction in (0, 1]"};
   if (key == "temperature_factor") return {0, 1.2, true, "a capacity derating factor in (0, 1.2]"};
   if (key == "hotel_W") return {0, 1e6, false, "a hotel load in W >= 0"};
-  if (key == "speed_mps") return {0.05, 10, true, "a speed through the water in (0.05, 10] m/s, optimal or schedule"};
-  if (key == "current_mps") return {-5, 5, false, "an along-track current in [-5, 5] m/s (> 0 following)"};
+  if (key == "speed_mps")
+    return {0.05, 10, true, "a speed through the water in (0.05, 10] m/s, optimal or schedule"};
+  if (key == "current_mps")
+    return {-5, 5, false, "an along-track current in [-5, 5] m/s (> 0 following)"};
   if (key == "payload_kg") return {0, 1e5, false, "a payload in-water mass in kg >= 0"};
   return {0, 11000, false, "a depth in [0, 11000] m"};
 }
@@ -206,7 +212,7 @@ Range RangeOf(const std::string& key) {
 // A case key's value from a node (a scalar), located at `line` under `path` when the node has
 // no mark of its own.
 KeyValue ReadKeyValue(const std::string& file, const std::string& key, const YAML::Node& node,
-                      const std::string& path, int line) {
+    const std::string& path, int line) {
   KeyValue kv;
   kv.key = key;
   const Range r = RangeOf(key);
@@ -223,7 +229,8 @@ KeyValue ReadKeyValue(const std::string& file, const std::string& key, const YAM
   }
   const std::optional<double> x = PlainFiniteNumber(node);
   if (!x) throw InputError(file, at, path, ValueText(node), r.expected + KindSuffix(node));
-  if (*x < r.lo || *x > r.hi || (r.lo_open && *x == r.lo)) throw InputError(file, at, path, ValueText(node), r.expected);
+  if (*x < r.lo || *x > r.hi || (r.lo_open && *x == r.lo))
+    throw InputError(file, at, path, ValueText(node), r.expected);
   kv.number = *x;
   return kv;
 }
@@ -292,7 +299,7 @@ Axis ReadAxis(Map& sweep, const std::string& name) {
       av.keys = ReadCaseKeys(item, true);
       if (av.keys.values.empty() && !av.keys.confirm)
         throw InputError(file, item.line(), vpath, ValueText(node[i]),
-                         "a mapping that sets at least one of " + fmt::format("{}", fmt::join(kCaseKeys, ", ")));
+            "a mapping that sets at least one of " + fmt::format("{}", fmt::join(kCaseKeys, ", ")));
       if (av.keys.label) {
         av.label = *av.keys.label;
       } else {
@@ -307,7 +314,8 @@ Axis ReadAxis(Map& sweep, const std::string& name) {
   if (!scalar_axis)
     sweep.Fail(name, "a list of mappings of case keys (a grouped axis); the case keys are " +
                          fmt::format("{}", fmt::join(kCaseKeys, ", ")));
-  if (!node.IsMap()) sweep.Fail(name, "a list of values or a range {from, to, step[, extra]}" + KindSuffix(node));
+  if (!node.IsMap())
+    sweep.Fail(name, "a list of values or a range {from, to, step[, extra]}" + KindSuffix(node));
   Map range(file, node, path, sweep.LineOf(name));
   range.RejectUnknown({"from", "to", "step", "extra"});
   const Range r = RangeOf(name);
@@ -320,9 +328,11 @@ Axis ReadAxis(Map& sweep, const std::string& name) {
   if (to.speed != SpeedChoice::kFixed) range.Fail("to", "a number");
   if (!range.Has("step")) range.Missing("step", "a step > 0");
   const double step = range.Number("step", 0, 1e9, true, "a step > 0");
-  if (to.number < from.number) range.Fail("to", fmt::format("a number >= from ({})", Shortest(from.number)));
+  if (to.number < from.number)
+    range.Fail("to", fmt::format("a number >= from ({})", Shortest(from.number)));
   const double count = std::floor((to.number - from.number) / step + 1e-9) + 1;
-  if (count > kMaxAxisValues) range.Fail("step", fmt::format("a step giving at most {} values", kMaxAxisValues));
+  if (count > kMaxAxisValues)
+    range.Fail("step", fmt::format("a step giving at most {} values", kMaxAxisValues));
   for (long i = 0; i < static_cast<long>(count); ++i) {
     AxisValue av;
     KeyValue kv;
@@ -359,10 +369,10 @@ StudyFile ReadStudy(const fs::path& path) {
     throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg, "valid YAML");
   }
   Map r(file, root, "", 1);
-  const std::vector<std::string> kTopKeys = {
-      "name", "description", "vehicle", "route_length_km", "design_point", "quick_model", "water_density_kgpm3",
-      "initial_soc", "reserve_fraction", "speed_limits_mps", "min_ground_speed_mps", "payload_ballast", "confirm",
-      "confirmation", "base", "sweep", "cases"};
+  const std::vector<std::string> kTopKeys = {"name", "description", "vehicle", "route_length_km",
+      "design_point", "quick_model", "water_density_kgpm3", "initial_soc", "reserve_fraction",
+      "speed_limits_mps", "min_ground_speed_mps", "payload_ballast", "confirm", "confirmation", "base",
+      "sweep", "cases"};
   r.RejectUnknown(kTopKeys);
   endurance::Study& study = sf.study;
   endurance::StudyOptions& o = study.options;
@@ -376,7 +386,8 @@ StudyFile ReadStudy(const fs::path& path) {
   const std::optional<fs::path> folder = FindVehicleFolder(sf.vehicle, path.parent_path());
   if (!folder) r.Fail("vehicle", VehicleExpectation() + " (a folder is relative to the study file)");
   sf.vehicle_folder = *folder;
-  if (!r.Has("route_length_km")) r.Missing("route_length_km", "the route length in km whose end margin is reported");
+  if (!r.Has("route_length_km"))
+    r.Missing("route_length_km", "the route length in km whose end margin is reported");
   o.route_length_m = 1e3 * r.Number("route_length_km", 0, 1e5, true, "a route length in km > 0");
   if (r.Has("design_point")) {
     Map d = r.Sub("design_point");
@@ -391,28 +402,38 @@ StudyFile ReadStudy(const fs::path& path) {
   }
   if (r.Has("quick_model"))
     o.quick_model = static_cast<endurance::QuickModel>(r.Choice("quick_model", {"steady", "trim"}));
-  if (auto x = r.OptionalNumber("water_density_kgpm3", 900, 1100, false, "a density in [900, 1100] kg/m3"))
+  if (auto x =
+          r.OptionalNumber("water_density_kgpm3", 900, 1100, false, "a density in [900, 1100] kg/m3"))
     o.water_density_kgpm3 = *x;
-  if (auto x = r.OptionalNumber("initial_soc", 0, 1, true, "a state of charge in (0, 1]")) o.initial_soc = *x;
-  if (auto x = r.OptionalNumber("reserve_fraction", 0, 0.999999, false, "a fraction of capacity in [0, 1)"))
+  if (auto x = r.OptionalNumber("initial_soc", 0, 1, true, "a state of charge in (0, 1]"))
+    o.initial_soc = *x;
+  if (auto x =
+          r.OptionalNumber("reserve_fraction", 0, 0.999999, false, "a fraction of capacity in [0, 1)"))
     o.reserve_fraction = *x;
   if (o.initial_soc >= 0 && o.reserve_fraction >= o.initial_soc)
-    r.Fail("reserve_fraction", fmt::format("a reserve below the initial state of charge {}", o.initial_soc));
+    r.Fail("reserve_fraction",
+        fmt::format("a reserve below the initial state of charge {}", o.initial_soc));
   if (r.Has("speed_limits_mps")) {
     Map s = r.Sub("speed_limits_mps");
-    if (auto x = s.OptionalNumber("min", 0.05, 10, true, "a speed in (0.05, 10] m/s")) o.speed_min_mps = *x;
-    if (auto x = s.OptionalNumber("max", 0.05, 10, true, "a speed in (0.05, 10] m/s")) o.speed_max_mps = *x;
+    if (auto x = s.OptionalNumber("min", 0.05, 10, true, "a speed in (0.05, 10] m/s"))
+      o.speed_min_mps = *x;
+    if (auto x = s.OptionalNumber("max", 0.05, 10, true, "a speed in (0.05, 10] m/s"))
+      o.speed_max_mps = *x;
     if (!(o.speed_max_mps > o.speed_min_mps))
-      s.Fail(s.Has("max") ? "max" : "min", fmt::format("max above min ({} m/s)", Shortest(o.speed_min_mps)));
+      s.Fail(s.Has("max") ? "max" : "min",
+          fmt::format("max above min ({} m/s)", Shortest(o.speed_min_mps)));
     s.Finish({"min", "max"});
   }
-  if (auto x = r.OptionalNumber("min_ground_speed_mps", 0, 10, true, "a speed > 0 m/s")) o.min_ground_speed_mps = *x;
+  if (auto x = r.OptionalNumber("min_ground_speed_mps", 0, 10, true, "a speed > 0 m/s"))
+    o.min_ground_speed_mps = *x;
   if (r.Has("payload_ballast"))
-    o.payload_ballast = static_cast<endurance::PayloadBallast>(r.Choice("payload_ballast", {"uncompensated", "compensated"}));
+    o.payload_ballast = static_cast<endurance::PayloadBallast>(
+        r.Choice("payload_ballast", {"uncompensated", "compensated"}));
   const bool confirm_all = r.Has("confirm") && r.Bool("confirm");
   if (r.Has("confirmation")) {
     Map c = r.Sub("confirmation");
-    if (auto x = c.OptionalNumber("settle_s", 0, 1e6, false, "a time in [0, 1e6] s")) o.confirmation.settle_s = *x;
+    if (auto x = c.OptionalNumber("settle_s", 0, 1e6, false, "a time in [0, 1e6] s"))
+      o.confirmation.settle_s = *x;
     if (auto x = c.OptionalNumber("length_km", 0.01, 1e4, false, "a length in [0.01, 10000] km"))
       o.confirmation.length_m = 1e3 * *x;
     if (auto x = c.OptionalNumber("output_interval_s", 0, 600, true, "an interval in (0, 600] s"))
@@ -436,7 +457,8 @@ StudyFile ReadStudy(const fs::path& path) {
     for (const std::string& name : s.Keys()) {
       axes.push_back(ReadAxis(s, name));
       product *= axes.back().values.size();
-      if (product > kMaxCases) s.Fail(name, fmt::format("a sweep of at most {} cases in all", kMaxCases));
+      if (product > kMaxCases)
+        s.Fail(name, fmt::format("a sweep of at most {} cases in all", kMaxCases));
     }
     s.Finish(s.Keys());
   }
@@ -478,8 +500,10 @@ StudyFile ReadStudy(const fs::path& path) {
   }
   if (r.Has("cases")) {
     const YAML::Node list = r.Get("cases");
-    if (!list.IsSequence() || list.size() == 0) r.Fail("cases", "a non-empty list of cases" + KindSuffix(list));
-    if (study.cases.size() + list.size() > kMaxCases) r.Fail("cases", fmt::format("at most {} cases in all", kMaxCases));
+    if (!list.IsSequence() || list.size() == 0)
+      r.Fail("cases", "a non-empty list of cases" + KindSuffix(list));
+    if (study.cases.size() + list.size() > kMaxCases)
+      r.Fail("cases", fmt::format("at most {} cases in all", kMaxCases));
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string cpath = fmt::format("cases[{}]", i);
       Map m(file, list[i], cpath, YamlLine(list[i]) > 0 ? YamlLine(list[i]) : r.LineOf("cases"));
@@ -492,7 +516,8 @@ StudyFile ReadStudy(const fs::path& path) {
       }
       if (keys.confirm) c.confirm = *keys.confirm || confirm_all;
       c.label = keys.label ? *keys.label
-                           : fmt::format("case {}{}{}", i + 1, parts.empty() ? "" : ": ", fmt::join(parts, ", "));
+                           : fmt::format("case {}{}{}", i + 1, parts.empty() ? "" : ": ",
+                                 fmt::join(parts, ", "));
       c.series = c.label;
       study.cases.push_back(c);
     }

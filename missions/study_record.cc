@@ -31,27 +31,26 @@ json ConfigurationJson(const StudyFile& sf, const Vehicle& v) {
   const StudyOptions& o = study.options;
   json axes = json::array();
   for (const SweepAxis& a : study.axes) axes.push_back({{"name", a.name}, {"values", a.values}});
-  json config = {
-      {"study_file", fs::absolute(sf.file).lexically_normal().string()},
+  json config = {{"study_file", fs::absolute(sf.file).lexically_normal().string()},
       {"vehicle", sf.vehicle},
       {"vehicle_folder", fs::absolute(sf.vehicle_folder).lexically_normal().string()},
-      {"vehicle_defaults", {{"capacity_kWh", v.power.battery_capacity_J / kJPerKWh}, {"initial_soc", v.power.initial_soc},
-                            {"hotel_W", v.power.hotel_W}, {"payload_kg", v.mass.payload_kg}}},
-      {"route_length_km", o.route_length_m / 1e3},
-      {"quick_model", QuickModelName(o.quick_model)},
+      {"vehicle_defaults",
+          {{"capacity_kWh", v.power.battery_capacity_J / kJPerKWh}, {"initial_soc", v.power.initial_soc},
+              {"hotel_W", v.power.hotel_W}, {"payload_kg", v.mass.payload_kg}}},
+      {"route_length_km", o.route_length_m / 1e3}, {"quick_model", QuickModelName(o.quick_model)},
       {"water_density_kgpm3", o.water_density_kgpm3},
       {"initial_soc", o.initial_soc >= 0 ? json(o.initial_soc) : json("vehicle")},
       {"reserve_fraction", o.reserve_fraction},
       {"speed_limits_mps", {{"min", o.speed_min_mps}, {"max", o.speed_max_mps}}},
       {"min_ground_speed_mps", o.min_ground_speed_mps},
       {"payload_ballast", PayloadBallastName(o.payload_ballast)},
-      {"confirmation", {{"settle_s", o.confirmation.settle_s}, {"length_km", o.confirmation.length_m / 1e3},
-                        {"output_interval_s", o.confirmation.output_interval_s},
-                        {"method", "RunMission, pilot mode, heading north, speed-over-ground set point V + c; "
-                                   "energy per metre over the window after settling, scaled to the usable energy"}}},
-      {"base", CaseSpecJson(study.base)},
-      {"axes", axes},
-      {"cases", json::array()}};
+      {"confirmation",
+          {{"settle_s", o.confirmation.settle_s}, {"length_km", o.confirmation.length_m / 1e3},
+              {"output_interval_s", o.confirmation.output_interval_s},
+              {"method",
+                  "RunMission, pilot mode, heading north, speed-over-ground set point V + c; "
+                  "energy per metre over the window after settling, scaled to the usable energy"}}},
+      {"base", CaseSpecJson(study.base)}, {"axes", axes}, {"cases", json::array()}};
   for (const CaseSpec& c : study.cases) {
     json cj = CaseSpecJson(c);
     cj["label"] = c.label;

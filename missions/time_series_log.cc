@@ -67,19 +67,25 @@ std::vector<Column> Columns(const Vehicle& v, const PowerT& power, const TimeSer
       {"aft_kg", 3, [](const RowView& r) { return r.x(I::kAft); }},
   };
   for (std::size_t i = 0; i < v.planes.size(); ++i) {
-    c.push_back({v.planes[i].name + "_deg", 4, [i](const RowView& r) { return r.x(I::kDelta + static_cast<int>(i)) * kDeg; }});
-    c.push_back({v.planes[i].name + "_cmd_deg", 4, [i](const RowView& r) { return r.command.plane_rad[i] * kDeg; }});
+    c.push_back({v.planes[i].name + "_deg", 4,
+        [i](const RowView& r) { return r.x(I::kDelta + static_cast<int>(i)) * kDeg; }});
+    c.push_back({v.planes[i].name + "_cmd_deg", 4,
+        [i](const RowView& r) { return r.command.plane_rad[i] * kDeg; }});
   }
   if (layout.closed_loop) {
     const std::vector<Column> loop = {
         {"depth_sp_m", 4, [](const RowView& r) { return r.mission->set_points.depth_m; }},
-        {"heading_sp_deg", 4, [](const RowView& r) { return Heading360(r.mission->set_points.heading_rad); }},
+        {"heading_sp_deg", 4,
+            [](const RowView& r) { return Heading360(r.mission->set_points.heading_rad); }},
         {"pitch_sp_deg", 4, [](const RowView& r) { return r.mission->set_points.pitch_rad * kDeg; }},
         {"speed_sp_mps", 5, [](const RowView& r) { return r.mission->set_points.speed_mps; }},
         {"rudder_deg", 4, [](const RowView& r) { return r.mission->virtual_command(kRudder) * kDeg; }},
-        {"sternplane_deg", 4, [](const RowView& r) { return r.mission->virtual_command(kSternplane) * kDeg; }},
-        {"bowplane_deg", 4, [](const RowView& r) { return r.mission->virtual_command(kBowplane) * kDeg; }},
-        {"roll_cmd_deg", 4, [](const RowView& r) { return r.mission->virtual_command(kRollCommand) * kDeg; }},
+        {"sternplane_deg", 4,
+            [](const RowView& r) { return r.mission->virtual_command(kSternplane) * kDeg; }},
+        {"bowplane_deg", 4,
+            [](const RowView& r) { return r.mission->virtual_command(kBowplane) * kDeg; }},
+        {"roll_cmd_deg", 4,
+            [](const RowView& r) { return r.mission->virtual_command(kRollCommand) * kDeg; }},
         {"fore_cmd_kg", 3, [](const RowView& r) { return r.command.fore_fill_kg; }},
         {"aft_cmd_kg", 3, [](const RowView& r) { return r.command.aft_fill_kg; }},
         {"payload_kg", 3, [](const RowView& r) { return r.mission->payload_kg; }},
@@ -102,12 +108,13 @@ void AppendHeader(const std::vector<Column>& columns, std::string* s) {
   s->push_back('\n');
 }
 
-void AppendRow(const std::vector<Column>& columns, const Environment& env, double t, const StateVector<double>& x,
-               const ActuatorCommand& cmd, const DynamicsOutputs<double>& out, const MissionSample* mission,
-               const LocalGeoFrame* frame, std::string* s) {
+void AppendRow(const std::vector<Column>& columns, const Environment& env, double t,
+    const StateVector<double>& x, const ActuatorCommand& cmd, const DynamicsOutputs<double>& out,
+    const MissionSample* mission, const LocalGeoFrame* frame, std::string* s) {
   const Eigen::Matrix3d R = RotationFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
-  RowView row{t, x, cmd, out, mission, EulerFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz)),
-              R * x.segment<3>(I::kU) + env.current_N_mps, GeoPoint{}};
+  RowView row{t, x, cmd, out, mission,
+      EulerFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz)),
+      R * x.segment<3>(I::kU) + env.current_N_mps, GeoPoint{}};
   if (frame) row.geo = frame->ToGeographic(x(I::kNorth), x(I::kEast));
   auto it = std::back_inserter(*s);
   for (std::size_t k = 0; k < columns.size(); ++k) {
@@ -125,7 +132,8 @@ std::vector<std::string> TimeSeriesColumns(const Vehicle& vehicle, const TimeSer
   return names;
 }
 
-std::string TimeSeriesCsv(const Vehicle& vehicle, const Environment& env, const SimulationResult& result) {
+std::string TimeSeriesCsv(
+    const Vehicle& vehicle, const Environment& env, const SimulationResult& result) {
   const std::vector<Column> columns = Columns(vehicle, vehicle.power, {});
   std::string s;
   AppendHeader(columns, &s);
@@ -135,7 +143,7 @@ std::string TimeSeriesCsv(const Vehicle& vehicle, const Environment& env, const 
 }
 
 std::string TimeSeriesCsv(const Vehicle& vehicle, const Environment& env, const MissionResult& result,
-                          const LocalGeoFrame* frame) {
+    const LocalGeoFrame* frame) {
   const std::vector<Column> columns = Columns(vehicle, vehicle.power, {true, frame != nullptr});
   std::string s;
   AppendHeader(columns, &s);

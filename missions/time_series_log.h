@@ -31,11 +31,12 @@ struct TimeSeriesLayout {
 std::vector<std::string> TimeSeriesColumns(const Vehicle& vehicle, const TimeSeriesLayout& layout);
 
 /// Header and one row per sample of an open-loop run (plant group only).
-std::string TimeSeriesCsv(const Vehicle& vehicle, const Environment& env, const SimulationResult& result);
+std::string TimeSeriesCsv(
+    const Vehicle& vehicle, const Environment& env, const SimulationResult& result);
 
 /// Header and one row per sample of a mission; with a frame, the geographic group too.
 std::string TimeSeriesCsv(const Vehicle& vehicle, const Environment& env, const MissionResult& result,
-                          const LocalGeoFrame* frame = nullptr);
+    const LocalGeoFrame* frame = nullptr);
 
 /// Reads a timeseries.csv back: the columns it has (any of the groups above), one row per
 /// sample.  @throws InputError for the CSV's errors (missions/csv_table.h: no rows, a cell

@@ -14,11 +14,12 @@
 namespace simauv {
 namespace {
 
-const std::set<std::string> kUnitSuffixes = {"rad", "deg", "m", "ft", "mps", "kn", "kt", "knots", "kts", "dps", "degps",
-                                             "radps", "rps", "rpm", "s", "ms", "min", "h", "kg", "lb", "mm", "cm", "km"};
+const std::set<std::string> kUnitSuffixes = {"rad", "deg", "m", "ft", "mps", "kn", "kt", "knots", "kts",
+    "dps", "degps", "radps", "rps", "rpm", "s", "ms", "min", "h", "kg", "lb", "mm", "cm", "km"};
 
 // Rereads `line_no` of `file` and names the first column a short row lacks.
-[[noreturn]] void ThrowShortRow(const CsvTable& header_only, const std::string& file, const InputError& e) {
+[[noreturn]] void ThrowShortRow(
+    const CsvTable& header_only, const std::string& file, const InputError& e) {
   std::ifstream in(file);
   std::string line;
   for (int k = 1; k <= e.line() && std::getline(in, line); ++k) {
@@ -28,8 +29,8 @@ const std::set<std::string> kUnitSuffixes = {"rad", "deg", "m", "ft", "mps", "kn
   if (line.empty()) cells = 0;
   if (cells < header_only.columns.size())
     throw InputError(file, e.line(), header_only.columns[cells], "",
-                     fmt::format("a value in every column: the row is cut short after {} of {} cells", cells,
-                                 header_only.columns.size()));
+        fmt::format("a value in every column: the row is cut short after {} of {} cells", cells,
+            header_only.columns.size()));
   throw e;
 }
 
@@ -78,7 +79,8 @@ void CheckUnits(const CsvTable& t, const std::set<std::string>& known) {
     const auto it = by_stem.find(stem);
     if (it != by_stem.end() && kUnitSuffixes.count(unit) && it->second != stem)
       throw InputError(t.file, 1, c, "in " + unit,
-                       fmt::format("'{}' with the unit of the schema: column '{}' (wrong unit '{}')", stem, it->second, unit));
+          fmt::format("'{}' with the unit of the schema: column '{}' (wrong unit '{}')", stem,
+              it->second, unit));
   }
 }
 
@@ -88,30 +90,32 @@ TrialsLog ReadTrialsLog(const std::filesystem::path& path, const Vehicle& vehicl
   const CsvTable t = ReadTable(path);
   TrialsLog log;
   log.file = t.file;
-  std::set<std::string> known = {"t_s", "rpm", "north_m", "east_m", "depth_m", "roll_deg", "pitch_deg", "heading_deg",
-                                 "u_mps", "v_mps", "w_mps", "p_dps", "q_dps", "r_dps", "sog_mps", "stw_mps",
-                                 "rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg", "fore_kg", "aft_kg",
-                                 "payload_kg"};
+  std::set<std::string> known = {"t_s", "rpm", "north_m", "east_m", "depth_m", "roll_deg", "pitch_deg",
+      "heading_deg", "u_mps", "v_mps", "w_mps", "p_dps", "q_dps", "r_dps", "sog_mps", "stw_mps",
+      "rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg", "fore_kg", "aft_kg", "payload_kg"};
   for (const auto& p : vehicle.planes) known.insert(p.name + "_deg");
   CheckUnits(t, known);
   const int it = t.Require("t_s");
   t.Require("rpm");
   bool any_plane = false, any_virtual = false, any_output = false;
   for (const auto& p : vehicle.planes) any_plane = any_plane || t.Find(p.name + "_deg") >= 0;
-  for (const char* v : {"rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg"}) any_virtual = any_virtual || t.Find(v) >= 0;
-  for (const char* v : {"north_m", "east_m", "depth_m", "roll_deg", "pitch_deg", "heading_deg", "u_mps", "v_mps", "w_mps",
-                        "p_dps", "q_dps", "r_dps", "sog_mps", "stw_mps"})
+  for (const char* v : {"rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg"})
+    any_virtual = any_virtual || t.Find(v) >= 0;
+  for (const char* v : {"north_m", "east_m", "depth_m", "roll_deg", "pitch_deg", "heading_deg", "u_mps",
+           "v_mps", "w_mps", "p_dps", "q_dps", "r_dps", "sog_mps", "stw_mps"})
     any_output = any_output || t.Find(v) >= 0;
   if (!any_plane && !any_virtual) {
     std::string planes;
     for (const auto& p : vehicle.planes) planes += (planes.empty() ? "" : ", ") + p.name + "_deg";
     throw InputError(t.file, 1, "", "no plane-angle column",
-                     "the planes' measured angles (" + planes + ") or the virtual commands rudder_deg, sternplane_deg, bowplane_deg, roll_cmd_deg");
+        "the planes' measured angles (" + planes +
+            ") or the virtual commands rudder_deg, sternplane_deg, bowplane_deg, roll_cmd_deg");
   }
   if (!any_output)
     throw InputError(t.file, 1, "", "no measured output column",
-                     "at least one of north_m, east_m, depth_m, roll_deg, pitch_deg, heading_deg, u_mps, v_mps, w_mps, "
-                     "p_dps, q_dps, r_dps, sog_mps, stw_mps");
+        "at least one of north_m, east_m, depth_m, roll_deg, pitch_deg, heading_deg, u_mps, v_mps, "
+        "w_mps, "
+        "p_dps, q_dps, r_dps, sog_mps, stw_mps");
   const int irun = t.Find("run");
   std::vector<int> used;
   for (std::size_t c = 0; c < t.columns.size(); ++c) {
@@ -135,7 +139,8 @@ TrialsLog ReadTrialsLog(const std::filesystem::path& path, const Vehicle& vehicl
     if (log.runs.empty() || log.runs.back().run != run) {
       if (seen.count(run))
         throw InputError(t.file, t.row_line[r], "run", fmt::format("{}", run),
-                         "the rows of one run together (run " + std::to_string(run) + " appeared before another run)");
+            "the rows of one run together (run " + std::to_string(run) +
+                " appeared before another run)");
       seen.insert(run);
       log.runs.push_back({run, {}, {}});
     }
@@ -144,26 +149,29 @@ TrialsLog ReadTrialsLog(const std::filesystem::path& path, const Vehicle& vehicl
       const double prev = lr.columns["t_s"].back();
       if (!(row[it] > prev))
         throw InputError(t.file, t.row_line[r], "t_s", fmt::format("{}", row[it]),
-                         fmt::format("a time after the previous row's {} s (time must increase within a run)", prev));
+            fmt::format("a time after the previous row's {} s (time must increase within a run)", prev));
     }
     lr.line.push_back(t.row_line[r]);
     for (int c : used) lr.columns[t.columns[c]].push_back(row[c]);
   }
   for (const auto& lr : log.runs)
     if (lr.line.size() < 3)
-      throw InputError(t.file, lr.line.front(), "t_s", "", fmt::format("at least 3 rows in run {}", lr.run));
+      throw InputError(
+          t.file, lr.line.front(), "t_s", "", fmt::format("at least 3 rows in run {}", lr.run));
   return log;
 }
 
 SteadyRunTable ReadSteadyRuns(const std::filesystem::path& path) {
   const CsvTable t = ReadTable(path);
-  const std::set<std::string> known = {"speed_setpoint_mps", "speed_mps", "speed_sigma_mps", "rpm", "rpm_sigma",
-                                       "pitch_deg", "pitch_sigma_deg", "roll_deg", "roll_sigma_deg", "depth_m", "heading_deg"};
+  const std::set<std::string> known = {"speed_setpoint_mps", "speed_mps", "speed_sigma_mps", "rpm",
+      "rpm_sigma", "pitch_deg", "pitch_sigma_deg", "roll_deg", "roll_sigma_deg", "depth_m",
+      "heading_deg"};
   CheckUnits(t, known);
   for (const auto& c : t.columns)
     if (!known.count(c))
-      throw InputError(t.file, 1, c, "", "a steady-run column: speed_setpoint_mps, speed_mps, speed_sigma_mps, rpm, rpm_sigma, "
-                                         "pitch_deg, pitch_sigma_deg, roll_deg, roll_sigma_deg, depth_m, heading_deg");
+      throw InputError(t.file, 1, c, "",
+          "a steady-run column: speed_setpoint_mps, speed_mps, speed_sigma_mps, rpm, rpm_sigma, "
+          "pitch_deg, pitch_sigma_deg, roll_deg, roll_sigma_deg, depth_m, heading_deg");
   t.Require("rpm");
   if (t.Find("speed_mps") < 0 && t.Find("speed_setpoint_mps") < 0) t.Require("speed_mps");
   SteadyRunTable out;
@@ -174,8 +182,10 @@ SteadyRunTable ReadSteadyRuns(const std::filesystem::path& path) {
       const std::string& name = t.columns[c];
       const double v = t.rows[r][c];
       const bool sigma = name.find("sigma") != std::string::npos;
-      if ((sigma && v < 0) || ((name == "speed_mps" || name == "speed_setpoint_mps") && !(v > 0)) || (name == "rpm" && v < 0))
-        throw InputError(t.file, t.row_line[r], name, fmt::format("{}", v), sigma ? "a sigma >= 0 (0: not known)" : "a positive value");
+      if ((sigma && v < 0) || ((name == "speed_mps" || name == "speed_setpoint_mps") && !(v > 0)) ||
+          (name == "rpm" && v < 0))
+        throw InputError(t.file, t.row_line[r], name, fmt::format("{}", v),
+            sigma ? "a sigma >= 0 (0: not known)" : "a positive value");
       row[name] = v;
     }
     out.rows.push_back(row);

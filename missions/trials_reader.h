@@ -12,8 +12,8 @@ namespace simauv {
 
 /// One run of a time-series log: columns in file units by name (t_s first), one entry per row.
 struct TrialsLogRun {
-  int run = 0;                 ///< the `run` column's value (0 without one)
-  std::vector<int> line;       ///< file line of each row
+  int run = 0;                                         ///< the `run` column's value (0 without one)
+  std::vector<int> line;                               ///< file line of each row
   std::map<std::string, std::vector<double>> columns;  ///< the recognised columns only
 };
 

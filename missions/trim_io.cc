@@ -56,15 +56,11 @@ nlohmann::json RowJson(const TrimRow& row, const TrimConditions& c) {
 std::string TrimTableJson(const TrimTable& table) {
   const TrimConditions& c = table.conditions;
   nlohmann::json j;
-  j["conditions"] = {{"vehicle", c.vehicle},
-                     {"depth_m", c.depth_m},
-                     {"water_density_kgpm3", c.water_density_kgpm3},
-                     {"control_mode", c.control_mode + 1},
-                     {"control_mode_name", c.control_mode_name},
-                     {"hotel_W", c.hotel_W},
-                     {"battery_capacity_kWh", c.battery_capacity_J / kJPerKWh},
-                     {"initial_soc", c.initial_soc},
-                     {"motor_torque_max_Nm", c.motor_torque_max_Nm}};
+  j["conditions"] = {{"vehicle", c.vehicle}, {"depth_m", c.depth_m},
+      {"water_density_kgpm3", c.water_density_kgpm3}, {"control_mode", c.control_mode + 1},
+      {"control_mode_name", c.control_mode_name}, {"hotel_W", c.hotel_W},
+      {"battery_capacity_kWh", c.battery_capacity_J / kJPerKWh}, {"initial_soc", c.initial_soc},
+      {"motor_torque_max_Nm", c.motor_torque_max_Nm}};
   nlohmann::json rows = nlohmann::json::array();
   for (const TrimRow& r : table.rows) rows.push_back(RowJson(r, c));
   j["rows"] = rows;

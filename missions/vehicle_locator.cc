@@ -34,7 +34,8 @@ fs::path DataDirectory() {
     if (fs::is_directory(installed / "vehicles", ec)) return installed;
   }
   const fs::path build = fs::weakly_canonical(fs::path(SIMAUV_BUILD_DIR), ec);
-  if (!exe.empty() && Inside(fs::weakly_canonical(exe, ec), build)) return fs::path(SIMAUV_SOURCE_DATA_DIR);
+  if (!exe.empty() && Inside(fs::weakly_canonical(exe, ec), build))
+    return fs::path(SIMAUV_SOURCE_DATA_DIR);
   return {};
 }
 

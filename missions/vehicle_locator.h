@@ -20,8 +20,8 @@ std::filesystem::path DataDirectory();
 /// The vehicle folder `name` stands for: `base / name` if that is a folder (`base` empty:
 /// the working directory), else the built-in `DataDirectory() / "vehicles" / name`; nullopt
 /// if neither exists.  Callers throw InputError with their own file and key.
-std::optional<std::filesystem::path> FindVehicleFolder(const std::string& name,
-                                                       const std::filesystem::path& base = {});
+std::optional<std::filesystem::path> FindVehicleFolder(
+    const std::string& name, const std::filesystem::path& base = {});
 
 /// The built-in vehicle names (folders of DataDirectory() / "vehicles"), sorted.
 std::vector<std::string> BuiltinVehicleNames();

@@ -31,8 +31,8 @@ constexpr const char* kVehicleFiles =
 // Opens `name` in `folder`, lets `read` take its keys, checks nothing is left over and
 // keeps the provenance.
 template <typename ReadFn>
-void ReadFile(const fs::path& folder, const std::string& name, FolderProvenance* provenance,
-              ReadFn read) {
+void ReadFile(
+    const fs::path& folder, const std::string& name, FolderProvenance* provenance, ReadFn read) {
   MapReader r = OpenYamlMap(folder / name);
   read(r);
   r.Finish();
@@ -90,8 +90,7 @@ PlaneT<double> ReadPlane(MapReader& p) {
   plane.aspect_ratio = p.Number("aspect_ratio", Interval::Positive());
   plane.cd0 = p.Number("cd0", Interval::NonNegative());
   plane.stall_rad = p.Number("stall_deg", Interval::OpenClosed(0, 90)) * kRadPerDeg;
-  plane.max_deflection_rad =
-      p.Number("max_deflection_deg", Interval::OpenClosed(0, 90)) * kRadPerDeg;
+  plane.max_deflection_rad = p.Number("max_deflection_deg", Interval::OpenClosed(0, 90)) * kRadPerDeg;
   plane.max_rate_radps = p.Number("max_rate_degps", Interval::Positive()) * kRadPerDeg;
   plane.natural_frequency_radps = p.Number("natural_frequency_radps", Interval::Positive());
   plane.damping_ratio = p.Number("damping_ratio", Interval::Positive());
@@ -108,8 +107,8 @@ void ReadPlanes(MapReader& r, Vehicle& v) {
     PlaneT<double> plane = ReadPlane(p);
     for (std::size_t j = 0; j < v.planes.size(); ++j) {
       if (v.planes[j].name == plane.name) {
-        p.Fail("name",
-               fmt::format("a name no other plane has (planes[{}] is also '{}')", j, plane.name));
+        p.Fail(
+            "name", fmt::format("a name no other plane has (planes[{}] is also '{}')", j, plane.name));
       }
     }
     v.planes.push_back(std::move(plane));
@@ -122,8 +121,8 @@ void ReadPlanes(MapReader& r, Vehicle& v) {
     if (v.mode_names[k].empty()) m.Fail("name", "a non-empty mode name");
     for (int j = 0; j < k; ++j) {
       if (v.mode_names[j] == v.mode_names[k]) {
-        m.Fail("name", fmt::format("a name no other mode has (modes[{}] is also '{}')", j,
-                                   v.mode_names[k]));
+        m.Fail("name",
+            fmt::format("a name no other mode has (modes[{}] is also '{}')", j, v.mode_names[k]));
       }
     }
     m.OptionalString("note");
@@ -151,8 +150,8 @@ void ReadPropulsion(MapReader& r, PropulsionT<double>& a) {
   MapReader hull = r.Sub("hull_interaction");
   a.wake_fraction = hull.Number("wake_fraction", Interval::ClosedOpen(0, 1));
   a.thrust_deduction = hull.Number("thrust_deduction", Interval::ClosedOpen(0, 1));
-  a.crossflow_thrust_coeff = hull.Number("crossflow_thrust_coeff", Interval::AtLeast(-1),
-                                         "the thrust multiplier 1 + k sin^2 stays >= 0");
+  a.crossflow_thrust_coeff = hull.Number(
+      "crossflow_thrust_coeff", Interval::AtLeast(-1), "the thrust multiplier 1 + k sin^2 stays >= 0");
   hull.Finish();
 
   MapReader gearbox = r.Sub("gearbox");
@@ -165,8 +164,8 @@ void ReadPropulsion(MapReader& r, PropulsionT<double>& a) {
   a.motor_torque_max_Nm = motor.Number("torque_max_Nm", Interval::Positive());
   a.motor_base_speed_rpm = motor.Number("base_speed_rpm", Interval::Positive());
   a.motor_power_max_W = motor.Number("power_max_W", Interval::Positive());
-  a.motor_speed_max_rpm = motor.Number("speed_max_rpm", Interval::AtLeast(a.motor_base_speed_rpm),
-                                       "no less than motor.base_speed_rpm");
+  a.motor_speed_max_rpm = motor.Number(
+      "speed_max_rpm", Interval::AtLeast(a.motor_base_speed_rpm), "no less than motor.base_speed_rpm");
   a.motor_efficiency = motor.Number("efficiency", Interval::OpenClosed(0, 1));
   a.rpm_natural_frequency_radps = motor.Number("rpm_natural_frequency_radps", Interval::Positive());
   a.rpm_damping_ratio = motor.Number("rpm_damping_ratio", Interval::Positive());
@@ -179,15 +178,13 @@ void CheckInertia(const MapReader& r, const Eigen::Matrix3d& inertia) {
   for (int i = 0; i < 3; ++i) {
     for (int j = i + 1; j < 3; ++j) {
       if (std::abs(inertia(i, j) - inertia(j, i)) > tolerance) {
-        r.Fail("inertia_kgm2",
-               fmt::format("{} (row {} column {} is {} but row {} column {} is {})", expected,
-                           i + 1, j + 1, inertia(i, j), j + 1, i + 1, inertia(j, i)));
+        r.Fail("inertia_kgm2", fmt::format("{} (row {} column {} is {} but row {} column {} is {})",
+                                   expected, i + 1, j + 1, inertia(i, j), j + 1, i + 1, inertia(j, i)));
       }
     }
   }
   const double smallest =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia, Eigen::EigenvaluesOnly)
-          .eigenvalues()(0);
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia, Eigen::EigenvaluesOnly).eigenvalues()(0);
   if (!(smallest > 0)) {
     r.Fail("inertia_kgm2", fmt::format("{} (smallest eigenvalue {})", expected, smallest));
   }
@@ -200,8 +197,8 @@ TankT ReadTank(MapReader& tanks, const std::string& name) {
   tank.position_m = t.Vector3("position_m");
   tank.capacity_kg = t.Number("capacity_kg", Interval::Positive());
   tank.fill_rate_kgps = t.Number("fill_rate_kgps", Interval::Positive());
-  tank.initial_fill_kg = t.Number("initial_fill_kg", 0.0, tank.capacity_kg,
-                                  "no more than tanks." + name + ".capacity_kg");
+  tank.initial_fill_kg =
+      t.Number("initial_fill_kg", 0.0, tank.capacity_kg, "no more than tanks." + name + ".capacity_kg");
   t.Finish();
   return tank;
 }
@@ -240,10 +237,18 @@ std::string Quoted(std::string_view text) {
   std::string out = "\"";
   for (const char c : text) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           out += fmt::format("\\x{:02x}", static_cast<unsigned>(c));
@@ -264,20 +269,20 @@ std::string ListText(const std::vector<double>& values) {
 }
 
 std::string QuantityText(double value, Source source, std::string_view note) {
-  return fmt::format("{{value: {}, source: {}, note: {}}}", NumberText(value), SourceName(source),
-                     Quoted(note));
+  return fmt::format(
+      "{{value: {}, source: {}, note: {}}}", NumberText(value), SourceName(source), Quoted(note));
 }
 
-std::string NoteOr(const std::map<std::string, std::string>& notes, const std::string& key,
-                   std::string_view fallback) {
+std::string NoteOr(
+    const std::map<std::string, std::string>& notes, const std::string& key, std::string_view fallback) {
   const auto it = notes.find(key);
   return it != notes.end() ? it->second : std::string(fallback);
 }
 
 void CheckWritable(const HullT<double>& hull, const fs::path& file) {
   const auto fail = [&](const std::string& why) {
-    throw std::invalid_argument(fmt::format(
-        "WriteHydrodynamicsYaml({}): {}; the file would not read back", file.string(), why));
+    throw std::invalid_argument(
+        fmt::format("WriteHydrodynamicsYaml({}): {}; the file would not read back", file.string(), why));
   };
   if (!(std::isfinite(hull.length_m) && hull.length_m > 0)) {
     fail(fmt::format("length_m = {} is not a positive number", hull.length_m));
@@ -298,7 +303,7 @@ void CheckWritable(const HullT<double>& hull, const fs::path& file) {
     fail(
         fmt::format("stations need at least 2 and equal counts of x, diameter and cd "
                     "(found {}, {}, {})",
-                    n, hull.station_diameter_m.size(), hull.station_cd.size()));
+            n, hull.station_diameter_m.size(), hull.station_cd.size()));
   }
   const bool increasing = hull.station_x_m[1] > hull.station_x_m[0];
   for (std::size_t i = 0; i < n; ++i) {
@@ -316,18 +321,17 @@ void CheckWritable(const HullT<double>& hull, const fs::path& file) {
   }
 }
 
-std::string HydrodynamicsText(const HullT<double>& hull,
-                              const std::map<std::string, std::string>& notes) {
+std::string HydrodynamicsText(
+    const HullT<double>& hull, const std::map<std::string, std::string>& notes) {
   std::string s = "# Bare-hull hydrodynamics written by simauv; format: docs/vehicle_format.md\n";
   s += "reference_length_m: " +
        QuantityText(hull.length_m, Source::kDerived,
-                    NoteOr(notes, "reference_length_m",
-                           "reference length of the hull the derivatives were made for")) +
+           NoteOr(notes, "reference_length_m",
+               "reference length of the hull the derivatives were made for")) +
        "\n";
   s += "reference_density_kgpm3: " +
        QuantityText(hull.rho_ref_kgpm3, Source::kAssumption,
-                    NoteOr(notes, "reference_density_kgpm3",
-                           "density the prime derivatives were made with")) +
+           NoteOr(notes, "reference_density_kgpm3", "density the prime derivatives were made with")) +
        "\n";
   s += "derivatives:";
   bool any = false;
@@ -336,9 +340,8 @@ std::string HydrodynamicsText(const HullT<double>& hull,
     const auto note = notes.find(name);
     if (hull.prime[i] == 0.0 && note == notes.end()) continue;
     s += "\n  " + name + ": " +
-         (note != notes.end()
-              ? QuantityText(hull.prime[i], Source::kEmpirical, note->second)
-              : QuantityText(hull.prime[i], Source::kAssumption, "no method recorded"));
+         (note != notes.end() ? QuantityText(hull.prime[i], Source::kEmpirical, note->second)
+                              : QuantityText(hull.prime[i], Source::kAssumption, "no method recorded"));
     any = true;
   }
   s += any ? "\n" : " {}\n";
@@ -351,7 +354,7 @@ std::string HydrodynamicsText(const HullT<double>& hull,
   if (hull.crossflow_scale != 1.0) {
     s += "crossflow_scale: " +
          QuantityText(hull.crossflow_scale, Source::kCalibration,
-                      NoteOr(notes, "crossflow_scale", "crossflow integral multiplier")) +
+             NoteOr(notes, "crossflow_scale", "crossflow integral multiplier")) +
          "\n";
   }
   return s;
@@ -383,17 +386,17 @@ void WriteAtomically(const fs::path& file, const std::string& text) {
 
 Vehicle ReadVehicle(const fs::path& folder, FolderProvenance* provenance) {
   if (!fs::is_directory(folder)) {
-    throw InputError(folder.string(), 0, "", "",
-                     std::string("a vehicle folder holding ") + kVehicleFiles);
+    throw InputError(
+        folder.string(), 0, "", "", std::string("a vehicle folder holding ") + kVehicleFiles);
   }
   Vehicle v;
   v.folder = folder.string();
   ReadFile(folder, "vehicle.yaml", provenance, [&](MapReader& r) { ReadVehicleYaml(r, v); });
-  ReadFile(folder, "hydrodynamics.yaml", provenance,
-           [&](MapReader& r) { ReadHydrodynamics(r, v.hull); });
+  ReadFile(
+      folder, "hydrodynamics.yaml", provenance, [&](MapReader& r) { ReadHydrodynamics(r, v.hull); });
   ReadFile(folder, "planes.yaml", provenance, [&](MapReader& r) { ReadPlanes(r, v); });
-  ReadFile(folder, "propulsion.yaml", provenance,
-           [&](MapReader& r) { ReadPropulsion(r, v.propulsion); });
+  ReadFile(
+      folder, "propulsion.yaml", provenance, [&](MapReader& r) { ReadPropulsion(r, v.propulsion); });
   ReadFile(folder, "mass.yaml", provenance, [&](MapReader& r) { ReadMass(r, v.mass); });
   ReadFile(folder, "power.yaml", provenance, [&](MapReader& r) { ReadPower(r, v.power); });
   return v;
@@ -420,8 +423,7 @@ std::optional<HullGeometry> ReadHullGeometry(const fs::path& folder, ProvenanceM
 }
 
 void WriteHydrodynamicsYaml(const HullT<double>& hull,
-                            const std::map<std::string, std::string>& method_notes,
-                            const fs::path& file) {
+    const std::map<std::string, std::string>& method_notes, const fs::path& file) {
   CheckWritable(hull, file);
   WriteAtomically(file, HydrodynamicsText(hull, method_notes));
 }

@@ -30,8 +30,8 @@ Vehicle ReadVehicle(const std::filesystem::path& folder, FolderProvenance* prove
 /// the hull profile `simauv derive` estimates derivatives from.
 /// @return nullopt if the folder has no geometry.yaml
 /// @throws InputError for any bad input in the file
-std::optional<HullGeometry> ReadHullGeometry(const std::filesystem::path& folder,
-                                             ProvenanceMap* provenance = nullptr);
+std::optional<HullGeometry> ReadHullGeometry(
+    const std::filesystem::path& folder, ProvenanceMap* provenance = nullptr);
 
 /// Writes `hull` as a hydrodynamics.yaml that ReadVehicle reads back to the same values
 /// (numbers in shortest round-trip form).  A derivative is written if it is nonzero or has a
@@ -44,7 +44,6 @@ std::optional<HullGeometry> ReadHullGeometry(const std::filesystem::path& folder
 ///         non-positive length or density, unequal or non-monotonic stations)
 /// @throws std::runtime_error if the file cannot be written
 void WriteHydrodynamicsYaml(const HullT<double>& hull,
-                            const std::map<std::string, std::string>& method_notes,
-                            const std::filesystem::path& file);
+    const std::map<std::string, std::string>& method_notes, const std::filesystem::path& file);
 
 }  // namespace simauv

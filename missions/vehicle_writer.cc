@@ -47,8 +47,10 @@ std::string ValueText(const Vehicle& v, const std::string& key) {
   if (key == "hull_interaction.thrust_deduction") return Num(v.propulsion.thrust_deduction);
   if (key == "mass_kg") return Num(v.mass.mass_kg);
   if (key == "volume_m3") return Num(v.mass.volume_m3);
-  if (key == "cg_m") return fmt::format("[{}, {}, {}]", Num(v.mass.cg_m(0)), Num(v.mass.cg_m(1)), Num(v.mass.cg_m(2)));
-  if (key == "cb_m") return fmt::format("[{}, {}, {}]", Num(v.mass.cb_m(0)), Num(v.mass.cb_m(1)), Num(v.mass.cb_m(2)));
+  if (key == "cg_m")
+    return fmt::format("[{}, {}, {}]", Num(v.mass.cg_m(0)), Num(v.mass.cg_m(1)), Num(v.mass.cg_m(2)));
+  if (key == "cb_m")
+    return fmt::format("[{}, {}, {}]", Num(v.mass.cb_m(0)), Num(v.mass.cb_m(1)), Num(v.mass.cb_m(2)));
   if (key.rfind("planes[", 0) == 0) {
     const int i = plane_index(key);
     const PlaneT<double>& p = v.planes.at(i);
@@ -85,27 +87,32 @@ std::string Indent(const std::string& line) { return line.substr(0, line.find_fi
 CalibratedQuantity VehicleQuantityKey(const std::string& name, const std::string& note) {
   if (HullTermIndex(name)) return {"hydrodynamics.yaml", "derivatives." + name, note};
   if (name == "crossflow_scale") return {"hydrodynamics.yaml", name, note};
-  if (name == "pitch_ratio" || name == "diameter_m") return {"propulsion.yaml", "propeller." + name, note};
+  if (name == "pitch_ratio" || name == "diameter_m")
+    return {"propulsion.yaml", "propeller." + name, note};
   if (name == "propeller_diameter_m") return {"propulsion.yaml", "propeller.diameter_m", note};
-  if (name == "wake_fraction" || name == "thrust_deduction") return {"propulsion.yaml", "hull_interaction." + name, note};
-  if (name == "mass_kg" || name == "volume_m3" || name == "cg_m" || name == "cb_m") return {"mass.yaml", name, note};
+  if (name == "wake_fraction" || name == "thrust_deduction")
+    return {"propulsion.yaml", "hull_interaction." + name, note};
+  if (name == "mass_kg" || name == "volume_m3" || name == "cg_m" || name == "cb_m")
+    return {"mass.yaml", name, note};
   if (name.rfind("planes[", 0) == 0) return {"planes.yaml", name, note};
   throw std::invalid_argument("'" + name + "' is not a quantity of a vehicle file");
 }
 
-void WriteVehicleFolder(const fs::path& source, const Vehicle& vehicle, const std::vector<CalibratedQuantity>& calibrated,
-                        const fs::path& out) {
+void WriteVehicleFolder(const fs::path& source, const Vehicle& vehicle,
+    const std::vector<CalibratedQuantity>& calibrated, const fs::path& out) {
   FolderProvenance prov;
   ReadVehicle(source, &prov);
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw std::runtime_error(out.string() + ": cannot create the folder: " + ec.message());
   for (const auto& e : fs::directory_iterator(source))
-    if (e.is_regular_file()) fs::copy_file(e.path(), out / e.path().filename(), fs::copy_options::overwrite_existing);
+    if (e.is_regular_file())
+      fs::copy_file(e.path(), out / e.path().filename(), fs::copy_options::overwrite_existing);
   for (const CalibratedQuantity& q : calibrated) {
     const fs::path f = out / q.file;
     std::vector<std::string> lines = ReadLines(f);
-    const std::string text = fmt::format("{}: {{value: {}, source: calibration, note: {}}}", Leaf(q.key), ValueText(vehicle, q.key), Quote(q.note));
+    const std::string text = fmt::format("{}: {{value: {}, source: calibration, note: {}}}", Leaf(q.key),
+        ValueText(vehicle, q.key), Quote(q.note));
     const auto& pm = prov[q.file];
     const auto it = pm.find(q.key);
     if (it != pm.end() && it->second.line > 0 && it->second.line <= static_cast<int>(lines.size())) {
@@ -138,12 +145,13 @@ void WriteVehicleFolder(const fs::path& source, const Vehicle& vehicle, const st
   try {
     back = ReadVehicle(out);
   } catch (const InputError& e) {
-    throw std::runtime_error(std::string("the corrected vehicle folder does not read back: ") + e.what());
+    throw std::runtime_error(
+        std::string("the corrected vehicle folder does not read back: ") + e.what());
   }
   for (const CalibratedQuantity& q : calibrated)
     if (ValueText(back, q.key) != ValueText(vehicle, q.key))
-      throw std::runtime_error(fmt::format("{}: {} reads back as {}, not {}", out.string(), q.key, ValueText(back, q.key),
-                                           ValueText(vehicle, q.key)));
+      throw std::runtime_error(fmt::format("{}: {} reads back as {}, not {}", out.string(), q.key,
+          ValueText(back, q.key), ValueText(vehicle, q.key)));
 }
 
 }  // namespace simauv

@@ -34,6 +34,6 @@ CalibratedQuantity VehicleQuantityKey(const std::string& name, const std::string
 /// @throws InputError if `source` does not read; std::runtime_error if `out` cannot be
 ///         written or does not read back to `vehicle`'s calibrated values
 void WriteVehicleFolder(const std::filesystem::path& source, const Vehicle& vehicle,
-                        const std::vector<CalibratedQuantity>& calibrated, const std::filesystem::path& out);
+    const std::vector<CalibratedQuantity>& calibrated, const std::filesystem::path& out);
 
 }  // namespace simauv

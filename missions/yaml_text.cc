@@ -52,7 +52,8 @@ std::optional<double> PlainFiniteNumber(const YAML::Node& node) {
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
   double x = 0;
   const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), x);
-  if (s.empty() || end != s.data() + s.size() || error != std::errc() || !std::isfinite(x)) return std::nullopt;
+  if (s.empty() || end != s.data() + s.size() || error != std::errc() || !std::isfinite(x))
+    return std::nullopt;
   return x;
 }
 

@@ -22,15 +22,15 @@ constexpr double kNScaledMin = 0.01;  // lowest propeller speed, fraction of the
 // One collocation point: a node (with states) or a Hermite-Simpson midpoint.
 struct Point {
   int segment = 0;
-  double fraction = 0;   // position within the segment, 0..1
+  double fraction = 0;  // position within the segment, 0..1
   int iv = 0, in = 0, ip = 0;
   int it = -1, ie = -1;  // states: nodes only
   bool midpoint = false;
   double hotel_W = 0;
   double v_lo = 0, v_hi = 0;
   double along = 0, cross = 0;
-  int row0 = 0;          // first point row
-  int nrows = 2;         // 2, or kPointRows with the motor-limit rows
+  int row0 = 0;   // first point row
+  int nrows = 2;  // 2, or kPointRows with the motor-limit rows
 };
 
 struct Interval {
@@ -82,20 +82,28 @@ bool IntervalHessianK(const IntervalData& d, const double* zv, double l0, double
 template <template <int> class F, typename... Args>
 bool DispatchK(int k, Args&&... args) {
   switch (k) {
-    case 8: return F<8>::Run(args...);
-    case 9: return F<9>::Run(args...);
-    case 10: return F<10>::Run(args...);
-    case 11: return F<11>::Run(args...);
+    case 8:
+      return F<8>::Run(args...);
+    case 9:
+      return F<9>::Run(args...);
+    case 10:
+      return F<10>::Run(args...);
+    case 11:
+      return F<11>::Run(args...);
   }
   return false;
 }
 template <int K>
 struct ValuesOp {
-  static bool Run(const IntervalData& d, const double* z, double* out) { return IntervalValuesK<K>(d, z, out); }
+  static bool Run(const IntervalData& d, const double* z, double* out) {
+    return IntervalValuesK<K>(d, z, out);
+  }
 };
 template <int K>
 struct JacobianOp {
-  static bool Run(const IntervalData& d, const double* z, double* out) { return IntervalJacobianK<K>(d, z, out); }
+  static bool Run(const IntervalData& d, const double* z, double* out) {
+    return IntervalJacobianK<K>(d, z, out);
+  }
 };
 template <int K>
 struct HessianOp {
@@ -138,7 +146,7 @@ struct CollocationProblem::Impl {
   std::vector<Interval> intervals;
   std::vector<std::pair<int, int>> links;  // (last node of k, first node of k+1)
   std::vector<int> segment_first_point, segment_last_point, segment_intervals;
-  std::vector<double> segment_length;      // fixed lengths (guess for the free one)
+  std::vector<double> segment_length;  // fixed lengths (guess for the free one)
   int free_var = -1;
   double free_scale = 1, free_hi = kInf;
   int n_vars = 0;
@@ -165,7 +173,8 @@ struct CollocationProblem::Impl {
 
   bool PointValues(const Point& pt, const double* x, double* g) const {
     double rows[kPointRows];
-    PointRows<double>(*plan.vehicle, plan.env, motor, point_scales, pt.hotel_W, x[pt.iv], x[pt.in], rows);
+    PointRows<double>(
+        *plan.vehicle, plan.env, motor, point_scales, pt.hotel_W, x[pt.iv], x[pt.in], rows);
     rows[1] -= x[pt.ip];
     for (int i = 0; i < pt.nrows; ++i) {
       if (!std::isfinite(rows[i])) return false;
@@ -179,8 +188,8 @@ struct CollocationProblem::Impl {
   }
 };
 
-CollocationProblem::CollocationProblem(const PlanningProblem& plan, const CollocationOptions& options,
-                                       const CollocationGuess& guess)
+CollocationProblem::CollocationProblem(
+    const PlanningProblem& plan, const CollocationOptions& options, const CollocationGuess& guess)
     : impl_(std::make_unique<Impl>(plan, options)) {
   Impl& m = *impl_;
   std::string why;
@@ -203,7 +212,8 @@ CollocationProblem::CollocationProblem(const PlanningProblem& plan, const Colloc
   double free_upper = kInf;
   for (const Segment& s : plan.segments)
     if (s.free) free_upper = std::min(free_upper, s.length_m);
-  double free_guess = std::clamp(guess.free_length_m, 1.0, std::isfinite(free_upper) ? free_upper : 1e12);
+  double free_guess =
+      std::clamp(guess.free_length_m, 1.0, std::isfinite(free_upper) ? free_upper : 1e12);
 
   // Intervals per segment, shared out by length.
   double total = 0;
@@ -219,7 +229,8 @@ CollocationProblem::CollocationProblem(const PlanningProblem& plan, const Colloc
   int nv = 0;
   for (int k = 0; k < S; ++k) {
     const Segment& s = plan.segments[k];
-    const int mk_wanted = std::max(2, static_cast<int>(std::lround(target * m.segment_length[k] / total)));
+    const int mk_wanted =
+        std::max(2, static_cast<int>(std::lround(target * m.segment_length[k] / total)));
     // Node positions (fractions of the segment): a current profile's breakpoints are nodes,
     // so no interval straddles a kink of the current; intervals shared out by piece length.
     std::vector<double> cuts = {0.0};
@@ -305,7 +316,7 @@ CollocationProblem::CollocationProblem(const PlanningProblem& plan, const Colloc
     const double P = sp.ElectricalPower(v, pt.hotel_W);
     const double w = GroundSpeed<double>(V, pt.along, pt.cross);
     gp[i] = {V, std::clamp(sp.n_rps, kNScaledMin * n_top, n_top), P, 1.0 / w,
-             plan.battery.Drain<double>(P) / w, P / w};
+        plan.battery.Drain<double>(P) / w, P / w};
     p_max = std::max(p_max, P);
     v_sum += V;
   }
@@ -379,7 +390,7 @@ CollocationProblem::CollocationProblem(const PlanningProblem& plan, const Colloc
         d.cross_mps[1] = m.points[q.m].cross;
       } else {
         s.CurrentAt(s.free ? 0.0 : 0.5 * (pa.fraction + pb.fraction) * s.length_m, &d.along_mps[1],
-                    &d.cross_mps[1]);
+            &d.cross_mps[1]);
       }
       d.speed_scale = m.point_scales.speed_mps;
       d.power_scale = m.point_scales.power_W;
@@ -407,7 +418,8 @@ CollocationProblem::CollocationProblem(const PlanningProblem& plan, const Colloc
       i = q.b;
     }
   }
-  for (int k = 0; k + 1 < S; ++k) m.links.emplace_back(m.segment_last_point[k], m.segment_first_point[k + 1]);
+  for (int k = 0; k + 1 < S; ++k)
+    m.links.emplace_back(m.segment_last_point[k], m.segment_first_point[k + 1]);
   m.link_row0 = m.interval_row0 + kIntervalRows * static_cast<int>(m.intervals.size());
   m.n_rows = m.link_row0 + 2 * static_cast<int>(m.links.size());
 
@@ -488,15 +500,23 @@ void CollocationProblem::Bounds(double* x_lo, double* x_hi, double* g_lo, double
   for (int r = m.interval_row0; r < m.n_rows; ++r) g_lo[r] = g_hi[r] = 0.0;
 }
 
-void CollocationProblem::InitialPoint(double* x) const { std::copy(impl_->x0.begin(), impl_->x0.end(), x); }
+void CollocationProblem::InitialPoint(double* x) const {
+  std::copy(impl_->x0.begin(), impl_->x0.end(), x);
+}
 
 bool CollocationProblem::Objective(const double* x, double* f) const {
   const Impl& m = *impl_;
   const Point& last = m.points[m.last_node];
   switch (m.plan.goal) {
-    case Goal::kMinEnergy: *f = x[last.ie]; break;
-    case Goal::kMinTime: *f = x[last.it]; break;
-    case Goal::kMaxRange: *f = -x[m.free_var]; break;
+    case Goal::kMinEnergy:
+      *f = x[last.ie];
+      break;
+    case Goal::kMinTime:
+      *f = x[last.it];
+      break;
+    case Goal::kMaxRange:
+      *f = -x[m.free_var];
+      break;
   }
   return std::isfinite(*f);
 }
@@ -506,9 +526,15 @@ bool CollocationProblem::ObjectiveGradient(const double*, double* grad) const {
   std::fill(grad, grad + m.n_vars, 0.0);
   const Point& last = m.points[m.last_node];
   switch (m.plan.goal) {
-    case Goal::kMinEnergy: grad[last.ie] = 1.0; break;
-    case Goal::kMinTime: grad[last.it] = 1.0; break;
-    case Goal::kMaxRange: grad[m.free_var] = -1.0; break;
+    case Goal::kMinEnergy:
+      grad[last.ie] = 1.0;
+      break;
+    case Goal::kMinTime:
+      grad[last.it] = 1.0;
+      break;
+    case Goal::kMaxRange:
+      grad[m.free_var] = -1.0;
+      break;
   }
   return true;
 }
@@ -521,7 +547,8 @@ bool CollocationProblem::Constraints(const double* x, double* g) const {
   for (std::size_t q = 0; q < m.intervals.size(); ++q) {
     const Interval& iv = m.intervals[q];
     m.LocalVector(iv, x, z);
-    if (!DispatchK<ValuesOp>(iv.nvars, iv.data, z, g + m.interval_row0 + kIntervalRows * q)) return false;
+    if (!DispatchK<ValuesOp>(iv.nvars, iv.data, z, g + m.interval_row0 + kIntervalRows * q))
+      return false;
   }
   for (std::size_t l = 0; l < m.links.size(); ++l) {
     const Point& a = m.points[m.links[l].first];
@@ -554,7 +581,8 @@ void CollocationProblem::JacobianStructure(int* rows, int* cols) const {
   for (std::size_t q = 0; q < m.intervals.size(); ++q) {
     const Interval& iv = m.intervals[q];
     for (int r = 0; r < kIntervalRows; ++r)
-      for (int i = 0; i < iv.nvars; ++i) rows[e] = m.interval_row0 + kIntervalRows * static_cast<int>(q) + r, cols[e++] = iv.vars[i];
+      for (int i = 0; i < iv.nvars; ++i)
+        rows[e] = m.interval_row0 + kIntervalRows * static_cast<int>(q) + r, cols[e++] = iv.vars[i];
   }
   for (std::size_t l = 0; l < m.links.size(); ++l) {
     const Point& a = m.points[m.links[l].first];
@@ -573,7 +601,7 @@ bool CollocationProblem::JacobianValues(const double* x, double* values) const {
   Jet2 rows[kPointRows];
   for (const Point& pt : m.points) {
     PointRows<Jet2>(m.jet_vehicle, m.plan.env, m.motor, m.point_scales, pt.hotel_W, Jet2(x[pt.iv], 0),
-                    Jet2(x[pt.in], 1), rows);
+        Jet2(x[pt.in], 1), rows);
     for (int i = 0; i < pt.nrows; ++i) {
       values[e++] = rows[i].v[0];
       values[e++] = rows[i].v[1];
@@ -628,14 +656,15 @@ void CollocationProblem::HessianStructure(int* rows, int* cols) const {
   }
 }
 
-bool CollocationProblem::HessianValues(const double* x, double, const double* lambda, double* values) const {
+bool CollocationProblem::HessianValues(
+    const double* x, double, const double* lambda, double* values) const {
   const Impl& m = *impl_;
   int e = 0;
   SO2 rows[kPointRows];
   for (std::size_t p = 0; p < m.points.size(); ++p) {
     const Point& pt = m.points[p];
-    PointRows<SO2>(m.so_vehicle, m.plan.env, m.motor, m.point_scales, pt.hotel_W, SO2::Variable(x[pt.iv], 0),
-                   SO2::Variable(x[pt.in], 1), rows);
+    PointRows<SO2>(m.so_vehicle, m.plan.env, m.motor, m.point_scales, pt.hotel_W,
+        SO2::Variable(x[pt.iv], 0), SO2::Variable(x[pt.in], 1), rows);
     Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
     for (int i = 0; i < pt.nrows; ++i) H += lambda[pt.row0 + i] * rows[i].h;
     values[e++] = H(0, 0);
@@ -710,7 +739,8 @@ void CollocationProblem::Extract(const double* x, Schedule* out) const {
         const double fm = mid.power_W / mid.sog_mps;
         electrical += h * (fa + 4 * fm + fb) / 6;
         const double ta = 1 / a.sog_mps, tb = 1 / b.sog_mps;
-        const double ea = plan.battery.Drain(a.power_W) / a.sog_mps, eb = plan.battery.Drain(b.power_W) / b.sog_mps;
+        const double ea = plan.battery.Drain(a.power_W) / a.sog_mps,
+                     eb = plan.battery.Drain(b.power_W) / b.sog_mps;
         mid.time_s = 0.5 * (a.time_s + b.time_s) + h / 8 * (ta - tb);
         mid.energy_J = 0.5 * (a.energy_J + b.energy_J) + h / 8 * (ea - eb);
         mid.electrical_energy_J = 0.5 * (a.electrical_energy_J + electrical) + h / 8 * (fa - fb);

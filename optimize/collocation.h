@@ -48,15 +48,15 @@ class CollocationProblem {
  public:
   /// `plan` (and its vehicle) must outlive the problem: it is held by reference.
   /// @throws std::invalid_argument for invalid options or a guess of the wrong size
-  CollocationProblem(const PlanningProblem& plan, const CollocationOptions& options,
-                     const CollocationGuess& guess);
+  CollocationProblem(
+      const PlanningProblem& plan, const CollocationOptions& options, const CollocationGuess& guess);
   ~CollocationProblem();
   CollocationProblem(const CollocationProblem&) = delete;
   CollocationProblem& operator=(const CollocationProblem&) = delete;
 
   int NumVariables() const;
   int NumConstraints() const;
-  int NumNodes() const;      ///< nodes (segment ends counted twice), midpoints excluded
+  int NumNodes() const;  ///< nodes (segment ends counted twice), midpoints excluded
   int NumIntervals() const;
   int NumMotorLimitPoints() const;  ///< points that carry the motor-limit rows
   const PlanningProblem& plan() const;

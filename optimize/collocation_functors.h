@@ -14,7 +14,7 @@
 
 namespace simauv::optimize {
 
-inline constexpr int kPointRows = 6;  ///< surplus, power, 4 motor-limit rows
+inline constexpr int kPointRows = 6;     ///< surplus, power, 4 motor-limit rows
 inline constexpr int kIntervalRows = 2;  ///< t and E defects
 
 /// Motor limits of core/motor.h MotorTorqueAvailable, as the smooth rows need them.
@@ -40,8 +40,8 @@ struct MotorLimits {
 
 /// core/powering.h SteadyAxialBalance, whether it takes the environment as double or as T.
 template <typename T>
-AxialBalance<T> CoreSteadyBalance(const VehicleT<T>& v, const Environment& env, const T& V, const T& n,
-                                  double hotel_W) {
+AxialBalance<T> CoreSteadyBalance(
+    const VehicleT<T>& v, const Environment& env, const T& V, const T& n, double hotel_W) {
   if constexpr (requires { SteadyAxialBalance<T>(v, env, V, n, hotel_W); }) {
     return SteadyAxialBalance<T>(v, env, V, n, hotel_W);
   } else {
@@ -51,17 +51,17 @@ AxialBalance<T> CoreSteadyBalance(const VehicleT<T>& v, const Environment& env, 
 
 /// Scales of the point rows and their inputs.
 struct PointScales {
-  double speed_mps = 1.0;   ///< V = z0 * speed_mps
-  double n_rps = 1.0;       ///< n = z1 * n_rps
-  double force_N = 1.0;     ///< surplus row divisor
-  double power_W = 1.0;     ///< power row divisor (and P's scale)
+  double speed_mps = 1.0;  ///< V = z0 * speed_mps
+  double n_rps = 1.0;      ///< n = z1 * n_rps
+  double force_N = 1.0;    ///< surplus row divisor
+  double power_W = 1.0;    ///< power row divisor (and P's scale)
 };
 
 /// rows[0] = surplus / F_s (= 0), rows[1] = P_el / P_s (the assembler subtracts P / P_s),
 /// rows[2..5] the motor-limit rows (<= 1, <= 1, <= 0, <= 0) of optimize/README.md §1.
 template <typename T>
 void PointRows(const VehicleT<T>& vehicle, const Environment& env, const MotorLimits& m,
-               const PointScales& s, double hotel_W, const T& v_scaled, const T& n_scaled, T* rows) {
+    const PointScales& s, double hotel_W, const T& v_scaled, const T& n_scaled, T* rows) {
   const T V = v_scaled * s.speed_mps;
   const T n = n_scaled * s.n_rps;
   const AxialBalance<T> b = CoreSteadyBalance<T>(vehicle, env, V, n, hotel_W);
@@ -95,12 +95,12 @@ enum class Scheme { kTrapezoidal, kHermiteSimpson };
 struct IntervalData {
   Scheme scheme = Scheme::kTrapezoidal;
   bool free = false;
-  double h_m = 0;            ///< interval width (fixed segment)
-  double h_per_free = 0;     ///< interval width per unit of scaled L_free (free segment)
+  double h_m = 0;                   ///< interval width (fixed segment)
+  double h_per_free = 0;            ///< interval width per unit of scaled L_free (free segment)
   double along_mps[3] = {0, 0, 0};  ///< current at k, m, k+1
   double cross_mps[3] = {0, 0, 0};
   double speed_scale = 1, power_scale = 1, time_scale = 1, energy_scale = 1;
-  double row_scale = 1;      ///< defects are multiplied by this (the interval count)
+  double row_scale = 1;  ///< defects are multiplied by this (the interval count)
   const DischargeModel* battery = nullptr;
 
   int NumVariables() const { return 8 + (scheme == Scheme::kHermiteSimpson ? 2 : 0) + (free ? 1 : 0); }

@@ -11,11 +11,9 @@ namespace {
 
 // 8-point Gauss-Legendre nodes and weights on [-1, 1].
 constexpr double kGaussX[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
-                               -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
-                               0.7966664774136267,  0.9602898564975363};
+    -0.1834346424956498, 0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
 constexpr double kGaussW[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
-                               0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
-                               0.2223810344533745, 0.1012285362903763};
+    0.3626837833783620, 0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
 
 double InverseGroundSpeed(const Segment& s, double V, double x) {
   double along = 0, cross = 0;
@@ -47,17 +45,20 @@ double SegmentTime(const Segment& s, double V, double length) {
   double sum = 0;
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
     const double a = cuts[k], b = cuts[k + 1], half = 0.5 * (b - a), mid = 0.5 * (a + b);
-    for (int i = 0; i < 8; ++i) sum += half * kGaussW[i] * InverseGroundSpeed(s, V, mid + half * kGaussX[i]);
+    for (int i = 0; i < 8; ++i)
+      sum += half * kGaussW[i] * InverseGroundSpeed(s, V, mid + half * kGaussX[i]);
   }
   return sum;
 }
 
-void ConstantSpeedInterval(const PlanningProblem& plan, const SteadyModel& steady, double* lo, double* hi) {
+void ConstantSpeedInterval(
+    const PlanningProblem& plan, const SteadyModel& steady, double* lo, double* hi) {
   *lo = 0;
   *hi = kInf;
   for (const Segment& s : plan.segments) {
     *lo = std::max(*lo, plan.SegmentSpeedLowerBound(s));
-    const double top = steady.TopSpeed(s.speed_min_mps, s.speed_max_mps, s.hotel_W, plan.battery.power_ceiling_W);
+    const double top =
+        steady.TopSpeed(s.speed_min_mps, s.speed_max_mps, s.hotel_W, plan.battery.power_ceiling_W);
     *hi = std::min({*hi, s.speed_max_mps, top});
   }
 }
@@ -115,7 +116,8 @@ ConstantSpeedPlan BestConstantSpeed(const PlanningProblem& plan, const SteadyMod
   double lo = 0, hi = 0;
   ConstantSpeedInterval(plan, steady, &lo, &hi);
   if (!(hi >= lo)) {
-    best.message = "no single speed suits every segment (the bounds, currents and motor limits do not overlap)";
+    best.message =
+        "no single speed suits every segment (the bounds, currents and motor limits do not overlap)";
     return best;
   }
   // Smaller is better.
@@ -124,9 +126,12 @@ ConstantSpeedPlan BestConstantSpeed(const PlanningProblem& plan, const SteadyMod
     if (out) *out = r;
     if (!r.feasible) return kInf;
     switch (plan.goal) {
-      case Goal::kMaxRange: return -r.range_m;
-      case Goal::kMinTime: return r.duration_s;
-      case Goal::kMinEnergy: return r.energy_J;
+      case Goal::kMaxRange:
+        return -r.range_m;
+      case Goal::kMinTime:
+        return r.duration_s;
+      case Goal::kMinEnergy:
+        return r.energy_J;
     }
     return kInf;
   };

@@ -17,8 +17,8 @@ double DeratingFactor(const TemperatureDerating& d) {
   return y[k - 1] + a * (y[k] - y[k - 1]);
 }
 
-DischargeModel MakeDischargeModel(const BatterySpec& spec, const PowerT& vehicle_power,
-                                  double start_soc) {
+DischargeModel MakeDischargeModel(
+    const BatterySpec& spec, const PowerT& vehicle_power, double start_soc) {
   DischargeModel m;
   m.model = spec.model;
   m.exponent = spec.model == BatteryModel::kPeukert ? spec.peukert_exponent : 1.0;

@@ -20,8 +20,8 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 
 // Current at route distance s from the schedule's rows (linear within a segment).
 void CurrentAtDistance(const std::vector<ScheduleNode>& rows, double s, double* along, double* cross) {
-  auto it = std::upper_bound(rows.begin(), rows.end(), s,
-                             [](double d, const ScheduleNode& n) { return d < n.distance_m; });
+  auto it = std::upper_bound(
+      rows.begin(), rows.end(), s, [](double d, const ScheduleNode& n) { return d < n.distance_m; });
   if (it == rows.begin()) {
     *along = rows.front().current_along_mps, *cross = rows.front().current_cross_mps;
     return;
@@ -60,12 +60,14 @@ void CompensatingFills(const Vehicle& v, double payload_kg, double* fore_kg, dou
 struct Flown {
   std::vector<double> t_s, u_mps, e_elec, p_W, pitch, depth, planned_depth;
 
-  void Add(double t, const StateVector<double>& x, double power_W, double planned_depth_m, double energy_offset_J = 0) {
+  void Add(double t, const StateVector<double>& x, double power_W, double planned_depth_m,
+      double energy_offset_J = 0) {
     t_s.push_back(t);
     u_mps.push_back(x(StateIndex::kU));
     e_elec.push_back(energy_offset_J + x(StateIndex::kEnergy));
     p_W.push_back(power_W);
-    pitch.push_back(EulerFromQuaternion(x(StateIndex::kQw), x(StateIndex::kQx), x(StateIndex::kQy), x(StateIndex::kQz))(1));
+    pitch.push_back(EulerFromQuaternion(
+        x(StateIndex::kQw), x(StateIndex::kQx), x(StateIndex::kQy), x(StateIndex::kQz))(1));
     depth.push_back(x(StateIndex::kDown));
     planned_depth.push_back(planned_depth_m);
   }
@@ -73,8 +75,8 @@ struct Flown {
 
 // Ground distance (surge speed plus the schedule's current) and effective energy along the
 // flown samples, to the schedule's end: fills the simulated figures and the errors of fc.
-void CompareAlongRoute(const std::vector<ScheduleNode>& rows, const DischargeModel& battery, const Flown& flown,
-                       const FlightCheckOptions& options, FlightCheck* fc) {
+void CompareAlongRoute(const std::vector<ScheduleNode>& rows, const DischargeModel& battery,
+    const Flown& flown, const FlightCheckOptions& options, FlightCheck* fc) {
   const ScheduleNode& first = rows.front();
   const ScheduleNode& last = rows.back();
   double s = first.distance_m, e_eff = 0;
@@ -134,8 +136,8 @@ struct SpanInterval {
   double t_s, mean;
 };
 
-std::vector<SpanInterval> IntervalMeans(const std::vector<ScheduleNode>& rows, const Span& span,
-                                        double ScheduleNode::*field) {
+std::vector<SpanInterval> IntervalMeans(
+    const std::vector<ScheduleNode>& rows, const Span& span, double ScheduleNode::*field) {
   std::vector<SpanInterval> out;
   for (std::size_t i = span.begin; i < span.end;) {
     const bool mid = rows[i + 1].midpoint && i + 2 <= span.end;
@@ -151,7 +153,7 @@ std::vector<SpanInterval> IntervalMeans(const std::vector<ScheduleNode>& rows, c
 // How long to fly span k: its planned time; the last span up to the margin on the whole plan,
 // so that a slower vehicle still reaches the end.
 double SpanDuration(const std::vector<ScheduleNode>& rows, const std::vector<Span>& spans, std::size_t k,
-                    const FlightCheck& fc, const FlightCheckOptions& options, double t_offset) {
+    const FlightCheck& fc, const FlightCheckOptions& options, double t_offset) {
   const double span_s = rows[spans[k].end].time_s - rows[spans[k].begin].time_s;
   if (k + 1 < spans.size()) return span_s;
   return std::max(span_s, fc.predicted_duration_s * options.time_margin - t_offset);
@@ -176,20 +178,22 @@ bool FlightCheckOptions::IsValid(std::string* why) const {
   };
   if (!(output_interval_s > 0)) return fail("flight check: output interval must be > 0");
   if (!(time_margin >= 1)) return fail("flight check: time margin must be >= 1");
-  if (control_mode < 0 || control_mode >= kNumControlModes) return fail("flight check: control mode 0, 1 or 2");
+  if (control_mode < 0 || control_mode >= kNumControlModes)
+    return fail("flight check: control mode 0, 1 or 2");
   return integrator.IsValid(why);
 }
 
-FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env_in, const DischargeModel& battery,
-                                const Schedule& schedule, const FlightCheckOptions& options) {
+FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env_in,
+    const DischargeModel& battery, const Schedule& schedule, const FlightCheckOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument(why);
   const std::vector<ScheduleNode>& rows = schedule.nodes;
   if (rows.size() < 2) throw std::invalid_argument("flight check: the schedule has no rows");
   const auto wall0 = std::chrono::steady_clock::now();
   FlightCheck fc;
-  fc.method = std::string("open-loop pilot: rpm against time from SolveTrim, planes re-trimmed per segment") +
-              (options.compensate_payload ? ", ballast offsetting the payload" : "");
+  fc.method =
+      std::string("open-loop pilot: rpm against time from SolveTrim, planes re-trimmed per segment") +
+      (options.compensate_payload ? ", ballast offsetting the payload" : "");
   Predicted(rows, &fc);
   // A uniform current only carries the vehicle along (core/dynamics.h), so the through-water
   // motion is simulated in still water and the ground distance integrated afterwards.
@@ -218,7 +222,8 @@ FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env_i
     to.depth_m = a.depth_m;
     to.control_mode = options.control_mode;
     to.payload_kg = a.payload_kg;
-    if (options.compensate_payload) CompensatingFills(vehicle, a.payload_kg, &to.fore_fill_kg, &to.aft_fill_kg);
+    if (options.compensate_payload)
+      CompensatingFills(vehicle, a.payload_kg, &to.fore_fill_kg, &to.aft_fill_kg);
     const TrimResult trim = SolveTrim(veh, env, to);
     if (!trim.converged) {
       fc.message = "trim at " + std::to_string(v_mean) + " m/s did not converge: " + trim.message;
@@ -246,8 +251,8 @@ FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env_i
     if (pilot.t_s.empty()) continue;
     const double duration = SpanDuration(rows, spans, k, fc, options, t_offset);
     if (!(duration > 0)) continue;
-    const SimulationResult sim =
-        SimulatePilot(veh, env, x, pilot, duration, std::min(options.output_interval_s, duration), options.integrator);
+    const SimulationResult sim = SimulatePilot(
+        veh, env, x, pilot, duration, std::min(options.output_interval_s, duration), options.integrator);
     fc.integrator_steps += sim.stats.steps;
     if (!sim.ok) {
       fc.message = "the simulation failed in segment " + std::to_string(a.segment) + ": " + sim.message;
@@ -267,9 +272,9 @@ FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env_i
   return fc;
 }
 
-FlightCheck FlyScheduleWithController(const Vehicle& vehicle, const ControllerGains& gains, const Environment& env_in,
-                                      const DischargeModel& battery, const Schedule& schedule,
-                                      const FlightCheckOptions& options) {
+FlightCheck FlyScheduleWithController(const Vehicle& vehicle, const ControllerGains& gains,
+    const Environment& env_in, const DischargeModel& battery, const Schedule& schedule,
+    const FlightCheckOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument(why);
   if (!gains.IsValid(&why)) throw std::invalid_argument("flight check: controller gains: " + why);
@@ -277,9 +282,10 @@ FlightCheck FlyScheduleWithController(const Vehicle& vehicle, const ControllerGa
   if (rows.size() < 2) throw std::invalid_argument("flight check: the schedule has no rows");
   const auto wall0 = std::chrono::steady_clock::now();
   FlightCheck fc;
-  fc.method = fmt::format("closed loop: the vehicle's control computer at {:g} Hz holding the schedule's speed, "
-                          "depth and heading (pilot mode){}",
-                          gains.rate_hz, options.compensate_payload ? ", ballast offsetting the payload" : "");
+  fc.method = fmt::format(
+      "closed loop: the vehicle's control computer at {:g} Hz holding the schedule's speed, "
+      "depth and heading (pilot mode){}",
+      gains.rate_hz, options.compensate_payload ? ", ballast offsetting the payload" : "");
   Predicted(rows, &fc);
   // As in the open-loop check, flown in still water (a uniform current only carries the
   // vehicle), so the speed-over-ground loop holds the schedule's speed through the water.
@@ -294,7 +300,8 @@ FlightCheck FlyScheduleWithController(const Vehicle& vehicle, const ControllerGa
     Vehicle veh = vehicle;
     veh.power.hotel_W = a.hotel_W;
     // The battery is the plan's (DischargeModel); the vehicle's own must not stop the flight.
-    veh.power.battery_capacity_J = std::max(veh.power.battery_capacity_J, 1e3 * battery.capacity_J + 1e12);
+    veh.power.battery_capacity_J =
+        std::max(veh.power.battery_capacity_J, 1e3 * battery.capacity_J + 1e12);
     MissionSpec m;
     m.name = "schedule segment " + std::to_string(a.segment);
     m.environment = env;
@@ -329,8 +336,8 @@ FlightCheck FlyScheduleWithController(const Vehicle& vehicle, const ControllerGa
     const MissionResult run = RunMission(veh, gains, m, options.integrator);
     fc.integrator_steps += run.stats.steps;
     if (!run.ok) {
-      fc.message = "the closed-loop flight failed in segment " + std::to_string(a.segment) + " (" + run.stop_reason +
-                   "): " + run.message;
+      fc.message = "the closed-loop flight failed in segment " + std::to_string(a.segment) + " (" +
+                   run.stop_reason + "): " + run.message;
       return fc;
     }
     for (std::size_t i = 0; i < run.samples.size(); ++i) {

@@ -15,19 +15,19 @@ namespace simauv::optimize {
 /// Predicted against simulated, over the route's distance.
 struct FlightCheck {
   bool ok = false;
-  std::string method;   ///< "open-loop pilot: rpm against time" (or the closed-loop flier's)
-  std::string message;  ///< why not, or notes
-  double distance_m = 0;              ///< the distance compared over
-  double predicted_energy_J = 0;      ///< effective (rated capacity used)
+  std::string method;             ///< "open-loop pilot: rpm against time" (or the closed-loop flier's)
+  std::string message;            ///< why not, or notes
+  double distance_m = 0;          ///< the distance compared over
+  double predicted_energy_J = 0;  ///< effective (rated capacity used)
   double simulated_energy_J = 0;
   double predicted_electrical_J = 0;  ///< integral of battery power
   double simulated_electrical_J = 0;
   double predicted_duration_s = 0;
-  double simulated_duration_s = 0;    ///< to cover the distance
-  double energy_error = 0;            ///< simulated / predicted - 1 (effective energy)
+  double simulated_duration_s = 0;  ///< to cover the distance
+  double energy_error = 0;          ///< simulated / predicted - 1 (effective energy)
   double duration_error = 0;
-  double max_pitch_deg = 0;           ///< of the simulated vehicle (open-loop drift)
-  double depth_error_m = 0;           ///< largest departure from the schedule's depth
+  double max_pitch_deg = 0;  ///< of the simulated vehicle (open-loop drift)
+  double depth_error_m = 0;  ///< largest departure from the schedule's depth
   long integrator_steps = 0;
   double wall_time_s = 0;
 };
@@ -52,8 +52,8 @@ struct FlightCheckOptions {
 /// energy compared is at the moment the simulated vehicle reaches the schedule's end.
 /// Numerical trouble (trim or integrator failure, the end never reached) is reported in the
 /// result.  @throws std::invalid_argument for invalid options or a schedule without rows
-FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env, const DischargeModel& battery,
-                                const Schedule& schedule, const FlightCheckOptions& options = {});
+FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env,
+    const DischargeModel& battery, const Schedule& schedule, const FlightCheckOptions& options = {});
 
 /// The closed-loop check: each segment of the schedule flown by core's RunMission with the
 /// vehicle's own control computer (`gains`) in pilot mode, holding the schedule's speed
@@ -62,8 +62,8 @@ FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env, 
 /// its first speed.  Flown in still water, the ground distance integrated from the surge
 /// speed and the schedule's currents, as in FlyScheduleOpenLoop.
 /// @throws std::invalid_argument for invalid options or gains, or a schedule without rows
-FlightCheck FlyScheduleWithController(const Vehicle& vehicle, const ControllerGains& gains, const Environment& env,
-                                      const DischargeModel& battery, const Schedule& schedule,
-                                      const FlightCheckOptions& options = {});
+FlightCheck FlyScheduleWithController(const Vehicle& vehicle, const ControllerGains& gains,
+    const Environment& env, const DischargeModel& battery, const Schedule& schedule,
+    const FlightCheckOptions& options = {});
 
 }  // namespace simauv::optimize

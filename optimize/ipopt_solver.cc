@@ -18,25 +18,44 @@ constexpr double kIpoptInf = 1e20;  // beyond nlp_{lower,upper}_bound_inf (1e19)
 
 const char* StatusName(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
-    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed: return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option: return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
-    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
-    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
-    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
-    case Ipopt::Internal_Error: return "Internal_Error";
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception:
+      return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory:
+      return "Insufficient_Memory";
+    case Ipopt::Internal_Error:
+      return "Internal_Error";
   }
   return "unknown";
 }
@@ -49,7 +68,7 @@ class CollocationTnlp : public Ipopt::TNLP {
   explicit CollocationTnlp(const CollocationProblem& p) : p_(p) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
-                    IndexStyleEnum& index_style) override {
+      IndexStyleEnum& index_style) override {
     n = p_.NumVariables();
     m = p_.NumConstraints();
     nnz_jac_g = p_.JacobianNonzeros();
@@ -59,7 +78,7 @@ class CollocationTnlp : public Ipopt::TNLP {
   }
 
   bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
-                       Ipopt::Number* g_l, Ipopt::Number* g_u) override {
+      Ipopt::Number* g_l, Ipopt::Number* g_u) override {
     p_.Bounds(x_l, x_u, g_l, g_u);
     auto clip = [](Ipopt::Number* v, int k) {
       for (int i = 0; i < k; ++i) v[i] = std::clamp(v[i], -kIpoptInf, kIpoptInf);
@@ -73,7 +92,7 @@ class CollocationTnlp : public Ipopt::TNLP {
 
   // May be called more than once; always the same guess.
   bool get_starting_point(Ipopt::Index, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number*,
-                          Ipopt::Number*, Ipopt::Index, bool init_lambda, Ipopt::Number*) override {
+      Ipopt::Number*, Ipopt::Index, bool init_lambda, Ipopt::Number*) override {
     if (init_z || init_lambda) return false;  // no warm start offered
     if (init_x) p_.InitialPoint(x);
     return true;
@@ -89,7 +108,7 @@ class CollocationTnlp : public Ipopt::TNLP {
     return p_.Constraints(x, g);
   }
   bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index,
-                  Ipopt::Index* rows, Ipopt::Index* cols, Ipopt::Number* values) override {
+      Ipopt::Index* rows, Ipopt::Index* cols, Ipopt::Number* values) override {
     if (values == nullptr) {
       p_.JacobianStructure(rows, cols);
       return true;
@@ -97,8 +116,8 @@ class CollocationTnlp : public Ipopt::TNLP {
     return p_.JacobianValues(x, values);
   }
   bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
-              const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* rows, Ipopt::Index* cols,
-              Ipopt::Number* values) override {
+      const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* rows, Ipopt::Index* cols,
+      Ipopt::Number* values) override {
     if (values == nullptr) {
       p_.HessianStructure(rows, cols);
       return true;
@@ -106,10 +125,10 @@ class CollocationTnlp : public Ipopt::TNLP {
     return p_.HessianValues(x, obj_factor, lambda, values);
   }
 
-  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
-                         const Ipopt::Number*, Ipopt::Index m, const Ipopt::Number* g, const Ipopt::Number*,
-                         Ipopt::Number obj_value, const Ipopt::IpoptData*,
-                         Ipopt::IpoptCalculatedQuantities*) override {
+  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
+      const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index m, const Ipopt::Number* g,
+      const Ipopt::Number*, Ipopt::Number obj_value, const Ipopt::IpoptData*,
+      Ipopt::IpoptCalculatedQuantities*) override {
     x_.assign(x, x + n);
     g_.assign(g, g + m);
     objective_ = obj_value;
@@ -174,8 +193,8 @@ IpoptOutcome SolveIpopt(const CollocationProblem& problem, const IpoptSettings& 
   o->SetStringValue("sb", "yes");
   o->SetStringValue("print_user_options", "no");
   o->SetStringValue("linear_solver", "mumps");
-  o->SetStringValue("hessian_approximation",
-                    settings.hessian == HessianMode::kExact ? "exact" : "limited-memory");
+  o->SetStringValue(
+      "hessian_approximation", settings.hessian == HessianMode::kExact ? "exact" : "limited-memory");
   o->SetIntegerValue("limited_memory_max_history", settings.limited_memory_max_history);
   o->SetNumericValue("tol", settings.tol);
   o->SetNumericValue("acceptable_tol", settings.acceptable_tol);
@@ -224,8 +243,9 @@ IpoptOutcome SolveIpopt(const CollocationProblem& problem, const IpoptSettings& 
       break;
     case Ipopt::Solved_To_Acceptable_Level:
       out.status = PlanStatus::kAcceptable;
-      out.message = "Ipopt: solved to acceptable level only (tolerance " + std::to_string(settings.acceptable_tol) +
-                    ", not " + std::to_string(settings.tol) + ")";
+      out.message = "Ipopt: solved to acceptable level only (tolerance " +
+                    std::to_string(settings.acceptable_tol) + ", not " + std::to_string(settings.tol) +
+                    ")";
       break;
     default:
       out.status = PlanStatus::kSolverFailure;

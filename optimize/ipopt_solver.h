@@ -18,13 +18,13 @@ enum class HessianMode { kExact, kLimitedMemory };
 /// nlp_scaling_method none (the problem is scaled by hand), print_level 0, sb yes.
 struct IpoptSettings {
   HessianMode hessian = HessianMode::kExact;
-  double tol = 1e-8;               ///< overall convergence tolerance (scaled NLP)
-  double acceptable_tol = 1e-6;    ///< "solved to acceptable level" below this
+  double tol = 1e-8;             ///< overall convergence tolerance (scaled NLP)
+  double acceptable_tol = 1e-6;  ///< "solved to acceptable level" below this
   int acceptable_iter = 15;
-  double constr_viol_tol = 1e-8;   ///< rows are scaled (optimize/README.md §2)
+  double constr_viol_tol = 1e-8;  ///< rows are scaled (optimize/README.md §2)
   int max_iter = 3000;
   double max_cpu_time_s = 600;
-  bool adaptive_mu = true;         ///< mu_strategy adaptive, else monotone
+  bool adaptive_mu = true;  ///< mu_strategy adaptive, else monotone
   int limited_memory_max_history = 6;
 
   bool IsValid(std::string* why) const;

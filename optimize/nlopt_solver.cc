@@ -16,16 +16,14 @@ namespace simauv::optimize {
 namespace {
 
 constexpr double kGaussX[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
-                               -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
-                               0.7966664774136267,  0.9602898564975363};
+    -0.1834346424956498, 0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
 constexpr double kGaussW[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
-                               0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
-                               0.2223810344533745, 0.1012285362903763};
+    0.3626837833783620, 0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
 
 struct Piece {
   int segment = 0;
-  double a_m = 0, b_m = 0;       // local extent (fixed segment)
-  double fraction = 1;           // share of the free length (free segment)
+  double a_m = 0, b_m = 0;  // local extent (fixed segment)
+  double fraction = 1;      // share of the free length (free segment)
   bool free = false;
   bool last_of_segment = false;
   double v_lo = 0, v_hi = 0;
@@ -78,7 +76,7 @@ struct Reduced {
   const SteadyModel& steady;
   std::vector<Piece> pieces;
   std::vector<Row> rows;
-  int n = 0;           // variables
+  int n = 0;  // variables
   int free_var = -1;
   double length_scale = 1, time_scale = 1, energy_scale = 1;
   int evaluations = 0;
@@ -154,7 +152,8 @@ struct Reduced {
             if (free_var >= 0) grad[free_var] += e.dT_dx[j] / time_scale;
           }
           break;
-        case Goal::kMaxRange: break;
+        case Goal::kMaxRange:
+          break;
       }
     }
     if (plan.goal == Goal::kMaxRange) {
@@ -201,18 +200,30 @@ void ConstraintThunk(unsigned, double* c, unsigned, const double* x, double* gra
 
 const char* ResultName(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "SUCCESS";
-    case nlopt::STOPVAL_REACHED: return "STOPVAL_REACHED";
-    case nlopt::FTOL_REACHED: return "FTOL_REACHED";
-    case nlopt::XTOL_REACHED: return "XTOL_REACHED";
-    case nlopt::MAXEVAL_REACHED: return "MAXEVAL_REACHED";
-    case nlopt::MAXTIME_REACHED: return "MAXTIME_REACHED";
-    case nlopt::FAILURE: return "FAILURE";
-    case nlopt::INVALID_ARGS: return "INVALID_ARGS";
-    case nlopt::OUT_OF_MEMORY: return "OUT_OF_MEMORY";
-    case nlopt::ROUNDOFF_LIMITED: return "ROUNDOFF_LIMITED";
-    case nlopt::FORCED_STOP: return "FORCED_STOP";
-    default: return "unknown";
+    case nlopt::SUCCESS:
+      return "SUCCESS";
+    case nlopt::STOPVAL_REACHED:
+      return "STOPVAL_REACHED";
+    case nlopt::FTOL_REACHED:
+      return "FTOL_REACHED";
+    case nlopt::XTOL_REACHED:
+      return "XTOL_REACHED";
+    case nlopt::MAXEVAL_REACHED:
+      return "MAXEVAL_REACHED";
+    case nlopt::MAXTIME_REACHED:
+      return "MAXTIME_REACHED";
+    case nlopt::FAILURE:
+      return "FAILURE";
+    case nlopt::INVALID_ARGS:
+      return "INVALID_ARGS";
+    case nlopt::OUT_OF_MEMORY:
+      return "OUT_OF_MEMORY";
+    case nlopt::ROUNDOFF_LIMITED:
+      return "ROUNDOFF_LIMITED";
+    case nlopt::FORCED_STOP:
+      return "FORCED_STOP";
+    default:
+      return "unknown";
   }
 }
 
@@ -223,7 +234,8 @@ bool NloptSettings::IsValid(std::string* why) const {
     if (why) *why = t;
     return false;
   };
-  if (pieces_per_segment < 1 || pieces_per_segment > 1000) return fail("nlopt: pieces per segment in [1, 1000]");
+  if (pieces_per_segment < 1 || pieces_per_segment > 1000)
+    return fail("nlopt: pieces per segment in [1, 1000]");
   if (!(xtol_rel > 0 && ftol_rel > 0)) return fail("nlopt: xtol_rel and ftol_rel must be > 0");
   if (maxeval < 1) return fail("nlopt: maxeval >= 1");
   if (!(constraint_tol > 0 && recheck_tol > 0)) return fail("nlopt: tolerances must be > 0");
@@ -231,7 +243,7 @@ bool NloptSettings::IsValid(std::string* why) const {
 }
 
 NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& steady,
-                               const NloptSettings& settings, const CollocationGuess& guess) {
+    const NloptSettings& settings, const CollocationGuess& guess) {
   std::string why;
   if (!settings.IsValid(&why)) throw std::invalid_argument(why);
   if (guess.speed_mps.size() != plan.segments.size())
@@ -246,7 +258,8 @@ NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& s
   for (std::size_t k = 0; k < plan.segments.size(); ++k) {
     const Segment& s = plan.segments[k];
     const int np = s.free ? 1 : settings.pieces_per_segment;
-    const double top = steady.TopSpeed(s.speed_min_mps, s.speed_max_mps, s.hotel_W, plan.battery.power_ceiling_W);
+    const double top =
+        steady.TopSpeed(s.speed_min_mps, s.speed_max_mps, s.hotel_W, plan.battery.power_ceiling_W);
     for (int i = 0; i < np; ++i) {
       Piece pc;
       pc.segment = static_cast<int>(k);
@@ -304,9 +317,11 @@ NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& s
     const Segment& s = plan.segments[pc.segment];
     if (!pc.last_of_segment || !s.ends_leg) continue;
     if (std::isfinite(s.arrive_by_s)) red.rows.push_back({RowKind::kArriveBy, j, s.arrive_by_s});
-    if (std::isfinite(s.arrive_after_s)) red.rows.push_back({RowKind::kArriveAfter, j, s.arrive_after_s});
+    if (std::isfinite(s.arrive_after_s))
+      red.rows.push_back({RowKind::kArriveAfter, j, s.arrive_after_s});
   }
-  if (std::isfinite(plan.time_limit_s)) red.rows.push_back({RowKind::kTimeLimit, np - 1, plan.time_limit_s});
+  if (std::isfinite(plan.time_limit_s))
+    red.rows.push_back({RowKind::kTimeLimit, np - 1, plan.time_limit_s});
   rep.constraints = static_cast<int>(red.rows.size());
 
   std::vector<double> lo(red.n), hi(red.n);
@@ -321,7 +336,8 @@ NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& s
   opt.set_upper_bounds(hi);
   opt.set_min_objective(ObjectiveThunk, &red);
   if (!red.rows.empty())
-    opt.add_inequality_mconstraint(ConstraintThunk, &red, std::vector<double>(red.rows.size(), settings.constraint_tol));
+    opt.add_inequality_mconstraint(
+        ConstraintThunk, &red, std::vector<double>(red.rows.size(), settings.constraint_tol));
   opt.set_xtol_rel(settings.xtol_rel);
   opt.set_ftol_rel(settings.ftol_rel);
   opt.set_maxeval(settings.maxeval);
@@ -366,7 +382,8 @@ NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& s
     out.message = std::string("NLopt SLSQP: ") + ResultName(result) + ", constraints re-checked";
   } else if (roundoff) {
     out.status = PlanStatus::kAcceptable;
-    out.message = "NLopt SLSQP: roundoff-limited; the last iterate satisfies every constraint on re-check";
+    out.message =
+        "NLopt SLSQP: roundoff-limited; the last iterate satisfies every constraint on re-check";
   } else {
     out.status = PlanStatus::kSolverFailure;
     out.message = std::string("NLopt SLSQP stopped: ") + ResultName(result);

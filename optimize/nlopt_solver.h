@@ -39,6 +39,6 @@ struct NloptOutcome {
 /// said.  Roundoff-limited with all constraints satisfied is reported as kAcceptable.
 /// @throws std::invalid_argument for invalid settings or a guess of the wrong size
 NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& steady,
-                               const NloptSettings& settings, const CollocationGuess& guess);
+    const NloptSettings& settings, const CollocationGuess& guess);
 
 }  // namespace simauv::optimize

@@ -39,9 +39,11 @@ std::vector<SegmentSummary> SummarizeSegments(const Schedule& s) {
   return out;
 }
 
-PlanResult PlanSchedule(const Vehicle& vehicle, const SpeedProblem& problem, const PlanOptions& options) {
+PlanResult PlanSchedule(
+    const Vehicle& vehicle, const SpeedProblem& problem, const PlanOptions& options) {
   if (options.fly == FlightCheckChoice::kController && !options.gains)
-    throw std::invalid_argument("PlanSchedule: the closed-loop flight check needs the vehicle's controller gains");
+    throw std::invalid_argument(
+        "PlanSchedule: the closed-loop flight check needs the vehicle's controller gains");
   PlanResult r;
   r.schedule = OptimizeSpeedSchedule(vehicle, problem, options.optimize);
   const Schedule& s = r.schedule;
@@ -52,9 +54,14 @@ PlanResult PlanSchedule(const Vehicle& vehicle, const SpeedProblem& problem, con
     r.gain.computed = true;
     r.gain.objective = problem.objective;
     switch (problem.objective) {
-      case Objective::kMaxRange: r.gain.fraction = s.range_m / s.constant.range_m - 1; break;
-      case Objective::kMinTime: r.gain.fraction = 1 - s.duration_s / s.constant.duration_s; break;
-      default: r.gain.fraction = 1 - s.energy_J / s.constant.energy_J;
+      case Objective::kMaxRange:
+        r.gain.fraction = s.range_m / s.constant.range_m - 1;
+        break;
+      case Objective::kMinTime:
+        r.gain.fraction = 1 - s.duration_s / s.constant.duration_s;
+        break;
+      default:
+        r.gain.fraction = 1 - s.energy_J / s.constant.energy_J;
     }
   }
   if (s.HasAnswer() && options.fly == FlightCheckChoice::kOpenLoop)

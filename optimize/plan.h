@@ -37,7 +37,7 @@ struct SegmentSummary {
 
 /// The schedule against the best constant speed, in the objective's measure.
 struct ConstantSpeedGain {
-  bool computed = false;   ///< an answer and a feasible constant speed
+  bool computed = false;  ///< an answer and a feasible constant speed
   Objective objective = Objective::kMaxRange;
   /// max_range: range / constant range - 1; min_time: 1 - duration / constant duration;
   /// otherwise 1 - energy / constant energy.
@@ -47,8 +47,8 @@ struct ConstantSpeedGain {
 /// The optimize command's answer.
 struct PlanResult {
   Schedule schedule;
-  DischargeModel battery;              ///< the planning problem's battery (budget, capacities)
-  std::optional<FlightCheck> flight;   ///< when asked and the schedule has an answer
+  DischargeModel battery;             ///< the planning problem's battery (budget, capacities)
+  std::optional<FlightCheck> flight;  ///< when asked and the schedule has an answer
   std::vector<SegmentSummary> segments;
   ConstantSpeedGain gain;
   /// Flown (flight check ok), the schedule needs this much more effective energy than the

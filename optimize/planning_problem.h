@@ -16,10 +16,10 @@ enum class Goal { kMinEnergy, kMinTime, kMaxRange };
 /// A contiguous piece of the route with one leg's conditions.  Local distance x runs from 0
 /// at the segment's start to its length.
 struct Segment {
-  int leg = 0;             ///< index into SpeedProblem::legs
-  bool outbound = true;    ///< false on a round trip's way home
-  double length_m = 0;     ///< fixed length; for a free segment the upper bound (may be inf)
-  bool free = false;       ///< its length is the plan's one free length variable
+  int leg = 0;           ///< index into SpeedProblem::legs
+  bool outbound = true;  ///< false on a round trip's way home
+  double length_m = 0;   ///< fixed length; for a free segment the upper bound (may be inf)
+  bool free = false;     ///< its length is the plan's one free length variable
   /// Current, piecewise linear in x (one point: constant).  Along-track > 0 following.
   std::vector<double> current_x_m, current_along_mps, current_cross_mps;
   double hotel_W = 0;
@@ -27,7 +27,7 @@ struct Segment {
   double depth_m = 50;
   double heading_rad = 0;
   double speed_min_mps = 0.3, speed_max_mps = 4.0;  ///< the leg's bounds through the water
-  bool ends_leg = true;    ///< the segment's end is its leg's end (windows apply there)
+  bool ends_leg = true;  ///< the segment's end is its leg's end (windows apply there)
   double arrive_after_s = -kInf, arrive_by_s = kInf;
 
   /// Along- and cross-track current at local distance x (held beyond the profile's ends).
@@ -50,9 +50,9 @@ struct PlanningProblem {
   std::vector<Segment> segments;
   DischargeModel battery;
   Goal goal = Goal::kMinEnergy;
-  bool energy_capped = false;   ///< E <= battery.budget_J at every node
+  bool energy_capped = false;  ///< E <= battery.budget_J at every node
   double start_time_s = 0;
-  double time_limit_s = kInf;   ///< at the end
+  double time_limit_s = kInf;  ///< at the end
   double min_ground_speed_mps = 0.05;
   double start_distance_m = 0;  ///< where segment 0 starts along the unrolled route
 

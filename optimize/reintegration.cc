@@ -16,7 +16,7 @@ struct Integrand {
   const PlanningProblem& plan;
   const SteadyModel& steady;
   const Segment& segment;
-  double seg_start_m;        // route distance of the segment's local 0
+  double seg_start_m;  // route distance of the segment's local 0
   ControlInterpolation interp;
   double s_a, s_b, v_a, v_m, v_b;
   DefectReport* report;
@@ -24,11 +24,13 @@ struct Integrand {
   double Speed(double s) const {
     const double u = (s - s_a) / (s_b - s_a);
     switch (interp) {
-      case ControlInterpolation::kLinear: return v_a + u * (v_b - v_a);
+      case ControlInterpolation::kLinear:
+        return v_a + u * (v_b - v_a);
       case ControlInterpolation::kQuadratic:
         // Lagrange through (0, v_a), (1/2, v_m), (1, v_b).
         return v_a * 2 * (u - 0.5) * (u - 1) - v_m * 4 * u * (u - 1) + v_b * 2 * u * (u - 0.5);
-      case ControlInterpolation::kPiecewiseConstant: return v_a;
+      case ControlInterpolation::kPiecewiseConstant:
+        return v_a;
     }
     return v_a;
   }
@@ -42,15 +44,16 @@ struct Integrand {
     const double P = sp.ElectricalPower(steady.vehicle(), segment.hotel_W);
     report->max_torque_violation_Nm =
         std::max(report->max_torque_violation_Nm, sp.motor_torque_Nm - sp.torque_available_Nm);
-    report->max_power_violation_W = std::max(report->max_power_violation_W, P - plan.battery.power_ceiling_W);
+    report->max_power_violation_W =
+        std::max(report->max_power_violation_W, P - plan.battery.power_ceiling_W);
     const double w = GroundSpeed<double>(V, along, cross);
     return {1.0 / w, plan.battery.Drain(P) / w};
   }
 };
 
 // Adaptive Simpson on the two rates at once.
-void Simpson(const Integrand& f, double a, double b, Rates fa, Rates fm, Rates fb, Rates whole, double tol_t,
-             double tol_e, int depth, Rates* sum) {
+void Simpson(const Integrand& f, double a, double b, Rates fa, Rates fm, Rates fb, Rates whole,
+    double tol_t, double tol_e, int depth, Rates* sum) {
   const double m = 0.5 * (a + b), h = b - a;
   const Rates fl = f(0.5 * (a + m)), fr = f(0.5 * (m + b));
   const Rates left{h / 12 * (fa.t + 4 * fl.t + fm.t), h / 12 * (fa.e + 4 * fl.e + fm.e)};
@@ -75,8 +78,8 @@ bool ReintegrationOptions::IsValid(std::string* why) const {
   return true;
 }
 
-DefectReport Reintegrate(const PlanningProblem& plan, const SteadyModel& steady, const Schedule& schedule,
-                         const ReintegrationOptions& options) {
+DefectReport Reintegrate(const PlanningProblem& plan, const SteadyModel& steady,
+    const Schedule& schedule, const ReintegrationOptions& options) {
   DefectReport rep;
   const std::vector<ScheduleNode>& nodes = schedule.nodes;
   if (nodes.size() < 2) return rep;
@@ -107,16 +110,18 @@ DefectReport Reintegrate(const PlanningProblem& plan, const SteadyModel& steady,
     }
     const Segment& seg = plan.segments[a.segment];
     const ControlInterpolation interp =
-        schedule.interpolation == ControlInterpolation::kQuadratic && mid == nullptr ? ControlInterpolation::kLinear
-                                                                                     : schedule.interpolation;
-    const Integrand f{plan, steady, seg, seg_start, interp, a.distance_m, b.distance_m,
-                      a.stw_mps, mid ? mid->stw_mps : 0.5 * (a.stw_mps + b.stw_mps), b.stw_mps, &rep};
+        schedule.interpolation == ControlInterpolation::kQuadratic && mid == nullptr
+            ? ControlInterpolation::kLinear
+            : schedule.interpolation;
+    const Integrand f{plan, steady, seg, seg_start, interp, a.distance_m, b.distance_m, a.stw_mps,
+        mid ? mid->stw_mps : 0.5 * (a.stw_mps + b.stw_mps), b.stw_mps, &rep};
     const double s_a = a.distance_m, s_b = b.distance_m, s_m = 0.5 * (s_a + s_b);
     const Rates fa = f(s_a), fm = f(s_m), fb = f(s_b);
-    const Rates whole{(s_b - s_a) / 6 * (fa.t + 4 * fm.t + fb.t), (s_b - s_a) / 6 * (fa.e + 4 * fm.e + fb.e)};
+    const Rates whole{
+        (s_b - s_a) / 6 * (fa.t + 4 * fm.t + fb.t), (s_b - s_a) / 6 * (fa.e + 4 * fm.e + fb.e)};
     Rates sum;
     Simpson(f, s_a, s_b, fa, fm, fb, whole, options.relative_tolerance * std::abs(whole.t) + 1e-14,
-            options.relative_tolerance * std::abs(whole.e) + 1e-14, options.max_depth, &sum);
+        options.relative_tolerance * std::abs(whole.e) + 1e-14, options.max_depth, &sum);
     const double d_t = (b.time_s - a.time_s) - sum.t;
     const double d_e = (b.energy_J - a.energy_J) - sum.e;
     const double d = std::max(std::abs(d_t) / t_scale, std::abs(d_e) / e_scale);

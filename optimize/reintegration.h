@@ -20,7 +20,7 @@ struct ReintegrationOptions {
 /// dE/ds = g(P)/w by adaptive Simpson quadrature (the right-hand side does not depend on the
 /// state, so this is the exact ODE's solution to the tolerance).  Also checks the motor
 /// torque (core MotorTorqueAvailable) and the power ceiling at every sub-point.
-DefectReport Reintegrate(const PlanningProblem& plan, const SteadyModel& steady, const Schedule& schedule,
-                         const ReintegrationOptions& options = {});
+DefectReport Reintegrate(const PlanningProblem& plan, const SteadyModel& steady,
+    const Schedule& schedule, const ReintegrationOptions& options = {});
 
 }  // namespace simauv::optimize

@@ -17,9 +17,9 @@ template <int K>
 struct SecondOrder {
   using Vec = Eigen::Matrix<double, K, 1>;
   using Mat = Eigen::Matrix<double, K, K>;
-  double a = 0;          ///< value
-  Vec g = Vec::Zero();   ///< gradient
-  Mat h = Mat::Zero();   ///< Hessian
+  double a = 0;         ///< value
+  Vec g = Vec::Zero();  ///< gradient
+  Mat h = Mat::Zero();  ///< Hessian
 
   SecondOrder() = default;
   SecondOrder(double value) : a(value) {}  // NOLINT: implicit, as the core needs T(double)
@@ -101,9 +101,9 @@ struct SecondOrder {
     return Chain(x, inv, -inv * inv, 2.0 * inv * inv * inv);
   }
 
-#define SIMAUV_SO_COMPARE(op)                                                           \
+#define SIMAUV_SO_COMPARE(op)                                                                \
   friend bool operator op(const SecondOrder& x, const SecondOrder& y) { return x.a op y.a; } \
-  friend bool operator op(const SecondOrder& x, double y) { return x.a op y; }          \
+  friend bool operator op(const SecondOrder& x, double y) { return x.a op y; }               \
   friend bool operator op(double x, const SecondOrder& y) { return x op y.a; }
   SIMAUV_SO_COMPARE(<)
   SIMAUV_SO_COMPARE(<=)

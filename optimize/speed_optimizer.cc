@@ -14,7 +14,7 @@ namespace simauv::optimize {
 namespace {
 
 constexpr double kJPerKWh = 3.6e6;
-constexpr double kEnergyTolerance = 1e-9;  // relative: a need within this of the budget fits
+constexpr double kEnergyTolerance = 1e-9;   // relative: a need within this of the budget fits
 constexpr double kInteriorFraction = 0.99;  // a guess this far inside an active bound
 
 std::string LegLabel(const SpeedProblem& p, int leg) {
@@ -23,11 +23,11 @@ std::string LegLabel(const SpeedProblem& p, int leg) {
 }
 
 // Speed limits of one segment: [lower bound, min(upper bound, motor and power top speed)].
-void SegmentSpeedRange(const PlanningProblem& plan, const SteadyModel& steady, const Segment& s, double* lo,
-                       double* hi) {
+void SegmentSpeedRange(
+    const PlanningProblem& plan, const SteadyModel& steady, const Segment& s, double* lo, double* hi) {
   *lo = plan.SegmentSpeedLowerBound(s);
-  *hi = std::min(s.speed_max_mps, steady.TopSpeed(s.speed_min_mps, s.speed_max_mps, s.hotel_W,
-                                                  plan.battery.power_ceiling_W));
+  *hi = std::min(s.speed_max_mps,
+      steady.TopSpeed(s.speed_min_mps, s.speed_max_mps, s.hotel_W, plan.battery.power_ceiling_W));
 }
 
 double MeanThroughWaterSpeed(const Schedule& s) {
@@ -73,7 +73,8 @@ int WhereBudgetRunsOut(const PlanningProblem& plan, const SteadyModel& steady, d
 }
 
 // The farthest along the plan (one way), windows and time limit dropped.
-Schedule FarthestOneWay(const PlanningProblem& base, const SteadyModel& steady, const OptimizeOptions& options) {
+Schedule FarthestOneWay(
+    const PlanningProblem& base, const SteadyModel& steady, const OptimizeOptions& options) {
   PlanningProblem plan = base;
   for (Segment& s : plan.segments) s.arrive_after_s = -kInf, s.arrive_by_s = kInf;
   plan.time_limit_s = kInf;
@@ -85,8 +86,8 @@ Schedule FarthestOneWay(const PlanningProblem& base, const SteadyModel& steady, 
 
 // The farthest turn-around point of a round trip that starts outbound: out to the point and
 // home again on the budget; out and back through the turn leg share one free length.
-Schedule FarthestTurnAround(const PlanningProblem& base, const SteadyModel& steady, const OptimizeOptions& options,
-                            int* turn_leg) {
+Schedule FarthestTurnAround(const PlanningProblem& base, const SteadyModel& steady,
+    const OptimizeOptions& options, int* turn_leg) {
   PlanningProblem plan = base;
   for (Segment& s : plan.segments) s.arrive_after_s = -kInf, s.arrive_by_s = kInf, s.free = false;
   plan.time_limit_s = kInf;
@@ -104,8 +105,10 @@ Schedule FarthestTurnAround(const PlanningProblem& base, const SteadyModel& stea
   for (std::size_t i = 0; i < out_idx.size(); ++i) {
     const int k = out_idx[i];
     const int b = back_of(k);
-    const double e_out = LeastEnergySpeed(plan, steady, plan.segments[k]).energy_per_m_J * plan.segments[k].length_m;
-    const double e_back = LeastEnergySpeed(plan, steady, plan.segments[b]).energy_per_m_J * plan.segments[b].length_m;
+    const double e_out =
+        LeastEnergySpeed(plan, steady, plan.segments[k]).energy_per_m_J * plan.segments[k].length_m;
+    const double e_back =
+        LeastEnergySpeed(plan, steady, plan.segments[b]).energy_per_m_J * plan.segments[b].length_m;
     if (cum + e_out + e_back > plan.battery.budget_J) {
       turn = static_cast<int>(i);
       break;
@@ -161,7 +164,7 @@ void KeepFarthest(const Schedule& far, Schedule* out) {
 
 // Fills the infeasible answer of `out` with the farthest the battery allows.
 void AnswerFarthest(const SpeedProblem& problem, const PlanningProblem& plan, const SteadyModel& steady,
-                    const OptimizeOptions& options, Schedule* out) {
+    const OptimizeOptions& options, Schedule* out) {
   Infeasibility& inf = out->infeasibility;
   inf.available_J = plan.battery.budget_J;
   if (plan.battery.budget_J <= 0) {
@@ -170,7 +173,7 @@ void AnswerFarthest(const SpeedProblem& problem, const PlanningProblem& plan, co
   }
   const bool round_trip = problem.objective == Objective::kRoundTrip && plan.segments.front().outbound &&
                           std::any_of(plan.segments.begin(), plan.segments.end(),
-                                      [](const Segment& s) { return !s.outbound; });
+                              [](const Segment& s) { return !s.outbound; });
   if (round_trip) {
     int turn_leg = 0;
     const Schedule far = FarthestTurnAround(plan, steady, options, &turn_leg);
@@ -185,8 +188,10 @@ void AnswerFarthest(const SpeedProblem& problem, const PlanningProblem& plan, co
     inf.farthest_m = turn;
     inf.farthest_speed_mps = MeanThroughWaterSpeed(far);
     inf.farthest_duration_s = far.duration_s;
-    inf.message += fmt::format("; the farthest turn-around point is {:.1f} km out, in {}: {:.1f} km there and back at a mean {:.2f} m/s through the water",
-                               turn / 1000, LegLabel(problem, turn_leg), far.range_m / 1000, inf.farthest_speed_mps);
+    inf.message += fmt::format(
+        "; the farthest turn-around point is {:.1f} km out, in {}: {:.1f} km there and back at a mean "
+        "{:.2f} m/s through the water",
+        turn / 1000, LegLabel(problem, turn_leg), far.range_m / 1000, inf.farthest_speed_mps);
     KeepFarthest(far, out);
   } else {
     const Schedule far = FarthestOneWay(plan, steady, options);
@@ -197,12 +202,14 @@ void AnswerFarthest(const SpeedProblem& problem, const PlanningProblem& plan, co
     inf.farthest_m = far.end_distance_m;
     inf.farthest_speed_mps = MeanThroughWaterSpeed(far);
     inf.farthest_duration_s = far.duration_s;
-    inf.message += fmt::format("; the farthest it can go is {:.1f} km, at a mean {:.2f} m/s through the water",
-                               far.end_distance_m / 1000, inf.farthest_speed_mps);
+    inf.message +=
+        fmt::format("; the farthest it can go is {:.1f} km, at a mean {:.2f} m/s through the water",
+            far.end_distance_m / 1000, inf.farthest_speed_mps);
     KeepFarthest(far, out);
   }
   bool windows = std::isfinite(plan.time_limit_s);
-  for (const Segment& s : plan.segments) windows = windows || std::isfinite(s.arrive_by_s) || std::isfinite(s.arrive_after_s);
+  for (const Segment& s : plan.segments)
+    windows = windows || std::isfinite(s.arrive_by_s) || std::isfinite(s.arrive_after_s);
   if (windows) inf.message += " (arrival windows and time limit set aside)";
 }
 
@@ -220,19 +227,25 @@ const char* SolverName(SolverKind solver) { return solver == SolverKind::kIpopt 
 
 const char* PlanStatusName(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kOptimal: return "optimal";
-    case PlanStatus::kAcceptable: return "acceptable";
-    case PlanStatus::kInfeasible: return "infeasible";
-    case PlanStatus::kSolverFailure: return "solver_failure";
+    case PlanStatus::kOptimal:
+      return "optimal";
+    case PlanStatus::kAcceptable:
+      return "acceptable";
+    case PlanStatus::kInfeasible:
+      return "infeasible";
+    case PlanStatus::kSolverFailure:
+      return "solver_failure";
   }
   return "?";
 }
 
 bool OptimizeOptions::IsValid(std::string* why) const {
-  return collocation.IsValid(why) && ipopt.IsValid(why) && nlopt.IsValid(why) && reintegration.IsValid(why);
+  return collocation.IsValid(why) && ipopt.IsValid(why) && nlopt.IsValid(why) &&
+         reintegration.IsValid(why);
 }
 
-SegmentOptimum LeastEnergySpeed(const PlanningProblem& plan, const SteadyModel& steady, const Segment& s) {
+SegmentOptimum LeastEnergySpeed(
+    const PlanningProblem& plan, const SteadyModel& steady, const Segment& s) {
   SegmentOptimum o;
   double lo = 0, hi = 0;
   SegmentSpeedRange(plan, steady, s, &lo, &hi);
@@ -242,8 +255,9 @@ SegmentOptimum LeastEnergySpeed(const PlanningProblem& plan, const SteadyModel& 
   auto per_m = [&](double V) {
     const SteadyPoint sp = steady.At(V);
     if (!sp.ok) return kInf;
-    const double T = s.ConstantCurrent() ? L / GroundSpeed<double>(V, s.current_along_mps[0], s.current_cross_mps[0])
-                                         : SegmentTime(s, V, L);
+    const double T = s.ConstantCurrent()
+                         ? L / GroundSpeed<double>(V, s.current_along_mps[0], s.current_cross_mps[0])
+                         : SegmentTime(s, V, L);
     return plan.battery.Drain(sp.ElectricalPower(v, s.hotel_W)) * T / L;
   };
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
@@ -266,16 +280,19 @@ SegmentOptimum LeastEnergySpeed(const PlanningProblem& plan, const SteadyModel& 
   return o;
 }
 
-Schedule SolvePlan(const PlanningProblem& plan, const SteadyModel& steady, const OptimizeOptions& options) {
+Schedule SolvePlan(
+    const PlanningProblem& plan, const SteadyModel& steady, const OptimizeOptions& options) {
   Schedule out;
   out.constant = BestConstantSpeed(plan, steady);
   // The guess: the best constant speed where there is one, else each segment's own best.
   CollocationGuess guess;
   for (const Segment& s : plan.segments) {
     const SegmentOptimum o = LeastEnergySpeed(plan, steady, s);
-    double v = out.constant.feasible ? out.constant.speed_mps : (o.feasible ? o.speed_mps : s.speed_min_mps);
+    double v =
+        out.constant.feasible ? out.constant.speed_mps : (o.feasible ? o.speed_mps : s.speed_min_mps);
     // The fastest constant speed spends the whole budget: start a little slower, inside it.
-    if (plan.goal == Goal::kMinTime && out.constant.feasible) v = std::max(o.speed_mps, v * kInteriorFraction);
+    if (plan.goal == Goal::kMinTime && out.constant.feasible)
+      v = std::max(o.speed_mps, v * kInteriorFraction);
     guess.speed_mps.push_back(v);
   }
   if (plan.HasFree()) {
@@ -312,11 +329,13 @@ Schedule SolvePlan(const PlanningProblem& plan, const SteadyModel& steady, const
     out.message = r.message;
     out.solver = r.report;
   }
-  if (options.reintegrate && out.nodes.size() >= 2) out.defect = Reintegrate(plan, steady, out, options.reintegration);
+  if (options.reintegrate && out.nodes.size() >= 2)
+    out.defect = Reintegrate(plan, steady, out, options.reintegration);
   return out;
 }
 
-Schedule OptimizeSpeedSchedule(const Vehicle& vehicle, const SpeedProblem& problem, const OptimizeOptions& options) {
+Schedule OptimizeSpeedSchedule(
+    const Vehicle& vehicle, const SpeedProblem& problem, const OptimizeOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument(why);
   const PlanningProblem plan = BuildPlanningProblem(vehicle, problem);
@@ -328,16 +347,18 @@ Schedule OptimizeSpeedSchedule(const Vehicle& vehicle, const SpeedProblem& probl
     if (s.status == PlanStatus::kInfeasible) {
       s.solver.solver = SolverName(options.solver);
       s.message = s.infeasibility.message;
-      if (s.constant.message.empty() && !s.constant.feasible) s.constant = BestConstantSpeed(plan, steady);
+      if (s.constant.message.empty() && !s.constant.feasible)
+        s.constant = BestConstantSpeed(plan, steady);
     }
     return s;
   };
 
   // A battery already at its reserve.
   if (plan.battery.budget_J <= 0) {
-    Schedule s = Infeasible("energy", fmt::format("the battery starts at {:.0f} % charge, at or below its {:.0f} % reserve: "
-                                                  "it has no energy to give",
-                                                  100 * plan.battery.initial_soc, 100 * plan.battery.reserve_fraction));
+    Schedule s = Infeasible(
+        "energy", fmt::format("the battery starts at {:.0f} % charge, at or below its {:.0f} % reserve: "
+                              "it has no energy to give",
+                      100 * plan.battery.initial_soc, 100 * plan.battery.reserve_fraction));
     s.infeasibility.available_J = plan.battery.budget_J;
     s.infeasibility.farthest_m = plan.start_distance_m;
     return finish(s);
@@ -350,13 +371,13 @@ Schedule OptimizeSpeedSchedule(const Vehicle& vehicle, const SpeedProblem& probl
     double lo = 0, hi = 0;
     SegmentSpeedRange(plan, steady, s, &lo, &hi);
     if (!(hi >= lo)) {
-      Schedule out = Infeasible(
-          "current", fmt::format("{}{}: no admissible speed: it needs at least {:.2f} m/s through the water "
-                                 "(current {:+.2f} m/s along, {:.2f} m/s across, bound {:.2f}) but the vehicle "
-                                 "gives at most {:.2f} m/s (bound {:.2f} m/s, motor and power limits)",
-                                 LegLabel(problem, s.leg), s.outbound ? "" : " on the way home", lo,
-                                 s.current_along_mps.front(), std::abs(s.current_cross_mps.front()), s.speed_min_mps,
-                                 hi, s.speed_max_mps));
+      Schedule out = Infeasible("current",
+          fmt::format("{}{}: no admissible speed: it needs at least {:.2f} m/s through the water "
+                      "(current {:+.2f} m/s along, {:.2f} m/s across, bound {:.2f}) but the vehicle "
+                      "gives at most {:.2f} m/s (bound {:.2f} m/s, motor and power limits)",
+              LegLabel(problem, s.leg), s.outbound ? "" : " on the way home", lo,
+              s.current_along_mps.front(), std::abs(s.current_cross_mps.front()), s.speed_min_mps, hi,
+              s.speed_max_mps));
       out.infeasibility.available_J = plan.battery.budget_J;
       if (k > 0) {
         PlanningProblem before = plan;
@@ -369,8 +390,9 @@ Schedule OptimizeSpeedSchedule(const Vehicle& vehicle, const SpeedProblem& probl
           out.infeasibility.farthest_m = far.end_distance_m;
           out.infeasibility.farthest_speed_mps = MeanThroughWaterSpeed(far);
           out.infeasibility.farthest_duration_s = far.duration_s;
-          out.infeasibility.message += fmt::format("; the farthest it can go is {:.1f} km at {:.2f} m/s, before that leg",
-                                                   far.end_distance_m / 1000, out.infeasibility.farthest_speed_mps);
+          out.infeasibility.message +=
+              fmt::format("; the farthest it can go is {:.1f} km at {:.2f} m/s, before that leg",
+                  far.end_distance_m / 1000, out.infeasibility.farthest_speed_mps);
         }
       } else {
         out.infeasibility.farthest_m = plan.start_distance_m;
@@ -384,26 +406,30 @@ Schedule OptimizeSpeedSchedule(const Vehicle& vehicle, const SpeedProblem& probl
     }
     if (s.ends_leg && !s.free) {
       if (s.arrive_by_s < earliest - 1e-6) {
-        return finish(Infeasible("window", fmt::format("{} cannot be reached by {:.2f} h: at the highest admissible speeds "
-                                                       "it arrives at {:.2f} h at the earliest",
-                                                       LegLabel(problem, s.leg), s.arrive_by_s / 3600, earliest / 3600)));
+        return finish(Infeasible(
+            "window", fmt::format("{} cannot be reached by {:.2f} h: at the highest admissible speeds "
+                                  "it arrives at {:.2f} h at the earliest",
+                          LegLabel(problem, s.leg), s.arrive_by_s / 3600, earliest / 3600)));
       }
       if (s.arrive_after_s > latest + 1e-6) {
-        return finish(Infeasible("window", fmt::format("{} cannot be reached as late as {:.2f} h: at the lowest admissible "
-                                                       "speeds it arrives at {:.2f} h (the model has no loitering)",
-                                                       LegLabel(problem, s.leg), s.arrive_after_s / 3600, latest / 3600)));
+        return finish(Infeasible(
+            "window", fmt::format("{} cannot be reached as late as {:.2f} h: at the lowest admissible "
+                                  "speeds it arrives at {:.2f} h (the model has no loitering)",
+                          LegLabel(problem, s.leg), s.arrive_after_s / 3600, latest / 3600)));
       }
     }
   }
   if (!plan.HasFree() && plan.time_limit_s < earliest - 1e-6) {
-    return finish(Infeasible("time_limit", fmt::format("the route cannot be finished within {:.2f} h: at the highest "
-                                                       "admissible speeds it takes until {:.2f} h",
-                                                       plan.time_limit_s / 3600, earliest / 3600)));
+    return finish(Infeasible(
+        "time_limit", fmt::format("the route cannot be finished within {:.2f} h: at the highest "
+                                  "admissible speeds it takes until {:.2f} h",
+                          plan.time_limit_s / 3600, earliest / 3600)));
   }
 
   auto energy_answer = [&](double need_J) {
-    Schedule s = Infeasible("energy", fmt::format("the route needs {:.3g} kWh, the battery gives {:.3g} kWh above its reserve",
-                                                  need_J / kJPerKWh, plan.battery.budget_J / kJPerKWh));
+    Schedule s = Infeasible("energy",
+        fmt::format("the route needs {:.3g} kWh, the battery gives {:.3g} kWh above its reserve",
+            need_J / kJPerKWh, plan.battery.budget_J / kJPerKWh));
     s.infeasibility.needed_J = need_J;
     AnswerFarthest(problem, plan, steady, options, &s);
     return s;
@@ -424,16 +450,17 @@ Schedule OptimizeSpeedSchedule(const Vehicle& vehicle, const SpeedProblem& probl
         whole.goal = Goal::kMinEnergy;
         whole.energy_capped = false;
         Schedule s = SolvePlan(whole, steady, options);
-        s.notes.push_back(fmt::format("the battery covers the whole route ({:.1f} km); the schedule is the least-energy "
-                                      "one, leaving {:.3g} kWh of the budget",
-                                      whole.FixedLength() / 1000, (plan.battery.budget_J - s.energy_J) / kJPerKWh));
+        s.notes.push_back(fmt::format(
+            "the battery covers the whole route ({:.1f} km); the schedule is the least-energy "
+            "one, leaving {:.3g} kWh of the budget",
+            whole.FixedLength() / 1000, (plan.battery.budget_J - s.energy_J) / kJPerKWh));
         return finish(s);
       }
       const PlanningProblem ranged = EndIn(plan, end);
       Schedule s = SolvePlan(ranged, steady, options);
       if (end + 1 < static_cast<int>(plan.segments.size()))
         s.notes.push_back(fmt::format("the battery runs out in {}: the route beyond it is not reached",
-                                      LegLabel(problem, plan.segments[end].leg)));
+            LegLabel(problem, plan.segments[end].leg)));
       return finish(s);
     }
     case Goal::kMinEnergy: {
@@ -463,7 +490,8 @@ Schedule OptimizeSpeedSchedule(const Vehicle& vehicle, const SpeedProblem& probl
         least.goal = Goal::kMinEnergy;
         least.energy_capped = false;
         const Schedule e = SolvePlan(least, steady, options);
-        if (e.HasAnswer() && e.energy_J > plan.battery.budget_J * (1 + kEnergyTolerance)) return finish(energy_answer(e.energy_J));
+        if (e.HasAnswer() && e.energy_J > plan.battery.budget_J * (1 + kEnergyTolerance))
+          return finish(energy_answer(e.energy_J));
       }
       return finish(s);
     }

@@ -24,7 +24,7 @@ struct OptimizeOptions {
   CollocationOptions collocation;  ///< Ipopt's transcription
   IpoptSettings ipopt;
   NloptSettings nlopt;
-  bool reintegrate = true;         ///< the defect check after the solve
+  bool reintegrate = true;  ///< the defect check after the solve
   ReintegrationOptions reintegration;
 
   bool IsValid(std::string* why) const;
@@ -33,12 +33,14 @@ struct OptimizeOptions {
 /// Solves `problem` for `vehicle` (optimize/README.md §4-5).  Numerical outcomes, an
 /// infeasible request included, are in the result's status; nothing is printed.
 /// @throws std::invalid_argument for an invalid problem or options
-Schedule OptimizeSpeedSchedule(const Vehicle& vehicle, const SpeedProblem& problem, const OptimizeOptions& options);
+Schedule OptimizeSpeedSchedule(
+    const Vehicle& vehicle, const SpeedProblem& problem, const OptimizeOptions& options);
 
 /// One solve of an already built plan with the chosen back end, the guess from the best
 /// constant speed, the schedule extracted and (optionally) re-integrated.  No feasibility
 /// analysis: OptimizeSpeedSchedule does that.
-Schedule SolvePlan(const PlanningProblem& plan, const SteadyModel& steady, const OptimizeOptions& options);
+Schedule SolvePlan(
+    const PlanningProblem& plan, const SteadyModel& steady, const OptimizeOptions& options);
 
 /// The least energy per metre of one segment alone at one speed, and that speed, by
 /// golden-section search over its admissible speeds (the per-segment energy is convex in V).
@@ -47,6 +49,7 @@ struct SegmentOptimum {
   double speed_mps = 0;
   double energy_per_m_J = 0;  ///< over its whole length (profile averaged)
 };
-SegmentOptimum LeastEnergySpeed(const PlanningProblem& plan, const SteadyModel& steady, const Segment& segment);
+SegmentOptimum LeastEnergySpeed(
+    const PlanningProblem& plan, const SteadyModel& steady, const Segment& segment);
 
 }  // namespace simauv::optimize

@@ -21,19 +21,26 @@ std::string LegName(const Leg& leg, std::size_t i) {
 
 const char* ObjectiveName(Objective objective) {
   switch (objective) {
-    case Objective::kMaxRange: return "max_range";
-    case Objective::kMinEnergy: return "min_energy";
-    case Objective::kMinTime: return "min_time";
-    case Objective::kRoundTrip: return "round_trip";
+    case Objective::kMaxRange:
+      return "max_range";
+    case Objective::kMinEnergy:
+      return "min_energy";
+    case Objective::kMinTime:
+      return "min_time";
+    case Objective::kRoundTrip:
+      return "round_trip";
   }
   return "?";
 }
 
 const char* BatteryModelName(BatteryModel model) {
   switch (model) {
-    case BatteryModel::kIdeal: return "ideal";
-    case BatteryModel::kPeukert: return "peukert";
-    case BatteryModel::kOcvResistance: return "ocv_resistance";
+    case BatteryModel::kIdeal:
+      return "ideal";
+    case BatteryModel::kPeukert:
+      return "peukert";
+    case BatteryModel::kOcvResistance:
+      return "ocv_resistance";
   }
   return "?";
 }
@@ -78,7 +85,8 @@ bool SpeedProblem::IsValid(std::string* why) const {
       return Fail(why, name + ": arrive_after is later than arrive_by");
   }
   const BatterySpec& b = battery;
-  if (b.capacity_J == 0 || !std::isfinite(b.capacity_J)) return Fail(why, "battery capacity must be > 0");
+  if (b.capacity_J == 0 || !std::isfinite(b.capacity_J))
+    return Fail(why, "battery capacity must be > 0");
   if (b.initial_soc == 0 || b.initial_soc > 1) return Fail(why, "initial SOC must be in (0, 1]");
   if (!(b.reserve_fraction >= 0 && b.reserve_fraction < 1))
     return Fail(why, "battery reserve must be in [0, 1)");
@@ -91,7 +99,7 @@ bool SpeedProblem::IsValid(std::string* why) const {
   }
   if (b.model == BatteryModel::kOcvResistance) {
     if (!(b.open_circuit_V > 0 && b.resistance_ohm > 0 && std::isfinite(b.open_circuit_V) &&
-          std::isfinite(b.resistance_ohm)))
+            std::isfinite(b.resistance_ohm)))
       return Fail(why, "the OCV-resistance model needs open-circuit voltage > 0 and resistance > 0");
     if (!(b.power_ceiling_fraction > 0 && b.power_ceiling_fraction < 1))
       return Fail(why, "power ceiling fraction must be in (0, 1)");

@@ -32,17 +32,17 @@ struct CurrentProfile {
 /// One leg of the route.  Negative values mean "the vehicle's" or "the problem's".
 struct Leg {
   std::string name;
-  double length_m = 0;      ///< > 0, or 0 with `open` for an open-ended last max_range leg
+  double length_m = 0;  ///< > 0, or 0 with `open` for an open-ended last max_range leg
   bool open = false;
-  double heading_rad = 0;   ///< over the ground, from the waypoints (informational)
-  double depth_m = 50;      ///< for the 6-DOF check only
+  double heading_rad = 0;  ///< over the ground, from the waypoints (informational)
+  double depth_m = 50;     ///< for the 6-DOF check only
   double current_along_mps = 0;
   double current_cross_mps = 0;
-  CurrentProfile profile;   ///< if not empty, replaces the two constants
-  double hotel_W = -1;      ///< < 0: the vehicle's power.hotel_W
-  double payload_kg = -1;   ///< < 0: the vehicle's payload (6-DOF check only)
+  CurrentProfile profile;                         ///< if not empty, replaces the two constants
+  double hotel_W = -1;                            ///< < 0: the vehicle's power.hotel_W
+  double payload_kg = -1;                         ///< < 0: the vehicle's payload (6-DOF check only)
   double speed_min_mps = -1, speed_max_mps = -1;  ///< < 0: the problem's bounds
-  double arrive_after_s = -kInf;  ///< window on reaching the leg's end, mission time
+  double arrive_after_s = -kInf;                  ///< window on reaching the leg's end, mission time
   double arrive_by_s = kInf;
 };
 
@@ -55,8 +55,8 @@ struct TemperatureDerating {
 };
 
 struct BatterySpec {
-  double capacity_J = -1;     ///< < 0: the vehicle's power.battery_capacity_J
-  double initial_soc = -1;    ///< < 0: the vehicle's power.initial_soc
+  double capacity_J = -1;       ///< < 0: the vehicle's power.battery_capacity_J
+  double initial_soc = -1;      ///< < 0: the vehicle's power.initial_soc
   double reserve_fraction = 0;  ///< of capacity, kept unused
   BatteryModel model = BatteryModel::kIdeal;
   double peukert_exponent = 1.0;
@@ -82,10 +82,10 @@ struct SpeedProblem {
   BatterySpec battery;
   Objective objective = Objective::kMaxRange;
   double speed_min_mps = 0.3;
-  double speed_max_mps = 4.0;        ///< the motor limits may lower it
+  double speed_max_mps = 4.0;  ///< the motor limits may lower it
   double min_ground_speed_mps = 0.05;
-  double time_limit_s = kInf;        ///< the finish (round trip: home) by then
-  double return_payload_kg = -1;     ///< round trip: payload on the way home; < 0 as outbound
+  double time_limit_s = kInf;     ///< the finish (round trip: home) by then
+  double return_payload_kg = -1;  ///< round trip: payload on the way home; < 0 as outbound
   double water_density_kgpm3 = 1025;
   ReplanStart start;
 

@@ -9,11 +9,11 @@ namespace simauv::optimize {
 
 /// The steady state at speed V through the water, from core/powering.h.
 struct SteadyPoint {
-  bool ok = false;               ///< the balance converged
+  bool ok = false;  ///< the balance converged
   double speed_mps = 0;
   double n_rps = 0;
-  double propulsion_power_W = 0; ///< battery power for propulsion alone (no hotel)
-  double dpower_dspeed = 0;      ///< d(propulsion_power)/dV along the balance, W/(m/s)
+  double propulsion_power_W = 0;  ///< battery power for propulsion alone (no hotel)
+  double dpower_dspeed = 0;       ///< d(propulsion_power)/dV along the balance, W/(m/s)
   double motor_torque_Nm = 0;
   double motor_speed_radps = 0;
   double torque_available_Nm = 0;  ///< core/motor.h MotorTorqueAvailable at that speed

@@ -15,9 +15,9 @@ namespace simauv::report {
 
 namespace {
 
-constexpr std::size_t kMaxCaseRows = 300;   // rows of the all-cases table on the page
-constexpr int kGridX = 81, kGridY = 61;     // the contour's resampled grid
-constexpr double kSameSpeed = 1e-6;         // m/s
+constexpr std::size_t kMaxCaseRows = 300;  // rows of the all-cases table on the page
+constexpr int kGridX = 81, kGridY = 61;    // the contour's resampled grid
+constexpr double kSameSpeed = 1e-6;        // m/s
 
 struct Point {
   double speed = NAN, range = NAN, endurance = NAN, energy = NAN, usable = NAN, full_range = NAN;
@@ -40,11 +40,13 @@ double Interp(const std::vector<double>& x, const std::vector<double>& y, double
   return y[k - 1] * (1 - t) + y[k] * t;
 }
 
-std::string Num(double x, int decimals) { return std::isfinite(x) ? fmt::format("{:.{}f}", x, decimals) : "-"; }
+std::string Num(double x, int decimals) {
+  return std::isfinite(x) ? fmt::format("{:.{}f}", x, decimals) : "-";
+}
 
 // Line colours (matplotlib's tab10), distinguishable in print.
-const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
-                          "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
+    "#7f7f7f", "#bcbd22", "#17becf"};
 const char* Colour(std::size_t i) { return kColours[i % 10]; }
 
 // A case's figures as the page uses them: km, h, Wh/km, kWh; NaN where not applicable.
@@ -67,7 +69,8 @@ std::vector<CaseRow> CaseRows(const StudyRecord& rec) {
     r.conditions = {c.hotel_W, c.current_mps, c.payload_kg, c.depth_m};
     r.range = c.range_km, r.endurance = c.endurance_h, r.energy = c.energy_Wh_per_km;
     r.margin = c.margin_kWh, r.margin_pct = c.margin_pct;
-    r.optimal_speed = c.optimal_speed_mps, r.optimal_range = c.optimal_range_km, r.full = c.full_range_km;
+    r.optimal_speed = c.optimal_speed_mps, r.optimal_range = c.optimal_range_km,
+    r.full = c.full_range_km;
     rows.push_back(r);
   }
   return rows;
@@ -89,7 +92,8 @@ void EnduranceSection(const SectionContext& ctx) {
   const std::string vehicle = rec.vehicle.empty() ? std::string("vehicle") : rec.vehicle;
   const double route_km = rec.case_rows.empty() ? NAN : rec.case_rows.front().route_km;
   std::optional<std::pair<double, double>> design;
-  if (rec.design_point) design = std::make_pair(rec.design_point->speed_mps, rec.design_point->range_m / 1e3);
+  if (rec.design_point)
+    design = std::make_pair(rec.design_point->speed_mps, rec.design_point->range_m / 1e3);
 
   // Series of fixed-speed feasible cases, in order of first appearance.
   std::vector<Series> all;
@@ -119,7 +123,8 @@ void EnduranceSection(const SectionContext& ctx) {
   std::vector<Series> series;
   for (Series& s : all) {
     if (s.points.size() < 2) continue;
-    std::sort(s.points.begin(), s.points.end(), [](const Point& a, const Point& b) { return a.speed < b.speed; });
+    std::sort(s.points.begin(), s.points.end(),
+        [](const Point& a, const Point& b) { return a.speed < b.speed; });
     // The optimum's endurance and energy per km from the range and usable energy.
     if (std::isfinite(s.optimal_range) && std::isfinite(s.optimal_speed) && s.usable > 0) {
       s.optimal_endurance = s.optimal_range / (3.6 * (s.optimal_speed + std::get<1>(s.conditions)));
@@ -134,24 +139,28 @@ void EnduranceSection(const SectionContext& ctx) {
   std::vector<std::pair<std::string, std::string>> facts;
   facts.push_back({"quick model", rec.quick_model});
   facts.push_back({"route", Num(route_km, 0) + " km"});
-  if (design) facts.push_back({"design point", fmt::format("{:.2f} m/s, {:.0f} km", design->first, design->second)});
+  if (design)
+    facts.push_back(
+        {"design point", fmt::format("{:.2f} m/s, {:.0f} km", design->first, design->second)});
   facts.push_back({"cases", std::to_string(rec.cases)});
   facts.push_back({"cases confirmed", std::to_string(rec.confirmed)});
   facts.push_back({"cases failed", std::to_string(rec.failed)});
   facts.push_back({"cases infeasible", std::to_string(rec.infeasible)});
   facts.push_back({"cases ok", std::to_string(rec.ok)});
   if (rec.longest_range)
-    facts.push_back({"longest range", fmt::format("{} km: {}", Figure(rec.longest_range->range_m / 1e3), rec.longest_range->label)});
+    facts.push_back({"longest range",
+        fmt::format("{} km: {}", Figure(rec.longest_range->range_m / 1e3), rec.longest_range->label)});
   facts.push_back({"quick model vs full simulation",
-                   fmt::format("{} confirmed, largest range difference {} % (requirement {} %)", rec.confirmed,
-                               Figure(100 * rec.max_abs_range_difference), Figure(100 * rec.requirement))});
+      fmt::format("{} confirmed, largest range difference {} % (requirement {} %)", rec.confirmed,
+          Figure(100 * rec.max_abs_range_difference), Figure(100 * rec.requirement))});
   ctx.page->KeyValues(facts);
 
   if (design) {
     std::vector<std::vector<std::string>> rows;
     for (const endurance::DesignPointCase& c : rec.design_point->at_design_speed)
-      rows.push_back({c.series, c.feasible ? Figure(c.range_m / 1e3) : "-", c.feasible ? Figure(100 * c.range_over_design) : "-",
-                      c.feasible && c.meets_design_range ? "yes" : "no"});
+      rows.push_back({c.series, c.feasible ? Figure(c.range_m / 1e3) : "-",
+          c.feasible ? Figure(100 * c.range_over_design) : "-",
+          c.feasible && c.meets_design_range ? "yes" : "no"});
     if (!rows.empty()) {
       ctx.page->Heading(2, fmt::format("At the design speed, {:.2f} m/s", design->first));
       ctx.page->Table({"series", "range (km)", "over the design range (%)", "meets it"}, rows);
@@ -161,23 +170,25 @@ void EnduranceSection(const SectionContext& ctx) {
     std::vector<std::vector<std::string>> rows;
     for (const Series& s : series)
       rows.push_back({s.name, Num(s.usable, 1), ConditionsText(s.conditions), Num(s.optimal_speed, 3),
-                      Num(s.optimal_range, 1), Num(s.optimal_endurance, 1), Num(s.optimal_energy, 1)});
+          Num(s.optimal_range, 1), Num(s.optimal_endurance, 1), Num(s.optimal_energy, 1)});
     ctx.page->Heading(2, "Optimal speed per series (least energy per km over the ground)");
-    ctx.page->Table({"series", "usable (kWh)", "conditions", "v* (m/s)", "range at v* (km)", "endurance at v* (h)",
-                     "energy at v* (Wh/km)"},
-                    rows);
+    ctx.page->Table({"series", "usable (kWh)", "conditions", "v* (m/s)", "range at v* (km)",
+                        "endurance at v* (h)", "energy at v* (Wh/km)"},
+        rows);
   }
 
   // --- Data files ----------------------------------------------------------------------
   const std::string kSeriesData = "endurance_series.dat";
   {
     std::ostringstream d;
-    d << "# one block per series (gnuplot index i): 1:speed_mps 2:range_km 3:endurance_h 4:energy_Wh_per_km "
+    d << "# one block per series (gnuplot index i): 1:speed_mps 2:range_km 3:endurance_h "
+         "4:energy_Wh_per_km "
          "5:usable_kWh\n";
     for (std::size_t i = 0; i < series.size(); ++i) {
       d << "# index " << i << ": " << series[i].name << "\n";
       for (const Point& p : series[i].points)
-        d << fmt::format("{:.6g} {:.6g} {:.6g} {:.6g} {:.6g}\n", p.speed, p.range, p.endurance, p.energy, p.usable);
+        d << fmt::format(
+            "{:.6g} {:.6g} {:.6g} {:.6g} {:.6g}\n", p.speed, p.range, p.endurance, p.energy, p.usable);
       d << "\n\n";
     }
     ctx.WriteData(kSeriesData, d.str());
@@ -188,8 +199,8 @@ void EnduranceSection(const SectionContext& ctx) {
     d << "# optimal speed per series: 1:speed_mps 2:range_km 3:endurance_h 4:energy_Wh_per_km\n";
     for (const Series& s : series)
       if (std::isfinite(s.optimal_range))
-        d << fmt::format("{:.6g} {:.6g} {:.6g} {:.6g}\n", s.optimal_speed, s.optimal_range, s.optimal_endurance,
-                         s.optimal_energy);
+        d << fmt::format("{:.6g} {:.6g} {:.6g} {:.6g}\n", s.optimal_speed, s.optimal_range,
+            s.optimal_endurance, s.optimal_energy);
     ctx.WriteData(kOptimalData, d.str());
   }
   const std::string kFullData = "endurance_full.dat";
@@ -208,14 +219,15 @@ void EnduranceSection(const SectionContext& ctx) {
         d << fmt::format("{:.6g} {:.6g} {:.6g} {}\n", t[r].speed, t[r].range, full, t[r].index);
         ++full_points;
       }
-      confirmed_rows.push_back({std::to_string(t[r].index), t[r].label, Num(t[r].speed, 3), Num(t[r].range, 1),
-                                Num(full, 1), Num(100 * (full / t[r].range - 1), 2)});
+      confirmed_rows.push_back({std::to_string(t[r].index), t[r].label, Num(t[r].speed, 3),
+          Num(t[r].range, 1), Num(full, 1), Num(100 * (full / t[r].range - 1), 2)});
     }
     ctx.WriteData(kFullData, d.str());
   }
   const std::string kDesignData = "endurance_design.dat";
-  if (design) ctx.WriteData(kDesignData, fmt::format("# design point: 1:speed_mps 2:range_km\n{:.6g} {:.6g}\n",
-                                                     design->first, design->second));
+  if (design)
+    ctx.WriteData(kDesignData, fmt::format("# design point: 1:speed_mps 2:range_km\n{:.6g} {:.6g}\n",
+                                   design->first, design->second));
 
   FigureSpec s;
   s.width_px = ctx.options.width_px;
@@ -225,37 +237,51 @@ void EnduranceSection(const SectionContext& ctx) {
   auto series_plot = [&](int column) {
     std::string p;
     for (std::size_t i = 0; i < series.size(); ++i)
-      p += fmt::format("{}'{}' index {} using 1:{} with linespoints lw 2 pt 7 ps 0.6 lc rgb '{}' title {}",
-                       i ? ", " : "", kSeriesData, i, column, Colour(i), GnuplotQuote(series[i].name));
+      p += fmt::format(
+          "{}'{}' index {} using 1:{} with linespoints lw 2 pt 7 ps 0.6 lc rgb '{}' title {}",
+          i ? ", " : "", kSeriesData, i, column, Colour(i), GnuplotQuote(series[i].name));
     return p;
   };
   const bool any_full = full_points > 0;
-  const bool any_optimal = std::any_of(series.begin(), series.end(), [](const Series& x) { return std::isfinite(x.optimal_range); });
+  const bool any_optimal = std::any_of(
+      series.begin(), series.end(), [](const Series& x) { return std::isfinite(x.optimal_range); });
 
   if (!series.empty()) {
     // Range against speed.
     s.name = "endurance_range";
     s.title = "Range against transit speed per battery, design point marked" + title_suffix;
     s.ylabel = "range (km)";
-    s.alt = "Line plot of range against speed for each battery series, with the design point and the route length";
-    s.caption = "Range by the quick steady model, one line per series; crosses mark each series' optimal speed"
-                "; the triangle is the design point" +
-                std::string(any_full ? "; diamonds are the full closed-loop simulation of the confirmed cases flown in a series' conditions" : "") +
-                "; the dashed line is the route length.";
+    s.alt =
+        "Line plot of range against speed for each battery series, with the design point and the route "
+        "length";
+    s.caption =
+        "Range by the quick steady model, one line per series; crosses mark each series' optimal speed"
+        "; the triangle is the design point" +
+        std::string(any_full ? "; diamonds are the full closed-loop simulation of the confirmed cases "
+                               "flown in a series' conditions"
+                             : "") +
+        "; the dashed line is the route length.";
     s.data_files = {kSeriesData, kOptimalData, kFullData};
     std::string cmd = "set key inside bottom right\nset yrange [0:*]\n";
     if (std::isfinite(route_km))
-      cmd += fmt::format("set arrow from graph 0, first {0} to graph 1, first {0} nohead dt 2 lw 1.5 lc rgb '#555555'\n"
-                         "set label 'route {0:.0f} km' at graph 0.02, first {0} offset 0,0.7 tc rgb '#555555'\n",
-                         route_km);
+      cmd += fmt::format(
+          "set arrow from graph 0, first {0} to graph 1, first {0} nohead dt 2 lw 1.5 lc rgb '#555555'\n"
+          "set label 'route {0:.0f} km' at graph 0.02, first {0} offset 0,0.7 tc rgb '#555555'\n",
+          route_km);
     cmd += "plot " + series_plot(2);
-    if (any_optimal) cmd += fmt::format(", '{}' using 1:2 with points pt 2 ps 2 lw 2 lc rgb 'black' title 'optimal speed'", kOptimalData);
+    if (any_optimal)
+      cmd +=
+          fmt::format(", '{}' using 1:2 with points pt 2 ps 2 lw 2 lc rgb 'black' title 'optimal speed'",
+              kOptimalData);
     if (any_full)
-      cmd += fmt::format(", '{}' using 1:3 with points pt 12 ps 2 lw 2 lc rgb '#c0392b' title 'full simulation'", kFullData);
+      cmd += fmt::format(
+          ", '{}' using 1:3 with points pt 12 ps 2 lw 2 lc rgb '#c0392b' title 'full simulation'",
+          kFullData);
     if (design) {
       s.data_files.push_back(kDesignData);
       cmd += fmt::format(", '{}' using 1:2 with points pt 9 ps 2.5 lc rgb 'black' title {}", kDesignData,
-                         GnuplotQuote(fmt::format("design point {:.1f} m/s, {:.0f} km", design->first, design->second)));
+          GnuplotQuote(
+              fmt::format("design point {:.1f} m/s, {:.0f} km", design->first, design->second)));
     }
     s.commands = cmd + "\n";
     ctx.AddFigure(s);
@@ -268,20 +294,29 @@ void EnduranceSection(const SectionContext& ctx) {
     s.data_files = {kSeriesData, kOptimalData};
     cmd = "set bmargin 8\nset key outside bottom center horizontal\nset yrange [0:*]\n";
     if (design)
-      cmd += fmt::format("set arrow from {0}, graph 0 to {0}, graph 1 nohead dt 2 lw 1.5 lc rgb '#555555'\n"
-                         "set label 'design speed' at {0}, graph 0.95 offset 0.5,0 tc rgb '#555555'\n",
-                         design->first);
+      cmd += fmt::format(
+          "set arrow from {0}, graph 0 to {0}, graph 1 nohead dt 2 lw 1.5 lc rgb '#555555'\n"
+          "set label 'design speed' at {0}, graph 0.95 offset 0.5,0 tc rgb '#555555'\n",
+          design->first);
     cmd += "plot " + series_plot(3);
-    if (any_optimal) cmd += fmt::format(", '{}' using 1:3 with points pt 2 ps 2 lw 2 lc rgb 'black' title 'optimal speed'", kOptimalData);
+    if (any_optimal)
+      cmd +=
+          fmt::format(", '{}' using 1:3 with points pt 2 ps 2 lw 2 lc rgb 'black' title 'optimal speed'",
+              kOptimalData);
     // The time the route takes, when every series flies in the same current.
     bool same_current = true;
-    for (const Series& x : series) same_current = same_current && std::get<1>(x.conditions) == std::get<1>(series[0].conditions);
+    for (const Series& x : series)
+      same_current = same_current && std::get<1>(x.conditions) == std::get<1>(series[0].conditions);
     if (same_current && std::isfinite(route_km))
-      cmd += fmt::format(", {0} / (3.6 * (x + ({1}))) with lines dt 3 lw 2 lc rgb '#555555' title 'time the {0:.0f} km route takes'",
-                         route_km, std::get<1>(series[0].conditions));
+      cmd += fmt::format(
+          ", {0} / (3.6 * (x + ({1}))) with lines dt 3 lw 2 lc rgb '#555555' title 'time the {0:.0f} km "
+          "route takes'",
+          route_km, std::get<1>(series[0].conditions));
     s.commands = cmd + "\n";
-    s.caption = "Endurance (usable energy over battery power) by the quick model; a series above the dotted curve "
-                "can fly the whole route at that speed.";
+    s.caption =
+        "Endurance (usable energy over battery power) by the quick model; a series above the dotted "
+        "curve "
+        "can fly the whole route at that speed.";
     ctx.AddFigure(s);
 
     // Energy per km, one line per distinct set of conditions (capacity does not change it).
@@ -299,19 +334,24 @@ void EnduranceSection(const SectionContext& ctx) {
     cmd = "set key inside top center\n";
     cmd += "plot ";
     for (std::size_t j = 0; j < distinct.size(); ++j)
-      cmd += fmt::format("{}'{}' index {} using 1:4 with linespoints lw 2 pt 7 ps 0.6 lc rgb '{}' title {}",
-                         j ? ", " : "", kSeriesData, distinct[j], Colour(j),
-                         GnuplotQuote(ConditionsText(series[distinct[j]].conditions)));
+      cmd +=
+          fmt::format("{}'{}' index {} using 1:4 with linespoints lw 2 pt 7 ps 0.6 lc rgb '{}' title {}",
+              j ? ", " : "", kSeriesData, distinct[j], Colour(j),
+              GnuplotQuote(ConditionsText(series[distinct[j]].conditions)));
     if (any_optimal)
-      cmd += fmt::format(", '{}' using 1:4 with points pt 2 ps 2 lw 2 lc rgb 'black' title 'optimal speed (least Wh/km)'",
-                         kOptimalData);
+      cmd += fmt::format(
+          ", '{}' using 1:4 with points pt 2 ps 2 lw 2 lc rgb 'black' title 'optimal speed (least "
+          "Wh/km)'",
+          kOptimalData);
     s.commands = cmd + "\n";
-    s.caption = "Battery energy per kilometre over the ground, hotel load included; it does not depend on the "
-                "battery, so series that differ only in capacity share one line.";
+    s.caption =
+        "Battery energy per kilometre over the ground, hotel load included; it does not depend on the "
+        "battery, so series that differ only in capacity share one line.";
     ctx.AddFigure(s);
   } else {
-    ctx.notes->push_back("No series of fixed-speed cases with two or more speeds: the range, endurance and energy "
-                         "figures are left out.");
+    ctx.notes->push_back(
+        "No series of fixed-speed cases with two or more speeds: the range, endurance and energy "
+        "figures are left out.");
   }
 
   // --- The endurance contour: the condition group with the most series ------------------
@@ -326,12 +366,14 @@ void EnduranceSection(const SectionContext& ctx) {
     for (const Point& p : group->front()->points) {
       bool everywhere = true;
       for (const Series* x : *group)
-        everywhere = everywhere && std::any_of(x->points.begin(), x->points.end(),
-                                               [&](const Point& q) { return std::abs(q.speed - p.speed) < kSameSpeed; });
+        everywhere = everywhere && std::any_of(x->points.begin(), x->points.end(), [&](const Point& q) {
+          return std::abs(q.speed - p.speed) < kSameSpeed;
+        });
       if (everywhere) speeds.push_back(p.speed);
     }
     std::vector<const Series*> rows(group->begin(), group->end());
-    std::sort(rows.begin(), rows.end(), [](const Series* a, const Series* b) { return a->usable < b->usable; });
+    std::sort(rows.begin(), rows.end(),
+        [](const Series* a, const Series* b) { return a->usable < b->usable; });
     for (const Series* x : rows) {
       if (!usable.empty() && std::abs(x->usable - usable.back()) < 1e-9) continue;
       usable.push_back(x->usable);
@@ -346,7 +388,8 @@ void EnduranceSection(const SectionContext& ctx) {
     // Resampled on a regular grid (gnuplot's image needs one): exact in usable energy (the
     // figures are linear in it), linear between the study's speeds.
     std::ostringstream d;
-    d << "# endurance on a regular grid: 1:speed_mps 2:usable_kWh 3:endurance_h (rows by usable energy)\n";
+    d << "# endurance on a regular grid: 1:speed_mps 2:usable_kWh 3:endurance_h (rows by usable "
+         "energy)\n";
     for (int j = 0; j < kGridY; ++j) {
       const double u = usable.front() + (usable.back() - usable.front()) * j / (kGridY - 1);
       std::vector<double> column;
@@ -368,20 +411,23 @@ void EnduranceSection(const SectionContext& ctx) {
     const Series& first = *group->front();
     std::vector<double> sv, ev;
     for (const Point& p : first.points) sv.push_back(p.speed), ev.push_back(p.energy);
-    for (double sp : speeds) need << fmt::format("{:.6g} {:.6g}\n", sp, route_km * Interp(sv, ev, sp) / 1e3);
+    for (double sp : speeds)
+      need << fmt::format("{:.6g} {:.6g}\n", sp, route_km * Interp(sv, ev, sp) / 1e3);
     ctx.WriteData("endurance_need.dat", need.str());
     if (design)
       ctx.WriteData("endurance_design_need.dat",
-                    fmt::format("# design point: 1:speed_mps 2:usable_kWh for the design range\n{:.6g} {:.6g}\n",
-                                design->first, design->second * Interp(sv, ev, design->first) / 1e3));
+          fmt::format("# design point: 1:speed_mps 2:usable_kWh for the design range\n{:.6g} {:.6g}\n",
+              design->first, design->second * Interp(sv, ev, design->first) / 1e3));
     const double emin = [&] {
       double m = INFINITY;
-      for (const auto& r : endurance) for (double x : r) m = std::min(m, x);
+      for (const auto& r : endurance)
+        for (double x : r) m = std::min(m, x);
       return m;
     }();
     const double emax = [&] {
       double m = 0;
-      for (const auto& r : endurance) for (double x : r) m = std::max(m, x);
+      for (const auto& r : endurance)
+        for (double x : r) m = std::max(m, x);
       return m;
     }();
     const double step = emax - emin > 150 ? 20 : (emax - emin > 60 ? 10 : 5);
@@ -408,40 +454,48 @@ void EnduranceSection(const SectionContext& ctx) {
         std::floor(emin / step) * step + step, step, emax, speeds.front(), speeds.back(), usable.front(),
         usable.back());
     if (std::isfinite(route_km))
-      cmd += fmt::format(", 'endurance_need.dat' using 1:2 with lines lw 3 dt 2 lc rgb 'black' title 'needed for the {:.0f} km route'",
-                         route_km);
+      cmd += fmt::format(
+          ", 'endurance_need.dat' using 1:2 with lines lw 3 dt 2 lc rgb 'black' title 'needed for the "
+          "{:.0f} km route'",
+          route_km);
     if (design) {
       c.data_files.push_back("endurance_design_need.dat");
-      cmd += fmt::format(", 'endurance_design_need.dat' using 1:2 with points pt 9 ps 2.5 lc rgb 'black' title {}",
-                         GnuplotQuote(fmt::format("design point {:.1f} m/s, {:.0f} km", design->first, design->second)));
+      cmd += fmt::format(
+          ", 'endurance_design_need.dat' using 1:2 with points pt 9 ps 2.5 lc rgb 'black' title {}",
+          GnuplotQuote(
+              fmt::format("design point {:.1f} m/s, {:.0f} km", design->first, design->second)));
     }
     c.commands = cmd + "\n";
-    c.caption = fmt::format("Endurance by the quick model for {} over usable energy (capacity x health x cold "
-                            "derating x (initial SOC - reserve)) and speed; the dashed curve is the usable energy "
-                            "the route needs; rows at the study's {} usable energies, resampled.",
-                            ConditionsText(group->front()->conditions), usable.size());
+    c.caption = fmt::format(
+        "Endurance by the quick model for {} over usable energy (capacity x health x cold "
+        "derating x (initial SOC - reserve)) and speed; the dashed curve is the usable energy "
+        "the route needs; rows at the study's {} usable energies, resampled.",
+        ConditionsText(group->front()->conditions), usable.size());
     ctx.AddFigure(c);
   } else {
-    ctx.notes->push_back("The endurance contour needs two or more series of different usable energy at the same "
-                         "speeds and conditions; this study has none, so it is left out.");
+    ctx.notes->push_back(
+        "The endurance contour needs two or more series of different usable energy at the same "
+        "speeds and conditions; this study has none, so it is left out.");
   }
 
   if (!confirmed_rows.empty()) {
     ctx.page->Heading(2, "Quick model against the full simulation");
-    ctx.page->Table({"case", "label", "speed (m/s)", "quick range (km)", "full range (km)", "difference (%)"},
-                    confirmed_rows);
+    ctx.page->Table(
+        {"case", "label", "speed (m/s)", "quick range (km)", "full range (km)", "difference (%)"},
+        confirmed_rows);
   }
   std::vector<std::vector<std::string>> rows;
   for (std::size_t r = 0; r < t.size() && r < kMaxCaseRows; ++r)
     rows.push_back({std::to_string(t[r].index), t[r].label, Num(t[r].speed, 3), Num(t[r].range, 1),
-                    Num(t[r].endurance, 1), Num(t[r].energy, 1), Num(t[r].margin, 1), Num(t[r].margin_pct, 1),
-                    t[r].status + (t[r].message.empty() ? "" : ": " + t[r].message)});
+        Num(t[r].endurance, 1), Num(t[r].energy, 1), Num(t[r].margin, 1), Num(t[r].margin_pct, 1),
+        t[r].status + (t[r].message.empty() ? "" : ": " + t[r].message)});
   ctx.page->Heading(2, "All cases");
   if (t.size() > kMaxCaseRows)
-    ctx.page->Paragraph(fmt::format("The first {} of {} cases; all are in cases.csv.", kMaxCaseRows, t.size()));
-  ctx.page->Table({"case", "label", "speed (m/s)", "range (km)", "endurance (h)", "energy (Wh/km)", "margin (kWh)",
-                   "margin (%)", "status"},
-                  rows);
+    ctx.page->Paragraph(
+        fmt::format("The first {} of {} cases; all are in cases.csv.", kMaxCaseRows, t.size()));
+  ctx.page->Table({"case", "label", "speed (m/s)", "range (km)", "endurance (h)", "energy (Wh/km)",
+                      "margin (kWh)", "margin (%)", "status"},
+      rows);
   ctx.page->Heading(2, "Configuration as run");
   ctx.page->Preformatted(ConfigurationShown(rec));
 }

@@ -23,7 +23,9 @@ namespace {
 constexpr int kMinPx = 200, kMaxPx = 4000;
 constexpr const char* kFont = "Sans,12";
 
-bool HasUnit(const std::string& label) { return std::regex_search(label, std::regex(R"(\([^()]+\)\s*$)")); }
+bool HasUnit(const std::string& label) {
+  return std::regex_search(label, std::regex(R"(\([^()]+\)\s*$)"));
+}
 
 std::string ReadAll(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -44,7 +46,8 @@ bool FigureSpec::IsValid(std::string* why) const {
   if (title.empty()) return fail("no title");
   if (!HasUnit(xlabel)) return fail("the x label '" + xlabel + "' has no unit in parentheses");
   if (!HasUnit(ylabel)) return fail("the y label '" + ylabel + "' has no unit in parentheses");
-  if (!cblabel.empty() && !HasUnit(cblabel)) return fail("the colour label '" + cblabel + "' has no unit");
+  if (!cblabel.empty() && !HasUnit(cblabel))
+    return fail("the colour label '" + cblabel + "' has no unit");
   if (alt.empty()) return fail("no alt text");
   if (width_px < kMinPx || width_px > kMaxPx || height_px < kMinPx || height_px > kMaxPx)
     return fail("the size must be within [200, 4000] px");
@@ -66,7 +69,8 @@ std::string GnuplotScript(const FigureSpec& s) {
   std::ostringstream o;
   o << "# " << s.title << "\n"
     << "# Written by `simauv report`; run `gnuplot " << s.name << ".gp` in this folder to redraw\n"
-    << "# " << s.name << ".svg and " << s.name << ".png (" << s.width_px << " x " << s.height_px << " px).\n";
+    << "# " << s.name << ".svg and " << s.name << ".png (" << s.width_px << " x " << s.height_px
+    << " px).\n";
   for (const std::string& d : s.data_files) o << "# data: " << d << "\n";
   o << "set encoding utf8\n"
     << "set terminal svg size " << s.width_px << "," << s.height_px << " font '" << kFont
@@ -88,7 +92,8 @@ std::string GnuplotScript(const FigureSpec& s) {
   return o.str();
 }
 
-RenderedFigure RenderFigure(const fs::path& figures_dir, const FigureSpec& spec, const std::string& gnuplot) {
+RenderedFigure RenderFigure(
+    const fs::path& figures_dir, const FigureSpec& spec, const std::string& gnuplot) {
   std::string why;
   if (!spec.IsValid(&why)) throw std::invalid_argument(why);
   RenderedFigure r;
@@ -114,9 +119,11 @@ RenderedFigure RenderFigure(const fs::path& figures_dir, const FigureSpec& spec,
   posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(
+      &actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   const std::string script_name = spec.name + ".gp";
-  std::vector<char*> argv = {const_cast<char*>(gnuplot.c_str()), const_cast<char*>(script_name.c_str()), nullptr};
+  std::vector<char*> argv = {
+      const_cast<char*>(gnuplot.c_str()), const_cast<char*>(script_name.c_str()), nullptr};
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, gnuplot.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -132,12 +139,13 @@ RenderedFigure RenderFigure(const fs::path& figures_dir, const FigureSpec& spec,
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
                                               : "signal " + std::to_string(WTERMSIG(status));
-    throw GnuplotError("gnuplot failed on " + r.script.string() + " (" + how + "): " + r.gnuplot_messages);
+    throw GnuplotError(
+        "gnuplot failed on " + r.script.string() + " (" + how + "): " + r.gnuplot_messages);
   }
   for (const fs::path& p : {r.svg, r.png}) {
     if (!fs::is_regular_file(p) || fs::file_size(p) == 0)
-      throw GnuplotError("gnuplot wrote no " + p.filename().string() + " from " + r.script.string() + ": " +
-                         r.gnuplot_messages);
+      throw GnuplotError("gnuplot wrote no " + p.filename().string() + " from " + r.script.string() +
+                         ": " + r.gnuplot_messages);
   }
   return r;
 }

@@ -19,16 +19,16 @@ class GnuplotError : public std::runtime_error {
 /// labels from these fields, then runs `commands`, which must end in one `plot` or `splot`
 /// (redrawn for the PNG by `replot`).
 struct FigureSpec {
-  std::string name;          ///< file stem: figures/<name>.gp, .svg, .png
-  std::string title;         ///< says what the figure shows
-  std::string xlabel;        ///< with its unit in parentheses: "time (s)"
-  std::string ylabel;        ///< with its unit in parentheses: "depth (m)"
-  std::string cblabel;       ///< colour-box label with unit (contour maps), or empty
-  std::string caption;       ///< a sentence under the figure
-  std::string alt;           ///< alt text of the image
+  std::string name;     ///< file stem: figures/<name>.gp, .svg, .png
+  std::string title;    ///< says what the figure shows
+  std::string xlabel;   ///< with its unit in parentheses: "time (s)"
+  std::string ylabel;   ///< with its unit in parentheses: "depth (m)"
+  std::string cblabel;  ///< colour-box label with unit (contour maps), or empty
+  std::string caption;  ///< a sentence under the figure
+  std::string alt;      ///< alt text of the image
   int width_px = 960;
   int height_px = 600;
-  std::string commands;      ///< settings and the plot command
+  std::string commands;                 ///< settings and the plot command
   std::vector<std::string> data_files;  ///< written by the caller into the figures folder
 
   /// False with the reason if a field is empty, a label has no "(unit)", or the size is
@@ -51,7 +51,7 @@ std::string GnuplotScript(const FigureSpec& spec);
 /// @throws GnuplotError if gnuplot cannot be run, exits non-zero (with its stderr), or
 ///         leaves an SVG or PNG missing or empty
 RenderedFigure RenderFigure(const std::filesystem::path& figures_dir, const FigureSpec& spec,
-                            const std::string& gnuplot = "gnuplot");
+    const std::string& gnuplot = "gnuplot");
 
 /// A gnuplot single-quoted string literal of `text` ('' for a quote).
 std::string GnuplotQuote(const std::string& text);

@@ -25,9 +25,9 @@ constexpr int kMaxChannelFigures = 8;
 
 // "pitch_deg" -> "pitch (deg)"; the unit from the name's suffix.
 std::string AxisLabel(const std::string& channel) {
-  static const std::map<std::string, std::string> units = {
-      {"deg", "deg"}, {"rad", "rad"}, {"m", "m"}, {"mps", "m/s"}, {"dps", "deg/s"}, {"degps", "deg/s"},
-      {"rpm", "rpm"}, {"s", "s"},     {"kg", "kg"}, {"N", "N"},    {"W", "W"},     {"pct", "%"}};
+  static const std::map<std::string, std::string> units = {{"deg", "deg"}, {"rad", "rad"}, {"m", "m"},
+      {"mps", "m/s"}, {"dps", "deg/s"}, {"degps", "deg/s"}, {"rpm", "rpm"}, {"s", "s"}, {"kg", "kg"},
+      {"N", "N"}, {"W", "W"}, {"pct", "%"}};
   auto words = [](std::string s) {
     std::replace(s.begin(), s.end(), '_', ' ');
     return s;
@@ -50,7 +50,9 @@ struct Triple {
 // The triples among `names`: X_measured, X_before, X_after, or X_measured_U, X_before_U, X_after_U.
 std::vector<Triple> Triples(const std::vector<std::string>& names) {
   std::vector<Triple> out;
-  auto has = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) != names.end(); };
+  auto has = [&](const std::string& n) {
+    return std::find(names.begin(), names.end(), n) != names.end();
+  };
   for (const std::string& n : names) {
     const std::size_t at = n.find("_measured");
     if (at == std::string::npos || at == 0) continue;
@@ -68,8 +70,8 @@ double JsonNumber(const nlohmann::json& j, const std::string& key) {
 
 // A figure of one channel, measured and model before and after, from columns of `data`.
 void ChannelFigure(const SectionContext& ctx, const std::string& name, const std::string& data,
-                   const std::string& channel, const std::string& xlabel, int cx, int cm, int cb, int ca,
-                   const std::string& source, bool points) {
+    const std::string& channel, const std::string& xlabel, int cx, int cm, int cb, int ca,
+    const std::string& source, bool points) {
   FigureSpec s;
   s.name = name;
   s.title = fmt::format("{}: measured and model before and after the fit", AxisLabel(channel));
@@ -79,7 +81,8 @@ void ChannelFigure(const SectionContext& ctx, const std::string& name, const std
   s.height_px = ctx.options.height_px;
   s.data_files = {data};
   s.alt = fmt::format("Plot of measured {} against the model before and after identification", channel);
-  s.caption = fmt::format("Measured {} from {}, with the model's prediction before and after the fit.", channel, source);
+  s.caption = fmt::format(
+      "Measured {} from {}, with the model's prediction before and after the fit.", channel, source);
   const std::string style = points ? "linespoints pt 7 ps 0.8" : "lines";
   s.commands = fmt::format(
       "set key top right\n"
@@ -104,7 +107,7 @@ std::vector<std::tuple<std::string, double, double>> RmsPairs(const nlohmann::js
 
 // A bar chart of RMS residuals before and after, and its table.
 void RmsFigure(const SectionContext& ctx, const std::string& name, const std::string& what,
-               const std::vector<std::tuple<std::string, double, double>>& rms) {
+    const std::vector<std::tuple<std::string, double, double>>& rms) {
   std::ostringstream d;
   d << "# " << what << ": 1:index 2:channel 3:rms_before 4:rms_after\n";
   std::vector<std::vector<std::string>> rows;
@@ -112,7 +115,7 @@ void RmsFigure(const SectionContext& ctx, const std::string& name, const std::st
     const auto& [channel, b, a] = rms[i];
     d << i << " \"" << channel << "\" " << fmt::format("{:.8g} {:.8g}", b, a) << "\n";
     rows.push_back({channel, fmt::format("{:.4g}", b), fmt::format("{:.4g}", a),
-                    b > 0 ? fmt::format("{:.1f} %", 100 * (a / b - 1)) : "-"});
+        b > 0 ? fmt::format("{:.1f} %", 100 * (a / b - 1)) : "-"});
   }
   ctx.WriteData(name + ".dat", d.str());
   ctx.page->Heading(2, "Residuals before and after (" + what + ")");
@@ -126,10 +129,12 @@ void RmsFigure(const SectionContext& ctx, const std::string& name, const std::st
   s.height_px = ctx.options.height_px;
   s.data_files = {name + ".dat"};
   s.alt = "Bar chart of the RMS residual of each channel before and after identification (" + what + ")";
-  s.caption = "Root-mean-square prediction error of each channel with the vehicle as declared (before) and as "
-              "refitted (after).";
+  s.caption =
+      "Root-mean-square prediction error of each channel with the vehicle as declared (before) and as "
+      "refitted (after).";
   s.commands = fmt::format(
-      "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
+      "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border "
+      "-1\n"
       "set boxwidth 0.9\nset yrange [0:*]\nset xtics rotate by -30\nset key top right\n"
       "plot '{}.dat' using 3:xtic(2) lc rgb '#c0392b' title 'before the fit', "
       "'' using 4 lc rgb '#1f5fa8' title 'after the fit'\n",
@@ -138,7 +143,8 @@ void RmsFigure(const SectionContext& ctx, const std::string& name, const std::st
 }
 
 // Figures from a list of records with measured / before / after triples.
-int RecordFigures(const SectionContext& ctx, const std::string& where, const nlohmann::json& list, int budget) {
+int RecordFigures(
+    const SectionContext& ctx, const std::string& where, const nlohmann::json& list, int budget) {
   if (!list.is_array() || list.empty() || !list[0].is_object()) return 0;
   std::vector<std::string> keys;
   for (auto kt = list[0].begin(); kt != list[0].end(); ++kt) keys.push_back(kt.key());
@@ -152,15 +158,16 @@ int RecordFigures(const SectionContext& ctx, const std::string& where, const nlo
   std::ostringstream d;
   d << "# from report.json '" << where << "': 1:" << (xkey.empty() ? "row" : xkey);
   for (std::size_t i = 0; i < triples.size(); ++i)
-    d << " " << 2 + 3 * i << ":" << triples[i].measured << " " << 3 + 3 * i << ":" << triples[i].before << " "
-      << 4 + 3 * i << ":" << triples[i].after;
+    d << " " << 2 + 3 * i << ":" << triples[i].measured << " " << 3 + 3 * i << ":" << triples[i].before
+      << " " << 4 + 3 * i << ":" << triples[i].after;
   d << "\n";
   for (std::size_t r = 0; r < list.size(); ++r) {
     const nlohmann::json& e = list[r];
     std::vector<double> v = {xkey.empty() ? static_cast<double>(r + 1) : JsonNumber(e, xkey)};
     for (const Triple& t : triples)
       for (const std::string* k : {&t.measured, &t.before, &t.after}) v.push_back(JsonNumber(e, *k));
-    for (std::size_t i = 0; i < v.size(); ++i) d << (i ? " " : "") << (std::isfinite(v[i]) ? fmt::format("{:.8g}", v[i]) : "NaN");
+    for (std::size_t i = 0; i < v.size(); ++i)
+      d << (i ? " " : "") << (std::isfinite(v[i]) ? fmt::format("{:.8g}", v[i]) : "NaN");
     d << "\n";
   }
   ctx.WriteData(stem + ".dat", d.str());
@@ -169,8 +176,8 @@ int RecordFigures(const SectionContext& ctx, const std::string& where, const nlo
   for (std::size_t i = 0; i < triples.size() && n < budget; ++i, ++n) {
     const int base = 2 + 3 * static_cast<int>(i);
     ChannelFigure(ctx, stem + "_" + triples[i].channel, stem + ".dat", triples[i].channel,
-                  xkey.empty() ? "row (number)" : AxisLabel(xkey), 1, base, base + 1, base + 2,
-                  "report.json '" + where + "'", true);
+        xkey.empty() ? "row (number)" : AxisLabel(xkey), 1, base, base + 1, base + 2,
+        "report.json '" + where + "'", true);
   }
   return n;
 }
@@ -180,8 +187,9 @@ int RecordFigures(const SectionContext& ctx, const std::string& where, const nlo
 void IdentificationSection(const SectionContext& ctx) {
   const nlohmann::json report = ReadJson(ctx.run_dir / "report.json");
   ctx.page->Heading(1, "Identification");
-  ctx.page->KeyValues(ScalarRows(report, {"configuration", "config", "rms_before", "rms_after", "bias_before",
-                                          "bias_after", "steady", "logs", "fitted", "effects_added"}));
+  ctx.page->KeyValues(
+      ScalarRows(report, {"configuration", "config", "rms_before", "rms_after", "bias_before",
+                             "bias_after", "steady", "logs", "fitted", "effects_added"}));
   int figures = 0;
 
   // RMS residuals: top-level rms_before / rms_after, `channels`, and those of each object.
@@ -194,14 +202,16 @@ void IdentificationSection(const SectionContext& ctx) {
     } else if (ch.is_array()) {
       for (const auto& e : ch)
         if (e.is_object())
-          rms.emplace_back(e.value("channel", e.value("name", std::string("?"))), JsonNumber(e, "rms_before"),
-                           JsonNumber(e, "rms_after"));
+          rms.emplace_back(e.value("channel", e.value("name", std::string("?"))),
+              JsonNumber(e, "rms_before"), JsonNumber(e, "rms_after"));
     }
   }
   auto finite = [](auto& v) {
     v.erase(std::remove_if(v.begin(), v.end(),
-                           [](const auto& r) { return !std::isfinite(std::get<1>(r)) || !std::isfinite(std::get<2>(r)); }),
-            v.end());
+                [](const auto& r) {
+                  return !std::isfinite(std::get<1>(r)) || !std::isfinite(std::get<2>(r));
+                }),
+        v.end());
   };
   finite(rms);
   if (!rms.empty()) {
@@ -228,23 +238,28 @@ void IdentificationSection(const SectionContext& ctx) {
     std::ostringstream d;
     d << "# from " << t.file << ": 1:" << t.columns[ix];
     for (std::size_t i = 0; i < triples.size(); ++i)
-      d << " " << 2 + 3 * i << ":" << triples[i].measured << " " << 3 + 3 * i << ":" << triples[i].before << " "
-        << 4 + 3 * i << ":" << triples[i].after;
+      d << " " << 2 + 3 * i << ":" << triples[i].measured << " " << 3 + 3 * i << ":" << triples[i].before
+        << " " << 4 + 3 * i << ":" << triples[i].after;
     d << "\n";
-    const std::size_t stride = std::max<std::size_t>(1, (t.rows.size() + ctx.options.max_points - 1) / ctx.options.max_points);
+    const std::size_t stride =
+        std::max<std::size_t>(1, (t.rows.size() + ctx.options.max_points - 1) / ctx.options.max_points);
     for (std::size_t r = 0; r < t.rows.size(); r += stride) {
       std::vector<double> v = {t.Number(r, ix)};
       for (const Triple& tr : triples)
-        for (const std::string* k : {&tr.measured, &tr.before, &tr.after}) v.push_back(t.Number(r, t.Find(*k)));
-      for (std::size_t i = 0; i < v.size(); ++i) d << (i ? " " : "") << (std::isfinite(v[i]) ? fmt::format("{:.8g}", v[i]) : "NaN");
+        for (const std::string* k : {&tr.measured, &tr.before, &tr.after})
+          v.push_back(t.Number(r, t.Find(*k)));
+      for (std::size_t i = 0; i < v.size(); ++i)
+        d << (i ? " " : "") << (std::isfinite(v[i]) ? fmt::format("{:.8g}", v[i]) : "NaN");
       d << "\n";
     }
     ctx.WriteData("predictions.dat", d.str());
     if (!triples.empty()) ctx.page->Heading(2, "Measured against model (predictions.csv)");
-    for (std::size_t i = 0; i < triples.size() && i < static_cast<std::size_t>(kMaxChannelFigures); ++i) {
+    for (std::size_t i = 0; i < triples.size() && i < static_cast<std::size_t>(kMaxChannelFigures);
+         ++i) {
       const int base = 2 + 3 * static_cast<int>(i);
       ChannelFigure(ctx, "identify_" + triples[i].channel, "predictions.dat", triples[i].channel,
-                    time ? "time (s)" : AxisLabel(t.columns[ix]), 1, base, base + 1, base + 2, "predictions.csv", false);
+          time ? "time (s)" : AxisLabel(t.columns[ix]), 1, base, base + 1, base + 2, "predictions.csv",
+          false);
       ++figures;
     }
   }

@@ -13,12 +13,15 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kStyle =
-    "body{font-family:sans-serif;max-width:1040px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45}"
-    "h1{font-size:1.6em;border-bottom:2px solid #446}h2{font-size:1.25em;margin-top:1.8em;border-bottom:1px solid #ccc}"
+    "body{font-family:sans-serif;max-width:1040px;margin:2em auto;padding:0 "
+    "1em;color:#222;line-height:1.45}"
+    "h1{font-size:1.6em;border-bottom:2px solid "
+    "#446}h2{font-size:1.25em;margin-top:1.8em;border-bottom:1px solid #ccc}"
     "table{border-collapse:collapse;margin:0.8em 0;font-size:0.9em}"
     "th,td{border:1px solid #ccc;padding:0.2em 0.5em;text-align:right}th{background:#eef}"
     "td:first-child,th:first-child{text-align:left}"
-    "figure{margin:1.2em 0}figcaption{font-size:0.9em;color:#444}img{max-width:100%;height:auto;border:1px solid #ddd}"
+    "figure{margin:1.2em "
+    "0}figcaption{font-size:0.9em;color:#444}img{max-width:100%;height:auto;border:1px solid #ddd}"
     "pre{background:#f6f6f6;padding:0.6em;overflow-x:auto;font-size:0.8em}";
 
 std::string ReadBytes(const fs::path& p) {
@@ -48,7 +51,8 @@ std::string Base64(const std::string& bytes) {
   out.reserve((bytes.size() + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8) |
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
+                       (static_cast<unsigned char>(bytes[i + 1]) << 8) |
                        static_cast<unsigned char>(bytes[i + 2]);
     out += kAlphabet[(v >> 18) & 63];
     out += kAlphabet[(v >> 12) & 63];
@@ -61,7 +65,8 @@ std::string Base64(const std::string& bytes) {
     out += kAlphabet[(v >> 12) & 63];
     out += "==";
   } else if (i + 2 == bytes.size()) {
-    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8);
+    const unsigned v =
+        (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8);
     out += kAlphabet[(v >> 18) & 63];
     out += kAlphabet[(v >> 12) & 63];
     out += kAlphabet[(v >> 6) & 63];
@@ -75,12 +80,23 @@ std::string HtmlEscape(const std::string& text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -101,9 +117,11 @@ void Page::Paragraph(const std::string& text) {
   blocks_.push_back(std::move(b));
 }
 
-void Page::Table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
+void Page::Table(
+    const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
   for (const auto& r : rows)
-    if (r.size() != header.size()) throw std::invalid_argument("Page::Table: a row's cells do not match the header");
+    if (r.size() != header.size())
+      throw std::invalid_argument("Page::Table: a row's cells do not match the header");
   Block b;
   b.kind = Kind::kTable;
   b.header = header;
@@ -133,8 +151,9 @@ void Page::Figure(const RenderedFigure& figure) {
 
 std::string Page::Html() const {
   std::ostringstream o;
-  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\" />\n<title>" << HtmlEscape(title_)
-    << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n<h1>" << HtmlEscape(title_) << "</h1>\n";
+  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\" />\n<title>"
+    << HtmlEscape(title_) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n<h1>"
+    << HtmlEscape(title_) << "</h1>\n";
   for (const Block& b : blocks_) {
     switch (b.kind) {
       case Kind::kHeading:
@@ -160,9 +179,10 @@ std::string Page::Html() const {
       case Kind::kFigure: {
         const FigureSpec& s = b.figure.spec;
         o << "<figure id=\"" << HtmlEscape(s.name) << "\">\n<img src=\"data:image/png;base64,"
-          << Base64(ReadBytes(b.figure.png)) << "\" alt=\"" << HtmlEscape(s.alt) << "\" width=\"" << s.width_px
-          << "\" height=\"" << s.height_px << "\" />\n<figcaption><b>" << HtmlEscape(s.title) << ".</b> "
-          << HtmlEscape(s.caption) << " (figures/" << HtmlEscape(s.name) << ".svg, .png, .gp)</figcaption>\n</figure>\n";
+          << Base64(ReadBytes(b.figure.png)) << "\" alt=\"" << HtmlEscape(s.alt) << "\" width=\""
+          << s.width_px << "\" height=\"" << s.height_px << "\" />\n<figcaption><b>"
+          << HtmlEscape(s.title) << ".</b> " << HtmlEscape(s.caption) << " (figures/"
+          << HtmlEscape(s.name) << ".svg, .png, .gp)</figcaption>\n</figure>\n";
         break;
       }
     }
@@ -203,8 +223,8 @@ std::string Page::Markdown(const fs::path& markdown_dir) const {
         const FigureSpec& s = b.figure.spec;
         const std::string png = fs::relative(b.figure.png, markdown_dir).generic_string();
         const std::string svg = fs::relative(b.figure.svg, markdown_dir).generic_string();
-        o << "![" << s.alt << "](" << png << ")\n\n*" << s.title << ".* " << s.caption << " ([SVG](" << svg
-          << "), " << s.width_px << " x " << s.height_px << " px PNG)\n\n";
+        o << "![" << s.alt << "](" << png << ")\n\n*" << s.title << ".* " << s.caption << " ([SVG]("
+          << svg << "), " << s.width_px << " x " << s.height_px << " px PNG)\n\n";
         break;
       }
     }

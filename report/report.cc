@@ -82,8 +82,8 @@ std::string ScalarText(const nlohmann::json& j) {
   return "";
 }
 
-std::vector<std::pair<std::string, std::string>> ScalarRows(const nlohmann::json& j,
-                                                            const std::vector<std::string>& skip) {
+std::vector<std::pair<std::string, std::string>> ScalarRows(
+    const nlohmann::json& j, const std::vector<std::string>& skip) {
   std::vector<std::pair<std::string, std::string>> rows;
   if (!j.is_object()) return rows;
   for (auto it = j.begin(); it != j.end(); ++it) {
@@ -101,7 +101,8 @@ std::vector<std::pair<std::string, std::string>> ScalarRows(const nlohmann::json
   return rows;
 }
 
-ReportResult RenderReport(const fs::path& run_dir, const fs::path& out_dir, const ReportOptions& options) {
+ReportResult RenderReport(
+    const fs::path& run_dir, const fs::path& out_dir, const ReportOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("report options: " + why);
   ReportResult result;
@@ -109,8 +110,8 @@ ReportResult RenderReport(const fs::path& run_dir, const fs::path& out_dir, cons
   result.figures_dir = fs::absolute(out_dir) / "figures";
   fs::create_directories(result.figures_dir);
 
-  const std::string titles[] = {"Simulation report", "Speed schedule report", "Identification report",
-                                "Endurance study report"};
+  const std::string titles[] = {
+      "Simulation report", "Speed schedule report", "Identification report", "Endurance study report"};
   Page page(titles[static_cast<int>(result.kind)]);
   SectionContext ctx;
   ctx.run_dir = run_dir;
@@ -119,14 +120,23 @@ ReportResult RenderReport(const fs::path& run_dir, const fs::path& out_dir, cons
   ctx.page = &page;
   ctx.figures = &result.figures;
   ctx.notes = &result.notes;
-  page.Paragraph(fmt::format("Run folder: {} ({} run, detected from its files). Figures drawn by gnuplot; their "
-                             "scripts and data are in figures/ beside this page.",
-                             fs::absolute(run_dir).lexically_normal().string(), RunKindName(result.kind)));
+  page.Paragraph(
+      fmt::format("Run folder: {} ({} run, detected from its files). Figures drawn by gnuplot; their "
+                  "scripts and data are in figures/ beside this page.",
+          fs::absolute(run_dir).lexically_normal().string(), RunKindName(result.kind)));
   switch (result.kind) {
-    case RunKind::kSimulation: SimulationSection(ctx); break;
-    case RunKind::kSchedule: ScheduleSection(ctx); break;
-    case RunKind::kIdentification: IdentificationSection(ctx); break;
-    case RunKind::kEndurance: EnduranceSection(ctx); break;
+    case RunKind::kSimulation:
+      SimulationSection(ctx);
+      break;
+    case RunKind::kSchedule:
+      ScheduleSection(ctx);
+      break;
+    case RunKind::kIdentification:
+      IdentificationSection(ctx);
+      break;
+    case RunKind::kEndurance:
+      EnduranceSection(ctx);
+      break;
   }
   if (!result.notes.empty()) {
     page.Heading(1, "Notes");
@@ -134,14 +144,14 @@ ReportResult RenderReport(const fs::path& run_dir, const fs::path& out_dir, cons
   }
 
   nlohmann::json manifest = {{"kind", RunKindName(result.kind)},
-                             {"run_dir", fs::absolute(run_dir).lexically_normal().string()},
-                             {"figures", nlohmann::json::array()}};
+      {"run_dir", fs::absolute(run_dir).lexically_normal().string()},
+      {"figures", nlohmann::json::array()}};
   for (const RenderedFigure& f : result.figures) {
     const FigureSpec& s = f.spec;
-    manifest["figures"].push_back({{"name", s.name}, {"title", s.title}, {"xlabel", s.xlabel}, {"ylabel", s.ylabel},
-                                   {"cblabel", s.cblabel}, {"alt", s.alt}, {"width_px", s.width_px},
-                                   {"height_px", s.height_px}, {"script", s.name + ".gp"}, {"svg", s.name + ".svg"},
-                                   {"png", s.name + ".png"}, {"data", s.data_files}});
+    manifest["figures"].push_back({{"name", s.name}, {"title", s.title}, {"xlabel", s.xlabel},
+        {"ylabel", s.ylabel}, {"cblabel", s.cblabel}, {"alt", s.alt}, {"width_px", s.width_px},
+        {"height_px", s.height_px}, {"script", s.name + ".gp"}, {"svg", s.name + ".svg"},
+        {"png", s.name + ".png"}, {"data", s.data_files}});
   }
   result.manifest = result.figures_dir / "figures.json";
   WriteText(result.manifest, manifest.dump(2) + "\n");

@@ -15,7 +15,7 @@ struct ReportOptions {
   std::string gnuplot = "gnuplot";  ///< the gnuplot executable (searched in PATH)
   int width_px = 960;               ///< of the line figures
   int height_px = 600;
-  std::size_t max_points = 20000;   ///< time histories longer than this are thinned by a stride
+  std::size_t max_points = 20000;  ///< time histories longer than this are thinned by a stride
 
   bool IsValid(std::string* why) const;
 };
@@ -25,7 +25,7 @@ struct ReportResult {
   RunKind kind = RunKind::kSimulation;
   std::filesystem::path html, markdown, figures_dir, manifest;  ///< manifest: figures/figures.json
   std::vector<RenderedFigure> figures;
-  std::vector<std::string> notes;   ///< what was left out and why (a figure without data, ...)
+  std::vector<std::string> notes;  ///< what was left out and why (a figure without data, ...)
 };
 
 /// Renders `run_dir` (its kind detected by DetectRunKind) into `out_dir`: report.html (one
@@ -42,6 +42,6 @@ struct ReportResult {
 /// @throws InputError for a folder with no run outputs or an unreadable or malformed file
 /// @throws GnuplotError if gnuplot cannot be run or fails (with its stderr)
 ReportResult RenderReport(const std::filesystem::path& run_dir, const std::filesystem::path& out_dir,
-                          const ReportOptions& options = {});
+    const ReportOptions& options = {});
 
 }  // namespace simauv::report

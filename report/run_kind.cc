@@ -11,10 +11,14 @@ namespace simauv::report {
 
 const char* RunKindName(RunKind kind) {
   switch (kind) {
-    case RunKind::kSimulation: return "simulation";
-    case RunKind::kSchedule: return "schedule";
-    case RunKind::kIdentification: return "identification";
-    case RunKind::kEndurance: return "endurance";
+    case RunKind::kSimulation:
+      return "simulation";
+    case RunKind::kSchedule:
+      return "schedule";
+    case RunKind::kIdentification:
+      return "identification";
+    case RunKind::kEndurance:
+      return "endurance";
   }
   return "?";
 }
@@ -32,7 +36,8 @@ RunKind DetectRunKind(const std::filesystem::path& run_dir) {
       kind = ReadSummaryKind(run_dir / "summary.json");
     } catch (const InputError&) {
     }
-    for (RunKind k : {RunKind::kSimulation, RunKind::kSchedule, RunKind::kIdentification, RunKind::kEndurance})
+    for (RunKind k :
+        {RunKind::kSimulation, RunKind::kSchedule, RunKind::kIdentification, RunKind::kEndurance})
       if (kind && *kind == RunKindName(k)) return k;
   }
   if (has("cases.csv") && has("summary.json")) return RunKind::kEndurance;
@@ -40,8 +45,8 @@ RunKind DetectRunKind(const std::filesystem::path& run_dir) {
   if (has("timeseries.csv") && has("summary.json")) return RunKind::kSimulation;
   if (has("report.json")) return RunKind::kIdentification;
   throw InputError(run_dir.string(), 0, "", "no run outputs found",
-                   "cases.csv + summary.json (endurance), schedule.csv + summary.json (optimize), "
-                   "timeseries.csv + summary.json (simulate) or report.json (identify)");
+      "cases.csv + summary.json (endurance), schedule.csv + summary.json (optimize), "
+      "timeseries.csv + summary.json (simulate) or report.json (identify)");
 }
 
 }  // namespace simauv::report

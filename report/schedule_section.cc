@@ -14,36 +14,39 @@ namespace {
 
 // The run's facts for the page: status, figures, the constant-speed comparison, the flight check.
 std::vector<std::pair<std::string, std::string>> Facts(const ScheduleRecord& r) {
-  std::vector<std::pair<std::string, std::string>> f = {
-      {"problem", r.problem_file}, {"vehicle", r.vehicle},   {"objective", r.objective},
-      {"solver", r.solver},        {"status", r.status},     {"message", r.message},
-      {"iterations", std::to_string(r.solver_report.iterations)},
+  std::vector<std::pair<std::string, std::string>> f = {{"problem", r.problem_file},
+      {"vehicle", r.vehicle}, {"objective", r.objective}, {"solver", r.solver}, {"status", r.status},
+      {"message", r.message}, {"iterations", std::to_string(r.solver_report.iterations)},
       {"solve time", fmt::format("{:.3f} s", r.solver_report.solve_time_s)},
-      {"transcription", fmt::format("{} {}, {} nodes, {} variables, {} constraints", r.solver_report.scheme,
-                                    r.solver_report.hessian, r.solver_report.nodes, r.solver_report.variables,
-                                    r.solver_report.constraints)},
+      {"transcription", fmt::format("{} {}, {} nodes, {} variables, {} constraints",
+                            r.solver_report.scheme, r.solver_report.hessian, r.solver_report.nodes,
+                            r.solver_report.variables, r.solver_report.constraints)},
       {"max constraint violation", fmt::format("{:.6g}", r.solver_report.max_constraint_violation)}};
-  if (r.defect.computed) f.push_back({"max defect (re-integration)", fmt::format("{:.6g}", r.defect.max_defect)});
+  if (r.defect.computed)
+    f.push_back({"max defect (re-integration)", fmt::format("{:.6g}", r.defect.max_defect)});
   if (r.has_answer) {
     f.push_back({"range", fmt::format("{:.3f} km", r.range_m / 1e3)});
     f.push_back({"duration", fmt::format("{:.3f} h", r.duration_s / 3600)});
-    f.push_back({"energy", fmt::format("{:.3f} kWh of the {:.3f} kWh budget", r.energy_J / 3.6e6, r.budget_J / 3.6e6)});
+    f.push_back({"energy",
+        fmt::format("{:.3f} kWh of the {:.3f} kWh budget", r.energy_J / 3.6e6, r.budget_J / 3.6e6)});
     f.push_back({"final state of charge", fmt::format("{:.1f} %", 100 * r.final_soc)});
   }
   if (r.constant.feasible)
-    f.push_back({"best constant speed", fmt::format("{:.3f} m/s: {:.3f} km, {:.3f} kWh", r.constant.speed_mps,
-                                                    r.constant.range_m / 1e3, r.constant.energy_J / 3.6e6)});
-  if (!r.gain_measure.empty()) f.push_back({"gain over the constant speed (" + r.gain_measure + ")",
-                                            fmt::format("{:.4f} %", 100 * r.gain_fraction)});
+    f.push_back(
+        {"best constant speed", fmt::format("{:.3f} m/s: {:.3f} km, {:.3f} kWh", r.constant.speed_mps,
+                                    r.constant.range_m / 1e3, r.constant.energy_J / 3.6e6)});
+  if (!r.gain_measure.empty())
+    f.push_back({"gain over the constant speed (" + r.gain_measure + ")",
+        fmt::format("{:.4f} %", 100 * r.gain_fraction)});
   if (r.infeasibility) f.push_back({"infeasible", r.infeasibility->message});
   if (r.flight)
     f.push_back({"6-DOF flight check",
-                 r.flight->ok ? fmt::format("{}: energy {:.3f} kWh simulated ({:+.2f} %), time {:+.2f} %, max pitch "
-                                            "{:.2f} deg, largest depth error {:.1f} m",
-                                            r.flight->method, r.flight->simulated_energy_J / 3.6e6,
-                                            100 * r.flight->energy_error, 100 * r.flight->duration_error,
-                                            r.flight->max_pitch_deg, r.flight->depth_error_m)
-                              : "failed: " + r.flight->message});
+        r.flight->ok
+            ? fmt::format("{}: energy {:.3f} kWh simulated ({:+.2f} %), time {:+.2f} %, max pitch "
+                          "{:.2f} deg, largest depth error {:.1f} m",
+                  r.flight->method, r.flight->simulated_energy_J / 3.6e6, 100 * r.flight->energy_error,
+                  100 * r.flight->duration_error, r.flight->max_pitch_deg, r.flight->depth_error_m)
+            : "failed: " + r.flight->message});
   for (const std::string& n : r.notes) f.push_back({"note", n});
   return f;
 }
@@ -53,7 +56,8 @@ std::vector<std::pair<std::string, std::string>> Facts(const ScheduleRecord& r) 
 void ScheduleSection(const SectionContext& ctx) {
   const ScheduleRecord r = ReadScheduleRun(ctx.run_dir);
   if (r.nodes.empty())
-    throw InputError((ctx.run_dir / "schedule.csv").string(), 0, "", "no rows", "a schedule with at least one row");
+    throw InputError(
+        (ctx.run_dir / "schedule.csv").string(), 0, "", "no rows", "a schedule with at least one row");
   const std::string name = r.name.empty() ? "speed schedule" : r.name;
 
   std::ostringstream d;
@@ -61,7 +65,8 @@ void ScheduleSection(const SectionContext& ctx) {
     << "\n# 1:distance_km 2:stw_mps 3:sog_mps 4:soc_pct 5:power_kW 6:rpm\n";
   for (const optimize::ScheduleNode& n : r.nodes) {
     const double v[] = {n.distance_m / 1e3, n.stw_mps, n.sog_mps, 100 * n.soc, n.power_W / 1e3, n.rpm};
-    for (int k = 0; k < 6; ++k) d << (k ? " " : "") << (std::isfinite(v[k]) ? fmt::format("{:.8g}", v[k]) : "NaN");
+    for (int k = 0; k < 6; ++k)
+      d << (k ? " " : "") << (std::isfinite(v[k]) ? fmt::format("{:.8g}", v[k]) : "NaN");
     d << "\n";
   }
   ctx.WriteData("schedule.dat", d.str());
@@ -79,18 +84,23 @@ void ScheduleSection(const SectionContext& ctx) {
   s.title = "Speed schedule along the route: through the water and over the ground";
   s.ylabel = "speed (m/s)";
   s.alt = "Line plot of the optimised speed through the water and over the ground against distance";
-  s.caption = "The optimiser's speed through the water (the set point) and the resulting speed over the ground.";
-  s.commands = "set key bottom right\nplot 'schedule.dat' using 1:2 with lines lw 2 lc rgb '#1f5fa8' title 'through the water'"
-               ", '' using 1:3 with lines lw 2 dt 2 lc rgb '#c0392b' title 'over the ground'\n";
+  s.caption =
+      "The optimiser's speed through the water (the set point) and the resulting speed over the ground.";
+  s.commands =
+      "set key bottom right\nplot 'schedule.dat' using 1:2 with lines lw 2 lc rgb '#1f5fa8' title "
+      "'through the water'"
+      ", '' using 1:3 with lines lw 2 dt 2 lc rgb '#c0392b' title 'over the ground'\n";
   ctx.AddFigure(s);
 
   s.name = "schedule_soc";
   s.title = "State of charge along the route";
   s.ylabel = "state of charge (%)";
   s.alt = "Line plot of the battery state of charge against distance along the route";
-  s.caption = "The battery's state of charge along the schedule (effective energy drawn against the capacity).";
-  s.commands = "set key top right\nset yrange [0:*]\n"
-               "plot 'schedule.dat' using 1:4 with lines lw 2 lc rgb '#2e8b57' title 'state of charge'\n";
+  s.caption =
+      "The battery's state of charge along the schedule (effective energy drawn against the capacity).";
+  s.commands =
+      "set key top right\nset yrange [0:*]\n"
+      "plot 'schedule.dat' using 1:4 with lines lw 2 lc rgb '#2e8b57' title 'state of charge'\n";
   ctx.AddFigure(s);
 
   {
@@ -99,8 +109,9 @@ void ScheduleSection(const SectionContext& ctx) {
     s.ylabel = "battery power (kW)";
     s.alt = "Line plot of the battery power against distance along the route";
     s.caption = "Battery power, hotel load included, along the schedule.";
-    s.commands = "set key top right\nset yrange [0:*]\n"
-                 "plot 'schedule.dat' using 1:5 with lines lw 2 lc rgb '#8e44ad' title 'battery power'\n";
+    s.commands =
+        "set key top right\nset yrange [0:*]\n"
+        "plot 'schedule.dat' using 1:5 with lines lw 2 lc rgb '#8e44ad' title 'battery power'\n";
     ctx.AddFigure(s);
   }
 }

@@ -35,8 +35,8 @@ std::string ScalarText(const nlohmann::json& j);
 
 /// The top-level scalars of `j` (and of its one-level nested objects, dotted), skipping
 /// the keys in `skip`, as key / value rows.
-std::vector<std::pair<std::string, std::string>> ScalarRows(const nlohmann::json& j,
-                                                            const std::vector<std::string>& skip);
+std::vector<std::pair<std::string, std::string>> ScalarRows(
+    const nlohmann::json& j, const std::vector<std::string>& skip);
 
 void SimulationSection(const SectionContext& ctx);
 void ScheduleSection(const SectionContext& ctx);

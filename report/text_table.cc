@@ -61,7 +61,8 @@ double TextTable::Number(std::size_t row, int col) const {
   const char* b = s.data();
   if (!s.empty() && s[0] == '+') ++b;
   const auto [end, err] = std::from_chars(b, s.data() + s.size(), x);
-  if (s.empty() || err != std::errc() || end != s.data() + s.size()) return std::numeric_limits<double>::quiet_NaN();
+  if (s.empty() || err != std::errc() || end != s.data() + s.size())
+    return std::numeric_limits<double>::quiet_NaN();
   return x;
 }
 
@@ -84,18 +85,20 @@ TextTable ReadTextTable(const std::filesystem::path& path) {
     if (t.columns.empty()) {
       for (const std::string& c : cells) {
         for (const std::string& seen : t.columns)
-          if (seen == c) throw InputError(t.file, n, "", "duplicate column '" + c + "'", "each column once");
+          if (seen == c)
+            throw InputError(t.file, n, "", "duplicate column '" + c + "'", "each column once");
         t.columns.push_back(c);
       }
       continue;
     }
     if (cells.size() != t.columns.size())
       throw InputError(t.file, n, "", std::to_string(cells.size()) + " cells",
-                       std::to_string(t.columns.size()) + " cells, as the header has");
+          std::to_string(t.columns.size()) + " cells, as the header has");
     t.rows.push_back(std::move(cells));
     t.row_line.push_back(n);
   }
-  if (t.columns.empty()) throw InputError(t.file, 0, "", "no header row", "a CSV table with a header row");
+  if (t.columns.empty())
+    throw InputError(t.file, 0, "", "no header row", "a CSV table with a header row");
   return t;
 }
 

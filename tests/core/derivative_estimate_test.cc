@@ -51,8 +51,8 @@ HullGeometry CapsuleGeometry(double L, double D) {
 // 0.0165, b = 0.654, c = 0.541, c_offset 0.0368, n = 2, theta = 0.436 rad, d = 0.191 m;
 // nose at body x = +0.610 m (Prestero's origin at the centre of buoyancy); 1 cm stations.
 HullGeometry MyringRemusGeometry() {
-  const double a = 0.191, a_off = 0.0165, b = 0.654, c = 0.541, c_off = 0.0368, n = 2.0,
-               theta = 0.436, d = 0.191, x_nose = 0.610;
+  const double a = 0.191, a_off = 0.0165, b = 0.654, c = 0.541, c_off = 0.0368, n = 2.0, theta = 0.436,
+               d = 0.191, x_nose = 0.610;
   const double length = (a - a_off) + b + (c - c_off);
   auto radius = [&](double xi) {
     if (xi < a - a_off) {
@@ -163,7 +163,8 @@ struct TheseusLike {
       p.name = "plane" + std::to_string(planes.size());
       p.dihedral_rad = dihedral_deg * kPi / 180;
       const double r = Radius(xi) + 0.45 * std::sqrt(ar * area);
-      p.position_m = Vec3(origin_from_nose_m - xi, r * std::cos(p.dihedral_rad), r * std::sin(p.dihedral_rad));
+      p.position_m =
+          Vec3(origin_from_nose_m - xi, r * std::cos(p.dihedral_rad), r * std::sin(p.dihedral_rad));
       p.area_m2 = area;
       p.aspect_ratio = ar;
       planes.push_back(p);
@@ -221,7 +222,7 @@ TEST(EstimateDerivatives, StripTheoryHeaveAddedMassOfALongCylinderIsRhoPiR2L) {
   EXPECT_NEAR(-Dimensional(e.hull, "Zwdot", kRho), cylinder, kLongCylinderTolerance * cylinder);
   EXPECT_NEAR(-Dimensional(e.hull, "Yvdot", kRho), cylinder, kLongCylinderTolerance * cylinder);
   EXPECT_NEAR(-Dimensional(e.hull, "Mqdot", kRho), cylinder * L * L / 12,
-              kLongCylinderTolerance * cylinder * L * L / 12);
+      kLongCylinderTolerance * cylinder * L * L / 12);
   // Symmetric fore and aft: no heave-pitch coupling.
   EXPECT_NEAR(Dimensional(e.hull, "Zqdot", kRho), 0.0, 1e-9 * cylinder * L);
 }
@@ -305,16 +306,17 @@ TEST(EstimateDerivatives, AxialDragIsIttcWithHoernerFormFactorOrTheGivenCd) {
 TEST(EstimateDerivatives, BodyLiftIsHoernerAtSixtyFivePercentWithAxisymmetricSigns) {
   const HullGeometry g = CapsuleGeometry(10.0, 1.0);
   const DerivativeEstimate e = EstimateDerivatives(g, {}, EstimateOptions{});
-  const double c_ydbeta = 0.003 * 10.0 * 180 / kPi;                       // per rad, on d^2
+  const double c_ydbeta = 0.003 * 10.0 * 180 / kPi;  // per rad, on d^2
   EXPECT_NEAR(Dimensional(e.hull, "Zw", kRho), -0.5 * kRho * c_ydbeta, 1e-9);
   EXPECT_EQ(e.hull.prime[HullIdx("Yv")], e.hull.prime[HullIdx("Zw")]);
-  const double x_cp = 5.0 - 0.65 * 10.0;                                  // 1.5 m aft
+  const double x_cp = 5.0 - 0.65 * 10.0;  // 1.5 m aft
   EXPECT_NEAR(e.diagnostics.body_lift_cp_x_m, x_cp, 1e-12);
   // M = -x Z: lift aft of the origin is a stabilising (negative) Mw; N = +x Y gives Nv = -Mw.
   EXPECT_NEAR(Dimensional(e.hull, "Mw", kRho), -x_cp * Dimensional(e.hull, "Zw", kRho), 1e-9);
   EXPECT_LT(e.hull.prime[HullIdx("Mw")], 0.0);
   EXPECT_EQ(e.hull.prime[HullIdx("Nv")], -e.hull.prime[HullIdx("Mw")]);
-  for (const char* name : {"Zq", "Mq", "Yr", "Nr"}) EXPECT_EQ(e.hull.prime[*HullTermIndex(name)], 0.0) << name;
+  for (const char* name : {"Zq", "Mq", "Yr", "Nr"})
+    EXPECT_EQ(e.hull.prime[*HullTermIndex(name)], 0.0) << name;
 }
 
 TEST(EstimateDerivatives, CrossflowStationsAreTheProfileInIncreasingX) {
@@ -333,7 +335,8 @@ TEST(EstimateDerivatives, CrossflowStationsAreTheProfileInIncreasingX) {
 }
 
 TEST(EstimateDerivatives, EveryNonzeroCoefficientHasAMethodNote) {
-  const DerivativeEstimate e = EstimateDerivatives(MyringRemusGeometry(), RemusFins(), EstimateOptions{});
+  const DerivativeEstimate e =
+      EstimateDerivatives(MyringRemusGeometry(), RemusFins(), EstimateOptions{});
   for (int i = 0; i < kNumHullTerms; ++i) {
     if (e.hull.prime[i] == 0.0) continue;
     const auto it = e.method.find(std::string(kHullTerms[i].name));
@@ -373,7 +376,8 @@ TEST(PlaneLiftSlope, MatchesTheClosedFormForRemusFins) {
   const double closed_form = 1.0 / (1.0 / (2 * kPi * 0.9) + 1.0 / (kPi * 2 * ar));
   EXPECT_NEAR(PlaneLiftSlope(ar), closed_form, 1e-12);
   EXPECT_NEAR(PlaneLiftSlope(ar), 3.12, 0.005 * 3.12);  // Prestero's value
-  const DerivativeEstimate e = EstimateDerivatives(MyringRemusGeometry(), RemusFins(), EstimateOptions{});
+  const DerivativeEstimate e =
+      EstimateDerivatives(MyringRemusGeometry(), RemusFins(), EstimateOptions{});
   ASSERT_EQ(e.plane_lift_slope_per_rad.size(), 4u);
   for (double cla : e.plane_lift_slope_per_rad) EXPECT_NEAR(cla, closed_form, 1e-12);
   ExpectThrowsWith([] { PlaneLiftSlope(0.0); }, {"aspect_ratio = 0"});
@@ -388,13 +392,14 @@ TEST(EstimateDerivativesError, BadGeometryNamesTheFieldAndValue) {
   HullGeometry unequal = g;
   unequal.diameter_m.pop_back();
   ExpectThrowsWith([&] { EstimateDerivatives(unequal, {}, o); },
-                   {"geometry.x_m has 91", "geometry.diameter_m has 90"});
+      {"geometry.x_m has 91", "geometry.diameter_m has 90"});
 
   HullGeometry one;
   one.length_m = 1.0;
   one.x_m = {0.0};
   one.diameter_m = {0.1};
-  ExpectThrowsWith([&] { EstimateDerivatives(one, {}, o); }, {"geometry.x_m has 1 station", "at least 2"});
+  ExpectThrowsWith(
+      [&] { EstimateDerivatives(one, {}, o); }, {"geometry.x_m has 1 station", "at least 2"});
 
   HullGeometry negative = g;
   negative.diameter_m[5] = -0.2;
@@ -403,12 +408,12 @@ TEST(EstimateDerivativesError, BadGeometryNamesTheFieldAndValue) {
   HullGeometry zigzag = g;
   std::swap(zigzag.x_m[10], zigzag.x_m[11]);
   ExpectThrowsWith([&] { EstimateDerivatives(zigzag, {}, o); },
-                   {"geometry.x_m is not strictly monotonic at index 11"});
+      {"geometry.x_m is not strictly monotonic at index 11"});
 
   HullGeometry repeated = g;
   repeated.x_m[11] = repeated.x_m[10];
-  ExpectThrowsWith([&] { EstimateDerivatives(repeated, {}, o); },
-                   {"not strictly monotonic at index 11"});
+  ExpectThrowsWith(
+      [&] { EstimateDerivatives(repeated, {}, o); }, {"not strictly monotonic at index 11"});
 
   HullGeometry no_length = g;
   no_length.length_m = 0.0;
@@ -422,12 +427,12 @@ TEST(EstimateDerivativesError, BadPlaneOrOptionNamesTheFieldAndValue) {
   std::vector<PlaneT<double>> planes(1);
   planes[0].name = "rudder";
   planes[0].area_m2 = 0.0;
-  ExpectThrowsWith([&] { EstimateDerivatives(g, planes, EstimateOptions{}); },
-                   {"planes[0] (rudder).area_m2 = 0"});
+  ExpectThrowsWith(
+      [&] { EstimateDerivatives(g, planes, EstimateOptions{}); }, {"planes[0] (rudder).area_m2 = 0"});
   planes[0].area_m2 = 0.1;
   planes[0].aspect_ratio = -1.0;
   ExpectThrowsWith([&] { EstimateDerivatives(g, planes, EstimateOptions{}); },
-                   {"planes[0] (rudder).aspect_ratio = -1"});
+      {"planes[0] (rudder).aspect_ratio = -1"});
   EstimateOptions o;
   o.rho_kgpm3 = 0.0;
   ExpectThrowsWith([&] { EstimateDerivatives(g, {}, o); }, {"options.rho_kgpm3 = 0"});

@@ -57,7 +57,8 @@ TEST(Dynamics, HydrostaticPitchPeriodMatchesAnalytic) {
   Vehicle v = testing::MakeTestTorpedo(bg, /*with_damping=*/false);
   Environment env;
   const MassProperties<double> mp = CombinedMass<double>(v, 0.0, 0.0, 0.0);
-  const Mat6T<double> M = RigidBodyMassMatrix<double>(mp) + AddedMassMatrix<double>(v.hull, env.rho_kgpm3);
+  const Mat6T<double> M =
+      RigidBodyMassMatrix<double>(mp) + AddedMassMatrix<double>(v.hull, env.rho_kgpm3);
   const double I_eff = M(4, 4) - M(0, 4) * M(4, 0) / M(0, 0);
   const double W = mp.mass_kg * env.gravity_mps2;
   const double T_analytic = 2 * M_PI * std::sqrt(I_eff / (W * bg));
@@ -161,7 +162,8 @@ TEST(Dynamics, JetDerivativeMatchesFiniteDifferences) {
   StateVector<double> x = InitialState(v, 30.0, 1.8, 500.0);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(-1, 1);
-  x.segment<6>(I::kU) += Vec6T<double>(0.0, 0.1 * U(rng), 0.1 * U(rng), 0.05 * U(rng), 0.03 * U(rng), 0.03 * U(rng));
+  x.segment<6>(I::kU) +=
+      Vec6T<double>(0.0, 0.1 * U(rng), 0.1 * U(rng), 0.05 * U(rng), 0.03 * U(rng), 0.03 * U(rng));
   x.segment<4>(I::kQw) = QuaternionFromEuler(0.1, -0.05, 0.7);
   for (int i = 0; i < 4; ++i) x(I::kDelta + i) = 0.1 * U(rng);
   x(I::kFore) = 3.5;
@@ -183,11 +185,13 @@ TEST(Dynamics, JetDerivativeMatchesFiniteDifferences) {
     StateVector<double> xp = x, xm = x;
     xp(j) += h;
     xm(j) -= h;
-    const StateVector<double> fd = (StateDerivative<double>(v, env, xp, cmd) - StateDerivative<double>(v, env, xm, cmd)) / (2 * h);
+    const StateVector<double> fd =
+        (StateDerivative<double>(v, env, xp, cmd) - StateDerivative<double>(v, env, xm, cmd)) / (2 * h);
     for (int i = 0; i < I::kSize; ++i) {
       const double err = std::abs(fj(i).v(j) - fd(i)) / (1.0 + std::abs(fd(i)));
       worst = std::max(worst, err);
-      EXPECT_LT(err, 1e-5) << "d xdot[" << i << "] / d x[" << j << "]: jet " << fj(i).v(j) << " fd " << fd(i);
+      EXPECT_LT(err, 1e-5) << "d xdot[" << i << "] / d x[" << j << "]: jet " << fj(i).v(j) << " fd "
+                           << fd(i);
     }
   }
   EXPECT_LT(worst, 1e-5);
@@ -208,7 +212,8 @@ TEST(Dynamics, JetParameterDerivativeMatchesFiniteDifferences) {
   vp.propulsion.pitch_ratio += h;
   vm.propulsion.pitch_ratio -= h;
   const double fd = (StateDerivative<double>(vp, env, x, ActuatorCommand{})(I::kU) -
-                     StateDerivative<double>(vm, env, x, ActuatorCommand{})(I::kU)) / (2 * h);
+                        StateDerivative<double>(vm, env, x, ActuatorCommand{})(I::kU)) /
+                    (2 * h);
   EXPECT_NEAR(dudot, fd, 1e-6 * (1 + std::abs(fd)));
   EXPECT_GT(dudot, 0.0);  // more pitch, more thrust
 }
@@ -232,7 +237,8 @@ TEST(Dynamics, JetDerivativeOfAZeroCoefficientMatchesFiniteDifferences) {
   vp.hull.prime[mq] += h;
   vm.hull.prime[mq] -= h;
   const double fd = (StateDerivative<double>(vp, env, x, ActuatorCommand{})(I::kQ) -
-                     StateDerivative<double>(vm, env, x, ActuatorCommand{})(I::kQ)) / (2 * h);
+                        StateDerivative<double>(vm, env, x, ActuatorCommand{})(I::kQ)) /
+                    (2 * h);
   EXPECT_NEAR(dqdot, fd, 1e-6 * (1 + std::abs(fd)));
   EXPECT_GT(std::abs(fd), 1e-3) << "Mq acts on a pitching vehicle";
 }

@@ -24,7 +24,8 @@ VerticalTrack Synthetic() {
     if (t > 100 && t <= 125) z = 15 - 0.4 * (t - 100);
     tr.t_s.push_back(t);
     tr.depth_m.push_back(z);
-    tr.pitch_rad.push_back(-0.3 * std::exp(-std::pow((t - 20) / 5, 2)) + 0.25 * std::exp(-std::pow((t - 115) / 5, 2)));
+    tr.pitch_rad.push_back(
+        -0.3 * std::exp(-std::pow((t - 20) / 5, 2)) + 0.25 * std::exp(-std::pow((t - 115) / 5, 2)));
     tr.north_m.push_back(0.6 * 2 * t);
     tr.east_m.push_back(0.8 * 2 * t);
   }

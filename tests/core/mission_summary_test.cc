@@ -17,7 +17,8 @@ using I = StateIndex;
 // for the piecewise-linear profiles below up to rounding.
 constexpr double kExact = 1e-9;
 
-MissionSample At(double t, double north, double depth, double roll, double pitch, double u, double depth_sp) {
+MissionSample At(
+    double t, double north, double depth, double roll, double pitch, double u, double depth_sp) {
   MissionSample s;
   s.t_s = t;
   s.x.setZero();
@@ -81,7 +82,8 @@ TEST(MissionSummary, OrdersFromTheMissionAreUsedAsGiven) {
   DiveClimbRequest q;
   q.dive_order_s = 10;
   q.climb_order_s = 90;
-  const RunSummary s = SummarizeMission(v, MissionSpec{}, DiveProfile(), ManoeuvreRequests{q, std::nullopt});
+  const RunSummary s =
+      SummarizeMission(v, MissionSpec{}, DiveProfile(), ManoeuvreRequests{q, std::nullopt});
   ASSERT_TRUE(s.dive_climb && s.dive_climb->metrics.valid);
   EXPECT_FALSE(s.dive_climb->orders_from_run);
   EXPECT_DOUBLE_EQ(s.dive_climb->dive_order_s, 10);
@@ -92,7 +94,8 @@ TEST(MissionSummary, ASetPointThatNeverGoesDownIsAnInvalidAnalysisNotAThrow) {
   const Vehicle v = testing::MakeTestTorpedo();
   MissionResult r;
   for (int k = 0; k < 10; ++k) r.samples.push_back(At(k, 0, 5, 0, 0, 1, 5));
-  const RunSummary s = SummarizeMission(v, MissionSpec{}, r, ManoeuvreRequests{DiveClimbRequest{}, std::nullopt});
+  const RunSummary s =
+      SummarizeMission(v, MissionSpec{}, r, ManoeuvreRequests{DiveClimbRequest{}, std::nullopt});
   ASSERT_TRUE(s.dive_climb.has_value());
   EXPECT_FALSE(s.dive_climb->metrics.valid);
   EXPECT_EQ(s.dive_climb->metrics.message, "the depth set point never went down and then up");

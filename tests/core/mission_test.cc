@@ -71,7 +71,8 @@ TEST(Mission, DepthAndHeadingStepsSettleWithoutSteadyError) {
 // Plane angles and rates stay inside their limits through a hard manoeuvre (depth and
 // heading reversals that saturate the planes).
 TEST(Mission, PlaneAnglesAndRatesNeverExceedLimits) {
-  const MissionSpec m = Pilot(20, 0, {{0, Sp(20, 0)}, {10, Sp(60, 170 * kDeg)}, {200, Sp(10, -100 * kDeg)}}, 400);
+  const MissionSpec m =
+      Pilot(20, 0, {{0, Sp(20, 0)}, {10, Sp(60, 170 * kDeg)}, {200, Sp(10, -100 * kDeg)}}, 400);
   const MissionResult r = RunMission(Theseus(), Gains(), m);
   ASSERT_TRUE(r.ok) << r.message;
   double worst_angle = 0, worst_rate = 0;
@@ -157,7 +158,8 @@ TEST(Mission, EnergyDrawnEqualsIntegralOfElectricalPower) {
                 (r.samples[k].out.electrical_power_W + r.samples[k - 1].out.electrical_power_W);
   const double drawn = r.samples.back().x(I::kEnergy);
   EXPECT_NEAR(drawn, integral, 1e-3 * drawn);
-  EXPECT_NEAR(StateOfCharge(Theseus().power, drawn), 1.0 - drawn / Theseus().power.battery_capacity_J, 1e-12);
+  EXPECT_NEAR(
+      StateOfCharge(Theseus().power, drawn), 1.0 - drawn / Theseus().power.battery_capacity_J, 1e-12);
 }
 
 TEST(Mission, SameMissionTwiceGivesSameOutput) {

@@ -63,9 +63,9 @@ TEST(Motor, ShaftAccelerationIsBoundByTheMotorTorque) {
   // Braking: the bound is (-5.5 x 28.9373 / 0.96 - 50) / (2 pi) = -34.3435 rev/s^2.
   const double ndot_min = -34.343472;
   EXPECT_NEAR(ShaftAcceleration<double>(p, 0.0, n, ndot_min + 0.1, q_prop),
-              4.0 * (0 - n) - 3.6 * (ndot_min + 0.1), 1e-9);
+      4.0 * (0 - n) - 3.6 * (ndot_min + 0.1), 1e-9);
   EXPECT_NEAR(ShaftAcceleration<double>(p, 0.0, n, ndot_min - 0.1, q_prop),
-              4.0 * (0 - n) - 3.6 * (ndot_min - 0.1) + 10.0, 1e-4);
+      4.0 * (0 - n) - 3.6 * (ndot_min - 0.1) + 10.0, 1e-4);
 }
 
 // Mechanical power = (2 pi J n' + Q) x 2 pi n / gear efficiency:

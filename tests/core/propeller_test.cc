@@ -49,9 +49,10 @@ TEST(Propeller, ThrustCoefficientMatchesPublishedB3Series) {
 }
 
 TEST(Propeller, B4SeriesMatchesComputedTable) {
-  struct Row { double pd, ae, J, kt, kq10; };
-  const Row rows[] = {
-      {1.0, 0.70, 0.5, 0.2710, 0.434},  {1.0, 0.70, 0.7, 0.1783, 0.3077},
+  struct Row {
+    double pd, ae, J, kt, kq10;
+  };
+  const Row rows[] = {{1.0, 0.70, 0.5, 0.2710, 0.434}, {1.0, 0.70, 0.7, 0.1783, 0.3077},
       {1.0, 0.70, 0.8, 0.1297, 0.2397}, {1.0, 0.55, 0.5, 0.2652, 0.4178},
       {1.0, 0.55, 0.7, 0.1807, 0.3090}, {1.0, 0.55, 0.9, 0.0889, 0.1818},
       {1.06, 0.55, 0.5, 0.2924, 0.4806}, {1.06, 0.55, 0.7, 0.2091, 0.3680},

@@ -72,7 +72,8 @@ TEST(Trim, OpenLoopRunFromTrimStaysOnIt) {
   EXPECT_NEAR(xf(I::kW), r.state(I::kW), 1e-5);
   EXPECT_NEAR(xf(I::kDown), r.state(I::kDown), 0.01);  // 1 cm after 900 m
   EXPECT_NEAR(xf(I::kPropN), r.state(I::kPropN), 1e-6);
-  const Eigen::Vector3d e0 = EulerFromQuaternion<double>(r.state(9), r.state(10), r.state(11), r.state(12));
+  const Eigen::Vector3d e0 =
+      EulerFromQuaternion<double>(r.state(9), r.state(10), r.state(11), r.state(12));
   const Eigen::Vector3d ef = EulerFromQuaternion<double>(xf(9), xf(10), xf(11), xf(12));
   EXPECT_NEAR(ef(0), e0(0), 1e-5);
   EXPECT_NEAR(ef(1), e0(1), 1e-5);

@@ -172,7 +172,8 @@ TEST(Cruise, OptimalSpeedMatchesTheCubicClosedFormWithCurrents) {
     previous = o.speed_mps;
   }
   // No current: the closed form itself, and propulsion drawing half the hotel power.
-  EXPECT_NEAR(CubicLawOptimalSpeed(hotel_at_battery, k, 0.0), std::cbrt(hotel_at_battery / (2 * k)), 1e-9);
+  EXPECT_NEAR(
+      CubicLawOptimalSpeed(hotel_at_battery, k, 0.0), std::cbrt(hotel_at_battery / (2 * k)), 1e-9);
 }
 
 TEST(Cruise, CubicClosedFormReproducesTheWorkedExample) {
@@ -193,9 +194,12 @@ TEST(Cruise, OptimalSpeedMatchesTheOptimisersSchedule) {
     const CaseResult r = RunCase(t.vehicle, t.gains, o, spec, 0);
     ASSERT_EQ(r.status, CaseStatus::kOk) << r.message;
     ASSERT_TRUE(r.schedule && r.schedule->ok) << r.message;
-    EXPECT_NEAR(r.schedule->mean_speed_mps, r.optimal.speed_mps, kOptimiserSpeedTolerance_mps) << "current " << c;
-    EXPECT_NEAR(r.schedule->max_speed_mps - r.schedule->min_speed_mps, 0.0, kOptimiserSpeedTolerance_mps);
-    EXPECT_NEAR(r.schedule->range_m / r.at_optimal.range_m, 1.0, kOptimiserRangeTolerance) << "current " << c;
+    EXPECT_NEAR(r.schedule->mean_speed_mps, r.optimal.speed_mps, kOptimiserSpeedTolerance_mps)
+        << "current " << c;
+    EXPECT_NEAR(
+        r.schedule->max_speed_mps - r.schedule->min_speed_mps, 0.0, kOptimiserSpeedTolerance_mps);
+    EXPECT_NEAR(r.schedule->range_m / r.at_optimal.range_m, 1.0, kOptimiserRangeTolerance)
+        << "current " << c;
   }
 }
 
@@ -216,7 +220,8 @@ TEST(Cruise, TrimModelSeesAnUncompensatedPayloadTheSteadyModelDoesNot) {
   const double steady_heavy = RunCase(t.vehicle, t.gains, o, heavy, 0).quick.range_m;
   EXPECT_DOUBLE_EQ(steady_light, steady_heavy);
   o.quick_model = QuickModel::kTrim;
-  const CaseResult a = RunCase(t.vehicle, t.gains, o, light, 0), b = RunCase(t.vehicle, t.gains, o, heavy, 0);
+  const CaseResult a = RunCase(t.vehicle, t.gains, o, light, 0),
+                   b = RunCase(t.vehicle, t.gains, o, heavy, 0);
   ASSERT_EQ(a.status, CaseStatus::kOk) << a.message;
   ASSERT_EQ(b.status, CaseStatus::kOk) << b.message;
   EXPECT_LT(b.quick.range_m, a.quick.range_m);

@@ -18,7 +18,8 @@ using testing::LineOf;
 using testing::Replace;
 using testing::ScratchFolder;
 
-const fs::path kShipped = fs::path(SIMAUV_DATA_DIR).parent_path() / "missions" / "theseus" / "endurance_study.yaml";
+const fs::path kShipped =
+    fs::path(SIMAUV_DATA_DIR).parent_path() / "missions" / "theseus" / "endurance_study.yaml";
 
 const char* kGood = R"(name: test study
 vehicle: theseus
@@ -46,7 +47,8 @@ void ExpectError(const fs::path& file, int line, const std::string& key, const s
     EXPECT_EQ(e.line(), line) << e.what();
     EXPECT_EQ(e.key(), key) << e.what();
     EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
-    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ":" + std::to_string(line) + ": ", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ":" + std::to_string(line) + ": ", 0), 0u)
+        << e.what();
   }
 }
 
@@ -97,7 +99,8 @@ TEST(StudyReader, BadInputNamesFileLineKeyAndExpectation) {
   auto write = [&](const std::string& text) { return f.Write("bad.yaml", text); };
 
   std::string t = Replace(good, "route_length_km: 300", "route_lenght_km: 300");
-  ExpectError(write(t), LineOf(t, "route_lenght_km"), "route_lenght_km", "did you mean 'route_length_km'");
+  ExpectError(
+      write(t), LineOf(t, "route_lenght_km"), "route_lenght_km", "did you mean 'route_length_km'");
 
   t = Replace(good, "route_length_km: 300\n", "");
   ExpectError(write(t), 1, "route_length_km", "route length");
@@ -106,7 +109,8 @@ TEST(StudyReader, BadInputNamesFileLineKeyAndExpectation) {
   ExpectError(write(t), LineOf(t, "hotel_W: -5"), "base.hotel_W", "a hotel load in W >= 0");
 
   t = Replace(good, "extra: [optimal]", "extra: [fastest]");
-  ExpectError(write(t), LineOf(t, "extra: [fastest]"), "sweep.speed_mps.extra[0]", "optimal or schedule");
+  ExpectError(
+      write(t), LineOf(t, "extra: [fastest]"), "sweep.speed_mps.extra[0]", "optimal or schedule");
 
   t = Replace(good, "to: 2.0", "to: 0.5");
   ExpectError(write(t), LineOf(t, "to: 0.5"), "sweep.speed_mps.to", "a number >= from (1)");
@@ -115,13 +119,16 @@ TEST(StudyReader, BadInputNamesFileLineKeyAndExpectation) {
   ExpectError(write(t), LineOf(t, "step: 0"), "sweep.speed_mps.step", "a step > 0");
 
   t = Replace(good, "capacity_fraction: 0.9", "capacity_fraction: 1.2");
-  ExpectError(write(t), LineOf(t, "capacity_fraction: 1.2"), "sweep.battery[1].capacity_fraction", "(0, 1]");
+  ExpectError(
+      write(t), LineOf(t, "capacity_fraction: 1.2"), "sweep.battery[1].capacity_fraction", "(0, 1]");
 
   t = Replace(good, "{capacity_kWh: 200, capacity_fraction: 0.9, confirm: true}", "200");
   ExpectError(write(t), LineOf(t, "- 200"), "sweep.battery[1]", "a mapping");
 
-  t = Replace(good, "{speed_mps: schedule, capacity_kWh: 250}", "{speed_mps: schedule, capacity_kwh: 250}");
-  ExpectError(write(t), LineOf(t, "capacity_kwh: 250"), "cases[0].capacity_kwh", "did you mean 'capacity_kWh'");
+  t = Replace(
+      good, "{speed_mps: schedule, capacity_kWh: 250}", "{speed_mps: schedule, capacity_kwh: 250}");
+  ExpectError(
+      write(t), LineOf(t, "capacity_kwh: 250"), "cases[0].capacity_kwh", "did you mean 'capacity_kWh'");
 
   t = Replace(good, "vehicle: theseus", "vehicle: nautilus");
   ExpectError(write(t), LineOf(t, "vehicle: nautilus"), "vehicle", "a vehicle folder or one of");

@@ -24,10 +24,11 @@ TEST(StudyReport, DesignPointLongestRangeAndRangeTable) {
   Study study;
   study.options.design_point = DesignPoint{2.0, 450e3};
   StudyResult res;
-  res.cases = {Case(0, "a", SpeedChoice::kFixed, 1.5, 400e3), Case(1, "a", SpeedChoice::kFixed, 2.0, 460e3),
-               Case(2, "b", SpeedChoice::kFixed, 1.5, 300e3), Case(3, "b", SpeedChoice::kFixed, 2.0, 350e3),
-               Case(4, "c", SpeedChoice::kFixed, 2.0, 500e3),  // one speed only: no column
-               Case(5, "a", SpeedChoice::kOptimal, 1.9, 470e3), Case(6, "b", SpeedChoice::kFixed, 2.5, 0)};
+  res.cases = {Case(0, "a", SpeedChoice::kFixed, 1.5, 400e3),
+      Case(1, "a", SpeedChoice::kFixed, 2.0, 460e3), Case(2, "b", SpeedChoice::kFixed, 1.5, 300e3),
+      Case(3, "b", SpeedChoice::kFixed, 2.0, 350e3),
+      Case(4, "c", SpeedChoice::kFixed, 2.0, 500e3),  // one speed only: no column
+      Case(5, "a", SpeedChoice::kOptimal, 1.9, 470e3), Case(6, "b", SpeedChoice::kFixed, 2.5, 0)};
   const StudyReport r = SummarizeStudy(study, res);
   ASSERT_TRUE(r.design_point.has_value());
   ASSERT_EQ(r.design_point->at_design_speed.size(), 3u);  // a, b and c at 2.0 m/s

@@ -41,7 +41,8 @@ SyntheticLogOptions ShortRuns(double seconds) {
 std::vector<SteadyRun> Table1() {
   const SteadyRunTable t = ReadSteadyRuns(fs::path(SIMAUV_DATA_DIR) / "trials" / "theseus_table1.csv");
   std::vector<SteadyRun> rows;
-  for (std::size_t i = 0; i < t.rows.size(); ++i) rows.push_back(SteadyRunFromValues("row", t.rows[i], t.line[i]));
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
+    rows.push_back(SteadyRunFromValues("row", t.rows[i], t.line[i]));
   return rows;
 }
 
@@ -50,11 +51,13 @@ TEST(IdentifyLogFit, RecoversKnownParametersAndSigmasMatchSpreadOverSeeds) {
   constexpr int kSeeds = 20;
   constexpr double kSigmaRatioTolerance = 0.30;  // the 30 %
   SyntheticLogOptions o = ShortRuns(90);
-  for (double& s : o.noise) s *= 3;  // noisier than realistic: sigmas well above the discretisation error
+  for (double& s : o.noise)
+    s *= 3;  // noisier than realistic: sigmas well above the discretisation error
   o.truth = {{"Xuu", -0.0013}, {"cg_x", 0.004}};
   const SyntheticLog truth = MakeSyntheticLog(Theseus(), Gains(), o);
   ASSERT_TRUE(truth.ok) << truth.message;
-  const std::vector<ParameterDef> defs = {ResolveParameter("Xuu", Theseus()), ResolveParameter("cg_x", Theseus())};
+  const std::vector<ParameterDef> defs = {
+      ResolveParameter("Xuu", Theseus()), ResolveParameter("cg_x", Theseus())};
   const double true_value[2] = {-0.0013, 0.004};
   std::vector<std::vector<double>> est(2);
   std::vector<std::vector<double>> sig(2);
@@ -63,7 +66,8 @@ TEST(IdentifyLogFit, RecoversKnownParametersAndSigmasMatchSpreadOverSeeds) {
     const LogFitResult r = P.Fit(defs, nullptr, o.noise);
     ASSERT_TRUE(r.ok) << r.message;
     for (int k = 0; k < 2; ++k) {
-      EXPECT_NEAR(r.parameters[k].value, true_value[k], 3 * r.parameters[k].sigma) << defs[k].name << " seed " << seed;
+      EXPECT_NEAR(r.parameters[k].value, true_value[k], 3 * r.parameters[k].sigma)
+          << defs[k].name << " seed " << seed;
       est[k].push_back(r.parameters[k].value);
       sig[k].push_back(r.parameters[k].sigma);
     }
@@ -74,7 +78,8 @@ TEST(IdentifyLogFit, RecoversKnownParametersAndSigmasMatchSpreadOverSeeds) {
     for (double e : est[k]) var += (e - mean) * (e - mean);
     const double spread = std::sqrt(var / (kSeeds - 1));
     const double sigma = std::accumulate(sig[k].begin(), sig[k].end(), 0.0) / kSeeds;
-    EXPECT_NEAR(spread / sigma, 1.0, kSigmaRatioTolerance) << defs[k].name << ": spread " << spread << " sigma " << sigma;
+    EXPECT_NEAR(spread / sigma, 1.0, kSigmaRatioTolerance)
+        << defs[k].name << ": spread " << spread << " sigma " << sigma;
   }
 }
 
@@ -107,23 +112,23 @@ TEST_P(IdentifyEffects, InjectedEffectIsFoundAndEstimated) {
       if (p.label.rfind(c.parameter, 0) == 0) {
         found = true;
         // Within 5 inflated sigmas or 10 % of the truth, whichever is wider (model discretisation).
-        EXPECT_NEAR(p.value, c.value, std::max(5 * p.sigma_inflated, 0.1 * std::abs(c.value))) << p.label;
+        EXPECT_NEAR(p.value, c.value, std::max(5 * p.sigma_inflated, 0.1 * std::abs(c.value)))
+            << p.label;
       }
   EXPECT_TRUE(found) << c.parameter;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Library, IdentifyEffects,
+INSTANTIATE_TEST_SUITE_P(Library, IdentifyEffects,
     ::testing::Values(EffectCase{"cg_x", 0.004, "longitudinal cg offset (static trim)"},
-                      EffectCase{"cg_y", 0.002, "lateral cg offset"},
-                      EffectCase{"net_weight_kg", 20, "net weight-buoyancy offset"},
-                      EffectCase{"current_north_mps", 0.1, "ocean current"},
-                      EffectCase{"towed_drag_m2", 0.05, "added drag (towed float or wire)"},
-                      EffectCase{"pitch_offset_deg", 0.5, "pitch sensor offset"},
-                      EffectCase{"roll_offset_deg", 0.5, "roll sensor offset"},
-                      EffectCase{"heading_offset_deg", 1.0, "heading sensor offset"},
-                      EffectCase{"sternplane.offset_deg", 0.5, "sternplane zero offset"},
-                      EffectCase{"tail.effectiveness", 0.8, "sternplane effectiveness change"}),
+        EffectCase{"cg_y", 0.002, "lateral cg offset"},
+        EffectCase{"net_weight_kg", 20, "net weight-buoyancy offset"},
+        EffectCase{"current_north_mps", 0.1, "ocean current"},
+        EffectCase{"towed_drag_m2", 0.05, "added drag (towed float or wire)"},
+        EffectCase{"pitch_offset_deg", 0.5, "pitch sensor offset"},
+        EffectCase{"roll_offset_deg", 0.5, "roll sensor offset"},
+        EffectCase{"heading_offset_deg", 1.0, "heading sensor offset"},
+        EffectCase{"sternplane.offset_deg", 0.5, "sternplane zero offset"},
+        EffectCase{"tail.effectiveness", 0.8, "sternplane effectiveness change"}),
     [](const ::testing::TestParamInfo<EffectCase>& info) {
       std::string n = info.param.parameter;
       for (char& ch : n)
@@ -136,11 +141,13 @@ TEST(IdentifyEffectsClean, CleanLogAddsNoEffect) {
   ASSERT_TRUE(log.ok) << log.message;
   const LogProblem P(Theseus(), Environment{}, log.runs, LogFitOptions{});
   const LogEffectSearch s = SearchLogEffects(P, {}, EffectSearchOptions{});
-  for (const AddedEffect& e : s.added) ADD_FAILURE() << "added on the clean log: " << e.name << " (" << e.evidence << ")";
+  for (const AddedEffect& e : s.added)
+    ADD_FAILURE() << "added on the clean log: " << e.name << " (" << e.evidence << ")";
 }
 
 TEST(IdentifySteady, CollinearDragAndPitchRatioTriggerTheWarning) {
-  const std::vector<ParameterDef> defs = {ResolveParameter("Xuu", Theseus()), ResolveParameter("pitch_ratio", Theseus())};
+  const std::vector<ParameterDef> defs = {
+      ResolveParameter("Xuu", Theseus()), ResolveParameter("pitch_ratio", Theseus())};
   const SteadyFitResult r = FitSteadyRuns(Theseus(), Gains(), Table1(), defs, SteadyFitOptions{});
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_TRUE(r.identifiability.warned);
@@ -157,13 +164,14 @@ TEST(IdentifySteady, CollinearDragAndPitchRatioTriggerTheWarning) {
 
 TEST(IdentifySteady, Table1PitchResidualIsTracedAndReduced) {
   const std::vector<ParameterDef> defs = {ResolveParameter("Xuu", Theseus())};
-  const SteadyEffectSearch s = SearchSteadyEffects(Theseus(), Gains(), Table1(), defs, SteadyFitOptions{}, EffectSearchOptions{});
+  const SteadyEffectSearch s =
+      SearchSteadyEffects(Theseus(), Gains(), Table1(), defs, SteadyFitOptions{}, EffectSearchOptions{});
   ASSERT_TRUE(s.final.ok) << s.final.message;
   ASSERT_FALSE(s.added.empty());
   double before = 0, after = 0;
   for (const auto& e : s.final.errors)
     if (e.channel == "pitch") before = e.rms_before, after = e.rms_after;
-  EXPECT_GT(before, 1.0);       // deg: the model misses the trials' pitch by more than a degree
+  EXPECT_GT(before, 1.0);  // deg: the model misses the trials' pitch by more than a degree
   EXPECT_LT(after, 0.5 * before);
 }
 
@@ -176,9 +184,10 @@ TEST(IdentifyVehicleWriter, CorrectedFolderReadsBackWithProvenance) {
   const fs::path out = fs::temp_directory_path() / "simauv_identify_writer";
   fs::remove_all(out);
   WriteVehicleFolder(kTheseus, v,
-                     {VehicleQuantityKey("Xuu", "refit from log A"), VehicleQuantityKey("Zstar", "refit"),
-                      VehicleQuantityKey("cg_m", "cg refit"), VehicleQuantityKey("planes[2].offset_deg", "offset refit")},
-                     out);
+      {VehicleQuantityKey("Xuu", "refit from log A"), VehicleQuantityKey("Zstar", "refit"),
+          VehicleQuantityKey("cg_m", "cg refit"),
+          VehicleQuantityKey("planes[2].offset_deg", "offset refit")},
+      out);
   FolderProvenance prov;
   const Vehicle back = ReadVehicle(out, &prov);
   EXPECT_DOUBLE_EQ(back.hull.prime[HullIdx("Xuu")], -0.0013);
@@ -190,8 +199,10 @@ TEST(IdentifyVehicleWriter, CorrectedFolderReadsBackWithProvenance) {
   // Untouched quantities keep their source and note.
   FolderProvenance orig;
   ReadVehicle(kTheseus, &orig);
-  EXPECT_EQ(prov["hydrodynamics.yaml"]["derivatives.Zw"].note, orig["hydrodynamics.yaml"]["derivatives.Zw"].note);
-  EXPECT_EQ(prov["propulsion.yaml"]["propeller.pitch_ratio"].source, orig["propulsion.yaml"]["propeller.pitch_ratio"].source);
+  EXPECT_EQ(prov["hydrodynamics.yaml"]["derivatives.Zw"].note,
+      orig["hydrodynamics.yaml"]["derivatives.Zw"].note);
+  EXPECT_EQ(prov["propulsion.yaml"]["propeller.pitch_ratio"].source,
+      orig["propulsion.yaml"]["propeller.pitch_ratio"].source);
   EXPECT_TRUE(fs::exists(out / "control.yaml"));
 }
 

@@ -11,8 +11,8 @@ namespace {
 
 // Residuals of `runs` runs of n samples in the pitch channel (radians inside), with run
 // biases from `bias(run)` and AR(1) noise of coefficient phi.
-LogFitResult MakeFit(int runs, int n, double phi, double noise_rad, const std::function<double(int)>& bias_rad,
-                     unsigned seed) {
+LogFitResult MakeFit(int runs, int n, double phi, double noise_rad,
+    const std::function<double(int)>& bias_rad, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g(0.0, noise_rad);
   LogFitResult fit;
@@ -67,8 +67,8 @@ TEST(ResidualAnalysis, ChiSquare95MatchesTables) {
 
 TEST(ResidualAnalysis, BiasThatShrinksWithSpeedIsATrendIn1OverU2) {
   // A static trim offset: pitch bias 2 deg / u^2, over six runs at 1.2 ... 2.7 m/s.
-  const LogFitResult fit =
-      MakeFit(6, 600, 0.0, 0.05 * kDeg, [](int r) { return 2.0 * kDeg / std::pow(1.2 + 0.3 * r, 2); }, 3);
+  const LogFitResult fit = MakeFit(
+      6, 600, 0.0, 0.05 * kDeg, [](int r) { return 2.0 * kDeg / std::pow(1.2 + 0.3 * r, 2); }, 3);
   const ResidualAnalysis ra = AnalyseResiduals(fit);
   const BiasTrend& t = Trend(Pitch(ra), "1/u^2");
   ASSERT_TRUE(t.fitted);
@@ -79,7 +79,8 @@ TEST(ResidualAnalysis, BiasThatShrinksWithSpeedIsATrendIn1OverU2) {
 
 TEST(ResidualAnalysis, BiasAgainstHeadingGivesTheAmplitudeAndItsHeading) {
   // A current seen in one channel: bias 0.3 cos(psi - 90 deg) over 8 headings.
-  LogFitResult fit = MakeFit(8, 400, 0.0, 0.02 * kDeg, [](int r) { return 0.3 * kDeg * std::sin(r * M_PI / 4); }, 5);
+  LogFitResult fit = MakeFit(
+      8, 400, 0.0, 0.02 * kDeg, [](int r) { return 0.3 * kDeg * std::sin(r * M_PI / 4); }, 5);
   for (int r = 0; r < 8; ++r) fit.residuals[r].mean_heading_rad = r * M_PI / 4;
   const ResidualAnalysis ra = AnalyseResiduals(fit);
   const BiasTrend& t = Trend(Pitch(ra), "heading");
@@ -90,7 +91,8 @@ TEST(ResidualAnalysis, BiasAgainstHeadingGivesTheAmplitudeAndItsHeading) {
 }
 
 TEST(ResidualAnalysis, NoTrendWhenEveryRunHasTheSameBias) {
-  const LogFitResult fit = MakeFit(5, 600, 0.0, 0.05 * kDeg, [](int) { return 0.1 * kDeg; }, 7);
+  const LogFitResult fit = MakeFit(
+      5, 600, 0.0, 0.05 * kDeg, [](int) { return 0.1 * kDeg; }, 7);
   const ResidualAnalysis ra = AnalyseResiduals(fit);
   const ChannelResiduals& c = Pitch(ra);
   EXPECT_NEAR(c.bias, 0.1, 0.01);
@@ -98,18 +100,21 @@ TEST(ResidualAnalysis, NoTrendWhenEveryRunHasTheSameBias) {
 }
 
 TEST(ResidualAnalysis, WhiteNoiseIsWhiteAndAr1IsNot) {
-  const ChannelResiduals white = Pitch(AnalyseResiduals(MakeFit(4, 1000, 0.0, 0.1 * kDeg, [](int) { return 0.0; }, 11)));
+  const ChannelResiduals white = Pitch(AnalyseResiduals(MakeFit(
+      4, 1000, 0.0, 0.1 * kDeg, [](int) { return 0.0; }, 11)));
   EXPECT_EQ(white.dof, 80);
   EXPECT_LT(std::abs(white.rho1), 0.1);
   EXPECT_TRUE(white.white) << "Q " << white.ljung_box_q << " against " << white.q_critical;
-  const ChannelResiduals red = Pitch(AnalyseResiduals(MakeFit(4, 1000, 0.8, 0.1 * kDeg, [](int) { return 0.0; }, 11)));
+  const ChannelResiduals red = Pitch(AnalyseResiduals(MakeFit(
+      4, 1000, 0.8, 0.1 * kDeg, [](int) { return 0.0; }, 11)));
   EXPECT_NEAR(red.rho1, 0.8, 0.05);
   EXPECT_FALSE(red.white);
   EXPECT_GT(red.ljung_box_q, 10 * red.q_critical);
 }
 
 TEST(ResidualAnalysis, TwoRunsGiveNoTrendSigma) {
-  const LogFitResult fit = MakeFit(2, 200, 0.0, 0.05 * kDeg, [](int r) { return r * kDeg; }, 13);
+  const LogFitResult fit = MakeFit(
+      2, 200, 0.0, 0.05 * kDeg, [](int r) { return r * kDeg; }, 13);
   const ResidualAnalysis ra = AnalyseResiduals(fit);
   for (const BiasTrend& t : Pitch(ra).trends) EXPECT_FALSE(t.significant) << t.regressor;
 }

@@ -41,8 +41,11 @@ std::string ErrorOf(const fs::path& p, bool steady = false) {
 const char* kHeader = "t_s,rpm,depth_m,pitch_deg,sternplane_deg\n";
 
 TEST(IdentifyTrialsReader, ReadsRunsAndIgnoresUnknownColumns) {
-  const fs::path p = Write("ok.csv", "# comment\nt_s,run,rpm,depth_m,pitch_deg,sternplane_deg,thrust_N\n0,1,200,50,0,0,1\n1,1,200,50,0,0,1\n2,1,200,50,0,0,1\n"
-                                     "0,2,210,51,0.1,0,1\n1,2,210,51,0.1,0,1\n2,2,210,51,0.1,0,1\n");
+  const fs::path p = Write("ok.csv",
+      "# "
+      "comment\nt_s,run,rpm,depth_m,pitch_deg,sternplane_deg,thrust_N\n0,1,200,50,0,0,1\n1,1,200,50,0,0,"
+      "1\n2,1,200,50,0,0,1\n"
+      "0,2,210,51,0.1,0,1\n1,2,210,51,0.1,0,1\n2,2,210,51,0.1,0,1\n");
   const TrialsLog log = ReadTrialsLog(p, Theseus());
   ASSERT_EQ(log.runs.size(), 2u);
   EXPECT_EQ(log.runs[1].run, 2);
@@ -53,21 +56,24 @@ TEST(IdentifyTrialsReader, ReadsRunsAndIgnoresUnknownColumns) {
 }
 
 TEST(IdentifyTrialsReader, MissingColumnNamesFileAndColumn) {
-  const fs::path p = Write("missing.csv", "t_s,depth_m,pitch_deg,sternplane_deg\n0,50,0,0\n1,50,0,0\n2,50,0,0\n");
+  const fs::path p =
+      Write("missing.csv", "t_s,depth_m,pitch_deg,sternplane_deg\n0,50,0,0\n1,50,0,0\n2,50,0,0\n");
   const std::string e = ErrorOf(p);
   EXPECT_NE(e.find(p.string()), std::string::npos) << e;
   EXPECT_NE(e.find("'rpm' is missing"), std::string::npos) << e;
 }
 
 TEST(IdentifyTrialsReader, NanNamesLineAndColumn) {
-  const fs::path p = Write("nan.csv", std::string(kHeader) + "0,200,50,0,0\n1,200,nan,0,0\n2,200,50,0,0\n");
+  const fs::path p =
+      Write("nan.csv", std::string(kHeader) + "0,200,50,0,0\n1,200,nan,0,0\n2,200,50,0,0\n");
   const std::string e = ErrorOf(p);
   EXPECT_NE(e.find(p.string() + ":3"), std::string::npos) << e;
   EXPECT_NE(e.find("depth_m"), std::string::npos) << e;
 }
 
 TEST(IdentifyTrialsReader, TimeNotIncreasingNamesLineAndColumn) {
-  const fs::path p = Write("time.csv", std::string(kHeader) + "0,200,50,0,0\n1,200,50,0,0\n1,200,50,0,0\n");
+  const fs::path p =
+      Write("time.csv", std::string(kHeader) + "0,200,50,0,0\n1,200,50,0,0\n1,200,50,0,0\n");
   const std::string e = ErrorOf(p);
   EXPECT_NE(e.find(p.string() + ":4"), std::string::npos) << e;
   EXPECT_NE(e.find("t_s"), std::string::npos) << e;
@@ -83,7 +89,8 @@ TEST(IdentifyTrialsReader, ShortRowNamesLineAndFirstMissingColumn) {
 }
 
 TEST(IdentifyTrialsReader, WrongUnitSaysWhichUnitIsExpected) {
-  const fs::path p = Write("units.csv", "t_s,rpm,depth_m,pitch_rad,sternplane_deg\n0,200,50,0,0\n1,200,50,0,0\n2,200,50,0,0\n");
+  const fs::path p = Write("units.csv",
+      "t_s,rpm,depth_m,pitch_rad,sternplane_deg\n0,200,50,0,0\n1,200,50,0,0\n2,200,50,0,0\n");
   const std::string e = ErrorOf(p);
   EXPECT_NE(e.find(p.string() + ":1"), std::string::npos) << e;
   EXPECT_NE(e.find("pitch_rad"), std::string::npos) << e;

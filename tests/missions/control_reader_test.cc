@@ -55,13 +55,15 @@ TEST(ControlReader, TheseusFileReadsWithUnitsConverted) {
   EXPECT_EQ(provenance.at("pitch_correction_deg").source, Source::kPaper);
   for (const char* row : kGainRowNames) {
     ASSERT_EQ(provenance.count(std::string("feedback.") + row), 1u) << row;
-    EXPECT_FALSE(provenance.at(std::string("feedback.") + row).note.empty()) << row << ": an assumption says why";
+    EXPECT_FALSE(provenance.at(std::string("feedback.") + row).note.empty())
+        << row << ": an assumption says why";
   }
   EXPECT_GT(g.feedback(kRudder, kYaw), 0);
   EXPECT_GT(g.feedback(kSternplane, kPitch), 0);
   EXPECT_GT(g.feedback(kBowplane, kDepth), 0);
   EXPECT_LT(g.feedback(kRollCommand, kRoll), 0);
-  for (const PlaneT<double>& p : v.planes) EXPECT_LE(g.virtual_limit_rad, p.max_deflection_rad + 1e-12) << p.name;
+  for (const PlaneT<double>& p : v.planes)
+    EXPECT_LE(g.virtual_limit_rad, p.max_deflection_rad + 1e-12) << p.name;
   EXPECT_GT(g.heading_rate_limit_radps, 0.5 * kRad) << "read in deg/s, converted to rad/s";
   EXPECT_LT(g.heading_rate_limit_radps, 20 * kRad);
   EXPECT_EQ(provenance.at("speed.kp_rpm_per_mps").source, Source::kAssumption);
@@ -96,50 +98,63 @@ TEST(ControlReaderError, MissingFile) {
     ReadControllerGains(folder);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), (folder / "control.yaml").string() + ": expected a readable file (it does not exist)");
+    EXPECT_EQ(std::string(e.what()),
+        (folder / "control.yaml").string() + ": expected a readable file (it does not exist)");
   }
 }
 
 TEST(ControlReaderError, UnknownRowNamesTheNearest) {
   const Edited e = ReadEdited("  rudder: {value: [0.02,", "  ruder: {value: [0.02,");
-  EXPECT_EQ(e.message, e.at + "key 'integral.ruder' = {value: [0.02, 0, 0, 0, 0, 0, 0, 0], source: assumption}: "
-                              "expected a known key (did you mean 'rudder'?)");
+  EXPECT_EQ(
+      e.message, e.at +
+                     "key 'integral.ruder' = {value: [0.02, 0, 0, 0, 0, 0, 0, 0], source: assumption}: "
+                     "expected a known key (did you mean 'rudder'?)");
 }
 
 TEST(ControlReaderError, FeedbackNeedsEveryRow) {
   ScratchFolder scratch;
   const fs::path folder = scratch.Copy(Fixture(), "v");
   const std::string text = ReadText(folder / "control.yaml");
-  const std::string roll_row = "  roll: {value: [0, 0, -0.5, 0, 0, -0.2, 0, 0], source: assumption, note: \"stern_depth mixes no roll\"}\n";
+  const std::string roll_row =
+      "  roll: {value: [0, 0, -0.5, 0, 0, -0.2, 0, 0], source: assumption, note: \"stern_depth mixes no "
+      "roll\"}\n";
   const int line = LineOf(text, "feedback:");
   scratch.Write("v/control.yaml", Replace(text, roll_row, ""));
   try {
     ReadControllerGains(folder);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), (folder / "control.yaml").string() + ":" + std::to_string(line) +
-                                         ": key 'feedback.roll' is missing: expected a quantity {value: [8 numbers: yaw, pitch, "
-                                         "roll, yaw_rate, pitch_rate, roll_rate, depth, depth_rate], source: ...}");
+    EXPECT_EQ(std::string(e.what()),
+        (folder / "control.yaml").string() + ":" + std::to_string(line) +
+            ": key 'feedback.roll' is missing: expected a quantity {value: [8 numbers: yaw, pitch, "
+            "roll, yaw_rate, pitch_rate, roll_rate, depth, depth_rate], source: ...}");
   }
 }
 
 TEST(ControlReaderError, RowOfSevenNumbers) {
   const Edited e = ReadEdited("[1.0, 0, 0, 0.5, 0, 0, 0, 0]", "[1.0, 0, 0, 0.5, 0, 0, 0]");
-  EXPECT_EQ(e.message, e.at + "key 'feedback.rudder.value' = [1.0, 0, 0, 0.5, 0, 0, 0]: expected a list of 8 numbers (found 7)");
+  EXPECT_EQ(e.message, e.at +
+                           "key 'feedback.rudder.value' = [1.0, 0, 0, 0.5, 0, 0, 0]: expected a list of "
+                           "8 numbers (found 7)");
 }
 
 TEST(ControlReaderError, BareListIsNotAQuantity) {
   const Edited e = ReadEdited("rudder: {value: [1.0, 0, 0, 0.5, 0, 0, 0, 0], source: assumption}",
-                              "rudder: [1.0, 0, 0, 0.5, 0, 0, 0, 0]");
-  EXPECT_EQ(e.message, e.at + "key 'feedback.rudder' = [1.0, 0, 0, 0.5, 0, 0, 0, 0]: expected a quantity {value: "
-                              "[8 numbers: yaw, pitch, roll, yaw_rate, pitch_rate, roll_rate, depth, depth_rate], "
-                              "source: ...}, not a bare value");
+      "rudder: [1.0, 0, 0, 0.5, 0, 0, 0, 0]");
+  EXPECT_EQ(e.message,
+      e.at +
+          "key 'feedback.rudder' = [1.0, 0, 0, 0.5, 0, 0, 0, 0]: expected a quantity {value: "
+          "[8 numbers: yaw, pitch, roll, yaw_rate, pitch_rate, roll_rate, depth, depth_rate], "
+          "source: ...}, not a bare value");
 }
 
 TEST(ControlReaderError, UnknownSource) {
-  const Edited e = ReadEdited("[1.0, 0, 0, 0.5, 0, 0, 0, 0], source: assumption", "[1.0, 0, 0, 0.5, 0, 0, 0, 0], source: guess");
-  EXPECT_EQ(e.message, e.at + "key 'feedback.rudder.source' = guess: expected one of paper, public, empirical, "
-                              "calibration, assumption, derived");
+  const Edited e = ReadEdited(
+      "[1.0, 0, 0, 0.5, 0, 0, 0, 0], source: assumption", "[1.0, 0, 0, 0.5, 0, 0, 0, 0], source: guess");
+  EXPECT_EQ(
+      e.message, e.at +
+                     "key 'feedback.rudder.source' = guess: expected one of paper, public, empirical, "
+                     "calibration, assumption, derived");
 }
 
 TEST(ControlReaderError, UnknownModeListsTheVehicleModes) {
@@ -149,16 +164,20 @@ TEST(ControlReaderError, UnknownModeListsTheVehicleModes) {
 
 TEST(ControlReaderError, WrongSignNamesTheLoop) {
   const Edited e = ReadEdited("[1.0, 0, 0, 0.5, 0, 0, 0, 0]", "[-1.0, 0, 0, 0.5, 0, 0, 0, 0]");
-  EXPECT_EQ(e.message, e.at + "key 'feedback.rudder' = [-1.0, 0, 0, 0.5, 0, 0, 0, 0]: expected feedback >= 0 in "
-                              "column 0 (yaw): a positive yaw error (heading to starboard of the set point) wants a "
-                              "positive rudder (turn to port) (core/controller.h sign senses)");
+  EXPECT_EQ(e.message,
+      e.at +
+          "key 'feedback.rudder' = [-1.0, 0, 0, 0.5, 0, 0, 0, 0]: expected feedback >= 0 in "
+          "column 0 (yaw): a positive yaw error (heading to starboard of the set point) wants a "
+          "positive rudder (turn to port) (core/controller.h sign senses)");
 }
 
 TEST(ControlReaderError, WrongIntegralSign) {
   const Edited e = ReadEdited("[0, 0, 0, 0, 0, 0, 0.01, 0]", "[0, 0, 0, 0, 0, 0, -0.01, 0]");
-  EXPECT_EQ(e.message, e.at + "key 'integral.bowplane' = [0, 0, 0, 0, 0, 0, -0.01, 0]: expected integral >= 0 in "
-                              "column 6 (depth): a positive depth error (too deep) wants a positive bowplane (rising) "
-                              "(core/controller.h sign senses)");
+  EXPECT_EQ(e.message,
+      e.at +
+          "key 'integral.bowplane' = [0, 0, 0, 0, 0, 0, -0.01, 0]: expected integral >= 0 in "
+          "column 6 (depth): a positive depth error (too deep) wants a positive bowplane (rising) "
+          "(core/controller.h sign senses)");
 }
 
 TEST(ControlReaderError, OutOfRange) {
@@ -168,7 +187,8 @@ TEST(ControlReaderError, OutOfRange) {
 
 TEST(ControlReaderError, TextForANumber) {
   const Edited e = ReadEdited("kp_rpm_per_mps: {value: 200,", "kp_rpm_per_mps: {value: \"200\",");
-  EXPECT_EQ(e.message, e.at + "key 'speed.kp_rpm_per_mps' = \"200\": expected a number >= 0, not a quoted string");
+  EXPECT_EQ(e.message,
+      e.at + "key 'speed.kp_rpm_per_mps' = \"200\": expected a number >= 0, not a quoted string");
 }
 
 }  // namespace

@@ -53,14 +53,14 @@ analysis:
   dive_climb: {{}}
   steady: {{from_s: 10}}
 )",
-                     Fixture());
+      Fixture());
 }
 
 // A waypoint `distance_m` from the start on `azimuth_deg`, as GeographicLib's geodesic.
 GeoPoint Geodesic(const GeoPoint& from, double azimuth_deg, double distance_m) {
   GeoPoint p;
-  GeographicLib::Geodesic::WGS84().Direct(from.latitude_deg, from.longitude_deg, azimuth_deg, distance_m,
-                                          p.latitude_deg, p.longitude_deg);
+  GeographicLib::Geodesic::WGS84().Direct(
+      from.latitude_deg, from.longitude_deg, azimuth_deg, distance_m, p.latitude_deg, p.longitude_deg);
   return p;
 }
 
@@ -82,7 +82,7 @@ navigation:
 payload: {{initial_kg: 0.5, until_km: 2}}
 stop: {{max_time_h: 1, at_last_waypoint: false}}
 )",
-                     Fixture(), kStart.latitude_deg, kStart.longitude_deg, far.latitude_deg, far.longitude_deg);
+      Fixture(), kStart.latitude_deg, kStart.longitude_deg, far.latitude_deg, far.longitude_deg);
 }
 
 TEST(MissionReader, PilotMissionReadsWithUnitsConverted) {
@@ -141,15 +141,15 @@ TEST(MissionReader, GeographicWaypointRoundTripsThroughTheLocalPlane) {
 
   const GeoPoint far = Geodesic(kStart, 60, 10000);
   double s12 = 0, azi1 = 0, azi2 = 0;
-  GeographicLib::Geodesic::WGS84().Inverse(kStart.latitude_deg, kStart.longitude_deg, far.latitude_deg,
-                                           far.longitude_deg, s12, azi1, azi2);
+  GeographicLib::Geodesic::WGS84().Inverse(
+      kStart.latitude_deg, kStart.longitude_deg, far.latitude_deg, far.longitude_deg, s12, azi1, azi2);
   EXPECT_NEAR(std::hypot(w.north_m, w.east_m), s12, kPlaneVsGeodesicM);
   EXPECT_NEAR(std::atan2(w.east_m, w.north_m) / kRad, azi1, 0.01) << "north = ENU y, east = ENU x";
 
   const GeoPoint back = LocalGeoFrame(*mf.origin).ToGeographic(w.north_m, w.east_m);
   double miss = 0;
-  GeographicLib::Geodesic::WGS84().Inverse(far.latitude_deg, far.longitude_deg, back.latitude_deg,
-                                           back.longitude_deg, miss);
+  GeographicLib::Geodesic::WGS84().Inverse(
+      far.latitude_deg, far.longitude_deg, back.latitude_deg, back.longitude_deg, miss);
   EXPECT_LT(miss, kRoundTripM);
 
   EXPECT_EQ(w.depth_m, 8);
@@ -179,7 +179,7 @@ TEST(MissionReader, BuiltinVehicleName) {
   text = Replace(text, "{t_s: 0, fore_kg: 0.4}", "{t_s: 0, fore_kg: 100}");
   text = Replace(text, "fore_kg: 0.5, aft_kg: 0.6", "fore_kg: 120, aft_kg: 125");
   EXPECT_EQ(ReadMission(scratch.Write("m.yaml", text)).vehicle_folder,
-            fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus");
+      fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus");
 }
 
 // --- One test per kind of bad input: the whole message is the specification. ----------
@@ -208,27 +208,33 @@ Outcome ReadPilotEdited(const std::string& from, const std::string& to, std::str
 
 TEST(MissionReaderError, UnknownKeyNamesTheNearest) {
   const Outcome o = ReadPilotEdited("output: {interval_s: 0.5}", "ouput: {interval_s: 0.5}");
-  EXPECT_EQ(o.message, o.at + "key 'ouput' = {interval_s: 0.5}: expected a known key (did you mean 'output'?)");
+  EXPECT_EQ(o.message,
+      o.at + "key 'ouput' = {interval_s: 0.5}: expected a known key (did you mean 'output'?)");
 }
 
 TEST(MissionReaderError, MisspeltOptionalBlockIsNamed) {
-  const std::string text = Replace(WaypointMission(), "payload: {initial_kg: 0.5, until_km: 2}",
-                                   "balast: [{t_s: 0, fore_kg: 0.5}]");
+  const std::string text = Replace(
+      WaypointMission(), "payload: {initial_kg: 0.5, until_km: 2}", "balast: [{t_s: 0, fore_kg: 0.5}]");
   const Outcome o = Read(text, "balast:");
-  EXPECT_EQ(o.message, o.at + "key 'balast' = [{t_s: 0, fore_kg: 0.5}]: expected a known key (did you mean 'ballast'?)");
+  EXPECT_EQ(o.message,
+      o.at + "key 'balast' = [{t_s: 0, fore_kg: 0.5}]: expected a known key (did you mean 'ballast'?)");
 }
 
 TEST(MissionReaderError, UnknownKeyInAListEntry) {
-  const Outcome o = ReadPilotEdited("{t_s: 30, depth_m: 12, pitch_deg: 2}", "{t_s: 30, depth_m: 12, pitch: 2}");
-  EXPECT_EQ(o.message, o.at + "key 'navigation.schedule[1].pitch' = 2: expected a known key (did you mean 'pitch_deg'?)");
+  const Outcome o =
+      ReadPilotEdited("{t_s: 30, depth_m: 12, pitch_deg: 2}", "{t_s: 30, depth_m: 12, pitch: 2}");
+  EXPECT_EQ(o.message,
+      o.at + "key 'navigation.schedule[1].pitch' = 2: expected a known key (did you mean 'pitch_deg'?)");
 }
 
 TEST(MissionReaderError, MissingKeyPointsAtTheLookAlike) {
   const Outcome o = ReadPilotEdited("east_m: -5, depth_m: 10, heading_deg: 90, speed_mps: 1.5}",
-                                    "east_m: -5, depth_m: 10, heading_deg: 90, speed: 1.5}", "start: {north_m");
-  EXPECT_EQ(o.message, o.at + "key 'start.speed_mps' is missing: expected a number in (0.05, 10] (through the water; "
-                              "the vehicle starts trimmed at it) (is 'speed' on line " +
-                              std::to_string(LineOf(PilotMission(), "start: {north_m")) + " a misspelling?)");
+      "east_m: -5, depth_m: 10, heading_deg: 90, speed: 1.5}", "start: {north_m");
+  EXPECT_EQ(o.message,
+      o.at +
+          "key 'start.speed_mps' is missing: expected a number in (0.05, 10] (through the water; "
+          "the vehicle starts trimmed at it) (is 'speed' on line " +
+          std::to_string(LineOf(PilotMission(), "start: {north_m")) + " a misspelling?)");
 }
 
 TEST(MissionReaderError, TextForANumber) {
@@ -237,103 +243,133 @@ TEST(MissionReaderError, TextForANumber) {
 }
 
 TEST(MissionReaderError, QuantityWhereAPlainNumberIsExpected) {
-  const Outcome o = ReadPilotEdited("{interval_s: 0.5}", "{interval_s: {value: 0.5, source: assumption}}");
-  EXPECT_EQ(o.message, o.at + "key 'output.interval_s' = {value: 0.5, source: assumption}: expected a number > 0, "
-                              "not a mapping");
+  const Outcome o =
+      ReadPilotEdited("{interval_s: 0.5}", "{interval_s: {value: 0.5, source: assumption}}");
+  EXPECT_EQ(o.message,
+      o.at +
+          "key 'output.interval_s' = {value: 0.5, source: assumption}: expected a number > 0, "
+          "not a mapping");
 }
 
 TEST(MissionReaderError, OutOfRange) {
   const Outcome o = ReadPilotEdited("battery_reserve_soc: 0.2", "battery_reserve_soc: 20");
-  EXPECT_EQ(o.message, o.at + "key 'stop.battery_reserve_soc' = 20: expected a number in [0, 1) (state of charge)");
+  EXPECT_EQ(o.message,
+      o.at + "key 'stop.battery_reserve_soc' = 20: expected a number in [0, 1) (state of charge)");
 }
 
 TEST(MissionReaderError, BothAlternatives) {
-  const Outcome o = ReadPilotEdited("{t_s: 60, depth_m: 10, rpm: 900}", "{t_s: 60, depth_m: 10, rpm: 900, speed_mps: 2}");
-  EXPECT_EQ(o.message, o.at + "key 'navigation.schedule[2].rpm' = 900: expected either speed_mps (a speed-over-ground "
-                              "set point) or rpm (a direct propeller command), not both");
+  const Outcome o = ReadPilotEdited(
+      "{t_s: 60, depth_m: 10, rpm: 900}", "{t_s: 60, depth_m: 10, rpm: 900, speed_mps: 2}");
+  EXPECT_EQ(o.message,
+      o.at +
+          "key 'navigation.schedule[2].rpm' = 900: expected either speed_mps (a speed-over-ground "
+          "set point) or rpm (a direct propeller command), not both");
 }
 
 TEST(MissionReaderError, NeitherAlternativeOnTheFirstEntry) {
   const Outcome o = ReadPilotEdited("{t_s: 0, depth_m: 10, heading_deg: 90, speed_mps: 1.5}",
-                                    "{t_s: 0, depth_m: 10, heading_deg: 90}");
-  EXPECT_EQ(o.message, o.at + "key 'navigation.schedule[0].speed_mps' is missing: expected speed_mps (a "
-                              "speed-over-ground set point) or rpm (a direct propeller command)");
+      "{t_s: 0, depth_m: 10, heading_deg: 90}");
+  EXPECT_EQ(o.message, o.at +
+                           "key 'navigation.schedule[0].speed_mps' is missing: expected speed_mps (a "
+                           "speed-over-ground set point) or rpm (a direct propeller command)");
 }
 
 TEST(MissionReaderError, TimesMustIncrease) {
-  const Outcome o = ReadPilotEdited("{t_s: 60, depth_m: 10, rpm: 900}", "{t_s: 30, depth_m: 10, rpm: 900}");
-  EXPECT_EQ(o.message, o.at + "key 'navigation.schedule[2].t_s' = 30: expected a time after the previous entry's 30 s");
+  const Outcome o =
+      ReadPilotEdited("{t_s: 60, depth_m: 10, rpm: 900}", "{t_s: 30, depth_m: 10, rpm: 900}");
+  EXPECT_EQ(o.message,
+      o.at + "key 'navigation.schedule[2].t_s' = 30: expected a time after the previous entry's 30 s");
 }
 
 TEST(MissionReaderError, ScheduleStartsAtZero) {
-  const Outcome o = ReadPilotEdited("{t_s: 0, depth_m: 10, heading_deg: 90", "{t_s: 5, depth_m: 10, heading_deg: 90");
-  EXPECT_EQ(o.message, o.at + "key 'navigation.schedule[0].t_s' = 5: expected 0: the first entry holds from the start, "
-                              "t_s = 0");
+  const Outcome o =
+      ReadPilotEdited("{t_s: 0, depth_m: 10, heading_deg: 90", "{t_s: 5, depth_m: 10, heading_deg: 90");
+  EXPECT_EQ(o.message,
+      o.at +
+          "key 'navigation.schedule[0].t_s' = 5: expected 0: the first entry holds from the start, "
+          "t_s = 0");
 }
 
 TEST(MissionReaderError, UnknownVehicle) {
   const Outcome o = ReadPilotEdited("vehicle: " + Fixture(), "vehicle: nautilus");
-  EXPECT_EQ(o.message.rfind(o.at + "key 'vehicle' = nautilus: expected a vehicle folder or one of: ", 0), 0u) << o.message;
+  EXPECT_EQ(
+      o.message.rfind(o.at + "key 'vehicle' = nautilus: expected a vehicle folder or one of: ", 0), 0u)
+      << o.message;
   EXPECT_NE(o.message.find("theseus"), std::string::npos);
   EXPECT_NE(o.message.find("(a folder is relative to the mission file)"), std::string::npos);
 }
 
 TEST(MissionReaderError, UnknownControlMode) {
   const Outcome o = ReadPilotEdited("mode: no_roll", "mode: trials");
-  EXPECT_EQ(o.message, o.at + "key 'controller.mode' = trials: expected one of the modes of minimal: normal, no_roll, "
-                              "stern_depth");
+  EXPECT_EQ(o.message,
+      o.at +
+          "key 'controller.mode' = trials: expected one of the modes of minimal: normal, no_roll, "
+          "stern_depth");
 }
 
 TEST(MissionReaderError, UnknownNavigationMode) {
   const Outcome o = ReadPilotEdited("mode: pilot", "mode: autopilot");
-  EXPECT_EQ(o.message, o.at + "key 'navigation.mode' = autopilot: expected one of pilot, heading, waypoint");
+  EXPECT_EQ(
+      o.message, o.at + "key 'navigation.mode' = autopilot: expected one of pilot, heading, waypoint");
 }
 
 TEST(MissionReaderError, WaypointsInPilotMode) {
-  const Outcome o = ReadPilotEdited("  schedule:\n", "  waypoints: []\n  schedule:\n", "  waypoints: []");
-  EXPECT_EQ(o.message, o.at + "key 'navigation.waypoints' = []: expected no waypoints in pilot mode (they belong to "
-                              "navigation mode: waypoint)");
+  const Outcome o =
+      ReadPilotEdited("  schedule:\n", "  waypoints: []\n  schedule:\n", "  waypoints: []");
+  EXPECT_EQ(o.message,
+      o.at +
+          "key 'navigation.waypoints' = []: expected no waypoints in pilot mode (they belong to "
+          "navigation mode: waypoint)");
 }
 
 TEST(MissionReaderError, LatitudeInALocalMission) {
   const std::string text = Replace(WaypointMission(), "start: {latitude_deg: 45, longitude_deg: -63,",
-                                   "start: {north_m: 0, east_m: 0,");
+      "start: {north_m: 0, east_m: 0,");
   const Outcome o = Read(text, "    - {latitude_deg:");
   const std::string latitude = fmt::format("{:.10f}", Geodesic(kStart, 60, 10000).latitude_deg);
-  EXPECT_EQ(o.message, o.at + "key 'navigation.waypoints[0].latitude_deg' = " + latitude +
-                           ": expected north_m and east_m: the mission is not geographic (give the start as "
-                           "latitude_deg and longitude_deg, or an origin)");
+  EXPECT_EQ(
+      o.message, o.at + "key 'navigation.waypoints[0].latitude_deg' = " + latitude +
+                     ": expected north_m and east_m: the mission is not geographic (give the start as "
+                     "latitude_deg and longitude_deg, or an origin)");
 }
 
 TEST(MissionReaderError, BallastAboveCapacity) {
   const Outcome o = ReadPilotEdited("{t_s: 0, fore_kg: 0.4}", "{t_s: 0, fore_kg: 1.4}");
-  EXPECT_EQ(o.message, o.at + "key 'ballast[0].fore_kg' = 1.4: expected a number in [0, 1] (the fore tank holds 1 kg)");
+  EXPECT_EQ(o.message,
+      o.at + "key 'ballast[0].fore_kg' = 1.4: expected a number in [0, 1] (the fore tank holds 1 kg)");
 }
 
 TEST(MissionReaderError, PayloadTheTanksCannotCompensate) {
   const std::string text = Replace(WaypointMission(), "initial_kg: 0.5", "initial_kg: 2");
   const Outcome o = Read(text, "payload:");
-  EXPECT_EQ(o.message, o.at + "key 'payload.initial_kg' = 2: expected a payout the tanks can compensate: paying out "
-                              "2.0 kg fills the fore tank from 0.5 to 1.8 kg (capacity 1.0) and the aft tank from 0.5 "
-                              "to 1.2 kg (capacity 1.0); empty the tanks at t_s = 0 in `ballast` or set compensate: false");
+  EXPECT_EQ(o.message,
+      o.at +
+          "key 'payload.initial_kg' = 2: expected a payout the tanks can compensate: paying out "
+          "2.0 kg fills the fore tank from 0.5 to 1.8 kg (capacity 1.0) and the aft tank from 0.5 "
+          "to 1.2 kg (capacity 1.0); empty the tanks at t_s = 0 in `ballast` or set compensate: false");
 }
 
 TEST(MissionReaderError, NotABoolean) {
-  const std::string text = Replace(WaypointMission(), "at_last_waypoint: false", "at_last_waypoint: maybe");
+  const std::string text =
+      Replace(WaypointMission(), "at_last_waypoint: false", "at_last_waypoint: maybe");
   const Outcome o = Read(text, "stop:");
   EXPECT_EQ(o.message, o.at + "key 'stop.at_last_waypoint' = maybe: expected true or false");
 }
 
 TEST(MissionReaderError, DiveClimbNeedsOrders) {
-  std::string text = Replace(PilotMission(), "{t_s: 30, depth_m: 12, pitch_deg: 2}", "{t_s: 30, depth_m: 10}");
+  std::string text =
+      Replace(PilotMission(), "{t_s: 30, depth_m: 12, pitch_deg: 2}", "{t_s: 30, depth_m: 10}");
   const Outcome o = Read(text, "dive_climb: {}");
-  EXPECT_EQ(o.message, o.at + "key 'analysis.dive_climb.dive_order_s' is missing: expected dive_order_s and "
-                              "climb_order_s, or a schedule whose depth set point goes down and then up");
+  EXPECT_EQ(
+      o.message, o.at +
+                     "key 'analysis.dive_climb.dive_order_s' is missing: expected dive_order_s and "
+                     "climb_order_s, or a schedule whose depth set point goes down and then up");
 }
 
 TEST(MissionReaderError, YamlSyntax) {
   // yaml-cpp finds the unclosed mapping on the line after it.
-  const Outcome o = ReadPilotEdited("output: {interval_s: 0.5}", "output: {interval_s: 0.5", "stop: {max_time_s");
+  const Outcome o =
+      ReadPilotEdited("output: {interval_s: 0.5}", "output: {interval_s: 0.5", "stop: {max_time_s");
   EXPECT_EQ(o.message, o.at + "expected valid YAML (yaml-cpp: end of map flow not found, column 5)");
 }
 

@@ -42,7 +42,7 @@ analysis:
   dive_climb: {{}}
   steady: {{from_s: 150}}
 )",
-                     Fixture().string());
+      Fixture().string());
 }
 
 // A value written with `decimals` decimals reads back within half its last digit.
@@ -110,7 +110,8 @@ TEST(MissionResultIo, MissionSummaryReadsBackToTheWrittenPrecision) {
   if (a.dive_climb->metrics.valid) {
     EXPECT_NEAR(b.dive_climb->metrics.dive_rate_mps, a.dive_climb->metrics.dive_rate_mps, Half(4));
     EXPECT_NEAR(b.dive_climb->metrics.climb_rate_mps, a.dive_climb->metrics.climb_rate_mps, Half(4));
-    EXPECT_NEAR(b.dive_climb->metrics.dive_trajectory_rad, a.dive_climb->metrics.dive_trajectory_rad, Half(3) / kDeg);
+    EXPECT_NEAR(b.dive_climb->metrics.dive_trajectory_rad, a.dive_climb->metrics.dive_trajectory_rad,
+        Half(3) / kDeg);
   } else {
     EXPECT_EQ(b.dive_climb->metrics.message, a.dive_climb->metrics.message);
   }
@@ -184,7 +185,8 @@ TEST(MissionResultIoError, MissingNestedKeyIsNamedByItsPath) {
 
 TEST(MissionResultIoError, WrongTypeShowsTheValue) {
   fs::path file;
-  const std::string m = DamagedMessage([](nlohmann::json* j) { (*j)["integrator"]["steps"] = "many"; }, &file);
+  const std::string m =
+      DamagedMessage([](nlohmann::json* j) { (*j)["integrator"]["steps"] = "many"; }, &file);
   EXPECT_EQ(m, file.string() + ": key 'integrator.steps' = \"many\": expected an integer");
 }
 
@@ -216,7 +218,8 @@ TEST(MissionResultIoError, MissingFileIsNamed) {
     ReadSimulationSummary(file);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), file.string() + ": cannot open the file: expected a readable summary.json");
+    EXPECT_EQ(std::string(e.what()),
+        file.string() + ": cannot open the file: expected a readable summary.json");
   }
 }
 

@@ -27,9 +27,9 @@ Vehicle Fixture() { return ReadVehicle(fs::path(SIMAUV_TEST_DATA_DIR) / "vehicle
 TEST(PilotReader, VirtualCommandsAreMixedAndPlaneColumnsAdded) {
   ScratchFolder f;
   const fs::path p = f.Write("pilot.csv",
-                             "t_s,rpm,sternplane_deg,bowplane_deg,upper_rudder_deg,aft_fill_kg\n"
-                             "0,150,2,4,0,3\n"
-                             "30,160,-1,0,5,3.5\n");
+      "t_s,rpm,sternplane_deg,bowplane_deg,upper_rudder_deg,aft_fill_kg\n"
+      "0,150,2,4,0,3\n"
+      "30,160,-1,0,5,3.5\n");
   const PilotSchedule s = ReadPilotSchedule(p, Fixture(), 2);
   ASSERT_EQ(s.t_s.size(), 2u);
   EXPECT_EQ(s.t_s[1], 30);
@@ -59,9 +59,11 @@ std::string Message(const std::string& text, std::string* file) {
 TEST(PilotReaderError, UnknownColumnListsTheKnownOnes) {
   std::string file;
   const std::string m = Message("t_s,rpm,stenplane_deg\n0,150,1\n", &file);
-  EXPECT_EQ(m, file + ":1: unknown column 'stenplane_deg': expected t_s, rpm, rudder_deg, sternplane_deg, "
-                      "bowplane_deg, roll_deg, fore_fill_kg, aft_fill_kg, upper_rudder_deg, lower_rudder_deg, "
-                      "starboard_sternplane_deg, port_sternplane_deg");
+  EXPECT_EQ(
+      m, file +
+             ":1: unknown column 'stenplane_deg': expected t_s, rpm, rudder_deg, sternplane_deg, "
+             "bowplane_deg, roll_deg, fore_fill_kg, aft_fill_kg, upper_rudder_deg, lower_rudder_deg, "
+             "starboard_sternplane_deg, port_sternplane_deg");
 }
 
 TEST(PilotReaderError, TimesMustIncrease) {

@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 // Writes `text` to a fresh file in the temporary folder and returns its path.
 fs::path WriteYaml(const std::string& text) {
   static std::mt19937_64 random{std::random_device{}()};
-  const fs::path dir = fs::temp_directory_path() / ("simauv_quantity_reader_" + std::to_string(random()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("simauv_quantity_reader_" + std::to_string(random()));
   fs::create_directories(dir);
   const fs::path file = dir / "input.yaml";
   std::ofstream(file) << text;
@@ -40,14 +41,17 @@ InputError ErrorOf(const fs::path& file, const std::function<void(MapReader&)>& 
 
 // The five parts of the message, and what() quoting each of them.
 void ExpectError(const InputError& e, const fs::path& file, int line, const std::string& key,
-                 const std::string& value, const std::string& expected_piece) {
+    const std::string& value, const std::string& expected_piece) {
   EXPECT_EQ(e.file(), file.string());
   EXPECT_EQ(e.line(), line);
   EXPECT_EQ(e.key(), key);
-  EXPECT_NE(e.value().find(value), std::string::npos) << "value '" << e.value() << "' lacks '" << value << "'";
+  EXPECT_NE(e.value().find(value), std::string::npos)
+      << "value '" << e.value() << "' lacks '" << value << "'";
   EXPECT_NE(e.expected().find(expected_piece), std::string::npos) << e.expected();
   const std::string what = e.what();
-  EXPECT_NE(what.find(file.string() + ":" + std::to_string(line) + ": key '" + key + "'"), std::string::npos) << what;
+  EXPECT_NE(
+      what.find(file.string() + ":" + std::to_string(line) + ": key '" + key + "'"), std::string::npos)
+      << what;
   EXPECT_NE(what.find("expected " + e.expected()), std::string::npos) << what;
 }
 
@@ -64,56 +68,63 @@ struct ErrorCase {
 
 TEST(MapReader, EveryAccessorsErrorNamesFileLineKeyValueAndExpectation) {
   const std::vector<ErrorCase> cases = {
-      {"a number quantity out of range names the range", "name: x\nefficiency: {value: 1.5, source: paper}\n",
-       [](MapReader& r) { r.Number("efficiency", 0.0, 1.0); }, 2, "efficiency", "1.5", "a number in [0, 1]"},
+      {"a number quantity out of range names the range",
+          "name: x\nefficiency: {value: 1.5, source: paper}\n",
+          [](MapReader& r) { r.Number("efficiency", 0.0, 1.0); }, 2, "efficiency", "1.5",
+          "a number in [0, 1]"},
       {"a number given as text says so", "mass_kg: {value: heavy, source: paper}\n",
-       [](MapReader& r) { r.Number("mass_kg", Interval::Positive()); }, 1, "mass_kg", "heavy", "not text"},
-      {"a bare value where a quantity is expected", "mass_kg: 12\n", [](MapReader& r) { r.Number("mass_kg"); }, 1,
-       "mass_kg", "12", "not a bare value"},
+          [](MapReader& r) { r.Number("mass_kg", Interval::Positive()); }, 1, "mass_kg", "heavy",
+          "not text"},
+      {"a bare value where a quantity is expected", "mass_kg: 12\n",
+          [](MapReader& r) { r.Number("mass_kg"); }, 1, "mass_kg", "12", "not a bare value"},
       {"an unknown source lists the sources", "mass_kg:\n  value: 12\n  source: folklore\n",
-       [](MapReader& r) { r.Number("mass_kg"); }, 3, "mass_kg.source", "folklore", "paper"},
+          [](MapReader& r) { r.Number("mass_kg"); }, 3, "mass_kg.source", "folklore", "paper"},
       {"an integer that is not whole", "blades: {value: 4.5, source: paper}\n",
-       [](MapReader& r) { r.Integer("blades", 2, 7); }, 1, "blades", "4.5", "an integer in [2, 7]"},
+          [](MapReader& r) { r.Integer("blades", 2, 7); }, 1, "blades", "4.5", "an integer in [2, 7]"},
       {"a Vector3 of two numbers", "a: 1\nposition_m: {value: [1, 2], source: paper}\n",
-       [](MapReader& r) { r.Vector3("position_m"); }, 2, "position_m", "[1, 2]", "3"},
+          [](MapReader& r) { r.Vector3("position_m"); }, 2, "position_m", "[1, 2]", "3"},
       {"a Matrix3 of two rows", "inertia: {value: [[1, 0, 0], [0, 1, 0]], source: paper}\n",
-       [](MapReader& r) { r.Matrix3("inertia"); }, 1, "inertia", "[", "found 2 rows"},
+          [](MapReader& r) { r.Matrix3("inertia"); }, 1, "inertia", "[", "found 2 rows"},
       {"a choice outside its options lists them", "rotation: {value: sideways, source: paper}\n",
-       [](MapReader& r) { r.Choice("rotation", {"right", "left"}); }, 1, "rotation", "sideways",
-       "one of right, left"},
-      {"a string given as a mapping", "name:\n  first: x\n", [](MapReader& r) { r.String("name"); }, 1, "name",
-       "first", "text"},
+          [](MapReader& r) {
+            r.Choice("rotation", {"right", "left"});
+          },
+          1, "rotation", "sideways", "one of right, left"},
+      {"a string given as a mapping", "name:\n  first: x\n", [](MapReader& r) { r.String("name"); }, 1,
+          "name", "first", "text"},
       {"a plain number out of range carries the reason", "\ndepth_m: -3\n",
-       [](MapReader& r) { r.PlainNumber("depth_m", Interval::NonNegative(), "depth is down"); }, 2, "depth_m", "-3",
-       "depth is down"},
-      {"a plain bool given as a number", "compensate: 3\n", [](MapReader& r) { r.PlainBool("compensate"); }, 1,
-       "compensate", "3", "true or false"},
-      {"a number list of the wrong length", "xyz: [1, 2, 3, 4]\n", [](MapReader& r) { r.NumberList("xyz", 3); }, 1,
-       "xyz", "[1, 2, 3, 4]", "3"},
-      {"a sub-mapping given as a single value", "hull: 5\n", [](MapReader& r) { r.Sub("hull"); }, 1, "hull", "5",
-       "a mapping of keys"},
+          [](MapReader& r) { r.PlainNumber("depth_m", Interval::NonNegative(), "depth is down"); }, 2,
+          "depth_m", "-3", "depth is down"},
+      {"a plain bool given as a number", "compensate: 3\n",
+          [](MapReader& r) { r.PlainBool("compensate"); }, 1, "compensate", "3", "true or false"},
+      {"a number list of the wrong length", "xyz: [1, 2, 3, 4]\n",
+          [](MapReader& r) { r.NumberList("xyz", 3); }, 1, "xyz", "[1, 2, 3, 4]", "3"},
+      {"a sub-mapping given as a single value", "hull: 5\n", [](MapReader& r) { r.Sub("hull"); }, 1,
+          "hull", "5", "a mapping of keys"},
       {"a list with too many elements counts them", "planes:\n  - {a: 1}\n  - {a: 2}\n  - {a: 3}\n",
-       [](MapReader& r) { r.List("planes", 1, 2); }, 1, "planes", "", "found 3"},
+          [](MapReader& r) { r.List("planes", 1, 2); }, 1, "planes", "", "found 3"},
       {"nested key paths are dotted and indexed",
-       "planes:\n  - {area_m2: {value: 1, source: paper}}\n  - {area_m2: {value: -1, source: paper}}\n",
-       [](MapReader& r) {
-         for (MapReader& p : r.List("planes", 1, 4)) p.Number("area_m2", Interval::Positive());
-       },
-       3, "planes[1].area_m2", "-1", "a number > 0"},
-      {"table columns of unequal length", "curve:\n  source: paper\n  speed_mps: [1, 2, 3]\n  rpm: [100, 200]\n",
-       [](MapReader& r) {
-         MapReader t = r.Table("curve");
-         t.Column("speed_mps");
-         t.Column("rpm");
-       },
-       4, "curve.rpm", "[100, 200]", "3"},
+          "planes:\n  - {area_m2: {value: 1, source: paper}}\n  - {area_m2: {value: -1, source: "
+          "paper}}\n",
+          [](MapReader& r) {
+            for (MapReader& p : r.List("planes", 1, 4)) p.Number("area_m2", Interval::Positive());
+          },
+          3, "planes[1].area_m2", "-1", "a number > 0"},
+      {"table columns of unequal length",
+          "curve:\n  source: paper\n  speed_mps: [1, 2, 3]\n  rpm: [100, 200]\n",
+          [](MapReader& r) {
+            MapReader t = r.Table("curve");
+            t.Column("speed_mps");
+            t.Column("rpm");
+          },
+          4, "curve.rpm", "[100, 200]", "3"},
       {"an unknown key at Finish suggests the nearest asked-for key", "name: x\nmas_kg: 3\n",
-       [](MapReader& r) {
-         r.String("name");
-         r.OptionalPlainNumber("mass_kg");
-         r.Finish();
-       },
-       2, "mas_kg", "3", "did you mean 'mass_kg'?"},
+          [](MapReader& r) {
+            r.String("name");
+            r.OptionalPlainNumber("mass_kg");
+            r.Finish();
+          },
+          2, "mas_kg", "3", "did you mean 'mass_kg'?"},
   };
   for (const ErrorCase& c : cases) {
     SCOPED_TRACE(c.claim);

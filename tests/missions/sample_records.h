@@ -95,9 +95,11 @@ inline ScheduleRecord SampleScheduleRecord() {
   r.flight = f;
   r.notes = {"the hotel load is the vehicle's"};
   optimize::SegmentSummary a, b;
-  a.leg = 0, a.from_m = 0, a.to_m = 100e3, a.stw_mps = 1.8, a.sog_mps = 2.0, a.rpm = 210, a.power_W = 3100;
+  a.leg = 0, a.from_m = 0, a.to_m = 100e3, a.stw_mps = 1.8, a.sog_mps = 2.0, a.rpm = 210,
+  a.power_W = 3100;
   b = a;
-  b.leg = 1, b.segment = 1, b.outbound = false, b.from_m = 100e3, b.to_m = 200e3, b.stw_mps = 2.1, b.sog_mps = 1.9;
+  b.leg = 1, b.segment = 1, b.outbound = false, b.from_m = 100e3, b.to_m = 200e3, b.stw_mps = 2.1,
+  b.sog_mps = 1.9;
   r.segments = {a, b};
   r.configuration = {{"vehicle_folder", "data/vehicles/testfish"}};
   return r;
@@ -176,13 +178,14 @@ inline StudyRecord SampleStudyRecord() {
   d.range_m = 450e3;
   for (const StudyCaseRecord& x : r.case_records)
     if (x.speed_choice == "fixed" && x.speed_mps == 2.0)
-      d.at_design_speed.push_back({x.series, x.index, true, x.quick.range_m, x.quick.range_m >= d.range_m,
-                                   x.quick.range_m / d.range_m - 1});
+      d.at_design_speed.push_back({x.series, x.index, true, x.quick.range_m,
+          x.quick.range_m >= d.range_m, x.quick.range_m / d.range_m - 1});
   r.design_point = d;
   const StudyCaseRecord* best = &r.case_records[0];
   for (const StudyCaseRecord& x : r.case_records)
     if (x.quick.range_m > best->quick.range_m) best = &x;
-  r.longest_range = endurance::LongestRange{best->index, best->label, best->quick.range_m, best->speed_mps};
+  r.longest_range =
+      endurance::LongestRange{best->index, best->label, best->quick.range_m, best->speed_mps};
   r.configuration = {{"quick_model", "steady"}, {"route_length_km", 450.0}, {"cases", {1, 2}}};
   return r;
 }

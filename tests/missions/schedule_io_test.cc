@@ -111,11 +111,13 @@ TEST(ScheduleIo, AWrongKindOrAMissingKeyIsBadInputNamingTheKey) {
   ScratchFolder f;
   WriteScheduleRun(f.dir() / "run", SampleScheduleRecord());
   const std::string text = ReadText(f.dir() / "run" / "summary.json");
-  f.Write("run/summary.json", testing::Replace(text, "\"kind\": \"schedule\"", "\"kind\": \"endurance\""));
+  f.Write(
+      "run/summary.json", testing::Replace(text, "\"kind\": \"schedule\"", "\"kind\": \"endurance\""));
   InputError e = ReadError(f.dir() / "run");
   EXPECT_EQ(e.key(), "kind");
   EXPECT_EQ(e.value(), "endurance");
-  f.Write("run/summary.json", testing::Replace(text, "\"max_torque_violation_Nm\"", "\"max_torque_violation\""));
+  f.Write("run/summary.json",
+      testing::Replace(text, "\"max_torque_violation_Nm\"", "\"max_torque_violation\""));
   e = ReadError(f.dir() / "run");
   EXPECT_EQ(e.key(), "defect.max_torque_violation_Nm") << e.what();
   EXPECT_NE(std::string(e.what()).find("summary.json"), std::string::npos) << e.what();

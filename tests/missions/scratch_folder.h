@@ -46,7 +46,8 @@ class ScratchFolder {
     const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
     std::random_device random;
     dir_ = std::filesystem::temp_directory_path() /
-           ("simauv_" + std::string(test->test_suite_name()) + "_" + test->name() + "_" + std::to_string(random()));
+           ("simauv_" + std::string(test->test_suite_name()) + "_" + test->name() + "_" +
+               std::to_string(random()));
     std::filesystem::create_directories(dir_);
   }
   ~ScratchFolder() {

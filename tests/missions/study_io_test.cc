@@ -82,7 +82,9 @@ TEST(StudyIo, CasesCsvCarriesRangeAsUsableEnergyTimesSpeedOverPower) {
   for (const StudyCaseRow& r : b.case_rows) {
     EXPECT_EQ(r.label, b.case_records[r.index].label);
     // cases.csv rounds ranges to 1 m, energies per km to 0.01 Wh/km.
-    EXPECT_NEAR(r.range_km, r.usable_kWh * 3.6e6 * r.speed_mps / SamplePower_W(r.speed_mps) / 1e3, 0.5e-3) << r.label;
+    EXPECT_NEAR(
+        r.range_km, r.usable_kWh * 3.6e6 * r.speed_mps / SamplePower_W(r.speed_mps) / 1e3, 0.5e-3)
+        << r.label;
     EXPECT_NEAR(r.energy_Wh_per_km, SamplePower_W(r.speed_mps) / r.speed_mps / 3.6, 0.5e-2) << r.label;
     EXPECT_EQ(r.confirmed, r.index == 6) << r.label;
     EXPECT_EQ(std::isfinite(r.full_range_km), r.index == 6) << r.label;
@@ -117,10 +119,12 @@ TEST(StudyIo, AWrongKindOrAMissingKeyIsBadInputNamingTheKey) {
   ScratchFolder f;
   WriteStudyRun(f.dir() / "run", SampleStudyRecord());
   const std::string text = ReadText(f.dir() / "run" / "summary.json");
-  f.Write("run/summary.json", testing::Replace(text, "\"kind\": \"endurance\"", "\"kind\": \"schedule\""));
+  f.Write(
+      "run/summary.json", testing::Replace(text, "\"kind\": \"endurance\"", "\"kind\": \"schedule\""));
   InputError e = ReadError(f.dir() / "run");
   EXPECT_EQ(e.key(), "kind");
-  f.Write("run/summary.json", testing::Replace(text, "\"max_abs_range_difference_pct\"", "\"max_difference\""));
+  f.Write("run/summary.json",
+      testing::Replace(text, "\"max_abs_range_difference_pct\"", "\"max_difference\""));
   e = ReadError(f.dir() / "run");
   EXPECT_EQ(e.key(), "quick_vs_full.max_abs_range_difference_pct") << e.what();
   nlohmann::json j = nlohmann::json::parse(text);

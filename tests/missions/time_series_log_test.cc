@@ -17,16 +17,15 @@ namespace fs = std::filesystem;
 Vehicle Fixture() { return ReadVehicle(fs::path(SIMAUV_TEST_DATA_DIR) / "vehicles" / "minimal"); }
 
 // The documented columns (missions/README.md, "Output"), for the fixture's four planes.
-const std::vector<std::string> kPlant = {
-    "t_s", "north_m", "east_m", "depth_m", "roll_deg", "pitch_deg", "heading_deg", "u_mps", "v_mps", "w_mps",
-    "p_dps", "q_dps", "r_dps", "sog_mps", "stw_mps", "rpm", "rpm_cmd", "thrust_N", "shaft_power_W",
-    "electrical_power_W", "energy_Wh", "soc", "fore_kg", "aft_kg",
-    "upper_rudder_deg", "upper_rudder_cmd_deg", "lower_rudder_deg", "lower_rudder_cmd_deg",
-    "starboard_sternplane_deg", "starboard_sternplane_cmd_deg", "port_sternplane_deg", "port_sternplane_cmd_deg"};
-const std::vector<std::string> kClosedLoop = {
-    "depth_sp_m", "heading_sp_deg", "pitch_sp_deg", "speed_sp_mps", "rudder_deg", "sternplane_deg",
-    "bowplane_deg", "roll_cmd_deg", "fore_cmd_kg", "aft_cmd_kg", "payload_kg", "cross_track_m", "leg",
-    "distance_ground_m", "distance_water_m"};
+const std::vector<std::string> kPlant = {"t_s", "north_m", "east_m", "depth_m", "roll_deg", "pitch_deg",
+    "heading_deg", "u_mps", "v_mps", "w_mps", "p_dps", "q_dps", "r_dps", "sog_mps", "stw_mps", "rpm",
+    "rpm_cmd", "thrust_N", "shaft_power_W", "electrical_power_W", "energy_Wh", "soc", "fore_kg",
+    "aft_kg", "upper_rudder_deg", "upper_rudder_cmd_deg", "lower_rudder_deg", "lower_rudder_cmd_deg",
+    "starboard_sternplane_deg", "starboard_sternplane_cmd_deg", "port_sternplane_deg",
+    "port_sternplane_cmd_deg"};
+const std::vector<std::string> kClosedLoop = {"depth_sp_m", "heading_sp_deg", "pitch_sp_deg",
+    "speed_sp_mps", "rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg", "fore_cmd_kg",
+    "aft_cmd_kg", "payload_kg", "cross_track_m", "leg", "distance_ground_m", "distance_water_m"};
 const std::vector<std::string> kGeographic = {"latitude_deg", "longitude_deg"};
 
 std::vector<std::string> Concat(std::vector<std::string> a, const std::vector<std::string>& b) {

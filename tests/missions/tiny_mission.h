@@ -25,7 +25,7 @@ navigation:
 output: {{interval_s: 1}}
 stop: {{max_time_s: 300}}
 )",
-                     (std::filesystem::path(SIMAUV_TEST_DATA_DIR) / "vehicles" / "minimal").string());
+      (std::filesystem::path(SIMAUV_TEST_DATA_DIR) / "vehicles" / "minimal").string());
 }
 
 }  // namespace simauv::testing

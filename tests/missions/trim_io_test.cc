@@ -24,7 +24,8 @@ TrimTable Table(const std::vector<double>& speeds) {
     r.trim.plane_rad = {-0.02};
     r.trim.electrical_power_W = 2000 + 150 * v * v * v;
     r.has_endurance = true;
-    r.endurance_s = t.conditions.battery_capacity_J * t.conditions.initial_soc / r.trim.electrical_power_W;
+    r.endurance_s =
+        t.conditions.battery_capacity_J * t.conditions.initial_soc / r.trim.electrical_power_W;
     r.range_m = r.endurance_s * v;
     t.rows.push_back(r);
   }

@@ -39,7 +39,7 @@ class ScratchVehicle {
     const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
     std::random_device random;
     dir_ = fs::temp_directory_path() / ("simauv_" + std::string(test->test_suite_name()) + "_" +
-                                        test->name() + "_" + std::to_string(random()));
+                                           test->name() + "_" + std::to_string(random()));
     fs::create_directories(dir_);
     fs::copy(FixtureFolder(), dir_, fs::copy_options::recursive);
   }
@@ -104,14 +104,14 @@ std::string ReadError(const fs::path& folder) {
 
 TEST(InputError, MessageNamesFileLineKeyValueAndExpectation) {
   const InputError e("propulsion.yaml", 5, "propeller.pitch_ratio", "1.6",
-                     "a number in [0.5, 1.4] (Wageningen B-series range)");
+      "a number in [0.5, 1.4] (Wageningen B-series range)");
   EXPECT_STREQ(e.what(),
-               "propulsion.yaml:5: key 'propeller.pitch_ratio' = 1.6: expected a number in "
-               "[0.5, 1.4] (Wageningen B-series range)");
+      "propulsion.yaml:5: key 'propeller.pitch_ratio' = 1.6: expected a number in "
+      "[0.5, 1.4] (Wageningen B-series range)");
   EXPECT_EQ(e.line(), 5);
   EXPECT_EQ(e.key(), "propeller.pitch_ratio");
   EXPECT_STREQ(InputError("mass.yaml", 0, "mass_kg", "", "a quantity").what(),
-               "mass.yaml: key 'mass_kg' is missing: expected a quantity");
+      "mass.yaml: key 'mass_kg' is missing: expected a quantity");
 }
 
 TEST(VehicleReader, FixtureReadsWithUnitsConverted) {
@@ -212,8 +212,8 @@ TEST(VehicleReader, WrittenHydrodynamicsReadsBackEqual) {
   hull.prime[HullIdx("Zwabsw")] = 1e-17;
   hull.station_cd[2] = 0.1 + 0.2;
   hull.crossflow_scale = 1.25;
-  const std::map<std::string, std::string> notes = {{"Zw", "Hoerner \"body lift\", \\ and a tab\t"},
-                                                    {"Xvv", "zero but estimated"}};
+  const std::map<std::string, std::string> notes = {
+      {"Zw", "Hoerner \"body lift\", \\ and a tab\t"}, {"Xvv", "zero but estimated"}};
   WriteHydrodynamicsYaml(hull, notes, v.dir() / "hydrodynamics.yaml");
 
   FolderProvenance provenance;
@@ -250,8 +250,8 @@ TEST(VehicleReader, FailedWriteLeavesThePreviousFile) {
   EXPECT_EQ(ReadText(file), before);
 
   hull.prime[HullIdx("Yv")] = -0.02;
-  EXPECT_THROW(WriteHydrodynamicsYaml(hull, {}, v.dir() / "no_such_folder" / "h.yaml"),
-               std::runtime_error);
+  EXPECT_THROW(
+      WriteHydrodynamicsYaml(hull, {}, v.dir() / "no_such_folder" / "h.yaml"), std::runtime_error);
   int files = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(v.dir())) ++files;
   EXPECT_EQ(files, 8);
@@ -262,12 +262,12 @@ TEST(VehicleReader, FailedWriteLeavesThePreviousFile) {
 TEST(VehicleReaderError, UnknownKeyNamesTheNearestKnownKey) {
   ScratchVehicle v;
   const int line = v.Edit("planes.yaml", "  - name: lower_rudder",
-                          "    effectivness: {value: 0.9, source: calibration}\n"
-                          "  - name: lower_rudder");
+      "    effectivness: {value: 0.9, source: calibration}\n"
+      "  - name: lower_rudder");
   EXPECT_EQ(ReadError(v.dir()),
-            v.At("planes.yaml", line) +
-                ": key 'planes[0].effectivness' = {value: 0.9, source: calibration}: expected a "
-                "known key (did you mean 'effectiveness'?)");
+      v.At("planes.yaml", line) +
+          ": key 'planes[0].effectivness' = {value: 0.9, source: calibration}: expected a "
+          "known key (did you mean 'effectiveness'?)");
 }
 
 TEST(VehicleReaderError, UnknownKeyWithoutNearNameListsTheKnownKeys) {
@@ -275,32 +275,32 @@ TEST(VehicleReaderError, UnknownKeyWithoutNearNameListsTheKnownKeys) {
   const int line =
       v.Edit("power.yaml", "initial_soc:", "colour: {value: 3, source: assumption}\ninitial_soc:");
   EXPECT_EQ(ReadError(v.dir()),
-            v.At("power.yaml", line) +
-                ": key 'colour' = {value: 3, source: assumption}: expected one of the known "
-                "keys: battery_capacity_kWh, initial_soc, hotel_W, drive_efficiency, "
-                "distribution_efficiency");
+      v.At("power.yaml", line) +
+          ": key 'colour' = {value: 3, source: assumption}: expected one of the known "
+          "keys: battery_capacity_kWh, initial_soc, hotel_W, drive_efficiency, "
+          "distribution_efficiency");
 }
 
 TEST(VehicleReaderError, MissingKey) {
   ScratchVehicle v;
   v.Edit("propulsion.yaml",
-         "  thrust_deduction: {value: 0.10, source: empirical, note: \"Taylor, slender body of "
-         "revolution\"}\n",
-         "");
+      "  thrust_deduction: {value: 0.10, source: empirical, note: \"Taylor, slender body of "
+      "revolution\"}\n",
+      "");
   EXPECT_EQ(ReadError(v.dir()),
-            v.At("propulsion.yaml", v.Line("propulsion.yaml", "hull_interaction:")) +
-                ": key 'hull_interaction.thrust_deduction' is missing: expected a quantity "
-                "{value: <number>, source: ...}");
+      v.At("propulsion.yaml", v.Line("propulsion.yaml", "hull_interaction:")) +
+          ": key 'hull_interaction.thrust_deduction' is missing: expected a quantity "
+          "{value: <number>, source: ...}");
 }
 
 TEST(VehicleReaderError, MisspeltKeyIsMissingWithAHint) {
   ScratchVehicle v;
   const int line = v.Edit("propulsion.yaml", "pitch_ratio:", "pich_ratio:");
-  EXPECT_EQ(ReadError(v.dir()),
-            v.At("propulsion.yaml", v.Line("propulsion.yaml", "propeller:")) +
-                ": key 'propeller.pitch_ratio' is missing: expected a quantity {value: "
-                "<number>, source: ...} (is 'pich_ratio' on line " +
-                std::to_string(line) + " a misspelling?)");
+  EXPECT_EQ(
+      ReadError(v.dir()), v.At("propulsion.yaml", v.Line("propulsion.yaml", "propeller:")) +
+                              ": key 'propeller.pitch_ratio' is missing: expected a quantity {value: "
+                              "<number>, source: ...} (is 'pich_ratio' on line " +
+                              std::to_string(line) + " a misspelling?)");
 }
 
 TEST(VehicleReaderError, DuplicateKey) {
@@ -308,27 +308,27 @@ TEST(VehicleReaderError, DuplicateKey) {
   const int first = v.Line("mass.yaml", "mass_kg:");
   v.Edit("mass.yaml", "cg_m:", "mass_kg: {value: 50, source: assumption}\ncg_m:");
   EXPECT_EQ(ReadError(v.dir()),
-            v.At("mass.yaml", first + 1) +
-                ": key 'mass_kg' = {value: 50, source: assumption}: expected each key once "
-                "(first given on line " +
-                std::to_string(first) + ")");
+      v.At("mass.yaml", first + 1) +
+          ": key 'mass_kg' = {value: 50, source: assumption}: expected each key once "
+          "(first given on line " +
+          std::to_string(first) + ")");
 }
 
 TEST(VehicleReaderError, DuplicateKeyInsideAQuantity) {
   ScratchVehicle v;
-  const int line = v.Edit("power.yaml", "{value: 30, source: assumption,",
-                          "{value: 30, source: assumption, value: 40,");
+  const int line = v.Edit(
+      "power.yaml", "{value: 30, source: assumption,", "{value: 30, source: assumption, value: 40,");
   EXPECT_EQ(ReadError(v.dir()),
-            v.At("power.yaml", line) +
-                ": key 'hotel_W.value' = 40: expected each key once (first given on line " +
-                std::to_string(line) + ")");
+      v.At("power.yaml", line) +
+          ": key 'hotel_W.value' = 40: expected each key once (first given on line " +
+          std::to_string(line) + ")");
 }
 
 TEST(VehicleReaderError, StringWhereANumberIsExpected) {
   ScratchVehicle v;
   const int line = v.Edit("power.yaml", "{value: 30,", "{value: thirty,");
-  EXPECT_EQ(ReadError(v.dir()), v.At("power.yaml", line) +
-                                    ": key 'hotel_W' = thirty: expected a number >= 0, not text");
+  EXPECT_EQ(ReadError(v.dir()),
+      v.At("power.yaml", line) + ": key 'hotel_W' = thirty: expected a number >= 0, not text");
 }
 
 TEST(VehicleReaderError, QuotedNumberIsAString) {
@@ -366,67 +366,65 @@ TEST(VehicleReaderError, BareValueWhereAQuantityIsExpected) {
 
 TEST(VehicleReaderError, MissingSource) {
   ScratchVehicle v;
-  const int line = v.Edit("power.yaml", "initial_soc: {value: 0.95, source: assumption}",
-                          "initial_soc: {value: 0.95}");
+  const int line = v.Edit(
+      "power.yaml", "initial_soc: {value: 0.95, source: assumption}", "initial_soc: {value: 0.95}");
   EXPECT_EQ(ReadError(v.dir()),
-            v.At("power.yaml", line) +
-                ": key 'initial_soc' = {value: 0.95}: expected a quantity with a 'source': one "
-                "of paper, public, empirical, calibration, assumption, derived");
+      v.At("power.yaml", line) +
+          ": key 'initial_soc' = {value: 0.95}: expected a quantity with a 'source': one "
+          "of paper, public, empirical, calibration, assumption, derived");
 }
 
 TEST(VehicleReaderError, BadSource) {
   ScratchVehicle v;
-  const int line =
-      v.Edit("power.yaml", "{value: 30, source: assumption,", "{value: 30, source: guess,");
+  const int line = v.Edit("power.yaml", "{value: 30, source: assumption,", "{value: 30, source: guess,");
   EXPECT_EQ(ReadError(v.dir()),
-            v.At("power.yaml", line) +
-                ": key 'hotel_W.source' = guess: expected one of paper, public, empirical, "
-                "calibration, assumption, derived");
+      v.At("power.yaml", line) +
+          ": key 'hotel_W.source' = guess: expected one of paper, public, empirical, "
+          "calibration, assumption, derived");
 }
 
 TEST(VehicleReaderError, NegativeMass) {
   ScratchVehicle v;
   const int line = v.Edit("mass.yaml", "{value: 52.3,", "{value: -52.3,");
-  EXPECT_EQ(ReadError(v.dir()),
-            v.At("mass.yaml", line) + ": key 'mass_kg' = -52.3: expected a number > 0");
+  EXPECT_EQ(
+      ReadError(v.dir()), v.At("mass.yaml", line) + ": key 'mass_kg' = -52.3: expected a number > 0");
 }
 
 TEST(VehicleReaderError, PitchRatioOutsideBSeries) {
   ScratchVehicle v;
-  const int line =
-      v.Edit("propulsion.yaml", "pitch_ratio: {value: 0.9", "pitch_ratio: {value: 1.6");
-  EXPECT_EQ(ReadError(v.dir()),
-            v.At("propulsion.yaml", line) +
-                ": key 'propeller.pitch_ratio' = 1.6: expected a number in [0.5, 1.4] "
-                "(Wageningen B-series range)");
+  const int line = v.Edit("propulsion.yaml", "pitch_ratio: {value: 0.9", "pitch_ratio: {value: 1.6");
+  EXPECT_EQ(
+      ReadError(v.dir()), v.At("propulsion.yaml", line) +
+                              ": key 'propeller.pitch_ratio' = 1.6: expected a number in [0.5, 1.4] "
+                              "(Wageningen B-series range)");
 }
 
 TEST(VehicleReaderError, TankFullerThanItsCapacity) {
   ScratchVehicle v;
   const int line = v.Edit("mass.yaml", "initial_fill_kg: {value: 0.5, source: assumption}\npayload",
-                          "initial_fill_kg: {value: 1.5, source: assumption}\npayload");
+      "initial_fill_kg: {value: 1.5, source: assumption}\npayload");
   EXPECT_EQ(ReadError(v.dir()),
-            v.At("mass.yaml", line) +
-                ": key 'tanks.aft.initial_fill_kg' = 1.5: expected a number in [0, 1] (no more "
-                "than tanks.aft.capacity_kg)");
+      v.At("mass.yaml", line) +
+          ": key 'tanks.aft.initial_fill_kg' = 1.5: expected a number in [0, 1] (no more "
+          "than tanks.aft.capacity_kg)");
 }
 
 TEST(VehicleReaderError, NonFiniteNumber) {
   for (const std::string value : {".nan", ".inf", "-.Inf", "1e999", "nan"}) {
     ScratchVehicle v;
     const int line = v.Edit("mass.yaml", "{value: 0.0530,", "{value: " + value + ",");
-    EXPECT_EQ(ReadError(v.dir()), v.At("mass.yaml", line) + ": key 'volume_m3' = " + value +
-                                      ": expected a finite number");
+    EXPECT_EQ(ReadError(v.dir()),
+        v.At("mass.yaml", line) + ": key 'volume_m3' = " + value + ": expected a finite number");
   }
 }
 
 TEST(VehicleReaderError, NonMonotonicStations) {
   ScratchVehicle v;
   const int line = v.Edit("hydrodynamics.yaml", "[1.0, 0.9, 0.7, 0.0,", "[1.0, 0.9, 0.7, 0.8,");
-  EXPECT_EQ(ReadError(v.dir()),
-            v.At("hydrodynamics.yaml", line) +
-                ": key 'crossflow.x_m' = [1.0, 0.9, 0.7, 0.8, -0.5, -0.8, -1.0]: expected "
-                "strictly decreasing numbers (x_m[3] = 0.8 follows x_m[2] = 0.7)");
+  EXPECT_EQ(
+      ReadError(v.dir()), v.At("hydrodynamics.yaml", line) +
+                              ": key 'crossflow.x_m' = [1.0, 0.9, 0.7, 0.8, -0.5, -0.8, -1.0]: expected "
+                              "strictly decreasing numbers (x_m[3] = 0.8 follows x_m[2] = 0.7)");
 }
 
 TEST(VehicleReaderError, StationListsOfUnequalLength) {
@@ -434,20 +432,19 @@ TEST(VehicleReaderError, StationListsOfUnequalLength) {
   const int line =
       v.Edit("hydrodynamics.yaml", "[1.1, 1.1, 1.1, 1.1, 1.1, 1.1, 1.1]", "[1.1, 1.1, 1.1]");
   EXPECT_EQ(ReadError(v.dir()),
-            v.At("hydrodynamics.yaml", line) +
-                ": key 'crossflow.cd' = [1.1, 1.1, 1.1]: expected a list of 7 numbers, as many "
-                "as 'crossflow.x_m' (found 3)");
+      v.At("hydrodynamics.yaml", line) +
+          ": key 'crossflow.cd' = [1.1, 1.1, 1.1]: expected a list of 7 numbers, as many "
+          "as 'crossflow.x_m' (found 3)");
 }
 
 TEST(VehicleReaderError, UnknownDerivativeNamesTheNearest) {
   ScratchVehicle v;
   const int line = v.Edit("hydrodynamics.yaml", "  Yvdot:", "  Yvdt:");
   const std::string m = ReadError(v.dir());
-  EXPECT_EQ(m.substr(0, m.find(" = ")),
-            v.At("hydrodynamics.yaml", line) + ": key 'derivatives.Yvdt'");
+  EXPECT_EQ(m.substr(0, m.find(" = ")), v.At("hydrodynamics.yaml", line) + ": key 'derivatives.Yvdt'");
   EXPECT_NE(m.find(": expected a derivative named in core/hull_coefficients.h (did you mean "
                    "'Yvdot'?)"),
-            std::string::npos)
+      std::string::npos)
       << m;
 }
 
@@ -456,9 +453,9 @@ TEST(VehicleReaderError, InertiaNotPositiveDefinite) {
   v.Edit("mass.yaml", "[[0.30, 0.0, 0.0],", "[[-0.30, 0.0, 0.0],");
   const std::string m = ReadError(v.dir());
   EXPECT_EQ(m.substr(0, m.find(" = ")),
-            v.At("mass.yaml", v.Line("mass.yaml", "inertia_kgm2:")) + ": key 'inertia_kgm2'");
+      v.At("mass.yaml", v.Line("mass.yaml", "inertia_kgm2:")) + ": key 'inertia_kgm2'");
   EXPECT_NE(m.find(": expected a symmetric positive-definite matrix (smallest eigenvalue -0.3)"),
-            std::string::npos)
+      std::string::npos)
       << m;
 }
 
@@ -466,8 +463,8 @@ TEST(VehicleReaderError, MixingRowMissingForAPlane) {
   ScratchVehicle v;
   v.Edit("planes.yaml", "      port_sternplane:      [0, -1, -0.5, 0]\n", "");
   EXPECT_EQ(ReadError(v.dir()),
-            v.At("planes.yaml", v.Line("planes.yaml", "no bow planes") + 1) +
-                ": key 'modes[2].mixing.port_sternplane' is missing: expected a list of 4 numbers");
+      v.At("planes.yaml", v.Line("planes.yaml", "no bow planes") + 1) +
+          ": key 'modes[2].mixing.port_sternplane' is missing: expected a list of 4 numbers");
 }
 
 TEST(VehicleReaderError, YamlSyntaxError) {
@@ -484,11 +481,11 @@ TEST(VehicleReaderError, MissingFile) {
   ScratchVehicle v;
   fs::remove(v.dir() / "power.yaml");
   EXPECT_EQ(ReadError(v.dir()),
-            (v.dir() / "power.yaml").string() + ": expected a readable file (it does not exist)");
+      (v.dir() / "power.yaml").string() + ": expected a readable file (it does not exist)");
   EXPECT_EQ(ReadError(v.dir() / "nowhere"),
-            (v.dir() / "nowhere").string() +
-                ": expected a vehicle folder holding vehicle.yaml, hydrodynamics.yaml, "
-                "planes.yaml, propulsion.yaml, mass.yaml, power.yaml");
+      (v.dir() / "nowhere").string() +
+          ": expected a vehicle folder holding vehicle.yaml, hydrodynamics.yaml, "
+          "planes.yaml, propulsion.yaml, mass.yaml, power.yaml");
 }
 
 }  // namespace

@@ -62,7 +62,8 @@ void ExpectAgree(const SpeedProblem& p) {
   ASSERT_TRUE(b.HasAnswer()) << b.message;
   const std::vector<double> va = SegmentSpeeds(a), vb = SegmentSpeeds(b);
   ASSERT_EQ(va.size(), vb.size());
-  for (std::size_t i = 0; i < va.size(); ++i) EXPECT_NEAR(va[i], vb[i], kSpeedAgreement) << "segment " << i;
+  for (std::size_t i = 0; i < va.size(); ++i)
+    EXPECT_NEAR(va[i], vb[i], kSpeedAgreement) << "segment " << i;
   EXPECT_NEAR(a.range_m / b.range_m, 1.0, kObjectiveAgreement);
   EXPECT_NEAR(a.energy_J / b.energy_J, 1.0, kObjectiveAgreement);
   EXPECT_NEAR(a.duration_s / b.duration_s, 1.0, kObjectiveAgreement);
@@ -70,16 +71,20 @@ void ExpectAgree(const SpeedProblem& p) {
   for (const ScheduleNode& n : a.nodes) EXPECT_NEAR(n.stw_mps, va[n.segment], kSpeedAgreement);
 }
 
-TEST(BackendAgreement, IpoptAndNloptAgreeOnMultiLegMaxRange) { ExpectAgree(MultiLeg(Objective::kMaxRange)); }
+TEST(BackendAgreement, IpoptAndNloptAgreeOnMultiLegMaxRange) {
+  ExpectAgree(MultiLeg(Objective::kMaxRange));
+}
 
 TEST(BackendAgreement, IpoptAndNloptAgreeOnMultiLegLeastEnergyWithWindows) {
   SpeedProblem p = MultiLeg(Objective::kMinEnergy);
-  p.legs[1].arrive_by_s = 19 * 3600.0;   // binding: faster than the least-energy speeds
+  p.legs[1].arrive_by_s = 19 * 3600.0;  // binding: faster than the least-energy speeds
   p.time_limit_s = 40 * 3600.0;
   ExpectAgree(p);
 }
 
-TEST(BackendAgreement, IpoptAndNloptAgreeOnMultiLegLeastTime) { ExpectAgree(MultiLeg(Objective::kMinTime)); }
+TEST(BackendAgreement, IpoptAndNloptAgreeOnMultiLegLeastTime) {
+  ExpectAgree(MultiLeg(Objective::kMinTime));
+}
 
 TEST(BackendAgreement, IpoptAndNloptAgreeOnARoundTrip) {
   SpeedProblem p = MultiLeg(Objective::kRoundTrip);
@@ -104,7 +109,8 @@ TEST(BackendAgreement, SchemesAgreeWhereTheCurrentVaries) {
   n.nlopt.pieces_per_segment = 40;
   const Schedule st = OptimizeSpeedSchedule(v, p, t), sh = OptimizeSpeedSchedule(v, p, h),
                  sn = OptimizeSpeedSchedule(v, p, n);
-  ASSERT_TRUE(st.HasAnswer() && sh.HasAnswer() && sn.HasAnswer()) << st.message << sh.message << sn.message;
+  ASSERT_TRUE(st.HasAnswer() && sh.HasAnswer() && sn.HasAnswer())
+      << st.message << sh.message << sn.message;
   EXPECT_NEAR(st.energy_J / sh.energy_J, 1.0, 1e-5);
   EXPECT_NEAR(sn.energy_J / sh.energy_J, 1.0, 1e-4);
   // Faster where the current is against, slower where it is with.

@@ -73,7 +73,8 @@ std::vector<double> Perturbed(const CollocationProblem& nlp, unsigned seed) {
   for (int i = 0; i < n; ++i) {
     x[i] *= 1 + u(rng);
     x[i] += 0.1 * u(rng);
-    const double lo = std::isfinite(xl[i]) ? xl[i] + 1e-4 : -1e300, hi = std::isfinite(xu[i]) ? xu[i] - 1e-4 : 1e300;
+    const double lo = std::isfinite(xl[i]) ? xl[i] + 1e-4 : -1e300,
+                 hi = std::isfinite(xu[i]) ? xu[i] - 1e-4 : 1e300;
     if (lo <= hi) x[i] = std::clamp(x[i], lo, hi);
   }
   return x;
@@ -118,7 +119,8 @@ TEST_P(CollocationDerivatives, JacobianMatchesCentralDifferences) {
     xp[j] = x[j];
     for (int i = 0; i < m; ++i) {
       const double fd = (gp[i] - gm[i]) / (2 * h);
-      ASSERT_NEAR(J(i, j), fd, kAbsTolerance + kRelTolerance * std::abs(fd)) << "row " << i << " column " << j;
+      ASSERT_NEAR(J(i, j), fd, kAbsTolerance + kRelTolerance * std::abs(fd))
+          << "row " << i << " column " << j;
       checked += fd != 0.0;
     }
   }
@@ -169,15 +171,15 @@ TEST_P(CollocationDerivatives, HessianMatchesDifferencesOfTheJacobian) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Cases, CollocationDerivatives,
-    ::testing::Values(Case{"TrapezoidalIdeal", Scheme::kTrapezoidal, BatteryModel::kIdeal, false, false, MotorLimit::kRows},
-                      Case{"HermiteSimpsonIdeal", Scheme::kHermiteSimpson, BatteryModel::kIdeal, false, true,
-                           MotorLimit::kRows},
-                      Case{"TrapezoidalFreeEndPeukert", Scheme::kTrapezoidal, BatteryModel::kPeukert, true, true,
-                           MotorLimit::kSpeedBound},
-                      Case{"HermiteSimpsonFreeEndOcv", Scheme::kHermiteSimpson, BatteryModel::kOcvResistance, true, false,
-                           MotorLimit::kRows}),
+INSTANTIATE_TEST_SUITE_P(Cases, CollocationDerivatives,
+    ::testing::Values(Case{"TrapezoidalIdeal", Scheme::kTrapezoidal, BatteryModel::kIdeal, false, false,
+                          MotorLimit::kRows},
+        Case{"HermiteSimpsonIdeal", Scheme::kHermiteSimpson, BatteryModel::kIdeal, false, true,
+            MotorLimit::kRows},
+        Case{"TrapezoidalFreeEndPeukert", Scheme::kTrapezoidal, BatteryModel::kPeukert, true, true,
+            MotorLimit::kSpeedBound},
+        Case{"HermiteSimpsonFreeEndOcv", Scheme::kHermiteSimpson, BatteryModel::kOcvResistance, true,
+            false, MotorLimit::kRows}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 TEST(CollocationMotorLimit, RowsAndSpeedBoundGiveTheSameFastestSchedule) {

@@ -105,7 +105,8 @@ TEST(FlightCheck, TheseusFlownByItsOwnControllerUsesThePredictedEnergy) {
   const FlightCheck f = FlyScheduleWithController(v, gains, plan.env, plan.battery, s);
   ASSERT_TRUE(f.ok) << f.message;
   EXPECT_NEAR(f.distance_m, 12e3, 1e-6);
-  EXPECT_NEAR(f.energy_error, 0.0, kEnergyTolerance) << f.simulated_energy_J << " J flown, " << f.predicted_energy_J << " predicted";
+  EXPECT_NEAR(f.energy_error, 0.0, kEnergyTolerance)
+      << f.simulated_energy_J << " J flown, " << f.predicted_energy_J << " predicted";
   EXPECT_NEAR(f.duration_error, 0.0, kTimeTolerance);
   EXPECT_LT(f.depth_error_m, 2.0) << "the depth loop held the leg's depth";
   EXPECT_GT(f.integrator_steps, 0);

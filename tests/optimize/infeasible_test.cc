@@ -68,8 +68,9 @@ TEST(Infeasible, EnergyShortfallGivesNeedAvailableAndFarthest) {
   EXPECT_NEAR(f.available_J, 2.0 * 3.6e6, 1e-6);
   EXPECT_NEAR(f.farthest_m / (2.0 * 3.6e6 / per_m), 1.0, 1e-4);
   EXPECT_NEAR(f.farthest_speed_mps, v_star, 1e-3);
-  EXPECT_NE(f.message.find("the route needs 3.42 kWh, the battery gives 2 kWh above its reserve; the farthest it can go is 58.5 km, at a mean 1.24 m/s through the water"),
-            std::string::npos)
+  EXPECT_NE(f.message.find("the route needs 3.42 kWh, the battery gives 2 kWh above its reserve; the "
+                           "farthest it can go is 58.5 km, at a mean 1.24 m/s through the water"),
+      std::string::npos)
       << f.message;
   EXPECT_EQ(s.message, f.message);
   // The rows are the plan to the farthest point, to fly instead.
@@ -104,7 +105,8 @@ TEST(Infeasible, AnArrivalWindowNoSpeedCanMeet) {
   const Schedule s = OptimizeSpeedSchedule(v, p, Options());
   ASSERT_EQ(s.status, PlanStatus::kInfeasible);
   EXPECT_EQ(s.infeasibility.reason, "window");
-  EXPECT_NE(s.infeasibility.message.find("leg 1 cannot be reached by 1.00 h"), std::string::npos) << s.infeasibility.message;
+  EXPECT_NE(s.infeasibility.message.find("leg 1 cannot be reached by 1.00 h"), std::string::npos)
+      << s.infeasibility.message;
 }
 
 TEST(Infeasible, RoundTripGivesTheFarthestTurnAroundPointOnBothBackEnds) {
@@ -119,7 +121,8 @@ TEST(Infeasible, RoundTripGivesTheFarthestTurnAroundPointOnBothBackEnds) {
   EXPECT_LT(a.infeasibility.farthest_m, 100e3);
   EXPECT_NEAR(a.infeasibility.farthest_m / b.infeasibility.farthest_m, 1.0, 1e-5);
   EXPECT_NEAR(a.infeasibility.needed_J / b.infeasibility.needed_J, 1.0, 1e-6);
-  EXPECT_NE(a.infeasibility.message.find("turn-around point"), std::string::npos) << a.infeasibility.message;
+  EXPECT_NE(a.infeasibility.message.find("turn-around point"), std::string::npos)
+      << a.infeasibility.message;
 }
 
 TEST(Infeasible, ABatteryAtItsReserveHasNothingToGive) {

@@ -113,52 +113,62 @@ TEST_P(ProblemReaderErrors, NameFileLineKeyValueAndExpectation) {
   EXPECT_EQ(what, file.string() + c.message);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Cases, ProblemReaderErrors,
-    ::testing::Values(
-        BadCase{"misspelt_key", "objective: min_energy", "objectve: min_energy",
-                ":3: key 'objectve' = min_energy: expected the key 'objective' (is 'objectve' a misspelling?), one of "
-                "max_range, min_energy, min_time, round_trip"},
+INSTANTIATE_TEST_SUITE_P(Cases, ProblemReaderErrors,
+    ::testing::Values(BadCase{"misspelt_key", "objective: min_energy", "objectve: min_energy",
+                          ":3: key 'objectve' = min_energy: expected the key 'objective' (is 'objectve' "
+                          "a misspelling?), one of "
+                          "max_range, min_energy, min_time, round_trip"},
         BadCase{"unknown_objective", "objective: min_energy", "objective: fastest",
-                ":3: key 'objective' = fastest: expected one of max_range, min_energy, min_time, round_trip"},
+            ":3: key 'objective' = fastest: expected one of max_range, min_energy, min_time, "
+            "round_trip"},
         BadCase{"unknown_key", "  hotel_W: 40", "  hotel_W: 40\n      payload_kgs: 1",
-                ":16: key 'route.legs[0].payload_kgs' = 1: expected a known key (did you mean 'payload_kg'?)"},
+            ":16: key 'route.legs[0].payload_kgs' = 1: expected a known key (did you mean "
+            "'payload_kg'?)"},
         BadCase{"negative_length", "length_km: 10", "length_km: -10",
-                ":17: key 'route.legs[1].length_km' = -10: expected a number > 0"},
+            ":17: key 'route.legs[1].length_km' = -10: expected a number > 0"},
         BadCase{"text_number", "length_km: 10", "length_km: ten",
-                ":17: key 'route.legs[1].length_km' = ten: expected a number > 0, not text"},
+            ":17: key 'route.legs[1].length_km' = ten: expected a number > 0, not text"},
         BadCase{"quantity", "capacity_kWh: 2", "capacity_kWh: {value: 2, source: paper}",
-                ":6: key 'battery.capacity_kWh' = 2: expected a number > 0, a plain number (problem files take no "
-                "{value, source} quantities)"},
+            ":6: key 'battery.capacity_kWh' = 2: expected a number > 0, a plain number (problem files "
+            "take no "
+            "{value, source} quantities)"},
         BadCase{"length_and_waypoint", "      to_km: [3, 4]", "      to_km: [3, 4]\n      length_km: 5",
-                ":13: key 'route.legs[0].to_km' = [3, 4]: expected either length_km or to_km, not both"},
+            ":13: key 'route.legs[0].to_km' = [3, 4]: expected either length_km or to_km, not both"},
         BadCase{"no_length", "      length_km: 10\n", "",
-                ":16: key 'route.legs[1].length_km' is missing: expected a leg length (length_km or to_km; only the "
-                "last leg of a max_range problem may have neither)"},
+            ":16: key 'route.legs[1].length_km' is missing: expected a leg length (length_km or to_km; "
+            "only the "
+            "last leg of a max_range problem may have neither)"},
         BadCase{"peukert_without_exponent", "model: ideal", "model: peukert",
-                ":5: key 'battery.peukert_exponent' is missing: expected a number in [1, 2] (Peukert exponents lie in 1 "
-                "to 2)"},
+            ":5: key 'battery.peukert_exponent' is missing: expected a number in [1, 2] (Peukert "
+            "exponents lie in 1 "
+            "to 2)"},
         BadCase{"exponent_for_ideal", "model: ideal", "model: ideal\n  peukert_exponent: 1.1",
-                ":9: key 'battery.peukert_exponent' = 1.1: expected no such key for this model (only for model "
-                "peukert)"},
+            ":9: key 'battery.peukert_exponent' = 1.1: expected no such key for this model (only for "
+            "model "
+            "peukert)"},
         BadCase{"two_currents", "      hotel_W: 40", "      hotel_W: 40\n      current_along_mps: 0.2",
-                ":14: key 'route.legs[0].current_north_east_mps' = [0.1, 0.0]: expected one way to give the current: "
-                "current_along_mps/current_cross_mps, current_north_east_mps or current_profile"},
+            ":14: key 'route.legs[0].current_north_east_mps' = [0.1, 0.0]: expected one way to give the "
+            "current: "
+            "current_along_mps/current_cross_mps, current_north_east_mps or current_profile"},
         BadCase{"profile_lengths", "along_mps: [0, -0.2, 0]", "along_mps: [0, -0.2]",
-                ":20: key 'route.legs[1].current_profile.along_mps' = [0, -0.2]: expected a list as long as "
-                "'distance_km' (3 numbers)"},
+            ":20: key 'route.legs[1].current_profile.along_mps' = [0, -0.2]: expected a list as long as "
+            "'distance_km' (3 numbers)"},
         BadCase{"profile_beyond_leg", "distance_km: [0, 5, 10]", "distance_km: [0, 5, 12]",
-                ":19: key 'route.legs[1].current_profile.distance_km' = [0, 5, 12]: expected distances within the leg "
-                "(its length is 10 km)"},
+            ":19: key 'route.legs[1].current_profile.distance_km' = [0, 5, 12]: expected distances "
+            "within the leg "
+            "(its length is 10 km)"},
         BadCase{"window_order", "arrive_by_h: 20", "arrive_by_h: 20\n      arrive_after_h: 25",
-                ":21: key 'route.legs[1].arrive_by_h' = 20: expected a time at or after arrive_after_h"},
+            ":21: key 'route.legs[1].arrive_by_h' = 20: expected a time at or after arrive_after_h"},
         BadCase{"start_beyond", "arrive_by_h: 20\n", "arrive_by_h: 20\nstart:\n  distance_km: 16\n",
-                ":23: key 'start.distance_km' = 16: expected a distance before the end of the route (15 km)"},
-        BadCase{"round_trip_section", "arrive_by_h: 20\n", "arrive_by_h: 20\nround_trip:\n  return_payload_kg: 0\n",
-                ":22: key 'round_trip' = {return_payload_kg: 0}: expected no round_trip section unless objective is "
-                "round_trip"},
+            ":23: key 'start.distance_km' = 16: expected a distance before the end of the route (15 "
+            "km)"},
+        BadCase{"round_trip_section", "arrive_by_h: 20\n",
+            "arrive_by_h: 20\nround_trip:\n  return_payload_kg: 0\n",
+            ":22: key 'round_trip' = {return_payload_kg: 0}: expected no round_trip section unless "
+            "objective is "
+            "round_trip"},
         BadCase{"speed_bounds", "speed_mps: {min: 0.5, max: 2.0}", "speed_mps: {min: 2.5, max: 2.0}",
-                ":4: key 'speed_mps.max' = 2.0: expected a speed above min (2.5 m/s)"},
+            ":4: key 'speed_mps.max' = 2.0: expected a speed above min (2.5 m/s)"},
         BadCase{"no_vehicle", "vehicle: minimal\n", "", ": key 'vehicle' is missing: expected text"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
 

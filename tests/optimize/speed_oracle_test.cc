@@ -55,7 +55,8 @@ SpeedProblem OneLeg(double along_mps, double cross_mps = 0, Objective objective 
   return p;
 }
 
-OptimizeOptions Options(SolverKind solver = SolverKind::kIpopt, Scheme scheme = Scheme::kHermiteSimpson) {
+OptimizeOptions Options(
+    SolverKind solver = SolverKind::kIpopt, Scheme scheme = Scheme::kHermiteSimpson) {
   OptimizeOptions o;
   o.solver = solver;
   o.collocation.nodes = 40;
@@ -72,14 +73,16 @@ void ExpectMatchesOracle(const Schedule& s, const Vehicle& v, double along, doub
   const double v_star = GoldenMin([&](double V) { return CorePower(v, V, kHotel_W) / w(V); }, lo, 2.6);
   const double range = kCapacity_J * w(v_star) / CorePower(v, v_star, kHotel_W);
   for (const ScheduleNode& n : s.nodes) EXPECT_NEAR(n.stw_mps, v_star, kSpeedTolerance);
-  EXPECT_NEAR(s.range_m / range, 1.0, kRangeTolerance) << s.range_m << " m vs the oracle's " << range << " m";
+  EXPECT_NEAR(s.range_m / range, 1.0, kRangeTolerance)
+      << s.range_m << " m vs the oracle's " << range << " m";
 }
 
 TEST(SpeedOracle, StillWaterOneLegIdealMatchesOneDimensionalSearch) {
   const Vehicle v = testing::MakeTestTorpedo();
   for (Scheme scheme : {Scheme::kTrapezoidal, Scheme::kHermiteSimpson}) {
     SCOPED_TRACE(SchemeName(scheme));
-    ExpectMatchesOracle(OptimizeSpeedSchedule(v, OneLeg(0.0), Options(SolverKind::kIpopt, scheme)), v, 0.0, 0.0);
+    ExpectMatchesOracle(
+        OptimizeSpeedSchedule(v, OneLeg(0.0), Options(SolverKind::kIpopt, scheme)), v, 0.0, 0.0);
   }
   ExpectMatchesOracle(OptimizeSpeedSchedule(v, OneLeg(0.0), Options(SolverKind::kNlopt)), v, 0.0, 0.0);
 }
@@ -119,7 +122,8 @@ TEST(SpeedOracle, AlongTrackCurrentMatchesSearchAndCubic) {
 TEST(SpeedOracle, CrossCurrentIsCrabbedInto) {
   const Vehicle v = testing::MakeTestTorpedo();
   ExpectMatchesOracle(OptimizeSpeedSchedule(v, OneLeg(-0.1, 0.4), Options()), v, -0.1, 0.4);
-  ExpectMatchesOracle(OptimizeSpeedSchedule(v, OneLeg(-0.1, 0.4), Options(SolverKind::kNlopt)), v, -0.1, 0.4);
+  ExpectMatchesOracle(
+      OptimizeSpeedSchedule(v, OneLeg(-0.1, 0.4), Options(SolverKind::kNlopt)), v, -0.1, 0.4);
 }
 
 TEST(SpeedOracle, PeukertExponentLowersTheOptimumByTheClosedFormRatio) {
@@ -179,7 +183,8 @@ TEST(SpeedOracle, LeastEnergyOnAFixedLegMatchesSearch) {
   const Vehicle v = testing::MakeTestTorpedo();
   const Schedule s = OptimizeSpeedSchedule(v, OneLeg(0.15, 0.0, Objective::kMinEnergy), Options());
   ASSERT_TRUE(s.HasAnswer()) << s.message;
-  const double v_star = GoldenMin([&](double V) { return CorePower(v, V, kHotel_W) / (V + 0.15); }, 0.2, 2.6);
+  const double v_star =
+      GoldenMin([&](double V) { return CorePower(v, V, kHotel_W) / (V + 0.15); }, 0.2, 2.6);
   EXPECT_NEAR(s.nodes.front().stw_mps, v_star, kSpeedTolerance);
   EXPECT_NEAR(s.energy_J / (100e3 * CorePower(v, v_star, kHotel_W) / (v_star + 0.15)), 1.0, 1e-6);
 }

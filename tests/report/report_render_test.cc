@@ -32,8 +32,10 @@ using testing::ScratchFolder;
 
 bool HaveGnuplot() { return std::system("gnuplot --version > /dev/null 2>&1") == 0; }
 
-#define SKIP_WITHOUT_GNUPLOT() \
-  if (!HaveGnuplot()) GTEST_SKIP() << "gnuplot is not installed (scripts/setup.sh installs gnuplot-nox)"
+#define SKIP_WITHOUT_GNUPLOT()                                           \
+  if (!HaveGnuplot())                                                    \
+  GTEST_SKIP() << "gnuplot is not installed (scripts/setup.sh installs " \
+                  "gnuplot-nox)"
 
 // --- Synthetic runs, in the formats the commands write ----------------------------------
 
@@ -60,7 +62,9 @@ void WriteIdentification(const ScratchFolder& f, const std::string& dir) {
       "rms_before": {"rpm_rpm": 3.5}, "rms_after": {"rpm_rpm": 0.4}}})");
   std::ostringstream t;
   t << "t_s,pitch_deg_measured,pitch_deg_before,pitch_deg_after\n";
-  for (int k = 0; k < 100; ++k) t << k << "," << std::sin(k / 9.0) + 1 << "," << std::sin(k / 9.0) << "," << std::sin(k / 9.0) + 0.95 << "\n";
+  for (int k = 0; k < 100; ++k)
+    t << k << "," << std::sin(k / 9.0) + 1 << "," << std::sin(k / 9.0) << "," << std::sin(k / 9.0) + 0.95
+      << "\n";
   f.Write(dir + "/predictions.csv", t.str());
 }
 
@@ -87,7 +91,8 @@ int ExpectWellFormedHtml(const std::string& html) {
     // Text holds no markup characters but entities.
     EXPECT_EQ(text.find('>'), std::string::npos) << text.substr(0, 80);
     for (std::size_t a = text.find('&'); a != std::string::npos; a = text.find('&', a + 1))
-      EXPECT_TRUE(std::regex_search(text.substr(a, 8), std::regex("^&(amp|lt|gt|quot|#39);"))) << text.substr(a, 20);
+      EXPECT_TRUE(std::regex_search(text.substr(a, 8), std::regex("^&(amp|lt|gt|quot|#39);")))
+          << text.substr(a, 20);
     if (lt == std::string::npos) break;
     // A tag: <name attr="value" ...> or </name> or <name ... />; values hold no < > or ".
     const std::size_t gt = html.find('>', lt);
@@ -104,13 +109,15 @@ int ExpectWellFormedHtml(const std::string& html) {
     const std::size_t name_end = inner.find_first_of(" \n");
     const std::string name = inner.substr(0, name_end);
     const std::string attrs = name_end == std::string::npos ? "" : inner.substr(name_end);
-    EXPECT_TRUE(std::regex_match(name, std::regex("[a-zA-Z][a-zA-Z0-9]*"))) << "tag name '" << name << "'";
+    EXPECT_TRUE(std::regex_match(name, std::regex("[a-zA-Z][a-zA-Z0-9]*")))
+        << "tag name '" << name << "'";
     // Attributes: name="value" pairs, quotes balanced.
     EXPECT_EQ(std::count(attrs.begin(), attrs.end(), '"') % 2, 0) << name << attrs.substr(0, 60);
     if (name == "html" && !closing) ++html_tags;
     if (name == "img") {
       ++images;
-      EXPECT_NE(attrs.find(" src=\"data:image/png;base64,"), std::string::npos) << "an <img> without a data: URI";
+      EXPECT_NE(attrs.find(" src=\"data:image/png;base64,"), std::string::npos)
+          << "an <img> without a data: URI";
       const std::size_t alt = attrs.find(" alt=\"");
       EXPECT_TRUE(alt != std::string::npos && attrs[alt + 6] != '"') << "an <img> without alt text";
     }
@@ -157,7 +164,8 @@ void ExpectValidReport(const ReportResult& r, RunKind kind, std::size_t min_figu
   const std::string md = ReadText(r.markdown);
   for (const auto& f : manifest["figures"]) {
     const std::string name = f["name"];
-    const fs::path png = r.figures_dir / f["png"].get<std::string>(), svg = r.figures_dir / f["svg"].get<std::string>();
+    const fs::path png = r.figures_dir / f["png"].get<std::string>(),
+                   svg = r.figures_dir / f["svg"].get<std::string>();
     const fs::path gp = r.figures_dir / f["script"].get<std::string>();
     ASSERT_TRUE(fs::is_regular_file(png)) << png;
     EXPECT_GT(fs::file_size(png), 1000u) << png;
@@ -166,7 +174,8 @@ void ExpectValidReport(const ReportResult& r, RunKind kind, std::size_t min_figu
     EXPECT_EQ(w, f["width_px"].get<int>()) << name;
     EXPECT_EQ(h, f["height_px"].get<int>()) << name;
     // The HTML states the same size.
-    EXPECT_NE(html.find("width=\"" + std::to_string(w) + "\" height=\"" + std::to_string(h) + "\""), std::string::npos);
+    EXPECT_NE(html.find("width=\"" + std::to_string(w) + "\" height=\"" + std::to_string(h) + "\""),
+        std::string::npos);
     ASSERT_TRUE(fs::is_regular_file(svg)) << svg;
     EXPECT_NE(ReadText(svg).find("<svg"), std::string::npos) << svg;
     const std::string script = ReadText(gp);
@@ -174,7 +183,8 @@ void ExpectValidReport(const ReportResult& r, RunKind kind, std::size_t min_figu
     EXPECT_TRUE(std::regex_search(script, std::regex(R"(\nset ylabel '[^'\n]*\([^()'\n]+\)')"))) << name;
     EXPECT_TRUE(std::regex_search(script, std::regex(R"(\nset title '[^'\n]+')"))) << name;
     EXPECT_NE(script.find("title '"), std::string::npos) << name << ": no legend entry";
-    for (const auto& d : f["data"]) EXPECT_TRUE(fs::is_regular_file(r.figures_dir / d.get<std::string>())) << d;
+    for (const auto& d : f["data"])
+      EXPECT_TRUE(fs::is_regular_file(r.figures_dir / d.get<std::string>())) << d;
     EXPECT_NE(md.find("(figures/" + name + ".png)"), std::string::npos) << name;
   }
 }
@@ -254,7 +264,8 @@ TEST(Report, EnduranceShowsRangeAgainstSpeedAndTheEnduranceContour) {
   // The design point is drawn and named in the legend.
   const std::string script = ReadText(r.figures_dir / "endurance_range.gp");
   EXPECT_NE(script.find("design point 2.0 m/s, 450 km"), std::string::npos);
-  EXPECT_NE(ReadText(r.figures_dir / "endurance_contour.gp").find("set cblabel 'endurance (h)'"), std::string::npos);
+  EXPECT_NE(ReadText(r.figures_dir / "endurance_contour.gp").find("set cblabel 'endurance (h)'"),
+      std::string::npos);
 }
 
 TEST(Report, AFolderWithoutOutputsIsBadInput) {

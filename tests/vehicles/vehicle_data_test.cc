@@ -30,9 +30,7 @@ void ExpectSymmetricPositiveDefinite(const Mat6T<double>& M) {
 
 // ---------------------------------------------------------------- committed folders
 
-fs::path VehicleFolder(const std::string& name) {
-  return fs::path(SIMAUV_DATA_DIR) / "vehicles" / name;
-}
+fs::path VehicleFolder(const std::string& name) { return fs::path(SIMAUV_DATA_DIR) / "vehicles" / name; }
 
 // The committed hydrodynamics.yaml and planes.yaml of `name`, read through ReadVehicle
 // (missions/vehicle_reader.h) together with the other four files of the reader's minimal
@@ -83,7 +81,8 @@ Mat6T<double> LinearisedAt(const Vehicle& v, double rho, double u) {
   for (int j = 0; j < 6; ++j) {
     Vec6T<double> d = Vec6T<double>::Zero();
     d(j) = h;
-    J.col(j) = (LinearHydrodynamicWrench(v, rho, nu0 + d) - LinearHydrodynamicWrench(v, rho, nu0 - d)) / (2 * h);
+    J.col(j) = (LinearHydrodynamicWrench(v, rho, nu0 + d) - LinearHydrodynamicWrench(v, rho, nu0 - d)) /
+               (2 * h);
   }
   return J;
 }
@@ -96,11 +95,12 @@ Vec6T<double> CommandWrench(const Vehicle& v, int mode, int cmd, double u, doubl
   const double h = 1e-5;
   for (std::size_t i = 0; i < v.planes.size(); ++i) {
     const double d = v.mixing[mode](static_cast<int>(i), cmd);
-    f += (PlaneWrench<double>(v.planes[i], d * h, nu, rho) - PlaneWrench<double>(v.planes[i], -d * h, nu, rho)) / (2 * h);
+    f += (PlaneWrench<double>(v.planes[i], d * h, nu, rho) -
+             PlaneWrench<double>(v.planes[i], -d * h, nu, rho)) /
+         (2 * h);
   }
   return f;
 }
-
 
 // ---------------------------------------------------------------- Theseus data
 
@@ -225,8 +225,8 @@ TEST(RemusData, CrossflowTotalsArePresteroResolvedValues) {
   auto hull_quadratic = [&](int j) {
     Vec6T<double> nu = Vec6T<double>::Zero();
     nu(j) = 1.0;
-    return Vec6T<double>(HullDerivativeWrench<double>(v.hull, rho, nu) +
-                         CrossflowDragWrench<double>(v.hull, rho, nu));
+    return Vec6T<double>(
+        HullDerivativeWrench<double>(v.hull, rho, nu) + CrossflowDragWrench<double>(v.hull, rho, nu));
   };
   const Vec6T<double> sway = hull_quadratic(1), heave = hull_quadratic(2);
   const Vec6T<double> pitch = hull_quadratic(4), yaw = hull_quadratic(5);

@@ -7,7 +7,8 @@
 #include "missions/vehicle_reader.h"
 
 int main() {
-  const std::filesystem::path theseus = std::filesystem::path(SIMAUV_INSTALLED_DATA_DIR) / "vehicles" / "theseus";
+  const std::filesystem::path theseus =
+      std::filesystem::path(SIMAUV_INSTALLED_DATA_DIR) / "vehicles" / "theseus";
   const simauv::Vehicle vehicle = simauv::ReadVehicle(theseus);
   simauv::TrimOptions options;
   options.speed_mps = 2.0;
