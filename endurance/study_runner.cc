@@ -10,11 +10,12 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/battery.h"
+#include "core/units.h"
+
 namespace simauv::endurance {
 
 namespace {
-
-constexpr double kJPerKWh = 3.6e6;
 
 std::string Format(const char* fmt, double a, double b = 0, double c = 0) {
   char buf[256];
@@ -48,10 +49,18 @@ Vehicle CaseVehicle(const Vehicle& base, const StudyOptions& options, const Case
   c.capacity_J = spec.capacity_kWh >= 0 ? spec.capacity_kWh * kJPerKWh : base.power.battery_capacity_J;
   c.capacity_fraction = spec.capacity_fraction;
   c.temperature_factor = spec.temperature_factor;
-  c.effective_capacity_J = c.capacity_J * c.capacity_fraction * c.temperature_factor;
   c.initial_soc = options.initial_soc >= 0 ? options.initial_soc : base.power.initial_soc;
   c.reserve_fraction = options.reserve_fraction;
-  c.usable_J = std::max(0.0, c.effective_capacity_J * (c.initial_soc - c.reserve_fraction));
+  // The core's battery (ideal law): C_eff = rated x health x cold derating, budget above the reserve.
+  BatteryParameters battery;
+  battery.rated_capacity_J = c.capacity_J;
+  battery.state_of_health = c.capacity_fraction;
+  battery.derating_factor = c.temperature_factor;
+  battery.initial_soc = c.initial_soc;
+  battery.reserve_fraction = c.reserve_fraction;
+  const BatteryDischarge discharge = MakeBatteryDischarge(battery);
+  c.effective_capacity_J = discharge.capacity_J;
+  c.usable_J = std::max(0.0, discharge.budget_J);
   c.hotel_W = spec.hotel_W >= 0 ? spec.hotel_W : base.power.hotel_W;
   c.current_mps = spec.current_mps;
   c.depth_m = spec.depth_m;

@@ -132,8 +132,8 @@ struct CollocationProblem::Impl {
   CollocationOptions options;
   MotorLimits motor;
   PointScales point_scales;
-  VehicleT<Jet2> jet_vehicle;
-  VehicleT<SO2> so_vehicle;
+  std::shared_ptr<const SteadyPerformance> table;
+  double distribution_efficiency = 1;
   std::vector<Point> points;
   std::vector<Interval> intervals;
   std::vector<std::pair<int, int>> links;  // (last node of k, first node of k+1)
@@ -165,7 +165,7 @@ struct CollocationProblem::Impl {
 
   bool PointValues(const Point& pt, const double* x, double* g) const {
     double rows[kPointRows];
-    PointRows<double>(*plan.vehicle, plan.env, motor, point_scales, pt.hotel_W, x[pt.iv], x[pt.in], rows);
+    PointRows<double>(*table, distribution_efficiency, motor, point_scales, pt.hotel_W, x[pt.iv], x[pt.in], rows);
     rows[1] -= x[pt.ip];
     for (int i = 0; i < pt.nrows; ++i) {
       if (!std::isfinite(rows[i])) return false;
@@ -194,9 +194,9 @@ CollocationProblem::CollocationProblem(const PlanningProblem& plan, const Colloc
     throw std::invalid_argument("collocation: a max_range plan needs a free segment");
   const Vehicle& v = *plan.vehicle;
   m.motor = MotorLimits::Of(v.propulsion);
-  m.jet_vehicle = v.Cast<Jet2>();
-  m.so_vehicle = v.Cast<SO2>();
-  const SteadyModel steady(v, plan.env);
+  m.table = plan.performance ? plan.performance : SteadyModel(v, plan.env).shared_table();
+  m.distribution_efficiency = v.power.distribution_efficiency;
+  const SteadyModel steady(m.table);
   const double n_top = v.propulsion.motor_speed_max_rpm / v.propulsion.gear_ratio / 60.0;
 
   // Free length: the guess, within its bounds.
@@ -296,7 +296,7 @@ CollocationProblem::CollocationProblem(const PlanningProblem& plan, const Colloc
     double V, n, P, ft, fe, fp;
   };
   std::vector<GuessPoint> gp(m.points.size());
-  double p_max = 1.0, v_sum = 0;
+  double p_max = 1.0;
   for (std::size_t i = 0; i < m.points.size(); ++i) {
     const Point& pt = m.points[i];
     const double V = std::clamp(guess.speed_mps[pt.segment], pt.v_lo, pt.v_hi);
@@ -307,7 +307,6 @@ CollocationProblem::CollocationProblem(const PlanningProblem& plan, const Colloc
     gp[i] = {V, std::clamp(sp.n_rps, kNScaledMin * n_top, n_top), P, 1.0 / w,
              plan.battery.Drain<double>(P) / w, P / w};
     p_max = std::max(p_max, P);
-    v_sum += V;
   }
   // Guess time and energy by the scheme's own rule.
   std::vector<double> t_guess(m.points.size(), 0.0), e_guess(m.points.size(), 0.0);
@@ -337,12 +336,6 @@ CollocationProblem::CollocationProblem(const PlanningProblem& plan, const Colloc
   m.point_scales.speed_mps = 1.0;
   m.point_scales.n_rps = n_top;
   m.point_scales.power_W = p_max;
-  {
-    const double v_mean = v_sum / m.points.size();
-    const SteadyPoint sp = steady.At(v_mean);
-    const AxialBalance<double> b = SteadyAxialBalance<double>(v, plan.env, v_mean, sp.n_rps, 0.0);
-    m.point_scales.force_N = std::max(1.0, b.resistance_N);
-  }
   if (m.free_var >= 0) {
     m.free_scale = free_guess;
     m.free_hi = free_upper / free_guess;
@@ -572,7 +565,7 @@ bool CollocationProblem::JacobianValues(const double* x, double* values) const {
   int e = 0;
   Jet2 rows[kPointRows];
   for (const Point& pt : m.points) {
-    PointRows<Jet2>(m.jet_vehicle, m.plan.env, m.motor, m.point_scales, pt.hotel_W, Jet2(x[pt.iv], 0),
+    PointRows<Jet2>(*m.table, m.distribution_efficiency, m.motor, m.point_scales, pt.hotel_W, Jet2(x[pt.iv], 0),
                     Jet2(x[pt.in], 1), rows);
     for (int i = 0; i < pt.nrows; ++i) {
       values[e++] = rows[i].v[0];
@@ -634,7 +627,7 @@ bool CollocationProblem::HessianValues(const double* x, double, const double* la
   SO2 rows[kPointRows];
   for (std::size_t p = 0; p < m.points.size(); ++p) {
     const Point& pt = m.points[p];
-    PointRows<SO2>(m.so_vehicle, m.plan.env, m.motor, m.point_scales, pt.hotel_W, SO2::Variable(x[pt.iv], 0),
+    PointRows<SO2>(*m.table, m.distribution_efficiency, m.motor, m.point_scales, pt.hotel_W, SO2::Variable(x[pt.iv], 0),
                    SO2::Variable(x[pt.in], 1), rows);
     Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
     for (int i = 0; i < pt.nrows; ++i) H += lambda[pt.row0 + i] * rows[i].h;

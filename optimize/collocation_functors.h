@@ -1,20 +1,21 @@
 // The transcription's row functors, templated on the scalar (double, ceres::Jet, SecondOrder).
 //
-// Point rows (one set per collocation point): the steady axial balance, the electrical power
-// and the four smooth motor-limit rows of optimize/README.md §1, from core/powering.h.
+// Point rows (one set per collocation point): the propeller speed and electrical power of the
+// trimmed steady model and the four smooth motor-limit rows of optimize/README.md §1, from
+// core/steady_performance.h (the table of trims, interpolated C2).
 // Interval rows: the trapezoidal or Hermite-Simpson defects of t and E over one interval.
 // All inputs and rows are in the NLP's scaled units; the functors unscale internally.
 #pragma once
 
 #include <cmath>
 
-#include "core/powering.h"
+#include "core/steady_performance.h"
 #include "optimize/discharge.h"
 #include "optimize/planning_problem.h"
 
 namespace simauv::optimize {
 
-inline constexpr int kPointRows = 6;  ///< surplus, power, 4 motor-limit rows
+inline constexpr int kPointRows = 6;  ///< propeller speed, power, 4 motor-limit rows
 inline constexpr int kIntervalRows = 2;  ///< t and E defects
 
 /// Motor limits of core/motor.h MotorTorqueAvailable, as the smooth rows need them.
@@ -38,37 +39,26 @@ struct MotorLimits {
   }
 };
 
-/// core/powering.h SteadyAxialBalance, whether it takes the environment as double or as T.
-template <typename T>
-AxialBalance<T> CoreSteadyBalance(const VehicleT<T>& v, const Environment& env, const T& V, const T& n,
-                                  double hotel_W) {
-  if constexpr (requires { SteadyAxialBalance<T>(v, env, V, n, hotel_W); }) {
-    return SteadyAxialBalance<T>(v, env, V, n, hotel_W);
-  } else {
-    return SteadyAxialBalance<T>(v, env.template Cast<T>(), V, n, hotel_W);
-  }
-}
-
 /// Scales of the point rows and their inputs.
 struct PointScales {
   double speed_mps = 1.0;   ///< V = z0 * speed_mps
   double n_rps = 1.0;       ///< n = z1 * n_rps
-  double force_N = 1.0;     ///< surplus row divisor
   double power_W = 1.0;     ///< power row divisor (and P's scale)
 };
 
-/// rows[0] = surplus / F_s (= 0), rows[1] = P_el / P_s (the assembler subtracts P / P_s),
-/// rows[2..5] the motor-limit rows (<= 1, <= 1, <= 0, <= 0) of optimize/README.md §1.
+/// rows[0] = (n - n_trim(V)) / n_s (= 0), rows[1] = P_el / P_s (the assembler subtracts
+/// P / P_s), rows[2..5] the motor-limit rows (<= 1, <= 1, <= 0, <= 0) of optimize/README.md §1.
+/// P_el = P_trim(V) + hotel / eta_dist, the motor torque is Q_trim(V): the table's splines.
 template <typename T>
-void PointRows(const VehicleT<T>& vehicle, const Environment& env, const MotorLimits& m,
+void PointRows(const SteadyPerformance& table, double distribution_efficiency, const MotorLimits& m,
                const PointScales& s, double hotel_W, const T& v_scaled, const T& n_scaled, T* rows) {
   const T V = v_scaled * s.speed_mps;
   const T n = n_scaled * s.n_rps;
-  const AxialBalance<T> b = CoreSteadyBalance<T>(vehicle, env, V, n, hotel_W);
-  rows[0] = b.surplus_N / s.force_N;
-  rows[1] = b.electrical_power_W / s.power_W;
-  const T q = b.torque_Nm / (m.gear_ratio * m.gear_efficiency);  // motor torque
-  const T w = n * (2.0 * M_PI * m.gear_ratio);                   // motor speed
+  const SteadyPerformance::Values<T> trim = table.Evaluate<T>(V);
+  rows[0] = (n - trim.n_rps) / s.n_rps;
+  rows[1] = (trim.propulsion_power_W + hotel_W / distribution_efficiency) / s.power_W;
+  const T& q = trim.motor_torque_Nm;
+  const T w = n * (2.0 * M_PI * m.gear_ratio);  // motor speed
   const double taper = m.top_radps - m.taper_radps;
   rows[2] = q / m.torque_max_Nm;
   rows[3] = q * w / m.power_max_W;

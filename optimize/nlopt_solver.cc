@@ -126,7 +126,7 @@ struct Reduced {
       e.dT_dv[j] = dT;
       e.dT_dx[j] = dTdx;
       e.E[j] = g.a * T;
-      e.dE_dv[j] = g.v[0] * sp.dpower_dspeed * T + g.a * dT;
+      e.dE_dv[j] = g.v[0] * sp.dpower_dstw * T + g.a * dT;
       e.dE_dx[j] = g.a * dTdx;
       if (!std::isfinite(e.E[j]) || !std::isfinite(e.dE_dv[j]) || !(T >= 0)) e.ok = false;
     }

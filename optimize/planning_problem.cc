@@ -1,6 +1,8 @@
 // Unrolls a SpeedProblem into segments: round trip, defaults, re-planning cut.
 #include "optimize/planning_problem.h"
 
+#include "optimize/steady_point.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -170,6 +172,9 @@ PlanningProblem BuildPlanningProblem(const Vehicle& vehicle, const SpeedProblem&
       plan.energy_capped = false;
       break;
   }
+  double v_lo = kInf, v_hi = 0;
+  for (const Segment& s : plan.segments) v_lo = std::min(v_lo, s.speed_min_mps), v_hi = std::max(v_hi, s.speed_max_mps);
+  plan.performance = std::make_shared<SteadyPerformance>(vehicle, plan.env, OptimiserSteadyOptions(v_lo, v_hi));
   return plan;
 }
 

@@ -1,9 +1,11 @@
 // The question unrolled for the solvers: segments with their currents, loads and bounds.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "core/steady_performance.h"
 #include "core/vehicle.h"
 #include "optimize/discharge.h"
 #include "optimize/speed_problem.h"
@@ -55,6 +57,9 @@ struct PlanningProblem {
   double time_limit_s = kInf;   ///< at the end
   double min_ground_speed_mps = 0.05;
   double start_distance_m = 0;  ///< where segment 0 starts along the unrolled route
+  /// The trimmed steady model tabulated over the segments' speed bounds (core/
+  /// steady_performance.h); null: each back end tabulates its own.
+  std::shared_ptr<const SteadyPerformance> performance;
 
   bool HasFree() const;
   /// Sum of the fixed segment lengths (m).

@@ -7,13 +7,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/units.h"
 #include "optimize/constant_speed.h"
 
 namespace simauv::optimize {
 
 namespace {
 
-constexpr double kJPerKWh = 3.6e6;
 constexpr double kEnergyTolerance = 1e-9;  // relative: a need within this of the budget fits
 constexpr double kInteriorFraction = 0.99;  // a guess this far inside an active bound
 
@@ -320,7 +320,7 @@ Schedule OptimizeSpeedSchedule(const Vehicle& vehicle, const SpeedProblem& probl
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument(why);
   const PlanningProblem plan = BuildPlanningProblem(vehicle, problem);
-  const SteadyModel steady(vehicle, plan.env);
+  const SteadyModel steady(plan.performance);
   auto finish = [&](Schedule s) {
     s.objective = problem.objective;
     s.budget_J = plan.battery.budget_J;

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/battery.h"
+
 namespace simauv::optimize {
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -12,8 +14,9 @@ inline constexpr double kInf = std::numeric_limits<double>::infinity();
 /// What the schedule optimises (optimize/README.md §1).
 enum class Objective { kMaxRange, kMinEnergy, kMinTime, kRoundTrip };
 
-/// How the battery's rated capacity is used up by the power it delivers.
-enum class BatteryModel { kIdeal, kPeukert, kOcvResistance };
+/// The battery laws and derating are the core's (core/battery.h).
+using simauv::BatteryModel;
+using simauv::TemperatureDerating;
 
 /// The file spellings `max_range`, `min_energy`, `min_time`, `round_trip`.
 const char* ObjectiveName(Objective objective);
@@ -44,14 +47,6 @@ struct Leg {
   double speed_min_mps = -1, speed_max_mps = -1;  ///< < 0: the problem's bounds
   double arrive_after_s = -kInf;  ///< window on reaching the leg's end, mission time
   double arrive_by_s = kInf;
-};
-
-/// Capacity derating with water temperature: factor interpolated linearly, held at the ends.
-struct TemperatureDerating {
-  bool enabled = false;
-  double water_temperature_C = 15;
-  std::vector<double> temperature_C;    ///< strictly increasing
-  std::vector<double> capacity_factor;  ///< > 0, same length
 };
 
 struct BatterySpec {

@@ -1,56 +1,41 @@
-// Steady flight at one speed on the core's model: propeller speed, power, motor torque, dP/dV.
+// Steady flight at one speed for the optimiser: the core's trimmed steady model
+// (core/steady_performance.h), tabulated once per plan, and its top-speed search.
 #pragma once
 
 #include <memory>
 
+#include "core/steady_performance.h"
 #include "core/vehicle.h"
 
 namespace simauv::optimize {
 
-/// The steady state at speed V through the water, from core/powering.h.
-struct SteadyPoint {
-  bool ok = false;               ///< the balance converged
-  double speed_mps = 0;
-  double n_rps = 0;
-  double propulsion_power_W = 0; ///< battery power for propulsion alone (no hotel)
-  double dpower_dspeed = 0;      ///< d(propulsion_power)/dV along the balance, W/(m/s)
-  double motor_torque_Nm = 0;
-  double motor_speed_radps = 0;
-  double torque_available_Nm = 0;  ///< core/motor.h MotorTorqueAvailable at that speed
-  bool within_motor_limits = false;
+/// The steady state at speed V through the water: core/steady_performance.h's point.
+using SteadyPoint = SteadyPerformancePoint;
 
-  double rpm() const { return 60.0 * n_rps; }
-  /// Battery power with hotel load (W): propulsion + hotel / distribution efficiency.
-  double ElectricalPower(const Vehicle& v, double hotel_W) const {
-    return propulsion_power_W + hotel_W / v.power.distribution_efficiency;
-  }
-};
+/// The trim options of the optimiser's steady model: `simauv trim`'s defaults (open loop in
+/// the vehicle's first control mode, 50 m, the vehicle's payload and fills), the table
+/// spanning [min(0.3, lowest bound), max(4.5, highest bound + 0.1)] m/s.
+SteadyPerformanceOptions OptimiserSteadyOptions(double speed_min_mps, double speed_max_mps);
 
-/// Evaluates steady points of one vehicle; caches the vehicle cast to the AD type.
-/// Not thread-safe to construct concurrently with use; const methods are reentrant.
+/// Evaluates steady points of one vehicle from a shared table of trims.
 class SteadyModel {
  public:
+  /// Tabulates the trims (about 0.1 s) over OptimiserSteadyOptions(0.3, 4.0).
   SteadyModel(const Vehicle& vehicle, const Environment& env);
-  ~SteadyModel();
-  SteadyModel(const SteadyModel&) = delete;
-  SteadyModel& operator=(const SteadyModel&) = delete;
+  /// Shares a table already built (PlanningProblem::performance).
+  explicit SteadyModel(std::shared_ptr<const SteadyPerformance> table);
 
-  /// Solves the balance by core SteadyPropellerSpeed and differentiates it by the implicit
-  /// function theorem on Jet derivatives of SteadyAxialBalance: dn/dV = -S_V / S_n.
-  SteadyPoint At(double speed_mps) const;
-  /// The largest V in [v_lo, v_hi] at which the motor gives the torque (core/motor.h) and
-  /// the battery power with `hotel_W` stays within `power_ceiling_W`, by bisection; returns
-  /// a value below v_lo if even v_lo is beyond the limits.
+  /// The table's point at V: propeller speed, propulsion power and dP/dV, motor torque.
+  SteadyPoint At(double speed_mps) const { return table_->At(speed_mps); }
+  /// core/steady_performance.h TopSpeed on this table, to 1e-10 m/s.
   double TopSpeed(double v_lo, double v_hi, double hotel_W, double power_ceiling_W) const;
 
-  const Vehicle& vehicle() const { return vehicle_; }
-  const Environment& environment() const { return env_; }
+  const Vehicle& vehicle() const { return table_->vehicle(); }
+  const SteadyPerformance& table() const { return *table_; }
+  const std::shared_ptr<const SteadyPerformance>& shared_table() const { return table_; }
 
  private:
-  struct Impl;
-  const Vehicle& vehicle_;
-  Environment env_;
-  std::unique_ptr<Impl> impl_;
+  std::shared_ptr<const SteadyPerformance> table_;
 };
 
 }  // namespace simauv::optimize
