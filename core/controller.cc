@@ -34,7 +34,8 @@ Measurements Measure(const StateVector<double>& x, const Environment& env) {
   using I = StateIndex;
   const Eigen::Matrix3d R = RotationFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
   const Eigen::Vector3d e = EulerFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
-  const Eigen::Vector3d vg = R * x.segment<3>(I::kU) + env.current_N_mps;
+  const Eigen::Vector3d vw = R * x.segment<3>(I::kU);
+  const Eigen::Vector3d vg = vw + env.current_N_mps;
   Measurements m;
   m.depth_m = x(I::kDown);
   m.depth_rate_mps = vg(2);
@@ -45,6 +46,7 @@ Measurements Measure(const StateVector<double>& x, const Environment& env) {
   m.q_radps = x(I::kQ);
   m.r_radps = x(I::kR);
   m.sog_mps = vg.head<2>().norm();
+  m.stw_mps = vw.head<2>().norm();
   return m;
 }
 
@@ -171,7 +173,10 @@ void Controller::Update(const Measurements& m, const SetPoints& sp, double dt, A
   const double de = have_last_speed_error_ && dt > 0 ? (e - last_speed_error_) / dt : 0.0;
   last_speed_error_ = e;
   have_last_speed_error_ = true;
-  const double ff = FeedForwardRpm(shaped_.speed_mps);
+  // The feed-forward table is still-water rpm against speed through the water: look it up
+  // at the through-water speed the SOG set point implies, set point minus the along-track
+  // current the computer measures (SOG - STW); in still water that is the set point itself.
+  const double ff = FeedForwardRpm(shaped_.speed_mps - (m.sog_mps - m.stw_mps));
   const double pd = gains_.speed_kp_rpm_per_mps * e + gains_.speed_kd_rpm_s_per_mps * de;
   const double trial_rpm = ff + pd + gains_.speed_ki_rpm_per_m * speed_integral_;
   if (!((trial_rpm >= rpm_max && e > 0) || (trial_rpm <= 0 && e < 0)))

@@ -66,7 +66,8 @@ struct SetPoints {
 /// Measurements the control computer sees (from the state and the current).
 struct Measurements {
   double depth_m, depth_rate_mps, roll_rad, pitch_rad, heading_rad, p_radps, q_radps, r_radps;
-  double sog_mps;
+  double sog_mps;  ///< horizontal speed over ground
+  double stw_mps;  ///< horizontal speed through the water (the log's); = sog_mps in still water
 };
 
 Measurements Measure(const StateVector<double>& x, const Environment& env);

@@ -7,9 +7,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/motor.h"
-#include "core/powering.h"
-#include "core/trim.h"
 
 namespace simauv::endurance {
 
@@ -18,7 +15,6 @@ namespace {
 constexpr int kGridSpeeds = 64;
 constexpr double kSpeedTolerance = 1e-7;   // m/s: the golden-section bracket
 constexpr double kTopSpeedTolerance = 1e-6;
-constexpr double kTorqueSlack = 1e-9;      // relative: as core/trim.cc's motor_limited
 
 std::string Speed(double v) {
   char buf[32];
@@ -28,67 +24,66 @@ std::string Speed(double v) {
 
 }  // namespace
 
+namespace {
+
+// The trim the quick model holds: kSteady is the table of the optimiser's trims (open loop,
+// the vehicle's payload and fills: what `simauv trim` prints), kTrim the closed-loop trim of
+// the case's controller, ballast and depth, trimmed directly at each speed.
+SteadyPerformanceOptions QuickModelOptions(QuickModel model, const ControllerGains& gains, const CaseBallast& ballast,
+                                           double depth_m) {
+  SteadyPerformanceOptions o;
+  if (model == QuickModel::kTrim) {
+    o.depth_m = depth_m;
+    o.controller = &gains;
+    o.payload_kg = ballast.payload_kg;
+    o.fore_fill_kg = ballast.fore_fill_kg;
+    o.aft_fill_kg = ballast.aft_fill_kg;
+  }
+  return o;
+}
+
+}  // namespace
+
 CruiseModel::CruiseModel(const Vehicle& vehicle, const Environment& env, QuickModel model,
                          const ControllerGains& gains, const CaseBallast& ballast, double depth_m)
-    : vehicle_(vehicle), env_(env), model_(model), gains_(gains), ballast_(ballast), depth_m_(depth_m) {}
+    : vehicle_(vehicle), env_(env), model_(model), options_(QuickModelOptions(model, gains, ballast, depth_m)) {
+  if (model_ == QuickModel::kSteady) table_ = std::make_unique<SteadyPerformance>(vehicle_, env_, options_);
+}
 
-CruisePoint CruiseModel::At(double speed_mps) const {
-  CruisePoint p;
-  p.speed_mps = speed_mps;
-  const PropulsionT<double>& pr = vehicle_.propulsion;
+CruiseModel::~CruiseModel() = default;
+
+SteadyPerformancePoint CruiseModel::Performance(double speed_mps) const {
   if (!(speed_mps > 0.05)) {
+    SteadyPerformancePoint p;
+    p.stw_mps = speed_mps;
     p.message = "speed " + Speed(speed_mps) + " is below the 0.05 m/s the models accept";
     return p;
   }
-  if (model_ == QuickModel::kSteady) {
-    double n = 0, power = 0;
-    if (!SteadyPropellerSpeed(vehicle_, env_, speed_mps, &n, &power)) {
-      p.message = "the steady thrust balance did not converge at " + Speed(speed_mps);
-      return p;
-    }
-    const AxialBalance<double> b = SteadyAxialBalance<double>(vehicle_, env_, speed_mps, n);
-    p.ok = true;
-    p.rpm = 60.0 * n;
-    p.power_W = power;
-    p.motor_torque_Nm = b.torque_Nm / (pr.gear_ratio * pr.gear_efficiency);
-    p.torque_available_Nm = MotorTorqueAvailable(pr, 2.0 * M_PI * n * pr.gear_ratio);
-    p.within_motor_limits = p.motor_torque_Nm <= p.torque_available_Nm * (1 + kTorqueSlack);
-    return p;
-  }
-  TrimOptions o;
-  o.speed_mps = speed_mps;
-  o.depth_m = depth_m_;
-  o.controller = &gains_;
-  o.payload_kg = ballast_.payload_kg;
-  o.fore_fill_kg = ballast_.fore_fill_kg;
-  o.aft_fill_kg = ballast_.aft_fill_kg;
-  const TrimResult t = SolveTrim(vehicle_, env_, o);
-  if (!t.converged) {
-    p.message = "the closed-loop trim did not converge at " + Speed(speed_mps) + ": " + t.message;
-    return p;
-  }
-  p.ok = true;
-  p.rpm = t.rpm;
-  p.power_W = t.electrical_power_W;
-  p.motor_torque_Nm = t.motor_torque_Nm;
-  p.torque_available_Nm = MotorTorqueAvailable(pr, t.motor_rpm * 2.0 * M_PI / 60.0);
-  p.within_motor_limits = !t.motor_limited;
-  p.pitch_rad = t.pitch_rad;
+  // Outside the table's range the point is the trim itself (the table interpolates it).
+  if (table_ && table_->ok() && speed_mps >= table_->lower_mps() && speed_mps <= table_->upper_mps())
+    return table_->At(speed_mps);
+  return TrimmedPerformance(vehicle_, env_, options_, speed_mps);
+}
+
+CruisePoint CruiseModel::At(double speed_mps) const {
+  const SteadyPerformancePoint s = Performance(speed_mps);
+  CruisePoint p;
+  p.speed_mps = speed_mps;
+  p.ok = s.ok;
+  p.message = s.message;
+  if (!s.ok) return p;
+  p.rpm = s.rpm();
+  p.power_W = s.ElectricalPower(vehicle_, vehicle_.power.hotel_W);
+  p.motor_torque_Nm = s.motor_torque_Nm;
+  p.torque_available_Nm = s.torque_available_Nm;
+  p.within_motor_limits = s.within_motor_limits;
+  p.pitch_rad = s.pitch_rad;
   return p;
 }
 
 double CruiseModel::TopSpeed(double lo, double hi) const {
-  auto fits = [&](double v) {
-    const CruisePoint p = At(v);
-    return p.ok && p.within_motor_limits;
-  };
-  if (!fits(lo)) return lo - 1.0;
-  if (fits(hi)) return hi;
-  while (hi - lo > kTopSpeedTolerance) {
-    const double mid = 0.5 * (lo + hi);
-    (fits(mid) ? lo : hi) = mid;
-  }
-  return lo;
+  return simauv::TopSpeed(vehicle_, [this](double v) { return Performance(v); }, lo, hi, 0.0,
+                          std::numeric_limits<double>::infinity(), kTopSpeedTolerance);
 }
 
 CruiseFigures EvaluateCruise(const CruisePoint& point, double current_mps, double usable_J, double route_m,

@@ -2,9 +2,11 @@
 // distance, margin on a route, and the speed of least energy per metre over the ground.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "core/controller.h"
+#include "core/steady_performance.h"
 #include "core/vehicle.h"
 #include "endurance/study.h"
 
@@ -30,24 +32,29 @@ struct CruisePoint {
   double pitch_rad = 0;        ///< trim model only (0 for steady)
 };
 
-/// P(V) of one vehicle by the chosen quick model (endurance/README.md §2).  Holds references
+/// P(V) of one vehicle by the chosen quick model (endurance/README.md §2), both from the
+/// core's trimmed steady model (core/steady_performance.h): kSteady its table of open-loop
+/// trims (the optimiser's model), kTrim the closed-loop trim at each speed.  Holds references
 /// to the vehicle and gains, which must outlive it.  Each evaluation is independent; one
 /// CruiseModel per thread.
 class CruiseModel {
  public:
   /// @param gains    the controller whose steady state the trim model holds (kTrim only)
-  /// @param ballast  payload and tank fills (kTrim only; the steady model has no mass)
+  /// @param ballast  payload and tank fills (kTrim only; kSteady trims the vehicle's own)
   /// @param depth_m  the trim's depth (kTrim only; it does not enter the core's physics)
   CruiseModel(const Vehicle& vehicle, const Environment& env, QuickModel model, const ControllerGains& gains,
               const CaseBallast& ballast, double depth_m = 50.0);
+  ~CruiseModel();
 
   /// The steady point at speed V (m/s).  Never throws for a speed > 0.05 m/s; a failed
   /// balance is `ok = false` with the reason.
   CruisePoint At(double speed_mps) const;
 
   /// The largest V in [lo, hi] at which the balance holds within the motor's torque, by
-  /// bisection to 1e-6 m/s; returns a value below lo if lo itself is beyond it.
+  /// core/steady_performance.h TopSpeed to 1e-6 m/s; a value below lo if lo is beyond it.
   double TopSpeed(double lo, double hi) const;
+  /// The core's point at V (what At converts).
+  SteadyPerformancePoint Performance(double speed_mps) const;
 
   QuickModel model() const { return model_; }
   const Vehicle& vehicle() const { return vehicle_; }
@@ -56,9 +63,8 @@ class CruiseModel {
   const Vehicle& vehicle_;
   Environment env_;
   QuickModel model_;
-  const ControllerGains& gains_;
-  CaseBallast ballast_;
-  double depth_m_;
+  SteadyPerformanceOptions options_;
+  std::unique_ptr<const SteadyPerformance> table_;  ///< kSteady only
 };
 
 /// A cruise's figures at one speed (endurance/README.md §2), SI units.

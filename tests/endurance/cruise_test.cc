@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <functional>
 
-#include "core/powering.h"
+#include "core/trim.h"
 #include "endurance/schedule_speed.h"
 #include "endurance/study_runner.h"
 #include "missions/control_reader.h"
@@ -54,9 +54,12 @@ CaseSpec Case(double capacity_kWh, double hotel_W, double speed_mps, double curr
 }
 
 double CorePower(const Vehicle& v, double V, double hotel_W) {
-  double n = 0, P = 0;
-  EXPECT_TRUE(SteadyPropellerSpeed(v, Environment{}, V, &n, &P, hotel_W));
-  return P;
+  // The oracle is `simauv trim`'s model: SolveTrim (mode 1, 50 m), hotel load swapped in.
+  TrimOptions o;
+  o.speed_mps = V;
+  const TrimResult t = SolveTrim(v, Environment{}, o);
+  EXPECT_TRUE(t.converged) << V << ": " << t.message;
+  return t.electrical_power_W + (hotel_W - v.power.hotel_W) / v.power.distribution_efficiency;
 }
 
 double GoldenMin(const std::function<double(double)>& f, double a, double b) {

@@ -204,7 +204,11 @@ TEST(CollocationMotorLimit, RowsAndSpeedBoundGiveTheSameFastestSchedule) {
     g.speed_mps = {1.5};
     const CollocationProblem nlp(plan, o, g);
     EXPECT_EQ(nlp.NumMotorLimitPoints() > 0, motor == MotorLimit::kRows);
-    const IpoptOutcome r = SolveIpopt(nlp, IpoptSettings{});
+    // The speed bound's multiplier is small in a least-time problem, so Ipopt's default 1e-8
+    // leaves the barrier's distance from it near 1e-6 m/s; the claim is the models' agreement.
+    IpoptSettings tight;
+    tight.tol = 1e-11;
+    const IpoptOutcome r = SolveIpopt(nlp, tight);
     ASSERT_EQ(r.status, PlanStatus::kOptimal) << r.message;
     Schedule s;
     nlp.Extract(r.x.data(), &s);

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <functional>
 
-#include "core/powering.h"
+#include "core/trim.h"
 #include "optimize/speed_optimizer.h"
 #include "tests/core/test_vehicle.h"
 
@@ -14,9 +14,12 @@ namespace {
 constexpr double kHotel_W = 100;
 
 double CorePower(const Vehicle& v, double V) {
-  double n = 0, P = 0;
-  EXPECT_TRUE(SteadyPropellerSpeed(v, Environment{}, V, &n, &P, kHotel_W));
-  return P;
+  // The oracle is `simauv trim`'s model: SolveTrim (mode 1, 50 m), hotel load swapped in.
+  TrimOptions o;
+  o.speed_mps = V;
+  const TrimResult t = SolveTrim(v, Environment{}, o);
+  EXPECT_TRUE(t.converged) << V << ": " << t.message;
+  return t.electrical_power_W + (kHotel_W - v.power.hotel_W) / v.power.distribution_efficiency;
 }
 
 double GoldenMin(const std::function<double(double)>& f, double a, double b) {

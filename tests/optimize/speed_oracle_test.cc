@@ -1,10 +1,11 @@
-// Optimal cruise speed against its oracles: 1-D search on the core's own model, closed forms.
+// Optimal cruise speed against its oracles: 1-D search over direct trims (SolveTrim, not the
+// optimiser's table), closed forms.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 
-#include "core/powering.h"
+#include "core/trim.h"
 #include "optimize/speed_optimizer.h"
 #include "tests/core/test_vehicle.h"
 
@@ -31,11 +32,14 @@ double GoldenMin(const std::function<double(double)>& f, double a, double b) {
   return 0.5 * (a + b);
 }
 
-// Battery power at V with hotel load, from the core's SteadyPropellerSpeed.
+// Battery power at V with hotel load, from `simauv trim`'s model: SolveTrim in the vehicle's
+// first mode at 50 m, its own hotel load swapped for hotel_W (battery power is linear in it).
 double CorePower(const Vehicle& v, double V, double hotel_W) {
-  double n = 0, P = 0;
-  EXPECT_TRUE(SteadyPropellerSpeed(v, Environment{}, V, &n, &P, hotel_W));
-  return P;
+  TrimOptions o;
+  o.speed_mps = V;
+  const TrimResult t = SolveTrim(v, Environment{}, o);
+  EXPECT_TRUE(t.converged) << V << ": " << t.message;
+  return t.electrical_power_W + (hotel_W - v.power.hotel_W) / v.power.distribution_efficiency;
 }
 
 SpeedProblem OneLeg(double along_mps, double cross_mps = 0, Objective objective = Objective::kMaxRange) {
