@@ -6,6 +6,7 @@
 
 #include "core/mission.h"
 #include "core/state.h"
+#include "core/units.h"
 
 namespace simauv::endurance {
 
@@ -94,7 +95,7 @@ FullSimulationFigures ConfirmByMission(const Vehicle& vehicle, const ControllerG
   double rpm = 0, pitch = 0;
   for (std::size_t k = k0; k <= k1; ++k) {
     const auto& x = r.samples[k].x;
-    rpm += 60.0 * x(I::kPropN);
+    rpm += RpmFromRps(x(I::kPropN));
     pitch += EulerFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz))(1);
   }
   const double count = static_cast<double>(k1 - k0 + 1);

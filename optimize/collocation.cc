@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/units.h"
 #include "optimize/second_order.h"
 #include "optimize/steady_point.h"
 
@@ -197,7 +198,7 @@ CollocationProblem::CollocationProblem(const PlanningProblem& plan, const Colloc
   m.table = plan.performance ? plan.performance : SteadyModel(v, plan.env).shared_table();
   m.distribution_efficiency = v.power.distribution_efficiency;
   const SteadyModel steady(m.table);
-  const double n_top = v.propulsion.motor_speed_max_rpm / v.propulsion.gear_ratio / 60.0;
+  const double n_top = RpsFromRpm(v.propulsion.motor_speed_max_rpm / v.propulsion.gear_ratio);
 
   // Free length: the guess, within its bounds.
   double free_upper = kInf;
@@ -673,7 +674,7 @@ void CollocationProblem::Extract(const double* x, Schedule* out) const {
       n.midpoint = pt.midpoint;
       n.stw_mps = x[pt.iv] * m.point_scales.speed_mps;
       n.sog_mps = GroundSpeed<double>(n.stw_mps, pt.along, pt.cross);
-      n.rpm = 60.0 * x[pt.in] * m.point_scales.n_rps;
+      n.rpm = RpmFromRps(x[pt.in]) * m.point_scales.n_rps;
       n.power_W = x[pt.ip] * m.point_scales.power_W;
       n.current_along_mps = pt.along;
       n.current_cross_mps = pt.cross;

@@ -10,13 +10,12 @@
 
 #include "core/mission.h"
 #include "core/trim.h"
+#include "core/units.h"
 #include "optimize/planning_problem.h"
 
 namespace simauv::optimize {
 
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 // Current at route distance s from the schedule's rows (linear within a segment).
 void CurrentAtDistance(const std::vector<ScheduleNode>& rows, double s, double* along, double* cross) {
@@ -81,7 +80,7 @@ void CompareAlongRoute(const std::vector<ScheduleNode>& rows, const DischargeMod
   const double s_end = last.distance_m;
   const std::vector<double>& t_s = flown.t_s;
   for (std::size_t i = 0; i < t_s.size(); ++i) {
-    fc->max_pitch_deg = std::max(fc->max_pitch_deg, std::abs(flown.pitch[i]) * kRadToDeg);
+    fc->max_pitch_deg = std::max(fc->max_pitch_deg, std::abs(flown.pitch[i]) * kDegPerRad);
     fc->depth_error_m = std::max(fc->depth_error_m, std::abs(flown.depth[i] - flown.planned_depth[i]));
     if (i == 0) continue;
     const double dt = t_s[i] - t_s[i - 1];

@@ -9,6 +9,7 @@
 #include <nlopt.hpp>
 #include <stdexcept>
 
+#include "core/units.h"
 #include "optimize/constant_speed.h"
 
 namespace simauv::optimize {
@@ -419,7 +420,7 @@ NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& s
       n.stw_mps = e.v[j];
       seg.CurrentAt(xs[i], &n.current_along_mps, &n.current_cross_mps);
       n.sog_mps = GroundSpeed<double>(e.v[j], n.current_along_mps, n.current_cross_mps);
-      n.rpm = 60.0 * e.n_rps[j];
+      n.rpm = RpmFromRps(e.n_rps[j]);
       n.power_W = e.P[j];
       n.energy_J = energy;
       n.electrical_energy_J = electrical;
