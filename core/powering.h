@@ -1,5 +1,8 @@
 // Steady powering in straight level flight, templated: the thrust balance and power draw at
 // a through-water speed and propeller speed, from the same physics as the 6-DOF model.
+// The zero-incidence approximation: the control computer's still-water feed-forward table
+// (core/controller.h SpeedFeedForward) is built from it.  The steady performance the
+// optimiser, the endurance study and `simauv trim` share is trim's (core/steady_performance.h).
 #pragma once
 
 #include "core/dynamics.h"
@@ -18,7 +21,7 @@ struct AxialBalance {
 };
 
 /// Evaluates StateDerivative's own force and power models at u = V, everything else zero
-/// (no trim angles: the optimiser's quick model; the full simulation checks it).
+/// (no trim angles; 1.9 % below trim's propulsion power at 0.8 m/s on Theseus, 0.05 % at 2).
 /// `hotel_W` < 0 means the vehicle's power.hotel_W.
 template <typename T>
 AxialBalance<T> SteadyAxialBalance(const VehicleT<T>& v, const EnvironmentT<T>& env, const T& speed_mps,

@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <functional>
 
-#include "core/trim.h"
 #include "endurance/schedule_speed.h"
 #include "endurance/study_runner.h"
 #include "missions/control_reader.h"
 #include "missions/vehicle_reader.h"
+#include "tests/optimize/trim_oracle.h"
 
 namespace simauv::endurance {
 namespace {
@@ -54,12 +54,7 @@ CaseSpec Case(double capacity_kWh, double hotel_W, double speed_mps, double curr
 }
 
 double CorePower(const Vehicle& v, double V, double hotel_W) {
-  // The oracle is `simauv trim`'s model: SolveTrim (mode 1, 50 m), hotel load swapped in.
-  TrimOptions o;
-  o.speed_mps = V;
-  const TrimResult t = SolveTrim(v, Environment{}, o);
-  EXPECT_TRUE(t.converged) << V << ": " << t.message;
-  return t.electrical_power_W + (hotel_W - v.power.hotel_W) / v.power.distribution_efficiency;
+  return testing::TrimmedBatteryPower(v, V, hotel_W);
 }
 
 double GoldenMin(const std::function<double(double)>& f, double a, double b) {

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <functional>
 
-#include "core/trim.h"
 #include "optimize/speed_optimizer.h"
 #include "tests/core/test_vehicle.h"
+#include "tests/optimize/trim_oracle.h"
 
 namespace simauv::optimize {
 namespace {
@@ -14,12 +14,7 @@ namespace {
 constexpr double kHotel_W = 100;
 
 double CorePower(const Vehicle& v, double V) {
-  // The oracle is `simauv trim`'s model: SolveTrim (mode 1, 50 m), hotel load swapped in.
-  TrimOptions o;
-  o.speed_mps = V;
-  const TrimResult t = SolveTrim(v, Environment{}, o);
-  EXPECT_TRUE(t.converged) << V << ": " << t.message;
-  return t.electrical_power_W + (kHotel_W - v.power.hotel_W) / v.power.distribution_efficiency;
+  return testing::TrimmedBatteryPower(v, V, kHotel_W);
 }
 
 double GoldenMin(const std::function<double(double)>& f, double a, double b) {

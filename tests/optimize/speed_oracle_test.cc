@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <functional>
 
-#include "core/trim.h"
+#include "missions/vehicle_reader.h"
 #include "optimize/speed_optimizer.h"
 #include "tests/core/test_vehicle.h"
+#include "tests/optimize/trim_oracle.h"
 
 namespace simauv::optimize {
 namespace {
@@ -35,11 +37,7 @@ double GoldenMin(const std::function<double(double)>& f, double a, double b) {
 // Battery power at V with hotel load, from `simauv trim`'s model: SolveTrim in the vehicle's
 // first mode at 50 m, its own hotel load swapped for hotel_W (battery power is linear in it).
 double CorePower(const Vehicle& v, double V, double hotel_W) {
-  TrimOptions o;
-  o.speed_mps = V;
-  const TrimResult t = SolveTrim(v, Environment{}, o);
-  EXPECT_TRUE(t.converged) << V << ": " << t.message;
-  return t.electrical_power_W + (hotel_W - v.power.hotel_W) / v.power.distribution_efficiency;
+  return testing::TrimmedBatteryPower(v, V, hotel_W);
 }
 
 SpeedProblem OneLeg(double along_mps, double cross_mps = 0, Objective objective = Objective::kMaxRange) {
@@ -86,6 +84,31 @@ TEST(SpeedOracle, StillWaterOneLegIdealMatchesOneDimensionalSearch) {
     ExpectMatchesOracle(OptimizeSpeedSchedule(v, OneLeg(0.0), Options(SolverKind::kIpopt, scheme)), v, 0.0, 0.0);
   }
   ExpectMatchesOracle(OptimizeSpeedSchedule(v, OneLeg(0.0), Options(SolverKind::kNlopt)), v, 0.0, 0.0);
+}
+
+TEST(SpeedOracle, TheseusStillWaterOptimumIsTrimsNotTheZeroIncidenceOne) {
+  // Theseus (2 kW hotel, 250 kWh): the optimiser's optimum against a golden-section search
+  // over direct SolveTrim powers.  The zero-incidence powering it used before puts the
+  // optimum 3.8e-4 m/s slower and the range 2e-4 longer, so these bars tell the two apart;
+  // the table's interpolation error (< 1e-8 of power near 1.9 m/s) is far inside them.
+  constexpr double kTrimSpeedTolerance = 5e-5;  // m/s
+  constexpr double kTrimRangeTolerance = 2e-5;  // relative
+  const Vehicle v = ReadVehicle(std::filesystem::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus");
+  SpeedProblem p = OneLeg(0.0);
+  p.legs[0].hotel_W = -1;  // the vehicle's 2 kW
+  p.speed_min_mps = 0.8;
+  p.battery.capacity_J = 250e3 * 3600;
+  OptimizeOptions o = Options();
+  o.collocation.nodes = 60;
+  const Schedule s = OptimizeSpeedSchedule(v, p, o);
+  ASSERT_TRUE(s.HasAnswer()) << s.message;
+  const double hotel = v.power.hotel_W;
+  const double v_star = GoldenMin([&](double V) { return CorePower(v, V, hotel) / V; }, 0.8, 2.6);
+  const double range = 250e3 * 3600 * v_star / CorePower(v, v_star, hotel);
+  std::printf("Theseus still water: schedule %.6f m/s %.1f m, trim search %.6f m/s %.1f m\n",
+              s.nodes.front().stw_mps, s.range_m, v_star, range);
+  for (const ScheduleNode& n : s.nodes) EXPECT_NEAR(n.stw_mps, v_star, kTrimSpeedTolerance);
+  EXPECT_NEAR(s.range_m / range, 1.0, kTrimRangeTolerance);
 }
 
 TEST(SpeedOracle, StillWaterOptimumHasPropulsionAtHalfTheHotelPower) {

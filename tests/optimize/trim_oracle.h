@@ -1,0 +1,24 @@
+// The test oracle for steady power: `simauv trim`'s model (SolveTrim in the vehicle's first
+// mode at 50 m), independent of the optimiser's table, and a golden-section minimiser.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "core/trim.h"
+
+namespace simauv::testing {
+
+/// Battery power (W) at through-water speed V with hotel load hotel_W, by a direct trim; the
+/// vehicle's own hotel load is swapped for hotel_W (battery power is linear in it).
+inline double TrimmedBatteryPower(const Vehicle& v, double V, double hotel_W) {
+  TrimOptions o;
+  o.speed_mps = V;
+  const TrimResult t = SolveTrim(v, Environment{}, o);
+  EXPECT_TRUE(t.converged) << V << ": " << t.message;
+  return t.electrical_power_W + (hotel_W - v.power.hotel_W) / v.power.distribution_efficiency;
+}
+
+}  // namespace simauv::testing
