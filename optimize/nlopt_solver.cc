@@ -9,6 +9,7 @@
 #include <nlopt.hpp>
 #include <stdexcept>
 
+#include "core/units.h"
 #include "optimize/constant_speed.h"
 
 namespace simauv::optimize {
@@ -124,7 +125,7 @@ struct Reduced {
       e.dT_dv[j] = dT;
       e.dT_dx[j] = dTdx;
       e.E[j] = g.a * T;
-      e.dE_dv[j] = g.v[0] * sp.dpower_dspeed * T + g.a * dT;
+      e.dE_dv[j] = g.v[0] * sp.dpower_dstw * T + g.a * dT;
       e.dE_dx[j] = g.a * dTdx;
       if (!std::isfinite(e.E[j]) || !std::isfinite(e.dE_dv[j]) || !(T >= 0)) e.ok = false;
     }
@@ -436,7 +437,7 @@ NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& s
       n.stw_mps = e.v[j];
       seg.CurrentAt(xs[i], &n.current_along_mps, &n.current_cross_mps);
       n.sog_mps = GroundSpeed<double>(e.v[j], n.current_along_mps, n.current_cross_mps);
-      n.rpm = 60.0 * e.n_rps[j];
+      n.rpm = RpmFromRps(e.n_rps[j]);
       n.power_W = e.P[j];
       n.energy_J = energy;
       n.electrical_energy_J = electrical;

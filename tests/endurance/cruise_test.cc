@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <functional>
 
-#include "core/powering.h"
 #include "endurance/schedule_speed.h"
 #include "endurance/study_runner.h"
 #include "missions/control_reader.h"
 #include "missions/vehicle_reader.h"
+#include "tests/optimize/trim_oracle.h"
 
 namespace simauv::endurance {
 namespace {
@@ -54,9 +54,7 @@ CaseSpec Case(double capacity_kWh, double hotel_W, double speed_mps, double curr
 }
 
 double CorePower(const Vehicle& v, double V, double hotel_W) {
-  double n = 0, P = 0;
-  EXPECT_TRUE(SteadyPropellerSpeed(v, Environment{}, V, &n, &P, hotel_W));
-  return P;
+  return testing::TrimmedBatteryPower(v, V, hotel_W);
 }
 
 double GoldenMin(const std::function<double(double)>& f, double a, double b) {

@@ -4,20 +4,16 @@
 #include <cmath>
 #include <functional>
 
-#include "core/powering.h"
 #include "optimize/speed_optimizer.h"
 #include "tests/core/test_vehicle.h"
+#include "tests/optimize/trim_oracle.h"
 
 namespace simauv::optimize {
 namespace {
 
 constexpr double kHotel_W = 100;
 
-double CorePower(const Vehicle& v, double V) {
-  double n = 0, P = 0;
-  EXPECT_TRUE(SteadyPropellerSpeed(v, Environment{}, V, &n, &P, kHotel_W));
-  return P;
-}
+double CorePower(const Vehicle& v, double V) { return testing::TrimmedBatteryPower(v, V, kHotel_W); }
 
 double GoldenMin(const std::function<double(double)>& f, double a, double b) {
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);

@@ -1,12 +1,15 @@
-// Optimal cruise speed against its oracles: 1-D search on the core's own model, closed forms.
+// Optimal cruise speed against its oracles: 1-D search over direct trims (SolveTrim, not the
+// optimiser's table), closed forms.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <functional>
 
-#include "core/powering.h"
+#include "missions/vehicle_reader.h"
 #include "optimize/speed_optimizer.h"
 #include "tests/core/test_vehicle.h"
+#include "tests/optimize/trim_oracle.h"
 
 namespace simauv::optimize {
 namespace {
@@ -31,11 +34,10 @@ double GoldenMin(const std::function<double(double)>& f, double a, double b) {
   return 0.5 * (a + b);
 }
 
-// Battery power at V with hotel load, from the core's SteadyPropellerSpeed.
+// Battery power at V with hotel load, from `simauv trim`'s model: SolveTrim in the vehicle's
+// first mode at 50 m, its own hotel load swapped for hotel_W (battery power is linear in it).
 double CorePower(const Vehicle& v, double V, double hotel_W) {
-  double n = 0, P = 0;
-  EXPECT_TRUE(SteadyPropellerSpeed(v, Environment{}, V, &n, &P, hotel_W));
-  return P;
+  return testing::TrimmedBatteryPower(v, V, hotel_W);
 }
 
 SpeedProblem OneLeg(double along_mps, double cross_mps = 0, Objective objective = Objective::kMaxRange) {
@@ -85,6 +87,31 @@ TEST(SpeedOracle, StillWaterOneLegIdealMatchesOneDimensionalSearch) {
         OptimizeSpeedSchedule(v, OneLeg(0.0), Options(SolverKind::kIpopt, scheme)), v, 0.0, 0.0);
   }
   ExpectMatchesOracle(OptimizeSpeedSchedule(v, OneLeg(0.0), Options(SolverKind::kNlopt)), v, 0.0, 0.0);
+}
+
+TEST(SpeedOracle, TheseusStillWaterOptimumIsTrimsNotTheZeroIncidenceOne) {
+  // Theseus (2 kW hotel, 250 kWh): the optimiser's optimum against a golden-section search
+  // over direct SolveTrim powers.  The zero-incidence powering it used before puts the
+  // optimum 3.8e-4 m/s slower and the range 2e-4 longer, so these bars tell the two apart;
+  // the table's interpolation error (< 1e-8 of power near 1.9 m/s) is far inside them.
+  constexpr double kTrimSpeedTolerance = 5e-5;  // m/s
+  constexpr double kTrimRangeTolerance = 2e-5;  // relative
+  const Vehicle v = ReadVehicle(std::filesystem::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus");
+  SpeedProblem p = OneLeg(0.0);
+  p.legs[0].hotel_W = -1;  // the vehicle's 2 kW
+  p.speed_min_mps = 0.8;
+  p.battery.capacity_J = 250e3 * 3600;
+  OptimizeOptions o = Options();
+  o.collocation.nodes = 60;
+  const Schedule s = OptimizeSpeedSchedule(v, p, o);
+  ASSERT_TRUE(s.HasAnswer()) << s.message;
+  const double hotel = v.power.hotel_W;
+  const double v_star = GoldenMin([&](double V) { return CorePower(v, V, hotel) / V; }, 0.8, 2.6);
+  const double range = 250e3 * 3600 * v_star / CorePower(v, v_star, hotel);
+  std::printf("Theseus still water: schedule %.6f m/s %.1f m, trim search %.6f m/s %.1f m\n",
+      s.nodes.front().stw_mps, s.range_m, v_star, range);
+  for (const ScheduleNode& n : s.nodes) EXPECT_NEAR(n.stw_mps, v_star, kTrimSpeedTolerance);
+  EXPECT_NEAR(s.range_m / range, 1.0, kTrimRangeTolerance);
 }
 
 TEST(SpeedOracle, StillWaterOptimumHasPropulsionAtHalfTheHotelPower) {
