@@ -2,19 +2,16 @@
 // effects the model lacks, write the report and the corrected vehicle folder.
 #include <fmt/core.h>
 
-#include <chrono>
 #include <cmath>
-#include <set>
 
 #include "cli/command.h"
-#include "identify/effects.h"
-#include "identify/residual_analysis.h"
+#include "identify/identification.h"
 #include "identify/synthetic_logs.h"
 #include "missions/control_reader.h"
+#include "missions/identification_io.h"
 #include "missions/input_error.h"
 #include "missions/trials_reader.h"
 #include "missions/vehicle_reader.h"
-#include "missions/vehicle_writer.h"
 
 namespace simauv::cli {
 
@@ -95,121 +92,6 @@ std::vector<ParameterDef> FitDefs(const IdentifyArgs& a, const Vehicle& v) {
   return defs;
 }
 
-nlohmann::json ParamJson(const FittedParameter& p) {
-  nlohmann::json j = {{"name", p.label}, {"value", Num(p.value)}, {"sigma", Num(p.sigma)},
-                      {"sigma_inflated", Num(p.sigma_inflated)}, {"initial", Num(p.initial)}, {"unit", p.unit}, {"at_bound", p.at_bound}};
-  if (p.prior) j["prior"] = {{"mean", p.prior->mean}, {"sigma", p.prior->sigma}};
-  return j;
-}
-
-nlohmann::json StatsJson(const std::array<ChannelStats, kNumLogChannels>& s, bool rms) {
-  nlohmann::json j = nlohmann::json::object();
-  for (int c = 0; c < kNumLogChannels; ++c)
-    if (s[c].n > 0) j[std::string(kChannelNames[c]) + "_" + kChannelUnits[c]] = Num((rms ? s[c].rms : s[c].bias) * kChannelFileFactor[c], 6);
-  return j;
-}
-
-// The vehicle-file quantities a parameter changes (for the corrected folder).
-std::vector<std::string> QuantityKeys(const ParameterDef& d) {
-  switch (d.kind) {
-    case ParameterKind::kHullPrime: return {d.name};
-    case ParameterKind::kCrossflowScale: return {"crossflow_scale"};
-    case ParameterKind::kPitchRatio: return {"pitch_ratio"};
-    case ParameterKind::kWakeFraction: return {"wake_fraction"};
-    case ParameterKind::kThrustDeduction: return {"thrust_deduction"};
-    case ParameterKind::kPropellerDiameter: return {"propeller_diameter_m"};
-    case ParameterKind::kMass:
-    case ParameterKind::kNetWeight: return {"mass_kg"};
-    case ParameterKind::kVolume: return {"volume_m3"};
-    case ParameterKind::kCgX:
-    case ParameterKind::kCgY:
-    case ParameterKind::kCgZ: return {"cg_m"};
-    case ParameterKind::kCbX:
-    case ParameterKind::kCbZ: return {"cb_m"};
-    case ParameterKind::kTowedDrag: return {"Xuu", "Mstar"};
-    case ParameterKind::kPlaneLiftSlope:
-    case ParameterKind::kPlaneOffset:
-    case ParameterKind::kPlaneEffectiveness: {
-      const char* attr = d.kind == ParameterKind::kPlaneLiftSlope ? "lift_slope_per_rad"
-                         : d.kind == ParameterKind::kPlaneOffset  ? "offset_deg"
-                                                                  : "effectiveness";
-      std::vector<std::string> keys;
-      for (int i : d.planes) keys.push_back(fmt::format("planes[{}].{}", i, attr));
-      return keys;
-    }
-    default: return {};
-  }
-}
-
-std::string Fmt(double x) { return std::isfinite(x) ? fmt::format("{:.5g}", x) : "unbounded"; }
-
-nlohmann::json ResidualJson(const ResidualAnalysis& ra) {
-  nlohmann::json out = nlohmann::json::object();
-  for (const ChannelResiduals& ch : ra.channels) {
-    nlohmann::json trends = nlohmann::json::array();
-    for (const BiasTrend& t : ch.trends) {
-      if (!t.fitted) continue;
-      nlohmann::json jt = {{"regressor", t.regressor}, {"unit", t.unit}, {"slope", Num(t.slope, 6)},
-                           {"sigma", Num(t.sigma, 6)}, {"r2", Num(t.r2, 4)}, {"significant", t.significant}};
-      if (t.regressor == "heading") jt["phase_deg"] = Num(t.phase_deg, 1);
-      trends.push_back(jt);
-    }
-    out[std::string(kChannelNames[ch.channel]) + "_" + kChannelUnits[ch.channel]] = {
-        {"n", ch.n}, {"bias", Num(ch.bias, 6)}, {"rms", Num(ch.rms, 6)}, {"rho1", Num(ch.rho1, 4)},
-        {"ljung_box_q", Num(ch.ljung_box_q, 4)}, {"ljung_box_dof", ch.dof}, {"ljung_box_q95", Num(ch.q_critical, 4)},
-        {"white", ch.white}, {"trends", trends}};
-  }
-  return out;
-}
-
-// The trends across runs that stand out (|slope| > 3 sigma), before and after, and the
-// whiteness test per channel.
-std::string ResidualMarkdown(const ResidualAnalysis& before, const ResidualAnalysis& after) {
-  std::string md = fmt::format("### Residual analysis ({} runs)\n\n", after.runs);
-  md += "Whiteness: Ljung-Box Q over 20 lags per run, summed, against the chi-square 95 % point.\n\n"
-        "| channel | rho1 before | Q before | rho1 after | Q after | Q 95 % | white after |\n|---|---|---|---|---|---|---|\n";
-  for (std::size_t i = 0; i < after.channels.size(); ++i) {
-    const ChannelResiduals& a = after.channels[i];
-    const ChannelResiduals* b = nullptr;
-    for (const auto& c : before.channels)
-      if (c.channel == a.channel) b = &c;
-    md += fmt::format("| {} ({}) | {} | {} | {:.3f} | {:.4g} | {:.4g} | {} |\n", kChannelNames[a.channel], kChannelUnits[a.channel],
-                      b ? fmt::format("{:.3f}", b->rho1) : "-", b ? fmt::format("{:.4g}", b->ljung_box_q) : "-", a.rho1,
-                      a.ljung_box_q, a.q_critical, a.dof == 0 ? "-" : a.white ? "yes" : "no");
-  }
-  md += "\nRun biases against the runs' mean speed, 1/u², rpm, depth and heading (weighted least squares "
-        "across runs; heading: the amplitude of a cos ψ + b sin ψ and the heading of its maximum). "
-        "Listed: trends beyond 3 sigma, before or after, that change the bias across the runs by at least 0.2 of the channel's noise sigma.\n\n";
-  std::string rows;
-  auto find = [](const ResidualAnalysis& ra, int channel, const std::string& reg) -> const BiasTrend* {
-    for (const auto& c : ra.channels)
-      if (c.channel == channel)
-        for (const auto& t : c.trends)
-          if (t.regressor == reg && t.fitted) return &t;
-    return nullptr;
-  };
-  auto cell = [](const BiasTrend* t) {
-    if (!t) return std::string("-");
-    std::string s = fmt::format("{:+.3g} ± {:.2g} (R² {:.2f})", t->slope, t->sigma, t->r2);
-    if (t->regressor == "heading") s += fmt::format(" max at {:.0f} deg", t->phase_deg);
-    return t->significant ? "**" + s + "**" : s;
-  };
-  for (const ChannelResiduals& ch : after.channels)
-    for (const BiasTrend& t : ch.trends) {
-      const BiasTrend* b = find(before, ch.channel, t.regressor);
-      const BiasTrend* a = t.fitted ? &t : nullptr;
-      if (!(b && b->significant) && !(a && a->significant)) continue;
-      rows += fmt::format("| {} | {} | {} | {} | {} |\n", kChannelNames[ch.channel], t.regressor, t.unit, cell(b), cell(a));
-    }
-  if (after.runs < 3)
-    md += "Too few runs for a trend (at least 3 are needed: a slope and its scatter).\n\n";
-  else if (rows.empty())
-    md += "No such trend in any channel, before or after.\n\n";
-  else
-    md += "| channel | against | slope unit | before | after |\n|---|---|---|---|---|\n" + rows + "\n";
-  return md;
-}
-
 int MakeSynthetic(const IdentifyArgs& a) {
   const fs::path folder = ResolveVehicle(a.vehicle);
   const Vehicle v = ReadVehicle(folder);
@@ -240,244 +122,49 @@ int MakeSynthetic(const IdentifyArgs& a) {
 
 int RunIdentify(const IdentifyArgs& a) {
   if (!a.make_synthetic.empty()) return MakeSynthetic(a);
-  const auto wall0 = std::chrono::steady_clock::now();
   if (a.logs.empty() && a.steady.empty()) throw InputError("simauv identify", 0, "", "no data", "--log FILE and/or --steady FILE");
   const fs::path folder = ResolveVehicle(a.vehicle);
   const Vehicle v = ReadVehicle(folder);
   const ControllerGains gains = ReadControllerGains(folder, v);
-  const std::vector<ParameterDef> defs = FitDefs(a, v);
-  EffectSearchOptions eo;
-  if (a.no_effects) eo.max_effects = 0;
-  nlohmann::json j;
-  std::string md = fmt::format("# simauv identify: {}\n\nVehicle folder `{}`; refit: {}.\n\n", v.name, folder.string(),
-                               a.fit.empty() ? "nothing requested (effect search only)" : a.fit);
-  std::vector<ParameterDef> final_defs;
-  std::vector<double> final_s;
-  std::string sources;
-
-  nlohmann::json fitted = nlohmann::json::array(), added = nlohmann::json::array();
-  nlohmann::json rms_before = nlohmann::json::object(), rms_after = nlohmann::json::object();
-  nlohmann::json bias_before = nlohmann::json::object(), bias_after = nlohmann::json::object();
-  std::vector<std::string> warnings;
-  bool ok = true;
-  std::string failure;
-
-  if (!a.logs.empty()) {
-    std::vector<LoggedRun> runs;
-    for (const std::string& f : a.logs) {
-      const TrialsLog log = ReadTrialsLog(f, v);
-      for (const TrialsLogRun& r : log.runs)
-        runs.push_back(LoggedRunFromColumns(log.runs.size() > 1 ? fmt::format("{} run {}", fs::path(f).filename().string(), r.run)
-                                                                : fs::path(f).filename().string(),
-                                            r.columns, v, a.mode - 1, r.line));
-      sources += (sources.empty() ? "" : ", ") + fs::path(f).filename().string();
-    }
-    LogFitOptions lo;
-    lo.segment_s = a.segment_s;
-    lo.rk4_step_s = a.rk4_step_s;
-    lo.robust = a.robust;
-    const LogProblem problem(v, Environment{}, runs, lo);
-    const LogEffectSearch s = SearchLogEffects(problem, defs, eo);
-    ok = ok && s.final.ok;
-    if (!s.final.ok) failure = "time-series fit: " + s.final.message;
-    final_defs = s.final.defs;
-    final_s = s.final.state.s;
-    for (std::size_t k = 0; k < s.base.parameters.size(); ++k) fitted.push_back(ParamJson(s.final.parameters[k]));
-    for (const AddedEffect& e : s.added) {
-      nlohmann::json ps = nlohmann::json::array();
-      for (const auto& p : e.parameters) ps.push_back(ParamJson(p));
-      added.push_back({{"name", e.name}, {"value", Num(e.parameters[0].value)}, {"sigma", Num(e.parameters[0].sigma)},
-                       {"unit", e.parameters[0].unit}, {"parameters", ps}, {"evidence", e.evidence},
-                       {"signature", e.signature}, {"delta_bic", Num(e.delta_bic, 2)},
-                       {"loo_chi2_before", Num(e.loo_before, 2)}, {"loo_chi2_after", Num(e.loo_after, 2)}, {"data", "logs"}});
-    }
-    rms_before = StatsJson(s.before.stats, true);
-    bias_before = StatsJson(s.before.stats, false);
-    rms_after = StatsJson(s.final.stats, true);
-    bias_after = StatsJson(s.final.stats, false);
-    for (const auto& w : s.final.identifiability.warnings) warnings.push_back("logs: " + w);
-    nlohmann::json dec = nlohmann::json::array();
-    for (const auto& d : s.decisions)
-      dec.push_back({{"round", d.round}, {"effect", d.effect}, {"predicted_delta_bic", Num(d.predicted_delta_bic, 2)},
-                     {"refit", d.refit}, {"delta_bic", Num(d.delta_bic, 2)}, {"significance", Num(d.significance, 2)},
-                     {"loo_before", Num(d.loo_before, 2)}, {"loo_after", Num(d.loo_after, 2)}, {"accepted", d.accepted},
-                     {"reason", d.reason}});
-    j["logs"] = {{"files", a.logs}, {"runs", runs.size()}, {"segments", s.final.segments},
-                 {"residuals", s.final.n_residuals}, {"dropped_samples", s.final.dropped_samples},
-                 {"chi2", Num(s.final.chi2, 3)}, {"rho1", Num(s.final.rho1, 4)}, {"n_eff", Num(s.final.n_eff, 1)},
-                 {"condition_number", Num(s.final.identifiability.condition_number, 4)},
-                 {"weakest_combination", s.final.identifiability.weakest_combination}, {"folds", s.folds},
-                 {"solver", s.final.message}, {"decisions", dec}};
-    nlohmann::json sig = nlohmann::json::object();
-    for (int c = 0; c < kNumLogChannels; ++c)
-      if (s.final.stats[c].n > 0) sig[std::string(kChannelNames[c]) + "_" + kChannelUnits[c]] = Num(s.final.sigma[c] * kChannelFileFactor[c], 6);
-    j["logs"]["sigma"] = sig;
-    // Markdown.
-    md += fmt::format("## Time-series logs\n\n{} ({} runs, {} segments of {} s, {} residuals; {}).\n\n", sources, runs.size(),
-                      s.final.segments, a.segment_s, s.final.n_residuals, s.folds);
-    md += "| parameter | initial | value | sigma | sigma (N_eff) | unit |\n|---|---|---|---|---|---|\n";
-    for (const auto& p : s.final.parameters)
-      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", p.label, Fmt(p.initial), Fmt(p.value) + (p.at_bound ? " (at its bound)" : ""), Fmt(p.sigma), Fmt(p.sigma_inflated), p.unit);
-    md += fmt::format("\nCondition number {:.3g}; weakest combination: {}.\n\n", s.final.identifiability.condition_number,
-                      s.final.identifiability.weakest_combination.empty() ? "-" : s.final.identifiability.weakest_combination);
-    if (!s.final.parameters.empty()) {
-      md += "Correlation:\n\n|   |";
-      for (const auto& p : s.final.parameters) md += " " + p.label + " |";
-      md += "\n|---|" + std::string(s.final.parameters.size() * 4, '-') + "\n";
-      const auto& C = s.final.identifiability.correlation;
-      for (int r = 0; r < C.rows(); ++r) {
-        md += "| " + s.final.parameters[r].label + " |";
-        for (int c = 0; c < C.cols(); ++c) md += fmt::format(" {}{:+.3f}{} |", std::abs(C(r, c)) > 0.9 && r != c ? "**" : "", C(r, c), std::abs(C(r, c)) > 0.9 && r != c ? "**" : "");
-        md += "\n";
-      }
-      md += "\n";
-    }
-    md += "| channel | sigma | RMS before | bias before | RMS after | bias after | rho1 after |\n|---|---|---|---|---|---|---|\n";
-    for (int c = 0; c < kNumLogChannels; ++c)
-      if (s.final.stats[c].n > 0) {
-        const double f = kChannelFileFactor[c];
-        md += fmt::format("| {} ({}) | {:.4g} | {:.4g} | {:+.3g} | {:.4g} | {:+.3g} | {:.3f} |\n", kChannelNames[c], kChannelUnits[c],
-                          s.final.sigma[c] * f, s.before.stats[c].rms * f, s.before.stats[c].bias * f, s.final.stats[c].rms * f,
-                          s.final.stats[c].bias * f, s.final.rho1_channel[c]);
-      }
-    md += "\n### Effects added\n\n";
-    if (s.added.empty()) md += "None passed (BIC, significance, materiality, leave-one-run-out).\n";
-    for (const auto& e : s.added) {
-      md += fmt::format("- **{}**: ", e.name);
-      for (const auto& p : e.parameters) md += fmt::format("{} = {} ± {} {}; ", p.label, Fmt(p.value), Fmt(p.sigma), p.unit);
-      md += fmt::format("ΔBIC {:.1f}, leave-one-out χ² {:.1f} → {:.1f}. Evidence: {}. Signature: {}.\n", e.delta_bic, e.loo_before,
-                        e.loo_after, e.evidence, e.signature);
-    }
-    md += "\n### Candidates considered\n\n| round | effect | predicted ΔBIC | ΔBIC | significance | decision |\n|---|---|---|---|---|---|\n";
-    for (const auto& d : s.decisions)
-      md += fmt::format("| {} | {} | {:.1f} | {} | {} | {} |\n", d.round, d.effect, d.predicted_delta_bic,
-                        d.refit ? fmt::format("{:.1f}", d.delta_bic) : "-", d.refit ? fmt::format("{:.1f}", d.significance) : "-", d.reason);
-    md += "\n### Residuals per run\n\n| run | speed m/s | heading deg | channel | bias before | bias after | RMS after |\n|---|---|---|---|---|---|---|\n";
-    for (std::size_t r = 0; r < s.final.residuals.size(); ++r)
-      for (int c : {kChPitch, kChRoll, kChDepth, kChSog, kChHeading}) {
-        if (s.final.run_stats[r][c].n == 0) continue;
-        const double f = kChannelFileFactor[c];
-        md += fmt::format("| {} | {:.2f} | {:.0f} | {} | {:+.3g} | {:+.3g} | {:.3g} |\n", s.final.residuals[r].label,
-                          s.final.residuals[r].mean_speed_mps, s.final.residuals[r].mean_heading_rad * kDegPerRad, kChannelNames[c],
-                          s.before.run_stats[r][c].bias * f, s.final.run_stats[r][c].bias * f, s.final.run_stats[r][c].rms * f);
-      }
-    md += "\n";
-    const ResidualAnalysis ra_before = AnalyseResiduals(s.before), ra_after = AnalyseResiduals(s.final);
-    j["logs"]["residual_analysis"] = {{"before", ResidualJson(ra_before)}, {"after", ResidualJson(ra_after)}};
-    md += ResidualMarkdown(ra_before, ra_after);
+  IdentifyOptions o;
+  o.vehicle = a.vehicle;
+  o.vehicle_folder = folder.string();
+  o.logs = a.logs;
+  o.steady = a.steady;
+  o.fit = a.fit;
+  o.priors = a.priors;
+  o.defs = FitDefs(a, v);
+  o.log.segment_s = a.segment_s;
+  o.log.rk4_step_s = a.rk4_step_s;
+  o.log.robust = a.robust;
+  if (a.no_effects) o.effects.max_effects = 0;
+  o.mode = a.mode;
+  std::vector<LoggedRun> runs;
+  for (const std::string& f : a.logs) {
+    const TrialsLog log = ReadTrialsLog(f, v);
+    const std::string name = fs::path(f).filename().string();
+    for (const TrialsLogRun& r : log.runs)
+      runs.push_back(LoggedRunFromColumns(log.runs.size() > 1 ? fmt::format("{} run {}", name, r.run) : name, r.columns, v,
+                                          a.mode - 1, r.line));
   }
-
+  std::vector<SteadyRun> rows;
   if (!a.steady.empty()) {
     const SteadyRunTable table = ReadSteadyRuns(a.steady);
-    std::vector<SteadyRun> rows;
     for (std::size_t i = 0; i < table.rows.size(); ++i)
       rows.push_back(SteadyRunFromValues(fmt::format("{} line {}", fs::path(a.steady).filename().string(), table.line[i]),
                                          table.rows[i], table.line[i]));
-    sources += (sources.empty() ? "" : ", ") + fs::path(a.steady).filename().string();
-    const SteadyEffectSearch s = SearchSteadyEffects(v, gains, rows, defs, SteadyFitOptions{}, eo);
-    ok = ok && s.final.ok;
-    if (!s.final.ok) failure = "steady fit: " + s.final.message;
-    nlohmann::json sf = nlohmann::json::array(), rj = nlohmann::json::array();
-    for (std::size_t k = 0; k < s.base.parameters.size(); ++k) sf.push_back(ParamJson(s.final.parameters[k]));
-    for (const auto& p : s.base.parameters) (void)p;
-    for (const AddedEffect& e : s.added) {
-      nlohmann::json ps = nlohmann::json::array();
-      for (const auto& p : e.parameters) ps.push_back(ParamJson(p));
-      added.push_back({{"name", e.name}, {"value", Num(e.parameters[0].value)}, {"sigma", Num(e.parameters[0].sigma)},
-                       {"unit", e.parameters[0].unit}, {"parameters", ps}, {"evidence", e.evidence}, {"signature", e.signature},
-                       {"delta_bic", Num(e.delta_bic, 2)}, {"loo_chi2_before", Num(e.loo_before, 3)},
-                       {"loo_chi2_after", Num(e.loo_after, 3)}, {"data", "steady"}});
-    }
-    for (const auto& r : s.final.rows)
-      rj.push_back({{"row", r.label}, {"speed_measured_mps", r.speed_measured}, {"speed_fitted_mps", Num(r.speed_fitted, 4)},
-                    {"rpm_measured", r.rpm_measured}, {"rpm_before", Num(r.rpm_before, 3)}, {"rpm_after", Num(r.rpm_after, 3)},
-                    {"pitch_measured_deg", Num(r.pitch_measured * kDegPerRad, 4)}, {"pitch_before_deg", Num(r.pitch_before * kDegPerRad, 4)},
-                    {"pitch_after_deg", Num(r.pitch_after * kDegPerRad, 4)}, {"sternplane_after_deg", Num(r.sternplane_after * kDegPerRad, 3)}});
-    nlohmann::json err_b = nlohmann::json::object(), err_a = nlohmann::json::object();
-    for (const auto& e : s.final.errors) {
-      err_b[e.channel + "_" + e.unit] = Num(e.rms_before, 5);
-      err_a[e.channel + "_" + e.unit] = Num(e.rms_after, 5);
-    }
-    for (const auto& w : s.final.identifiability.warnings) warnings.push_back("steady: " + w);
-    for (const auto& w : s.base.identifiability.warnings)
-      if (s.final.defs.size() != s.base.defs.size()) warnings.push_back("steady (requested fit alone): " + w);
-    j["steady"] = {{"file", a.steady}, {"fitted", sf}, {"rows", rj}, {"rms_before", err_b}, {"rms_after", err_a},
-                   {"chi2_before", Num(s.final.chi2_before, 3)}, {"chi2_after", Num(s.final.chi2, 3)},
-                   {"condition_number", Num(s.final.identifiability.condition_number, 4)},
-                   {"covariance", s.final.ceres_covariance_ok ? "ceres::Covariance DENSE_SVD" : "Schur complement pseudo-inverse"}};
-    if (fitted.empty()) fitted = sf;
-    if (rms_before.empty()) rms_before = err_b, rms_after = err_a;
-    md += fmt::format("## Steady runs ({})\n\n| parameter | initial | value | sigma | unit |\n|---|---|---|---|---|\n", a.steady);
-    for (const auto& p : s.final.parameters)
-      md += fmt::format("| {} | {} | {} | {} | {} |\n", p.label, Fmt(p.initial), Fmt(p.value) + (p.at_bound ? " (at its bound)" : ""), Fmt(p.sigma), p.unit);
-    md += "\n| row | speed meas / fit | rpm meas | rpm before / after | pitch meas | pitch before / after | sternplane after |\n|---|---|---|---|---|---|---|\n";
-    for (const auto& r : s.final.rows)
-      md += fmt::format("| {} | {:.3f} / {:.3f} | {:.1f} | {:.2f} / {:.2f} | {:.2f} | {:.2f} / {:.2f} | {:.2f} |\n", r.label, r.speed_measured,
-                        r.speed_fitted, r.rpm_measured, r.rpm_before, r.rpm_after, r.pitch_measured * kDegPerRad,
-                        r.pitch_before * kDegPerRad, r.pitch_after * kDegPerRad, r.sternplane_after * kDegPerRad);
-    md += "\n| channel | RMS before | bias before | RMS after | bias after |\n|---|---|---|---|---|\n";
-    for (const auto& e : s.final.errors)
-      md += fmt::format("| {} ({}) | {:.4g} | {:+.4g} | {:.4g} | {:+.4g} |\n", e.channel, e.unit, e.rms_before, e.bias_before, e.rms_after, e.bias_after);
-    md += "\n### Effects (steady)\n\n";
-    if (s.added.empty()) md += "None passed.\n";
-    for (const auto& e : s.added) {
-      md += fmt::format("- **{}**: ", e.name);
-      for (const auto& p : e.parameters) md += fmt::format("{} = {} ± {} {}; ", p.label, Fmt(p.value), Fmt(p.sigma), p.unit);
-      md += fmt::format("ΔBIC {:.1f}, leave-one-row-out χ² {:.1f} → {:.1f}. Evidence: {}.\n", e.delta_bic, e.loo_before, e.loo_after, e.evidence);
-    }
-    md += "\n| round | effect | ΔBIC | significance | decision |\n|---|---|---|---|---|\n";
-    for (const auto& d : s.decisions)
-      md += fmt::format("| {} | {} | {:.1f} | {} | {} |\n", d.round, d.effect, d.delta_bic,
-                        d.reason.rfind("not compared", 0) == 0 ? "-" : fmt::format("{:.1f}", d.significance), d.reason);
-    md += "\n";
-    final_defs.insert(final_defs.end(), s.final.defs.begin(), s.final.defs.end());
-    final_s.insert(final_s.end(), s.final.s.begin(), s.final.s.end());
   }
-  if (!warnings.empty()) {
-    md += "## Warnings\n\n";
-    for (const auto& w : warnings) md += "- " + w + "\n";
-  }
-  j["fitted"] = fitted;
-  j["effects_added"] = added;
-  j["rms_before"] = rms_before;
-  j["rms_after"] = rms_after;
-  j["bias_before"] = bias_before;
-  j["bias_after"] = bias_after;
-  j["warnings"] = warnings;
-  j["status"] = ok ? "done" : "solver_failure";
-  if (!ok) j["message"] = failure;
-
-  // The corrected vehicle folder.
-  const Vehicle corrected = VehicleWithValues(v, final_defs, final_s);
-  std::vector<CalibratedQuantity> cal;
-  std::set<std::string> seen;
-  for (std::size_t k = 0; k < final_defs.size(); ++k)
-    for (const std::string& q : QuantityKeys(final_defs[k])) {
-      if (seen.count(q)) continue;
-      seen.insert(q);
-      cal.push_back(VehicleQuantityKey(q, fmt::format("simauv identify from {}: {} = {} (sigma {}) {}", sources, final_defs[k].Label(),
-                                                      Fmt(final_defs[k].FileValue(final_s[k])), Fmt(0.0), final_defs[k].unit)));
-    }
+  const Identification id = Identify(v, gains, runs, rows, o);
   const fs::path out(a.out);
-  WriteVehicleFolder(folder, corrected, cal, out / "vehicle");
-  j["vehicle_folder"] = (out / "vehicle").string();
-  j["calibrated_quantities"] = nlohmann::json::array();
-  for (const auto& c : cal) j["calibrated_quantities"].push_back(c.file + ":" + c.key);
-  j["wall_time_s"] = Num(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(), 3);
-  nlohmann::json config = {{"vehicle", a.vehicle}, {"logs", a.logs}, {"steady", a.steady}, {"fit", a.fit}, {"priors", a.priors},
-                           {"robust", a.robust}, {"effects", !a.no_effects}, {"segment_s", a.segment_s},
-                           {"rk4_step_s", a.rk4_step_s}, {"mode", a.mode}, {"bic_threshold", eo.bic_threshold},
-                           {"min_significance", eo.min_significance}};
-  WriteFileAtomically(out / "report.json", j.dump(2) + "\n");
-  WriteFileAtomically(out / "config.json", config.dump(2) + "\n");
-  WriteFileAtomically(out / "report.md", md);
+  WriteIdentification(out, id, runs);
   if (a.json) {
-    fmt::print("{}\n", j.dump(2));
+    fmt::print("{}", IdentificationJson(id, out));
   } else {
-    fmt::print("{}", md);
-    fmt::print("wrote {}, {}, {}/\n", (out / "report.md").string(), (out / "report.json").string(), (out / "vehicle").string());
+    fmt::print("{}", IdentificationMarkdown(id));
+    fmt::print("wrote {}, {}, {}, {}/\n", (out / "report.md").string(), (out / "report.json").string(),
+               (out / "predictions.csv").string(), (out / "vehicle").string());
   }
-  if (!ok) throw NumericalFailure(failure);
+  if (!id.ok) throw NumericalFailure(id.failure);
   return kDone;
 }
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "identify/trials_data.h"
 
 namespace simauv::identify {
@@ -12,9 +14,8 @@ namespace {
 
 constexpr double kRadPerDeg = 1.0 / kDegPerRad;
 
-// Typical sizes: the solver variable s is one of these per unit.
-constexpr double kPrimeScale = 1e-4;
-constexpr double kLengthScale = 1e-3;   // 1 mm of cg or cb shift
+// Typical sizes of the effect parameters: the solver variable s is one of these per unit.
+// (Vehicle-file quantities take theirs from core/quantity_table.h.)
 constexpr double kAngleScale = 1e-3;    // rad, 0.057 deg
 constexpr double kCurrentScale = 0.01;  // m/s
 
@@ -54,9 +55,15 @@ ParameterDef Make(const std::string& name, ParameterKind kind, double reference,
   return d;
 }
 
-ParameterDef Bounded(ParameterDef d, double lower, double upper) {
-  d.lower = lower;
-  d.upper = upper;
+// A parameter of table row `row` (value, unit, scale and bounds from the row); `name` is
+// the registry name (a plane group's name for a group of plane rows).
+ParameterDef FromRow(const std::string& name, ParameterKind kind, const QuantityRow& row, const Vehicle& v) {
+  const double value = QuantityRef(v, row);
+  ParameterDef d = Make(name, kind, value, row.ScaleAt(value), row.file_factor, row.unit);
+  d.quantity = row;
+  d.lower = row.range.min / row.file_factor;
+  d.upper = row.range.max / row.file_factor;
+  d.quantities = {row.name};
   return d;
 }
 
@@ -70,10 +77,9 @@ double TowPointZ(const Vehicle& vehicle) {
 
 std::vector<std::string> KnownParameterNames(const Vehicle& v) {
   std::vector<std::string> names;
-  for (const HullTerm& t : kHullTerms) names.emplace_back(t.name);
-  for (const char* n : {"crossflow_scale", "pitch_ratio", "wake_fraction", "thrust_deduction",
-                        "propeller_diameter_m", "mass_kg", "volume_m3", "cg_x", "cg_y", "cg_z", "cb_x",
-                        "cb_z", "current_north_mps", "current_east_mps", "pitch_offset_deg",
+  for (const QuantityRow& r : QuantityRows(v))
+    if (r.file != "planes.yaml") names.push_back(r.name);
+  for (const char* n : {"current_north_mps", "current_east_mps", "pitch_offset_deg",
                         "roll_offset_deg", "heading_offset_deg", "net_weight_kg", "towed_drag_m2",
                         "sternplane.offset_deg", "bowplane.offset_deg", "rudder.offset_deg"})
     names.emplace_back(n);
@@ -89,32 +95,21 @@ std::vector<std::string> KnownParameterNames(const Vehicle& v) {
 }
 
 ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
-  if (const std::optional<int> idx = HullTermIndex(name)) {
-    ParameterDef d = Make(name, ParameterKind::kHullPrime, v.hull.prime[*idx], kPrimeScale, 1, "");
-    // Large derivatives (added mass) move in proportion to their size.
-    d.scale = std::max(kPrimeScale, 0.05 * std::abs(d.reference));
-    d.hull_index = *idx;
+  // Vehicle-file quantities (plane rows are addressed by group below).
+  if (const std::optional<QuantityRow> row = FindQuantity(name, v); row && row->file != "planes.yaml")
+    return FromRow(name, ParameterKind::kQuantity, *row, v);
+  if (name == "net_weight_kg") {
+    ParameterDef d = Make(name, ParameterKind::kNetWeight, 0, 1.0, 1, "kg");
+    d.quantities = {"mass_kg"};
     return d;
   }
-  const PropulsionT<double>& pr = v.propulsion;
-  const MassT<double>& m = v.mass;
-  if (name == "crossflow_scale") return Make(name, ParameterKind::kCrossflowScale, v.hull.crossflow_scale, 0.01, 1, "");
-  // Ranges as the vehicle reader checks them (missions/vehicle_reader.cc).
-  if (name == "pitch_ratio") return Bounded(Make(name, ParameterKind::kPitchRatio, pr.pitch_ratio, 0.01, 1, ""), 0.5, 1.4);
-  if (name == "wake_fraction") return Bounded(Make(name, ParameterKind::kWakeFraction, pr.wake_fraction, 0.01, 1, ""), 0.0, 0.95);
-  if (name == "thrust_deduction")
-    return Bounded(Make(name, ParameterKind::kThrustDeduction, pr.thrust_deduction, 0.01, 1, ""), 0.0, 0.95);
-  if (name == "propeller_diameter_m")
-    return Bounded(Make(name, ParameterKind::kPropellerDiameter, pr.diameter_m, 0.005, 1, "m"), 0.01, 100.0);
-  if (name == "mass_kg") return Make(name, ParameterKind::kMass, m.mass_kg, 1.0, 1, "kg");
-  if (name == "volume_m3") return Make(name, ParameterKind::kVolume, m.volume_m3, 1e-3, 1, "m^3");
-  if (name == "cg_x") return Make(name, ParameterKind::kCgX, m.cg_m(0), kLengthScale, 1, "m");
-  if (name == "cg_y") return Make(name, ParameterKind::kCgY, m.cg_m(1), kLengthScale, 1, "m");
-  if (name == "cg_z") return Make(name, ParameterKind::kCgZ, m.cg_m(2), kLengthScale, 1, "m");
-  if (name == "cb_x") return Make(name, ParameterKind::kCbX, m.cb_m(0), kLengthScale, 1, "m");
-  if (name == "cb_z") return Make(name, ParameterKind::kCbZ, m.cb_m(2), kLengthScale, 1, "m");
-  if (name == "net_weight_kg") return Make(name, ParameterKind::kNetWeight, 0, 1.0, 1, "kg");
-  if (name == "towed_drag_m2") return Bounded(Make(name, ParameterKind::kTowedDrag, 0, 0.01, 1, "m^2"), 0.0, 1e3);
+  if (name == "towed_drag_m2") {
+    ParameterDef d = Make(name, ParameterKind::kTowedDrag, 0, 0.01, 1, "m^2");
+    d.lower = 0.0;
+    d.upper = 1e3;
+    d.quantities = {"Xuu", "Mstar"};
+    return d;
+  }
   if (name == "pitch_offset_deg") return Make(name, ParameterKind::kPitchSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
   if (name == "roll_offset_deg") return Make(name, ParameterKind::kRollSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
   if (name == "heading_offset_deg") return Make(name, ParameterKind::kHeadingSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
@@ -134,6 +129,7 @@ ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
         if (w != 0) {
           d.planes.push_back(static_cast<int>(i));
           d.plane_weight.push_back(w);
+          d.quantities.push_back(fmt::format("planes[{}].offset_deg", i));
         }
       }
       if (d.planes.empty()) throw std::invalid_argument("parameter '" + name + "': no plane is mixed to that command");
@@ -146,16 +142,18 @@ ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
     const std::vector<int> planes = SelectPlanes(sel, v);
     if (!planes.empty() && (attr == "lift_slope" || attr == "offset_deg" || attr == "effectiveness")) {
       const PlaneT<double>& first = v.planes[planes[0]];
-      ParameterDef d;
-      if (attr == "lift_slope") {
-        d = Make(name, ParameterKind::kPlaneLiftSlope, first.lift_slope_per_rad, 0.01 * first.lift_slope_per_rad, 1, "1/rad");
-        for (int i : planes) d.plane_weight.push_back(v.planes[i].lift_slope_per_rad / first.lift_slope_per_rad);
-      } else if (attr == "offset_deg") {
-        d = Make(name, ParameterKind::kPlaneOffset, first.offset_rad, kAngleScale, kDegPerRad, "deg");
-        for (std::size_t i = 0; i < planes.size(); ++i) d.plane_weight.push_back(1.0);
-      } else {
-        d = Make(name, ParameterKind::kPlaneEffectiveness, first.effectiveness, 0.01, 1, "");
-        for (int i : planes) d.plane_weight.push_back(v.planes[i].effectiveness / first.effectiveness);
+      const std::string key = attr == "lift_slope" ? "lift_slope_per_rad" : attr;
+      const ParameterKind kind = attr == "lift_slope"   ? ParameterKind::kPlaneLiftSlope
+                                 : attr == "offset_deg" ? ParameterKind::kPlaneOffset
+                                                        : ParameterKind::kPlaneEffectiveness;
+      ParameterDef d = FromRow(name, kind, *FindQuantity(fmt::format("planes[{}].{}", planes[0], key), v), v);
+      d.quantities.clear();
+      for (int i : planes) {
+        d.quantities.push_back(fmt::format("planes[{}].{}", i, key));
+        d.plane_weight.push_back(kind == ParameterKind::kPlaneOffset ? 1.0
+                                 : kind == ParameterKind::kPlaneLiftSlope
+                                     ? v.planes[i].lift_slope_per_rad / first.lift_slope_per_rad
+                                     : v.planes[i].effectiveness / first.effectiveness);
       }
       d.planes = planes;
       return d;
@@ -171,7 +169,7 @@ ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
   std::string msg = "unknown parameter '" + name + "'";
   if (best_d <= 3) msg += " (did you mean '" + best + "'?)";
   msg += "; known: hull derivatives (Xuu, Zw, Mq, ...), crossflow_scale, pitch_ratio, wake_fraction, "
-         "thrust_deduction, propeller_diameter_m, mass_kg, volume_m3, cg_x, cg_y, cg_z, cb_x, cb_z, "
+         "thrust_deduction, propeller_diameter_m, mass_kg, volume_m3, cg_x, cg_y, cg_z, cb_x, cb_y, cb_z, "
          "<planes>.lift_slope|offset_deg|effectiveness, sternplane.offset_deg, current_north_mps, "
          "current_east_mps, pitch_offset_deg, roll_offset_deg, heading_offset_deg, net_weight_kg, towed_drag_m2";
   throw std::invalid_argument(msg);

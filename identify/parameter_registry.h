@@ -8,16 +8,15 @@
 #include <vector>
 
 #include "core/hull_coefficients.h"
+#include "core/quantity_table.h"
 #include "core/vehicle.h"
 
 namespace simauv::identify {
 
-/// What a parameter changes.
+/// What a parameter changes.  Vehicle-file quantities are rows of core/quantity_table.h
+/// (kQuantity); the other kinds are effects the vehicle files do not hold, or groups of rows.
 enum class ParameterKind {
-  kHullPrime,        ///< a derivative of core/hull_coefficients.h (prime)
-  kCrossflowScale,
-  kPitchRatio, kWakeFraction, kThrustDeduction, kPropellerDiameter,
-  kMass, kVolume, kCgX, kCgY, kCgZ, kCbX, kCbZ,
+  kQuantity,         ///< one row of the quantity table (hull derivative, propulsion, mass, ...)
   kPlaneLiftSlope,   ///< a group of planes, lift slopes scaled together
   kPlaneOffset,      ///< per-plane offsets along weights (a group or a virtual command)
   kPlaneEffectiveness,
@@ -37,8 +36,11 @@ struct Prior {
 /// internal value = reference + scale * s (SI / rad inside; file value = internal * file_factor).
 struct ParameterDef {
   std::string name;           ///< as registered, e.g. "Xuu", "tail.effectiveness", "current_north_mps"
-  ParameterKind kind = ParameterKind::kHullPrime;
-  int hull_index = -1;
+  ParameterKind kind = ParameterKind::kQuantity;
+  QuantityRow quantity;       ///< kQuantity: the table row it sets
+  /// Names of the quantity-table rows whose file values it changes (the corrected vehicle
+  /// folder rewrites these); empty for effects outside the vehicle (currents, sensor offsets).
+  std::vector<std::string> quantities;
   std::vector<int> planes;    ///< plane indices (plane kinds)
   std::vector<double> plane_weight;  ///< offsets: per-plane weight; lift slope/effectiveness: base ratio to the first
   double reference = 0;       ///< the vehicle's value (internal units)
@@ -96,19 +98,7 @@ void ApplyParameters(const std::vector<ParameterDef>& defs, const T* s, int run,
     if (d.per_run && d.run != run) continue;
     const T value = T(d.reference) + d.scale * s[k];
     switch (d.kind) {
-      case ParameterKind::kHullPrime: v->hull.prime[d.hull_index] = value; break;
-      case ParameterKind::kCrossflowScale: v->hull.crossflow_scale = value; break;
-      case ParameterKind::kPitchRatio: v->propulsion.pitch_ratio = value; break;
-      case ParameterKind::kWakeFraction: v->propulsion.wake_fraction = value; break;
-      case ParameterKind::kThrustDeduction: v->propulsion.thrust_deduction = value; break;
-      case ParameterKind::kPropellerDiameter: v->propulsion.diameter_m = value; break;
-      case ParameterKind::kMass: v->mass.mass_kg = value; break;
-      case ParameterKind::kVolume: v->mass.volume_m3 = value; break;
-      case ParameterKind::kCgX: v->mass.cg_m(0) = value; break;
-      case ParameterKind::kCgY: v->mass.cg_m(1) = value; break;
-      case ParameterKind::kCgZ: v->mass.cg_m(2) = value; break;
-      case ParameterKind::kCbX: v->mass.cb_m(0) = value; break;
-      case ParameterKind::kCbZ: v->mass.cb_m(2) = value; break;
+      case ParameterKind::kQuantity: QuantityRef(*v, d.quantity) = value; break;
       case ParameterKind::kPlaneLiftSlope:
         for (std::size_t i = 0; i < d.planes.size(); ++i)
           v->planes[d.planes[i]].lift_slope_per_rad = value * d.plane_weight[i];

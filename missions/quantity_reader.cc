@@ -144,24 +144,6 @@ std::optional<Source> ParseSource(std::string_view name) {
   return std::nullopt;
 }
 
-bool Interval::Contains(double x) const {
-  const bool above = min_open ? x > min : x >= min;
-  const bool below = max_open ? x < max : x <= max;
-  return above && below;
-}
-
-std::string Interval::Describe(std::string_view noun) const {
-  const bool has_min = std::isfinite(min);
-  const bool has_max = std::isfinite(max);
-  if (has_min && has_max) {
-    return fmt::format("{} in {}{}, {}{}", noun, min_open ? "(" : "[", min, max,
-                       max_open ? ")" : "]");
-  }
-  if (has_min) return fmt::format("{} {} {}", noun, min_open ? ">" : ">=", min);
-  if (has_max) return fmt::format("{} {} {}", noun, max_open ? "<" : "<=", max);
-  return std::string(noun);
-}
-
 std::string NearestName(std::string_view name, const std::vector<std::string>& candidates) {
   const std::string lower = ToLower(name);
   const std::size_t max_distance = lower.size() <= 3 ? 1 : (lower.size() <= 8 ? 2 : 3);

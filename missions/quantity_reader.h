@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/interval.h"
 #include "missions/input_error.h"
 
 namespace simauv {
@@ -35,33 +36,6 @@ struct Provenance {
 
 /// Key path (`propeller.pitch_ratio`, `planes[0].area_m2`) -> provenance, for one file.
 using ProvenanceMap = std::map<std::string, Provenance>;
-
-/// An admissible range of numbers; an open side excludes its bound.
-struct Interval {
-  double min = -std::numeric_limits<double>::infinity();
-  double max = std::numeric_limits<double>::infinity();
-  bool min_open = false;
-  bool max_open = false;
-
-  /// Any finite number.
-  static Interval Any() { return {}; }
-  /// [lo, hi].
-  static Interval Closed(double lo, double hi) { return {lo, hi, false, false}; }
-  /// (lo, hi], e.g. an efficiency (0, 1].
-  static Interval OpenClosed(double lo, double hi) { return {lo, hi, true, false}; }
-  /// [lo, hi), e.g. a wake fraction [0, 1).
-  static Interval ClosedOpen(double lo, double hi) { return {lo, hi, false, true}; }
-  /// (0, inf).
-  static Interval Positive() { return {0.0, std::numeric_limits<double>::infinity(), true}; }
-  /// [0, inf).
-  static Interval NonNegative() { return {0.0, std::numeric_limits<double>::infinity()}; }
-  /// [lo, inf).
-  static Interval AtLeast(double lo) { return {lo, std::numeric_limits<double>::infinity()}; }
-
-  bool Contains(double x) const;
-  /// The range in words after `noun`: `a number in [0.5, 1.4]`, `a number > 0`, `a number`.
-  std::string Describe(std::string_view noun = "a number") const;
-};
 
 /// Order a list of numbers must have.
 enum class Order { kAny, kStrictlyMonotonic };

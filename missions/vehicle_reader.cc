@@ -1,6 +1,8 @@
 // Reads a vehicle folder (docs/vehicle_format.md) into a Vehicle; writes hydrodynamics.yaml.
 #include "missions/vehicle_reader.h"
 
+#include "core/quantity_table.h"
+
 #include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
@@ -39,6 +41,20 @@ void ReadFile(const fs::path& folder, const std::string& name, FolderProvenance*
   if (provenance != nullptr) (*provenance)[name] = r.provenance();
 }
 
+// A quantity of the table (core/quantity_table.h): its leaf key, range and expectation
+// come from the row of `file` and `key`.
+std::string Leaf(const std::string& key) { return key.substr(key.rfind('.') + 1); }
+
+double TableNumber(MapReader& r, const char* file, const char* key) {
+  const QuantityRow& q = QuantityAt(file, key);
+  return r.Number(Leaf(q.key), q.range, q.why);
+}
+
+std::optional<double> TableOptionalNumber(MapReader& r, const char* file, const char* key) {
+  const QuantityRow& q = QuantityAt(file, key);
+  return r.OptionalNumber(Leaf(q.key), q.range, q.why);
+}
+
 std::vector<std::string> HullTermNames() {
   std::vector<std::string> names;
   for (const HullTerm& term : kHullTerms) names.emplace_back(term.name);
@@ -66,7 +82,7 @@ void ReadHydrodynamics(MapReader& r, HullT<double>& hull) {
                                  (nearest.empty() ? std::string(" (Xudot, Zw, Mq, ...)")
                                                   : " (did you mean '" + nearest + "'?)"));
     }
-    hull.prime[*index] = derivatives.Number(name);
+    hull.prime[*index] = derivatives.Number(name, QuantityAt("hydrodynamics.yaml", "derivatives.*").range);
   }
   derivatives.Finish();
 
@@ -76,7 +92,7 @@ void ReadHydrodynamics(MapReader& r, HullT<double>& hull) {
   hull.station_cd = crossflow.Column("cd", Interval::NonNegative());
   crossflow.Finish();
 
-  hull.crossflow_scale = r.OptionalNumber("crossflow_scale", Interval::Positive()).value_or(1.0);
+  hull.crossflow_scale = TableOptionalNumber(r, "hydrodynamics.yaml", "crossflow_scale").value_or(1.0);
 }
 
 PlaneT<double> ReadPlane(MapReader& p) {
@@ -86,7 +102,7 @@ PlaneT<double> ReadPlane(MapReader& p) {
   plane.position_m = p.Vector3("position_m");
   plane.dihedral_rad = p.Number("dihedral_deg", -360, 360) * kRadPerDeg;
   plane.area_m2 = p.Number("area_m2", Interval::Positive());
-  plane.lift_slope_per_rad = p.Number("lift_slope_per_rad", Interval::Positive());
+  plane.lift_slope_per_rad = TableNumber(p, "planes.yaml", "planes[*].lift_slope_per_rad");
   plane.aspect_ratio = p.Number("aspect_ratio", Interval::Positive());
   plane.cd0 = p.Number("cd0", Interval::NonNegative());
   plane.stall_rad = p.Number("stall_deg", Interval::OpenClosed(0, 90)) * kRadPerDeg;
@@ -95,9 +111,8 @@ PlaneT<double> ReadPlane(MapReader& p) {
   plane.max_rate_radps = p.Number("max_rate_degps", Interval::Positive()) * kRadPerDeg;
   plane.natural_frequency_radps = p.Number("natural_frequency_radps", Interval::Positive());
   plane.damping_ratio = p.Number("damping_ratio", Interval::Positive());
-  plane.offset_rad =
-      p.OptionalNumber("offset_deg", Interval::Closed(-90, 90)).value_or(0.0) * kRadPerDeg;
-  plane.effectiveness = p.OptionalNumber("effectiveness", Interval::Positive()).value_or(1.0);
+  plane.offset_rad = TableOptionalNumber(p, "planes.yaml", "planes[*].offset_deg").value_or(0.0) * kRadPerDeg;
+  plane.effectiveness = TableOptionalNumber(p, "planes.yaml", "planes[*].effectiveness").value_or(1.0);
   p.Finish();
   return plane;
 }
@@ -140,17 +155,17 @@ void ReadPlanes(MapReader& r, Vehicle& v) {
 
 void ReadPropulsion(MapReader& r, PropulsionT<double>& a) {
   MapReader propeller = r.Sub("propeller");
-  a.diameter_m = propeller.Number("diameter_m", Interval::Positive());
+  a.diameter_m = TableNumber(propeller, "propulsion.yaml", "propeller.diameter_m");
   a.blades = propeller.Integer("blades", 2, 7, "Wageningen B-series range");
   a.area_ratio = propeller.Number("area_ratio", 0.30, 1.05, "Wageningen B-series range");
-  a.pitch_ratio = propeller.Number("pitch_ratio", 0.5, 1.4, "Wageningen B-series range");
+  a.pitch_ratio = TableNumber(propeller, "propulsion.yaml", "propeller.pitch_ratio");
   a.position_m = propeller.Vector3("position_m");
   a.rotation = propeller.Choice("rotation", {"right", "left"}) == 0 ? 1 : -1;
   propeller.Finish();
 
   MapReader hull = r.Sub("hull_interaction");
-  a.wake_fraction = hull.Number("wake_fraction", Interval::ClosedOpen(0, 1));
-  a.thrust_deduction = hull.Number("thrust_deduction", Interval::ClosedOpen(0, 1));
+  a.wake_fraction = TableNumber(hull, "propulsion.yaml", "hull_interaction.wake_fraction");
+  a.thrust_deduction = TableNumber(hull, "propulsion.yaml", "hull_interaction.thrust_deduction");
   a.crossflow_thrust_coeff = hull.Number("crossflow_thrust_coeff", Interval::AtLeast(-1),
                                          "the thrust multiplier 1 + k sin^2 stays >= 0");
   hull.Finish();
@@ -207,9 +222,9 @@ TankT ReadTank(MapReader& tanks, const std::string& name) {
 }
 
 void ReadMass(MapReader& r, MassT<double>& m) {
-  m.mass_kg = r.Number("mass_kg", Interval::Positive());
+  m.mass_kg = TableNumber(r, "mass.yaml", "mass_kg");
   m.cg_m = r.Vector3("cg_m");
-  m.volume_m3 = r.Number("volume_m3", Interval::Positive());
+  m.volume_m3 = TableNumber(r, "mass.yaml", "volume_m3");
   m.cb_m = r.Vector3("cb_m");
   m.inertia_cg_kgm2 = r.Matrix3("inertia_kgm2");
   CheckInertia(r, m.inertia_cg_kgm2);

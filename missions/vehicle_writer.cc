@@ -2,21 +2,20 @@
 #include "missions/vehicle_writer.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
-#include "core/hull_coefficients.h"
+#include "core/quantity_table.h"
 #include "missions/input_error.h"
 
 namespace simauv {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 std::string Quote(const std::string& s) {
   std::string out = "\"";
@@ -29,34 +28,15 @@ std::string Quote(const std::string& s) {
 
 std::string Num(double x) { return fmt::format("{}", x); }
 
-// The value text of a key from the vehicle, in file units.
+// The value text of a key from the vehicle, in file units (a 3-vector key from its three
+// component rows).
 std::string ValueText(const Vehicle& v, const std::string& key) {
-  const auto plane_index = [&](const std::string& k) {
-    const auto a = k.find('['), b = k.find(']');
-    return std::stoi(k.substr(a + 1, b - a - 1));
-  };
-  if (key.rfind("derivatives.", 0) == 0) {
-    const auto idx = HullTermIndex(key.substr(12));
-    if (!idx) throw std::invalid_argument("unknown derivative key " + key);
-    return Num(v.hull.prime[*idx]);
-  }
-  if (key == "crossflow_scale") return Num(v.hull.crossflow_scale);
-  if (key == "propeller.pitch_ratio") return Num(v.propulsion.pitch_ratio);
-  if (key == "propeller.diameter_m") return Num(v.propulsion.diameter_m);
-  if (key == "hull_interaction.wake_fraction") return Num(v.propulsion.wake_fraction);
-  if (key == "hull_interaction.thrust_deduction") return Num(v.propulsion.thrust_deduction);
-  if (key == "mass_kg") return Num(v.mass.mass_kg);
-  if (key == "volume_m3") return Num(v.mass.volume_m3);
-  if (key == "cg_m") return fmt::format("[{}, {}, {}]", Num(v.mass.cg_m(0)), Num(v.mass.cg_m(1)), Num(v.mass.cg_m(2)));
-  if (key == "cb_m") return fmt::format("[{}, {}, {}]", Num(v.mass.cb_m(0)), Num(v.mass.cb_m(1)), Num(v.mass.cb_m(2)));
-  if (key.rfind("planes[", 0) == 0) {
-    const int i = plane_index(key);
-    const PlaneT<double>& p = v.planes.at(i);
-    if (key.ends_with(".lift_slope_per_rad")) return Num(p.lift_slope_per_rad);
-    if (key.ends_with(".offset_deg")) return Num(p.offset_rad * kDegPerRad);
-    if (key.ends_with(".effectiveness")) return Num(p.effectiveness);
-  }
-  throw std::invalid_argument("not a calibratable vehicle quantity: " + key);
+  std::vector<std::string> parts;
+  for (const QuantityRow& r : QuantityRows(v))
+    if (r.key == key) parts.push_back(Num(FileValue(v, r)));
+  if (parts.empty()) throw std::invalid_argument("not a calibratable vehicle quantity: " + key);
+  if (parts.size() == 1) return parts[0];
+  return fmt::format("[{}]", fmt::join(parts, ", "));
 }
 
 std::vector<std::string> ReadLines(const fs::path& f) {
@@ -82,15 +62,10 @@ std::string Indent(const std::string& line) { return line.substr(0, line.find_fi
 
 }  // namespace
 
-CalibratedQuantity VehicleQuantityKey(const std::string& name, const std::string& note) {
-  if (HullTermIndex(name)) return {"hydrodynamics.yaml", "derivatives." + name, note};
-  if (name == "crossflow_scale") return {"hydrodynamics.yaml", name, note};
-  if (name == "pitch_ratio" || name == "diameter_m") return {"propulsion.yaml", "propeller." + name, note};
-  if (name == "propeller_diameter_m") return {"propulsion.yaml", "propeller.diameter_m", note};
-  if (name == "wake_fraction" || name == "thrust_deduction") return {"propulsion.yaml", "hull_interaction." + name, note};
-  if (name == "mass_kg" || name == "volume_m3" || name == "cg_m" || name == "cb_m") return {"mass.yaml", name, note};
-  if (name.rfind("planes[", 0) == 0) return {"planes.yaml", name, note};
-  throw std::invalid_argument("'" + name + "' is not a quantity of a vehicle file");
+CalibratedQuantity VehicleQuantityKey(const std::string& name, const Vehicle& vehicle, const std::string& note) {
+  const std::optional<QuantityRow> row = FindQuantity(name, vehicle);
+  if (!row) throw std::invalid_argument("'" + name + "' is not a quantity of a vehicle file (core/quantity_table.h)");
+  return {row->file, row->key, note};
 }
 
 void WriteVehicleFolder(const fs::path& source, const Vehicle& vehicle, const std::vector<CalibratedQuantity>& calibrated,

@@ -20,12 +20,10 @@ struct CalibratedQuantity {
   std::string note;
 };
 
-/// The file and key of a refittable vehicle quantity, by identify's registry kind name:
-/// "Xuu" (any derivative), "crossflow_scale", "pitch_ratio", "wake_fraction",
-/// "thrust_deduction", "propeller_diameter_m", "mass_kg", "volume_m3", "cg_m", "cb_m",
-/// "planes[i].lift_slope_per_rad", "planes[i].offset_deg", "planes[i].effectiveness".
-/// @throws std::invalid_argument for a name that is not a vehicle-file quantity
-CalibratedQuantity VehicleQuantityKey(const std::string& name, const std::string& note);
+/// The file and key of a vehicle quantity by its quantity-table name (core/quantity_table.h):
+/// "Xuu" (any derivative), "pitch_ratio", "cg_x" (the key `cg_m`), "planes[2].offset_deg", ...
+/// @throws std::invalid_argument for a name that is not a row of the table
+CalibratedQuantity VehicleQuantityKey(const std::string& name, const Vehicle& vehicle, const std::string& note);
 
 /// Copies every file of `source` to `out` (created), then rewrites each calibrated quantity
 /// from `vehicle` in file units as `{value: V, source: calibration, note: "..."}` on its own

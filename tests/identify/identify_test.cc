@@ -176,8 +176,8 @@ TEST(IdentifyVehicleWriter, CorrectedFolderReadsBackWithProvenance) {
   const fs::path out = fs::temp_directory_path() / "simauv_identify_writer";
   fs::remove_all(out);
   WriteVehicleFolder(kTheseus, v,
-                     {VehicleQuantityKey("Xuu", "refit from log A"), VehicleQuantityKey("Zstar", "refit"),
-                      VehicleQuantityKey("cg_m", "cg refit"), VehicleQuantityKey("planes[2].offset_deg", "offset refit")},
+                     {VehicleQuantityKey("Xuu", v, "refit from log A"), VehicleQuantityKey("Zstar", v, "refit"),
+                      VehicleQuantityKey("cg_x", v, "cg refit"), VehicleQuantityKey("planes[2].offset_deg", v, "offset refit")},
                      out);
   FolderProvenance prov;
   const Vehicle back = ReadVehicle(out, &prov);

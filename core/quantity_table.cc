@@ -1,0 +1,121 @@
+// The quantity table: one row per named vehicle quantity (docs/vehicle_format.md).
+#include "core/quantity_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "core/hull_coefficients.h"
+
+namespace simauv {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+constexpr double kLengthScale = 1e-3;  // 1 mm of cg or cb shift
+constexpr double kAngleScale = 1e-3;   // rad, 0.057 deg
+using F = QuantityField;
+
+QuantityRow Row(std::string name, std::string file, std::string key, std::string unit, double file_factor,
+                Interval range, double scale, F field, int index = -1, std::string why = "") {
+  QuantityRow r;
+  r.name = std::move(name);
+  r.file = std::move(file);
+  r.key = std::move(key);
+  r.unit = std::move(unit);
+  r.file_factor = file_factor;
+  r.range = range;
+  r.why = std::move(why);
+  r.scale = scale;
+  r.field = field;
+  r.index = index;
+  r.vector_component = field == F::kCg || field == F::kCb;
+  return r;
+}
+
+QuantityRow Relative(QuantityRow r, double relative_scale) {
+  r.relative_scale = relative_scale;
+  return r;
+}
+
+// Adding a refittable quantity is one row here.
+std::vector<QuantityRow> MakeTable() {
+  const Interval any = Interval::Any(), positive = Interval::Positive();
+  const std::string B = "Wageningen B-series range";
+  return {
+      // name                  file                 key                                 unit    factor  range
+      Relative(Row("derivatives.*", "hydrodynamics.yaml", "derivatives.*", "", 1, any, 1e-4, F::kHullPrime), 0.05),
+      Row("crossflow_scale", "hydrodynamics.yaml", "crossflow_scale", "", 1, positive, 0.01, F::kCrossflowScale),
+      Row("pitch_ratio", "propulsion.yaml", "propeller.pitch_ratio", "", 1, Interval::Closed(0.5, 1.4), 0.01, F::kPitchRatio, -1, B),
+      Row("propeller_diameter_m", "propulsion.yaml", "propeller.diameter_m", "m", 1, positive, 0.005, F::kPropellerDiameter),
+      Row("wake_fraction", "propulsion.yaml", "hull_interaction.wake_fraction", "", 1, Interval::ClosedOpen(0, 1), 0.01, F::kWakeFraction),
+      Row("thrust_deduction", "propulsion.yaml", "hull_interaction.thrust_deduction", "", 1, Interval::ClosedOpen(0, 1), 0.01, F::kThrustDeduction),
+      Row("mass_kg", "mass.yaml", "mass_kg", "kg", 1, positive, 1.0, F::kMass),
+      Row("volume_m3", "mass.yaml", "volume_m3", "m^3", 1, positive, 1e-3, F::kVolume),
+      Row("cg_x", "mass.yaml", "cg_m", "m", 1, any, kLengthScale, F::kCg, 0),
+      Row("cg_y", "mass.yaml", "cg_m", "m", 1, any, kLengthScale, F::kCg, 1),
+      Row("cg_z", "mass.yaml", "cg_m", "m", 1, any, kLengthScale, F::kCg, 2),
+      Row("cb_x", "mass.yaml", "cb_m", "m", 1, any, kLengthScale, F::kCb, 0),
+      Row("cb_y", "mass.yaml", "cb_m", "m", 1, any, kLengthScale, F::kCb, 1),
+      Row("cb_z", "mass.yaml", "cb_m", "m", 1, any, kLengthScale, F::kCb, 2),
+      Relative(Row("planes[*].lift_slope_per_rad", "planes.yaml", "planes[*].lift_slope_per_rad", "1/rad", 1, positive, 0, F::kPlaneLiftSlope), 0.01),
+      Row("planes[*].offset_deg", "planes.yaml", "planes[*].offset_deg", "deg", kDegPerRad, Interval::Closed(-90, 90), kAngleScale, F::kPlaneOffset),
+      Row("planes[*].effectiveness", "planes.yaml", "planes[*].effectiveness", "", 1, positive, 0.01, F::kPlaneEffectiveness),
+  };
+}
+
+bool IsPattern(const QuantityRow& r) { return r.key.find('*') != std::string::npos; }
+
+std::string Replace(std::string s, const std::string& with) {
+  const auto at = s.find('*');
+  return at == std::string::npos ? s : s.replace(at, 1, with);
+}
+
+}  // namespace
+
+double QuantityRow::ScaleAt(double value) const { return std::max(scale, relative_scale * std::abs(value)); }
+
+const std::vector<QuantityRow>& QuantityTable() {
+  static const std::vector<QuantityRow> table = MakeTable();
+  return table;
+}
+
+std::vector<QuantityRow> QuantityRows(const Vehicle& vehicle) {
+  std::vector<QuantityRow> out;
+  for (const QuantityRow& r : QuantityTable()) {
+    if (!IsPattern(r)) {
+      out.push_back(r);
+    } else if (r.field == F::kHullPrime) {
+      for (int i = 0; i < kNumHullTerms; ++i) {
+        QuantityRow e = r;
+        e.name = kHullTerms[i].name;
+        e.key = Replace(r.key, e.name);
+        e.index = i;
+        out.push_back(e);
+      }
+    } else {
+      for (std::size_t i = 0; i < vehicle.planes.size(); ++i) {
+        QuantityRow e = r;
+        e.name = Replace(r.name, std::to_string(i));
+        e.key = Replace(r.key, std::to_string(i));
+        e.index = static_cast<int>(i);
+        out.push_back(e);
+      }
+    }
+  }
+  return out;
+}
+
+std::optional<QuantityRow> FindQuantity(std::string_view name, const Vehicle& vehicle) {
+  for (QuantityRow& r : QuantityRows(vehicle))
+    if (r.name == name) return r;
+  return std::nullopt;
+}
+
+const QuantityRow& QuantityAt(std::string_view file, std::string_view key) {
+  for (const QuantityRow& r : QuantityTable())
+    if (r.file == file && r.key == key) return r;
+  throw std::logic_error("core/quantity_table: no row for " + std::string(file) + " " + std::string(key));
+}
+
+}  // namespace simauv

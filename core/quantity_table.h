@@ -1,0 +1,88 @@
+// The named vehicle quantities: one row each (file, key, unit, range, registry name, solver
+// scale, accessor), used by the vehicle reader (ranges), the vehicle writer (file and key of
+// a refit quantity) and identify's parameter registry (names, units, scales, bounds).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/interval.h"
+#include "core/vehicle.h"
+
+namespace simauv {
+
+/// The vehicle field a quantity row reads and writes (QuantityRef).
+enum class QuantityField {
+  kHullPrime,  ///< hull.prime[index], index by core/hull_coefficients.h
+  kCrossflowScale,
+  kPitchRatio, kPropellerDiameter, kWakeFraction, kThrustDeduction,
+  kMass, kVolume,
+  kCg,  ///< mass.cg_m(index)
+  kCb,  ///< mass.cb_m(index)
+  kPlaneLiftSlope, kPlaneOffset, kPlaneEffectiveness,  ///< planes[index]
+};
+
+/// One named vehicle quantity.  Pattern rows (index -1) stand for one row per hull
+/// derivative (`derivatives.*`) or per plane (`planes[*].attr`); QuantityRows expands them.
+struct QuantityRow {
+  std::string name;         ///< registry name: "pitch_ratio", "cg_x", "Xuu", "planes[1].offset_deg"
+  std::string file;         ///< vehicle file: "propulsion.yaml"
+  std::string key;          ///< dotted key path as the reader records it: "propeller.pitch_ratio"
+  std::string unit;         ///< unit at the file ("" for a number without one)
+  double file_factor = 1;   ///< file units per internal (SI, rad) unit
+  Interval range;           ///< admissible file value (the reader refuses others)
+  std::string why;          ///< added to the reader's expectation ("Wageningen B-series range"), or ""
+  double scale = 1;         ///< typical change for the solver, internal units ...
+  double relative_scale = 0;  ///< ... or this fraction of |value| if larger
+  QuantityField field = QuantityField::kHullPrime;
+  int index = -1;           ///< hull term, vector component or plane index; -1 in a pattern row
+  bool vector_component = false;  ///< the key holds a 3-vector; `index` is the component
+
+  /// The solver scale at a value (internal units).
+  double ScaleAt(double value) const;
+};
+
+/// The table as declared, pattern rows included.
+const std::vector<QuantityRow>& QuantityTable();
+
+/// The table for `vehicle`: fixed rows, then one row per hull derivative and per plane
+/// attribute (names `Xuu`, `planes[2].offset_deg`).
+std::vector<QuantityRow> QuantityRows(const Vehicle& vehicle);
+
+/// The row named `name` for `vehicle`, or nullopt.
+std::optional<QuantityRow> FindQuantity(std::string_view name, const Vehicle& vehicle);
+
+/// The declared row (pattern rows by their pattern key, e.g. `planes[*].offset_deg`) of a
+/// file and key, for the reader's ranges.
+/// @throws std::logic_error if the table has no such row (a programming error)
+const QuantityRow& QuantityAt(std::string_view file, std::string_view key);
+
+/// The vehicle's field of `row` (internal units), for double and ceres::Jet vehicles alike.
+template <typename V>
+auto& QuantityRef(V& vehicle, const QuantityRow& row) {
+  switch (row.field) {
+    case QuantityField::kCrossflowScale: return vehicle.hull.crossflow_scale;
+    case QuantityField::kPitchRatio: return vehicle.propulsion.pitch_ratio;
+    case QuantityField::kPropellerDiameter: return vehicle.propulsion.diameter_m;
+    case QuantityField::kWakeFraction: return vehicle.propulsion.wake_fraction;
+    case QuantityField::kThrustDeduction: return vehicle.propulsion.thrust_deduction;
+    case QuantityField::kMass: return vehicle.mass.mass_kg;
+    case QuantityField::kVolume: return vehicle.mass.volume_m3;
+    case QuantityField::kCg: return vehicle.mass.cg_m.coeffRef(row.index);
+    case QuantityField::kCb: return vehicle.mass.cb_m.coeffRef(row.index);
+    case QuantityField::kPlaneLiftSlope: return vehicle.planes.at(row.index).lift_slope_per_rad;
+    case QuantityField::kPlaneOffset: return vehicle.planes.at(row.index).offset_rad;
+    case QuantityField::kPlaneEffectiveness: return vehicle.planes.at(row.index).effectiveness;
+    case QuantityField::kHullPrime: break;
+  }
+  return vehicle.hull.prime.at(row.index);
+}
+
+/// The value of `row` in file units.
+inline double FileValue(const Vehicle& vehicle, const QuantityRow& row) {
+  return QuantityRef(vehicle, row) * row.file_factor;
+}
+
+}  // namespace simauv

@@ -1,0 +1,62 @@
+// The identification's files: report.json, report.md, config.json, predictions.csv and the
+// corrected vehicle folder, written from the typed result; report.json read back typed.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "identify/identification.h"
+
+namespace simauv {
+
+/// report.json as text (`"kind": "identification"`; the corrected folder is `out`/vehicle),
+/// what `simauv identify --json` prints.
+std::string IdentificationJson(const identify::Identification& id, const std::filesystem::path& out);
+
+/// report.md as text, what `simauv identify` prints.
+std::string IdentificationMarkdown(const identify::Identification& id);
+
+/// predictions.csv as text: per logged run and sample, each logged channel measured and the
+/// model before and after the fit (file units; u: m, deg, mps, degps): `run,t_s,<ch>_measured_<u>,<ch>_before_<u>,
+/// <ch>_after_<u>,...`.  Only the header if there are no logs.
+std::string PredictionsCsv(const identify::Identification& id, const std::vector<identify::LoggedRun>& runs);
+
+/// Writes report.json, report.md, config.json, predictions.csv (with `runs`, the logged runs
+/// the identification was made from) and the corrected vehicle folder `out`/vehicle (from
+/// id.options.vehicle_folder, the calibrated quantities with their notes).
+/// @throws InputError / std::runtime_error as WriteFileAtomically and WriteVehicleFolder do
+void WriteIdentification(const std::filesystem::path& out, const identify::Identification& id,
+                         const std::vector<identify::LoggedRun>& runs);
+
+/// One fitted parameter or added effect as stored.
+struct StoredParameter {
+  std::string name, unit;
+  double value = 0, sigma = 0;
+  std::string data;      ///< effects: "logs" or "steady"
+  std::string evidence;  ///< effects: the residual pattern it removed
+};
+
+/// A residual per channel ("pitch_deg" -> value), as stored.
+using StoredChannels = std::map<std::string, double>;
+
+/// report.json read back: what a report renders.
+struct StoredIdentification {
+  std::string status;   ///< "done" or "solver_failure"
+  std::string message;  ///< the failure, if any
+  std::string vehicle;
+  std::vector<StoredParameter> fitted, effects;
+  StoredChannels rms_before, rms_after, bias_before, bias_after;
+  bool has_logs = false, has_steady = false;
+  StoredChannels steady_rms_before, steady_rms_after;
+  double log_condition_number = 0, steady_condition_number = 0;
+  std::vector<std::string> warnings, calibrated_quantities;
+  std::string vehicle_folder;
+};
+
+/// Reads `folder`/report.json.
+/// @throws InputError for a missing or unreadable file, or one whose kind is not "identification"
+StoredIdentification ReadIdentification(const std::filesystem::path& folder);
+
+}  // namespace simauv
