@@ -5,12 +5,11 @@
 #include <cmath>
 
 #include "cli/command.h"
+#include "cli/identify_inputs.h"
 #include "identify/identification.h"
-#include "identify/synthetic_logs.h"
 #include "missions/control_reader.h"
 #include "missions/identification_io.h"
 #include "missions/input_error.h"
-#include "missions/trials_reader.h"
 #include "missions/vehicle_reader.h"
 
 namespace simauv::cli {
@@ -41,33 +40,6 @@ struct IdentifyArgs {
   double interval_s = 0.5;
 };
 
-std::vector<std::string> SplitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == ',') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else if (c != ' ') {
-      cur += c;
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
-}
-
-double ParseNumber(const std::string& s, const std::string& option) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != s.size() || !std::isfinite(v)) throw InputError(option, 0, "", "'" + s + "'", "a number");
-  return v;
-}
-
 std::vector<ParameterDef> FitDefs(const IdentifyArgs& a, const Vehicle& v) {
   std::vector<ParameterDef> defs;
   for (const std::string& n : SplitList(a.fit)) {
@@ -92,36 +64,11 @@ std::vector<ParameterDef> FitDefs(const IdentifyArgs& a, const Vehicle& v) {
   return defs;
 }
 
-int MakeSynthetic(const IdentifyArgs& a) {
-  const fs::path folder = ResolveVehicle(a.vehicle);
-  const Vehicle v = ReadVehicle(folder);
-  const ControllerGains g = ReadControllerGains(folder, v);
-  SyntheticLogOptions o;
-  const double T = a.duration_s;
-  o.runs = {{1.5, 0, 50, T}, {2.0, 90, 60, T}, {1.8, 180, 50, T}, {2.2, 270, 40, T}};
-  o.noise = RealisticNoise();
-  o.output_interval_s = a.interval_s;
-  o.seed = a.seed;
-  for (const std::string& item : SplitList(a.truth)) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos) throw InputError("--truth", 0, "", "'" + item + "'", "NAME=VALUE in file units");
-    o.truth.push_back({item.substr(0, eq), ParseNumber(item.substr(eq + 1), "--truth")});
-  }
-  const SyntheticLog log = MakeSyntheticLog(v, g, o);
-  if (!log.ok) throw NumericalFailure("synthetic log: " + log.message);
-  std::string comment = fmt::format(
-      "Synthetic trials log made by `simauv identify --make-synthetic` (identify/synthetic_logs.h): RunMission of {} ({}),\n"
-      "4 runs of {:.0f} s (1.5, 2.0, 1.8, 2.2 m/s at headings 0, 90, 180, 270 deg), depth and heading steps, speed step,\n"
-      "sampled every {} s with seeded sensor noise (seed {}: position 0.5 m, depth 0.02 m, roll/pitch 0.05 deg,\n"
-      "heading 0.1 deg, DVL 0.01 m/s, rates 0.02 deg/s, planes 0.05 deg, rpm 0.2).\nTruth not in the declared vehicle: {}",
-      v.name, folder.string(), T, a.interval_s, a.seed, a.truth.empty() ? "none (clean log)" : a.truth);
-  WriteFileAtomically(a.make_synthetic, LogCsv(log.runs, v, comment));
-  fmt::print("wrote {} ({} runs, {} samples each)\n", a.make_synthetic, log.runs.size(), log.runs[0].size());
-  return kDone;
-}
-
 int RunIdentify(const IdentifyArgs& a) {
-  if (!a.make_synthetic.empty()) return MakeSynthetic(a);
+  if (!a.make_synthetic.empty()) {
+    fmt::print("{}", WriteSyntheticLog({a.vehicle, a.make_synthetic, a.truth, a.seed, a.duration_s, a.interval_s}));
+    return kDone;
+  }
   if (a.logs.empty() && a.steady.empty()) throw InputError("simauv identify", 0, "", "no data", "--log FILE and/or --steady FILE");
   const fs::path folder = ResolveVehicle(a.vehicle);
   const Vehicle v = ReadVehicle(folder);
@@ -139,21 +86,8 @@ int RunIdentify(const IdentifyArgs& a) {
   o.log.robust = a.robust;
   if (a.no_effects) o.effects.max_effects = 0;
   o.mode = a.mode;
-  std::vector<LoggedRun> runs;
-  for (const std::string& f : a.logs) {
-    const TrialsLog log = ReadTrialsLog(f, v);
-    const std::string name = fs::path(f).filename().string();
-    for (const TrialsLogRun& r : log.runs)
-      runs.push_back(LoggedRunFromColumns(log.runs.size() > 1 ? fmt::format("{} run {}", name, r.run) : name, r.columns, v,
-                                          a.mode - 1, r.line));
-  }
-  std::vector<SteadyRun> rows;
-  if (!a.steady.empty()) {
-    const SteadyRunTable table = ReadSteadyRuns(a.steady);
-    for (std::size_t i = 0; i < table.rows.size(); ++i)
-      rows.push_back(SteadyRunFromValues(fmt::format("{} line {}", fs::path(a.steady).filename().string(), table.line[i]),
-                                         table.rows[i], table.line[i]));
-  }
+  const std::vector<LoggedRun> runs = ReadLoggedRuns(a.logs, v, a.mode);
+  const std::vector<SteadyRun> rows = ReadSteadyRows(a.steady);
   const Identification id = Identify(v, gains, runs, rows, o);
   const fs::path out(a.out);
   WriteIdentification(out, id, runs);
