@@ -13,6 +13,7 @@ namespace {
 struct DeriveArgs {
   std::string vehicle;
   std::string out;
+  bool json = false;
   double speed_mps = 2.0;
   double rho = 1025.0;
 };
@@ -28,22 +29,27 @@ int RunDerive(const DeriveArgs& a) {
   opt.rho_kgpm3 = a.rho;
   opt.speed_mps = a.speed_mps;
   const DerivativeEstimate est = EstimateDerivatives(*geometry, v.planes, opt);
-  fmt::print("{}: derivatives estimated from geometry (L = {:.3f} m, rho = {:.0f} kg/m3)\n", v.name,
-             est.hull.length_m, a.rho);
-  fmt::print("{:<8} {:>13}  {}\n", "name", "prime", "method");
-  for (int i = 0; i < kNumHullTerms; ++i) {
-    const double c = est.hull.prime[i];
-    if (c == 0.0) continue;
-    const std::string name(kHullTerms[i].name);
-    const auto it = est.method.find(name);
-    fmt::print("{:<8} {:>13.6g}  {}\n", name, c, it == est.method.end() ? "" : it->second);
+  if (a.json) {
+    fmt::print("{}", DerivativeEstimateJson(est, v, a.rho));
+  } else {
+    fmt::print("{}: derivatives estimated from geometry (L = {:.3f} m, rho = {:.0f} kg/m3)\n", v.name, est.hull.length_m, a.rho);
+    fmt::print("{:<8} {:>13}  {}\n", "name", "prime", "method");
+    for (int i = 0; i < kNumHullTerms; ++i) {
+      const double c = est.hull.prime[i];
+      if (c == 0.0) continue;
+      const std::string name(kHullTerms[i].name);
+      const auto it = est.method.find(name);
+      fmt::print("{:<8} {:>13.6g}  {}\n", name, c, it == est.method.end() ? "" : it->second);
+    }
+    for (std::size_t i = 0; i < v.planes.size(); ++i)
+      fmt::print("plane {:<16} lift slope {:.3f} /rad (aspect ratio {:.2f})\n", v.planes[i].name,
+                 est.plane_lift_slope_per_rad[i], v.planes[i].aspect_ratio);
   }
-  for (std::size_t i = 0; i < v.planes.size(); ++i)
-    fmt::print("plane {:<16} lift slope {:.3f} /rad (aspect ratio {:.2f})\n", v.planes[i].name,
-               est.plane_lift_slope_per_rad[i], v.planes[i].aspect_ratio);
   if (!a.out.empty()) {
-    WriteHydrodynamicsYaml(est.hull, est.method, a.out);
-    fmt::print("wrote {}\n", a.out);
+    const std::filesystem::path file = std::filesystem::path(a.out) / "hydrodynamics.yaml";
+    std::filesystem::create_directories(a.out);
+    WriteHydrodynamicsYaml(est.hull, est.method, file);
+    if (!a.json) fmt::print("wrote {}\n", file.string());
   }
   return kDone;
 }
@@ -54,7 +60,8 @@ void RegisterDerive(CLI::App& app, Action* action) {
   auto a = std::make_shared<DeriveArgs>();
   CLI::App* sub = app.add_subcommand("derive", "Estimate hull derivatives and plane lift slopes from the vehicle's geometry.yaml");
   sub->add_option("--vehicle", a->vehicle, "vehicle folder or built-in name")->required();
-  sub->add_option("--out", a->out, "write a hydrodynamics.yaml here");
+  sub->add_option("--out", a->out, "output folder: writes OUT/hydrodynamics.yaml");
+  sub->add_flag("--json", a->json, "print the estimate as JSON");
   sub->add_option("--speed", a->speed_mps, "speed for Reynolds-number-dependent terms, m/s")->capture_default_str()->check(CLI::Range(0.1, 20.0));
   sub->add_option("--rho", a->rho, "water density, kg/m3")->capture_default_str()->check(CLI::Range(900.0, 1100.0));
   sub->callback([a, action] { *action = [a] { return RunDerive(*a); }; });

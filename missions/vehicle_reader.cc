@@ -2,6 +2,7 @@
 #include "missions/vehicle_reader.h"
 
 #include "core/quantity_table.h"
+#include "missions/output_files.h"
 
 #include <fmt/format.h>
 
@@ -439,6 +440,23 @@ void WriteHydrodynamicsYaml(const HullT<double>& hull,
                             const fs::path& file) {
   CheckWritable(hull, file);
   WriteAtomically(file, HydrodynamicsText(hull, method_notes));
+}
+
+std::string DerivativeEstimateJson(const DerivativeEstimate& estimate, const Vehicle& vehicle, double rho_kgpm3) {
+  nlohmann::json derivatives = nlohmann::json::object(), planes = nlohmann::json::array();
+  for (int i = 0; i < kNumHullTerms; ++i) {
+    const double c = estimate.hull.prime[i];
+    if (c == 0.0) continue;
+    const std::string name(kHullTerms[i].name);
+    const auto it = estimate.method.find(name);
+    derivatives[name] = {{"value", JsonNumber(c)}, {"method", it == estimate.method.end() ? "" : it->second}};
+  }
+  for (std::size_t i = 0; i < vehicle.planes.size() && i < estimate.plane_lift_slope_per_rad.size(); ++i)
+    planes.push_back({{"name", vehicle.planes[i].name}, {"lift_slope_per_rad", JsonNumber(estimate.plane_lift_slope_per_rad[i])},
+                      {"aspect_ratio", vehicle.planes[i].aspect_ratio}});
+  const nlohmann::json j = {{"vehicle", vehicle.name}, {"reference_length_m", estimate.hull.length_m}, {"rho_kgpm3", rho_kgpm3},
+                            {"derivatives", derivatives}, {"planes", planes}};
+  return j.dump(2) + "\n";
 }
 
 }  // namespace simauv

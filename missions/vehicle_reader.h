@@ -47,4 +47,9 @@ void WriteHydrodynamicsYaml(const HullT<double>& hull,
                             const std::map<std::string, std::string>& method_notes,
                             const std::filesystem::path& file);
 
+/// `simauv derive --json`: the estimate as JSON text, {vehicle, reference_length_m, rho_kgpm3,
+/// derivatives: {SNAME: {value, method}} (nonzero ones), planes: [{name, lift_slope_per_rad,
+/// aspect_ratio}]}.
+std::string DerivativeEstimateJson(const DerivativeEstimate& estimate, const Vehicle& vehicle, double rho_kgpm3);
+
 }  // namespace simauv
