@@ -428,11 +428,78 @@ StoredIdentification ReadIdentification(const fs::path& folder) {
     s.steady_rms_before = Channels(j["steady"], "rms_before");
     s.steady_rms_after = Channels(j["steady"], "rms_after");
     s.steady_condition_number = Number(j["steady"], "condition_number");
+    if (j["steady"].contains("rows") && j["steady"]["rows"].is_array())
+      for (const json& r : j["steady"]["rows"])
+        s.steady_rows.push_back({Text(r, "row"), Number(r, "speed_measured_mps"), Number(r, "rpm_measured"), Number(r, "rpm_before"),
+                                 Number(r, "rpm_after"), Number(r, "pitch_measured_deg"), Number(r, "pitch_before_deg"),
+                                 Number(r, "pitch_after_deg")});
   }
   s.warnings = Strings(j, "warnings");
   s.calibrated_quantities = Strings(j, "calibrated_quantities");
   s.vehicle_folder = Text(j, "vehicle_folder");
   return s;
+}
+
+namespace {
+
+// The cells of a CSV line as PredictionsCsv writes it (a quoted first cell, no other quotes).
+std::vector<std::string> Cells(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') quoted = !quoted;
+    else if (c == ',' && !quoted) out.emplace_back();
+    else out.back() += c;
+  }
+  return out;
+}
+
+double Cell(const std::string& s) {
+  if (s.empty()) return NAN;
+  std::size_t used = 0;
+  const double v = std::stod(s, &used);
+  return used == s.size() ? v : NAN;
+}
+
+}  // namespace
+
+StoredPredictions ReadPredictions(const fs::path& folder) {
+  StoredPredictions p;
+  const fs::path file = folder / "predictions.csv";
+  if (!fs::is_regular_file(file)) return p;
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = Cells(line);
+  if (header.size() < 2 || header[0] != "run" || header[1] != "t_s" || (header.size() - 2) % 3 != 0)
+    throw InputError(file.string(), 1, "", line.substr(0, 72), "a header run,t_s, then X_measured_U,X_before_U,X_after_U triples");
+  for (std::size_t c = 2; c < header.size(); c += 3) {
+    const std::string& m = header[c];
+    const auto at = m.find("_measured_");
+    if (at == std::string::npos) throw InputError(file.string(), 1, "", m, "a column X_measured_U");
+    p.channels.push_back(m.substr(0, at) + "_" + m.substr(at + 10));
+  }
+  const std::size_t n = p.channels.size();
+  p.measured.assign(n, {}), p.before.assign(n, {}), p.after.assign(n, {});
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::vector<std::string> cells = Cells(line);
+    if (cells.size() != header.size())
+      throw InputError(file.string(), number, "", fmt::format("{} cells", cells.size()), fmt::format("{} cells", header.size()));
+    try {
+      p.run.push_back(cells[0]);
+      p.t_s.push_back(Cell(cells[1]));
+      for (std::size_t c = 0; c < n; ++c) {
+        p.measured[c].push_back(Cell(cells[2 + 3 * c]));
+        p.before[c].push_back(Cell(cells[3 + 3 * c]));
+        p.after[c].push_back(Cell(cells[4 + 3 * c]));
+      }
+    } catch (const std::logic_error&) {
+      throw InputError(file.string(), number, "", line.substr(0, 72), "numbers or empty cells");
+    }
+  }
+  return p;
 }
 
 }  // namespace simauv

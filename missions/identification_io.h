@@ -41,6 +41,14 @@ struct StoredParameter {
 /// A residual per channel ("pitch_deg" -> value), as stored.
 using StoredChannels = std::map<std::string, double>;
 
+/// One steady-table row as stored: measured, model before and after (file units).
+struct StoredSteadyRow {
+  std::string row;
+  double speed_measured_mps = 0;
+  double rpm_measured = 0, rpm_before = 0, rpm_after = 0;
+  double pitch_measured_deg = 0, pitch_before_deg = 0, pitch_after_deg = 0;
+};
+
 /// report.json read back: what a report renders.
 struct StoredIdentification {
   std::string status;   ///< "done" or "solver_failure"
@@ -50,10 +58,24 @@ struct StoredIdentification {
   StoredChannels rms_before, rms_after, bias_before, bias_after;
   bool has_logs = false, has_steady = false;
   StoredChannels steady_rms_before, steady_rms_after;
+  std::vector<StoredSteadyRow> steady_rows;
   double log_condition_number = 0, steady_condition_number = 0;
   std::vector<std::string> warnings, calibrated_quantities;
   std::string vehicle_folder;
 };
+
+/// predictions.csv read back: per channel ("pitch_deg") the measured, before and after series
+/// over all runs' samples, in file order.
+struct StoredPredictions {
+  std::vector<std::string> run;   ///< run label of each sample
+  std::vector<double> t_s;
+  std::vector<std::string> channels;
+  std::vector<std::vector<double>> measured, before, after;  ///< [channel][sample]; NaN: none
+};
+
+/// Reads `folder`/predictions.csv; empty (no channels) if the folder has none.
+/// @throws InputError for a malformed file
+StoredPredictions ReadPredictions(const std::filesystem::path& folder);
 
 /// Reads `folder`/report.json.
 /// @throws InputError for a missing or unreadable file, or one whose kind is not "identification"

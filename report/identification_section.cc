@@ -1,21 +1,20 @@
 // The identification page: measured against model, before and after the fit.
 //
-// What it reads (report/README.md, "Identification"): report.json's scalars; RMS residuals
-// per channel before and after, from objects `rms_before` and `rms_after` (channel -> value;
-// at the top level and in any top-level object, e.g. `steady`) or from `channels` (channel ->
-// {rms_before, rms_after}, or a list of {channel, rms_before, rms_after}); measured-vs-model
-// series from predictions.csv (a column t_s, or the first column, and per channel the columns
-// X_measured, X_before, X_after, or X_measured_U, X_before_U, X_after_U with U a unit) and
-// from any list of records in report.json, at the top level or one object down (e.g.
-// `steady.rows`), whose keys hold such triples (x: t_s, a measured speed, or the row number).
+// What it renders (report/README.md, "Identification"): the typed result that `simauv
+// identify` writes, read back through the I/O layer (missions/identification_io.h:
+// ReadIdentification for report.json, ReadPredictions for predictions.csv): the status,
+// fitted values and effects, RMS residuals per channel before and after (the fit, and the
+// steady fit's own when both ran), each logged channel measured against the model before
+// and after, and the steady rows' rpm and pitch against speed.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
 
+#include "missions/identification_io.h"
 #include "report/sections.h"
-#include "report/text_table.h"
 
 namespace simauv::report {
 
@@ -41,31 +40,6 @@ std::string AxisLabel(const std::string& channel) {
   return words(channel) + " (as logged)";
 }
 
-// A measured / before / after triple of column or key names, and the channel it is of.
-struct Triple {
-  std::string channel;  // e.g. pitch_deg
-  std::string measured, before, after;
-};
-
-// The triples among `names`: X_measured, X_before, X_after, or X_measured_U, X_before_U, X_after_U.
-std::vector<Triple> Triples(const std::vector<std::string>& names) {
-  std::vector<Triple> out;
-  auto has = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) != names.end(); };
-  for (const std::string& n : names) {
-    const std::size_t at = n.find("_measured");
-    if (at == std::string::npos || at == 0) continue;
-    const std::string prefix = n.substr(0, at), suffix = n.substr(at + 9);
-    Triple t{prefix + suffix, n, prefix + "_before" + suffix, prefix + "_after" + suffix};
-    if (has(t.before) && has(t.after)) out.push_back(t);
-  }
-  return out;
-}
-
-double JsonNumber(const nlohmann::json& j, const std::string& key) {
-  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return NAN;
-  return j[key].get<double>();
-}
-
 // A figure of one channel, measured and model before and after, from columns of `data`.
 void ChannelFigure(const SectionContext& ctx, const std::string& name, const std::string& data,
                    const std::string& channel, const std::string& xlabel, int cx, int cm, int cb, int ca,
@@ -88,18 +62,6 @@ void ChannelFigure(const SectionContext& ctx, const std::string& name, const std
       "'' using {1}:{4} with {5} lw 1.5 lc rgb '#1f5fa8' title 'model after the fit'\n",
       data, cx, cm, cb, ca, style);
   ctx.AddFigure(s);
-}
-
-// RMS pairs from an object holding `rms_before` and `rms_after` objects (channel -> value).
-std::vector<std::tuple<std::string, double, double>> RmsPairs(const nlohmann::json& j) {
-  std::vector<std::tuple<std::string, double, double>> out;
-  if (!j.is_object() || !j.contains("rms_before") || !j.contains("rms_after")) return out;
-  const nlohmann::json &b = j["rms_before"], &a = j["rms_after"];
-  if (!b.is_object() || !a.is_object()) return out;
-  for (auto it = b.begin(); it != b.end(); ++it)
-    if (it->is_number() && a.contains(it.key()) && a[it.key()].is_number())
-      out.emplace_back(it.key(), it->get<double>(), a[it.key()].get<double>());
-  return out;
 }
 
 // A bar chart of RMS residuals before and after, and its table.
@@ -137,130 +99,111 @@ void RmsFigure(const SectionContext& ctx, const std::string& name, const std::st
   ctx.AddFigure(s);
 }
 
-// Figures from a list of records with measured / before / after triples.
-int RecordFigures(const SectionContext& ctx, const std::string& where, const nlohmann::json& list, int budget) {
-  if (!list.is_array() || list.empty() || !list[0].is_object()) return 0;
-  std::vector<std::string> keys;
-  for (auto kt = list[0].begin(); kt != list[0].end(); ++kt) keys.push_back(kt.key());
-  const std::vector<Triple> triples = Triples(keys);
-  if (triples.empty()) return 0;
-  std::string xkey;
-  for (const char* x : {"speed_setpoint_mps", "speed_mps", "speed_measured_mps", "t_s"})
-    if (std::find(keys.begin(), keys.end(), x) != keys.end()) xkey = x;
-  std::string stem = "identify_" + where;
-  std::replace(stem.begin(), stem.end(), '.', '_');
+using Rms = std::vector<std::tuple<std::string, double, double>>;
+
+// The channels with a finite value before and after.
+Rms Pairs(const StoredChannels& before, const StoredChannels& after) {
+  Rms out;
+  for (const auto& [channel, b] : before) {
+    const auto a = after.find(channel);
+    if (a != after.end() && std::isfinite(b) && std::isfinite(a->second)) out.emplace_back(channel, b, a->second);
+  }
+  return out;
+}
+
+std::string Value(const StoredParameter& p) {
+  return fmt::format("{:.5g} ± {:.3g}{}{}", p.value, p.sigma, p.unit.empty() ? "" : " ", p.unit);
+}
+
+std::vector<std::pair<std::string, std::string>> Summary(const StoredIdentification& s) {
+  std::vector<std::pair<std::string, std::string>> rows = {{"status", s.status}};
+  if (!s.message.empty()) rows.emplace_back("message", s.message);
+  if (!s.vehicle.empty()) rows.emplace_back("vehicle", s.vehicle);
+  for (const StoredParameter& p : s.fitted) rows.emplace_back("fitted " + p.name, Value(p));
+  for (const StoredParameter& e : s.effects)
+    rows.emplace_back("effect added", fmt::format("{}: {} ({}; {})", e.name, Value(e), e.data, e.evidence));
+  if (s.has_logs) rows.emplace_back("condition number (logs)", fmt::format("{:.4g}", s.log_condition_number));
+  if (s.has_steady) rows.emplace_back("condition number (steady)", fmt::format("{:.4g}", s.steady_condition_number));
+  for (const std::string& w : s.warnings) rows.emplace_back("warning", w);
+  for (const std::string& q : s.calibrated_quantities) rows.emplace_back("calibrated", q);
+  if (!s.vehicle_folder.empty()) rows.emplace_back("corrected vehicle folder", s.vehicle_folder);
+  return rows;
+}
+
+// The steady rows' rpm and pitch, measured and model before and after, against speed.
+int SteadyFigures(const SectionContext& ctx, const std::vector<StoredSteadyRow>& rows) {
+  if (rows.empty()) return 0;
   std::ostringstream d;
-  d << "# from report.json '" << where << "': 1:" << (xkey.empty() ? "row" : xkey);
-  for (std::size_t i = 0; i < triples.size(); ++i)
-    d << " " << 2 + 3 * i << ":" << triples[i].measured << " " << 3 + 3 * i << ":" << triples[i].before << " "
-      << 4 + 3 * i << ":" << triples[i].after;
+  d << "# steady rows of report.json: 1:speed_measured_mps 2:rpm_measured 3:rpm_before 4:rpm_after "
+       "5:pitch_measured_deg 6:pitch_before_deg 7:pitch_after_deg\n";
+  for (const StoredSteadyRow& r : rows) {
+    const double v[] = {r.speed_measured_mps, r.rpm_measured, r.rpm_before, r.rpm_after,
+                        r.pitch_measured_deg, r.pitch_before_deg, r.pitch_after_deg};
+    for (std::size_t i = 0; i < std::size(v); ++i) d << (i ? " " : "") << (std::isfinite(v[i]) ? fmt::format("{:.8g}", v[i]) : "NaN");
+    d << "\n";
+  }
+  ctx.WriteData("identify_steady_rows.dat", d.str());
+  ctx.page->Heading(2, "Measured against model (steady rows)");
+  ChannelFigure(ctx, "identify_steady_rows_rpm", "identify_steady_rows.dat", "rpm", AxisLabel("speed_measured_mps"), 1, 2, 3, 4,
+                "the steady-run table", true);
+  ChannelFigure(ctx, "identify_steady_rows_pitch_deg", "identify_steady_rows.dat", "pitch_deg", AxisLabel("speed_measured_mps"), 1,
+                5, 6, 7, "the steady-run table", true);
+  return 2;
+}
+
+// Each logged channel measured against the model before and after, over the samples.
+int PredictionFigures(const SectionContext& ctx, const StoredPredictions& p) {
+  if (p.channels.empty() || p.t_s.empty()) return 0;
+  std::ostringstream d;
+  d << "# from predictions.csv: 1:t_s";
+  for (std::size_t c = 0; c < p.channels.size(); ++c)
+    d << fmt::format(" {}:{}_measured {}:{}_before {}:{}_after", 2 + 3 * c, p.channels[c], 3 + 3 * c, p.channels[c], 4 + 3 * c,
+                     p.channels[c]);
   d << "\n";
-  for (std::size_t r = 0; r < list.size(); ++r) {
-    const nlohmann::json& e = list[r];
-    std::vector<double> v = {xkey.empty() ? static_cast<double>(r + 1) : JsonNumber(e, xkey)};
-    for (const Triple& t : triples)
-      for (const std::string* k : {&t.measured, &t.before, &t.after}) v.push_back(JsonNumber(e, *k));
+  const std::size_t n = p.t_s.size();
+  const std::size_t stride = std::max<std::size_t>(1, (n + ctx.options.max_points - 1) / ctx.options.max_points);
+  for (std::size_t r = 0; r < n; r += stride) {
+    if (r > 0 && p.run[r] != p.run[r - stride]) d << "\n";  // a break in the lines between runs
+    std::vector<double> v = {p.t_s[r]};
+    for (std::size_t c = 0; c < p.channels.size(); ++c) v.insert(v.end(), {p.measured[c][r], p.before[c][r], p.after[c][r]});
     for (std::size_t i = 0; i < v.size(); ++i) d << (i ? " " : "") << (std::isfinite(v[i]) ? fmt::format("{:.8g}", v[i]) : "NaN");
     d << "\n";
   }
-  ctx.WriteData(stem + ".dat", d.str());
-  ctx.page->Heading(2, fmt::format("Measured against model ({})", where));
-  int n = 0;
-  for (std::size_t i = 0; i < triples.size() && n < budget; ++i, ++n) {
-    const int base = 2 + 3 * static_cast<int>(i);
-    ChannelFigure(ctx, stem + "_" + triples[i].channel, stem + ".dat", triples[i].channel,
-                  xkey.empty() ? "row (number)" : AxisLabel(xkey), 1, base, base + 1, base + 2,
-                  "report.json '" + where + "'", true);
+  ctx.WriteData("predictions.dat", d.str());
+  ctx.page->Heading(2, "Measured against model (predictions.csv)");
+  int figures = 0;
+  for (std::size_t c = 0; c < p.channels.size() && figures < kMaxChannelFigures; ++c, ++figures) {
+    const int base = 2 + 3 * static_cast<int>(c);
+    ChannelFigure(ctx, "identify_" + p.channels[c], "predictions.dat", p.channels[c], "time (s)", 1, base, base + 1, base + 2,
+                  "predictions.csv", false);
   }
-  return n;
+  return figures;
 }
 
 }  // namespace
 
 void IdentificationSection(const SectionContext& ctx) {
-  const nlohmann::json report = ReadJson(ctx.run_dir / "report.json");
+  const StoredIdentification s = ReadIdentification(ctx.run_dir);
   ctx.page->Heading(1, "Identification");
-  ctx.page->KeyValues(ScalarRows(report, {"configuration", "config", "rms_before", "rms_after", "bias_before",
-                                          "bias_after", "steady", "logs", "fitted", "effects_added"}));
+  ctx.page->KeyValues(Summary(s));
   int figures = 0;
-
-  // RMS residuals: top-level rms_before / rms_after, `channels`, and those of each object.
-  std::vector<std::tuple<std::string, double, double>> rms = RmsPairs(report);
-  if (report.contains("channels")) {
-    const nlohmann::json& ch = report["channels"];
-    if (ch.is_object()) {
-      for (auto it = ch.begin(); it != ch.end(); ++it)
-        rms.emplace_back(it.key(), JsonNumber(*it, "rms_before"), JsonNumber(*it, "rms_after"));
-    } else if (ch.is_array()) {
-      for (const auto& e : ch)
-        if (e.is_object())
-          rms.emplace_back(e.value("channel", e.value("name", std::string("?"))), JsonNumber(e, "rms_before"),
-                           JsonNumber(e, "rms_after"));
-    }
-  }
-  auto finite = [](auto& v) {
-    v.erase(std::remove_if(v.begin(), v.end(),
-                           [](const auto& r) { return !std::isfinite(std::get<1>(r)) || !std::isfinite(std::get<2>(r)); }),
-            v.end());
-  };
-  finite(rms);
+  const Rms rms = Pairs(s.rms_before, s.rms_after);
   if (!rms.empty()) {
     RmsFigure(ctx, "identify_rms", "the fit", rms);
     ++figures;
   }
-  for (auto it = report.begin(); it != report.end(); ++it) {
-    std::vector<std::tuple<std::string, double, double>> sub = RmsPairs(*it);
-    finite(sub);
-    if (sub.empty()) continue;
-    // The same pairs as the top level's (identify copies them up when only one fit ran).
-    if (sub == rms) continue;
-    RmsFigure(ctx, "identify_rms_" + it.key(), it.key(), sub);
+  // The steady fit's own channels when the top level holds the log fit's.
+  const Rms steady = Pairs(s.steady_rms_before, s.steady_rms_after);
+  if (!steady.empty() && steady != rms) {
+    RmsFigure(ctx, "identify_rms_steady", "steady", steady);
     ++figures;
   }
-
-  // Series from predictions.csv.
-  const std::filesystem::path pred = ctx.run_dir / "predictions.csv";
-  if (std::filesystem::is_regular_file(pred)) {
-    const TextTable t = ReadTextTable(pred);
-    const std::vector<Triple> triples = Triples(t.columns);
-    const bool time = t.Find("t_s") >= 0;
-    const int ix = time ? t.Find("t_s") : 0;
-    std::ostringstream d;
-    d << "# from " << t.file << ": 1:" << t.columns[ix];
-    for (std::size_t i = 0; i < triples.size(); ++i)
-      d << " " << 2 + 3 * i << ":" << triples[i].measured << " " << 3 + 3 * i << ":" << triples[i].before << " "
-        << 4 + 3 * i << ":" << triples[i].after;
-    d << "\n";
-    const std::size_t stride = std::max<std::size_t>(1, (t.rows.size() + ctx.options.max_points - 1) / ctx.options.max_points);
-    for (std::size_t r = 0; r < t.rows.size(); r += stride) {
-      std::vector<double> v = {t.Number(r, ix)};
-      for (const Triple& tr : triples)
-        for (const std::string* k : {&tr.measured, &tr.before, &tr.after}) v.push_back(t.Number(r, t.Find(*k)));
-      for (std::size_t i = 0; i < v.size(); ++i) d << (i ? " " : "") << (std::isfinite(v[i]) ? fmt::format("{:.8g}", v[i]) : "NaN");
-      d << "\n";
-    }
-    ctx.WriteData("predictions.dat", d.str());
-    if (!triples.empty()) ctx.page->Heading(2, "Measured against model (predictions.csv)");
-    for (std::size_t i = 0; i < triples.size() && i < static_cast<std::size_t>(kMaxChannelFigures); ++i) {
-      const int base = 2 + 3 * static_cast<int>(i);
-      ChannelFigure(ctx, "identify_" + triples[i].channel, "predictions.dat", triples[i].channel,
-                    time ? "time (s)" : AxisLabel(t.columns[ix]), 1, base, base + 1, base + 2, "predictions.csv", false);
-      ++figures;
-    }
-  }
-
-  // Lists of records with measured / before / after triples, top level and one object down.
-  for (auto it = report.begin(); it != report.end(); ++it) {
-    figures += RecordFigures(ctx, it.key(), *it, kMaxChannelFigures);
-    if (it->is_object())
-      for (auto jt = it->begin(); jt != it->end(); ++jt)
-        figures += RecordFigures(ctx, it.key() + "." + jt.key(), *jt, kMaxChannelFigures);
-  }
+  figures += PredictionFigures(ctx, ReadPredictions(ctx.run_dir));
+  figures += SteadyFigures(ctx, s.steady_rows);
   if (figures == 0)
     ctx.notes->push_back(
-        "report.json has no RMS residuals before and after and the run folder no predictions.csv or "
-        "measured/before/after records, so there is nothing to plot; see report/README.md for what the "
-        "identification page reads.");
+        "report.json has no RMS residuals before and after, no steady rows and the run folder no predictions.csv, "
+        "so there is nothing to plot; see report/README.md for what the identification page reads.");
 }
 
 }  // namespace simauv::report

@@ -10,10 +10,13 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
+#include "missions/identification_io.h"
 #include "missions/input_error.h"
+#include "missions/vehicle_reader.h"
 #include "tests/missions/scratch_folder.h"
 
 namespace simauv::report {
@@ -57,20 +60,60 @@ void WriteSchedule(const ScratchFolder& f, const std::string& dir) {
     "configuration": {"name": "two legs"}})");
 }
 
+// A folder as `simauv identify` writes it (missions/identification_io.h) from a typed result
+// made here: one logged run (pitch measured 1 + sin, the model 1 deg low before the fit and
+// 0.05 deg low after) and two steady rows (rpm and pitch before and after).
 void WriteIdentification(const ScratchFolder& f, const std::string& dir) {
-  // As cli/identify_command.cc writes it: RMS per channel before and after, steady rows.
-  f.Write(dir + "/report.json", R"({"status": "done", "effects_added": [{"name": "cg_x"}],
-    "rms_before": {"pitch_deg": 0.8, "depth_m": 0.5}, "rms_after": {"pitch_deg": 0.12, "depth_m": 0.2},
-    "steady": {"rows": [
-      {"row": "a", "speed_measured_mps": 1.5, "rpm_measured": 170, "rpm_before": 165, "rpm_after": 169.5,
-       "pitch_measured_deg": 1.1, "pitch_before_deg": 0.3, "pitch_after_deg": 1.05},
-      {"row": "b", "speed_measured_mps": 2.0, "rpm_measured": 226, "rpm_before": 224, "rpm_after": 225.8,
-       "pitch_measured_deg": 0.9, "pitch_before_deg": 0.2, "pitch_after_deg": 0.92}],
-      "rms_before": {"rpm_rpm": 3.5}, "rms_after": {"rpm_rpm": 0.4}}})");
-  std::ostringstream t;
-  t << "t_s,pitch_deg_measured,pitch_deg_before,pitch_deg_after\n";
-  for (int k = 0; k < 100; ++k) t << k << "," << std::sin(k / 9.0) + 1 << "," << std::sin(k / 9.0) << "," << std::sin(k / 9.0) + 0.95 << "\n";
-  f.Write(dir + "/predictions.csv", t.str());
+  using namespace simauv::identify;
+  constexpr double kDeg = 3.14159265358979323846 / 180;
+  const fs::path theseus = fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus";
+  Identification id;
+  id.options.vehicle = "theseus";
+  id.options.vehicle_folder = theseus.string();
+  id.options.logs = {"trials.csv"};
+  id.options.steady = "table.csv";
+  id.vehicle_name = "Theseus";
+  id.corrected = ReadVehicle(theseus);
+  id.corrected.mass.cg_m(0) += 0.004;
+  id.calibrated = {{"cg_x", "test: cg_x (sigma 0.0001) m"}};
+  FittedParameter cg;
+  cg.label = "cg_x", cg.unit = "m", cg.value = id.corrected.mass.cg_m(0), cg.sigma = 1e-4;
+  LoggedRun run;
+  run.label = "trials.csv";
+  RunResiduals before, after;
+  before.label = after.label = run.label;
+  for (int k = 0; k < 100; ++k) {
+    run.t_s.push_back(k);
+    run.y[kChPitch].push_back((std::sin(k / 9.0) + 1) * kDeg);
+    before.r[kChPitch].push_back(-1.0 * kDeg);
+    after.r[kChPitch].push_back(-0.05 * kDeg);
+  }
+  before.t_s = after.t_s = run.t_s;
+  LogIdentification L;
+  L.runs = 1;
+  L.sources = "trials.csv";
+  L.search.before.residuals = {before};
+  L.search.final.residuals = {after};
+  L.search.before.stats[kChPitch] = {100, 1.0 * kDeg, -1.0 * kDeg};
+  L.search.final.stats[kChPitch] = {100, 0.05 * kDeg, -0.05 * kDeg};
+  L.search.before.run_stats = {L.search.before.stats};
+  L.search.final.run_stats = {L.search.final.stats};
+  L.search.base.parameters = L.search.final.parameters = {cg};
+  id.logs = L;
+  SteadyIdentification S;
+  S.source = "table.csv";
+  for (const auto& [speed, rpm, pitch] : {std::tuple{1.5, 170.0, 1.1}, std::tuple{2.0, 226.0, 0.9}}) {
+    SteadyRowResult r;
+    r.label = "row";
+    r.speed_measured = r.speed_fitted = speed;
+    r.rpm_measured = rpm, r.rpm_before = rpm - 4, r.rpm_after = rpm - 0.3;
+    r.pitch_measured = pitch * kDeg, r.pitch_before = (pitch - 0.8) * kDeg, r.pitch_after = (pitch - 0.05) * kDeg;
+    S.search.final.rows.push_back(r);
+  }
+  S.search.final.errors = {{"rpm", "rpm", 3.5, -3.5, 0.4, -0.3, 2}};
+  S.search.base.parameters = S.search.final.parameters = {cg};
+  id.steady = S;
+  simauv::WriteIdentification(f.dir() / dir, id, {run});
 }
 
 void WriteEndurance(const ScratchFolder& f, const std::string& dir) {
@@ -240,8 +283,12 @@ TEST(Report, IdentificationShowsMeasuredAgainstModelBeforeAndAfter) {
   ExpectValidReport(r, RunKind::kIdentification, 5);
   std::set<std::string> names;
   for (const RenderedFigure& g : r.figures) names.insert(g.spec.name);
-  EXPECT_TRUE(names.count("identify_steady_rows_pitch_deg"));
-  EXPECT_TRUE(names.count("identify_pitch_deg"));
+  for (const char* n : {"identify_rms", "identify_rms_steady", "identify_pitch_deg", "identify_steady_rows_rpm",
+                        "identify_steady_rows_pitch_deg"})
+    EXPECT_TRUE(names.count(n)) << n;
+  // The figure data are the written values: the pitch series measured 1 + sin, after 0.05 deg low.
+  const std::string data = ReadText(r.figures_dir / "predictions.dat");
+  EXPECT_NE(data.find("\n0 1 0 0.95\n"), std::string::npos) << data.substr(0, 200);
 }
 
 TEST(Report, EnduranceShowsRangeAgainstSpeedAndTheEnduranceContour) {
