@@ -33,15 +33,10 @@ std::vector<std::string> SplitList(const std::string& s) {
 }
 
 double ParseNumber(const std::string& s, const std::string& option) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != s.size() || !std::isfinite(v)) throw InputError(option, 0, "", "'" + s + "'", "a number");
-  return v;
+  // One number: the shared list parser (cli/command.h), refusing lists and ranges.
+  const std::vector<double> v = s.find_first_of(",:") == std::string::npos ? ParseValueList(s, option) : std::vector<double>{};
+  if (v.size() != 1) throw InputError(option, 0, "", "'" + s + "'", "a number");
+  return v[0];
 }
 
 std::vector<LoggedRun> ReadLoggedRuns(const std::vector<std::string>& logs, const Vehicle& v, int mode) {
