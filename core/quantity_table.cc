@@ -64,6 +64,31 @@ std::vector<QuantityRow> MakeTable() {
   };
 }
 
+std::vector<QuantityRow> MakeControlTable() {
+  const Interval positive = Interval::Positive(), non_negative = Interval::NonNegative();
+  const std::string file = "control.yaml";
+  return {
+      Row("control.rate_hz", file, "rate_hz", "Hz", 1, Interval::OpenClosed(0, 1000), 0.1, F::kControlRate, -1,
+          "the control computer's update rate"),
+      Row("control.pitch_correction_deg", file, "pitch_correction_deg", "deg", kDegPerRad, Interval::Closed(-10, 10), kAngleScale,
+          F::kPitchCorrection),
+      Row("control.virtual_limit_deg", file, "virtual_limit_deg", "deg", kDegPerRad, Interval::OpenClosed(0, 90), kAngleScale,
+          F::kVirtualLimit),
+      Row("control.integrator_limit", file, "integrator_limit", "", 1, positive, 0.1, F::kIntegratorLimit, -1,
+          "rad s or m s of integrated error per channel"),
+      Row("control.speed.kp_rpm_per_mps", file, "speed.kp_rpm_per_mps", "rpm/(m/s)", 1, non_negative, 1, F::kSpeedKp),
+      Row("control.speed.ki_rpm_per_m", file, "speed.ki_rpm_per_m", "rpm/m", 1, non_negative, 0.1, F::kSpeedKi),
+      Row("control.speed.kd_rpm_s_per_mps", file, "speed.kd_rpm_s_per_mps", "rpm s/(m/s)", 1, non_negative, 0.1, F::kSpeedKd),
+      Row("control.speed.integrator_limit_m", file, "speed.integrator_limit_m", "m", 1, positive, 1, F::kSpeedIntegratorLimit),
+      Row("control.set_point_limits.depth_rate_mps", file, "set_point_limits.depth_rate_mps", "m/s", 1, positive, 0.01,
+          F::kDepthRateLimit),
+      Row("control.set_point_limits.heading_rate_degps", file, "set_point_limits.heading_rate_degps", "deg/s", kDegPerRad, positive,
+          kAngleScale, F::kHeadingRateLimit),
+      Row("control.set_point_limits.speed_rate_mps2", file, "set_point_limits.speed_rate_mps2", "m/s^2", 1, positive, 1e-3,
+          F::kSpeedRateLimit),
+  };
+}
+
 bool IsPattern(const QuantityRow& r) { return r.key.find('*') != std::string::npos; }
 
 std::string Replace(std::string s, const std::string& with) {
@@ -115,7 +140,43 @@ std::optional<QuantityRow> FindQuantity(std::string_view name, const Vehicle& ve
 const QuantityRow& QuantityAt(std::string_view file, std::string_view key) {
   for (const QuantityRow& r : QuantityTable())
     if (r.file == file && r.key == key) return r;
+  for (const QuantityRow& r : ControlQuantityRows())
+    if (r.file == file && r.key == key) return r;
   throw std::logic_error("core/quantity_table: no row for " + std::string(file) + " " + std::string(key));
+}
+
+const std::vector<QuantityRow>& ControlQuantityRows() {
+  static const std::vector<QuantityRow> table = MakeControlTable();
+  return table;
+}
+
+std::optional<QuantityRow> FindControlQuantity(std::string_view name) {
+  for (const QuantityRow& r : ControlQuantityRows())
+    if (r.name == name) return r;
+  return std::nullopt;
+}
+
+double& ControlRef(ControllerGains& g, const QuantityRow& row) {
+  switch (row.field) {
+    case F::kControlRate: return g.rate_hz;
+    case F::kPitchCorrection: return g.pitch_correction_rad;
+    case F::kVirtualLimit: return g.virtual_limit_rad;
+    case F::kIntegratorLimit: return g.integrator_limit;
+    case F::kSpeedKp: return g.speed_kp_rpm_per_mps;
+    case F::kSpeedKi: return g.speed_ki_rpm_per_m;
+    case F::kSpeedKd: return g.speed_kd_rpm_s_per_mps;
+    case F::kSpeedIntegratorLimit: return g.speed_integrator_limit_m;
+    case F::kDepthRateLimit: return g.depth_rate_limit_mps;
+    case F::kHeadingRateLimit: return g.heading_rate_limit_radps;
+    case F::kSpeedRateLimit: return g.speed_rate_limit_mps2;
+    default: break;
+  }
+  throw std::invalid_argument("'" + row.name + "' is not a control.yaml quantity");
+}
+
+double ControlValue(const ControllerGains& gains, const QuantityRow& row) {
+  ControllerGains g = gains;
+  return ControlRef(g, row);
 }
 
 }  // namespace simauv

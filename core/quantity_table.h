@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/controller.h"
 #include "core/interval.h"
 #include "core/vehicle.h"
 
@@ -22,6 +23,10 @@ enum class QuantityField {
   kCg,  ///< mass.cg_m(index)
   kCb,  ///< mass.cb_m(index)
   kPlaneLiftSlope, kPlaneOffset, kPlaneEffectiveness,  ///< planes[index]
+  // control.yaml (ControllerGains: ControlRef)
+  kControlRate, kPitchCorrection, kVirtualLimit, kIntegratorLimit,
+  kSpeedKp, kSpeedKi, kSpeedKd, kSpeedIntegratorLimit,
+  kDepthRateLimit, kHeadingRateLimit, kSpeedRateLimit,
 };
 
 /// One named vehicle quantity.  Pattern rows (index -1) stand for one row per hull
@@ -75,10 +80,23 @@ auto& QuantityRef(V& vehicle, const QuantityRow& row) {
     case QuantityField::kPlaneLiftSlope: return vehicle.planes.at(row.index).lift_slope_per_rad;
     case QuantityField::kPlaneOffset: return vehicle.planes.at(row.index).offset_rad;
     case QuantityField::kPlaneEffectiveness: return vehicle.planes.at(row.index).effectiveness;
-    case QuantityField::kHullPrime: break;
+    default: break;  // kHullPrime; a control.yaml row has no vehicle field (at(-1) throws)
   }
   return vehicle.hull.prime.at(row.index);
 }
+
+/// The control computer's scalar quantities of control.yaml (names `control.rate_hz`,
+/// `control.speed.kp_rpm_per_mps`, ...): rate, pitch correction, limits, the speed PID and
+/// the set-point limits.  Not in QuantityRows (they are not vehicle fields).
+const std::vector<QuantityRow>& ControlQuantityRows();
+
+/// The row of ControlQuantityRows named `name`, or nullopt.
+std::optional<QuantityRow> FindControlQuantity(std::string_view name);
+
+/// The gains' field of a control.yaml row (internal units).
+/// @throws std::invalid_argument for a row that is not a control.yaml quantity
+double& ControlRef(ControllerGains& gains, const QuantityRow& row);
+double ControlValue(const ControllerGains& gains, const QuantityRow& row);
 
 /// The value of `row` in file units.
 inline double FileValue(const Vehicle& vehicle, const QuantityRow& row) {

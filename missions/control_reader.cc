@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/quantity_table.h"
 #include "missions/input_error.h"
 #include "missions/vehicle_reader.h"
 
@@ -19,6 +20,13 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr const char* kFile = "control.yaml";
 constexpr const char* kChannelNames[kNumChannels] = {"yaw",        "pitch",     "roll",  "yaw_rate",
                                                       "pitch_rate", "roll_rate", "depth", "depth_rate"};
+
+// A control.yaml quantity of core/quantity_table.h: its leaf key, range and expectation
+// from the table's row.
+double TableNumber(MapReader& r, const char* key) {
+  const QuantityRow& q = QuantityAt(kFile, key);
+  return r.Number(q.key.substr(q.key.rfind('.') + 1), q.range, q.why);
+}
 
 std::string SourceNames() {
   std::string s;
@@ -110,28 +118,28 @@ void CheckSigns(MapReader& r, const char* matrix_key, const GainMatrix& m, bool 
 ControllerGains ReadControllerGains(const fs::path& folder, const Vehicle& vehicle, ProvenanceMap* provenance) {
   MapReader r = OpenYamlMap(folder / kFile);
   ControllerGains g;
-  g.rate_hz = r.Number("rate_hz", Interval::OpenClosed(0, 1000), "the control computer's update rate");
+  g.rate_hz = TableNumber(r, "rate_hz");
   std::vector<std::string> modes(vehicle.mode_names.begin(), vehicle.mode_names.end());
   g.mode = r.Choice("mode", modes);
   ProvenanceMap rows;
   g.feedback = ReadMatrix(r, "feedback", true, &rows);
   g.integral = ReadMatrix(r, "integral", false, &rows);
   g.feedforward = ReadMatrix(r, "feedforward", false, &rows);
-  g.pitch_correction_rad = r.Number("pitch_correction_deg", -10, 10) * kRadPerDeg;
-  g.virtual_limit_rad = r.Number("virtual_limit_deg", Interval::OpenClosed(0, 90)) * kRadPerDeg;
-  g.integrator_limit = r.Number("integrator_limit", Interval::Positive(), "rad s or m s of integrated error per channel");
+  g.pitch_correction_rad = TableNumber(r, "pitch_correction_deg") * kRadPerDeg;
+  g.virtual_limit_rad = TableNumber(r, "virtual_limit_deg") * kRadPerDeg;
+  g.integrator_limit = TableNumber(r, "integrator_limit");
 
   MapReader speed = r.Sub("speed");
-  g.speed_kp_rpm_per_mps = speed.Number("kp_rpm_per_mps", Interval::NonNegative());
-  g.speed_ki_rpm_per_m = speed.Number("ki_rpm_per_m", Interval::NonNegative());
-  g.speed_kd_rpm_s_per_mps = speed.Number("kd_rpm_s_per_mps", Interval::NonNegative());
-  g.speed_integrator_limit_m = speed.Number("integrator_limit_m", Interval::Positive());
+  g.speed_kp_rpm_per_mps = TableNumber(speed, "speed.kp_rpm_per_mps");
+  g.speed_ki_rpm_per_m = TableNumber(speed, "speed.ki_rpm_per_m");
+  g.speed_kd_rpm_s_per_mps = TableNumber(speed, "speed.kd_rpm_s_per_mps");
+  g.speed_integrator_limit_m = TableNumber(speed, "speed.integrator_limit_m");
   speed.Finish();
 
   MapReader limits = r.Sub("set_point_limits");
-  g.depth_rate_limit_mps = limits.Number("depth_rate_mps", Interval::Positive());
-  g.heading_rate_limit_radps = limits.Number("heading_rate_degps", Interval::Positive()) * kRadPerDeg;
-  g.speed_rate_limit_mps2 = limits.Number("speed_rate_mps2", Interval::Positive());
+  g.depth_rate_limit_mps = TableNumber(limits, "set_point_limits.depth_rate_mps");
+  g.heading_rate_limit_radps = TableNumber(limits, "set_point_limits.heading_rate_degps") * kRadPerDeg;
+  g.speed_rate_limit_mps2 = TableNumber(limits, "set_point_limits.speed_rate_mps2");
   limits.Finish();
   r.Finish();
 

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/quantity_table.h"
+#include "missions/control_reader.h"
 #include "missions/input_error.h"
 
 namespace simauv {
@@ -28,15 +29,33 @@ std::string Quote(const std::string& s) {
 
 std::string Num(double x) { return fmt::format("{}", x); }
 
-// The value text of a key from the vehicle, in file units (a 3-vector key from its three
-// component rows).
-std::string ValueText(const Vehicle& v, const std::string& key) {
+// The value text of a file's key, in file units: from the gains for control.yaml, else from
+// the vehicle (a 3-vector key from its three component rows).
+std::string ValueText(const Vehicle& v, const ControllerGains* gains, const std::string& file, const std::string& key) {
+  if (file == "control.yaml") {
+    if (gains == nullptr) throw std::invalid_argument("control.yaml: " + key + " needs the controller gains");
+    return Num(ControlValue(*gains, QuantityAt(file, key)) * QuantityAt(file, key).file_factor);
+  }
   std::vector<std::string> parts;
   for (const QuantityRow& r : QuantityRows(v))
     if (r.key == key) parts.push_back(Num(FileValue(v, r)));
   if (parts.empty()) throw std::invalid_argument("not a calibratable vehicle quantity: " + key);
   if (parts.size() == 1) return parts[0];
   return fmt::format("[{}]", fmt::join(parts, ", "));
+}
+
+// The provenance of the vehicle files and, if it has one, control.yaml.
+FolderProvenance ReadProvenance(const fs::path& folder, Vehicle* vehicle = nullptr, ControllerGains* gains = nullptr) {
+  FolderProvenance prov;
+  const Vehicle v = ReadVehicle(folder, &prov);
+  if (fs::is_regular_file(folder / "control.yaml")) {
+    ProvenanceMap pm;
+    const ControllerGains g = ReadControllerGains(folder, v, &pm);
+    prov["control.yaml"] = pm;
+    if (gains) *gains = g;
+  }
+  if (vehicle) *vehicle = v;
+  return prov;
 }
 
 std::vector<std::string> ReadLines(const fs::path& f) {
@@ -63,15 +82,15 @@ std::string Indent(const std::string& line) { return line.substr(0, line.find_fi
 }  // namespace
 
 CalibratedQuantity VehicleQuantityKey(const std::string& name, const Vehicle& vehicle, const std::string& note) {
-  const std::optional<QuantityRow> row = FindQuantity(name, vehicle);
+  std::optional<QuantityRow> row = FindQuantity(name, vehicle);
+  if (!row) row = FindControlQuantity(name);
   if (!row) throw std::invalid_argument("'" + name + "' is not a quantity of a vehicle file (core/quantity_table.h)");
   return {row->file, row->key, note};
 }
 
 void WriteVehicleFolder(const fs::path& source, const Vehicle& vehicle, const std::vector<CalibratedQuantity>& calibrated,
-                        const fs::path& out) {
-  FolderProvenance prov;
-  ReadVehicle(source, &prov);
+                        const fs::path& out, const ControllerGains* gains) {
+  FolderProvenance prov = ReadProvenance(source);
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw std::runtime_error(out.string() + ": cannot create the folder: " + ec.message());
@@ -80,7 +99,7 @@ void WriteVehicleFolder(const fs::path& source, const Vehicle& vehicle, const st
   for (const CalibratedQuantity& q : calibrated) {
     const fs::path f = out / q.file;
     std::vector<std::string> lines = ReadLines(f);
-    const std::string text = fmt::format("{}: {{value: {}, source: calibration, note: {}}}", Leaf(q.key), ValueText(vehicle, q.key), Quote(q.note));
+    const std::string text = fmt::format("{}: {{value: {}, source: calibration, note: {}}}", Leaf(q.key), ValueText(vehicle, gains, q.file, q.key), Quote(q.note));
     const auto& pm = prov[q.file];
     const auto it = pm.find(q.key);
     if (it != pm.end() && it->second.line > 0 && it->second.line <= static_cast<int>(lines.size())) {
@@ -105,20 +124,20 @@ void WriteVehicleFolder(const fs::path& source, const Vehicle& vehicle, const st
       lines.push_back(text);
     }
     WriteLines(f, lines);
-    prov.clear();
-    ReadVehicle(out, &prov);  // line numbers moved
+    prov = ReadProvenance(out);  // line numbers moved
   }
   // The written folder must read back to the calibrated values.
   Vehicle back;
+  ControllerGains back_gains;
   try {
-    back = ReadVehicle(out);
+    ReadProvenance(out, &back, &back_gains);
   } catch (const InputError& e) {
     throw std::runtime_error(std::string("the corrected vehicle folder does not read back: ") + e.what());
   }
-  for (const CalibratedQuantity& q : calibrated)
-    if (ValueText(back, q.key) != ValueText(vehicle, q.key))
-      throw std::runtime_error(fmt::format("{}: {} reads back as {}, not {}", out.string(), q.key, ValueText(back, q.key),
-                                           ValueText(vehicle, q.key)));
+  for (const CalibratedQuantity& q : calibrated) {
+    const std::string want = ValueText(vehicle, gains, q.file, q.key), got = ValueText(back, &back_gains, q.file, q.key);
+    if (got != want) throw std::runtime_error(fmt::format("{}: {} reads back as {}, not {}", out.string(), q.key, got, want));
+  }
 }
 
 }  // namespace simauv

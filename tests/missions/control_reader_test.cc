@@ -3,9 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
+#include "core/quantity_table.h"
 #include "missions/input_error.h"
+#include "missions/vehicle_writer.h"
 #include "missions/vehicle_reader.h"
 #include "tests/missions/scratch_folder.h"
 
@@ -170,6 +174,71 @@ TEST(ControlReaderError, TextForANumber) {
   const Edited e = ReadEdited("kp_rpm_per_mps: {value: 200,", "kp_rpm_per_mps: {value: \"200\",");
   EXPECT_EQ(e.message, e.at + "key 'speed.kp_rpm_per_mps' = \"200\": expected a number >= 0, not a quoted string");
 }
+
+// The control.yaml rows of core/quantity_table.h: the reader refuses a value just outside
+// each row's range with the row's expectation, and each written by the vehicle writer reads
+// back (theseus and the fixture).
+class ControlTable : public ::testing::TestWithParam<std::string> {
+ protected:
+  fs::path Folder() const {
+    return GetParam() == "minimal" ? Fixture() : fs::path(SIMAUV_DATA_DIR) / "vehicles" / GetParam();
+  }
+};
+
+TEST_P(ControlTable, ReaderRangeIsTheTableRange) {
+  const Vehicle v = ReadVehicle(Folder());
+  const ControllerGains g = ReadControllerGains(Folder(), v);
+  int checked = 0;
+  for (const QuantityRow& r : ControlQuantityRows()) {
+    std::vector<double> outside;
+    if (std::isfinite(r.range.min)) outside.push_back(r.range.min_open ? r.range.min : r.range.min - 1e-6 * std::max(1.0, std::abs(r.range.min)));
+    if (std::isfinite(r.range.max)) outside.push_back(r.range.max_open ? r.range.max : r.range.max + 1e-6 * std::max(1.0, std::abs(r.range.max)));
+    for (const double bad : outside) {
+      ControllerGains w = g;
+      ControlRef(w, r) = bad / r.file_factor;
+      ScratchFolder scratch;
+      try {
+        WriteVehicleFolder(Folder(), v, {VehicleQuantityKey(r.name, v, "out of range")}, scratch.dir() / "out", &w);
+        ADD_FAILURE() << r.name << " = " << bad << " was accepted";
+      } catch (const std::runtime_error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(r.range.Describe()), std::string::npos) << r.name << ": " << what;
+        EXPECT_NE(what.find("control.yaml"), std::string::npos) << what;
+        if (!r.why.empty()) {
+          EXPECT_NE(what.find(r.why), std::string::npos) << r.name << ": " << what;
+        }
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 11);
+}
+
+TEST_P(ControlTable, WriterRoundTripOfEveryRow) {
+  const Vehicle v = ReadVehicle(Folder());
+  const ControllerGains g = ReadControllerGains(Folder(), v);
+  ControllerGains w = g;
+  std::vector<CalibratedQuantity> cal;
+  for (const QuantityRow& r : ControlQuantityRows()) {
+    const double file_value = ControlValue(g, r) * r.file_factor;
+    const double changed = file_value == 0 ? 0.5 : file_value * (r.range.Contains(file_value * 1.02) ? 1.02 : 0.98);
+    ASSERT_TRUE(r.range.Contains(changed)) << r.name;
+    ControlRef(w, r) = changed / r.file_factor;
+    cal.push_back(VehicleQuantityKey(r.name, v, "round trip of " + r.name));
+  }
+  ScratchFolder scratch;
+  WriteVehicleFolder(Folder(), v, cal, scratch.dir() / "out", &w);
+  ProvenanceMap prov;
+  const ControllerGains back = ReadControllerGains(scratch.dir() / "out", v, &prov);
+  for (const QuantityRow& r : ControlQuantityRows()) {
+    EXPECT_NEAR(ControlValue(back, r), ControlValue(w, r), 1e-12 * std::max(1.0, std::abs(ControlValue(w, r)))) << r.name;
+    EXPECT_NE(ControlValue(back, r), ControlValue(g, r)) << r.name;
+    EXPECT_EQ(prov[r.key].source, Source::kCalibration) << r.name;
+  }
+  EXPECT_EQ(back.feedback, g.feedback);  // the gain rows are kept
+}
+
+INSTANTIATE_TEST_SUITE_P(Vehicles, ControlTable, ::testing::Values("theseus", "minimal"));
 
 }  // namespace
 }  // namespace simauv
