@@ -1,6 +1,9 @@
 // Reads a vehicle folder (docs/vehicle_format.md) into a Vehicle; writes hydrodynamics.yaml.
 #include "missions/vehicle_reader.h"
 
+#include "core/quantity_table.h"
+#include "missions/output_files.h"
+
 #include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
@@ -39,6 +42,20 @@ void ReadFile(
   if (provenance != nullptr) (*provenance)[name] = r.provenance();
 }
 
+// A quantity of the table (core/quantity_table.h): its leaf key, range and expectation
+// come from the row of `file` and `key`.
+std::string Leaf(const std::string& key) { return key.substr(key.rfind('.') + 1); }
+
+double TableNumber(MapReader& r, const char* file, const char* key) {
+  const QuantityRow& q = QuantityAt(file, key);
+  return r.Number(Leaf(q.key), q.range, q.why);
+}
+
+std::optional<double> TableOptionalNumber(MapReader& r, const char* file, const char* key) {
+  const QuantityRow& q = QuantityAt(file, key);
+  return r.OptionalNumber(Leaf(q.key), q.range, q.why);
+}
+
 std::vector<std::string> HullTermNames() {
   std::vector<std::string> names;
   for (const HullTerm& term : kHullTerms) names.emplace_back(term.name);
@@ -66,7 +83,8 @@ void ReadHydrodynamics(MapReader& r, HullT<double>& hull) {
                                  (nearest.empty() ? std::string(" (Xudot, Zw, Mq, ...)")
                                                   : " (did you mean '" + nearest + "'?)"));
     }
-    hull.prime[*index] = derivatives.Number(name);
+    hull.prime[*index] =
+        derivatives.Number(name, QuantityAt("hydrodynamics.yaml", "derivatives.*").range);
   }
   derivatives.Finish();
 
@@ -76,7 +94,7 @@ void ReadHydrodynamics(MapReader& r, HullT<double>& hull) {
   hull.station_cd = crossflow.Column("cd", Interval::NonNegative());
   crossflow.Finish();
 
-  hull.crossflow_scale = r.OptionalNumber("crossflow_scale", Interval::Positive()).value_or(1.0);
+  hull.crossflow_scale = TableOptionalNumber(r, "hydrodynamics.yaml", "crossflow_scale").value_or(1.0);
 }
 
 PlaneT<double> ReadPlane(MapReader& p) {
@@ -86,7 +104,7 @@ PlaneT<double> ReadPlane(MapReader& p) {
   plane.position_m = p.Vector3("position_m");
   plane.dihedral_rad = p.Number("dihedral_deg", -360, 360) * kRadPerDeg;
   plane.area_m2 = p.Number("area_m2", Interval::Positive());
-  plane.lift_slope_per_rad = p.Number("lift_slope_per_rad", Interval::Positive());
+  plane.lift_slope_per_rad = TableNumber(p, "planes.yaml", "planes[*].lift_slope_per_rad");
   plane.aspect_ratio = p.Number("aspect_ratio", Interval::Positive());
   plane.cd0 = p.Number("cd0", Interval::NonNegative());
   plane.stall_rad = p.Number("stall_deg", Interval::OpenClosed(0, 90)) * kRadPerDeg;
@@ -95,8 +113,8 @@ PlaneT<double> ReadPlane(MapReader& p) {
   plane.natural_frequency_radps = p.Number("natural_frequency_radps", Interval::Positive());
   plane.damping_ratio = p.Number("damping_ratio", Interval::Positive());
   plane.offset_rad =
-      p.OptionalNumber("offset_deg", Interval::Closed(-90, 90)).value_or(0.0) * kRadPerDeg;
-  plane.effectiveness = p.OptionalNumber("effectiveness", Interval::Positive()).value_or(1.0);
+      TableOptionalNumber(p, "planes.yaml", "planes[*].offset_deg").value_or(0.0) * kRadPerDeg;
+  plane.effectiveness = TableOptionalNumber(p, "planes.yaml", "planes[*].effectiveness").value_or(1.0);
   p.Finish();
   return plane;
 }
@@ -139,17 +157,17 @@ void ReadPlanes(MapReader& r, Vehicle& v) {
 
 void ReadPropulsion(MapReader& r, PropulsionT<double>& a) {
   MapReader propeller = r.Sub("propeller");
-  a.diameter_m = propeller.Number("diameter_m", Interval::Positive());
+  a.diameter_m = TableNumber(propeller, "propulsion.yaml", "propeller.diameter_m");
   a.blades = propeller.Integer("blades", 2, 7, "Wageningen B-series range");
   a.area_ratio = propeller.Number("area_ratio", 0.30, 1.05, "Wageningen B-series range");
-  a.pitch_ratio = propeller.Number("pitch_ratio", 0.5, 1.4, "Wageningen B-series range");
+  a.pitch_ratio = TableNumber(propeller, "propulsion.yaml", "propeller.pitch_ratio");
   a.position_m = propeller.Vector3("position_m");
   a.rotation = propeller.Choice("rotation", {"right", "left"}) == 0 ? 1 : -1;
   propeller.Finish();
 
   MapReader hull = r.Sub("hull_interaction");
-  a.wake_fraction = hull.Number("wake_fraction", Interval::ClosedOpen(0, 1));
-  a.thrust_deduction = hull.Number("thrust_deduction", Interval::ClosedOpen(0, 1));
+  a.wake_fraction = TableNumber(hull, "propulsion.yaml", "hull_interaction.wake_fraction");
+  a.thrust_deduction = TableNumber(hull, "propulsion.yaml", "hull_interaction.thrust_deduction");
   a.crossflow_thrust_coeff = hull.Number(
       "crossflow_thrust_coeff", Interval::AtLeast(-1), "the thrust multiplier 1 + k sin^2 stays >= 0");
   hull.Finish();
@@ -204,9 +222,9 @@ TankT ReadTank(MapReader& tanks, const std::string& name) {
 }
 
 void ReadMass(MapReader& r, MassT<double>& m) {
-  m.mass_kg = r.Number("mass_kg", Interval::Positive());
+  m.mass_kg = TableNumber(r, "mass.yaml", "mass_kg");
   m.cg_m = r.Vector3("cg_m");
-  m.volume_m3 = r.Number("volume_m3", Interval::Positive());
+  m.volume_m3 = TableNumber(r, "mass.yaml", "volume_m3");
   m.cb_m = r.Vector3("cb_m");
   m.inertia_cg_kgm2 = r.Matrix3("inertia_kgm2");
   CheckInertia(r, m.inertia_cg_kgm2);
@@ -426,6 +444,26 @@ void WriteHydrodynamicsYaml(const HullT<double>& hull,
     const std::map<std::string, std::string>& method_notes, const fs::path& file) {
   CheckWritable(hull, file);
   WriteAtomically(file, HydrodynamicsText(hull, method_notes));
+}
+
+std::string DerivativeEstimateJson(
+    const DerivativeEstimate& estimate, const Vehicle& vehicle, double rho_kgpm3) {
+  nlohmann::json derivatives = nlohmann::json::object(), planes = nlohmann::json::array();
+  for (int i = 0; i < kNumHullTerms; ++i) {
+    const double c = estimate.hull.prime[i];
+    if (c == 0.0) continue;
+    const std::string name(kHullTerms[i].name);
+    const auto it = estimate.method.find(name);
+    derivatives[name] = {
+        {"value", JsonNumber(c)}, {"method", it == estimate.method.end() ? "" : it->second}};
+  }
+  for (std::size_t i = 0; i < vehicle.planes.size() && i < estimate.plane_lift_slope_per_rad.size(); ++i)
+    planes.push_back({{"name", vehicle.planes[i].name},
+        {"lift_slope_per_rad", JsonNumber(estimate.plane_lift_slope_per_rad[i])},
+        {"aspect_ratio", vehicle.planes[i].aspect_ratio}});
+  const nlohmann::json j = {{"vehicle", vehicle.name}, {"reference_length_m", estimate.hull.length_m},
+      {"rho_kgpm3", rho_kgpm3}, {"derivatives", derivatives}, {"planes", planes}};
+  return j.dump(2) + "\n";
 }
 
 }  // namespace simauv

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/controller.h"
 #include "core/vehicle.h"
 #include "missions/vehicle_reader.h"
 
@@ -20,20 +21,21 @@ struct CalibratedQuantity {
   std::string note;
 };
 
-/// The file and key of a refittable vehicle quantity, by identify's registry kind name:
-/// "Xuu" (any derivative), "crossflow_scale", "pitch_ratio", "wake_fraction",
-/// "thrust_deduction", "propeller_diameter_m", "mass_kg", "volume_m3", "cg_m", "cb_m",
-/// "planes[i].lift_slope_per_rad", "planes[i].offset_deg", "planes[i].effectiveness".
-/// @throws std::invalid_argument for a name that is not a vehicle-file quantity
-CalibratedQuantity VehicleQuantityKey(const std::string& name, const std::string& note);
+/// The file and key of a vehicle quantity by its quantity-table name (core/quantity_table.h):
+/// "Xuu" (any derivative), "pitch_ratio", "cg_x" (the key `cg_m`), "planes[2].offset_deg", or a
+/// control.yaml quantity ("control.speed.kp_rpm_per_mps", ControlQuantityRows), ...
+/// @throws std::invalid_argument for a name that is not a row of the table
+CalibratedQuantity VehicleQuantityKey(
+    const std::string& name, const Vehicle& vehicle, const std::string& note);
 
 /// Copies every file of `source` to `out` (created), then rewrites each calibrated quantity
-/// from `vehicle` in file units as `{value: V, source: calibration, note: "..."}` on its own
+/// from `vehicle` (control.yaml quantities from `gains`) in file units as `{value: V, source: calibration, note: "..."}` on its own
 /// line (inserted beside its siblings if the source file lacks it).  Untouched quantities keep
 /// their text, source and note.  The folder is read back and compared.
 /// @throws InputError if `source` does not read; std::runtime_error if `out` cannot be
 ///         written or does not read back to `vehicle`'s calibrated values
 void WriteVehicleFolder(const std::filesystem::path& source, const Vehicle& vehicle,
-    const std::vector<CalibratedQuantity>& calibrated, const std::filesystem::path& out);
+    const std::vector<CalibratedQuantity>& calibrated, const std::filesystem::path& out,
+    const ControllerGains* gains = nullptr);
 
 }  // namespace simauv
