@@ -4,20 +4,13 @@ file(GLOB_RECURSE SIMAUV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 foreach(src ${SIMAUV_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE simauv_missions simauv_core Ceres::ceres GTest::gtest_main)
+  # Every test links every library: a test lives where the file it tests lives
+  # (tests/<folder>/<file>_test.cc for <folder>/<file>.cc), whatever that file's readers fill.
+  target_link_libraries(${name} PRIVATE simauv_report simauv_identify simauv_endurance simauv_optimize
+                        simauv_missions simauv_core Ceres::ceres GTest::gtest_main)
   set(test_prefix "")
   if(src MATCHES "/tests/optimize/")
-    target_link_libraries(${name} PRIVATE simauv_optimize)
     set(test_prefix "optimize.")  # so that `ctest -R optimize` selects them
-  endif()
-  if(src MATCHES "/tests/identify/")
-    target_link_libraries(${name} PRIVATE simauv_identify)
-  endif()
-  if(src MATCHES "/tests/endurance/")
-    target_link_libraries(${name} PRIVATE simauv_endurance simauv_optimize)
-  endif()
-  if(src MATCHES "/tests/report/")
-    target_link_libraries(${name} PRIVATE simauv_report)
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SIMAUV_DATA_DIR="${SIMAUV_DATA_DIR}"
