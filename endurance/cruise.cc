@@ -24,11 +24,6 @@ std::string Speed(double v) {
 
 }  // namespace
 
-namespace {
-
-// The trim the quick model holds: kSteady is the table of the optimiser's trims (open loop,
-// the vehicle's payload and fills: what `simauv trim` prints), kTrim the closed-loop trim of
-// the case's controller, ballast and depth, trimmed directly at each speed.
 SteadyPerformanceOptions QuickModelOptions(QuickModel model, const ControllerGains& gains, const CaseBallast& ballast,
                                            double depth_m) {
   SteadyPerformanceOptions o;
@@ -42,12 +37,13 @@ SteadyPerformanceOptions QuickModelOptions(QuickModel model, const ControllerGai
   return o;
 }
 
-}  // namespace
-
 CruiseModel::CruiseModel(const Vehicle& vehicle, const Environment& env, QuickModel model,
-                         const ControllerGains& gains, const CaseBallast& ballast, double depth_m)
+                         const ControllerGains& gains, const CaseBallast& ballast, double depth_m,
+                         const SteadyPerformance* table)
     : vehicle_(vehicle), env_(env), model_(model), options_(QuickModelOptions(model, gains, ballast, depth_m)) {
-  if (model_ == QuickModel::kSteady) table_ = std::make_unique<SteadyPerformance>(vehicle_, env_, options_);
+  if (model_ != QuickModel::kSteady) return;
+  if (!table) owned_table_ = std::make_unique<SteadyPerformance>(vehicle_, env_, options_);
+  table_ = table ? table : owned_table_.get();
 }
 
 CruiseModel::~CruiseModel() = default;

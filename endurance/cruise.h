@@ -32,6 +32,12 @@ struct CruisePoint {
   double pitch_rad = 0;        ///< trim model only (0 for steady)
 };
 
+/// The trim options of the quick model: kSteady the table of the optimiser's trims (open loop,
+/// the vehicle's payload and fills, the default depth: what `simauv trim` prints), kTrim the
+/// closed-loop trim of `gains` with the case's ballast and depth, trimmed at each speed.
+SteadyPerformanceOptions QuickModelOptions(QuickModel model, const ControllerGains& gains, const CaseBallast& ballast,
+                                           double depth_m);
+
 /// P(V) of one vehicle by the chosen quick model (endurance/README.md §2), both from the
 /// core's trimmed steady model (core/steady_performance.h): kSteady its table of open-loop
 /// trims (the optimiser's model), kTrim the closed-loop trim at each speed.  Holds references
@@ -42,8 +48,10 @@ class CruiseModel {
   /// @param gains    the controller whose steady state the trim model holds (kTrim only)
   /// @param ballast  payload and tank fills (kTrim only; kSteady trims the vehicle's own)
   /// @param depth_m  the trim's depth (kTrim only; it does not enter the core's physics)
+  /// @param table    kSteady only: a table built for the same trim inputs (endurance/steady_tables.h),
+  ///                 read, not owned (it must outlive the model); nullptr: the model builds its own
   CruiseModel(const Vehicle& vehicle, const Environment& env, QuickModel model, const ControllerGains& gains,
-              const CaseBallast& ballast, double depth_m = 50.0);
+              const CaseBallast& ballast, double depth_m = 50.0, const SteadyPerformance* table = nullptr);
   ~CruiseModel();
 
   /// The steady point at speed V (m/s).  Never throws for a speed > 0.05 m/s; a failed
@@ -64,7 +72,8 @@ class CruiseModel {
   Environment env_;
   QuickModel model_;
   SteadyPerformanceOptions options_;
-  std::unique_ptr<const SteadyPerformance> table_;  ///< kSteady only
+  std::unique_ptr<const SteadyPerformance> owned_table_;  ///< kSteady without a shared table
+  const SteadyPerformance* table_ = nullptr;              ///< kSteady only
 };
 
 /// A cruise's figures at one speed (endurance/README.md §2), SI units.

@@ -12,6 +12,7 @@
 
 #include "core/battery.h"
 #include "core/units.h"
+#include "endurance/steady_tables.h"
 
 namespace simauv::endurance {
 
@@ -88,7 +89,8 @@ Vehicle CaseVehicle(const Vehicle& base, const StudyOptions& options, const Case
 }
 
 CaseResult RunCase(const Vehicle& base, const ControllerGains& gains, const StudyOptions& options,
-                   const CaseSpec& spec, int index, const IntegratorOptions& integrator) {
+                   const CaseSpec& spec, int index, const IntegratorOptions& integrator,
+                   const SteadyPerformance* table) {
   CaseResult r;
   r.index = index;
   r.spec = spec;
@@ -104,7 +106,7 @@ CaseResult RunCase(const Vehicle& base, const ControllerGains& gains, const Stud
   const CaseConditions& c = r.conditions;
   Environment env;
   env.rho_kgpm3 = options.water_density_kgpm3;
-  const CruiseModel model(v, env, options.quick_model, gains, c.ballast, c.depth_m);
+  const CruiseModel model(v, env, options.quick_model, gains, c.ballast, c.depth_m, table);
   const double route_m = options.route_length_m;
   const double wmin = options.min_ground_speed_mps;
 
@@ -170,6 +172,9 @@ StudyResult RunStudy(const Vehicle& vehicle, const ControllerGains& gains, const
   int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   threads = std::clamp(threads, 1, total);
 
+  // The steady tables, built here once and only read by the workers.
+  const SteadyTables tables(vehicle, study);
+
   StudyResult result;
   result.threads = threads;
   result.cases.resize(total);
@@ -180,7 +185,7 @@ StudyResult RunStudy(const Vehicle& vehicle, const ControllerGains& gains, const
     for (int i = next.fetch_add(1); i < total; i = next.fetch_add(1)) {
       CaseResult r;
       try {
-        r = RunCase(vehicle, gains, study.options, study.cases[i], i, options.integrator);
+        r = RunCase(vehicle, gains, study.options, study.cases[i], i, options.integrator, tables.ForCase(i));
       } catch (const std::exception& e) {
         r.index = i;
         r.spec = study.cases[i];

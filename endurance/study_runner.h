@@ -86,8 +86,11 @@ Vehicle CaseVehicle(const Vehicle& base, const StudyOptions& options, const Case
                     CaseConditions* conditions);
 
 /// One case (what a worker runs).  Never throws for a valid study: failures are in the result.
+/// `table`: the kSteady table for this case's trim inputs (endurance/steady_tables.h), shared
+/// and read-only; nullptr builds the case's own.
 CaseResult RunCase(const Vehicle& base, const ControllerGains& gains, const StudyOptions& options,
-                   const CaseSpec& spec, int index, const IntegratorOptions& integrator = {});
+                   const CaseSpec& spec, int index, const IntegratorOptions& integrator = {},
+                   const SteadyPerformance* table = nullptr);
 
 /// Runs every case of `study` on a pool of threads; results by case index, so the output
 /// does not depend on the thread count.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "endurance/steady_tables.h"
 #include "missions/control_reader.h"
 #include "missions/vehicle_reader.h"
 
@@ -113,6 +114,24 @@ TEST(StudyRunner, SameOutputWhateverTheThreadCount) {
     EXPECT_EQ(a.cases[i].status, CaseStatus::kOk) << a.cases[i].message;
   }
   EXPECT_EQ(a.ok, static_cast<int>(s.cases.size()));
+}
+
+// The study's shared steady tables (one per hotel load) against a table built in each case:
+// the same figures to the last bit, and a table only per distinct hotel load.
+TEST(StudyRunner, SharedSteadyTablesGiveEachCaseItsOwnTablesFigures) {
+  const Fixture& t = Theseus();
+  Study s = SmallStudy();
+  s.cases[1].hotel_W = 1000;
+  s.cases[5].hotel_W = 3000;
+  const SteadyTables tables(t.vehicle, s);
+  EXPECT_EQ(tables.size(), 3);  // 2000 W (the optimal case's too: the vehicle's own), 1000 W, 3000 W
+  const StudyResult shared = RunStudy(t.vehicle, t.gains, s);
+  for (std::size_t i = 0; i < s.cases.size(); ++i) {
+    const CaseResult own = RunCase(t.vehicle, t.gains, s.options, s.cases[i], static_cast<int>(i));
+    EXPECT_EQ(shared.cases[i].quick.power_W, own.quick.power_W) << i;
+    EXPECT_EQ(shared.cases[i].quick.range_m, own.quick.range_m) << i;
+    EXPECT_EQ(shared.cases[i].optimal.speed_mps, own.optimal.speed_mps) << i;
+  }
 }
 
 TEST(StudyRunner, ReportsProgressOncePerCase) {
