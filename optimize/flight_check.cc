@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "core/flight_check.h"
 #include "core/mission.h"
 #include "core/trim.h"
 #include "core/units.h"
@@ -40,6 +41,13 @@ void CurrentAtDistance(const std::vector<ScheduleNode>& rows, double s, double* 
   *cross = a.current_cross_mps + u * (b.current_cross_mps - a.current_cross_mps);
 }
 
+// The schedule's current as the flier's TrackCurrent (ground distance from the schedule's start).
+TrackCurrent ScheduleCurrent(const std::vector<ScheduleNode>& rows) {
+  return [&rows](double s, double* along, double* cross) {
+    CurrentAtDistance(rows, rows.front().distance_m + s, along, cross);
+  };
+}
+
 // Tank fills that offset `payload_kg` (beyond the vehicle's own payload) in mass and in
 // fore-aft moment about the body origin, clamped to the tanks' capacities.
 void CompensatingFills(const Vehicle& v, double payload_kg, double* fore_kg, double* aft_kg) {
@@ -54,57 +62,36 @@ void CompensatingFills(const Vehicle& v, double payload_kg, double* fore_kg, dou
   *aft_kg = std::clamp(a.initial_fill_kg - dm * (xf - xp) / (xf - xa), 0.0, a.capacity_kg);
 }
 
-// The simulated flight, sampled: time from the start, surge speed, electrical energy and
-// power, pitch, depth.
-struct Flown {
-  std::vector<double> t_s, u_mps, e_elec, p_W, pitch, depth, planned_depth;
-
-  void Add(double t, const StateVector<double>& x, double power_W, double planned_depth_m, double energy_offset_J = 0) {
-    t_s.push_back(t);
-    u_mps.push_back(x(StateIndex::kU));
-    e_elec.push_back(energy_offset_J + x(StateIndex::kEnergy));
-    p_W.push_back(power_W);
-    pitch.push_back(EulerFromQuaternion(x(StateIndex::kQw), x(StateIndex::kQx), x(StateIndex::kQy), x(StateIndex::kQz))(1));
-    depth.push_back(x(StateIndex::kDown));
-    planned_depth.push_back(planned_depth_m);
-  }
-};
-
-// Ground distance (surge speed plus the schedule's current) and effective energy along the
-// flown samples, to the schedule's end: fills the simulated figures and the errors of fc.
-void CompareAlongRoute(const std::vector<ScheduleNode>& rows, const DischargeModel& battery, const Flown& flown,
-                       const FlightCheckOptions& options, FlightCheck* fc) {
-  const ScheduleNode& first = rows.front();
-  const ScheduleNode& last = rows.back();
-  double s = first.distance_m, e_eff = 0;
-  const double s_end = last.distance_m;
-  const std::vector<double>& t_s = flown.t_s;
-  for (std::size_t i = 0; i < t_s.size(); ++i) {
-    fc->max_pitch_deg = std::max(fc->max_pitch_deg, std::abs(flown.pitch[i]) * kDegPerRad);
-    fc->depth_error_m = std::max(fc->depth_error_m, std::abs(flown.depth[i] - flown.planned_depth[i]));
+// The flown samples against the schedule: effective energy along them to the point where the
+// ground distance reaches the schedule's end; fills the simulated figures and the errors of fc.
+void CompareAlongRoute(const std::vector<ScheduleNode>& rows, const DischargeModel& battery,
+                       const std::vector<FlightSample>& flown, const FlightCheckOptions& options, FlightCheck* fc) {
+  const double route_m = rows.back().distance_m - rows.front().distance_m;
+  double e_eff = 0;
+  for (std::size_t i = 0; i < flown.size(); ++i) {
+    fc->max_pitch_deg = std::max(fc->max_pitch_deg, std::abs(flown[i].pitch_rad) * kDegPerRad);
+    fc->depth_error_m = std::max(fc->depth_error_m, std::abs(flown[i].depth_m - flown[i].planned_depth_m));
     if (i == 0) continue;
-    const double dt = t_s[i] - t_s[i - 1];
-    double along = 0, cross = 0;
-    CurrentAtDistance(rows, s, &along, &cross);
-    const double w0 = GroundSpeed<double>(std::max(flown.u_mps[i - 1], std::abs(cross)), along, cross);
-    const double w1 = GroundSpeed<double>(std::max(flown.u_mps[i], std::abs(cross)), along, cross);
-    const double ds = 0.5 * (w0 + w1) * dt;
-    const double de = 0.5 * (battery.Drain(flown.p_W[i - 1]) + battery.Drain(flown.p_W[i])) * dt;
-    if (s + ds >= s_end && ds > 0) {
-      const double f = (s_end - s) / ds;
-      fc->simulated_duration_s = t_s[i - 1] + f * dt;
+    const FlightSample& p = flown[i - 1];
+    const FlightSample& q = flown[i];
+    const double dt = q.t_s - p.t_s;
+    const double ds = q.ground_m - p.ground_m;
+    const double de = 0.5 * (battery.Drain(p.power_W) + battery.Drain(q.power_W)) * dt;
+    if (q.ground_m >= route_m && ds > 0) {
+      const double f = (route_m - p.ground_m) / ds;
+      fc->simulated_duration_s = p.t_s + f * dt;
       fc->simulated_energy_J = e_eff + f * de;
-      fc->simulated_electrical_J = flown.e_elec[i - 1] + f * (flown.e_elec[i] - flown.e_elec[i - 1]);
+      fc->simulated_electrical_J = p.electrical_J + f * (q.electrical_J - p.electrical_J);
       fc->ok = true;
       break;
     }
-    s += ds;
     e_eff += de;
   }
   if (!fc->ok) {
+    const double covered_m = flown.empty() ? 0.0 : flown.back().ground_m;
     fc->message = "the simulated vehicle did not reach the end of the route within " +
                   std::to_string(options.time_margin) + " times the planned time (it covered " +
-                  std::to_string((s - first.distance_m) / 1000) + " km)";
+                  std::to_string(covered_m / 1000) + " km)";
     return;
   }
   fc->energy_error = fc->simulated_energy_J / fc->predicted_energy_J - 1;
@@ -196,7 +183,7 @@ FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env_i
   env.current_N_mps.setZero();
 
   const std::vector<Span> spans = Spans(rows);
-  Flown flown;
+  std::vector<FlightSample> flown;
   StateVector<double> x;
   double t_offset = 0;
   for (std::size_t k = 0; k < spans.size(); ++k) {
@@ -254,13 +241,14 @@ FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env_i
     }
     for (std::size_t i = 0; i < sim.samples.size(); ++i) {
       const Sample& smp = sim.samples[i];
-      if (!flown.t_s.empty() && i == 0) continue;  // the previous span's last sample
-      flown.Add(t_offset + smp.t_s, smp.x, smp.out.electrical_power_W, a.depth_m);
+      if (!flown.empty() && i == 0) continue;  // the previous span's last sample
+      flown.push_back(SampleOf(t_offset + smp.t_s, smp.x, smp.out.electrical_power_W, a.depth_m));
     }
     x = sim.samples.back().x;
     t_offset += duration;
   }
 
+  IntegrateGroundDistance(ScheduleCurrent(rows), 1, &flown);
   CompareAlongRoute(rows, battery, flown, options, &fc);
   fc.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return fc;
@@ -280,67 +268,50 @@ FlightCheck FlyScheduleWithController(const Vehicle& vehicle, const ControllerGa
                           "depth and heading (pilot mode){}",
                           gains.rate_hz, options.compensate_payload ? ", ballast offsetting the payload" : "");
   Predicted(rows, &fc);
-  // As in the open-loop check, flown in still water (a uniform current only carries the
-  // vehicle), so the speed-over-ground loop holds the schedule's speed through the water.
-  Environment env = env_in;
-  env.current_N_mps.setZero();
-
-  Flown flown;
-  double t_offset = 0, e_offset = 0;
+  // Each segment a leg of core/flight_check.h's plan (flown in still water, the schedule's
+  // currents added to the ground distance, as in the open-loop check).
+  FlightPlan plan;
+  plan.name = "schedule";
+  plan.output_interval_s = options.output_interval_s;
+  plan.current = ScheduleCurrent(rows);
+  // The battery is the plan's (DischargeModel); the vehicle's own must not stop the flight.
+  plan.battery_capacity_J = std::max(vehicle.power.battery_capacity_J, 1e3 * battery.capacity_J + 1e12);
+  std::vector<int> leg_segment;
+  double t_offset = 0;
   const std::vector<Span> spans = Spans(rows);
   for (std::size_t k = 0; k < spans.size(); ++k) {
     const ScheduleNode& a = rows[spans[k].begin];
-    Vehicle veh = vehicle;
-    veh.power.hotel_W = a.hotel_W;
-    // The battery is the plan's (DischargeModel); the vehicle's own must not stop the flight.
-    veh.power.battery_capacity_J = std::max(veh.power.battery_capacity_J, 1e3 * battery.capacity_J + 1e12);
-    MissionSpec m;
-    m.name = "schedule segment " + std::to_string(a.segment);
-    m.environment = env;
-    m.mode = NavigationMode::kPilot;
-    m.start_depth_m = a.depth_m;
-    m.start_heading_rad = a.heading_rad;
-    m.start_speed_mps = std::clamp(a.stw_mps, 0.06, 19.9);
+    FlightLeg leg;
+    leg.start_stw_mps = a.stw_mps;
+    leg.heading_rad = a.heading_rad;
+    leg.hotel_W = a.hotel_W;
+    leg.payload_kg = a.payload_kg;
+    leg.planned_depth_m = a.depth_m;
+    if (options.compensate_payload) CompensatingFills(vehicle, a.payload_kg, &leg.fore_fill_kg, &leg.aft_fill_kg);
     // One speed set point per interval: its mean.
     for (const SpanInterval& iv : IntervalMeans(rows, spans[k], &ScheduleNode::stw_mps)) {
-      if (!m.schedule.empty() && !(iv.t_s > m.schedule.back().t_s)) continue;
-      TimedSetPoints ts;
-      ts.t_s = m.schedule.empty() ? 0.0 : iv.t_s;
-      ts.set_points.depth_m = rows[iv.row].depth_m;
-      ts.set_points.heading_rad = a.heading_rad;
-      ts.set_points.speed_control = true;
-      ts.set_points.speed_mps = iv.mean;
-      m.schedule.push_back(ts);
+      if (!leg.steps.empty() && !(iv.t_s > leg.steps.back().t_s)) continue;
+      leg.steps.push_back({leg.steps.empty() ? 0.0 : iv.t_s, iv.mean, rows[iv.row].depth_m});
     }
-    if (m.schedule.empty()) continue;
-    m.payload.initial_kg = a.payload_kg;
-    m.payload.compensate = false;
-    if (options.compensate_payload) {
-      BallastCommand fill;
-      CompensatingFills(vehicle, a.payload_kg, &fill.fore_kg, &fill.aft_kg);
-      m.ballast.push_back(fill);
-    }
-    const double duration = SpanDuration(rows, spans, k, fc, options, t_offset);
-    if (!(duration > 0)) continue;
-    m.stop.max_time_s = duration;
-    m.stop.at_last_waypoint = false;
-    m.output_interval_s = std::min(options.output_interval_s, duration);
-    const MissionResult run = RunMission(veh, gains, m, options.integrator);
-    fc.integrator_steps += run.stats.steps;
-    if (!run.ok) {
-      fc.message = "the closed-loop flight failed in segment " + std::to_string(a.segment) + " (" + run.stop_reason +
-                   "): " + run.message;
-      return fc;
-    }
-    for (std::size_t i = 0; i < run.samples.size(); ++i) {
-      if (!flown.t_s.empty() && i == 0) continue;  // the previous segment's last sample
-      const MissionSample& smp = run.samples[i];
-      flown.Add(t_offset + smp.t_s, smp.x, smp.out.electrical_power_W, a.depth_m, e_offset);
-    }
-    e_offset = flown.e_elec.back();
-    t_offset += duration;
+    if (leg.steps.empty()) continue;
+    leg.duration_s = SpanDuration(rows, spans, k, fc, options, t_offset);
+    if (!(leg.duration_s > 0)) continue;
+    t_offset += leg.duration_s;
+    plan.legs.push_back(leg);
+    leg_segment.push_back(a.segment);
   }
-  CompareAlongRoute(rows, battery, flown, options, &fc);
+  if (plan.legs.empty()) {
+    fc.message = "the schedule has nothing to fly";
+    return fc;
+  }
+  const Flight flight = FlyPlan(vehicle, gains, env_in, plan, options.integrator);
+  fc.integrator_steps = flight.stats.steps;
+  if (!flight.ok) {
+    fc.message = "the closed-loop flight failed in segment " + std::to_string(leg_segment[flight.failed_leg]) + " (" +
+                 flight.stop_reason + "): " + flight.message;
+    return fc;
+  }
+  CompareAlongRoute(rows, battery, flight.samples, options, &fc);
   fc.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return fc;
 }
