@@ -101,7 +101,7 @@ FlightSample SampleOf(double t_s, const StateVector<double>& x, double power_W, 
   using I = StateIndex;
   FlightSample s;
   s.t_s = t_s;
-  s.stw_mps = x(I::kU);
+  s.stw_mps = Measure(x, Environment{}).stw_mps;  // still water: the horizontal speed
   s.power_W = power_W;
   s.electrical_J = energy_offset_J + x(I::kEnergy);
   s.rpm = RpmFromRps(x(I::kPropN));

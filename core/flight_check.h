@@ -61,7 +61,7 @@ struct FlightPlan {
 struct FlightSample {
   double t_s = 0;
   double ground_m = 0;      ///< over ground from the start (trapezoidal in w = c + sqrt(u^2 - c_perp^2))
-  double stw_mps = 0;       ///< surge speed through the water
+  double stw_mps = 0;       ///< horizontal speed through the water (the log's; not the surge u)
   double power_W = 0;       ///< battery power
   double electrical_J = 0;  ///< battery energy drawn since the start
   double rpm = 0;

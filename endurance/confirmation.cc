@@ -4,9 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/mission.h"
-#include "core/state.h"
-#include "core/units.h"
+#include "core/flight_check.h"
 
 namespace simauv::endurance {
 
@@ -22,7 +20,6 @@ FullSimulationFigures ConfirmByMission(const Vehicle& vehicle, const ControllerG
                                        const CaseBallast& ballast, double speed_mps, double current_mps,
                                        double depth_m, double usable_J, const ConfirmOptions& options,
                                        const IntegratorOptions& integrator) {
-  using I = StateIndex;
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("confirmation: " + why);
   FullSimulationFigures f;
@@ -31,76 +28,51 @@ FullSimulationFigures ConfirmByMission(const Vehicle& vehicle, const ControllerG
     f.message = "the vehicle makes no way over ground";
     return f;
   }
-  MissionSpec spec;
-  spec.name = "endurance confirmation";
-  spec.start_depth_m = depth_m;
-  spec.start_heading_rad = 0.0;
-  spec.start_speed_mps = speed_mps;
-  spec.environment = env;
-  spec.environment.current_N_mps = Vec3(current_mps, 0.0, 0.0);
-  spec.mode = NavigationMode::kPilot;
-  TimedSetPoints sp;
-  sp.t_s = 0;
-  sp.set_points.depth_m = depth_m;
-  sp.set_points.heading_rad = 0.0;
-  sp.set_points.speed_control = true;
-  sp.set_points.speed_mps = sog;
-  spec.schedule = {sp};
-  BallastCommand b;
-  b.t_s = 0;
-  b.fore_kg = ballast.fore_fill_kg;
-  b.aft_kg = ballast.aft_fill_kg;
-  spec.ballast = {b};
-  spec.payload.initial_kg = ballast.payload_kg;
-  spec.payload.rate_kg_per_m = 0;
-  spec.payload.compensate = false;
-  spec.output_interval_s = options.output_interval_s;
-  spec.stop.max_time_s = options.settle_s + kTimeAllowance * options.length_m / sog + kTimeMargin_s;
-  spec.stop.at_last_waypoint = false;
-  spec.stop.soc_reserve = 0.0;
+  // One leg of core/flight_check.h's plan: flown in still water at the through-water speed
+  // that makes V + c over ground, the current added to the ground distance.
+  FlightLeg leg;
+  leg.start_stw_mps = speed_mps;
+  leg.steps = {{0.0, sog, depth_m}};
+  leg.speed_over_ground = true;
+  leg.current_along_mps = current_mps;
+  leg.heading_rad = 0.0;
+  leg.payload_kg = ballast.payload_kg;
+  leg.fore_fill_kg = ballast.fore_fill_kg;
+  leg.aft_fill_kg = ballast.aft_fill_kg;
+  leg.planned_depth_m = depth_m;
+  leg.duration_s = options.settle_s + kTimeAllowance * options.length_m / sog + kTimeMargin_s;
+  FlightPlan plan;
+  plan.name = "endurance confirmation";
+  plan.legs = {leg};
+  plan.output_interval_s = options.output_interval_s;
+  plan.settle_s = options.settle_s;
+  plan.window_m = options.length_m;
 
-  const MissionResult r = RunMission(vehicle, gains, spec, integrator);
-  f.stop_reason = r.stop_reason;
-  f.stats = r.stats;
-  f.wall_time_s = r.wall_time_s;
-  if (!r.samples.empty()) f.simulated_s = r.samples.back().t_s;
-  if (!r.ok) {
-    f.message = "the mission failed (" + r.stop_reason + ")" + (r.message.empty() ? "" : ": " + r.message);
+  const Flight flight = FlyPlan(vehicle, gains, env, plan, integrator);
+  f.stop_reason = flight.stop_reason;
+  f.stats = flight.stats;
+  f.wall_time_s = flight.wall_time_s;
+  if (!flight.samples.empty()) f.simulated_s = flight.samples.back().t_s;
+  if (!flight.ok) {
+    f.message = "the mission failed (" + flight.stop_reason + ")" + (flight.message.empty() ? "" : ": " + flight.message);
     return f;
   }
-  // The window: the first sample at or after settle_s, to the first that has covered length_m.
-  std::size_t k0 = 0;
-  while (k0 < r.samples.size() && r.samples[k0].t_s < options.settle_s - 1e-9) ++k0;
-  if (k0 >= r.samples.size()) {
-    f.message = "the mission ended (" + r.stop_reason + ") before the settling time";
+  const FlightWindow& w = flight.window;
+  if (!w.ok) {
+    f.message = "the mission ended (" + flight.stop_reason + ") " + w.message;
     return f;
   }
-  const MissionSample& s0 = r.samples[k0];
-  std::size_t k1 = k0 + 1;
-  while (k1 < r.samples.size() && r.samples[k1].distance_ground_m - s0.distance_ground_m < options.length_m) ++k1;
-  if (k1 >= r.samples.size()) {
-    f.message = "the mission ended (" + r.stop_reason + ") before the measured length was flown";
-    return f;
-  }
-  const MissionSample& s1 = r.samples[k1];
-  f.window_start_s = s0.t_s;
-  f.window_end_s = s1.t_s;
-  f.window_m = s1.distance_ground_m - s0.distance_ground_m;
-  f.window_energy_J = s1.x(I::kEnergy) - s0.x(I::kEnergy);
-  const double dt = s1.t_s - s0.t_s;
+  f.window_start_s = w.start_s;
+  f.window_end_s = w.end_s;
+  f.window_m = w.distance_m;
+  f.window_energy_J = w.energy_J;
+  const double dt = w.end_s - w.start_s;
   if (!(f.window_m > 0) || !(dt > 0) || !(f.window_energy_J > 0)) {
     f.message = "no distance, time or energy in the measurement window";
     return f;
   }
-  double rpm = 0, pitch = 0;
-  for (std::size_t k = k0; k <= k1; ++k) {
-    const auto& x = r.samples[k].x;
-    rpm += RpmFromRps(x(I::kPropN));
-    pitch += EulerFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz))(1);
-  }
-  const double count = static_cast<double>(k1 - k0 + 1);
-  f.mean_rpm = rpm / count;
-  f.mean_pitch_rad = pitch / count;
+  f.mean_rpm = w.mean_rpm;
+  f.mean_pitch_rad = w.mean_pitch_rad;
   f.energy_per_m_J = f.window_energy_J / f.window_m;
   f.power_W = f.window_energy_J / dt;
   f.ground_speed_mps = f.window_m / dt;
