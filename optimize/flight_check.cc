@@ -9,7 +9,6 @@
 #include <fmt/format.h>
 
 #include "core/flight_check.h"
-#include "core/mission.h"
 #include "core/trim.h"
 #include "core/units.h"
 #include "optimize/planning_problem.h"
