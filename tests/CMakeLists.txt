@@ -1,8 +1,13 @@
-# Every tests/**/*_test.cc is one GoogleTest executable, registered with CTest.
+# Every tests/<folder>/<file>_test.cc is one GoogleTest executable, registered with CTest.
 include(GoogleTest)
 file(GLOB_RECURSE SIMAUV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 foreach(src ${SIMAUV_TEST_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
+  # The executable is named <folder>_<file>_test: core/flight_check.cc and
+  # optimize/flight_check.cc both have a flight_check_test.
+  get_filename_component(file ${src} NAME_WE)
+  get_filename_component(folder ${src} DIRECTORY)
+  get_filename_component(folder ${folder} NAME)
+  set(name ${folder}_${file})
   add_executable(${name} ${src})
   # Every test links every library: a test lives where the file it tests lives
   # (tests/<folder>/<file>_test.cc for <folder>/<file>.cc), whatever that file's readers fill.
