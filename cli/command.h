@@ -4,7 +4,6 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -61,7 +60,5 @@ std::filesystem::path ResolveVehicle(const std::string& arg);
 std::vector<double> ParseValueList(const std::string& text, const std::string& option);
 
 using simauv::WriteFileAtomically;
-/// JSON number that is never NaN or infinite in the output (null instead, which readers see).
-inline nlohmann::json Num(double x, int decimals = -1) { return JsonNumber(x, decimals); }
 
 }  // namespace simauv::cli

@@ -7,26 +7,15 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "missions/input_error.h"
+#include "missions/output_files.h"
 #include "report/sections.h"
 
 namespace simauv::report {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-void WriteText(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw InputError(p.string(), 0, "", "cannot write the file", "a writable output folder");
-  }
-  fs::rename(tmp, p);
-}
-
-}  // namespace
 
 bool ReportOptions::IsValid(std::string* why) const {
   auto fail = [&](const std::string& s) {
@@ -47,58 +36,7 @@ void SectionContext::AddFigure(const FigureSpec& spec) const {
 }
 
 void SectionContext::WriteData(const std::string& name, const std::string& text) const {
-  WriteText(figures_dir / name, text);
-}
-
-nlohmann::json ReadJson(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), 0, "", "cannot open the file", "a readable JSON file");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(file.string(), 0, "", e.what(), "valid JSON");
-  }
-}
-
-std::string ScalarText(const nlohmann::json& j) {
-  if (j.is_string()) return j.get<std::string>();
-  if (j.is_boolean()) return j.get<bool>() ? "true" : "false";
-  if (j.is_null()) return "-";
-  if (j.is_number_integer() || j.is_number_unsigned()) return j.dump();
-  if (j.is_number_float()) {
-    const double x = j.get<double>();
-    if (!std::isfinite(x)) return "-";
-    return fmt::format("{:.6g}", x);
-  }
-  if (j.is_array()) {
-    bool scalars = j.size() <= 8;
-    for (const auto& e : j) scalars = scalars && (e.is_number() || e.is_string() || e.is_boolean());
-    if (scalars) {
-      std::string s;
-      for (const auto& e : j) s += (s.empty() ? "" : ", ") + ScalarText(e);
-      return s;
-    }
-  }
-  return "";
-}
-
-std::vector<std::pair<std::string, std::string>> ScalarRows(
-    const nlohmann::json& j, const std::vector<std::string>& skip) {
-  std::vector<std::pair<std::string, std::string>> rows;
-  if (!j.is_object()) return rows;
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    if (std::find(skip.begin(), skip.end(), it.key()) != skip.end()) continue;
-    if (it->is_object()) {
-      for (auto jt = it->begin(); jt != it->end(); ++jt) {
-        const std::string t = ScalarText(*jt);
-        if (!t.empty()) rows.push_back({it.key() + "." + jt.key(), t});
-      }
-      continue;
-    }
-    const std::string t = ScalarText(*it);
-    if (!t.empty()) rows.push_back({it.key(), t});
-  }
-  return rows;
+  WriteFileAtomically(figures_dir / name, text);
 }
 
 ReportResult RenderReport(
@@ -154,11 +92,11 @@ ReportResult RenderReport(
         {"png", s.name + ".png"}, {"data", s.data_files}});
   }
   result.manifest = result.figures_dir / "figures.json";
-  WriteText(result.manifest, manifest.dump(2) + "\n");
+  WriteFileAtomically(result.manifest, manifest.dump(2) + "\n");
   result.html = fs::absolute(out_dir) / "report.html";
   result.markdown = fs::absolute(out_dir) / "report.md";
-  WriteText(result.html, page.Html());
-  WriteText(result.markdown, page.Markdown(fs::absolute(out_dir)));
+  WriteFileAtomically(result.html, page.Html());
+  WriteFileAtomically(result.markdown, page.Markdown(fs::absolute(out_dir)));
   return result;
 }
 

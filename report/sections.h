@@ -5,8 +5,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "report/page.h"
 #include "report/report.h"
 
@@ -26,17 +24,6 @@ struct SectionContext {
   /// Writes `text` to figures_dir/name.
   void WriteData(const std::string& name, const std::string& text) const;
 };
-
-/// summary.json (or report.json) read; InputError on a parse error.
-nlohmann::json ReadJson(const std::filesystem::path& file);
-
-/// A JSON scalar as text for a table ("" for objects and arrays).
-std::string ScalarText(const nlohmann::json& j);
-
-/// The top-level scalars of `j` (and of its one-level nested objects, dotted), skipping
-/// the keys in `skip`, as key / value rows.
-std::vector<std::pair<std::string, std::string>> ScalarRows(
-    const nlohmann::json& j, const std::vector<std::string>& skip);
 
 void SimulationSection(const SectionContext& ctx);
 void ScheduleSection(const SectionContext& ctx);
