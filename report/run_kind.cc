@@ -36,9 +36,22 @@ RunKind DetectRunKind(const std::filesystem::path& run_dir) {
       kind = ReadSummaryKind(run_dir / "summary.json");
     } catch (const InputError&) {
     }
-    for (RunKind k :
-        {RunKind::kSimulation, RunKind::kSchedule, RunKind::kIdentification, RunKind::kEndurance})
-      if (kind && *kind == RunKindName(k)) return k;
+    // The file each declared kind is written with: a summary that declares a kind whose
+    // data file is not beside it is a wrong or stray summary, named as such.
+    struct KindFile {
+      RunKind kind;
+      const char* file;
+    };
+    for (const KindFile& k : {KindFile{RunKind::kSimulation, "timeseries.csv"},
+             KindFile{RunKind::kSchedule, "schedule.csv"}, KindFile{RunKind::kEndurance, "cases.csv"}}) {
+      if (!kind || *kind != RunKindName(k.kind)) continue;
+      if (!has(k.file))
+        throw InputError((run_dir / "summary.json").string(), 0, "kind", *kind,
+            std::string("the kind of the run whose files are in the folder (a ") + RunKindName(k.kind) +
+                " summary has " + k.file + " beside it)");
+      return k.kind;
+    }
+    if (kind && *kind == RunKindName(RunKind::kIdentification)) return RunKind::kIdentification;
   }
   if (has("cases.csv") && has("summary.json")) return RunKind::kEndurance;
   if (has("schedule.csv") && has("summary.json")) return RunKind::kSchedule;

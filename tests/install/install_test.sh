@@ -39,7 +39,7 @@ cmake --build "$work/consumer" >> "$work/consumer.log" 2>&1 || { cat "$work/cons
 "$work/consumer/simauv_consumer" > consumer.txt || fail "consumer exited $?"
 python3 - "$work/trim.json" "$work/consumer.txt" <<'PY' || fail "consumer rpm differs from simauv trim --json"
 import json, sys
-cli = json.load(open(sys.argv[1]))["rpm"]
+cli = json.load(open(sys.argv[1]))["rows"][0]["rpm"]
 consumer = float(open(sys.argv[2]).read().split()[1])
 print(f"simauv trim --json rpm {cli}, consumer rpm {consumer:.6f}")
 sys.exit(0 if abs(cli - consumer) <= 1e-3 else 1)
