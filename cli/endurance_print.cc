@@ -1,5 +1,6 @@
 // The endurance command's readable table of a study.
 #include "cli/endurance_print.h"
+#include "core/units.h"
 
 #include <fmt/core.h>
 
@@ -13,8 +14,6 @@ namespace {
 
 using namespace simauv::endurance;
 
-constexpr double kJPerKWh = 3.6e6;
-constexpr double kJPerWh = 3600.0;
 constexpr std::size_t kMaxLabel = 48;       // label column width, at most
 constexpr std::size_t kMaxTableSeries = 8;  // columns of the range table, at most
 

@@ -1,5 +1,6 @@
 // The optimize command's readable summary of a plan.
 #include "cli/optimize_print.h"
+#include "core/units.h"
 
 #include <fmt/core.h>
 
@@ -12,9 +13,6 @@ namespace simauv::cli {
 namespace {
 
 using namespace simauv::optimize;
-
-constexpr double kJPerWh = 3600.0;
-constexpr double kJPerKWh = 3.6e6;
 // Below the solver's tolerance a difference is no gain (and no loss).
 constexpr double kNoGain = 1e-6;
 

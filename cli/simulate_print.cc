@@ -1,5 +1,6 @@
 // Printing a simulate run's summary and a progress bar.
 #include "cli/simulate_print.h"
+#include "core/units.h"
 
 #include <fmt/core.h>
 
@@ -13,9 +14,6 @@
 namespace simauv::cli {
 
 namespace {
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
-constexpr double kJoulesPerWh = 3600.0;
 
 double NowS() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -49,13 +47,13 @@ void PrintMissionRun(const MissionRun& run, const std::filesystem::path& out) {
   if (s.has_samples) {
     fmt::print(
         "  distance {:.0f} m over ground, {:.0f} m through water; energy {:.1f} Wh; final SOC {:.4f}\n",
-        s.distance_over_ground_m, s.distance_through_water_m, s.final_state.energy_J / kJoulesPerWh,
+        s.distance_over_ground_m, s.distance_through_water_m, s.final_state.energy_J / kJPerWh,
         s.final_state.soc);
     fmt::print(
         "  max depth {:.2f} m, max |pitch| {:.2f} deg, max |cross-track| {:.2f} m, max plane rate "
         "{:.2f} deg/s, angle {:.1f} deg\n",
-        e.max_depth_m, e.max_abs_pitch_rad * kDeg, e.max_abs_cross_track_m,
-        e.max_plane_rate_radps.value * kDeg, e.max_plane_angle_rad.value * kDeg);
+        e.max_depth_m, e.max_abs_pitch_rad * kDegPerRad, e.max_abs_cross_track_m,
+        e.max_plane_rate_radps.value * kDegPerRad, e.max_plane_angle_rad.value * kDegPerRad);
   }
   if (s.dive_climb) {
     const DiveClimbMetrics& d = s.dive_climb->metrics;
@@ -64,14 +62,15 @@ void PrintMissionRun(const MissionRun& run, const std::filesystem::path& out) {
           "  dive-climb (6-12 m means): dive rate {:.3f} m/s, climb rate {:.3f} m/s, trajectory {:.2f} "
           "/ {:.2f} deg, "
           "max pitch {:.2f} / {:.2f} deg\n",
-          d.dive_rate_mps, d.climb_rate_mps, d.dive_trajectory_rad * kDeg, d.climb_trajectory_rad * kDeg,
-          d.max_dive_pitch_rad * kDeg, d.max_climb_pitch_rad * kDeg);
+          d.dive_rate_mps, d.climb_rate_mps, d.dive_trajectory_rad * kDegPerRad,
+          d.climb_trajectory_rad * kDegPerRad, d.max_dive_pitch_rad * kDegPerRad,
+          d.max_climb_pitch_rad * kDegPerRad);
     else fmt::print("  dive-climb analysis: {}\n", d.message);
   }
   if (s.steady && s.steady->samples > 0)
     fmt::print("  steady from {} s: SOG {:.3f} m/s, STW {:.3f} m/s, {:.1f} rpm, pitch {:.2f} deg\n",
         s.steady->from_s, s.steady->sog_mps, s.steady->stw_mps, s.steady->rpm,
-        s.steady->pitch_rad * kDeg);
+        s.steady->pitch_rad * kDegPerRad);
   fmt::print(
       "  {:.2f} s wall ({:.0f}x real time), {:.2f} s CPU; {} CVODE steps, {} RHS evaluations, {} "
       "controller ticks\n",
@@ -87,10 +86,10 @@ void PrintPilotFlight(const PilotFlight& flight, const std::filesystem::path& ou
       flight.vehicle.name, s.duration_s, s.wall_time_s, s.RealTimeFactor(), s.integrator.steps);
   fmt::print(
       "distance {:.0f} m over ground, {:.0f} m through water; energy {:.1f} Wh; final SOC {:.4f}\n",
-      s.distance_over_ground_m, s.distance_through_water_m, s.final_state.energy_J / kJoulesPerWh,
+      s.distance_over_ground_m, s.distance_through_water_m, s.final_state.energy_J / kJPerWh,
       s.final_state.soc);
   fmt::print("depth max {:.2f} m; pitch {:.2f} to {:.2f} deg\nwrote {} and {}\n", e.max_depth_m,
-      e.min_pitch_rad * kDeg, e.max_pitch_rad * kDeg, (out / "timeseries.csv").string(),
+      e.min_pitch_rad * kDegPerRad, e.max_pitch_rad * kDegPerRad, (out / "timeseries.csv").string(),
       (out / "summary.json").string());
 }
 

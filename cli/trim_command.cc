@@ -5,6 +5,7 @@
 
 #include "cli/command.h"
 #include "core/trim_table.h"
+#include "core/units.h"
 #include "missions/trim_io.h"
 #include "missions/vehicle_reader.h"
 
@@ -20,9 +21,6 @@ struct TrimArgs {
   double rho = 1025.0;
   bool json = false;
 };
-
-constexpr double kDeg = 180.0 / M_PI;
-constexpr double kMpsPerKnot = 0.514444;
 
 void PrintTable(const TrimTable& t) {
   const TrimConditions& c = t.conditions;
@@ -44,8 +42,8 @@ void PrintTable(const TrimTable& t) {
         "{:6.3f} {:5.2f} {:7.2f} {:6.2f} {:6.2f} {:6.2f} {:7.1f} {:7.1f} {:6.3f} {:6.4f} {:7.4f} "
         "{:5.3f} {:6.2f} "
         "{:6.0f} {:7.0f} {:8.1f} {:7.1f} {}\n",
-        r.speed_mps, r.speed_mps / kMpsPerKnot, r.rpm, r.pitch_rad * kDeg, r.roll_rad * kDeg,
-        r.sternplane_rad * kDeg, r.thrust_N, r.drag_N, r.advance_ratio, r.KT, 10 * r.KQ,
+        r.speed_mps, r.speed_mps / kMpsPerKnot, r.rpm, r.pitch_rad * kDegPerRad, r.roll_rad * kDegPerRad,
+        r.sternplane_rad * kDegPerRad, r.thrust_N, r.drag_N, r.advance_ratio, r.KT, 10 * r.KQ,
         r.propeller_efficiency, r.motor_torque_Nm, r.shaft_power_W, r.electrical_power_W, hours,
         hours * 3.6 * r.speed_mps,
         !r.converged ? "NOT CONVERGED: " + r.message : (r.motor_limited ? "beyond motor limit" : ""));

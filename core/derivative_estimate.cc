@@ -9,12 +9,12 @@
 #include <stdexcept>
 
 #include "core/hull_coefficients.h"
+#include "core/units.h"
 
 namespace simauv {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegPerRad = 180.0 / kPi;
 
 // Hoerner's (Fluid-Dynamic Lift) body-lift slope per degree and per unit fineness ratio, and
 // its centre of pressure as a fraction of the length aft of the nose, as Prestero (2001)

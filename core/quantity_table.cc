@@ -7,11 +7,10 @@
 #include <stdexcept>
 
 #include "core/hull_coefficients.h"
+#include "core/units.h"
 
 namespace simauv {
 namespace {
-
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kLengthScale = 1e-3;  // 1 mm of cg or cb shift
 constexpr double kAngleScale = 1e-3;   // rad, 0.057 deg
 using F = QuantityField;

@@ -10,6 +10,7 @@ inline constexpr double kRadPerDeg = M_PI / 180.0;
 inline constexpr double kSecondsPerMinute = 60.0;
 inline constexpr double kSecondsPerHour = 3600.0;
 inline constexpr double kJPerKWh = 3.6e6;
+inline constexpr double kJPerWh = 3600.0;
 inline constexpr double kMpsPerKnot = 1852.0 / 3600.0;
 
 /// Revolutions per minute from revolutions per second, and back.

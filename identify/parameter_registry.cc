@@ -7,12 +7,11 @@
 
 #include <fmt/format.h>
 
+#include "core/units.h"
 #include "identify/trials_data.h"
 
 namespace simauv::identify {
 namespace {
-
-constexpr double kRadPerDeg = 1.0 / kDegPerRad;
 
 // Typical sizes of the effect parameters: the solver variable s is one of these per unit.
 // (Vehicle-file quantities take theirs from core/quantity_table.h.)

@@ -5,13 +5,12 @@
 
 #include <cmath>
 
+#include "core/units.h"
 #include "identify/fit_statistics.h"
 
 namespace simauv::identify {
 
 namespace {
-
-constexpr double kRadToDeg = 57.295779513082323;
 
 // Weighted least squares of y on the columns of X; fills slope (column 1, or the amplitude
 // of columns 1 and 2), its sigma and r2.  Needs more rows than columns for a sigma.
@@ -42,7 +41,7 @@ void FitTrend(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::V
     // amplitude's sigma by linearisation.
     const double a = beta(1), c = beta(2), amp = std::hypot(a, c);
     t->slope = amp;
-    t->phase_deg = std::fmod(std::atan2(c, a) * kRadToDeg + 360.0, 360.0);
+    t->phase_deg = std::fmod(std::atan2(c, a) * kDegPerRad + 360.0, 360.0);
     if (amp > 0) {
       Eigen::Vector2d g(a / amp, c / amp);
       t->sigma = std::sqrt(std::max(0.0, g.dot(cov.block<2, 2>(1, 1) * g)));

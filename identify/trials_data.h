@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/units.h"
 #include "core/vehicle.h"
 
 namespace simauv::identify {
@@ -38,7 +39,6 @@ inline constexpr const char* kChannelColumns[kNumLogChannels] = {"north_m", "eas
 inline constexpr const char* kChannelNames[kNumLogChannels] = {
     "north", "east", "depth", "roll", "pitch", "heading", "u", "v", "w", "p", "q", "r", "sog", "stw"};
 /// File unit per SI unit of each channel (degrees per radian for angles and rates).
-inline constexpr double kDegPerRad = 57.295779513082323;
 inline constexpr double kChannelFileFactor[kNumLogChannels] = {
     1, 1, 1, kDegPerRad, kDegPerRad, kDegPerRad, 1, 1, 1, kDegPerRad, kDegPerRad, kDegPerRad, 1, 1};
 inline constexpr const char* kChannelUnits[kNumLogChannels] = {

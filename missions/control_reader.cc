@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/quantity_table.h"
+#include "core/units.h"
 #include "missions/input_error.h"
 #include "missions/vehicle_reader.h"
 
@@ -15,8 +16,6 @@ namespace simauv {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr const char* kFile = "control.yaml";
 constexpr const char* kChannelNames[kNumChannels] = {
     "yaw", "pitch", "roll", "yaw_rate", "pitch_rate", "roll_rate", "depth", "depth_rate"};

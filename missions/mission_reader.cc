@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/controller.h"
+#include "core/units.h"
 #include "missions/input_error.h"
 #include "missions/quantity_reader.h"
 #include "missions/vehicle_locator.h"
@@ -18,8 +19,6 @@ namespace simauv {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 // Generous bounds that catch unit slips (feet for metres, knots for m/s, hours for seconds).
 constexpr double kMaxDepthM = 11000;
 constexpr double kMaxSpeedMps = 10;

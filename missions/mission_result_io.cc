@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "core/units.h"
 #include "missions/input_error.h"
 #include "missions/output_files.h"
 #include "missions/run_configuration.h"
@@ -21,8 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
-constexpr double kDeg = 180.0 / std::numbers::pi;
-constexpr double kJoulesPerWh = 3600.0;
 constexpr char kSimulationKind[] = "simulation";
 constexpr char kIntegratorMethod[] = "CVODE BDF, dense direct";
 
@@ -35,17 +34,17 @@ json IntegratorJson(const IntegratorStats& s, const IntegratorOptions& o) {
 }
 
 json PlaneExtremeJson(const PlaneExtreme& e) {
-  return {{"value", JsonNumber(e.value * kDeg, 3)}, {"plane", e.plane}};
+  return {{"value", JsonNumber(e.value * kDegPerRad, 3)}, {"plane", e.plane}};
 }
 
 // The extremes every run has; cross-track only where there is a track to follow.
 void PutExtremes(const RunExtremes& e, bool cross_track, json* j) {
   (*j)["max_depth_m"] = JsonNumber(e.max_depth_m, 3);
   (*j)["min_depth_m"] = JsonNumber(e.min_depth_m, 3);
-  (*j)["min_pitch_deg"] = JsonNumber(e.min_pitch_rad * kDeg, 3);
-  (*j)["max_pitch_deg"] = JsonNumber(e.max_pitch_rad * kDeg, 3);
-  (*j)["max_abs_pitch_deg"] = JsonNumber(e.max_abs_pitch_rad * kDeg, 3);
-  (*j)["max_abs_roll_deg"] = JsonNumber(e.max_abs_roll_rad * kDeg, 3);
+  (*j)["min_pitch_deg"] = JsonNumber(e.min_pitch_rad * kDegPerRad, 3);
+  (*j)["max_pitch_deg"] = JsonNumber(e.max_pitch_rad * kDegPerRad, 3);
+  (*j)["max_abs_pitch_deg"] = JsonNumber(e.max_abs_pitch_rad * kDegPerRad, 3);
+  (*j)["max_abs_roll_deg"] = JsonNumber(e.max_abs_roll_rad * kDegPerRad, 3);
   if (cross_track) (*j)["max_abs_cross_track_m"] = JsonNumber(e.max_abs_cross_track_m, 3);
   (*j)["max_plane_rate_degps"] = PlaneExtremeJson(e.max_plane_rate_radps);
   (*j)["max_plane_angle_deg"] = PlaneExtremeJson(e.max_plane_angle_rad);
@@ -61,10 +60,10 @@ json DiveClimbJson(const DiveClimbAnalysis& a) {
   if (m.valid) {
     d["dive_rate_mps"] = JsonNumber(m.dive_rate_mps, 4);
     d["climb_rate_mps"] = JsonNumber(m.climb_rate_mps, 4);
-    d["dive_trajectory_deg"] = JsonNumber(m.dive_trajectory_rad * kDeg, 3);
-    d["climb_trajectory_deg"] = JsonNumber(m.climb_trajectory_rad * kDeg, 3);
-    d["max_dive_pitch_deg"] = JsonNumber(m.max_dive_pitch_rad * kDeg, 3);
-    d["max_climb_pitch_deg"] = JsonNumber(m.max_climb_pitch_rad * kDeg, 3);
+    d["dive_trajectory_deg"] = JsonNumber(m.dive_trajectory_rad * kDegPerRad, 3);
+    d["climb_trajectory_deg"] = JsonNumber(m.climb_trajectory_rad * kDegPerRad, 3);
+    d["max_dive_pitch_deg"] = JsonNumber(m.max_dive_pitch_rad * kDegPerRad, 3);
+    d["max_climb_pitch_deg"] = JsonNumber(m.max_climb_pitch_rad * kDegPerRad, 3);
     d["peak_descent_rate_mps"] = JsonNumber(m.peak_descent_rate_mps, 4);
     d["peak_ascent_rate_mps"] = JsonNumber(m.peak_ascent_rate_mps, 4);
   }
@@ -77,7 +76,7 @@ json SteadyJson(const SteadyMeans& m) {
       {"from_s", m.from_s}, {"to_s", JsonNumber(m.to_s)}, {"samples", static_cast<double>(m.samples)}};
   if (m.samples > 0)
     d.update({{"sog_mps", JsonNumber(m.sog_mps, 4)}, {"stw_mps", JsonNumber(m.stw_mps, 4)},
-        {"rpm", JsonNumber(m.rpm, 3)}, {"pitch_deg", JsonNumber(m.pitch_rad * kDeg, 3)},
+        {"rpm", JsonNumber(m.rpm, 3)}, {"pitch_deg", JsonNumber(m.pitch_rad * kDegPerRad, 3)},
         {"electrical_power_W", JsonNumber(m.electrical_power_W, 2)}});
   return d;
 }
@@ -100,7 +99,7 @@ json SummaryJson(const MissionRun& run) {
   if (s.has_samples) {
     j["distance_over_ground_m"] = JsonNumber(s.distance_over_ground_m, 2);
     j["distance_through_water_m"] = JsonNumber(s.distance_through_water_m, 2);
-    j["energy_Wh"] = JsonNumber(f.energy_J / kJoulesPerWh, 3);
+    j["energy_Wh"] = JsonNumber(f.energy_J / kJPerWh, 3);
     j["final_soc"] = JsonNumber(f.soc, 6);
     j["final_position"] = {{"north_m", JsonNumber(f.north_m, 2)}, {"east_m", JsonNumber(f.east_m, 2)},
         {"depth_m", JsonNumber(f.depth_m, 3)}};
@@ -141,11 +140,11 @@ json SummaryJson(const PilotFlight& flight) {
   j["duration_s"] = JsonNumber(s.duration_s, 3);
   j["distance_over_ground_m"] = JsonNumber(s.distance_over_ground_m, 2);
   j["distance_through_water_m"] = JsonNumber(s.distance_through_water_m, 2);
-  j["energy_Wh"] = JsonNumber(s.final_state.energy_J / kJoulesPerWh, 3);
+  j["energy_Wh"] = JsonNumber(s.final_state.energy_J / kJPerWh, 3);
   j["final_soc"] = JsonNumber(s.final_state.soc, 6);
   PutExtremes(s.extremes, false, &j);
   j["initial_trim"] = {{"speed_mps", JsonNumber(trim.speed_mps, 4)}, {"rpm", JsonNumber(trim.rpm, 3)},
-      {"pitch_deg", JsonNumber(trim.pitch_rad * kDeg, 4)}};
+      {"pitch_deg", JsonNumber(trim.pitch_rad * kDegPerRad, 4)}};
   j["integrator"] = IntegratorJson(s.integrator, IntegratorOptions{});
   j["wall_time_s"] = JsonNumber(s.wall_time_s, 4);
   j["real_time_factor"] = JsonNumber(s.RealTimeFactor(), 1);
@@ -228,17 +227,17 @@ json ParseFile(const fs::path& file) {
 }
 
 PlaneExtreme ReadPlaneExtreme(const JsonFields& f, const std::string& key) {
-  return {f.Number(key + ".value") / kDeg, f.String(key + ".plane")};
+  return {f.Number(key + ".value") / kDegPerRad, f.String(key + ".plane")};
 }
 
 RunExtremes ReadExtremes(const JsonFields& f, bool open_loop) {
   RunExtremes e;
   e.max_depth_m = f.Number("max_depth_m");
   e.min_depth_m = f.Number("min_depth_m");
-  e.min_pitch_rad = f.Number("min_pitch_deg") / kDeg;
-  e.max_pitch_rad = f.Number("max_pitch_deg") / kDeg;
-  e.max_abs_pitch_rad = f.Number("max_abs_pitch_deg") / kDeg;
-  e.max_abs_roll_rad = f.Number("max_abs_roll_deg") / kDeg;
+  e.min_pitch_rad = f.Number("min_pitch_deg") / kDegPerRad;
+  e.max_pitch_rad = f.Number("max_pitch_deg") / kDegPerRad;
+  e.max_abs_pitch_rad = f.Number("max_abs_pitch_deg") / kDegPerRad;
+  e.max_abs_roll_rad = f.Number("max_abs_roll_deg") / kDegPerRad;
   if (!open_loop) e.max_abs_cross_track_m = f.Number("max_abs_cross_track_m");
   e.max_plane_rate_radps = ReadPlaneExtreme(f, "max_plane_rate_degps");
   e.max_plane_angle_rad = ReadPlaneExtreme(f, "max_plane_angle_deg");
@@ -260,10 +259,10 @@ DiveClimbAnalysis ReadDiveClimb(const JsonFields& f) {
   }
   m.dive_rate_mps = f.Number("dive_climb.dive_rate_mps");
   m.climb_rate_mps = f.Number("dive_climb.climb_rate_mps");
-  m.dive_trajectory_rad = f.Number("dive_climb.dive_trajectory_deg") / kDeg;
-  m.climb_trajectory_rad = f.Number("dive_climb.climb_trajectory_deg") / kDeg;
-  m.max_dive_pitch_rad = f.Number("dive_climb.max_dive_pitch_deg") / kDeg;
-  m.max_climb_pitch_rad = f.Number("dive_climb.max_climb_pitch_deg") / kDeg;
+  m.dive_trajectory_rad = f.Number("dive_climb.dive_trajectory_deg") / kDegPerRad;
+  m.climb_trajectory_rad = f.Number("dive_climb.climb_trajectory_deg") / kDegPerRad;
+  m.max_dive_pitch_rad = f.Number("dive_climb.max_dive_pitch_deg") / kDegPerRad;
+  m.max_climb_pitch_rad = f.Number("dive_climb.max_climb_pitch_deg") / kDegPerRad;
   m.peak_descent_rate_mps = f.Number("dive_climb.peak_descent_rate_mps");
   m.peak_ascent_rate_mps = f.Number("dive_climb.peak_ascent_rate_mps");
   return a;
@@ -279,7 +278,7 @@ SteadyMeans ReadSteady(const JsonFields& f) {
   m.sog_mps = f.Number("steady.sog_mps");
   m.stw_mps = f.Number("steady.stw_mps");
   m.rpm = f.Number("steady.rpm");
-  m.pitch_rad = f.Number("steady.pitch_deg") / kDeg;
+  m.pitch_rad = f.Number("steady.pitch_deg") / kDegPerRad;
   m.electrical_power_W = f.Number("steady.electrical_power_W");
   return m;
 }
@@ -342,7 +341,7 @@ StoredSimulation ReadSimulationSummary(const fs::path& file) {
   if (r.has_samples) {
     r.distance_over_ground_m = f.Number("distance_over_ground_m");
     r.distance_through_water_m = f.Number("distance_through_water_m");
-    r.final_state.energy_J = f.Number("energy_Wh") * kJoulesPerWh;
+    r.final_state.energy_J = f.Number("energy_Wh") * kJPerWh;
     r.final_state.soc = f.Number("final_soc");
   }
   r.extremes = ReadExtremes(f, s.open_loop);
@@ -354,7 +353,7 @@ StoredSimulation ReadSimulationSummary(const fs::path& file) {
     r.ok = s.status == "done";
     r.stop_reason = f.StringOr("stop_reason", r.ok ? "time" : s.status);
     s.initial_trim = StoredTrim{f.Number("initial_trim.speed_mps"), f.Number("initial_trim.rpm"),
-        f.Number("initial_trim.pitch_deg") / kDeg};
+        f.Number("initial_trim.pitch_deg") / kDegPerRad};
   } else {
     s.name = f.String("mission");
     s.navigation_mode = f.String("navigation_mode");

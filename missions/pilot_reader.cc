@@ -6,13 +6,13 @@
 #include <numbers>
 
 #include "core/controller.h"
+#include "core/units.h"
 #include "missions/csv_table.h"
 #include "missions/input_error.h"
 
 namespace simauv {
 
 PilotSchedule ReadPilotSchedule(const std::filesystem::path& path, const Vehicle& v, int mode) {
-  constexpr double kDeg = 180.0 / std::numbers::pi;
   const std::string file = path.string();
   const CsvTable t = ReadCsvTable(path);
   const int it = t.Require("t_s"), irpm = t.Require("rpm");
@@ -49,10 +49,10 @@ PilotSchedule ReadPilotSchedule(const std::filesystem::path& path, const Vehicle
     c.rpm = row[irpm];
     Eigen::Vector4d virt = Eigen::Vector4d::Zero();
     for (int k = 0; k < kNumVirtualCommands; ++k)
-      if (ivirt[k] >= 0) virt(k) = row[ivirt[k]] / kDeg;
+      if (ivirt[k] >= 0) virt(k) = row[ivirt[k]] / kDegPerRad;
     for (std::size_t i = 0; i < v.planes.size(); ++i) {
       c.plane_rad[i] = v.mixing[mode].row(i).dot(virt);
-      if (iplane[i] >= 0) c.plane_rad[i] += row[iplane[i]] / kDeg;
+      if (iplane[i] >= 0) c.plane_rad[i] += row[iplane[i]] / kDegPerRad;
     }
     c.fore_fill_kg = ifore >= 0 ? row[ifore] : -1;
     c.aft_fill_kg = iaft >= 0 ? row[iaft] : -1;

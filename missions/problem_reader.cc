@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/units.h"
 #include "missions/quantity_reader.h"
 
 namespace simauv {
@@ -21,8 +22,6 @@ using optimize::Objective;
 using optimize::SpeedProblem;
 
 constexpr double kKm = 1000.0;
-constexpr double kHour = 3600.0;
-constexpr double kKWh = 3.6e6;
 
 // A required key that is absent: points at a look-alike key the mapping has instead.
 [[noreturn]] void Missing(const MapReader& r, std::string_view key, const std::string& expected) {
@@ -101,7 +100,7 @@ void ReadSpeedBounds(MapReader& parent, std::string_view key, double* lo, double
 }
 
 void ReadBattery(MapReader& b, optimize::BatterySpec* out) {
-  if (auto c = OptionalPlain(b, "capacity_kWh", Interval::Positive())) out->capacity_J = *c * kKWh;
+  if (auto c = OptionalPlain(b, "capacity_kWh", Interval::Positive())) out->capacity_J = *c * kJPerKWh;
   if (auto soc = OptionalPlain(b, "initial_soc", Interval::OpenClosed(0, 1))) out->initial_soc = *soc;
   if (auto r = OptionalPlain(b, "reserve_fraction", Interval::ClosedOpen(0, 1)))
     out->reserve_fraction = *r;
@@ -174,7 +173,8 @@ Leg ReadLeg(
     l.OptionalString("to_km");
   } else {
     l.Fail("length_km",
-        "a leg length (length_km or to_km; only the last leg of a max_range problem may have neither)");
+        "a leg length (length_km or to_km; only the last leg of a max_range problem may have "
+        "neither)");
   }
   if (auto d = OptionalPlain(l, "depth_m", Interval::Closed(0, 11000))) leg.depth_m = *d;
   const bool constants = l.Has("current_along_mps") || l.Has("current_cross_mps");
@@ -221,8 +221,9 @@ Leg ReadLeg(
   if (auto h = OptionalPlain(l, "hotel_W", Interval::NonNegative())) leg.hotel_W = *h;
   if (auto m = OptionalPlain(l, "payload_kg", Interval::NonNegative())) leg.payload_kg = *m;
   ReadSpeedBounds(l, "speed_mps", &leg.speed_min_mps, &leg.speed_max_mps);
-  if (auto a = OptionalPlain(l, "arrive_after_h", Interval::Any())) leg.arrive_after_s = *a * kHour;
-  if (auto b = OptionalPlain(l, "arrive_by_h", Interval::Any())) leg.arrive_by_s = *b * kHour;
+  if (auto a = OptionalPlain(l, "arrive_after_h", Interval::Any()))
+    leg.arrive_after_s = *a * kSecondsPerHour;
+  if (auto b = OptionalPlain(l, "arrive_by_h", Interval::Any())) leg.arrive_by_s = *b * kSecondsPerHour;
   if (leg.arrive_after_s > leg.arrive_by_s) l.Fail("arrive_by_h", "a time at or after arrive_after_h");
   if (*open && (std::isfinite(leg.arrive_by_s) || std::isfinite(leg.arrive_after_s)))
     l.Fail(l.Has("arrive_by_h") ? "arrive_by_h" : "arrive_after_h",
@@ -247,7 +248,8 @@ SpeedProblemFile ReadSpeedProblem(const std::filesystem::path& file) {
   ReadSpeedBounds(root, "speed_mps", &p.speed_min_mps, &p.speed_max_mps);
   if (auto w = OptionalPlain(root, "min_ground_speed_mps", Interval::Positive()))
     p.min_ground_speed_mps = *w;
-  if (auto t = OptionalPlain(root, "time_limit_h", Interval::Positive())) p.time_limit_s = *t * kHour;
+  if (auto t = OptionalPlain(root, "time_limit_h", Interval::Positive()))
+    p.time_limit_s = *t * kSecondsPerHour;
   {
     MapReader b = root.Sub("battery");
     ReadBattery(b, &p.battery);
@@ -282,7 +284,7 @@ SpeedProblemFile ReadSpeedProblem(const std::filesystem::path& file) {
     if (auto d = OptionalPlain(*st, "distance_km", Interval::NonNegative()))
       p.start.distance_m = *d * kKm;
     if (auto soc = OptionalPlain(*st, "soc", Interval::OpenClosed(0, 1))) p.start.soc = *soc;
-    if (auto t = OptionalPlain(*st, "time_h", Interval::Any())) p.start.time_s = *t * kHour;
+    if (auto t = OptionalPlain(*st, "time_h", Interval::Any())) p.start.time_s = *t * kSecondsPerHour;
     const bool open = p.legs.back().open;
     if (!open && p.start.distance_m >= p.RouteLength())
       st->Fail("distance_km",

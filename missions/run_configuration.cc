@@ -3,6 +3,7 @@
 
 #include <numbers>
 
+#include "core/units.h"
 #include "missions/control_reader.h"
 #include "missions/output_files.h"
 
@@ -12,7 +13,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 json GainsJson(const ControllerGains& g, const Vehicle& v) {
   auto matrix = [](const GainMatrix& m) {
@@ -28,13 +28,14 @@ json GainsJson(const ControllerGains& g, const Vehicle& v) {
       {"channels",
           {"yaw", "pitch", "roll", "yaw_rate", "pitch_rate", "roll_rate", "depth", "depth_rate"}},
       {"feedback", matrix(g.feedback)}, {"integral", matrix(g.integral)},
-      {"feedforward", matrix(g.feedforward)}, {"pitch_correction_deg", g.pitch_correction_rad * kDeg},
-      {"virtual_limit_deg", g.virtual_limit_rad * kDeg}, {"integrator_limit", g.integrator_limit},
+      {"feedforward", matrix(g.feedforward)},
+      {"pitch_correction_deg", g.pitch_correction_rad * kDegPerRad},
+      {"virtual_limit_deg", g.virtual_limit_rad * kDegPerRad}, {"integrator_limit", g.integrator_limit},
       {"speed", {{"kp_rpm_per_mps", g.speed_kp_rpm_per_mps}, {"ki_rpm_per_m", g.speed_ki_rpm_per_m},
                     {"kd_rpm_s_per_mps", g.speed_kd_rpm_s_per_mps},
                     {"integrator_limit_m", g.speed_integrator_limit_m}}},
       {"set_point_limits", {{"depth_rate_mps", g.depth_rate_limit_mps},
-                               {"heading_rate_degps", g.heading_rate_limit_radps * kDeg},
+                               {"heading_rate_degps", g.heading_rate_limit_radps * kDegPerRad},
                                {"speed_rate_mps2", g.speed_rate_limit_mps2}}}};
 }
 
@@ -44,7 +45,7 @@ json SpecJson(const MissionFile& mf, const LocalGeoFrame* frame) {
   j["name"] = s.name;
   j["navigation_mode"] = NavigationModeName(s.mode);
   j["start"] = {{"north_m", s.start_north_m}, {"east_m", s.start_east_m}, {"depth_m", s.start_depth_m},
-      {"heading_deg", s.start_heading_rad * kDeg}, {"speed_mps", s.start_speed_mps}};
+      {"heading_deg", s.start_heading_rad * kDegPerRad}, {"speed_mps", s.start_speed_mps}};
   if (frame) {
     j["origin"] = {{"latitude_deg", frame->origin().latitude_deg},
         {"longitude_deg", frame->origin().longitude_deg},
@@ -59,8 +60,9 @@ json SpecJson(const MissionFile& mf, const LocalGeoFrame* frame) {
       {"current_east_mps", s.environment.current_N_mps.y()}};
   for (const TimedSetPoints& t : s.schedule) {
     json e = {{"t_s", t.t_s}, {"depth_m", t.set_points.depth_m},
-        {"heading_deg", t.set_points.heading_rad * kDeg}, {"pitch_deg", t.set_points.pitch_rad * kDeg},
-        {"roll_deg", t.set_points.roll_rad * kDeg}};
+        {"heading_deg", t.set_points.heading_rad * kDegPerRad},
+        {"pitch_deg", t.set_points.pitch_rad * kDegPerRad},
+        {"roll_deg", t.set_points.roll_rad * kDegPerRad}};
     if (t.set_points.speed_control) e["speed_mps"] = t.set_points.speed_mps;
     else e["rpm"] = t.set_points.rpm;
     j["schedule"].push_back(e);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "core/units.h"
 #include "missions/csv_table.h"
 #include "missions/input_error.h"
 #include "missions/json_fields.h"
@@ -17,9 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace simauv::optimize;
-
-constexpr double kJPerWh = 3600.0;
-constexpr double kDeg = 180.0 / M_PI;
 constexpr const char* kKind = "schedule";
 constexpr const char* kCsvHeader =
     "distance_m,time_s,leg,stw_mps,sog_mps,rpm,power_W,energy_Wh,soc,depth_m,heading_deg,outbound,"
@@ -33,7 +31,7 @@ std::string ScheduleCsv(const ScheduleRecord& r) {
     csv += fmt::format(
         "{:.3f},{:.3f},{},{:.6f},{:.6f},{:.4f},{:.4f},{:.6f},{:.8f},{:.2f},{:.3f},{},{}\n", n.distance_m,
         n.time_s, n.leg + 1, n.stw_mps, n.sog_mps, n.rpm, n.power_W, n.energy_J / kJPerWh, n.soc,
-        n.depth_m, n.heading_rad * kDeg, n.outbound ? 1 : 0, n.midpoint ? 1 : 0);
+        n.depth_m, n.heading_rad * kDegPerRad, n.outbound ? 1 : 0, n.midpoint ? 1 : 0);
   }
   return csv;
 }
@@ -165,7 +163,7 @@ std::vector<ScheduleNode> ReadNodes(const fs::path& file) {
     n.energy_J = row[7] * kJPerWh;
     n.soc = row[8];
     n.depth_m = row[9];
-    n.heading_rad = row[10] / kDeg;
+    n.heading_rad = row[10] / kDegPerRad;
     n.outbound = row[11] != 0;
     n.midpoint = row[12] != 0;
     nodes.push_back(n);

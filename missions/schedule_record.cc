@@ -2,6 +2,7 @@
 // configuration as run (kept apart from schedule_io.cc, which needs no optimize code).
 #include <cmath>
 
+#include "core/units.h"
 #include "missions/output_files.h"
 #include "missions/schedule_io.h"
 
@@ -13,18 +14,15 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace simauv::optimize;
 
-constexpr double kJPerWh = 3600.0;
-constexpr double kDeg = 180.0 / M_PI;
-
 json ProblemJson(const SpeedProblem& p, const DischargeModel& d) {
   json legs = json::array();
   for (const Leg& l : p.legs) {
     json j = {{"name", l.name}, {"length_m", l.open ? json(nullptr) : JsonNumber(l.length_m, 3)},
-        {"open", l.open}, {"heading_deg", JsonNumber(l.heading_rad * kDeg, 4)}, {"depth_m", l.depth_m},
-        {"current_along_mps", l.current_along_mps}, {"current_cross_mps", l.current_cross_mps},
-        {"hotel_W", l.hotel_W}, {"payload_kg", l.payload_kg}, {"speed_min_mps", l.speed_min_mps},
-        {"speed_max_mps", l.speed_max_mps}, {"arrive_after_s", JsonNumber(l.arrive_after_s)},
-        {"arrive_by_s", JsonNumber(l.arrive_by_s)}};
+        {"open", l.open}, {"heading_deg", JsonNumber(l.heading_rad * kDegPerRad, 4)},
+        {"depth_m", l.depth_m}, {"current_along_mps", l.current_along_mps},
+        {"current_cross_mps", l.current_cross_mps}, {"hotel_W", l.hotel_W}, {"payload_kg", l.payload_kg},
+        {"speed_min_mps", l.speed_min_mps}, {"speed_max_mps", l.speed_max_mps},
+        {"arrive_after_s", JsonNumber(l.arrive_after_s)}, {"arrive_by_s", JsonNumber(l.arrive_by_s)}};
     if (!l.profile.empty())
       j["current_profile"] = {{"distance_m", l.profile.distance_m}, {"along_mps", l.profile.along_mps},
           {"cross_mps", l.profile.cross_mps}};

@@ -5,6 +5,7 @@
 #include <ctime>
 #include <numbers>
 
+#include "core/units.h"
 #include "missions/control_reader.h"
 #include "missions/pilot_reader.h"
 #include "missions/vehicle_reader.h"
@@ -31,12 +32,11 @@ MissionRun FlyMissionFile(
 }
 
 PilotFlight FlyPilotInputs(const PilotInputs& in) {
-  constexpr double kDeg = 180.0 / std::numbers::pi;
   PilotFlight f{in, ReadVehicle(in.vehicle_folder), {}};
   PilotRun run;
   run.start_speed_mps = in.start_speed_mps;
   run.depth_m = in.depth_m;
-  run.heading_rad = in.heading_deg / kDeg;
+  run.heading_rad = in.heading_deg / kDegPerRad;
   run.control_mode = in.mode - 1;
   run.environment.current_N_mps = Vec3(in.current_north_mps, in.current_east_mps, 0);
   run.duration_s = in.duration_s;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "core/units.h"
 #include "missions/input_error.h"
 #include "missions/json_fields.h"
 #include "missions/output_files.h"
@@ -18,9 +19,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace simauv::endurance;
 
-constexpr double kJPerKWh = 3.6e6;
-constexpr double kJPerWh = 3600.0;
-constexpr double kDeg = 180.0 / M_PI;
 constexpr const char* kKind = "endurance";
 
 json Num(double x, int decimals = -1) { return JsonNumber(x, decimals); }
@@ -148,8 +146,8 @@ json CaseJson(const StudyCaseRecord& r) {
           {"window_energy_Wh", Num(f.window_energy_J / kJPerWh, 4)},
           {"energy_Wh_per_km", Num(f.energy_per_m_J * 1e3 / kJPerWh, 4)}, {"power_W", Num(f.power_W, 3)},
           {"ground_speed_mps", Num(f.ground_speed_mps, 6)}, {"mean_rpm", Num(f.mean_rpm, 3)},
-          {"mean_pitch_deg", Num(f.mean_pitch_rad * kDeg, 4)}, {"range_km", Num(f.range_m / 1e3, 4)},
-          {"endurance_h", Num(f.endurance_s / 3600, 4)},
+          {"mean_pitch_deg", Num(f.mean_pitch_rad * kDegPerRad, 4)},
+          {"range_km", Num(f.range_m / 1e3, 4)}, {"endurance_h", Num(f.endurance_s / 3600, 4)},
           {"range_difference_pct", Num(100 * r.range_difference, 4)}});
     }
     fj["simulated_s"] = Num(f.simulated_s, 3);
@@ -298,7 +296,7 @@ StudyCaseRecord ReadCase(const JsonFields& j) {
       x.power_W = f.Number("power_W");
       x.ground_speed_mps = f.Number("ground_speed_mps");
       x.mean_rpm = f.Number("mean_rpm");
-      x.mean_pitch_rad = f.Number("mean_pitch_deg") / kDeg;
+      x.mean_pitch_rad = f.Number("mean_pitch_deg") / kDegPerRad;
       x.range_m = f.Number("range_km") * 1e3;
       x.endurance_s = f.Number("endurance_h") * 3600;
       r.range_difference = f.Number("range_difference_pct") / 100;

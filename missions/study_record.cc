@@ -1,5 +1,6 @@
 // The study record of a run: the report's figures with their names and the configuration as
 // run (kept apart from study_io.cc, which needs no endurance code).
+#include "core/units.h"
 #include "missions/study_io.h"
 
 namespace simauv {
@@ -9,8 +10,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace simauv::endurance;
-
-constexpr double kJPerKWh = 3.6e6;
 
 json CaseSpecJson(const CaseSpec& c) {
   json j;

@@ -9,12 +9,12 @@
 
 #include "core/battery.h"
 #include "core/dynamics.h"
+#include "core/units.h"
 
 namespace simauv {
 namespace {
 
 using I = StateIndex;
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 // What every column of one row is computed from.
 struct RowView {
@@ -35,7 +35,7 @@ struct Column {
 };
 
 double Heading360(double yaw_rad) {
-  const double h = yaw_rad * kDeg;
+  const double h = yaw_rad * kDegPerRad;
   return h < 0 ? h + 360 : h;
 }
 
@@ -45,15 +45,15 @@ std::vector<Column> Columns(const Vehicle& v, const PowerT& power, const TimeSer
       {"north_m", 3, [](const RowView& r) { return r.x(I::kNorth); }},
       {"east_m", 3, [](const RowView& r) { return r.x(I::kEast); }},
       {"depth_m", 4, [](const RowView& r) { return r.x(I::kDown); }},
-      {"roll_deg", 4, [](const RowView& r) { return r.euler(0) * kDeg; }},
-      {"pitch_deg", 4, [](const RowView& r) { return r.euler(1) * kDeg; }},
+      {"roll_deg", 4, [](const RowView& r) { return r.euler(0) * kDegPerRad; }},
+      {"pitch_deg", 4, [](const RowView& r) { return r.euler(1) * kDegPerRad; }},
       {"heading_deg", 4, [](const RowView& r) { return Heading360(r.euler(2)); }},
       {"u_mps", 5, [](const RowView& r) { return r.x(I::kU); }},
       {"v_mps", 5, [](const RowView& r) { return r.x(I::kV); }},
       {"w_mps", 5, [](const RowView& r) { return r.x(I::kW); }},
-      {"p_dps", 5, [](const RowView& r) { return r.x(I::kP) * kDeg; }},
-      {"q_dps", 5, [](const RowView& r) { return r.x(I::kQ) * kDeg; }},
-      {"r_dps", 5, [](const RowView& r) { return r.x(I::kR) * kDeg; }},
+      {"p_dps", 5, [](const RowView& r) { return r.x(I::kP) * kDegPerRad; }},
+      {"q_dps", 5, [](const RowView& r) { return r.x(I::kQ) * kDegPerRad; }},
+      {"r_dps", 5, [](const RowView& r) { return r.x(I::kR) * kDegPerRad; }},
       {"sog_mps", 5, [](const RowView& r) { return r.v_ground_N.head<2>().norm(); }},
       {"stw_mps", 5, [](const RowView& r) { return r.x.segment<3>(I::kU).norm(); }},
       {"rpm", 3, [](const RowView& r) { return r.x(I::kPropN) * 60; }},
@@ -68,24 +68,26 @@ std::vector<Column> Columns(const Vehicle& v, const PowerT& power, const TimeSer
   };
   for (std::size_t i = 0; i < v.planes.size(); ++i) {
     c.push_back({v.planes[i].name + "_deg", 4,
-        [i](const RowView& r) { return r.x(I::kDelta + static_cast<int>(i)) * kDeg; }});
+        [i](const RowView& r) { return r.x(I::kDelta + static_cast<int>(i)) * kDegPerRad; }});
     c.push_back({v.planes[i].name + "_cmd_deg", 4,
-        [i](const RowView& r) { return r.command.plane_rad[i] * kDeg; }});
+        [i](const RowView& r) { return r.command.plane_rad[i] * kDegPerRad; }});
   }
   if (layout.closed_loop) {
     const std::vector<Column> loop = {
         {"depth_sp_m", 4, [](const RowView& r) { return r.mission->set_points.depth_m; }},
         {"heading_sp_deg", 4,
             [](const RowView& r) { return Heading360(r.mission->set_points.heading_rad); }},
-        {"pitch_sp_deg", 4, [](const RowView& r) { return r.mission->set_points.pitch_rad * kDeg; }},
+        {"pitch_sp_deg", 4,
+            [](const RowView& r) { return r.mission->set_points.pitch_rad * kDegPerRad; }},
         {"speed_sp_mps", 5, [](const RowView& r) { return r.mission->set_points.speed_mps; }},
-        {"rudder_deg", 4, [](const RowView& r) { return r.mission->virtual_command(kRudder) * kDeg; }},
+        {"rudder_deg", 4,
+            [](const RowView& r) { return r.mission->virtual_command(kRudder) * kDegPerRad; }},
         {"sternplane_deg", 4,
-            [](const RowView& r) { return r.mission->virtual_command(kSternplane) * kDeg; }},
+            [](const RowView& r) { return r.mission->virtual_command(kSternplane) * kDegPerRad; }},
         {"bowplane_deg", 4,
-            [](const RowView& r) { return r.mission->virtual_command(kBowplane) * kDeg; }},
+            [](const RowView& r) { return r.mission->virtual_command(kBowplane) * kDegPerRad; }},
         {"roll_cmd_deg", 4,
-            [](const RowView& r) { return r.mission->virtual_command(kRollCommand) * kDeg; }},
+            [](const RowView& r) { return r.mission->virtual_command(kRollCommand) * kDegPerRad; }},
         {"fore_cmd_kg", 3, [](const RowView& r) { return r.command.fore_fill_kg; }},
         {"aft_cmd_kg", 3, [](const RowView& r) { return r.command.aft_fill_kg; }},
         {"payload_kg", 3, [](const RowView& r) { return r.mission->payload_kg; }},

@@ -4,14 +4,12 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/units.h"
 #include "missions/output_files.h"
 
 namespace simauv {
 
 namespace {
-
-constexpr double kDeg = 180.0 / M_PI;
-constexpr double kJPerKWh = 3.6e6;
 
 nlohmann::json RowJson(const TrimRow& row, const TrimConditions& c) {
   const TrimResult& r = row.trim;
@@ -20,15 +18,15 @@ nlohmann::json RowJson(const TrimRow& row, const TrimConditions& c) {
   j["converged"] = r.converged;
   j["rpm"] = JsonNumber(r.rpm, 3);
   j["motor_rpm"] = JsonNumber(r.motor_rpm, 2);
-  j["pitch_deg"] = JsonNumber(r.pitch_rad * kDeg, 4);
-  j["roll_deg"] = JsonNumber(r.roll_rad * kDeg, 4);
+  j["pitch_deg"] = JsonNumber(r.pitch_rad * kDegPerRad, 4);
+  j["roll_deg"] = JsonNumber(r.roll_rad * kDegPerRad, 4);
   j["sway_mps"] = JsonNumber(r.sway_mps, 5);
-  j["sternplane_deg"] = JsonNumber(r.sternplane_rad * kDeg, 4);
-  j["rudder_deg"] = JsonNumber(r.rudder_rad * kDeg, 4);
-  j["bowplane_deg"] = JsonNumber(r.bowplane_rad * kDeg, 4);
+  j["sternplane_deg"] = JsonNumber(r.sternplane_rad * kDegPerRad, 4);
+  j["rudder_deg"] = JsonNumber(r.rudder_rad * kDegPerRad, 4);
+  j["bowplane_deg"] = JsonNumber(r.bowplane_rad * kDegPerRad, 4);
   nlohmann::json planes = nlohmann::json::object();
   for (std::size_t i = 0; i < c.plane_names.size() && i < r.plane_rad.size(); ++i)
-    planes[c.plane_names[i] + "_deg"] = JsonNumber(r.plane_rad[i] * kDeg, 4);
+    planes[c.plane_names[i] + "_deg"] = JsonNumber(r.plane_rad[i] * kDegPerRad, 4);
   j["planes"] = planes;
   j["thrust_N"] = JsonNumber(r.thrust_N, 3);
   j["drag_N"] = JsonNumber(r.drag_N, 3);

@@ -2,6 +2,7 @@
 #include "missions/vehicle_reader.h"
 
 #include "core/quantity_table.h"
+#include "core/units.h"
 #include "missions/output_files.h"
 
 #include <fmt/format.h>
@@ -22,9 +23,6 @@ namespace simauv {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-constexpr double kJoulePerKWh = 3.6e6;
 // Inertia files give a few significant digits; asymmetry beyond rounding is a mistake.
 constexpr double kInertiaSymmetryTolerance = 1e-9;
 
@@ -241,7 +239,7 @@ void ReadMass(MapReader& r, MassT<double>& m) {
 }
 
 void ReadPower(MapReader& r, PowerT& p) {
-  p.battery_capacity_J = r.Number("battery_capacity_kWh", Interval::Positive()) * kJoulePerKWh;
+  p.battery_capacity_J = r.Number("battery_capacity_kWh", Interval::Positive()) * kJPerKWh;
   p.initial_soc = r.Number("initial_soc", 0.0, 1.0, "state of charge");
   p.hotel_W = r.Number("hotel_W", Interval::NonNegative());
   p.drive_efficiency = r.Number("drive_efficiency", Interval::OpenClosed(0, 1));

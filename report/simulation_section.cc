@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/units.h"
 #include "missions/mission_result_io.h"
 #include "missions/time_series_log.h"
 #include "report/sections.h"
@@ -13,9 +14,6 @@
 namespace simauv::report {
 
 namespace {
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
-constexpr double kJoulesPerWh = 3600.0;
 
 struct Column {
   const char* name;
@@ -40,7 +38,7 @@ Rows SummaryRows(const StoredSimulation& s) {
   if (r.has_samples) {
     rows.emplace_back("distance over ground", Number(r.distance_over_ground_m, "m"));
     rows.emplace_back("distance through water", Number(r.distance_through_water_m, "m"));
-    rows.emplace_back("energy", Number(r.final_state.energy_J / kJoulesPerWh, "Wh"));
+    rows.emplace_back("energy", Number(r.final_state.energy_J / kJPerWh, "Wh"));
     rows.emplace_back("final state of charge", Number(r.final_state.soc, ""));
     if (!s.open_loop)
       rows.emplace_back("final position (north, east, depth)",
@@ -55,15 +53,15 @@ Rows SummaryRows(const StoredSimulation& s) {
   }
   rows.emplace_back(
       "depth range", fmt::format("{} to {}", Number(e.min_depth_m, "m"), Number(e.max_depth_m, "m")));
-  rows.emplace_back("pitch range", fmt::format("{} to {}", Number(e.min_pitch_rad * kDeg, "deg"),
-                                       Number(e.max_pitch_rad * kDeg, "deg")));
-  rows.emplace_back("max |roll|", Number(e.max_abs_roll_rad * kDeg, "deg"));
+  rows.emplace_back("pitch range", fmt::format("{} to {}", Number(e.min_pitch_rad * kDegPerRad, "deg"),
+                                       Number(e.max_pitch_rad * kDegPerRad, "deg")));
+  rows.emplace_back("max |roll|", Number(e.max_abs_roll_rad * kDegPerRad, "deg"));
   if (!s.open_loop) rows.emplace_back("max |cross-track|", Number(e.max_abs_cross_track_m, "m"));
+  rows.emplace_back("max plane rate",
+      fmt::format("{} ({})", Number(e.max_plane_rate_radps.value * kDegPerRad, "deg/s"),
+          e.max_plane_rate_radps.plane));
   rows.emplace_back(
-      "max plane rate", fmt::format("{} ({})", Number(e.max_plane_rate_radps.value * kDeg, "deg/s"),
-                            e.max_plane_rate_radps.plane));
-  rows.emplace_back(
-      "max plane angle", fmt::format("{} ({})", Number(e.max_plane_angle_rad.value * kDeg, "deg"),
+      "max plane angle", fmt::format("{} ({})", Number(e.max_plane_angle_rad.value * kDegPerRad, "deg"),
                              e.max_plane_angle_rad.plane));
   if (r.dive_climb) {
     const DiveClimbMetrics& d = r.dive_climb->metrics;
@@ -72,25 +70,25 @@ Rows SummaryRows(const StoredSimulation& s) {
     } else {
       rows.emplace_back("dive / climb rate (Table 2)",
           fmt::format("{} / {}", Number(d.dive_rate_mps, "m/s"), Number(d.climb_rate_mps, "m/s")));
-      rows.emplace_back(
-          "dive / climb trajectory", fmt::format("{} / {}", Number(d.dive_trajectory_rad * kDeg, "deg"),
-                                         Number(d.climb_trajectory_rad * kDeg, "deg")));
-      rows.emplace_back(
-          "max dive / climb pitch", fmt::format("{} / {}", Number(d.max_dive_pitch_rad * kDeg, "deg"),
-                                        Number(d.max_climb_pitch_rad * kDeg, "deg")));
+      rows.emplace_back("dive / climb trajectory",
+          fmt::format("{} / {}", Number(d.dive_trajectory_rad * kDegPerRad, "deg"),
+              Number(d.climb_trajectory_rad * kDegPerRad, "deg")));
+      rows.emplace_back("max dive / climb pitch",
+          fmt::format("{} / {}", Number(d.max_dive_pitch_rad * kDegPerRad, "deg"),
+              Number(d.max_climb_pitch_rad * kDegPerRad, "deg")));
     }
   }
   if (r.steady && r.steady->samples > 0) {
     const SteadyMeans& m = *r.steady;
     rows.emplace_back(fmt::format("steady from {} s (Table 1)", m.from_s),
         fmt::format("SOG {}, STW {}, {} rpm, pitch {}, {}", Number(m.sog_mps, "m/s"),
-            Number(m.stw_mps, "m/s"), Number(m.rpm, ""), Number(m.pitch_rad * kDeg, "deg"),
+            Number(m.stw_mps, "m/s"), Number(m.rpm, ""), Number(m.pitch_rad * kDegPerRad, "deg"),
             Number(m.electrical_power_W, "W")));
   }
   if (s.initial_trim)
     rows.emplace_back("initial trim",
         fmt::format("{}, {} rpm, pitch {}", Number(s.initial_trim->speed_mps, "m/s"),
-            Number(s.initial_trim->rpm, ""), Number(s.initial_trim->pitch_rad * kDeg, "deg")));
+            Number(s.initial_trim->rpm, ""), Number(s.initial_trim->pitch_rad * kDegPerRad, "deg")));
   rows.emplace_back("wall time", fmt::format("{} ({} x real time)", Number(r.wall_time_s, "s"),
                                      Number(std::round(r.RealTimeFactor()), "")));
   return rows;
