@@ -20,6 +20,12 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 option(SIMAUV_WERROR "Treat compiler warnings as errors (CI turns it on)" OFF)
 if(SIMAUV_WERROR)
   add_compile_options(-Werror)
+  if(SIMAUV_SANITIZE)
+    # GCC 12 at -O1 with the sanitizers reports -Wmaybe-uninitialized inside libstdc++'s
+    # std::regex and std::function (false positives the GCC manual warns of for
+    # -fsanitize builds): a warning there, not an error. The Release build keeps it an error.
+    add_compile_options(-Wno-error=maybe-uninitialized)
+  endif()
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
