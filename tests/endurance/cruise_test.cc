@@ -57,19 +57,6 @@ double CorePower(const Vehicle& v, double V, double hotel_W) {
   return testing::TrimmedBatteryPower(v, V, hotel_W);
 }
 
-double GoldenMin(const std::function<double(double)>& f, double a, double b) {
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double c = b - g * (b - a), d = a + g * (b - a), fc = f(c), fd = f(d);
-  while (b - a > 1e-10) {
-    if (fc < fd) {
-      b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(c);
-    } else {
-      a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(d);
-    }
-  }
-  return 0.5 * (a + b);
-}
-
 TEST(Cruise, RangeEquationsFromPowerAndUsableEnergy) {
   CruisePoint p;
   p.ok = true;
@@ -144,7 +131,8 @@ TEST(Cruise, OptimalSpeedMatchesAnIndependentOneDimensionalSearch) {
     const CruiseModel model(v, Environment{}, QuickModel::kSteady, t.gains, CaseBallast{});
     const OptimalSpeed o = OptimalCruiseSpeed(model, c, 0.5, 3.0);
     ASSERT_TRUE(o.ok) << o.message;
-    const double oracle = GoldenMin([&](double V) { return CorePower(v, V, 2000) / (V + c); }, 0.5, 3.0);
+    const double oracle = testing::GoldenSectionMinimum(
+        [&](double V) { return CorePower(v, V, 2000) / (V + c); }, 0.5, 3.0);
     EXPECT_NEAR(o.speed_mps, oracle, kSearchTolerance_mps) << "current " << c;
     EXPECT_FALSE(o.at_bound);
   }

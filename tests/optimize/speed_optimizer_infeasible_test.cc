@@ -15,19 +15,6 @@ constexpr double kHotel_W = 100;
 
 double CorePower(const Vehicle& v, double V) { return testing::TrimmedBatteryPower(v, V, kHotel_W); }
 
-double GoldenMin(const std::function<double(double)>& f, double a, double b) {
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double c = b - g * (b - a), d = a + g * (b - a), fc = f(c), fd = f(d);
-  while (b - a > 1e-10) {
-    if (fc < fd) {
-      b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(c);
-    } else {
-      a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(d);
-    }
-  }
-  return 0.5 * (a + b);
-}
-
 SpeedProblem Route(Objective objective, double capacity_kWh, std::vector<double> lengths_km) {
   SpeedProblem p;
   p.objective = objective;
@@ -58,7 +45,8 @@ TEST(Infeasible, EnergyShortfallGivesNeedAvailableAndFarthest) {
   const Infeasibility& f = s.infeasibility;
   EXPECT_EQ(f.reason, "energy");
   // The oracle: the least energy per metre at the best speed, and how far 2 kWh goes there.
-  const double v_star = GoldenMin([&](double V) { return CorePower(v, V) / V; }, 0.3, 2.6);
+  const double v_star =
+      testing::GoldenSectionMinimum([&](double V) { return CorePower(v, V) / V; }, 0.3, 2.6);
   const double per_m = CorePower(v, v_star) / v_star;
   EXPECT_NEAR(f.needed_J / (100e3 * per_m), 1.0, 1e-6);
   EXPECT_NEAR(f.available_J, 2.0 * 3.6e6, 1e-6);

@@ -21,19 +21,6 @@ constexpr double kCapacity_J = 10e3 * 3600;  // 10 kWh
 constexpr double kHotel_W = 100;
 
 // Golden-section minimiser of f on [a, b] to 1e-10 (the oracle: independent of optimize/).
-double GoldenMin(const std::function<double(double)>& f, double a, double b) {
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double c = b - g * (b - a), d = a + g * (b - a), fc = f(c), fd = f(d);
-  while (b - a > 1e-10) {
-    if (fc < fd) {
-      b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(c);
-    } else {
-      a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(d);
-    }
-  }
-  return 0.5 * (a + b);
-}
-
 // Battery power at V with hotel load, from `simauv trim`'s model: SolveTrim in the vehicle's
 // first mode at 50 m, its own hotel load swapped for hotel_W (battery power is linear in it).
 double CorePower(const Vehicle& v, double V, double hotel_W) {
@@ -72,7 +59,8 @@ void ExpectMatchesOracle(const Schedule& s, const Vehicle& v, double along, doub
   EXPECT_EQ(s.status, PlanStatus::kOptimal) << s.message;
   auto w = [&](double V) { return along + std::sqrt(V * V - cross * cross); };
   const double lo = std::max(0.2, std::hypot(cross, std::max(0.0, 0.05 - along)) + 1e-3);
-  const double v_star = GoldenMin([&](double V) { return CorePower(v, V, kHotel_W) / w(V); }, lo, 2.6);
+  const double v_star =
+      testing::GoldenSectionMinimum([&](double V) { return CorePower(v, V, kHotel_W) / w(V); }, lo, 2.6);
   const double range = kCapacity_J * w(v_star) / CorePower(v, v_star, kHotel_W);
   for (const ScheduleNode& n : s.nodes) EXPECT_NEAR(n.stw_mps, v_star, kSpeedTolerance);
   EXPECT_NEAR(s.range_m / range, 1.0, kRangeTolerance)
@@ -106,7 +94,8 @@ TEST(SpeedOracle, TheseusStillWaterOptimumIsTrimsNotTheZeroIncidenceOne) {
   const Schedule s = OptimizeSpeedSchedule(v, p, o);
   ASSERT_TRUE(s.HasAnswer()) << s.message;
   const double hotel = v.power.hotel_W;
-  const double v_star = GoldenMin([&](double V) { return CorePower(v, V, hotel) / V; }, 0.8, 2.6);
+  const double v_star =
+      testing::GoldenSectionMinimum([&](double V) { return CorePower(v, V, hotel) / V; }, 0.8, 2.6);
   const double range = 250e3 * 3600 * v_star / CorePower(v, v_star, hotel);
   std::printf("Theseus still water: schedule %.6f m/s %.1f m, trim search %.6f m/s %.1f m\n",
       s.nodes.front().stw_mps, s.range_m, v_star, range);
@@ -182,7 +171,7 @@ TEST(SpeedOracle, InternalResistanceMovesTheOptimumSlightlyLower) {
   const Schedule s = OptimizeSpeedSchedule(v, p, Options());
   ASSERT_TRUE(s.HasAnswer()) << s.message;
   const double ph = kHotel_W;
-  const double v_star = GoldenMin(
+  const double v_star = testing::GoldenSectionMinimum(
       [&](double V) {
         const double P = CorePower(v, V, ph);
         const double e = 48, r = 0.5;
@@ -210,8 +199,8 @@ TEST(SpeedOracle, LeastEnergyOnAFixedLegMatchesSearch) {
   const Vehicle v = testing::MakeTestTorpedo();
   const Schedule s = OptimizeSpeedSchedule(v, OneLeg(0.15, 0.0, Objective::kMinEnergy), Options());
   ASSERT_TRUE(s.HasAnswer()) << s.message;
-  const double v_star =
-      GoldenMin([&](double V) { return CorePower(v, V, kHotel_W) / (V + 0.15); }, 0.2, 2.6);
+  const double v_star = testing::GoldenSectionMinimum(
+      [&](double V) { return CorePower(v, V, kHotel_W) / (V + 0.15); }, 0.2, 2.6);
   EXPECT_NEAR(s.nodes.front().stw_mps, v_star, kSpeedTolerance);
   EXPECT_NEAR(s.energy_J / (100e3 * CorePower(v, v_star, kHotel_W) / (v_star + 0.15)), 1.0, 1e-6);
 }

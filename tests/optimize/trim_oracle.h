@@ -21,4 +21,19 @@ inline double TrimmedBatteryPower(const Vehicle& v, double V, double hotel_W) {
   return t.electrical_power_W + (hotel_W - v.power.hotel_W) / v.power.distribution_efficiency;
 }
 
+/// The minimum of a unimodal f on [a, b] by golden-section search, to 1e-10 in the argument:
+/// the 1-D search the optimiser's optima are checked against.
+inline double GoldenSectionMinimum(const std::function<double(double)>& f, double a, double b) {
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double c = b - g * (b - a), d = a + g * (b - a), fc = f(c), fd = f(d);
+  while (b - a > 1e-10) {
+    if (fc < fd) {
+      b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(c);
+    } else {
+      a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(d);
+    }
+  }
+  return 0.5 * (a + b);
+}
+
 }  // namespace simauv::testing
