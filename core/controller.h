@@ -27,6 +27,14 @@ enum ControlChannel {
   kNumChannels
 };
 
+/// The file and registry spelling of the ControlChannel entries.
+inline constexpr const char* kControlChannelNames[kNumChannels] = {
+    "yaw", "pitch", "roll", "yaw_rate", "pitch_rate", "roll_rate", "depth", "depth_rate"};
+
+/// The file and registry spelling of the VirtualCommand rows of the gain matrices.
+inline constexpr const char* kVirtualCommandNames[kNumVirtualCommands] = {
+    "rudder", "sternplane", "bowplane", "roll"};
+
 using GainMatrix = Eigen::Matrix<double, kNumVirtualCommands, kNumChannels>;
 
 /// Gains and limits of the control computer, read from the vehicle's control.yaml.

@@ -28,6 +28,8 @@ struct Interval {
   static constexpr Interval NonNegative() { return {0.0, std::numeric_limits<double>::infinity()}; }
   /// [lo, inf).
   static constexpr Interval AtLeast(double lo) { return {lo, std::numeric_limits<double>::infinity()}; }
+  /// (-inf, hi].
+  static constexpr Interval AtMost(double hi) { return {-std::numeric_limits<double>::infinity(), hi}; }
 
   bool Contains(double x) const {
     const bool above = min_open ? x > min : x >= min;

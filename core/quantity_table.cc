@@ -74,7 +74,72 @@ std::vector<QuantityRow> MakeTable() {
   };
 }
 
-std::vector<QuantityRow> MakeControlTable() {
+// The sign senses of core/controller.h on the loop each virtual command closes.
+struct SignSense {
+  int command, channel, sign;
+  const char* why;
+};
+constexpr SignSense kSenses[] = {
+    {kRudder, kYaw, +1,
+        "a positive yaw error (heading to starboard of the set point) wants a positive rudder (turn to "
+        "port)"},
+    {kRudder, kYawRate, +1, "a positive yaw rate wants a positive rudder"},
+    {kSternplane, kPitch, +1,
+        "a positive pitch error (nose too high) wants a positive sternplane (nose-down moment)"},
+    {kSternplane, kPitchRate, +1, "a positive pitch rate wants a positive sternplane"},
+    {kBowplane, kDepth, +1, "a positive depth error (too deep) wants a positive bowplane (rising)"},
+    {kBowplane, kDepthRate, +1, "a positive depth rate (sinking) wants a positive bowplane"},
+    {kRollCommand, kRoll, -1, "a positive roll error (starboard down) wants a negative roll command"},
+    {kRollCommand, kRollRate, -1, "a positive roll rate wants a negative roll command"},
+};
+
+bool IsRateChannel(int c) {
+  return c == kYawRate || c == kPitchRate || c == kRollRate || c == kDepthRate;
+}
+
+// The unit of a gain entry: the virtual command (rad) per the channel's error; `integral`
+// multiplies the error integrated over time.
+std::string GainUnit(int channel, bool integral) {
+  const bool depth = channel == kDepth || channel == kDepthRate;
+  if (integral) {
+    if (IsRateChannel(channel)) return depth ? "rad/m" : "rad/rad";
+    return depth ? "rad/(m s)" : "rad/(rad s)";
+  }
+  if (IsRateChannel(channel)) return depth ? "rad/(m/s)" : "rad/(rad/s)";
+  return depth ? "rad/m" : "rad/rad";
+}
+
+// One row per entry of [G], [I] and [F].  The sign senses bound [G] (P and D) and [I] (P).
+void AddGainRows(std::vector<QuantityRow>* rows) {
+  constexpr double kGainScale = 1e-3, kGainRelativeScale = 0.05;
+  const struct {
+    const char* matrix;
+    F field;
+  } matrices[] = {{"feedback", F::kFeedbackGain}, {"integral", F::kIntegralGain},
+      {"feedforward", F::kFeedforwardGain}};
+  for (const auto& m : matrices)
+    for (int k = 0; k < kNumVirtualCommands; ++k)
+      for (int c = 0; c < kNumChannels; ++c) {
+        const std::string key = std::string(m.matrix) + "." + kVirtualCommandNames[k];
+        Interval range = Interval::Any();
+        std::string why;
+        const bool signed_entry =
+            m.field == F::kFeedbackGain || (m.field == F::kIntegralGain && !IsRateChannel(c));
+        for (const SignSense& s : kSenses)
+          if (signed_entry && s.command == k && s.channel == c) {
+            range = s.sign > 0 ? Interval::NonNegative() : Interval::AtMost(0);
+            why = std::string(s.why) + " (core/controller.h sign senses)";
+          }
+        QuantityRow r = Row("control." + key + "." + kControlChannelNames[c], "control.yaml", key,
+            GainUnit(c, m.field == F::kIntegralGain), 1, range, kGainScale, m.field,
+            k * kNumChannels + c, why);
+        r.relative_scale = kGainRelativeScale;
+        r.vector_component = true;
+        rows->push_back(r);
+      }
+}
+
+std::vector<QuantityRow> MakeControlScalars() {
   const Interval positive = Interval::Positive(), non_negative = Interval::NonNegative();
   const std::string file = "control.yaml";
   return {
@@ -101,6 +166,12 @@ std::vector<QuantityRow> MakeControlTable() {
       Row("control.set_point_limits.speed_rate_mps2", file, "set_point_limits.speed_rate_mps2", "m/s^2",
           1, positive, 1e-3, F::kSpeedRateLimit),
   };
+}
+
+std::vector<QuantityRow> MakeControlTable() {
+  std::vector<QuantityRow> rows = MakeControlScalars();
+  AddGainRows(&rows);
+  return rows;
 }
 
 bool IsPattern(const QuantityRow& r) { return r.key.find('*') != std::string::npos; }
@@ -197,6 +268,12 @@ double& ControlRef(ControllerGains& g, const QuantityRow& row) {
       return g.heading_rate_limit_radps;
     case F::kSpeedRateLimit:
       return g.speed_rate_limit_mps2;
+    case F::kFeedbackGain:
+      return g.feedback(row.index / kNumChannels, row.index % kNumChannels);
+    case F::kIntegralGain:
+      return g.integral(row.index / kNumChannels, row.index % kNumChannels);
+    case F::kFeedforwardGain:
+      return g.feedforward(row.index / kNumChannels, row.index % kNumChannels);
     default:
       break;
   }

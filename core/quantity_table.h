@@ -41,6 +41,9 @@ enum class QuantityField {
   kDepthRateLimit,
   kHeadingRateLimit,
   kSpeedRateLimit,
+  kFeedbackGain,     ///< feedback(index / kNumChannels, index % kNumChannels), [G]
+  kIntegralGain,     ///< integral(...), [I]
+  kFeedforwardGain,  ///< feedforward(...), [F]
 };
 
 /// One named vehicle quantity.  Pattern rows (index -1) stand for one row per hull
@@ -56,8 +59,10 @@ struct QuantityRow {
   double scale = 1;           ///< typical change for the solver, internal units ...
   double relative_scale = 0;  ///< ... or this fraction of |value| if larger
   QuantityField field = QuantityField::kHullPrime;
-  int index = -1;                 ///< hull term, vector component or plane index; -1 in a pattern row
-  bool vector_component = false;  ///< the key holds a 3-vector; `index` is the component
+  int index = -1;  ///< hull term, vector component or plane index; -1 in a pattern row
+  /// The key holds a list: a 3-vector (`index` is the component) or a gain row of
+  /// kNumChannels numbers (the component is `index % kNumChannels`).
+  bool vector_component = false;
 
   /// The solver scale at a value (internal units).
   double ScaleAt(double value) const;
@@ -112,9 +117,18 @@ auto& QuantityRef(V& vehicle, const QuantityRow& row) {
   return vehicle.hull.prime.at(row.index);
 }
 
-/// The control computer's scalar quantities of control.yaml (names `control.rate_hz`,
-/// `control.speed.kp_rpm_per_mps`, ...): rate, pitch correction, limits, the speed PID and
-/// the set-point limits.  Not in QuantityRows (they are not vehicle fields).
+/// The control computer's quantities of control.yaml: the scalars (names `control.rate_hz`,
+/// `control.pitch_correction_deg`, `control.speed.kp_rpm_per_mps`, ...: rate, pitch
+/// correction, limits, the speed PID and the set-point limits), then one row per entry of the
+/// gain matrices, `control.<matrix>.<command>.<channel>` with matrix `feedback` ([G]),
+/// `integral` ([I]) or `feedforward` ([F]), command a kVirtualCommandNames entry and channel
+/// a kControlChannelNames entry (`control.feedback.sternplane.pitch`), in file key
+/// `<matrix>.<command>` (a list of kNumChannels numbers), rows in channel order.  Units per
+/// channel kind: [G] and [F] in rad/rad, rad/(rad/s), rad/m, rad/(m/s); [I] per second of the
+/// integrated error: rad/(rad s), rad/rad, rad/(m s), rad/m.  The ranges of the entries are
+/// the sign senses of core/controller.h on the loop each command closes (feedback: P and D,
+/// integral: P); the other entries take any finite number.  Not in QuantityRows (they are
+/// not vehicle fields).
 const std::vector<QuantityRow>& ControlQuantityRows();
 
 /// The row of ControlQuantityRows named `name`, or nullopt.

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -17,9 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr const char* kFile = "control.yaml";
-constexpr const char* kChannelNames[kNumChannels] = {
-    "yaw", "pitch", "roll", "yaw_rate", "pitch_rate", "roll_rate", "depth", "depth_rate"};
-
 // A control.yaml quantity of core/quantity_table.h: its leaf key, range and expectation
 // from the table's row.
 double TableNumber(MapReader& r, const char* key) {
@@ -35,8 +33,17 @@ std::string SourceNames() {
   return s;
 }
 
-// A gain row: a quantity whose value is kNumChannels numbers.  MapReader's quantity
-// accessors take scalars and 3-vectors, so the {value, source, note} form is read here.
+// The table's rows of the gain row `key` (`feedback.rudder`), in channel order.
+std::vector<const QuantityRow*> GainRows(const std::string& key) {
+  std::vector<const QuantityRow*> out;
+  for (const QuantityRow& q : ControlQuantityRows())
+    if (q.key == key) out.push_back(&q);
+  return out;
+}
+
+// A gain row: a quantity whose value is kNumChannels numbers, each in its table row's range
+// (the sign senses).  MapReader's quantity accessors take scalars and 3-vectors, so the
+// {value, source, note} form is read here.
 void ReadRow(MapReader& matrix, int row, GainMatrix* m, ProvenanceMap* provenance) {
   const char* key = kGainRowNames[row];
   const std::string what = fmt::format("a quantity {{value: [{} numbers: {}], source: ...}}",
@@ -54,11 +61,22 @@ void ReadRow(MapReader& matrix, int row, GainMatrix* m, ProvenanceMap* provenanc
   if (!parsed) q->Fail("source", "one of " + SourceNames());
   const std::optional<std::string> note = q->OptionalString("note");
   q->Finish();
-  for (int c = 0; c < kNumChannels; ++c) (*m)(row, c) = values[c];
+  const std::vector<const QuantityRow*> rows = GainRows(q->path());
+  if (rows.size() != static_cast<std::size_t>(kNumChannels))
+    throw std::logic_error("core/quantity_table: no rows for control.yaml " + q->path());
+  for (int c = 0; c < kNumChannels; ++c) {
+    const QuantityRow& e = *rows[c];
+    if (!e.range.Contains(values[c]))
+      matrix.Fail(key, fmt::format("{} in column {} ({}, {} = {} {})", e.range.Describe(), c,
+                           kControlChannelNames[c], e.name, values[c], e.unit) +
+                           (e.why.empty() ? "" : ": " + e.why));
+    (*m)(row, c) = values[c];
+  }
   if (provenance) {
     Provenance p;
     p.source = *parsed;
     p.note = note.value_or("");
+    p.line = q->line();
     (*provenance)[q->path()] = p;
   }
 }
@@ -82,39 +100,6 @@ GainMatrix ReadMatrix(MapReader& r, const char* key, bool all_rows, ProvenanceMa
   }
   sub->Finish();
   return m;
-}
-
-// The sign senses of core/controller.h on the loops each virtual command closes.
-struct SignSense {
-  int row, channel, sign;
-  const char* why;
-};
-constexpr SignSense kSenses[] = {
-    {kRudder, kYaw, +1,
-        "a positive yaw error (heading to starboard of the set point) wants a positive rudder (turn to "
-        "port)"},
-    {kRudder, kYawRate, +1, "a positive yaw rate wants a positive rudder"},
-    {kSternplane, kPitch, +1,
-        "a positive pitch error (nose too high) wants a positive sternplane (nose-down moment)"},
-    {kSternplane, kPitchRate, +1, "a positive pitch rate wants a positive sternplane"},
-    {kBowplane, kDepth, +1, "a positive depth error (too deep) wants a positive bowplane (rising)"},
-    {kBowplane, kDepthRate, +1, "a positive depth rate (sinking) wants a positive bowplane"},
-    {kRollCommand, kRoll, -1, "a positive roll error (starboard down) wants a negative roll command"},
-    {kRollCommand, kRollRate, -1, "a positive roll rate wants a negative roll command"},
-};
-
-void CheckSigns(MapReader& r, const char* matrix_key, const GainMatrix& m, bool rates) {
-  for (const SignSense& s : kSenses) {
-    const bool is_rate = s.channel == kYawRate || s.channel == kPitchRate || s.channel == kRollRate ||
-                         s.channel == kDepthRate;
-    if (is_rate && !rates) continue;
-    const double g = m(s.row, s.channel);
-    if (g * s.sign >= 0) continue;
-    MapReader sub = r.Sub(matrix_key);  // re-opened for the error's line: Fail needs the row's mapping
-    sub.Fail(kGainRowNames[s.row],
-        fmt::format("{} {} 0 in column {} ({}): {} (core/controller.h sign senses)", matrix_key,
-            s.sign > 0 ? ">=" : "<=", s.channel, kChannelNames[s.channel], s.why));
-  }
 }
 
 }  // namespace
@@ -147,10 +132,6 @@ ControllerGains ReadControllerGains(
   g.speed_rate_limit_mps2 = TableNumber(limits, "set_point_limits.speed_rate_mps2");
   limits.Finish();
   r.Finish();
-
-  // Sign senses, after the whole file is known to be well formed.
-  CheckSigns(r, "feedback", g.feedback, true);
-  if (r.Has("integral")) CheckSigns(r, "integral", g.integral, false);
 
   std::string why;
   if (!g.IsValid(&why))

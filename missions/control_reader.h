@@ -10,17 +10,17 @@
 namespace simauv {
 
 /// The file spelling of the gain-matrix rows, in VirtualCommand order.
-inline constexpr const char* kGainRowNames[kNumVirtualCommands] = {
-    "rudder", "sternplane", "bowplane", "roll"};
+inline constexpr const auto& kGainRowNames = kVirtualCommandNames;
 
 /// Reads `folder`/control.yaml, the vehicle's control computer: rate_hz, mode (a name of
 /// `vehicle.mode_names`), the [G], [I], [F] matrices of the paper's set-point law (one
 /// quantity per virtual command, 8 numbers in ControlChannel order), the pitch correction,
 /// the virtual-command and integrator limits, the speed PID and the set-point rate limits.
-/// Converts `_deg` and `_degps` to radians.  Checks every key, the ranges and sign senses of
-/// docs/vehicle_format.md and ControllerGains::IsValid.
+/// Converts `_deg` and `_degps` to radians.  Checks every key, each number against its row
+/// of ControlQuantityRows (core/quantity_table.h: its range, for a gain entry the sign sense
+/// of its loop) and ControllerGains::IsValid.
 /// @param provenance  if not null, receives each quantity's provenance by key path (gain rows
-///                    as `feedback.rudder`, with line 0: their lines are not recorded)
+///                    as `feedback.rudder`)
 /// @throws InputError naming file, line, key, value and expectation for any bad input,
 ///         including a missing file
 ControllerGains ReadControllerGains(

@@ -552,6 +552,7 @@ void MapReader::Fail(std::string_view key, const std::string& expected) const {
 void MapReader::Finish() const { impl_->Finish(); }
 
 const std::string& MapReader::path() const { return impl_->path; }
+int MapReader::line() const { return impl_->line; }
 const std::string& MapReader::file() const { return impl_->doc->file; }
 const ProvenanceMap& MapReader::provenance() const { return impl_->doc->provenance; }
 

@@ -122,6 +122,8 @@ class MapReader {
 
   /// Dotted path of this mapping from the root; empty at the root.
   const std::string& path() const;
+  /// 1-based line of this mapping's key in its parent; 0 at the root.
+  int line() const;
   /// The file this mapping was read from.
   const std::string& file() const;
   /// Provenance of every quantity and table read so far from the whole file.

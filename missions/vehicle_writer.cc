@@ -30,17 +30,21 @@ std::string Quote(const std::string& s) {
 std::string Num(double x) { return fmt::format("{}", x); }
 
 // The value text of a file's key, in file units: from the gains for control.yaml, else from
-// the vehicle (a 3-vector key from its three component rows).
+// the vehicle (a list key, a 3-vector or a gain row, from its component rows).
 std::string ValueText(
     const Vehicle& v, const ControllerGains* gains, const std::string& file, const std::string& key) {
   if (file == "control.yaml") {
     if (gains == nullptr)
       throw std::invalid_argument("control.yaml: " + key + " needs the controller gains");
-    return Num(ControlValue(*gains, QuantityAt(file, key)) * QuantityAt(file, key).file_factor);
   }
   std::vector<std::string> parts;
-  for (const QuantityRow& r : QuantityRows(v))
-    if (r.key == key) parts.push_back(Num(FileValue(v, r)));
+  if (file == "control.yaml") {
+    for (const QuantityRow& r : ControlQuantityRows())
+      if (r.key == key) parts.push_back(Num(ControlValue(*gains, r) * r.file_factor));
+  } else {
+    for (const QuantityRow& r : QuantityRows(v))
+      if (r.key == key) parts.push_back(Num(FileValue(v, r)));
+  }
   if (parts.empty()) throw std::invalid_argument("not a calibratable vehicle quantity: " + key);
   if (parts.size() == 1) return parts[0];
   return fmt::format("[{}]", fmt::join(parts, ", "));
@@ -82,6 +86,22 @@ std::string Leaf(const std::string& key) {
 
 std::string Indent(const std::string& line) { return line.substr(0, line.find_first_not_of(' ')); }
 
+// The note of a calibrated quantity.  A control.yaml gain row holds 8 entries and one
+// source: when some are refit, the note keeps what the others came from.
+std::string Note(const CalibratedQuantity& q, const Provenance* before) {
+  if (q.file != "control.yaml" || before == nullptr || before->source == Source::kCalibration)
+    return q.note;
+  const std::optional<QuantityRow> gain = [&]() -> std::optional<QuantityRow> {
+    for (const QuantityRow& r : ControlQuantityRows())
+      if (r.key == q.key && r.vector_component) return r;
+    return std::nullopt;
+  }();
+  if (!gain) return q.note;
+  std::string s = q.note + "; the other entries as before (" + std::string(SourceName(before->source));
+  if (!before->note.empty()) s += ": " + before->note;
+  return s + ")";
+}
+
 }  // namespace
 
 CalibratedQuantity VehicleQuantityKey(
@@ -107,10 +127,11 @@ void WriteVehicleFolder(const fs::path& source, const Vehicle& vehicle,
   for (const CalibratedQuantity& q : calibrated) {
     const fs::path f = out / q.file;
     std::vector<std::string> lines = ReadLines(f);
-    const std::string text = fmt::format("{}: {{value: {}, source: calibration, note: {}}}", Leaf(q.key),
-        ValueText(vehicle, gains, q.file, q.key), Quote(q.note));
     const auto& pm = prov[q.file];
     const auto it = pm.find(q.key);
+    const std::string text = fmt::format("{}: {{value: {}, source: calibration, note: {}}}", Leaf(q.key),
+        ValueText(vehicle, gains, q.file, q.key),
+        Quote(Note(q, it == pm.end() ? nullptr : &it->second)));
     if (it != pm.end() && it->second.line > 0 && it->second.line <= static_cast<int>(lines.size())) {
       std::string& l = lines[it->second.line - 1];
       l = Indent(l) + text;
@@ -129,6 +150,14 @@ void WriteVehicleFolder(const fs::path& source, const Vehicle& vehicle,
       const auto s = pm.find(sibling);
       if (s == pm.end()) throw std::runtime_error("cannot place " + q.key + " in " + f.string());
       lines.insert(lines.begin() + s->second.line, Indent(lines[s->second.line - 1]) + text);
+    } else if (const auto dot = q.key.find('.'); dot != std::string::npos) {
+      // A key of a nested mapping (control.yaml's `integral.sternplane`): under its parent,
+      // which is added at the end if the file lacks it.
+      const std::string parent = q.key.substr(0, dot) + ":";
+      std::size_t k = 0;
+      while (k < lines.size() && lines[k] != parent) ++k;
+      if (k == lines.size()) lines.push_back(parent);
+      lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(k) + 1, "  " + text);
     } else {
       lines.push_back(text);
     }

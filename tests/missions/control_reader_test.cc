@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <sstream>
 
 #include "core/quantity_table.h"
 #include "missions/input_error.h"
@@ -170,18 +172,19 @@ TEST(ControlReaderError, WrongSignNamesTheLoop) {
   const Edited e = ReadEdited("[1.0, 0, 0, 0.5, 0, 0, 0, 0]", "[-1.0, 0, 0, 0.5, 0, 0, 0, 0]");
   EXPECT_EQ(e.message,
       e.at +
-          "key 'feedback.rudder' = [-1.0, 0, 0, 0.5, 0, 0, 0, 0]: expected feedback >= 0 in "
-          "column 0 (yaw): a positive yaw error (heading to starboard of the set point) wants a "
-          "positive rudder (turn to port) (core/controller.h sign senses)");
+          "key 'feedback.rudder' = [-1.0, 0, 0, 0.5, 0, 0, 0, 0]: expected a number >= 0 in "
+          "column 0 (yaw, control.feedback.rudder.yaw = -1 rad/rad): a positive yaw error (heading "
+          "to starboard of the set point) wants a positive rudder (turn to port) (core/controller.h "
+          "sign senses)");
 }
 
 TEST(ControlReaderError, WrongIntegralSign) {
   const Edited e = ReadEdited("[0, 0, 0, 0, 0, 0, 0.01, 0]", "[0, 0, 0, 0, 0, 0, -0.01, 0]");
   EXPECT_EQ(e.message,
       e.at +
-          "key 'integral.bowplane' = [0, 0, 0, 0, 0, 0, -0.01, 0]: expected integral >= 0 in "
-          "column 6 (depth): a positive depth error (too deep) wants a positive bowplane (rising) "
-          "(core/controller.h sign senses)");
+          "key 'integral.bowplane' = [0, 0, 0, 0, 0, 0, -0.01, 0]: expected a number >= 0 in "
+          "column 6 (depth, control.integral.bowplane.depth = -0.01 rad/(m s)): a positive depth "
+          "error (too deep) wants a positive bowplane (rising) (core/controller.h sign senses)");
 }
 
 TEST(ControlReaderError, OutOfRange) {
@@ -246,8 +249,9 @@ TEST_P(ControlTable, WriterRoundTripOfEveryRow) {
   std::vector<CalibratedQuantity> cal;
   for (const QuantityRow& r : ControlQuantityRows()) {
     const double file_value = ControlValue(g, r) * r.file_factor;
-    const double changed =
-        file_value == 0 ? 0.5 : file_value * (r.range.Contains(file_value * 1.02) ? 1.02 : 0.98);
+    const double changed = file_value == 0
+                               ? (r.range.Contains(0.5) ? 0.5 : -0.5)
+                               : file_value * (r.range.Contains(file_value * 1.02) ? 1.02 : 0.98);
     ASSERT_TRUE(r.range.Contains(changed)) << r.name;
     ControlRef(w, r) = changed / r.file_factor;
     cal.push_back(VehicleQuantityKey(r.name, v, "round trip of " + r.name));
@@ -263,7 +267,109 @@ TEST_P(ControlTable, WriterRoundTripOfEveryRow) {
     EXPECT_NE(ControlValue(back, r), ControlValue(g, r)) << r.name;
     EXPECT_EQ(prov[r.key].source, Source::kCalibration) << r.name;
   }
-  EXPECT_EQ(back.feedback, g.feedback);  // the gain rows are kept
+  EXPECT_EQ(back.mode, g.mode);  // not a quantity row: kept
+}
+
+// Every number of control.yaml is a row of the table: each quantity the reader records
+// (but the mode, a name) has rows with its key, one per number of its value, and the rows
+// of a key are the numbers in file order.
+TEST_P(ControlTable, EveryNumberResolvesToARow) {
+  const Vehicle v = ReadVehicle(Folder());
+  ProvenanceMap prov;
+  const ControllerGains g = ReadControllerGains(Folder(), v, &prov);
+  const std::string text = ReadText(Folder() / "control.yaml");
+  int numbers = 0;
+  for (const auto& [key, p] : prov) {
+    if (key == "mode") continue;
+    std::vector<const QuantityRow*> rows;
+    for (const QuantityRow& r : ControlQuantityRows())
+      if (r.key == key) rows.push_back(&r);
+    ASSERT_FALSE(rows.empty()) << key << " has no row in core/quantity_table";
+    // The numbers as written on the key's line (the shipped files give a quantity a line).
+    ASSERT_GT(p.line, 0) << key;
+    std::string line;
+    {
+      std::istringstream in(text);
+      for (int k = 0; k < p.line; ++k) std::getline(in, line);
+    }
+    const std::size_t open = line.find("value:") + 6;
+    const std::size_t close =
+        line[line.find_first_not_of(' ', open)] == '[' ? line.find(']', open) + 1 : line.find(',', open);
+    std::string values = line.substr(open, close - open);
+    for (char& c : values)
+      if (c == '[' || c == ']' || c == ',') c = ' ';
+    std::istringstream in(values);
+    std::vector<double> written;
+    for (double x; in >> x;) written.push_back(x);
+    ASSERT_EQ(written.size(), rows.size()) << key << ": " << line;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      EXPECT_NEAR(ControlValue(g, *rows[k]) * rows[k]->file_factor, written[k],
+          1e-12 * (1 + std::abs(written[k])))
+          << rows[k]->name;
+      EXPECT_TRUE(rows[k]->range.Contains(written[k])) << rows[k]->name;
+    }
+    numbers += static_cast<int>(written.size());
+  }
+  EXPECT_GE(numbers, 10 + 4 * kNumChannels) << "the scalars and at least [G]";
+}
+
+// The registry names of the gain entries are readable and say their unit by channel kind.
+TEST(ControlTableRows, GainEntriesAreNamedByMatrixCommandAndChannel) {
+  const std::optional<QuantityRow> pitch = FindControlQuantity("control.feedback.sternplane.pitch");
+  ASSERT_TRUE(pitch);
+  EXPECT_EQ(pitch->file, "control.yaml");
+  EXPECT_EQ(pitch->key, "feedback.sternplane");
+  EXPECT_EQ(pitch->unit, "rad/rad");
+  EXPECT_EQ(pitch->range.Describe(), "a number >= 0") << "the pitch loop's sign sense";
+  const std::optional<QuantityRow> dr = FindControlQuantity("control.feedback.bowplane.depth_rate");
+  ASSERT_TRUE(dr);
+  EXPECT_EQ(dr->unit, "rad/(m/s)");
+  const std::optional<QuantityRow> di = FindControlQuantity("control.integral.bowplane.depth");
+  ASSERT_TRUE(di);
+  EXPECT_EQ(di->unit, "rad/(m s)");
+  const std::optional<QuantityRow> roll = FindControlQuantity("control.integral.roll.roll");
+  ASSERT_TRUE(roll);
+  EXPECT_EQ(roll->range.Describe(), "a number <= 0");
+  const std::optional<QuantityRow> ff = FindControlQuantity("control.feedforward.bowplane.depth");
+  ASSERT_TRUE(ff);
+  EXPECT_EQ(ff->range.Describe(), "a number") << "[F] has no sign sense";
+  EXPECT_FALSE(FindControlQuantity("control.feedback.sternplane.pitchrate"));
+  // ControlRef reaches the matrix entry the name says.
+  ControllerGains g;
+  ControlRef(g, *pitch) = 0.7;
+  ControlRef(g, *di) = 0.003;
+  EXPECT_EQ(g.feedback(kSternplane, kPitch), 0.7);
+  EXPECT_EQ(g.integral(kBowplane, kDepth), 0.003);
+  EXPECT_EQ(g.feedback.cwiseAbs().sum(), 0.7);
+  EXPECT_EQ(ControlValue(g, *pitch), 0.7);
+  EXPECT_EQ(ControlQuantityRows().size(), 11u + 3u * kNumVirtualCommands * kNumChannels);
+}
+
+// A refit gain entry rewrites its row in place: the other entries keep their values, and the
+// note keeps what they came from.
+TEST(ControlTableRows, OneRefitGainEntryKeepsTheOthersAndTheirSource) {
+  const fs::path folder = fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus";
+  const Vehicle v = ReadVehicle(folder);
+  ProvenanceMap before;
+  const ControllerGains g = ReadControllerGains(folder, v, &before);
+  ControllerGains w = g;
+  w.feedback(kSternplane, kPitch) = 0.62;
+  w.integral(kSternplane, kPitch) = 0.004;  // a row the file does not have
+  ScratchFolder scratch;
+  WriteVehicleFolder(folder, v,
+      {VehicleQuantityKey("control.feedback.sternplane.pitch", v, "refit to X"),
+          VehicleQuantityKey("control.integral.sternplane.pitch", v, "refit to Y")},
+      scratch.dir() / "out", &w);
+  ProvenanceMap prov;
+  const ControllerGains back = ReadControllerGains(scratch.dir() / "out", v, &prov);
+  EXPECT_EQ(back.feedback, w.feedback);
+  EXPECT_EQ(back.integral, w.integral);
+  EXPECT_EQ(prov.at("feedback.sternplane").source, Source::kCalibration);
+  EXPECT_EQ(prov.at("feedback.sternplane").note,
+      "refit to X; the other entries as before (assumption: " + before.at("feedback.sternplane").note +
+          ")");
+  EXPECT_EQ(prov.at("integral.sternplane").note, "refit to Y");
+  EXPECT_EQ(prov.at("feedback.rudder").source, Source::kAssumption);
 }
 
 INSTANTIATE_TEST_SUITE_P(Vehicles, ControlTable, ::testing::Values("theseus", "minimal"));
