@@ -40,11 +40,11 @@ struct IdentifyArgs {
   double interval_s = 0.5;
 };
 
-std::vector<ParameterDef> FitDefs(const IdentifyArgs& a, const Vehicle& v) {
+std::vector<ParameterDef> FitDefs(const IdentifyArgs& a, const Vehicle& v, const ControllerGains& g) {
   std::vector<ParameterDef> defs;
   for (const std::string& n : SplitList(a.fit)) {
     try {
-      defs.push_back(ResolveParameter(n, v));
+      defs.push_back(ResolveParameter(n, v, g));
     } catch (const std::invalid_argument& e) {
       throw InputError("--fit", 0, "", e.what(), "registry names (identify/README.md)");
     }
@@ -83,7 +83,7 @@ int RunIdentify(const IdentifyArgs& a) {
   o.steady = a.steady;
   o.fit = a.fit;
   o.priors = a.priors;
-  o.defs = FitDefs(a, v);
+  o.defs = FitDefs(a, v, gains);
   o.log.segment_s = a.segment_s;
   o.log.rk4_step_s = a.rk4_step_s;
   o.log.robust = a.robust;

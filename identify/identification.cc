@@ -113,10 +113,12 @@ Identification Identify(const Vehicle& vehicle, const ControllerGains& gains,
   std::vector<double> s;
   for (const IdentifiedValue& v : id.values) defs.push_back(v.def), s.push_back(v.s);
   id.corrected = VehicleWithValues(vehicle, defs, s);
+  id.corrected_gains = GainsWithValues(gains, defs, s);
   std::set<std::string> seen;  // file:key (cg_x and cg_y share cg_m): the first note stays
   for (const IdentifiedValue& v : id.values)
     for (const std::string& q : v.def.quantities) {
-      const std::optional<QuantityRow> row = FindQuantity(q, vehicle);
+      std::optional<QuantityRow> row = FindQuantity(q, vehicle);
+      if (!row) row = FindControlQuantity(q);
       if (!row || !seen.insert(row->file + ":" + row->key).second) continue;
       id.calibrated.push_back(
           {q, fmt::format("simauv identify from {}: {} = {} (sigma {}) {}", id.sources, v.def.Label(),

@@ -55,7 +55,7 @@ struct IdentifiedValue {
 
 /// A vehicle-file quantity the corrected folder rewrites: table row name and its note.
 struct QuantityNote {
-  std::string quantity;  ///< core/quantity_table.h row name ("cg_x", "Xuu")
+  std::string quantity;  ///< core/quantity_table.h row name ("cg_x", "Xuu", "control.rate_hz")
   std::string note;
 };
 
@@ -67,6 +67,7 @@ struct Identification {
   std::optional<SteadyIdentification> steady;
   std::vector<IdentifiedValue> values;  ///< the merged result
   Vehicle corrected;                    ///< the vehicle with `values` written in
+  ControllerGains corrected_gains;      ///< the gains with the control.yaml `values` written in
   std::vector<QuantityNote> calibrated;
   std::vector<std::string> warnings;
   bool ok = true;

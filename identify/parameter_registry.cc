@@ -67,6 +67,18 @@ ParameterDef FromRow(
   return d;
 }
 
+// A control.yaml parameter: value, unit, scale and bounds from the row, reference from the gains.
+ParameterDef FromControlRow(const QuantityRow& row, const ControllerGains& gains) {
+  const double value = ControlValue(gains, row);
+  ParameterDef d =
+      Make(row.name, ParameterKind::kControl, value, row.ScaleAt(value), row.file_factor, row.unit);
+  d.quantity = row;
+  d.lower = row.range.min / row.file_factor;
+  d.upper = row.range.max / row.file_factor;
+  d.quantities = {row.name};
+  return d;
+}
+
 }  // namespace
 
 double TowPointZ(const Vehicle& vehicle) {
@@ -91,10 +103,21 @@ std::vector<std::string> KnownParameterNames(const Vehicle& v) {
   }
   for (const auto& g : groups)
     for (const char* a : {".lift_slope", ".offset_deg", ".effectiveness"}) names.push_back(g + a);
+  for (const QuantityRow& r : ControlQuantityRows()) names.push_back(r.name);
   return names;
 }
 
+ParameterDef ResolveParameter(const std::string& name, const Vehicle& v, const ControllerGains& gains) {
+  if (const std::optional<QuantityRow> row = FindControlQuantity(name))
+    return FromControlRow(*row, gains);
+  return ResolveParameter(name, v);
+}
+
 ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
+  if (FindControlQuantity(name))
+    throw std::invalid_argument("parameter '" + name +
+                                "' is a control.yaml quantity: it is resolved against the controller "
+                                "gains (ResolveParameter(name, vehicle, gains))");
   // Vehicle-file quantities (plane rows are addressed by group below).
   if (const std::optional<QuantityRow> row = FindQuantity(name, v); row && row->file != "planes.yaml")
     return FromRow(name, ParameterKind::kQuantity, *row, v);
@@ -179,8 +202,25 @@ ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
       "thrust_deduction, propeller_diameter_m, mass_kg, volume_m3, cg_x, cg_y, cg_z, cb_x, cb_y, cb_z, "
       "<planes>.lift_slope|offset_deg|effectiveness, sternplane.offset_deg, current_north_mps, "
       "current_east_mps, pitch_offset_deg, roll_offset_deg, heading_offset_deg, net_weight_kg, "
-      "towed_drag_m2";
+      "towed_drag_m2, control.<control.yaml quantity> (control.pitch_correction_deg, "
+      "control.speed.kp_rpm_per_mps, control.feedback.sternplane.pitch, ...)";
   throw std::invalid_argument(msg);
+}
+
+void ApplyControlParameters(
+    const std::vector<ParameterDef>& defs, const double* s, int run, ControllerGains* gains) {
+  for (std::size_t k = 0; k < defs.size(); ++k) {
+    const ParameterDef& d = defs[k];
+    if (d.kind != ParameterKind::kControl || (d.per_run && d.run != run)) continue;
+    ControlRef(*gains, d.quantity) = d.reference + d.scale * s[k];
+  }
+}
+
+ControllerGains GainsWithValues(
+    const ControllerGains& gains, const std::vector<ParameterDef>& defs, const std::vector<double>& s) {
+  ControllerGains out = gains;
+  if (!defs.empty()) ApplyControlParameters(defs, s.data(), -1, &out);
+  return out;
 }
 
 Vehicle VehicleWithValues(

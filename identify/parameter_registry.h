@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/controller.h"
 #include "core/hull_coefficients.h"
 #include "core/quantity_table.h"
 #include "core/vehicle.h"
@@ -27,6 +28,10 @@ enum class ParameterKind {
   kHeadingSensorOffset,
   kNetWeight,  ///< weight minus buoyancy added at the hull's cg, kg
   kTowedDrag,  ///< drag area of a towed float or wire at the top of the hull, m^2
+  /// One row of ControlQuantityRows (control.yaml: `control.pitch_correction_deg`,
+  /// `control.feedback.sternplane.pitch`, ...): it changes the ControllerGains, not the vehicle
+  /// (ApplyControlParameters writes it; ApplyParameters leaves it alone).
+  kControl,
 };
 
 /// A Gaussian prior in file units.
@@ -40,14 +45,14 @@ struct Prior {
 struct ParameterDef {
   std::string name;  ///< as registered, e.g. "Xuu", "tail.effectiveness", "current_north_mps"
   ParameterKind kind = ParameterKind::kQuantity;
-  QuantityRow quantity;  ///< kQuantity: the table row it sets
+  QuantityRow quantity;  ///< kQuantity, kControl: the table row it sets
   /// Names of the quantity-table rows whose file values it changes (the corrected vehicle
   /// folder rewrites these); empty for effects outside the vehicle (currents, sensor offsets).
   std::vector<std::string> quantities;
   std::vector<int> planes;  ///< plane indices (plane kinds)
   std::vector<double>
       plane_weight;  ///< offsets: per-plane weight; lift slope/effectiveness: base ratio to the first
-  double reference = 0;    ///< the vehicle's value (internal units)
+  double reference = 0;    ///< the vehicle's (kControl: the gains') value (internal units)
   double scale = 1;        ///< internal units per unit of s
   double file_factor = 1;  ///< file units per internal unit
   std::string unit;        ///< file unit ("" for prime derivatives)
@@ -73,12 +78,21 @@ struct ParameterDef {
   bool Bounded() const { return std::isfinite(lower) || std::isfinite(upper); }
 };
 
-/// Every name the registry knows, for help and errors (plane names expanded).
+/// Every name the registry knows, for help and errors (plane names expanded, then the
+/// control.yaml quantities `control.*` of ControlQuantityRows).
 std::vector<std::string> KnownParameterNames(const Vehicle& vehicle);
 
-/// Resolves `name` for `vehicle` (see identify/README.md, "Parameter registry").
+/// Resolves `name` for `vehicle` and its control computer `gains` (see identify/README.md,
+/// "Parameter registry"): a `control.*` name becomes a kControl parameter whose reference is
+/// its value in `gains`, every other name as the two-argument form.
 /// Per-run parameters come back with run = -1; the fit expands them per run.
 /// @throws std::invalid_argument for an unknown name, naming the nearest known one
+ParameterDef ResolveParameter(
+    const std::string& name, const Vehicle& vehicle, const ControllerGains& gains);
+
+/// As above for the vehicle's quantities and effects only.
+/// @throws std::invalid_argument for an unknown name, and for a `control.*` name (its
+///         reference value is in the gains: use the three-argument form)
 ParameterDef ResolveParameter(const std::string& name, const Vehicle& vehicle);
 
 /// Height of the tow point above the axis used by kTowedDrag: the top of the hull (m, z_B).
@@ -136,6 +150,8 @@ void ApplyParameters(const std::vector<ParameterDef>& defs, const T* s, int run,
       case ParameterKind::kNetWeight:
       case ParameterKind::kTowedDrag:
         break;  // additive: below
+      case ParameterKind::kControl:
+        break;  // the gains, not the vehicle: ApplyControlParameters
     }
   }
   for (std::size_t k = 0; k < defs.size(); ++k) {
@@ -152,6 +168,19 @@ void ApplyParameters(const std::vector<ParameterDef>& defs, const T* s, int run,
     }
   }
 }
+
+/// Writes the values `s` of the kControl parameters of `defs` into `gains` (already holding
+/// the reference values; other kinds are skipped): gains = reference + scale * s, internal
+/// units (`control.pitch_correction_deg` sets gains->pitch_correction_rad).  Per-run
+/// parameters apply only when def.run == run.  In double: the closed-loop fits (steady trim,
+/// manoeuvres) differentiate numerically.
+void ApplyControlParameters(
+    const std::vector<ParameterDef>& defs, const double* s, int run, ControllerGains* gains);
+
+/// The gains with the kControl values `s` of `defs` written in: what the corrected vehicle
+/// folder's control.yaml holds.
+ControllerGains GainsWithValues(
+    const ControllerGains& gains, const std::vector<ParameterDef>& defs, const std::vector<double>& s);
 
 /// The vehicle with the parameter values (file units) written in: what the corrected
 /// vehicle folder holds.  Per-run parameters (currents) and sensor offsets do not belong to

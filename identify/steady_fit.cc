@@ -32,13 +32,18 @@ SteadyPrediction PredictSteady(const Vehicle& vehicle, const ControllerGains& ga
   Vehicle v = vehicle;
   Environment env;
   SensorOffsets<double> off;
-  if (!defs.empty()) ApplyParameters<double>(defs, s.data(), -1, TowPointZ(vehicle), &v, &env, &off);
+  // The vehicle's and the control computer's parameters: a steady row is flown closed loop.
+  ControllerGains g = gains;
+  if (!defs.empty()) {
+    ApplyParameters<double>(defs, s.data(), -1, TowPointZ(vehicle), &v, &env, &off);
+    ApplyControlParameters(defs, s.data(), -1, &g);
+  }
   env.current_N_mps.setZero();
   SteadyPrediction p;
   TrimOptions to;
   to.speed_mps = speed_mps;
   to.depth_m = row.depth_m;
-  to.controller = &gains;
+  to.controller = &g;
   to.tolerance = 1e-12;
   std::string why;
   if (!to.IsValid(&why)) {

@@ -34,7 +34,8 @@ struct SteadyPrediction {
   double rpm = 0, pitch_rad = 0, roll_rad = 0, sternplane_rad = 0, bowplane_rad = 0;
 };
 
-/// The closed-loop steady state at through-water `speed_mps` with the parameters applied
+/// The closed-loop steady state at through-water `speed_mps` with the parameters applied:
+/// the vehicle's to the vehicle, the control.yaml ones (kControl) to a copy of `gains`
 /// (sensor offsets added to the predicted attitude).
 SteadyPrediction PredictSteady(const Vehicle& vehicle, const ControllerGains& gains,
     const std::vector<ParameterDef>& defs, const std::vector<double>& s, double speed_mps,

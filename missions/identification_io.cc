@@ -411,7 +411,7 @@ void WriteIdentification(
   std::vector<CalibratedQuantity> cal;
   for (const QuantityNote& q : id.calibrated)
     cal.push_back(VehicleQuantityKey(q.quantity, id.corrected, q.note));
-  WriteVehicleFolder(id.options.vehicle_folder, id.corrected, cal, out / "vehicle");
+  WriteVehicleFolder(id.options.vehicle_folder, id.corrected, cal, out / "vehicle", &id.corrected_gains);
   WriteFileAtomically(out / "report.json", IdentificationJson(id, out));
   WriteFileAtomically(out / "config.json", ConfigJson(id).dump(2) + "\n");
   WriteFileAtomically(out / "report.md", IdentificationMarkdown(id));

@@ -80,6 +80,26 @@ else
   fail "identify exited $?"
 fi
 
+# identify a control.yaml quantity on Table 1 (the pitch correction): the pitch residual
+# falls, and the corrected folder's control.yaml holds the fitted value as a calibration.
+if "$SIMAUV" identify --vehicle theseus --steady "$SRC/data/trials/theseus_table1.csv" \
+    --fit control.pitch_correction_deg --no-effects --out "$WORK/idc" > "$WORK/idc.txt"; then
+  ok=$(python3 - "$WORK/idc" <<'PY'
+import json, re, sys
+j = json.load(open(sys.argv[1] + "/report.json"))
+f = j["steady"]["fitted"][0]
+line = [l for l in open(sys.argv[1] + "/vehicle/control.yaml") if l.startswith("pitch_correction_deg:")][0]
+value = float(re.search(r"value: ([-0-9.e]+)", line).group(1))
+print(f["name"] == "control.pitch_correction_deg" and abs(value - f["value"]) < 1e-9 and
+      "source: calibration" in line and "control.yaml:pitch_correction_deg" in j["calibrated_quantities"] and
+      j["steady"]["rms_after"]["pitch_deg"] < j["steady"]["rms_before"]["pitch_deg"])
+PY
+)
+  [ "$ok" = True ] && pass "identify --fit control.pitch_correction_deg" || fail "identify control quantity: $ok"
+else
+  fail "identify --fit control.pitch_correction_deg exited $?"
+fi
+
 # endurance and report: the study's table, then an HTML page with its figures.
 if "$SIMAUV" endurance "$SRC/missions/theseus/endurance_study.yaml" --out "$WORK/end" > "$WORK/end.txt" &&
    "$SIMAUV" report "$WORK/end" > "$WORK/report.txt"; then
