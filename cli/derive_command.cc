@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include "cli/command.h"
+#include "core/units.h"
 #include "core/derivative_estimate.h"
 #include "missions/input_error.h"
 #include "missions/vehicle_reader.h"
@@ -15,7 +16,7 @@ struct DeriveArgs {
   std::string out;
   bool json = false;
   double speed_mps = 2.0;
-  double rho = 1025.0;
+  double rho = kSeaWaterDensityKgpm3;
 };
 
 int RunDerive(const DeriveArgs& a) {
@@ -42,6 +43,12 @@ int RunDerive(const DeriveArgs& a) {
       const std::string name(kHullTerms[i].name);
       const auto it = est.method.find(name);
       fmt::print("{:<8} {:>13.6g}  {}\n", name, c, it == est.method.end() ? "" : it->second);
+    }
+    if (est.hull.friction_area_m2 > 0) {
+      const auto it = est.method.find("friction_area_m2");
+      fmt::print("{:<8} {:>13.6g}  {} (friction_area_m2, m^2; roughness {:g})\n", "friction",
+          est.hull.friction_area_m2, it == est.method.end() ? "" : it->second,
+          est.hull.friction_roughness);
     }
     for (std::size_t i = 0; i < v.planes.size(); ++i)
       fmt::print("plane {:<16} lift slope {:.3f} /rad (aspect ratio {:.2f})\n", v.planes[i].name,

@@ -18,7 +18,7 @@ struct TrimArgs {
   std::string speed = "2.0";
   double depth_m = 50.0;
   int mode = 1;
-  double rho = 1025.0;
+  double rho = kSeaWaterDensityKgpm3;
   bool json = false;
 };
 

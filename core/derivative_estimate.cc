@@ -345,12 +345,21 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
         "given axial Cd = " + Num(dg.axial_cd) + " on the frontal area " + Num(dg.frontal_area_m2) +
             " m^2");
   } else {
+    // The friction model carries the axial drag at every speed (core/hull_forces.h
+    // FrictionDragWrench): area = form factor x wetted area; Xuu stays zero.  The Cd at
+    // options.speed_mps is reported for comparison with constant-Xuu models.
     dg.axial_cd = dg.friction_cf * dg.form_factor * dg.wetted_area_m2 / dg.frontal_area_m2;
-    set(HullIdx("Xuu"), -dg.axial_cd * dg.frontal_area_m2 / (L * L),
-        "ITTC-57 Cf " + Num(dg.friction_cf - geometry.roughness_allowance) + " at Re " +
-            Num(dg.reynolds, 3) + " + roughness " + Num(geometry.roughness_allowance) +
-            ", Hoerner form factor " + Num(dg.form_factor) + ", wetted area " + Num(dg.wetted_area_m2) +
-            " m^2: Cd = " + Num(dg.axial_cd) + " on the frontal area");
+    hull.friction_area_m2 = dg.form_factor * dg.wetted_area_m2;
+    hull.friction_roughness = geometry.roughness_allowance;
+    est.method["friction_area_m2"] =
+        "Hoerner form factor " + Num(dg.form_factor) + " x wetted area " + Num(dg.wetted_area_m2) +
+        " m^2, with the ITTC-57 C_F at each speed (" +
+        Num(dg.friction_cf - geometry.roughness_allowance) + " at Re " + Num(dg.reynolds, 3) + ", " +
+        Num(options.speed_mps) + " m/s: Cd = " + Num(dg.axial_cd) + " on the frontal area, as Xuu " +
+        Num(-dg.axial_cd * dg.frontal_area_m2 / (L * L)) + ")";
+    est.method["friction_roughness"] = "roughness allowance of the geometry file";
+    est.method["Xuu"] =
+        "zero: the ITTC-57 friction model (friction_area_m2) carries the hull's axial drag";
   }
 
   // --- Viscous body lift (Hoerner): Z = -1/2 rho d^2 c_ydbeta u w at 0.65 l aft of the nose.
@@ -367,13 +376,22 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
   set(HullIdx("Mw"), mw,
       lift + ", centre of pressure 0.65 l aft of the nose, x = " + Num(dg.body_lift_cp_x_m) + " m");
   set(HullIdx("Nv"), -mw, lift + ", centre of pressure x = " + Num(dg.body_lift_cp_x_m) + " m (= -Mw)");
-  // Hoerner's method gives no rate derivatives: Zq, Mq, Yr, Nr stay zero.  Their damping
-  // comes from the planes' local inflow, the crossflow stations and the Kirchhoff terms.
-  for (const char* name : {"Yr", "Zq", "Mq", "Nr"}) {
-    est.method[name] =
-        "zero: Hoerner's body-lift method gives no rate derivative; rate damping comes from the "
-        "planes' local inflow, the crossflow stations and the Kirchhoff terms of M_A";
-  }
+  // Rate derivatives of the hull (quasi-steady): the same body lift taken at the local
+  // crossflow of its centre of pressure, w - x_cp q and v + x_cp r, as Prestero (2001)
+  // derives the fins' rate terms from their lift at x_fin.  Z = Z_uw u (w - x_cp q) gives
+  // Z_uq = -x_cp Z_uw and M_uq = -x_cp Z_uq = x_cp^2 Z_uw; Y = Y_uv u (v + x_cp r) gives
+  // Y_ur = x_cp Y_uv and N_ur = x_cp^2 Y_uv.  In primes (Z_uq / (1/2 rho L^3 U), M_uq /
+  // (1/2 rho L^4 U)) the lengths enter as x_cp / L.  Not the Kirchhoff part (Z_uq = -X_udot,
+  // M_uq = -Z_qdot: the dynamics derive it from M_A) and not the planes.
+  const double xi = dg.body_lift_cp_x_m / L;
+  const std::string rate =
+      "quasi-steady body lift at the local crossflow of its centre of pressure "
+      "x_cp = " +
+      Num(dg.body_lift_cp_x_m) + " m (as Prestero derives the fins' rate terms): ";
+  set(HullIdx("Zq"), -xi * zw, rate + "Z_uq = -x_cp Z_uw");
+  set(HullIdx("Mq"), xi * xi * zw, rate + "M_uq = x_cp^2 Z_uw");
+  set(HullIdx("Yr"), xi * zw, rate + "Y_ur = x_cp Y_uv");
+  set(HullIdx("Nr"), xi * xi * zw, rate + "N_ur = x_cp^2 Y_uv (= Mq)");
 
   // --- Roll damping of the hull: skin friction on the turning surface, wall stress
   // 1/2 rho C_F u (p R) on a strip of circumference 2 pi R, arm R: K = -pi rho C_F int R^3 dx u p.

@@ -21,9 +21,9 @@ struct HullGeometry {
 
 /// Options of the estimate.
 struct EstimateOptions {
-  double rho_kgpm3 = 1025.0;
-  double speed_mps = 2.0;    ///< speed at which Reynolds-dependent terms are taken
-  double nu_m2ps = 1.19e-6;  ///< kinematic viscosity (15 C seawater)
+  double rho_kgpm3 = kSeaWaterDensityKgpm3;
+  double speed_mps = 2.0;  ///< speed at which Reynolds-dependent terms are taken
+  double nu_m2ps = kSeaWaterKinematicViscosityM2ps;  ///< kinematic viscosity (15 C seawater)
   /// Roll inertia of the vehicle (kg m^2).  Used only when no plane spans the hull: then
   /// Kpdot = -0.3 Ixx (Fossen, PythonVehicleSimulator torpedo.py).  0: Kpdot stays zero.
   double ixx_kgm2 = 0.0;
@@ -97,8 +97,11 @@ struct DerivativeEstimate {
   EstimateDiagnostics diagnostics;
 };
 
-/// Estimates the bare-hull derivatives (added mass by strip theory, axial drag by Hoerner,
-/// viscous body lift and crossflow drag stations) and each plane's lift slope (DATCOM-style
+/// Estimates the bare-hull derivatives (added mass by strip theory, axial friction drag by
+/// ITTC-57 x Hoerner's form factor on the wetted area, as the speed-dependent friction model
+/// of HullT unless geometry.axial_cd is given (then a constant Xuu), viscous body lift and its
+/// rate derivatives Zq, Mq, Yr, Nr at the local crossflow of its centre of pressure, crossflow
+/// drag stations) and each plane's lift slope (DATCOM-style
 /// with the hull as reflection plane).  The plane geometry is read from `planes`
 /// (position, dihedral, area, aspect ratio); their lift slope fields are ignored.
 /// Each plane is a panel of span b = sqrt(AR S) and chord S / b, its chord from 1/4 chord

@@ -88,7 +88,8 @@ StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env,
   const Mat6T<T> M = RigidBodyMassMatrix<T>(mp) + MA;
 
   DynamicsOutputs<T> o;
-  o.tau_hull = HullDerivativeWrench<T>(v.hull, rho, nu) + CrossflowDragWrench<T>(v.hull, rho, nu);
+  o.tau_hull = HullDerivativeWrench<T>(v.hull, rho, nu) + CrossflowDragWrench<T>(v.hull, rho, nu) +
+               FrictionDragWrench<T>(v.hull, rho, env.kinematic_viscosity_m2ps, nu);
   const int np = static_cast<int>(v.planes.size());
   for (int i = 0; i < np; ++i) {
     o.tau_planes += PlaneWrench<T>(v.planes[i], x(I::kDelta + i), nu, rho);

@@ -64,6 +64,40 @@ Vec6T<T> HullDerivativeWrench(const HullT<T>& hull, double rho, const Vec6T<T>& 
   return tau;
 }
 
+/// The ITTC-57 model-ship correlation line C_F = 0.075 / (log10 Re - 2)^2 (ITTC 1957), for
+/// Re > 100 (the line is singular at Re = 100; it is meant for Re of 1e5 to 1e9).
+template <typename T>
+T Ittc57FrictionCoefficient(const T& reynolds) {
+  using std::log;
+  const T d = log(reynolds) / std::log(10.0) - 2.0;
+  return 0.075 / (d * d);
+}
+
+/// Below this Reynolds number the friction line is held (Re_eff^2 = Re^2 + kFrictionReFloor^2):
+/// keeps C_F finite and smooth through u = 0 (Theseus: 1.1 cm/s); 3e-5 of C_F at Re 1e7.
+inline constexpr double kFrictionReFloor = 1e5;
+
+/// Frictional axial drag of the hull, X = -1/2 rho A_F [C_F(Re) + dC_F] u|u| with the
+/// ITTC-57 line at Re = |u| L / nu (L = hull.length_m, nu = kinematic viscosity, m^2/s),
+/// A_F = hull.friction_area_m2 (form factor x wetted area), dC_F = hull.friction_roughness.
+/// The resistance coefficient falls with speed as C_F does: 10.5 % from 1 to 2 m/s on
+/// Theseus.  Zero wrench when friction_area_m2 is zero.
+template <typename T>
+Vec6T<T> FrictionDragWrench(const HullT<T>& hull, double rho, double nu_m2ps, const Vec6T<T>& nu) {
+  using std::abs;
+  using std::log;
+  Vec6T<T> tau = Vec6T<T>::Zero();
+  if constexpr (std::is_same_v<T, double>) {
+    if (hull.friction_area_m2 == 0.0) return tau;
+  }
+  const T re = nu(0) * (hull.length_m / nu_m2ps);
+  const T re2 = re * re + kFrictionReFloor * kFrictionReFloor;
+  const T d = 0.5 * log(re2) / std::log(10.0) - 2.0;
+  const T cf = 0.075 / (d * d) + hull.friction_roughness;
+  tau(0) = -0.5 * rho * hull.friction_area_m2 * cf * nu(0) * abs(nu(0));
+  return tau;
+}
+
 /// Crossflow-drag integral (Feldman 1979 hull integral terms) by the trapezoid rule over
 /// the hull stations.  Local crossflow v + x r, w - x q; moments N = int x dY, M = -int x dZ.
 template <typename T>

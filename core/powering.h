@@ -29,8 +29,9 @@ AxialBalance<T> SteadyAxialBalance(const VehicleT<T>& v, const EnvironmentT<T>& 
   const double rho = env.rho_kgpm3;
   Vec6T<T> nu = Vec6T<T>::Zero();
   nu(0) = speed_mps;
-  const Vec6T<T> hull =
-      HullDerivativeWrench<T>(v.hull, rho, nu) + CrossflowDragWrench<T>(v.hull, rho, nu);
+  const Vec6T<T> hull = HullDerivativeWrench<T>(v.hull, rho, nu) +
+                        CrossflowDragWrench<T>(v.hull, rho, nu) +
+                        FrictionDragWrench<T>(v.hull, rho, env.kinematic_viscosity_m2ps, nu);
   T planes_x(0.0);
   for (const auto& p : v.planes) planes_x += PlaneWrench<T>(p, T(0.0), nu, rho)(0);
   PropellerLoad<T> load;

@@ -18,6 +18,7 @@ namespace simauv {
 enum class QuantityField {
   kHullPrime,  ///< hull.prime[index], index by core/hull_coefficients.h
   kCrossflowScale,
+  kFrictionArea,  ///< hull.friction_area_m2
   kPitchRatio,
   kPropellerDiameter,
   kWakeFraction,
@@ -84,6 +85,8 @@ auto& QuantityRef(V& vehicle, const QuantityRow& row) {
   switch (row.field) {
     case QuantityField::kCrossflowScale:
       return vehicle.hull.crossflow_scale;
+    case QuantityField::kFrictionArea:
+      return vehicle.hull.friction_area_m2;
     case QuantityField::kPitchRatio:
       return vehicle.propulsion.pitch_ratio;
     case QuantityField::kPropellerDiameter:

@@ -13,7 +13,7 @@ namespace simauv {
 struct TrimConditions {
   std::string vehicle;
   double depth_m = 50.0;
-  double water_density_kgpm3 = 1025.0;
+  double water_density_kgpm3 = kSeaWaterDensityKgpm3;
   int control_mode = 0;  ///< 0, 1, 2
   std::string control_mode_name;
   double hotel_W = 0;

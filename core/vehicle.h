@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/hull_coefficients.h"
+#include "core/units.h"
 
 namespace simauv {
 
@@ -33,13 +34,19 @@ inline constexpr int kNumControlModes = 3;
 /// dynamics derive from the added-mass matrix; see docs/equations.md.
 template <typename T>
 struct HullT {
-  double length_m = 1.0;                 ///< reference length L of the prime system
-  double rho_ref_kgpm3 = 1025;           ///< density the primes were made with (informational)
-  std::array<T, kNumHullTerms> prime{};  ///< nondimensional derivatives, index by HullIdx
+  double length_m = 1.0;                         ///< reference length L of the prime system
+  double rho_ref_kgpm3 = kSeaWaterDensityKgpm3;  ///< density the primes were made with (informational)
+  std::array<T, kNumHullTerms> prime{};          ///< nondimensional derivatives, index by HullIdx
   /// Crossflow-drag integral stations (body x, local diameter, 2-D drag coefficient).
   std::vector<double> station_x_m, station_diameter_m;
   std::vector<T> station_cd;
   T crossflow_scale = T(1.0);  ///< multiplies the whole crossflow integral (refit knob)
+  /// Frictional axial drag X = -1/2 rho friction_area_m2 [C_F(Re) + friction_roughness] u|u|,
+  /// C_F the ITTC-57 line at Re = |u| length_m / nu (core/hull_forces.h FrictionDragWrench).
+  /// The area is form factor x wetted area, the calibrated multiplier; 0 turns the model off
+  /// (the hull's axial drag is then Xuu alone, a constant coefficient).
+  T friction_area_m2 = T(0.0);
+  double friction_roughness = 0.0;  ///< roughness allowance added to C_F
 };
 
 /// One hydroplane, actuated on its own.  Span direction s = [0, cos(dihedral), sin(dihedral)]
@@ -143,8 +150,9 @@ using Vehicle = VehicleT<double>;
 /// identify/ can estimate it with Jets.
 template <typename T>
 struct EnvironmentT {
-  double rho_kgpm3 = 1025.0;
-  double gravity_mps2 = 9.81;
+  double rho_kgpm3 = kSeaWaterDensityKgpm3;
+  double gravity_mps2 = kStandardGravityMps2;
+  double kinematic_viscosity_m2ps = kSeaWaterKinematicViscosityM2ps;  ///< for Reynolds numbers
   Vec3T<T> current_N_mps = Vec3T<T>::Zero();
 
   template <typename U>
@@ -152,6 +160,7 @@ struct EnvironmentT {
     EnvironmentT<U> e;
     e.rho_kgpm3 = rho_kgpm3;
     e.gravity_mps2 = gravity_mps2;
+    e.kinematic_viscosity_m2ps = kinematic_viscosity_m2ps;
     e.current_N_mps = current_N_mps.template cast<U>();
     return e;
   }
@@ -172,6 +181,8 @@ VehicleT<U> VehicleT<T>::Cast() const {
   out.hull.station_diameter_m = hull.station_diameter_m;
   for (const T& c : hull.station_cd) out.hull.station_cd.push_back(U(c));
   out.hull.crossflow_scale = U(hull.crossflow_scale);
+  out.hull.friction_area_m2 = U(hull.friction_area_m2);
+  out.hull.friction_roughness = hull.friction_roughness;
   for (const PlaneT<T>& p : planes) {
     PlaneT<U> q;
     q.name = p.name;

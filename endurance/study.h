@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/units.h"
+
 namespace simauv::endurance {
 
 /// How a case's transit speed is chosen (endurance/README.md §2).
@@ -73,7 +75,7 @@ struct StudyOptions {
   double route_length_m = 450e3;  ///< the route whose end margin is reported
   std::optional<DesignPoint> design_point;
   QuickModel quick_model = QuickModel::kSteady;
-  double water_density_kgpm3 = 1025.0;
+  double water_density_kgpm3 = kSeaWaterDensityKgpm3;
   double initial_soc = -1;        ///< < 0: the vehicle's power.initial_soc
   double reserve_fraction = 0.0;  ///< of capacity, kept back
   double speed_min_mps = 0.3;     ///< the optimal-speed search and the optimiser

@@ -93,6 +93,11 @@ void ReadHydrodynamics(MapReader& r, HullT<double>& hull) {
   crossflow.Finish();
 
   hull.crossflow_scale = TableOptionalNumber(r, "hydrodynamics.yaml", "crossflow_scale").value_or(1.0);
+  hull.friction_area_m2 = TableOptionalNumber(r, "hydrodynamics.yaml", "friction_area_m2").value_or(0.0);
+  hull.friction_roughness =
+      r.OptionalNumber("friction_roughness", Interval::Closed(0, 0.01),
+           "a roughness allowance added to the ITTC-57 C_F (typically 0 to 0.0004)")
+          .value_or(0.0);
 }
 
 PlaneT<double> ReadPlane(MapReader& p) {
@@ -314,6 +319,13 @@ void CheckWritable(const HullT<double>& hull, const fs::path& file) {
   if (!(std::isfinite(hull.crossflow_scale) && hull.crossflow_scale > 0)) {
     fail(fmt::format("crossflow_scale = {} is not a positive number", hull.crossflow_scale));
   }
+  if (!(std::isfinite(hull.friction_area_m2) && hull.friction_area_m2 >= 0)) {
+    fail(fmt::format("friction_area_m2 = {} is not a number >= 0", hull.friction_area_m2));
+  }
+  if (!(std::isfinite(hull.friction_roughness) && hull.friction_roughness >= 0 &&
+          hull.friction_roughness <= 0.01)) {
+    fail(fmt::format("friction_roughness = {} is not in [0, 0.01]", hull.friction_roughness));
+  }
   const std::size_t n = hull.station_x_m.size();
   if (n < 2 || hull.station_diameter_m.size() != n || hull.station_cd.size() != n) {
     fail(
@@ -367,6 +379,16 @@ std::string HydrodynamicsText(
   s += "  x_m: " + ListText(hull.station_x_m) + "\n";
   s += "  diameter_m: " + ListText(hull.station_diameter_m) + "\n";
   s += "  cd: " + ListText(hull.station_cd) + "\n";
+  if (hull.friction_area_m2 != 0.0) {
+    s += "friction_area_m2: " +
+         QuantityText(hull.friction_area_m2, Source::kEmpirical,
+             NoteOr(notes, "friction_area_m2", "form factor x wetted area of the friction drag")) +
+         "\n";
+    s += "friction_roughness: " +
+         QuantityText(hull.friction_roughness, Source::kAssumption,
+             NoteOr(notes, "friction_roughness", "roughness allowance added to the ITTC-57 C_F")) +
+         "\n";
+  }
   if (hull.crossflow_scale != 1.0) {
     s += "crossflow_scale: " +
          QuantityText(hull.crossflow_scale, Source::kCalibration,
@@ -459,8 +481,14 @@ std::string DerivativeEstimateJson(
     planes.push_back({{"name", vehicle.planes[i].name},
         {"lift_slope_per_rad", JsonNumber(estimate.plane_lift_slope_per_rad[i])},
         {"aspect_ratio", vehicle.planes[i].aspect_ratio}});
-  const nlohmann::json j = {{"vehicle", vehicle.name}, {"reference_length_m", estimate.hull.length_m},
+  nlohmann::json j = {{"vehicle", vehicle.name}, {"reference_length_m", estimate.hull.length_m},
       {"rho_kgpm3", rho_kgpm3}, {"derivatives", derivatives}, {"planes", planes}};
+  if (estimate.hull.friction_area_m2 > 0) {
+    const auto it = estimate.method.find("friction_area_m2");
+    j["friction"] = {{"area_m2", JsonNumber(estimate.hull.friction_area_m2)},
+        {"roughness", JsonNumber(estimate.hull.friction_roughness)},
+        {"method", it == estimate.method.end() ? "" : it->second}};
+  }
   return j.dump(2) + "\n";
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/battery.h"
+#include "core/units.h"
 
 namespace simauv::optimize {
 
@@ -81,7 +82,7 @@ struct SpeedProblem {
   double min_ground_speed_mps = 0.05;
   double time_limit_s = kInf;     ///< the finish (round trip: home) by then
   double return_payload_kg = -1;  ///< round trip: payload on the way home; < 0 as outbound
-  double water_density_kgpm3 = 1025;
+  double water_density_kgpm3 = kSeaWaterDensityKgpm3;
   ReplanStart start;
 
   /// False with the reason for inconsistent or unphysical values (e.g. an open leg that is

@@ -297,10 +297,18 @@ TEST(EstimateDerivatives, AxialDragIsIttcWithHoernerFormFactorOrTheGivenCd) {
   const double cf = 0.075 / std::pow(std::log10(re) - 2, 2) + 0.0004;
   const double form = 1 + 60 * std::pow(0.1, 3) + 0.0025 * 10;
   const double drag = 0.5 * kRho * cf * form * kPi * 1.0 * 10.0;  // N per (m/s)^2
-  EXPECT_NEAR(Dimensional(e.hull, "Xuu", kRho), -drag, 1e-9 * drag);
+  // The friction model carries it: area = form factor x wetted area, Xuu zero.
+  EXPECT_NEAR(e.hull.friction_area_m2, form * kPi * 1.0 * 10.0, 1e-9);
+  EXPECT_EQ(e.hull.friction_roughness, 0.0004);
+  EXPECT_EQ(e.hull.prime[HullIdx("Xuu")], 0.0);
+  Vec6T<double> nu = Vec6T<double>::Zero();
+  nu(0) = 2.0;
+  // 1e-5: the Reynolds floor's (1e5 / 1.7e7)^2 in Re^2 moves C_F by 3e-6.
+  EXPECT_NEAR(FrictionDragWrench<double>(e.hull, kRho, 1.19e-6, nu)(0), -drag * 4.0, 1e-5 * drag * 4.0);
   g.axial_cd = 0.2;
   const DerivativeEstimate given = EstimateDerivatives(g, {}, o);
   EXPECT_NEAR(Dimensional(given.hull, "Xuu", kRho), -0.5 * kRho * 0.2 * kPi / 4, 1e-9);
+  EXPECT_EQ(given.hull.friction_area_m2, 0.0);
 }
 
 TEST(EstimateDerivatives, BodyLiftIsHoernerAtSixtyFivePercentWithAxisymmetricSigns) {
@@ -315,8 +323,14 @@ TEST(EstimateDerivatives, BodyLiftIsHoernerAtSixtyFivePercentWithAxisymmetricSig
   EXPECT_NEAR(Dimensional(e.hull, "Mw", kRho), -x_cp * Dimensional(e.hull, "Zw", kRho), 1e-9);
   EXPECT_LT(e.hull.prime[HullIdx("Mw")], 0.0);
   EXPECT_EQ(e.hull.prime[HullIdx("Nv")], -e.hull.prime[HullIdx("Mw")]);
-  for (const char* name : {"Zq", "Mq", "Yr", "Nr"})
-    EXPECT_EQ(e.hull.prime[*HullTermIndex(name)], 0.0) << name;
+  // Rate terms: the lift at the local crossflow w - x_cp q, v + x_cp r of its centre.
+  const double Zuw = Dimensional(e.hull, "Zw", kRho);
+  EXPECT_NEAR(Dimensional(e.hull, "Zq", kRho), -x_cp * Zuw, 1e-9);
+  EXPECT_NEAR(Dimensional(e.hull, "Mq", kRho), x_cp * x_cp * Zuw, 1e-9);
+  EXPECT_NEAR(Dimensional(e.hull, "Yr", kRho), x_cp * Zuw, 1e-9);
+  EXPECT_NEAR(Dimensional(e.hull, "Nr", kRho), x_cp * x_cp * Zuw, 1e-9);
+  EXPECT_LT(e.hull.prime[HullIdx("Mq")], 0.0);  // damping
+  EXPECT_LT(e.hull.prime[HullIdx("Nr")], 0.0);
 }
 
 TEST(EstimateDerivatives, CrossflowStationsAreTheProfileInIncreasingX) {

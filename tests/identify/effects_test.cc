@@ -47,18 +47,20 @@ std::vector<SteadyRun> Table1() {
 }
 
 TEST(IdentifyLogFit, RecoversKnownParametersAndSigmasMatchSpreadOverSeeds) {
-  // One truth (Xuu 5 % high, cg 4 mm forward), 20 noise seeds; the fit uses the true sigmas.
+  // One truth (friction area 5 % high, cg 4 mm forward), 20 noise seeds; the fit uses the
+  // true sigmas.
   constexpr int kSeeds = 20;
   constexpr double kSigmaRatioTolerance = 0.30;  // the 30 %
   SyntheticLogOptions o = ShortRuns(90);
   for (double& s : o.noise)
     s *= 3;  // noisier than realistic: sigmas well above the discretisation error
-  o.truth = {{"Xuu", -0.0013}, {"cg_x", 0.004}};
+  const double true_area = 1.05 * Theseus().hull.friction_area_m2;
+  o.truth = {{"friction_area_m2", true_area}, {"cg_x", 0.004}};
   const SyntheticLog truth = MakeSyntheticLog(Theseus(), Gains(), o);
   ASSERT_TRUE(truth.ok) << truth.message;
   const std::vector<ParameterDef> defs = {
-      ResolveParameter("Xuu", Theseus()), ResolveParameter("cg_x", Theseus())};
-  const double true_value[2] = {-0.0013, 0.004};
+      ResolveParameter("friction_area_m2", Theseus()), ResolveParameter("cg_x", Theseus())};
+  const double true_value[2] = {true_area, 0.004};
   std::vector<std::vector<double>> est(2);
   std::vector<std::vector<double>> sig(2);
   for (int seed = 1; seed <= kSeeds; ++seed) {
@@ -147,12 +149,12 @@ TEST(IdentifyEffectsClean, CleanLogAddsNoEffect) {
 
 TEST(IdentifySteady, CollinearDragAndPitchRatioTriggerTheWarning) {
   const std::vector<ParameterDef> defs = {
-      ResolveParameter("Xuu", Theseus()), ResolveParameter("pitch_ratio", Theseus())};
+      ResolveParameter("friction_area_m2", Theseus()), ResolveParameter("pitch_ratio", Theseus())};
   const SteadyFitResult r = FitSteadyRuns(Theseus(), Gains(), Table1(), defs, SteadyFitOptions{});
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_TRUE(r.identifiability.warned);
   const std::string& combo = r.identifiability.weakest_combination;
-  EXPECT_NE(combo.find("Xuu"), std::string::npos) << combo;
+  EXPECT_NE(combo.find("friction_area_m2"), std::string::npos) << combo;
   EXPECT_NE(combo.find("pitch_ratio"), std::string::npos) << combo;
   // A prior on P/D (the paper's 6 % fit, +-3 %) makes it identifiable.
   std::vector<ParameterDef> with_prior = defs;
@@ -163,7 +165,7 @@ TEST(IdentifySteady, CollinearDragAndPitchRatioTriggerTheWarning) {
 }
 
 TEST(IdentifySteady, Table1PitchResidualIsTracedAndReduced) {
-  const std::vector<ParameterDef> defs = {ResolveParameter("Xuu", Theseus())};
+  const std::vector<ParameterDef> defs = {ResolveParameter("friction_area_m2", Theseus())};
   const SteadyEffectSearch s =
       SearchSteadyEffects(Theseus(), Gains(), Table1(), defs, SteadyFitOptions{}, EffectSearchOptions{});
   ASSERT_TRUE(s.final.ok) << s.final.message;

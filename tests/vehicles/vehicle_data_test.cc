@@ -3,6 +3,8 @@
 // control mode has the documented sign senses; the REMUS conversion reproduces Prestero.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <filesystem>
@@ -117,12 +119,11 @@ TEST(TheseusData, HydrodynamicsFileIsTheEstimateOfItsGeometryAndPlanes) {
   o.speed_mps = 2.0;
   const DerivativeEstimate e = EstimateDerivatives(*g, v.planes, o);
   EXPECT_EQ(v.hull.length_m, 10.5);
+  // The friction area is calibrated to Table 1 (within 10 % of the empirical form factor x
+  // wetted area); the roughness and every derivative are the estimate.
+  EXPECT_NEAR(v.hull.friction_area_m2, e.hull.friction_area_m2, 0.10 * e.hull.friction_area_m2);
+  EXPECT_EQ(v.hull.friction_roughness, e.hull.friction_roughness);
   for (int i = 0; i < kNumHullTerms; ++i) {
-    // Xuu is calibrated to Table 1 (within 10 % of the empirical estimate); the rest is the estimate.
-    if (kHullTerms[i].name == "Xuu") {
-      EXPECT_NEAR(v.hull.prime[i], e.hull.prime[i], 0.10 * std::abs(e.hull.prime[i]));
-      continue;
-    }
     EXPECT_NEAR(v.hull.prime[i], e.hull.prime[i], kFileRounding * std::abs(e.hull.prime[i]))
         << kHullTerms[i].name;
   }
@@ -216,6 +217,56 @@ TEST(RemusData, ConvertedSetReproducesPresteroLinearAndControlDerivatives) {
   ExpectPrestero(stern(4), -6.15, "M_uuds");
   for (int mode = 1; mode < kNumControlModes; ++mode) EXPECT_EQ(v.mixing[mode], v.mixing[0]);
   ExpectSymmetricPositiveDefinite(AddedMassMatrix<double>(v.hull, rho));
+}
+
+// The hull rate derivatives of `simauv derive` (body lift at the local crossflow of its
+// centre of pressure) on Prestero's REMUS 100 profile, against the hull terms implied by
+// Prestero's (2001) own whole-vehicle set (hydrodynamics.md s3).  His method has no hull rate
+// term (his Z_uq, M_uq are Kirchhoff + fins: the converted set's Zq = Mq = 0 reproduces
+// them, test above), but his set implies a hull body lift: Z_uw,hull = Z_uw - fins = -28.6 +
+// 9.64 = -18.96 kg/m with M_uw,hull = -4.42 kg, i.e. a centre 0.233 m aft of the CB; taken at
+// the local crossflow it gives Z_uq = -x_cp Z_uw = -4.42 kg and M_uq = x_cp^2 Z_uw = -1.03 kg m
+// (Y_ur = +4.42, N_ur = -1.03).  Bands wider than 20 %, and why: the estimate's body lift is
+// Hoerner's c_ydbeta = 0.003 l/d per deg on d^2 (-22.5 kg/m: 19 % above Prestero's implied
+// -18.96, the remainder of his fin-slope inconsistency, hydrodynamics.md s3 "gives 10.7, not
+// 9.64") at Hoerner's 0.65 l (0.256 m aft: 10 % farther than his 0.233 m).  Hence 40 % on
+// the force terms (1.19 x 1.10 = 1.31) and 60 % on the moment terms (1.19 x 1.10^2 = 1.44).
+TEST(RemusData, HullRateDerivativesOfTheEstimateAgainstPresteroHullLift) {
+  constexpr double kRho = 1030, kU = 1.54;
+  constexpr double kForceBand = 0.40, kMomentBand = 0.60;
+  const std::optional<HullGeometry> g = ReadHullGeometry(VehicleFolder("remus100"));
+  ASSERT_TRUE(g.has_value());
+  const CommittedHullAndPlanes committed("remus100");
+  const Vehicle& prestero = committed.vehicle();
+  EstimateOptions o;
+  o.rho_kgpm3 = kRho;
+  o.speed_mps = kU;
+  const DerivativeEstimate e = EstimateDerivatives(*g, prestero.planes, o);
+  const auto dimensional = [&](const char* name) {
+    const int i = *HullTermIndex(name);
+    return e.hull.prime[i] * PrimeScale(kRho, e.hull.length_m, kHullTerms[i].lpow);
+  };
+  EXPECT_NEAR(dimensional("Zq"), -4.42, kForceBand * 4.42);
+  EXPECT_NEAR(dimensional("Yr"), 4.42, kForceBand * 4.42);
+  EXPECT_NEAR(dimensional("Mq"), -1.03, kMomentBand * 1.03);
+  EXPECT_NEAR(dimensional("Nr"), -1.03, kMomentBand * 1.03);
+  // Added to Prestero's vehicle, they add exactly their own value to the whole-vehicle rate
+  // derivatives (the linearisation sees them and nothing else changes), and damp.
+  Vehicle with = prestero;
+  for (const char* name : {"Zq", "Mq", "Yr", "Nr"}) {
+    const int i = *HullTermIndex(name);
+    with.hull.prime[i] = e.hull.prime[i] * PrimeScale(kRho, e.hull.length_m, kHullTerms[i].lpow) /
+                         PrimeScale(kRho, with.hull.length_m, kHullTerms[i].lpow);
+  }
+  const Mat6T<double> J0 = LinearisedAt(prestero, kRho, kU), J1 = LinearisedAt(with, kRho, kU);
+  EXPECT_NEAR((J1(2, 4) - J0(2, 4)) / kU, dimensional("Zq"), 1e-6);
+  EXPECT_NEAR((J1(4, 4) - J0(4, 4)) / kU, dimensional("Mq"), 1e-6);
+  EXPECT_NEAR((J1(1, 5) - J0(1, 5)) / kU, dimensional("Yr"), 1e-6);
+  EXPECT_NEAR((J1(5, 5) - J0(5, 5)) / kU, dimensional("Nr"), 1e-6);
+  std::printf(
+      "REMUS hull rate terms: Z_uq %.3f kg, M_uq %.3f kg m (Prestero-implied -4.42, -1.03); "
+      "whole vehicle Z_uq %.2f -> %.2f, M_uq %.2f -> %.2f (Prestero -5.22, -2.00)\n",
+      dimensional("Zq"), dimensional("Mq"), J0(2, 4) / kU, J1(2, 4) / kU, J0(4, 4) / kU, J1(4, 4) / kU);
 }
 
 TEST(RemusData, CrossflowTotalsArePresteroResolvedValues) {

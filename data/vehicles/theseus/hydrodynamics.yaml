@@ -1,7 +1,7 @@
 # Theseus bare-hull derivatives (prime, Feldman 1979 scaling with L = 10.5 m), from simauv
 # EstimateDerivatives (core/derivative_estimate.cc) on geometry.yaml and the planes of
 # planes.yaml with its default options (as `simauv derive theseus` runs it): rho = 1025 kg/m^3,
-# Reynolds-dependent terms at 2.0 m/s, nu = 1.19e-6 m^2/s.  Profile: volume 11.82 m^3, wetted area 39.14 m^2,
+# Reynolds-dependent terms (Kp) at 2.0 m/s, nu = 1.19e-6 m^2/s; the axial drag is the friction model at each speed.  Profile: volume 11.82 m^3, wetted area 39.14 m^2,
 # Lamb k1 0.02883, k2 0.9455, k' 0.8415 for l/d = 8.077.
 # Excluded by design (docs/equations.md): the Kirchhoff coupling (Munk moment, Xwq = Zwdot,
 # Zuq = -Xudot, ...), which the dynamics derive from these added-mass terms, and the planes,
@@ -23,22 +23,24 @@ derivatives:
   Mqdot: {value: -0.0021979, source: empirical, note: "strip theory, -int x^2 m_h dx; simauv EstimateDerivatives"}
   Nvdot: {value: 0.0017507, source: empirical, note: "strip theory, -int x m_s dx (= Yrdot); simauv EstimateDerivatives"}
   Nrdot: {value: -0.0020514, source: empirical, note: "strip theory, -int x^2 m_s dx; simauv EstimateDerivatives"}
-  Xuu: {value: -0.0012373, source: calibration, note: "least squares on the rpm of the paper's Table 1 (1996 Nanoose level flight: 1.534 m/s at 173.9 +- 2.1 rpm, 2.064 m/s at 230.2 +- 2.1 rpm) by trim with P/D 1.06, w 0.20, t 0.12: gives 172.1 and 231.5 rpm (chi2 1.11); 5.1 % above the empirical estimate -0.0011773 (ITTC-57 Cf 0.002725 at Re 1.76e7 + roughness 0.0002, Hoerner form factor 1.134, wetted area 39.14 m^2, Cd 0.0978 on the frontal area)"}
+  Xuu: {value: 0, source: empirical, note: "zero: the ITTC-57 friction model (friction_area_m2 below) carries the hull's axial drag at each speed; simauv EstimateDerivatives"}
   Yv: {value: -0.021281, source: empirical, note: "Hoerner body lift c_ydbeta = 0.003 l/d per deg = 1.388/rad on d^2 (= Zw, axisymmetric); simauv EstimateDerivatives"}
-  Yr: {value: 0, source: empirical, note: "zero: Hoerner's body-lift method gives no rate derivative; rate damping comes from the planes' local inflow, the crossflow stations and the Kirchhoff terms of M_A; simauv EstimateDerivatives"}
+  Yr: {value: 0.0036744, source: empirical, note: "quasi-steady body lift at the local crossflow v + x_cp r of its centre of pressure x_cp = -1.813 m (as Prestero 2001 derives the fins' rate terms): Y_ur = x_cp Y_uv; excludes the Kirchhoff part (the dynamics, from M_A) and the planes (per-plane model); simauv EstimateDerivatives"}
   Yvabsv: {value: 0, source: empirical, note: "zero: the crossflow-drag stations give this term (integrated by the dynamics); simauv EstimateDerivatives"}
   Yrabsr: {value: 0, source: empirical, note: "zero: the crossflow-drag stations give this term (integrated by the dynamics); simauv EstimateDerivatives"}
   Zw: {value: -0.021281, source: empirical, note: "Hoerner body lift c_ydbeta = 0.003 l/d per deg = 1.388/rad on d^2; simauv EstimateDerivatives"}
-  Zq: {value: 0, source: empirical, note: "zero: Hoerner's body-lift method gives no rate derivative; rate damping comes from the planes' local inflow, the crossflow stations and the Kirchhoff terms of M_A; simauv EstimateDerivatives"}
+  Zq: {value: -0.0036744, source: empirical, note: "quasi-steady body lift at the local crossflow w - x_cp q of its centre of pressure x_cp = -1.813 m (as Prestero 2001 derives the fins' rate terms): Z_uq = -x_cp Z_uw; excludes the Kirchhoff part Z_uq = -Xudot (the dynamics) and the planes; simauv EstimateDerivatives"}
   Zwabsw: {value: 0, source: empirical, note: "zero: the crossflow-drag stations give this term (integrated by the dynamics); simauv EstimateDerivatives"}
   Zqabsq: {value: 0, source: empirical, note: "zero: the crossflow-drag stations give this term (integrated by the dynamics); simauv EstimateDerivatives"}
   Kp: {value: -3.5468e-06, source: empirical, note: "hull skin friction, -pi rho C_F int R^3 dx (C_F = 0.002925); the planes' roll damping is in the per-plane model; simauv EstimateDerivatives; the planes' own linear roll damping (2.44e+03 N m s per m/s) is about 110 times larger"}
   Mw: {value: -0.0036744, source: empirical, note: "Hoerner body lift c_ydbeta = 0.003 l/d per deg = 1.388/rad on d^2, centre of pressure 0.65 l aft of the nose, x = -1.813 m; simauv EstimateDerivatives"}
-  Mq: {value: 0, source: empirical, note: "zero: Hoerner's body-lift method gives no rate derivative; rate damping comes from the planes' local inflow, the crossflow stations and the Kirchhoff terms of M_A; simauv EstimateDerivatives"}
+  Mq: {value: -0.00063441, source: empirical, note: "quasi-steady body lift at the local crossflow of its centre of pressure x_cp = -1.813 m: M_uq = x_cp^2 Z_uw (pitch damping of the hull, -3.95e3 kg m at 1025 kg/m^3; the six planes' own, from their local inflow, is about 9 times larger); excludes the Kirchhoff part M_uq = -Zqdot; simauv EstimateDerivatives"}
   Mwabsw: {value: 0, source: empirical, note: "zero: the crossflow-drag stations give this term (integrated by the dynamics); simauv EstimateDerivatives"}
   Nv: {value: 0.0036744, source: empirical, note: "Hoerner body lift c_ydbeta = 0.003 l/d per deg = 1.388/rad on d^2, centre of pressure x = -1.813 m (= -Mw); simauv EstimateDerivatives"}
-  Nr: {value: 0, source: empirical, note: "zero: Hoerner's body-lift method gives no rate derivative; rate damping comes from the planes' local inflow, the crossflow stations and the Kirchhoff terms of M_A; simauv EstimateDerivatives"}
+  Nr: {value: -0.00063441, source: empirical, note: "quasi-steady body lift at the local crossflow of its centre of pressure x_cp = -1.813 m: N_ur = x_cp^2 Y_uv (= Mq, axisymmetric); excludes the Kirchhoff part and the planes; simauv EstimateDerivatives"}
   Nvabsv: {value: 0, source: empirical, note: "zero: the crossflow-drag stations give this term (integrated by the dynamics); simauv EstimateDerivatives"}
+friction_area_m2: {value: 46.156, source: calibration, note: "form factor x wetted area of the ITTC-57 friction drag, least squares on the rpm of the paper's Table 1 (1996 Nanoose level flight: 1.534 m/s at 173.9 +- 2.1 rpm, 2.064 m/s at 230.2 +- 2.1 rpm) by trim with P/D 1.06, w 0.20, t 0.12: gives 173.32 and 230.64 rpm (chi2 0.12; the constant Xuu it replaces gave 172.10 and 231.51, chi2 1.11); 4.0 % above the empirical estimate 44.383 m^2 = Hoerner form factor 1.134 x wetted area 39.14 m^2 (simauv EstimateDerivatives)"}
+friction_roughness: {value: 0.0002, source: assumption, note: "roughness allowance added to the ITTC-57 C_F (geometry.yaml roughness_allowance: painted GRP and aluminium, joints, openings)"}
 crossflow:
   source: empirical
   note: "profile stations, 2-D crossflow Cd = 1.1 (Hoerner circular cylinder), integrated by the dynamics: the geometry.yaml profile"

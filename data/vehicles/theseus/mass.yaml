@@ -4,9 +4,9 @@
 # The declared vehicle has its centre of gravity directly below the centre of buoyancy;
 # the static trim offset the paper blames for the trials' pitch offset is deliberately not
 # in this file (identify/ finds it from data/trials/).
-mass_kg: {value: 11884.5, source: derived, note: "neutral buoyancy with both tanks half full and no payload: rho V - 2 x 125 kg"}
+mass_kg: {value: 11884.62, source: derived, note: "neutral buoyancy with both tanks half full and no payload: rho V - 2 x 125 kg = 1025 x 11.83866 - 250 = 11884.62 kg (= 119 kN / g - 250 kg with the same g = 9.80665 m/s^2 and rho = 1025 kg/m^3 as the volume and the simulation, core/units.h)"}
 cg_m: {value: [0.00526, 0.0, 0.0137], source: calibration, note: "x: the half-full tanks' moment (125 kg x (4.3 - 4.8) m) balanced so the total cg is over the cb; z: BG set so the propeller torque alone rolls the vehicle 1.5 deg at 2 m/s, as the paper states (s4.0 Maneuvering)"}
-volume_m3: {value: 11.8345, source: paper, note: "119 kN displacement (Figure 1 caption) at rho 1025 kg/m^3, g 9.81 m/s^2; the profile of geometry.yaml encloses 11.82 m^3"}
+volume_m3: {value: 11.83866, source: paper, note: "119 kN displacement (Figure 1 caption) / (rho g) with rho 1025 kg/m^3 and standard gravity g 9.80665 m/s^2 (core/units.h, the one g of simauv; the earlier 11.8345 used 9.81 while the mass used 9.80665, which made the vehicle 4.1 kg heavy); the profile of geometry.yaml encloses 11.82 m^3"}
 cb_m: {value: [0.0, 0.0, 0.0], source: derived, note: "the body origin is the centroid of the envelope (geometry.yaml)"}
 inertia_kgm2:
   value: [[2000.0, 0.0, 0.0],
