@@ -25,6 +25,6 @@ for p in still_water head_current following_current alert_round_trip; do
 done
 run identify_synthetic identify --vehicle theseus --log data/trials/theseus_synthetic.csv
 run identify_clean identify --vehicle theseus --log data/trials/theseus_clean.csv
-run identify_table1 identify --vehicle theseus --steady data/trials/theseus_table1.csv --fit Xuu
+run identify_table1 identify --vehicle theseus --steady data/trials/theseus_table1.csv --fit friction_area_m2
 run endurance endurance missions/theseus/endurance_study.yaml
 echo "validation figures in $out"
