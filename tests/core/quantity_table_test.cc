@@ -38,7 +38,8 @@ fs::path Scratch(const std::string& what) {
 // Rows the reader may find absent (optional keys with a default, derivatives that are zero).
 bool Optional(const QuantityRow& r) {
   return r.field == QuantityField::kHullPrime || r.field == QuantityField::kCrossflowScale ||
-         r.field == QuantityField::kPlaneOffset || r.field == QuantityField::kPlaneEffectiveness;
+         r.field == QuantityField::kFrictionArea || r.field == QuantityField::kPlaneOffset ||
+         r.field == QuantityField::kPlaneEffectiveness;
 }
 
 class ShippedVehicle : public ::testing::TestWithParam<std::string> {};

@@ -183,17 +183,21 @@ TEST(IdentifyVehicleWriter, CorrectedFolderReadsBackWithProvenance) {
   v.hull.prime[HullIdx("Zstar")] = 1e-5;  // absent from the source file: inserted
   v.mass.cg_m(0) = 0.009;
   v.planes[2].offset_rad = 0.01;
+  v.hull.friction_area_m2 = 41.96;
   const fs::path out = fs::temp_directory_path() / "simauv_identify_writer";
   fs::remove_all(out);
   WriteVehicleFolder(kTheseus, v,
       {VehicleQuantityKey("Xuu", v, "refit from log A"), VehicleQuantityKey("Zstar", v, "refit"),
           VehicleQuantityKey("cg_x", v, "cg refit"),
-          VehicleQuantityKey("planes[2].offset_deg", v, "offset refit")},
+          VehicleQuantityKey("planes[2].offset_deg", v, "offset refit"),
+          VehicleQuantityKey("friction_area_m2", v, "friction refit")},
       out);
   FolderProvenance prov;
   const Vehicle back = ReadVehicle(out, &prov);
   EXPECT_DOUBLE_EQ(back.hull.prime[HullIdx("Xuu")], -0.0013);
   EXPECT_DOUBLE_EQ(back.hull.prime[HullIdx("Zstar")], 1e-5);
+  EXPECT_DOUBLE_EQ(back.hull.friction_area_m2, 41.96);
+  EXPECT_EQ(prov["hydrodynamics.yaml"]["friction_area_m2"].note, "friction refit");
   EXPECT_DOUBLE_EQ(back.mass.cg_m(0), 0.009);
   EXPECT_NEAR(back.planes[2].offset_rad, 0.01, 1e-12);
   EXPECT_EQ(prov["hydrodynamics.yaml"]["derivatives.Xuu"].source, Source::kCalibration);

@@ -212,6 +212,8 @@ TEST(VehicleReader, WrittenHydrodynamicsReadsBackEqual) {
   hull.prime[HullIdx("Zwabsw")] = 1e-17;
   hull.station_cd[2] = 0.1 + 0.2;
   hull.crossflow_scale = 1.25;
+  hull.friction_area_m2 = 1.0 / 7.0;
+  hull.friction_roughness = 0.0002;
   const std::map<std::string, std::string> notes = {
       {"Zw", "Hoerner \"body lift\", \\ and a tab\t"}, {"Xvv", "zero but estimated"}};
   WriteHydrodynamicsYaml(hull, notes, v.dir() / "hydrodynamics.yaml");
@@ -227,6 +229,8 @@ TEST(VehicleReader, WrittenHydrodynamicsReadsBackEqual) {
   EXPECT_EQ(back.station_diameter_m, hull.station_diameter_m);
   EXPECT_EQ(back.station_cd, hull.station_cd);
   EXPECT_EQ(back.crossflow_scale, hull.crossflow_scale);
+  EXPECT_EQ(back.friction_area_m2, hull.friction_area_m2);
+  EXPECT_EQ(back.friction_roughness, hull.friction_roughness);
 
   const ProvenanceMap& p = provenance.at("hydrodynamics.yaml");
   EXPECT_EQ(p.at("derivatives.Zw").source, Source::kEmpirical);
