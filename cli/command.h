@@ -39,6 +39,7 @@ void RegisterIdentify(CLI::App& app, Action* action);
 void RegisterOptimize(CLI::App& app, Action* action);
 void RegisterEndurance(CLI::App& app, Action* action);
 void RegisterReport(CLI::App& app, Action* action);
+void RegisterTrials(CLI::App& app, Action* action);
 
 /// Runs a parsed subcommand's action, printing any error to stderr as `simauv: KIND: what`
 /// and returning its exit code (above).
