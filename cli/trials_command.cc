@@ -39,8 +39,11 @@ int Run(const TrialsArgs& a) {
     identify::ManoeuvreFitOptions o;
     o.sigmas = suite.fit.sigmas;
     o.max_iterations = suite.fit.max_iterations;
-    const identify::ManoeuvreCrossValidation cv =
-        identify::CrossValidateManoeuvres(v, g, suite.fit.candidates, TrialsManoeuvreCases(suite), o);
+    const identify::ManoeuvreCrossValidation cv = identify::CrossValidateManoeuvres(v, g,
+        suite.fit.candidates, TrialsManoeuvreCases(suite), o, [](const identify::SelectionStep& s) {
+          fmt::print(stderr, "cross-validation round {}: {} -> held-out RMS {:.3f}\n", s.round,
+              s.candidate, s.held_out_rms);
+        });
     if (!cv.ok) {
       fmt::print(stderr, "simauv: numerical failure: cross-validation: {}\n", cv.message);
       return kNumericalFailure;

@@ -375,7 +375,7 @@ ManoeuvreFit FitManoeuvres(const Vehicle& vehicle, const ControllerGains& gains,
 
 ManoeuvreCrossValidation CrossValidateManoeuvres(const Vehicle& vehicle, const ControllerGains& gains,
     const std::vector<std::string>& candidates, const std::vector<ManoeuvreCase>& cases,
-    const ManoeuvreFitOptions& options) {
+    const ManoeuvreFitOptions& options, const std::function<void(const SelectionStep&)>& on_step) {
   if (cases.size() < 2)
     throw std::invalid_argument("manoeuvre cross-validation needs at least two cases");
   std::vector<ManoeuvreParameter> pool;
@@ -413,6 +413,7 @@ ManoeuvreCrossValidation CrossValidateManoeuvres(const Vehicle& vehicle, const C
       for (const ManoeuvreFold& f : folds)
         if (!f.fit.converged && step.note.empty()) step.note = f.fit.message;
       cv.steps.push_back(step);
+      if (on_step) on_step(step);
       if (step.held_out_rms < round_best) {
         round_best = step.held_out_rms;
         best_k = static_cast<int>(k);

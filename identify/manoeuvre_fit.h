@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -157,8 +158,10 @@ struct ManoeuvreCrossValidation {
 /// Cross-validation over the cases (leave-all-but-one-out: fit on one, predict the others,
 /// for each choice), with forward selection over `candidates`: each round adds the
 /// candidate that lowers the mean held-out RMS most; it stops when none lowers it.
+/// `on_step` (may be empty) is called after each candidate is tried, for progress.
 ManoeuvreCrossValidation CrossValidateManoeuvres(const Vehicle& vehicle, const ControllerGains& gains,
     const std::vector<std::string>& candidates, const std::vector<ManoeuvreCase>& cases,
-    const ManoeuvreFitOptions& options = {});
+    const ManoeuvreFitOptions& options = {},
+    const std::function<void(const SelectionStep&)>& on_step = {});
 
 }  // namespace simauv::identify
