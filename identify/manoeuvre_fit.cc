@@ -410,8 +410,11 @@ ManoeuvreCrossValidation CrossValidateManoeuvres(const Vehicle& vehicle, const C
       step.round = round;
       step.candidate = pool[k].name;
       step.held_out_rms = MeanHeldOut(folds);
-      for (const ManoeuvreFold& f : folds)
+      for (const ManoeuvreFold& f : folds) {
         if (!f.fit.converged && step.note.empty()) step.note = f.fit.message;
+        step.fold_value.push_back(f.fit.ok ? f.fit.value.back() : std::nan(""));
+        step.fold_sigma.push_back(f.fit.ok ? f.fit.sigma.back() : std::nan(""));
+      }
       cv.steps.push_back(step);
       if (on_step) on_step(step);
       if (step.held_out_rms < round_best) {

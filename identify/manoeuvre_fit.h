@@ -136,6 +136,8 @@ struct SelectionStep {
   double held_out_rms = 0;  ///< mean over the folds
   bool kept = false;
   std::string note;
+  /// The candidate's value and sigma (file units) in each fold, trained on case k.
+  std::vector<double> fold_value, fold_sigma;
 };
 
 /// The cross-validated manoeuvre identification (identify/README.md, s6).

@@ -358,7 +358,8 @@ std::string TrialsJsonText(const TrialsScoreboard& b) {
     x["steps"] = nlohmann::json::array();
     for (const identify::SelectionStep& s : cv.steps)
       x["steps"].push_back({{"round", s.round}, {"candidate", s.candidate},
-          {"held_out_rms", JsonNumber(s.held_out_rms, 6)}, {"kept", s.kept}, {"note", s.note}});
+          {"held_out_rms", JsonNumber(s.held_out_rms, 6)}, {"kept", s.kept}, {"note", s.note},
+          {"fold_value", s.fold_value}, {"fold_sigma", s.fold_sigma}});
     x["folds"] = nlohmann::json::array();
     for (const identify::ManoeuvreFold& f : cv.folds) {
       nlohmann::json fj;
@@ -414,14 +415,18 @@ std::string TrialsMarkdown(const TrialsScoreboard& b) {
         "\n## Manoeuvre-metric identification, cross-validated\n\nFit on one speed, predict the other "
         "two, "
         "for each choice; a candidate is kept only if it lowers the mean held-out RMS (normalised by "
-        "the "
-        "assumed metric sigmas).  Baseline (nothing fitted) held-out RMS {:.3f}; with the kept set "
-        "[{}] {:.3f}; {} flights.\n\n| round | candidate | mean held-out RMS | kept | note "
-        "|\n|---|---|---|---|---|\n",
-        cv.baseline_held_out_rms, fmt::join(cv.kept, ", "), cv.held_out_rms, cv.flights);
-    for (const identify::SelectionStep& s : cv.steps)
-      md += fmt::format("| {} | {} | {:.3f} | {} | {} |\n", s.round, s.candidate, s.held_out_rms,
-          s.kept ? "yes" : "no", s.note);
+        "the assumed metric sigmas).  Baseline (nothing fitted) held-out RMS {:.3f}; with the kept set "
+        "[{}] {:.3f}; {} flights.\n\n| round | candidate | mean held-out RMS | kept | value ± sigma per "
+        "fold (trained on {}) | note |\n|---|---|---|---|---|---|\n",
+        cv.baseline_held_out_rms, fmt::join(cv.kept, ", "), cv.held_out_rms, cv.flights,
+        fmt::join(cv.labels, ", "));
+    for (const identify::SelectionStep& s : cv.steps) {
+      std::vector<std::string> v;
+      for (std::size_t k = 0; k < s.fold_value.size(); ++k)
+        v.push_back(fmt::format("{:.4g} ± {:.2g}", s.fold_value[k], s.fold_sigma[k]));
+      md += fmt::format("| {} | {} | {:.3f} | {} | {} | {} |\n", s.round, s.candidate, s.held_out_rms,
+          s.kept ? "yes" : "no", fmt::join(v, "; "), s.note);
+    }
     for (const identify::ManoeuvreFold& f : cv.folds) {
       md += fmt::format(
           "\nFold trained on {}: χ² {:.2f} -> {:.2f}, {}; condition number {:.3g}; held-out RMS "
