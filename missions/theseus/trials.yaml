@@ -23,6 +23,8 @@ figure3:
 # predict the other two, for each choice; a candidate is kept only if it lowers the mean
 # held-out error.  The paper gives no uncertainty for Table 2: the sigmas are assumptions
 # (the rates' last printed digit, the pitches' half degree, trajectories in between).
+# The depth set point's rate limit (0.5 m/s) is not a candidate: it is faster than the
+# vehicle dives or climbs, so a depth order is a step and the limit never acts.
 manoeuvre_fit:
   sigmas: {rate_mps: 0.01, trajectory_deg: 0.3, pitch_deg: 0.5}
   max_iterations: 12
@@ -34,4 +36,5 @@ manoeuvre_fit:
     - {name: gain.sternplane.pitch, note: "pitch P, rad per rad (0.5, an assumption)"}
     - {name: gain.sternplane.pitch_rate, note: "pitch-rate D, rad per rad/s (3, an assumption)"}
     - {name: pitch_correction_deg, note: "the preset virtual sternplane (paper: 1 deg)"}
+    - {name: virtual_limit_deg, note: "the clamp on each virtual command (25 deg, the plane stops; an assumption)"}
     - {name: bow.effectiveness, note: "bow-plane effectiveness (reconstructed plane size)"}

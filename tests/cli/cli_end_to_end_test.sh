@@ -80,6 +80,17 @@ else
   fail "identify exited $?"
 fi
 
+# trials: the suite on the declared vehicle beside the folder identify just wrote; the
+# identified vehicle's level-flight pitch is inside Table 1's one-sigma band (the effect flows
+# into prediction), the declared one's is not (its sign is wrong).
+if "$SIMAUV" trials --vehicle theseus --compare "$WORK/id/vehicle" --suite "$SRC/missions/theseus/trials.yaml" --out "$WORK/trials" > "$WORK/trials.txt"; then
+  kind=$(json "$WORK/trials/summary.json" "j['kind']")
+  ok=$(json "$WORK/trials/summary.json" "all(abs(r['compare']-r['trials'])<=r['trials_sigma'] and abs(r['simauv']-r['trials'])>r['trials_sigma'] for r in j['rows'] if r['table']=='Table 1' and r['quantity']=='pitch')")
+  [ "$kind" = trials ] && [ "$ok" = True ] && [ -s "$WORK/trials/scoreboard.md" ] && pass "trials: Table 1 pitch inside its band with the identified vehicle" || fail "trials kind $kind pitch check $ok"
+else
+  fail "trials exited $?"
+fi
+
 # endurance and report: the study's table, then an HTML page with its figures.
 if "$SIMAUV" endurance "$SRC/missions/theseus/endurance_study.yaml" --out "$WORK/end" > "$WORK/end.txt" &&
    "$SIMAUV" report "$WORK/end" > "$WORK/report.txt"; then
@@ -116,6 +127,9 @@ expect_bad "bad speed list" "speed" "$SIMAUV" trim --vehicle theseus --speed 1.0
   "$SIMAUV" report "$WORK/wrong_kind"
 printf 't_s,depth_m,pitch_deg\n0,5,0\n0.5,5,nan\n' > "$WORK/nan.csv"
 expect_bad "NaN in a log" "nan.csv:3" "$SIMAUV" identify --vehicle theseus --log "$WORK/nan.csv" --out "$WORK/bad3"
+printf 'name: x\nlevel_flight: {table: nope.csv, calibration: true, cases: []}\n' > "$WORK/badsuite.yaml"
+expect_bad "trials suite with a missing table" "badsuite.yaml:2: key 'level_flight.table' = nope.csv" \
+  "$SIMAUV" trials --suite "$WORK/badsuite.yaml" --out "$WORK/bad6"
 
 if [ $failures -ne 0 ]; then
   echo "$failures check(s) failed"
