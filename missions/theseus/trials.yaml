@@ -23,8 +23,9 @@ figure3:
 # predict the other two, for each choice; a candidate is kept only if it lowers the mean
 # held-out error.  The paper gives no uncertainty for Table 2: the sigmas are assumptions
 # (the rates' last printed digit, the pitches' half degree, trajectories in between).
-# The depth set point's rate limit (0.5 m/s) is not a candidate: it is faster than the
-# vehicle dives or climbs, so a depth order is a step and the limit never acts.
+# The depth set point's rate limit (0.5 m/s) is not a candidate: the set point reaches 15 m
+# 20 s after the order, while the vehicle is still near 7 m with its bow planes at the stop
+# (dive_climb_2p0 flown), so the limit does not bound the manoeuvre.
 manoeuvre_fit:
   sigmas: {rate_mps: 0.01, trajectory_deg: 0.3, pitch_deg: 0.5}
   max_iterations: 12
