@@ -56,6 +56,8 @@ Vec6T<T> PropellerWrench(
   const T va = (1.0 - p.wake_fraction) * v_screw(0);
   const BSeriesScrew<T> screw{p.pitch_ratio, p.area_ratio, p.blades};
   *load = PropellerThrustTorque<T>(screw, p.diameter_m, n_rps, va, rho);
+  load->thrust_N = load->thrust_N * p.thrust_factor;
+  load->torque_Nm = load->torque_Nm * p.torque_factor;
   const T cross2 = v_screw(1) * v_screw(1) + v_screw(2) * v_screw(2);
   const T speed2 = cross2 + v_screw(0) * v_screw(0) + 1e-6;
   const T sin2beta = cross2 / speed2;
@@ -95,7 +97,7 @@ StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env,
   }
   PropellerLoad<T> load;
   o.tau_prop = PropellerWrench<T>(v.propulsion, x(I::kPropN), nu, rho, &load);
-  o.tau_hydrostatic = HydrostaticWrench<T>(v, mp, down_B, env);
+  o.tau_hydrostatic = HydrostaticWrench<T>(v, mp, down_B, env, x(I::kDown));
 
   const Vec6T<T> tau = o.tau_hull + o.tau_planes + o.tau_prop + o.tau_hydrostatic -
                        RigidBodyCoriolis<T>(mp, nu) - AddedMassCoriolis<T>(MA, nu);

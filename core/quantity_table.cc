@@ -71,6 +71,14 @@ std::vector<QuantityRow> MakeTable() {
           Interval::Closed(-90, 90), kAngleScale, F::kPlaneOffset),
       Row("planes[*].effectiveness", "planes.yaml", "planes[*].effectiveness", "", 1, positive, 0.01,
           F::kPlaneEffectiveness),
+      // Trials effects (issue 11); absent from a file: 1, 1, 0 (the clean, rigid vehicle).
+      Row("thrust_factor", "propulsion.yaml", "thrust_factor", "", 1, Interval::Closed(0.2, 2), 0.01,
+          F::kThrustFactor, -1, "multiplier on the B-series thrust (fouling)"),
+      Row("torque_factor", "propulsion.yaml", "torque_factor", "", 1, Interval::Closed(0.2, 2), 0.01,
+          F::kTorqueFactor, -1, "multiplier on the B-series torque (fouling)"),
+      Row("volume_loss_m3_per_m", "mass.yaml", "volume_loss_m3_per_m", "m^3/m", 1,
+          Interval::Closed(-1e-3, 1e-3), 1e-6, F::kVolumeLoss, -1,
+          "hull compression, displaced volume lost per metre of depth"),
   };
 }
 

@@ -29,6 +29,10 @@ enum class QuantityField {
   kPlaneLiftSlope,
   kPlaneOffset,
   kPlaneEffectiveness,  ///< planes[index]
+  // Trials effects (issue 11): fouling and hull compression.
+  kThrustFactor,
+  kTorqueFactor,
+  kVolumeLoss,
   // control.yaml (ControllerGains: ControlRef)
   kControlRate,
   kPitchCorrection,
@@ -106,6 +110,12 @@ auto& QuantityRef(V& vehicle, const QuantityRow& row) {
       return vehicle.planes.at(row.index).offset_rad;
     case QuantityField::kPlaneEffectiveness:
       return vehicle.planes.at(row.index).effectiveness;
+    case QuantityField::kThrustFactor:
+      return vehicle.propulsion.thrust_factor;
+    case QuantityField::kTorqueFactor:
+      return vehicle.propulsion.torque_factor;
+    case QuantityField::kVolumeLoss:
+      return vehicle.mass.volume_loss_m3_per_m;
     default:
       break;  // kHullPrime; a control.yaml row has no vehicle field (at(-1) throws)
   }

@@ -67,12 +67,14 @@ Vec6T<T> RigidBodyCoriolis(const MassProperties<T>& mp, const Vec6T<T>& nu) {
   return out;
 }
 
-/// Weight and buoyancy wrench in B.  `down_B` is the NED down axis expressed in B.
+/// Weight and buoyancy wrench in B.  `down_B` is the NED down axis expressed in B; the
+/// displaced volume shrinks by volume_loss_m3_per_m per metre of `depth_m` (hull compression).
 template <typename T>
 Vec6T<T> HydrostaticWrench(const VehicleT<T>& v, const MassProperties<T>& mp, const Vec3T<T>& down_B,
-    const EnvironmentT<T>& env) {
+    const EnvironmentT<T>& env, const T& depth_m = T(0.0)) {
   const T W = mp.mass_kg * env.gravity_mps2;
-  const T B = env.rho_kgpm3 * env.gravity_mps2 * v.mass.volume_m3;
+  const T B =
+      env.rho_kgpm3 * env.gravity_mps2 * (v.mass.volume_m3 - v.mass.volume_loss_m3_per_m * depth_m);
   const Vec3T<T> fw = W * down_B, fb = -B * down_B;
   Vec6T<T> out;
   out.template head<3>() = fw + fb;

@@ -73,6 +73,10 @@ struct PropulsionT {
   T thrust_deduction = T(0.12);
   /// Thrust multiplier 1 + k sin^2(beta) for inflow at crossflow angle beta at the screw.
   double crossflow_thrust_coeff = 0.0;
+  /// Multipliers on the open-water thrust and torque at a given rpm and advance (fouling,
+  /// a damaged blade): 1 is the clean screw of the B-series polynomials.
+  T thrust_factor = T(1.0);
+  T torque_factor = T(1.0);
   Vec3 position_m = Vec3::Zero();
   int rotation = 1;         ///< +1 right-handed (clockwise seen from aft)
   double gear_ratio = 5.5;  ///< motor speed / propeller speed
@@ -103,6 +107,9 @@ struct MassT {
   Vec3T<T> cg_m = Vec3T<T>::Zero();
   Eigen::Matrix3d inertia_cg_kgm2 = Eigen::Matrix3d::Identity();  ///< about cg, body axes
   T volume_m3 = T(0);                                             ///< displaced volume of the envelope
+  /// Hull compression: displaced volume lost per metre of depth (m^3/m), from the surface;
+  /// buoyancy rho g (volume_m3 - volume_loss_m3_per_m * depth) acts at cb.
+  T volume_loss_m3_per_m = T(0);
   Vec3T<T> cb_m = Vec3T<T>::Zero();
   TankT fore, aft;
   double payload_kg = 0;
@@ -201,6 +208,8 @@ VehicleT<U> VehicleT<T>::Cast() const {
   b.wake_fraction = U(a.wake_fraction);
   b.thrust_deduction = U(a.thrust_deduction);
   b.crossflow_thrust_coeff = a.crossflow_thrust_coeff;
+  b.thrust_factor = U(a.thrust_factor);
+  b.torque_factor = U(a.torque_factor);
   b.position_m = a.position_m;
   b.rotation = a.rotation;
   b.gear_ratio = a.gear_ratio;
@@ -217,6 +226,7 @@ VehicleT<U> VehicleT<T>::Cast() const {
   out.mass.cg_m = mass.cg_m.template cast<U>();
   out.mass.inertia_cg_kgm2 = mass.inertia_cg_kgm2;
   out.mass.volume_m3 = U(mass.volume_m3);
+  out.mass.volume_loss_m3_per_m = U(mass.volume_loss_m3_per_m);
   out.mass.cb_m = mass.cb_m.template cast<U>();
   out.mass.fore = mass.fore;
   out.mass.aft = mass.aft;

@@ -186,6 +186,8 @@ void ReadPropulsion(MapReader& r, PropulsionT<double>& a) {
   a.rpm_natural_frequency_radps = motor.Number("rpm_natural_frequency_radps", Interval::Positive());
   a.rpm_damping_ratio = motor.Number("rpm_damping_ratio", Interval::Positive());
   motor.Finish();
+  a.thrust_factor = TableOptionalNumber(r, "propulsion.yaml", "thrust_factor").value_or(1.0);
+  a.torque_factor = TableOptionalNumber(r, "propulsion.yaml", "torque_factor").value_or(1.0);
 }
 
 void CheckInertia(const MapReader& r, const Eigen::Matrix3d& inertia) {
@@ -223,6 +225,7 @@ void ReadMass(MapReader& r, MassT<double>& m) {
   m.mass_kg = TableNumber(r, "mass.yaml", "mass_kg");
   m.cg_m = r.Vector3("cg_m");
   m.volume_m3 = TableNumber(r, "mass.yaml", "volume_m3");
+  m.volume_loss_m3_per_m = TableOptionalNumber(r, "mass.yaml", "volume_loss_m3_per_m").value_or(0.0);
   m.cb_m = r.Vector3("cb_m");
   m.inertia_cg_kgm2 = r.Matrix3("inertia_kgm2");
   CheckInertia(r, m.inertia_cg_kgm2);

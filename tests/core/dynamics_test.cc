@@ -131,6 +131,40 @@ TEST(Dynamics, PropellerTorqueReactionRollsToPort) {
   EXPECT_NEAR(out.tau_prop(3), -out.propeller_torque_Nm, 1e-12);
 }
 
+// Fouling factors (issue 11): thrust and torque scale by their factors at one rpm and
+// advance speed; the default 1 leaves the screw as it was, bit for bit.
+TEST(Dynamics, ThrustAndTorqueFactorsScaleTheScrewLoad) {
+  Vehicle v = testing::MakeTestTorpedo(0.02);
+  const Environment env;
+  const StateVector<double> x = InitialState(v, 20.0, 2.0, 600.0);
+  DynamicsOutputs<double> clean, fouled;
+  StateDerivative<double>(v, env, x, ActuatorCommand{}, &clean);
+  v.propulsion.thrust_factor = 0.9;
+  v.propulsion.torque_factor = 1.1;
+  StateDerivative<double>(v, env, x, ActuatorCommand{}, &fouled);
+  EXPECT_NEAR(fouled.thrust_N, 0.9 * clean.thrust_N, 1e-9 * clean.thrust_N);
+  EXPECT_NEAR(fouled.propeller_torque_Nm, 1.1 * clean.propeller_torque_Nm, 1e-9 * clean.propeller_torque_Nm);
+  EXPECT_NEAR(fouled.tau_prop(0), 0.9 * clean.tau_prop(0), 1e-9 * std::abs(clean.tau_prop(0)));
+}
+
+// Hull compression: level at depth d the buoyancy falls by rho g kappa d, along +z (down),
+// and its moment is that of a force at cb (here at the origin: none about y).
+TEST(Dynamics, HullCompressionLowersBuoyancyLinearlyWithDepth) {
+  Vehicle v = testing::MakeTestTorpedo(0.02);
+  const Environment env;
+  const double kappa = 2e-5, depth = 80.0;
+  const StateVector<double> x = InitialState(v, depth, 0.0, 0.0);
+  DynamicsOutputs<double> rigid, compressed;
+  StateDerivative<double>(v, env, x, ActuatorCommand{}, &rigid);
+  v.mass.volume_loss_m3_per_m = kappa;
+  StateDerivative<double>(v, env, x, ActuatorCommand{}, &compressed);
+  const Vec6T<double> d = compressed.tau_hydrostatic - rigid.tau_hydrostatic;
+  const double expected = env.rho_kgpm3 * env.gravity_mps2 * kappa * depth;
+  EXPECT_NEAR(d(2), expected, 1e-9 * expected);
+  EXPECT_NEAR(d(0), 0.0, 1e-9);
+  EXPECT_NEAR(d(4), -v.mass.cb_m(0) * expected, 1e-9 * expected);
+}
+
 // Virtual commands through the cruciform mixing give the SNAME force senses.
 TEST(Dynamics, MixedCommandsGiveSnameSigns) {
   const Vehicle v = testing::MakeTestTorpedo(0.0);

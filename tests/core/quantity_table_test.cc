@@ -38,7 +38,9 @@ fs::path Scratch(const std::string& what) {
 // Rows the reader may find absent (optional keys with a default, derivatives that are zero).
 bool Optional(const QuantityRow& r) {
   return r.field == QuantityField::kHullPrime || r.field == QuantityField::kCrossflowScale ||
-         r.field == QuantityField::kPlaneOffset || r.field == QuantityField::kPlaneEffectiveness;
+         r.field == QuantityField::kPlaneOffset || r.field == QuantityField::kPlaneEffectiveness ||
+         r.field == QuantityField::kThrustFactor || r.field == QuantityField::kTorqueFactor ||
+         r.field == QuantityField::kVolumeLoss;  // issue 11: absent means 1, 1, 0
 }
 
 class ShippedVehicle : public ::testing::TestWithParam<std::string> {};
