@@ -37,6 +37,16 @@ const std::vector<CandidateEffect>& CandidateLibrary() {
           "a pitch-moment bias ~ u^2 at the logged plane angles", true},
       {"sternplane effectiveness change", {"tail.effectiveness"},
           "pitch and yaw responses to the tail planes scaled", true},
+      // --- Trials effects of issue 11 part 1 (helper B1): quantity-table rows -------------
+      {"propeller thrust loss (fouling)", {"thrust_factor"},
+          "speed low at a given rpm, thrust ~ n^2 K_T(J): confusable with added drag unless rpm varies "
+          "at one speed",
+          true},
+      {"propeller torque change (fouling)", {"torque_factor"},
+          "roll bias ~ shaft torque (n^2 K_Q), rising with rpm", false},
+      {"hull compression (depth-dependent buoyancy)", {"volume_loss_m3_per_m"},
+          "net weight growing with depth: heave and pitch bias ~ depth, w != 0 at held depth", false},
+      // --- end issue 11 part 1 block
   };
   return lib;
 }

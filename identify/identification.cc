@@ -88,6 +88,20 @@ Identification Identify(const Vehicle& vehicle, const ControllerGains& gains,
     L.residuals_before = AnalyseResiduals(L.search.before);
     L.residuals_after = AnalyseResiduals(f);
     log_values = FitValues(f.defs, f.state.s, f.parameters, "logs");
+    // --- Residual to physics (issue 11 part 1, identify/term_search.h) --------------------
+    // The force residual of the fixed-list fit regressed on the named-term dictionary; the
+    // selected parameters refit by output error replace the log values when that refit works.
+    if (f.ok && options.effects.max_effects > 0) {
+      L.terms = SearchResidualTerms(problem, f, options.terms);
+      if (L.terms.refit && !L.terms.refit_ok)
+        id.warnings.push_back(
+            "logs: the refit with the residual terms failed: " + L.terms.refit_message);
+      else if (L.terms.refit && !L.terms.refit_converged)
+        id.warnings.push_back("logs: the refit with the residual terms stopped at its iteration limit");
+      if (L.terms.refit && L.terms.refit_ok)
+        log_values = FitValues(L.terms.refit_defs, L.terms.refit_s, L.terms.refit_parameters, "logs");
+    }
+    // --- end residual to physics ----------------------------------------------------------
     id.sources = L.sources;
     id.logs = std::move(L);
   }

@@ -12,6 +12,7 @@
 #include "identify/effects.h"
 #include "identify/residual_analysis.h"
 #include "identify/steady_fit.h"
+#include "identify/term_search.h"
 #include "identify/trials_data.h"
 
 namespace simauv::identify {
@@ -28,6 +29,9 @@ struct IdentifyOptions {
   LogFitOptions log;
   SteadyFitOptions steady_fit;
   EffectSearchOptions effects;
+  /// Residual to physics (identify/term_search.h): after the fixed-list search, when the
+  /// effect search is on (effects.max_effects > 0).
+  TermSearchOptions terms;
   int mode = 1;  ///< control mode 1-3 of the logs' virtual plane commands
 };
 
@@ -37,6 +41,8 @@ struct LogIdentification {
   std::size_t runs = 0;
   LogEffectSearch search;
   ResidualAnalysis residuals_before, residuals_after;
+  /// Residual to physics after the fixed-list search (ran = false: not run, or `skipped`).
+  TermSearch terms;
 };
 
 /// The steady-table part.

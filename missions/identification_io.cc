@@ -2,6 +2,7 @@
 #include "missions/identification_io.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <fstream>
@@ -74,6 +75,74 @@ json ResidualJson(const ResidualAnalysis& ra) {
   return out;
 }
 
+// --- Residual to physics (issue 11 part 1): report.json's `logs.residual_terms` and the
+// report.md section, from identify/term_search.h's result.  One function for both files.
+void AddTermSearch(const TermSearch& t, json* logs_json, std::string* md) {
+  json j = {{"ran", t.ran}, {"skipped", t.skipped}, {"samples", t.samples}, {"n_eff", Num(t.n_eff, 1)},
+      {"rho1", Num(t.rho1, 4)}, {"bic_empty", Num(t.bic_empty, 2)}, {"loo_empty", Num(t.loo_empty, 2)},
+      {"dictionary", t.dictionary}, {"rejected", t.rejected}, {"refit", t.refit},
+      {"refit_ok", t.refit_ok}, {"converged", t.refit ? t.refit_converged : true},
+      {"refit_message", t.refit_message}, {"refit_iterations", t.refit_iterations}};
+  json dof = json::object();
+  for (int k = 0; k < 6; ++k)
+    dof[std::string(kDofNames[k]) + "_" + kDofUnits[k]] = {{"rms_before", Num(t.rms_before[k], 6)},
+        {"rms_after", Num(t.rms_after[k], 6)}, {"sigma", Num(t.sigma[k], 6)}};
+  j["residual_wrench"] = dof;
+  json sel = json::array();
+  for (const SelectedTerm& s : t.selected)
+    sel.push_back({{"term", s.term}, {"parameter", s.parameter}, {"unit", s.unit},
+        {"declared", Num(s.declared)}, {"value", Num(s.value)}, {"sigma", Num(s.sigma)},
+        {"refit_value", Num(s.refit_value)}, {"refit_sigma", Num(s.refit_sigma)},
+        {"explained", Num(s.explained, 4)}, {"statement", s.statement}, {"confusable", s.confusable}});
+  j["selected"] = sel;
+  json path = json::array();
+  for (const TermSupport& p : t.path)
+    path.push_back(
+        {{"terms", p.terms}, {"bic", Num(p.bic, 2)}, {"loo", Num(p.loo, 2)}, {"source", p.source}});
+  j["path"] = path;
+  if (t.refit) {
+    j["rms_before"] = StatsJson(t.stats_before, true);
+    j["rms_after"] = StatsJson(t.stats_after, true);
+  }
+  if (logs_json) (*logs_json)["residual_terms"] = j;
+  if (!md) return;
+  *md += "### Residual to physics (beyond the fixed list)\n\n";
+  if (!t.ran) {
+    *md += "Not run: " + (t.skipped.empty() ? std::string("the effect search is off") : t.skipped) +
+           ".\n\n";
+    return;
+  }
+  *md += fmt::format(
+      "The force and moment residual of the fitted model along the smoothed logged motion ({} points, "
+      "N_eff {:.0f}), regressed on {} named terms; selection by BIC and leave-one-run-out.\n\n",
+      t.samples, t.n_eff, t.dictionary.size());
+  if (t.selected.empty()) *md += "No term selected: the residual wrench holds no named term.\n\n";
+  for (const SelectedTerm& s : t.selected) {
+    *md += fmt::format("- **{}**: {}", s.term, s.statement);
+    if (!s.confusable.empty())
+      *md += "; confusable on these runs with " + fmt::format("{}", fmt::join(s.confusable, "; "));
+    *md += "\n";
+  }
+  for (const std::string& r : t.rejected) *md += "- rejected " + r + "\n";
+  *md += "\n| DOF | residual RMS before | after | unit |\n|---|---|---|---|\n";
+  for (int k = 0; k < 6; ++k)
+    *md += fmt::format(
+        "| {} | {:.4g} | {:.4g} | {} |\n", kDofNames[k], t.rms_before[k], t.rms_after[k], kDofUnits[k]);
+  if (t.refit) {
+    *md += fmt::format("\nOutput-error refit with the selected parameters: {} ({} iterations{}).\n\n",
+        t.refit_ok ? "done" : "FAILED: " + t.refit_message, t.refit_iterations,
+        t.refit_converged ? "" : ", stopped at the iteration limit");
+    *md += "| channel | RMS before | after | unit |\n|---|---|---|---|\n";
+    for (int c = 0; c < kNumLogChannels; ++c)
+      if (t.stats_before[c].n > 0)
+        *md += fmt::format("| {} | {:.4g} | {:.4g} | {} |\n", kChannelNames[c],
+            t.stats_before[c].rms * kChannelFileFactor[c], t.stats_after[c].rms * kChannelFileFactor[c],
+            kChannelUnits[c]);
+  }
+  *md += "\n";
+}
+// --- end residual to physics
+
 json LogsJson(const Identification& id, const LogIdentification& L) {
   const LogEffectSearch& s = L.search;
   json dec = json::array();
@@ -95,6 +164,7 @@ json LogsJson(const Identification& id, const LogIdentification& L) {
   j["sigma"] = sig;
   j["residual_analysis"] = {
       {"before", ResidualJson(L.residuals_before)}, {"after", ResidualJson(L.residuals_after)}};
+  AddTermSearch(L.terms, &j, nullptr);
   return j;
 }
 
@@ -305,6 +375,7 @@ std::string LogsMarkdown(const Identification& id, const LogIdentification& L) {
     }
   md += "\n";
   md += ResidualMarkdown(L.residuals_before, L.residuals_after);
+  AddTermSearch(L.terms, nullptr, &md);
   return md;
 }
 

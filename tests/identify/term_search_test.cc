@@ -1,0 +1,188 @@
+// identify/term_search: effects no fixed-list candidate names, hidden in a truth vehicle folder,
+// flown by core's mission runner (the `simauv simulate` path) and logged with seeded AR(1)
+// noise, are named from the residual wrench and removed by the output-error refit.
+#include "identify/term_search.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <random>
+
+#include "identify/synthetic_logs.h"
+#include "missions/control_reader.h"
+#include "missions/vehicle_reader.h"
+
+namespace simauv::identify {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kTheseus = fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus";
+
+const Vehicle& Theseus() {
+  static const Vehicle v = ReadVehicle(kTheseus);
+  return v;
+}
+const ControllerGains& Gains() {
+  static const ControllerGains g = ReadControllerGains(kTheseus, Theseus());
+  return g;
+}
+
+// A copy of the theseus folder with one line appended to one file: the truth vehicle.
+Vehicle TruthFolder(const std::string& tag, const std::string& file, const std::string& line) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("term_search_truth_" + tag);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const auto& e : fs::directory_iterator(kTheseus))
+    if (e.is_regular_file()) fs::copy_file(e.path(), dir / e.path().filename());
+  if (!file.empty()) {
+    std::ofstream out(dir / file, std::ios::app);
+    out << line << "\n";
+  }
+  return ReadVehicle(dir);
+}
+
+// Three runs at three speeds, headings and depths (depth and speed must vary across runs
+// for a depth-dependent buoyancy and a speed-dependent force to separate), 2 Hz.
+SyntheticLogOptions Runs() {
+  SyntheticLogOptions o;
+  o.runs = {{1.5, 0, 20, 150}, {2.0, 180, 60, 150}, {1.8, 90, 100, 150}};
+  o.output_interval_s = 0.5;
+  o.plane_noise_rad = 0;
+  o.rpm_noise = 0;
+  return o;
+}
+
+constexpr double kAr1 = 0.7;  // lag-1 correlation of the sensor noise
+
+// The noise-free flight with seeded AR(1) noise of the realistic sigmas (made here, not by
+// the identifier's generator), plus white noise on the plane angles and rpm.
+std::vector<LoggedRun> WithColouredNoise(std::vector<LoggedRun> runs, unsigned long seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const auto sigma = RealisticNoise();
+  const double innov = std::sqrt(1 - kAr1 * kAr1);
+  for (LoggedRun& r : runs) {
+    for (int c = 0; c < kNumLogChannels; ++c) {
+      double e = sigma[c] * n01(rng);
+      for (double& y : r.y[c]) {
+        y += e;
+        e = kAr1 * e + innov * sigma[c] * n01(rng);
+      }
+    }
+    for (double& h : r.y[kChHeading]) h = std::fmod(h + 4 * M_PI, 2 * M_PI);
+    for (auto& p : r.plane_rad)
+      for (double& d : p) d += 0.02 / kDegPerRad * n01(rng);
+    for (double& n : r.rpm) n += 0.2 * n01(rng);
+  }
+  return runs;
+}
+
+std::string Describe(const TermSearch& s) {
+  std::string out = s.skipped;
+  for (const auto& t : s.selected) {
+    out += "\n  " + t.term + ": " + t.statement;
+    for (const auto& c : t.confusable) out += "\n    confusable: " + c;
+  }
+  for (const auto& r : s.rejected) out += "\n  rejected " + r;
+  return out;
+}
+
+struct Outcome {
+  TermSearch search;
+  LogFitResult base;
+};
+
+Outcome FlyAndSearch(const Vehicle& truth, unsigned long seed) {
+  const SyntheticLog log = MakeSyntheticLog(truth, Gains(), Runs());
+  EXPECT_TRUE(log.ok) << log.message;
+  const LogProblem P(Theseus(), Environment{}, WithColouredNoise(log.clean, seed), LogFitOptions{});
+  Outcome o;
+  o.base = P.FitWithNoise({});  // the fixed-list pass with every candidate excluded
+  o.search = SearchResidualTerms(P, o.base, TermSearchOptions{});
+  // The figures for the README (printed, never a pass condition).
+  std::cout << "[figures] search " << o.search.wall_s << " s, " << o.search.samples << " points, N_eff "
+            << o.search.n_eff << ", selected " << o.search.selected.size() << Describe(o.search) << "\n";
+  for (const auto& t : o.search.selected)
+    std::cout << "[figures] " << t.term << " regression " << t.value << " +- " << t.sigma << ", refit "
+              << t.refit_value << " +- " << t.refit_sigma << "\n";
+  for (int c = 0; c < kNumLogChannels; ++c)
+    if (o.search.stats_before[c].n > 0)
+      std::cout << "[figures] " << kChannelNames[c] << " rms "
+                << o.search.stats_before[c].rms * kChannelFileFactor[c] << " -> "
+                << o.search.stats_after[c].rms * kChannelFileFactor[c] << " " << kChannelUnits[c]
+                << " (noise " << RealisticNoise()[c] * kChannelFileFactor[c] << ")\n";
+  return o;
+}
+
+const SelectedTerm* Find(const TermSearch& s, const std::string& term) {
+  for (const auto& t : s.selected)
+    if (t.term == term) return &t;
+  return nullptr;
+}
+
+// The refit's channel RMS against the noise: within `factor` of the AR(1) noise sigma.
+void ExpectAtNoise(const TermSearch& s, std::initializer_list<Channel> channels, double factor) {
+  const auto sigma = RealisticNoise();
+  for (Channel c : channels)
+    EXPECT_LT(s.stats_after[c].rms, factor * sigma[c])
+        << kChannelNames[c] << " before " << s.stats_before[c].rms << " after " << s.stats_after[c].rms;
+}
+
+TEST(TermSearch, ThrustLossIsNamedAsThrustOrItsConfusableDrag) {
+  const Vehicle truth = TruthFolder("thrust", "propulsion.yaml",
+      "thrust_factor: {value: 0.90, source: assumption, note: \"test truth: 10 % thrust loss\"}");
+  ASSERT_DOUBLE_EQ(truth.propulsion.thrust_factor, 0.90);
+  const Outcome o = FlyAndSearch(truth, 11);
+  ASSERT_TRUE(o.search.ran) << o.search.skipped;
+  const SelectedTerm* t = Find(o.search, "thrust_factor");
+  const SelectedTerm* d = Find(o.search, "Xuu");
+  ASSERT_TRUE(t != nullptr || d != nullptr) << Describe(o.search);
+  if (t != nullptr) {
+    EXPECT_NEAR(t->refit_value, 0.90, 0.02) << Describe(o.search);
+  } else {
+    // Named as drag: then thrust must be stated as its confusable partner.
+    bool stated = false;
+    for (const auto& c : d->confusable) stated = stated || c.rfind("thrust_factor", 0) == 0;
+    EXPECT_TRUE(stated) << Describe(o.search);
+  }
+  ExpectAtNoise(o.search, {kChU, kChStw}, 2.0);
+}
+
+TEST(TermSearch, WeakerBowPlanesAreNamedWithTheirLiftRatio) {
+  Vehicle truth = TruthFolder("bow", "", "");
+  for (auto& p : truth.planes)
+    if (p.name.rfind("bow", 0) == 0) p.effectiveness = 0.7;
+  const Outcome o = FlyAndSearch(truth, 12);
+  ASSERT_TRUE(o.search.ran) << o.search.skipped;
+  const SelectedTerm* t = Find(o.search, "bow.effectiveness");
+  ASSERT_NE(t, nullptr) << Describe(o.search);
+  EXPECT_NEAR(t->refit_value, 0.70, 0.03) << Describe(o.search);
+  ExpectAtNoise(o.search, {kChPitch, kChDepth, kChQ}, 2.0);
+}
+
+TEST(TermSearch, DepthDependentBuoyancyIsNamedAsHullCompression) {
+  // 2e-5 m^3 per metre: 2 kg of buoyancy lost per 100 m.
+  const Vehicle truth = TruthFolder("compression", "mass.yaml",
+      "volume_loss_m3_per_m: {value: 2.0e-5, source: assumption, note: \"test truth\"}");
+  ASSERT_DOUBLE_EQ(truth.mass.volume_loss_m3_per_m, 2.0e-5);
+  const Outcome o = FlyAndSearch(truth, 13);
+  ASSERT_TRUE(o.search.ran) << o.search.skipped;
+  const SelectedTerm* t = Find(o.search, "volume_loss_m3_per_m");
+  ASSERT_NE(t, nullptr) << Describe(o.search);
+  EXPECT_NEAR(t->refit_value, 2.0e-5, 0.3e-5) << Describe(o.search);
+  ExpectAtNoise(o.search, {kChPitch, kChDepth, kChW}, 2.0);
+}
+
+TEST(TermSearch, DeclaredVehicleWithColouredNoiseAddsNothing) {
+  for (unsigned long seed : {21ul, 22ul}) {
+    const Outcome o = FlyAndSearch(Theseus(), seed);
+    ASSERT_TRUE(o.search.ran) << o.search.skipped;
+    EXPECT_TRUE(o.search.selected.empty()) << "seed " << seed << Describe(o.search);
+  }
+}
+
+}  // namespace
+}  // namespace simauv::identify
