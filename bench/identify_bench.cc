@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "identify/effects.h"
 #include "identify/log_fit.h"
 #include "identify/synthetic_logs.h"
 #include "missions/control_reader.h"
@@ -42,6 +43,36 @@ void BM_RefitTenParametersThirtyMinutes10Hz(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RefitTenParametersThirtyMinutes10Hz)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The whole effect search (issue 11, part 5: bar < 20 s on one core) on four runs of 7.5 min
+// (30 min in all) at 10 Hz, the truth carrying a cg offset and a current its file lacks.
+void BM_EffectSearchThirtyMinutes10HzFourRunsOneCore(benchmark::State& state) {
+  const std::filesystem::path folder = std::filesystem::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus";
+  const Vehicle v = ReadVehicle(folder);
+  const ControllerGains g = ReadControllerGains(folder, v);
+  SyntheticLogOptions o;
+  o.runs = {{1.5, 0, 50, 450}, {2.0, 90, 50, 450}, {1.8, 180, 50, 450}, {1.6, 270, 50, 450}};
+  o.noise = RealisticNoise();
+  o.output_interval_s = 0.1;  // 10 Hz
+  o.truth = {{"cg_x", 0.004}, {"current_north_mps", 0.08}};
+  const SyntheticLog log = MakeSyntheticLog(v, g, o);
+  if (!log.ok) {
+    state.SkipWithError(log.message.c_str());
+    return;
+  }
+  LogFitOptions fo;
+  fo.num_threads = 1;
+  const LogProblem P(v, Environment{}, log.runs, fo);
+  for (auto _ : state) {
+    const LogEffectSearch s = SearchLogEffects(P, {}, EffectSearchOptions{});
+    std::string added;
+    for (const AddedEffect& e : s.added) added += (added.empty() ? "" : ", ") + e.name;
+    state.counters["effects"] = static_cast<double>(s.added.size());
+    state.counters["residuals"] = static_cast<double>(s.final.n_residuals);
+    state.SetLabel("added: " + added);
+  }
+}
+BENCHMARK(BM_EffectSearchThirtyMinutes10HzFourRunsOneCore)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 

@@ -21,7 +21,17 @@ namespace simauv::cli {
 ///   4 kIoError           an output cannot be written or a file system call failed:
 ///                        simauv::IoError (missions/io_error.h), std::filesystem::filesystem_error
 ///   5 kInternalError     anything else: a bug, reported as such ("please report")
-enum ExitCode { kDone = 0, kBadInput = 2, kNumericalFailure = 3, kIoError = 4, kInternalError = 5 };
+///   6 kDoneNotConverged  the job is done and its files written, but a solver stopped at its
+///                        iteration limit or left a parameter at its start value (identify:
+///                        report.json "converged": false, the warnings say which)
+enum ExitCode {
+  kDone = 0,
+  kBadInput = 2,
+  kNumericalFailure = 3,
+  kIoError = 4,
+  kInternalError = 5,
+  kDoneNotConverged = 6
+};
 
 /// A numerical failure (solver or integrator) with its diagnostics; maps to exit code 3.
 class NumericalFailure : public std::runtime_error {

@@ -102,6 +102,10 @@ int RunIdentify(const IdentifyArgs& a) {
         (out / "predictions.csv").string(), (out / "vehicle").string());
   }
   if (!id.ok) throw NumericalFailure(id.failure);
+  if (!id.converged) {
+    fmt::print(stderr, "simauv identify: done, but a fit did not converge (see report.md, Warnings)\n");
+    return kDoneNotConverged;
+  }
   return kDone;
 }
 

@@ -26,7 +26,7 @@ const std::vector<CandidateEffect>& CandidateLibrary() {
           "channels",
           false},
       {"added drag (towed float or wire)", {"towed_drag_m2"},
-          "speed low at a given rpm, ~ u^2, heading-independent, slight nose-up moment", true},
+          "speed low at a given rpm, ~ u^2, heading-independent, no moment (axial)", true},
       {"pitch sensor offset", {"pitch_offset_deg"},
           "a constant pitch bias inconsistent with the depth rate", true},
       {"roll sensor offset", {"roll_offset_deg"},
@@ -39,6 +39,26 @@ const std::vector<CandidateEffect>& CandidateLibrary() {
           "pitch and yaw responses to the tail planes scaled", true},
   };
   return lib;
+}
+
+// Minimum physical sizes: the smallest change a trials engineer would act on or could see.
+double MinimumEffectSize(const std::string& parameter, const Vehicle& v) {
+  const double mass = std::max(v.mass.mass_kg, 1.0);
+  if (parameter == "cg_x" || parameter == "cg_y")
+    return 1.0 / mass;  // m: the moment of 1 kg of trim ballast moved 1 m
+  if (parameter == "net_weight_kg") return std::max(1.0, 1e-4 * mass);  // 0.01 % of displacement
+  if (parameter == "current_north_mps" || parameter == "current_east_mps")
+    return 0.02;  // m/s: a DVL's bottom-track accuracy, the smallest current a log can show
+  if (parameter == "towed_drag_m2") {
+    const double L = v.hull.length_m;
+    return 0.02 * std::abs(v.hull.prime[HullIdx("Xuu")]) * L * L;  // 2 % of the hull's own drag area
+  }
+  if (parameter == "pitch_offset_deg" || parameter == "roll_offset_deg")
+    return 0.05;  // deg: a good AHRS's stated attitude accuracy
+  if (parameter == "heading_offset_deg") return 0.2;  // deg: a fibre-optic compass's accuracy
+  if (parameter == "sternplane.offset_deg") return 0.1;  // deg: plane rigging and encoder resolution
+  if (parameter.find(".effectiveness") != std::string::npos) return 0.03;  // 3 % of the declared lift
+  return 0;
 }
 
 bool EffectSearchOptions::IsValid(std::string* why) const {
@@ -82,15 +102,44 @@ double Significance(const std::vector<FittedParameter>& ps, std::size_t first) {
   return best;
 }
 
-// The channel whose RMS falls most from fit a to fit b, and by what fraction.
-std::pair<int, double> LargestRmsReduction(const LogFitResult& a, const LogFitResult& b) {
+// The channel whose RMS falls most from fit a to fit b, as a fraction of its RMS in the
+// declared-vehicle fit `declared` (materiality is judged against the declared vehicle, not the
+// previous step: a correction of a correction must remove a visible part of the first misfit).
+std::pair<int, double> LargestRmsReduction(
+    const LogFitResult& a, const LogFitResult& b, const LogFitResult& declared) {
   std::pair<int, double> best{-1, 0.0};
   for (int c = 0; c < kNumLogChannels; ++c)
-    if (a.stats[c].n > 0 && b.stats[c].n > 0 && a.stats[c].rms > 0) {
-      const double r = 1 - b.stats[c].rms / a.stats[c].rms;
+    if (a.stats[c].n > 0 && b.stats[c].n > 0 && declared.stats[c].n > 0 && declared.stats[c].rms > 0) {
+      const double r = (a.stats[c].rms - b.stats[c].rms) / declared.stats[c].rms;
       if (r > best.second) best = {c, r};
     }
   return best;
+}
+
+// The largest size of a candidate's parameters against its minimum (|change| / minimum), and
+// the parameter that has it.  +inf when no parameter has a minimum.
+std::pair<double, std::string> SizeAgainstMinimum(const std::vector<ParameterDef>& defs,
+    const std::vector<FittedParameter>& ps, std::size_t first, const Vehicle& v) {
+  std::pair<double, std::string> best{0.0, ""};
+  bool any = false;
+  for (std::size_t k = first; k < ps.size() && k < defs.size(); ++k) {
+    const double m = MinimumEffectSize(defs[k].name, v);
+    if (!(m > 0)) continue;
+    any = true;
+    const double r = std::abs(ps[k].value - ps[k].initial) / m;
+    if (r >= best.first) best = {r, ps[k].label};
+  }
+  if (!any) best.first = std::numeric_limits<double>::infinity();
+  return best;
+}
+
+// Channel sigmas re-estimated from a fit's residual RMS (channels with a given sigma keep it).
+std::array<double, kNumLogChannels> ReestimatedSigma(const LogProblem& P, const LogFitResult& f,
+    const std::array<double, kNumLogChannels>& prev) {
+  std::array<double, kNumLogChannels> s = prev;
+  for (int c = 0; c < kNumLogChannels; ++c)
+    if (!(P.options().sigma[c] > 0) && f.stats[c].n > 0 && f.stats[c].rms > 0) s[c] = f.stats[c].rms;
+  return s;
 }
 
 std::string LogEvidence(const LogFitResult& a, const LogFitResult& b) {
@@ -159,6 +208,30 @@ double LeaveOneRunOut(const LogProblem& P, const std::vector<ParameterDef>& defs
   return total;
 }
 
+// Largest canonical correlation between the parameter blocks a and b of the information S
+// (segment states already eliminated): the cosine of the smallest angle between the spans of
+// their sensitivity columns.  1: some combination of a is a combination of b on these runs.
+double CanonicalCorrelation(const Eigen::MatrixXd& S, const std::vector<int>& a, const std::vector<int>& b) {
+  auto block = [&](const std::vector<int>& r, const std::vector<int>& c) {
+    Eigen::MatrixXd m(r.size(), c.size());
+    for (std::size_t i = 0; i < r.size(); ++i)
+      for (std::size_t j = 0; j < c.size(); ++j) m(i, j) = S(r[i], c[j]);
+    return m;
+  };
+  auto inv_sqrt = [](const Eigen::MatrixXd& m) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(m);
+    const double lmax = es.eigenvalues().size() ? std::max(es.eigenvalues().maxCoeff(), 1e-300) : 1.0;
+    Eigen::VectorXd d(es.eigenvalues().size());
+    for (int i = 0; i < d.size(); ++i)
+      d(i) = es.eigenvalues()(i) > 1e-12 * lmax ? 1 / std::sqrt(es.eigenvalues()(i)) : 0.0;
+    return Eigen::MatrixXd(es.eigenvectors() * d.asDiagonal() * es.eigenvectors().transpose());
+  };
+  if (a.empty() || b.empty()) return 0;
+  const Eigen::MatrixXd M = inv_sqrt(block(a, a)) * block(a, b) * inv_sqrt(block(b, b));
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(M);
+  return svd.singularValues().size() ? std::min(1.0, svd.singularValues()(0)) : 0.0;
+}
+
 }  // namespace
 
 LogEffectSearch SearchLogEffects(
@@ -173,7 +246,11 @@ LogEffectSearch SearchLogEffects(
                   ? fmt::format("leave one run out over {} runs", P.runs().size())
                   : "a single run: no leave-one-run-out folds (BIC and significance only)";
   if (!out.base.ok || o.max_effects == 0) return out;
-  const std::array<double, kNumLogChannels> sigma = out.base.sigma;
+  std::array<double, kNumLogChannels> sigma = out.base.sigma;
+  out.sigma_rounds.push_back(sigma);
+  auto progress = [&](const std::string& line) {
+    if (o.progress) o.progress(line);
+  };
   std::vector<ParameterDef> cur_defs = fit;
   LogFitResult cur = out.base;
   double cur_loo = std::numeric_limits<double>::quiet_NaN();
@@ -196,6 +273,7 @@ LogEffectSearch SearchLogEffects(
       cand_defs.push_back(d);
     }
     if (cands.empty()) break;
+    progress(fmt::format("effect search: round {}, score test of {} candidates", round, cands.size()));
     const ReducedInformation info = P.Score(cur_defs, cur.state, extra, sigma);
     const int nc = static_cast<int>(cur_defs.size());
     std::vector<int> ci;
@@ -245,6 +323,8 @@ LogEffectSearch SearchLogEffects(
         continue;
       }
       ++tries;
+      progress(fmt::format("effect search: round {}, refit {}/{}: {}", round, tries,
+          std::min<int>(o.tries_per_round, static_cast<int>(ranked.size())), dec.effect));
       dec.refit = true;
       std::vector<ParameterDef> trial = cur_defs;
       trial.insert(trial.end(), cand_defs[rk.i].begin(), cand_defs[rk.i].end());
@@ -266,11 +346,18 @@ LogEffectSearch SearchLogEffects(
             "not significant: |estimate|/sigma {:.2f} < {:.0f}", dec.significance, o.min_significance);
       } else if (new_null) {
         dec.reason = "creates a near-unidentifiable direction: " + f.identifiability.weakest_combination;
-      } else if (const auto [channel, reduction] = LargestRmsReduction(cur, f);
+      } else if (const auto [size, label] =
+                     SizeAgainstMinimum(trial, f.parameters, cur_defs.size(), P.vehicle());
+                 size < 1) {
+        dec.reason = fmt::format(
+            "below its minimum physical size: {} is {:.2g} of the smallest change that matters", label,
+            size);
+      } else if (const auto [channel, reduction] = LargestRmsReduction(cur, f, out.before);
                  reduction < o.min_rms_reduction) {
-        dec.reason =
-            fmt::format("immaterial: the largest RMS reduction is {:.1f} % ({}), below {:.0f} %",
-                100 * reduction, channel < 0 ? "-" : kChannelNames[channel], 100 * o.min_rms_reduction);
+        dec.reason = fmt::format(
+            "immaterial: the largest RMS reduction is {:.1f} % of the declared vehicle's ({}), below "
+            "{:.0f} %",
+            100 * reduction, channel < 0 ? "-" : kChannelNames[channel], 100 * o.min_rms_reduction);
       } else {
         if (P.runs().size() >= 2) {
           if (!have_loo) {
@@ -300,8 +387,13 @@ LogEffectSearch SearchLogEffects(
         done.insert(e.name);
         cur_defs = trial;
         cur = f;
-        cur_loo = dec.loo_after;
-        have_loo = P.runs().size() >= 2;
+        // The noise afresh: each channel's sigma from the new fit's residuals, and the fit
+        // redone with those weights (a big first effect must not leave the other channels
+        // weighted by its misfit).  Leave-one-run-out is redone at the new weights.
+        sigma = ReestimatedSigma(P, cur, sigma);
+        out.sigma_rounds.push_back(sigma);
+        if (const LogFitResult g = P.Fit(cur_defs, &cur.state, sigma); g.ok) cur = g;
+        have_loo = false;
         accepted = true;
       }
       out.decisions.push_back(dec);
@@ -348,12 +440,87 @@ LogEffectSearch SearchLogEffects(
     cur_defs = kept;
     cur = f;
   }
+  // Convergence: the kept fit stopped at a tolerance, and no parameter sits at its start.
+  out.converged = cur.converged;
+  if (!cur.converged)
+    out.warnings.push_back(fmt::format(
+        "the final refit stopped at its iteration limit ({} iterations: {}): the estimates are not "
+        "a minimum",
+        cur.iterations, cur.message));
+  for (std::size_t k = 0; k < cur.parameters.size() && k < cur_defs.size(); ++k)
+    if (k < cur.state.s.size() && cur.state.s[k] == 0.0) {
+      out.converged = false;
+      out.warnings.push_back(fmt::format(
+          "{} was left at its start value {:.5g} {}: the solver did not move it (no information "
+          "in these runs, or a failed step)",
+          cur.parameters[k].label, cur.parameters[k].initial, cur.parameters[k].unit));
+    }
   // The accepted effects' parameters as finally estimated.
   for (AddedEffect& e : out.added)
     for (FittedParameter& p : e.parameters)
       for (const FittedParameter& q : cur.parameters)
         if (q.label == p.label) p = q;
   out.final = cur;
+  out.confusions = FindConfusions(P, out, o);
+  return out;
+}
+
+std::vector<Confusion> FindConfusions(
+    const LogProblem& P, const LogEffectSearch& search, const EffectSearchOptions& o) {
+  std::vector<Confusion> out;
+  const LogFitResult& cur = search.final;
+  if (search.added.empty() || !cur.ok) return out;
+  const std::vector<ParameterDef>& defs = cur.defs;
+  // Every library effect: its columns in [defs, extra] (accepted ones are in defs).
+  struct Group {
+    const CandidateEffect* c;
+    std::vector<int> cols;
+    bool accepted;
+  };
+  std::vector<Group> groups;
+  std::vector<ParameterDef> extra;
+  const int nd = static_cast<int>(defs.size());
+  for (const CandidateEffect& c : CandidateLibrary()) {
+    Group g{&c, {}, false};
+    for (const AddedEffect& e : search.added) g.accepted = g.accepted || e.name == c.name;
+    if (g.accepted) {
+      for (int k = 0; k < nd; ++k)
+        for (const auto& n : c.parameters)
+          if (defs[k].name == n) g.cols.push_back(k);
+    } else {
+      if (Overlaps(c, defs)) continue;  // a requested parameter: not a rival cause
+      std::vector<ParameterDef> d;
+      for (const auto& n : c.parameters) d.push_back(ResolveParameter(n, P.vehicle()));
+      for (const ParameterDef& e : P.Expand(d)) {
+        g.cols.push_back(nd + static_cast<int>(extra.size()));
+        extra.push_back(e);
+      }
+    }
+    if (!g.cols.empty()) groups.push_back(g);
+  }
+  const ReducedInformation info = P.Score(defs, cur.state, extra, cur.sigma);
+  for (const Group& a : groups) {
+    if (!a.accepted) continue;
+    for (const Group& b : groups) {
+      if (&a == &b || (b.accepted && b.c->name < a.c->name)) continue;  // each accepted pair once
+      const double rho = CanonicalCorrelation(info.S, a.cols, b.cols);
+      if (!(rho >= o.confusable_correlation)) continue;
+      Confusion cf;
+      cf.effect = a.c->name;
+      cf.other = b.c->name;
+      cf.other_accepted = b.accepted;
+      cf.correlation = rho;
+      cf.statement = fmt::format(
+          "{} and {} cannot be told apart well on these runs (canonical correlation of their "
+          "sensitivities {:.3f}): the first shows as {}; the second as {}. {}",
+          a.c->name, b.c->name, rho, a.c->signature, b.c->signature,
+          b.accepted ? "Both are in the model; their estimates trade against each other."
+                     : "The residual the first removed could partly be the second's.");
+      out.push_back(cf);
+    }
+  }
+  std::sort(out.begin(), out.end(),
+      [](const Confusion& x, const Confusion& y) { return x.correlation > y.correlation; });
   return out;
 }
 

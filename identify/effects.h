@@ -2,6 +2,7 @@
 // one only when BIC (effective sample size) drops and leave-one-run-out prediction improves.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,13 @@ struct CandidateEffect {
 /// The library (identify/README.md, "Closing the loop").
 const std::vector<CandidateEffect>& CandidateLibrary();
 
+/// Minimum physical size of a candidate's parameter (registry name, file units, as a change
+/// from the declared value) on `vehicle`: an effect smaller than this in every parameter is
+/// not added, however significant (with thousands of samples a 0.01 mm cg shift can be "10
+/// sigma" and mean nothing).  The sizes and their reasons are beside the library (effects.cc);
+/// 0 for a name without one.
+double MinimumEffectSize(const std::string& parameter, const Vehicle& vehicle);
+
 struct EffectSearchOptions {
   double bic_threshold = -10;   ///< accept only if BIC falls by more than this
   double min_significance = 3;  ///< |estimate| / inflated sigma of at least one parameter
@@ -33,6 +41,11 @@ struct EffectSearchOptions {
   int max_effects = 4;
   int tries_per_round = 3;        ///< candidates refit per round, best predicted first
   std::vector<std::string> only;  ///< candidate names or parameter names to consider (empty: all)
+  /// Confusable causes: two effects whose sensitivities on these runs have a canonical
+  /// correlation above this cannot be told apart (report them).
+  double confusable_correlation = 0.9;
+  /// Called with one line of progress (round, candidate being refit); may be empty.
+  std::function<void(const std::string&)> progress;
 
   bool IsValid(std::string* why) const;
 };
@@ -58,6 +71,25 @@ struct AddedEffect {
   double delta_bic = 0, loo_before = 0, loo_after = 0;
 };
 
+/// Two causes the runs cannot tell apart: an accepted effect and another candidate (or another
+/// accepted effect) whose parameter sensitivities, with the segment states eliminated, are
+/// nearly parallel.  identify/README.md, "Confusable causes".
+struct Confusion {
+  std::string effect;  ///< the accepted effect
+  std::string other;   ///< the candidate it is confused with
+  bool other_accepted = false;
+  double correlation = 0;  ///< largest canonical correlation of the two sensitivity blocks
+  std::string statement;   ///< in words, with the two signatures
+  /// The run from the short list that adds the most information on the confused direction
+  /// (filled by SuggestSeparatingRuns; empty when not computed).
+  std::string manoeuvre;
+  std::string parameter;  ///< the parameter whose predicted sigma is given (file units)
+  std::string unit;
+  double sigma_now = 0;   ///< fitted jointly with the effect on these runs
+  double sigma_with = 0;  ///< the same, with the suggested run added
+  std::vector<std::pair<std::string, double>> sigma_by_manoeuvre;  ///< every manoeuvre tried
+};
+
 struct LogEffectSearch {
   LogFitResult before;  ///< segment states only, reference parameters
   LogFitResult base;    ///< the requested refit
@@ -65,11 +97,24 @@ struct LogEffectSearch {
   std::vector<AddedEffect> added;
   std::vector<EffectDecision> decisions;
   std::string folds;  ///< what the leave-one-out folds were
+  std::vector<Confusion> confusions;
+  /// A refit that stopped at its iteration limit, a parameter left at its start value.
+  std::vector<std::string> warnings;
+  bool converged = true;  ///< every fit kept in the result reached a tolerance
+  /// Channel sigmas (SI) used in each round: re-estimated from the current fit's residuals
+  /// after every accepted effect, never frozen at the base fit's misfit.
+  std::vector<std::array<double, kNumLogChannels>> sigma_rounds;
 };
 
 /// Fits `fit` (registry names, priors set) to the problem's runs, then searches the library.
 LogEffectSearch SearchLogEffects(
     const LogProblem& problem, const std::vector<ParameterDef>& fit, const EffectSearchOptions& options);
+
+/// The confusable causes of a finished search (SearchLogEffects fills them): for every accepted
+/// effect, every other library effect (or accepted one) whose sensitivity block on these runs
+/// has a canonical correlation with its own of at least options.confusable_correlation.
+std::vector<Confusion> FindConfusions(
+    const LogProblem& problem, const LogEffectSearch& search, const EffectSearchOptions& options);
 
 struct SteadyEffectSearch {
   SteadyFitResult base, final;

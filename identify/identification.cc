@@ -87,6 +87,9 @@ Identification Identify(const Vehicle& vehicle, const ControllerGains& gains,
     for (const auto& w : f.identifiability.warnings) id.warnings.push_back("logs: " + w);
     L.residuals_before = AnalyseResiduals(L.search.before);
     L.residuals_after = AnalyseResiduals(f);
+    id.unexplained = L.residuals_after.unexplained;
+    for (const auto& w : L.search.warnings) id.warnings.push_back("logs: " + w);
+    id.converged = id.converged && L.search.converged;
     log_values = FitValues(f.defs, f.state.s, f.parameters, "logs");
     id.sources = L.sources;
     id.logs = std::move(L);
@@ -103,6 +106,17 @@ Identification Identify(const Vehicle& vehicle, const ControllerGains& gains,
     for (const auto& w : S.search.base.identifiability.warnings)
       if (f.defs.size() != S.search.base.defs.size())
         id.warnings.push_back("steady (requested fit alone): " + w);
+    if (f.ok && !f.defs.empty() && f.iterations >= options.steady_fit.max_iterations) {
+      id.converged = false;
+      id.warnings.push_back(fmt::format(
+          "steady: the final fit stopped at its iteration limit ({}): {}", f.iterations, f.message));
+    }
+    for (std::size_t k = 0; k < f.parameters.size() && k < f.s.size(); ++k)
+      if (f.s[k] == 0.0) {
+        id.converged = false;
+        id.warnings.push_back(fmt::format("steady: {} was left at its start value {:.5g} {}",
+            f.parameters[k].label, f.parameters[k].initial, f.parameters[k].unit));
+      }
     steady_values = FitValues(f.defs, f.s, f.parameters, "steady");
     id.sources += (id.sources.empty() ? "" : ", ") + S.source;
     id.steady = std::move(S);

@@ -69,6 +69,12 @@ struct Identification {
   Vehicle corrected;                    ///< the vehicle with `values` written in
   std::vector<QuantityNote> calibrated;
   std::vector<std::string> warnings;
+  /// What the model still does not explain (ResidualAnalysis::unexplained of the final log
+  /// fit): said at the top of report.md and in report.json.
+  std::vector<std::string> unexplained;
+  /// false: a kept fit stopped at its iteration limit or left a parameter at its start value
+  /// (the warnings say which); `simauv identify` then exits with 6 (cli/command.h).
+  bool converged = true;
   bool ok = true;
   std::string failure;  ///< the failing fit's message
   double wall_s = 0;

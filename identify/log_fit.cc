@@ -433,6 +433,7 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
   if (solve) {
     ceres::Solve(so, &problem, &summary);
     out.ok = summary.IsSolutionUsable() && std::isfinite(summary.final_cost);
+    out.converged = summary.termination_type == ceres::CONVERGENCE;
     out.message = summary.message;
     out.iterations = static_cast<int>(summary.iterations.size()) - 1;
   } else {

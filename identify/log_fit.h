@@ -67,6 +67,9 @@ struct LogFitState {
 
 struct LogFitResult {
   bool ok = false;
+  /// false: the solver stopped at its iteration (or time) limit, not at a tolerance: the
+  /// estimates are usable but not a minimum (a warning in report.md, JSON and exit status).
+  bool converged = true;
   std::string message;  ///< Ceres' termination or the failure
   int iterations = 0;
   double wall_s = 0;

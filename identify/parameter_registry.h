@@ -26,7 +26,7 @@ enum class ParameterKind {
   kRollSensorOffset,
   kHeadingSensorOffset,
   kNetWeight,  ///< weight minus buoyancy added at the hull's cg, kg
-  kTowedDrag,  ///< drag area of a towed float or wire at the top of the hull, m^2
+  kTowedDrag,  ///< drag area of a towed float or wire, m^2: axial drag only, no moment
 };
 
 /// A Gaussian prior in file units.
@@ -81,7 +81,8 @@ std::vector<std::string> KnownParameterNames(const Vehicle& vehicle);
 /// @throws std::invalid_argument for an unknown name, naming the nearest known one
 ParameterDef ResolveParameter(const std::string& name, const Vehicle& vehicle);
 
-/// Height of the tow point above the axis used by kTowedDrag: the top of the hull (m, z_B).
+/// Height of the top of the hull above the axis (m, z_B); kTowedDrag no longer uses it (the
+/// added drag is axial, issue 11), the argument of ApplyParameters stays for its callers.
 double TowPointZ(const Vehicle& vehicle);
 
 /// Sensor offsets applied to the measured attitude (measured = true + offset), rad.
@@ -97,6 +98,7 @@ struct SensorOffsets {
 template <typename T>
 void ApplyParameters(const std::vector<ParameterDef>& defs, const T* s, int run, double tow_z,
     VehicleT<T>* v, EnvironmentT<T>* env, SensorOffsets<T>* sensors) {
+  static_cast<void>(tow_z);  // the towed drag is axial: no tow-point moment
   for (std::size_t k = 0; k < defs.size(); ++k) {
     const ParameterDef& d = defs[k];
     if (d.per_run && d.run != run) continue;
@@ -146,9 +148,10 @@ void ApplyParameters(const std::vector<ParameterDef>& defs, const T* s, int run,
       v->mass.mass_kg = v->mass.mass_kg + value;
     } else if (d.kind == ParameterKind::kTowedDrag) {
       const double L = v->hull.length_m;
-      constexpr int kXuu = HullIdx("Xuu"), kMstar = HullIdx("Mstar");
+      constexpr int kXuu = HullIdx("Xuu");
+      // Axial only (issue 11): a float or wire towed from near the axis pulls aft; a moment
+      // from a tow-point height would need a sternplane "correction" on a purely axial drag.
       v->hull.prime[kXuu] = v->hull.prime[kXuu] - value / (L * L);
-      v->hull.prime[kMstar] = v->hull.prime[kMstar] - tow_z * value / (L * L * L);
     }
   }
 }

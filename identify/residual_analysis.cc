@@ -4,6 +4,10 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <limits>
+#include <tuple>
+
+#include <fmt/format.h>
 
 #include "core/units.h"
 #include "identify/fit_statistics.h"
@@ -55,7 +59,78 @@ void FitTrend(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::V
       dof > 0 && t->sigma > 0 && std::abs(t->slope) > threshold * t->sigma && t->change >= min_change;
 }
 
+// Amplitude of the strongest sinusoid in the series (per run, power averaged over runs), over
+// periods from 8 samples to half the shortest run: {period_s, amplitude}.
+std::pair<double, double> StrongestPeriod(
+    const std::vector<std::vector<double>>& series, const std::vector<double>& dt) {
+  std::pair<double, double> best{0.0, 0.0};
+  std::size_t shortest = std::numeric_limits<std::size_t>::max();
+  for (const auto& x : series) shortest = std::min(shortest, x.size());
+  if (series.empty() || shortest < 32) return best;
+  const double dt0 = dt.empty() ? 1.0 : dt[0];
+  const double pmin = 8 * dt0, pmax = 0.5 * static_cast<double>(shortest) * dt0;
+  constexpr int kPeriods = 120;
+  for (int i = 0; i < kPeriods; ++i) {
+    const double period = pmin * std::pow(pmax / pmin, i / (kPeriods - 1.0));
+    double power = 0, weight = 0;
+    for (std::size_t r = 0; r < series.size(); ++r) {
+      const auto& x = series[r];
+      const double w = 2 * M_PI * dt[r] / period;
+      double c = 0, sn = 0, mean = 0;
+      for (double v : x) mean += v;
+      mean /= static_cast<double>(x.size());
+      for (std::size_t j = 0; j < x.size(); ++j) {
+        c += (x[j] - mean) * std::cos(w * static_cast<double>(j));
+        sn += (x[j] - mean) * std::sin(w * static_cast<double>(j));
+      }
+      const double n = static_cast<double>(x.size());
+      power += (c * c + sn * sn) * 4 / (n * n) * n;  // amplitude^2, weighted by n
+      weight += n;
+    }
+    const double amp = std::sqrt(power / weight);
+    if (amp > best.second) best = {period, amp};
+  }
+  return best;
+}
+
 }  // namespace
+
+std::pair<double, double> VariogramNoise(const std::vector<std::vector<double>>& series, int lags) {
+  if (lags < 2) return {0.0, 0.0};
+  std::vector<double> D(lags + 1, 0.0);
+  std::vector<long> cnt(lags + 1, 0);
+  for (const auto& x : series)
+    for (int k = 1; k <= lags; ++k)
+      for (std::size_t j = static_cast<std::size_t>(k); j < x.size(); ++j) {
+        const double d = x[j] - x[j - k];
+        D[k] += d * d;
+        ++cnt[k];
+      }
+  for (int k = 1; k <= lags; ++k) {
+    if (cnt[k] < 8) return {0.0, 0.0};
+    D[k] /= static_cast<double>(cnt[k]);
+  }
+  // For each phi on a grid: D_k = a (1 - phi^k) + c k^2, a, c >= 0, least squares relative to
+  // D_k (each lag's error as a fraction); the best phi wins.
+  double best_sse = std::numeric_limits<double>::infinity(), best_a = 0, best_phi = 0;
+  for (int i = 0; i <= 96; ++i) {
+    const double phi = 0.01 * i;
+    Eigen::MatrixXd X(lags, 2);
+    Eigen::VectorXd y(lags);
+    for (int k = 1; k <= lags; ++k) {
+      const double w = D[k] > 0 ? 1 / D[k] : 0.0;
+      X(k - 1, 0) = w * (1 - std::pow(phi, k));
+      X(k - 1, 1) = w * k * k;
+      y(k - 1) = w * D[k];
+    }
+    Eigen::Vector2d beta = X.colPivHouseholderQr().solve(y);
+    if (beta(1) < 0) beta = {X.col(0).dot(y) / X.col(0).squaredNorm(), 0.0};
+    if (beta(0) < 0) beta = {0.0, X.col(1).dot(y) / X.col(1).squaredNorm()};
+    const double sse = (X * beta - y).squaredNorm();
+    if (sse < best_sse) best_sse = sse, best_a = beta(0), best_phi = phi;
+  }
+  return {std::sqrt(std::max(0.0, best_a) / 2), best_phi};
+}
 
 double ChiSquare95(int dof) {
   if (dof <= 0) return 0;
@@ -96,6 +171,22 @@ ResidualAnalysis AnalyseResiduals(const LogFitResult& fit, const ResidualAnalysi
     ch.q_critical = ChiSquare95(ch.dof);
     ch.white = ch.dof > 0 && ch.ljung_box_q < ch.q_critical;
 
+    // The honest ending: the noise without the model, and whether the rest is that noise.
+    std::tie(ch.noise, ch.noise_phi) = VariogramNoise(series, options.variogram_lags);
+    int idof = 0;
+    for (const auto& x : series) {
+      if (static_cast<int>(x.size()) <= 2 * options.ljung_box_lags + 1) continue;
+      std::vector<double> e(x.size() - 1);
+      for (std::size_t j = 1; j < x.size(); ++j) e[j - 1] = x[j] - ch.noise_phi * x[j - 1];
+      ch.innovation_q += LjungBox(Autocorrelation(e, options.ljung_box_lags), e.size(), options.ljung_box_lags);
+      idof += options.ljung_box_lags;
+    }
+    ch.innovation_q95 = ChiSquare95(idof);
+    ch.innovations_white = idof > 0 && ch.innovation_q < ch.innovation_q95;
+    const double ratio = ch.noise > 0 ? ch.rms / ch.noise : 0.0;
+    ch.unexplained = ch.noise > 0 && (ratio > options.max_rms_of_noise ||
+                                         (!ch.innovations_white && ratio > options.nonwhite_rms_of_noise));
+
     // Across runs: each run's bias, weighted by its sample count.
     std::vector<int> used;
     for (std::size_t r = 0; r < runs && r < fit.run_stats.size(); ++r)
@@ -115,14 +206,38 @@ ResidualAnalysis AnalyseResiduals(const LogFitResult& fit, const ResidualAnalysi
     if (m > 0) w /= w.mean();
     const double min_change = options.min_change_of_noise * fit.sigma[c] * f;
     const std::string unit = kChannelUnits[c];
+    // Weighted correlation across the runs of two regressors (0 when either has no spread).
+    auto correlation = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+      const double ws = w.sum();
+      if (m < 2 || !(ws > 0)) return 0.0;
+      const double ma = a.dot(w) / ws, mb = b.dot(w) / ws;
+      const Eigen::VectorXd da = (a.array() - ma).matrix(), db = (b.array() - mb).matrix();
+      const double saa = da.cwiseProduct(w).dot(da), sbb = db.cwiseProduct(w).dot(db);
+      if (!(saa > 1e-300 && sbb > 1e-300)) return 0.0;
+      return da.cwiseProduct(w).dot(db) / std::sqrt(saa * sbb);
+    };
+    std::vector<std::pair<const char*, const Eigen::VectorXd*>> fitted_regressors;
     auto linear = [&](const char* name, const std::string& per, const Eigen::VectorXd& x) {
       BiasTrend t;
       t.regressor = name;
       t.unit = unit + per;
-      Eigen::MatrixXd X(m, 2);
-      X.col(0).setOnes();
-      X.col(1) = x;
-      FitTrend(X, y, w, options.significance, min_change, &t);
+      for (const auto& [other, ox] : fitted_regressors) {
+        const double r = correlation(x, *ox);
+        if (std::abs(r) > options.max_regressor_correlation) {
+          t.refused = fmt::format(
+              "collinear with {} across these runs (correlation {:+.3f}): the runs cannot tell the two "
+              "trends apart",
+              other, r);
+          break;
+        }
+      }
+      if (t.refused.empty()) {
+        Eigen::MatrixXd X(m, 2);
+        X.col(0).setOnes();
+        X.col(1) = x;
+        FitTrend(X, y, w, options.significance, min_change, &t);
+        if (t.fitted) fitted_regressors.push_back({name, &x});
+      }
       ch.trends.push_back(t);
     };
     linear("speed", " per m/s", speed);
@@ -136,8 +251,57 @@ ResidualAnalysis AnalyseResiduals(const LogFitResult& fit, const ResidualAnalysi
     X.col(0).setOnes();
     X.col(1) = psi.array().cos().matrix();
     X.col(2) = psi.array().sin().matrix();
-    FitTrend(X, y, w, options.significance, min_change, &h);
+    {
+      // Can the headings determine a sinusoid?  The weighted design with unit columns must have
+      // three well-separated directions (headings 0 and 180 deg leave sin psi without spread).
+      Eigen::MatrixXd A = w.cwiseSqrt().asDiagonal() * X;
+      for (int j = 0; j < 3; ++j)
+        if (A.col(j).norm() > 0) A.col(j).normalize();
+      double ratio = 0;
+      if (m >= 3) {
+        Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
+        const Eigen::VectorXd sv = svd.singularValues();
+        ratio = sv(0) > 0 ? sv(sv.size() - 1) / sv(0) : 0.0;
+      }
+      if (ratio < options.min_heading_design) {
+        std::string hs;
+        for (int i = 0; i < m && i < 8; ++i)
+          hs += fmt::format("{}{:.0f}", i ? ", " : "", std::fmod(psi(i) * kDegPerRad + 360.0, 360.0));
+        h.refused = fmt::format(
+            "the headings of these runs ({} deg) cannot determine a sinusoid (design ratio {:.2f} < "
+            "{:.2f}): runs on at least three well-spread headings are needed",
+            hs, ratio, options.min_heading_design);
+      }
+    }
+    if (h.refused.empty()) FitTrend(X, y, w, options.significance, min_change, &h);
     ch.trends.push_back(h);
+    if (ch.unexplained) {
+      std::vector<double> dts;
+      for (std::size_t r = 0; r < runs; ++r) {
+        const auto& t = fit.residuals[r].t_s;
+        if (fit.residuals[r].r[c].empty()) continue;
+        dts.push_back(t.size() >= 2 ? (t.back() - t.front()) / static_cast<double>(t.size() - 1) : 1.0);
+      }
+      if (dts.size() == series.size())
+        std::tie(ch.period_s, ch.period_amplitude) = StrongestPeriod(series, dts);
+      const BiasTrend* big = nullptr;
+      for (const BiasTrend& t : ch.trends)
+        if (t.fitted && t.significant && (!big || t.change > big->change)) big = &t;
+      const std::string u = kChannelUnits[c];
+      ch.statement = fmt::format(
+          "an unexplained residual remains in {}: RMS {:.3g} {} against noise {:.3g} {} (AR(1) phi "
+          "{:.2f}, model-free); the residual is {}; biggest trend: {}; strongest period {:.3g} s "
+          "(amplitude {:.3g} {})",
+          kChannelNames[c], ch.rms, u, ch.noise, u, ch.noise_phi,
+          ch.innovations_white ? "that noise's colour (innovations white)"
+                               : fmt::format("not that noise (innovations Ljung-Box Q {:.4g} > {:.4g})",
+                                     ch.innovation_q, ch.innovation_q95),
+          big ? fmt::format("{} {:+.3g} {} ± {:.2g} (R^2 {:.2f})", big->regressor, big->slope, big->unit,
+                    big->sigma, big->r2)
+              : "none across the runs (the misfit is within the runs)",
+          ch.period_s, ch.period_amplitude, u);
+      out.unexplained.push_back(ch.statement);
+    }
     out.channels.push_back(std::move(ch));
   }
   return out;

@@ -61,6 +61,10 @@ json ResidualJson(const ResidualAnalysis& ra) {
   for (const ChannelResiduals& ch : ra.channels) {
     json trends = json::array();
     for (const BiasTrend& t : ch.trends) {
+      if (!t.refused.empty()) {
+        trends.push_back({{"regressor", t.regressor}, {"refused", t.refused}});
+        continue;
+      }
       if (!t.fitted) continue;
       json jt = {{"regressor", t.regressor}, {"unit", t.unit}, {"slope", Num(t.slope, 6)},
           {"sigma", Num(t.sigma, 6)}, {"r2", Num(t.r2, 4)}, {"significant", t.significant}};
@@ -69,7 +73,15 @@ json ResidualJson(const ResidualAnalysis& ra) {
     }
     out[ChannelKey(ch.channel)] = {{"n", ch.n}, {"bias", Num(ch.bias, 6)}, {"rms", Num(ch.rms, 6)},
         {"rho1", Num(ch.rho1, 4)}, {"ljung_box_q", Num(ch.ljung_box_q, 4)}, {"ljung_box_dof", ch.dof},
-        {"ljung_box_q95", Num(ch.q_critical, 4)}, {"white", ch.white}, {"trends", trends}};
+        {"ljung_box_q95", Num(ch.q_critical, 4)}, {"white", ch.white}, {"noise", Num(ch.noise, 6)},
+        {"noise_phi", Num(ch.noise_phi, 3)}, {"innovation_ljung_box_q", Num(ch.innovation_q, 4)},
+        {"innovation_ljung_box_q95", Num(ch.innovation_q95, 4)},
+        {"innovations_white", ch.innovations_white}, {"unexplained", ch.unexplained},
+        {"trends", trends}};
+    if (ch.unexplained)
+      out[ChannelKey(ch.channel)]["statement"] = ch.statement,
+                                 out[ChannelKey(ch.channel)]["period_s"] = Num(ch.period_s, 4),
+                                 out[ChannelKey(ch.channel)]["period_amplitude"] = Num(ch.period_amplitude, 6);
   }
   return out;
 }
@@ -93,6 +105,34 @@ json LogsJson(const Identification& id, const LogIdentification& L) {
   for (int c = 0; c < kNumLogChannels; ++c)
     if (s.final.stats[c].n > 0) sig[ChannelKey(c)] = Num(s.final.sigma[c] * kChannelFileFactor[c], 6);
   j["sigma"] = sig;
+  json rounds = json::array();
+  for (const auto& sr : s.sigma_rounds) {
+    json r = json::object();
+    for (int c = 0; c < kNumLogChannels; ++c)
+      if (s.final.stats[c].n > 0) r[ChannelKey(c)] = Num(sr[c] * kChannelFileFactor[c], 6);
+    rounds.push_back(r);
+  }
+  j["sigma_rounds"] = rounds;
+  j["converged"] = s.converged;
+  j["warnings"] = s.warnings;
+  json conf = json::array();
+  for (const Confusion& c : s.confusions) {
+    json jc = {{"effect", c.effect}, {"other", c.other}, {"other_accepted", c.other_accepted},
+        {"correlation", Num(c.correlation, 4)}, {"statement", c.statement}};
+    if (!c.manoeuvre.empty()) {
+      jc["manoeuvre"] = c.manoeuvre;
+      jc["parameter"] = c.parameter;
+      jc["unit"] = c.unit;
+      jc["sigma_now"] = Num(c.sigma_now);
+      jc["sigma_with_manoeuvre"] = Num(c.sigma_with);
+      json by = json::object();
+      for (const auto& [m, sg] : c.sigma_by_manoeuvre) by[m] = Num(sg);
+      jc["sigma_by_manoeuvre"] = by;
+    }
+    conf.push_back(jc);
+  }
+  j["confusions"] = conf;
+  j["unexplained"] = L.residuals_after.unexplained;
   j["residual_analysis"] = {
       {"before", ResidualJson(L.residuals_before)}, {"after", ResidualJson(L.residuals_after)}};
   return j;
@@ -156,7 +196,9 @@ json ReportJson(const Identification& id) {
   j["bias_before"] = bias_before;
   j["bias_after"] = bias_after;
   j["warnings"] = id.warnings;
-  j["status"] = id.ok ? "done" : "solver_failure";
+  j["unexplained"] = id.unexplained;
+  j["converged"] = id.converged;
+  j["status"] = !id.ok ? "solver_failure" : (id.converged ? "done" : "done_not_converged");
   if (!id.ok) j["message"] = id.failure;
   json merged = json::array();
   for (const IdentifiedValue& v : id.values)
@@ -185,20 +227,26 @@ json ConfigJson(const Identification& id) {
 std::string ResidualMarkdown(const ResidualAnalysis& before, const ResidualAnalysis& after) {
   std::string md = fmt::format("### Residual analysis ({} runs)\n\n", after.runs);
   md +=
-      "Whiteness: Ljung-Box Q over 20 lags per run, summed, against the chi-square 95 % point.\n\n"
-      "| channel | rho1 before | Q before | rho1 after | Q after | Q 95 % | white after "
-      "|\n|---|---|---|---|---|---|---|\n";
+      "Whiteness: Ljung-Box Q over 20 lags per run, summed, against the chi-square 95 % point. "
+      "Noise: model-free, an AR(1) fitted to the residual's variogram at lags 1-10 (with a term for a "
+      "smooth misfit); innovations: the residual with that AR(1) removed, Ljung-Box again. A channel "
+      "is unexplained when its RMS exceeds 1.5 noise sigmas, or 1.2 with innovations not white.\n\n"
+      "| channel | rho1 before | Q before | rho1 after | Q after | Q 95 % | white after | noise | "
+      "AR(1) phi | RMS / noise | innovations white | unexplained "
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < after.channels.size(); ++i) {
     const ChannelResiduals& a = after.channels[i];
     const ChannelResiduals* b = nullptr;
     for (const auto& c : before.channels)
       if (c.channel == a.channel) b = &c;
-    md += fmt::format("| {} ({}) | {} | {} | {:.3f} | {:.4g} | {:.4g} | {} |\n",
+    md += fmt::format("| {} ({}) | {} | {} | {:.3f} | {:.4g} | {:.4g} | {} | {:.3g} | {:.2f} | {} | {} | {} |\n",
         kChannelNames[a.channel], kChannelUnits[a.channel], b ? fmt::format("{:.3f}", b->rho1) : "-",
         b ? fmt::format("{:.4g}", b->ljung_box_q) : "-", a.rho1, a.ljung_box_q, a.q_critical,
         a.dof == 0 ? "-"
         : a.white  ? "yes"
-                   : "no");
+                   : "no",
+        a.noise, a.noise_phi, a.noise > 0 ? fmt::format("{:.2f}", a.rms / a.noise) : "-",
+        a.innovations_white ? "yes" : "no", a.unexplained ? "**yes**" : "no");
   }
   md +=
       "\nRun biases against the runs' mean speed, 1/u², rpm, depth and heading (weighted least squares "
@@ -227,6 +275,12 @@ std::string ResidualMarkdown(const ResidualAnalysis& before, const ResidualAnaly
       rows += fmt::format("| {} | {} | {} | {} | {} |\n", kChannelNames[ch.channel], t.regressor, t.unit,
           cell(b), cell(a));
     }
+  std::string refused;
+  for (const ChannelResiduals& ch : after.channels)
+    for (const BiasTrend& t : ch.trends)
+      if (!t.refused.empty() && ch.channel == after.channels.front().channel)
+        refused += fmt::format("- {}: {}\n", t.regressor, t.refused);
+  if (!refused.empty()) md += "Trends refused (every channel alike):\n\n" + refused + "\n";
   if (after.runs < 3)
     md += "Too few runs for a trend (at least 3 are needed: a slope and its scatter).\n\n";
   else if (rows.empty()) md += "No such trend in any channel, before or after.\n\n";
@@ -358,6 +412,26 @@ std::string IdentificationMarkdown(const Identification& id) {
   std::string md = fmt::format("# simauv identify: {}\n\nVehicle folder `{}`; refit: {}.\n\n",
       id.vehicle_name, id.options.vehicle_folder,
       id.options.fit.empty() ? "nothing requested (effect search only)" : id.options.fit);
+  // The honest ending first: what the model still does not explain, and fits that did not end.
+  if (!id.unexplained.empty()) {
+    md += "**Unexplained residual.** The corrected model does not explain everything in these logs:\n\n";
+    for (const auto& u : id.unexplained) md += "- " + u + "\n";
+    md += "\n";
+  }
+  if (!id.converged) {
+    md += "**Not converged** (exit status 6): a kept fit did not reach a tolerance; see Warnings.\n\n";
+  }
+  if (id.logs && !id.logs->search.confusions.empty()) {
+    md += "**Confusable causes.**\n\n";
+    for (const Confusion& c : id.logs->search.confusions) {
+      md += "- " + c.statement;
+      if (!c.manoeuvre.empty())
+        md += fmt::format(" The run that separates them best: **{}** (predicted sigma of {} {} → {} {}).",
+            c.manoeuvre, c.parameter, Fmt(c.sigma_now), Fmt(c.sigma_with), c.unit);
+      md += "\n";
+    }
+    md += "\n";
+  }
   if (id.logs) md += LogsMarkdown(id, *id.logs);
   if (id.steady) md += SteadyMarkdown(id, *id.steady);
   if (!id.warnings.empty()) {
