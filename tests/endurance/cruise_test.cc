@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -138,18 +139,35 @@ TEST(Cruise, OptimalSpeedMatchesAnIndependentOneDimensionalSearch) {
   }
 }
 
+// Minimum of (P_h + k V^n) / (V + c): the root of (n - 1) k V^n + n k c V^(n-1) = P_h (the
+// derivative's numerator, increasing in V), by bisection.  n = 3 is the cubic law.
+double PowerLawOptimalSpeed(double p_h, double k, double n, double c) {
+  double lo = std::max(1e-3, -c + 1e-3), hi = 10.0;
+  for (int i = 0; i < 200; ++i) {
+    const double V = 0.5 * (lo + hi);
+    ((n - 1) * k * std::pow(V, n) + n * k * c * std::pow(V, n - 1) > p_h ? hi : lo) = V;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The hull's friction drag follows the ITTC-57 line (C_F falls with Re), so Theseus's
+// propulsion power grows as V^n with n a little below 3: n is measured from the model's own
+// power at 1.8 and 2.2 m/s, k at 2 m/s, and the power law's optimum is the oracle.
 TEST(Cruise, OptimalSpeedMatchesTheCubicClosedFormWithCurrents) {
   const Fixture& t = Theseus();
   const double hotel = 2000;
   const double hotel_at_battery = hotel / t.vehicle.power.distribution_efficiency;
-  // k from the propulsion power at 2 m/s: P - P_h' = k V^3.
-  const double k = (CorePower(t.vehicle, 2.0, hotel) - hotel_at_battery) / 8.0;
+  const auto propulsion = [&](double V) { return CorePower(t.vehicle, V, hotel) - hotel_at_battery; };
+  const double n = std::log(propulsion(2.2) / propulsion(1.8)) / std::log(2.2 / 1.8);
+  EXPECT_GT(n, 2.6);
+  EXPECT_LT(n, 3.0);  // the friction coefficient falls with speed
+  const double k = propulsion(2.0) / std::pow(2.0, n);
   Vehicle v = t.vehicle;
   v.power.hotel_W = hotel;
   const CruiseModel model(v, Environment{}, QuickModel::kSteady, t.gains, CaseBallast{});
   double previous = INFINITY;
   for (double c : {-0.3, -0.1, 0.0, 0.1, 0.3}) {
-    const double closed = CubicLawOptimalSpeed(hotel_at_battery, k, c);
+    const double closed = PowerLawOptimalSpeed(hotel_at_battery, k, n, c);
     const OptimalSpeed o = OptimalCruiseSpeed(model, c, 0.5, 3.0);
     ASSERT_TRUE(o.ok) << o.message;
     EXPECT_NEAR(o.speed_mps / closed, 1.0, kCubicLawTolerance) << "current " << c;
@@ -157,9 +175,11 @@ TEST(Cruise, OptimalSpeedMatchesTheCubicClosedFormWithCurrents) {
     EXPECT_LT(o.speed_mps, previous);
     previous = o.speed_mps;
   }
-  // No current: the closed form itself, and propulsion drawing half the hotel power.
-  EXPECT_NEAR(
-      CubicLawOptimalSpeed(hotel_at_battery, k, 0.0), std::cbrt(hotel_at_battery / (2 * k)), 1e-9);
+  // No current: the closed form (P_h / ((n - 1) k))^(1/n); n = 3 is the cubic law's.
+  EXPECT_NEAR(PowerLawOptimalSpeed(hotel_at_battery, k, n, 0.0),
+      std::pow(hotel_at_battery / ((n - 1) * k), 1 / n), 1e-9);
+  EXPECT_NEAR(PowerLawOptimalSpeed(hotel_at_battery, k, 3.0, -0.3),
+      CubicLawOptimalSpeed(hotel_at_battery, k, -0.3), 1e-9);
 }
 
 TEST(Cruise, CubicClosedFormReproducesTheWorkedExample) {
