@@ -25,7 +25,8 @@ TrimResult TrimAt(double speed) {
 }
 
 // Table 1 (1996 Nanoose trials): 1.534 +- 0.04 m/s at 173.9 +- 2.1 rpm and 2.064 m/s at
-// 230.2 +- 2.1 rpm.  The drag is calibrated to these two points (hydrodynamics.yaml Xuu),
+// 230.2 +- 2.1 rpm.  The drag is calibrated to these two points (hydrodynamics.yaml
+// friction_area_m2, the ITTC-57 friction line at each speed),
 // so this is the calibration holding, not a validation.
 TEST(Theseus, TrimRpmInsideTable1OneSigmaBand) {
   const TrimResult a = TrimAt(1.534), b = TrimAt(2.064);
