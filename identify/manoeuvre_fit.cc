@@ -262,6 +262,8 @@ bool ManoeuvreFitOptions::IsValid(std::string* why) const {
   if (max_iterations < 1) return fail("max_iterations must be at least 1");
   if (!(fd_step > 0 && fd_step < 1)) return fail("fd_step must be in (0, 1)");
   if (!(function_tolerance > 0)) return fail("function_tolerance must be positive");
+  if (!(min_relative_improvement >= 0 && min_relative_improvement < 1))
+    return fail("min_relative_improvement must be in [0, 1)");
   return true;
 }
 
@@ -400,7 +402,7 @@ ManoeuvreCrossValidation CrossValidateManoeuvres(const Vehicle& vehicle, const C
   for (int round = 1;; ++round) {
     int best_k = -1;
     std::vector<ManoeuvreFold> best_folds;
-    double round_best = best;
+    double round_best = best * (1 - options.min_relative_improvement);
     for (std::size_t k = 0; k < pool.size(); ++k) {
       if (used[k]) continue;
       std::vector<ManoeuvreParameter> trial = kept;

@@ -96,6 +96,9 @@ struct ManoeuvreFitOptions {
   double fd_step = 0.02;             ///< forward-difference step in s
   double function_tolerance = 1e-4;  ///< relative cost change that ends the fit
   double step_tolerance = 1e-3;      ///< largest |change of s| that ends the fit
+  /// Cross-validation: a candidate is kept only if it lowers the mean held-out RMS by at
+  /// least this fraction (a candidate with no effect moves it by the fits' path alone).
+  double min_relative_improvement = 0.02;
   IdentifiabilityOptions identifiability;
   bool IsValid(std::string* why) const;
 };
@@ -159,7 +162,8 @@ struct ManoeuvreCrossValidation {
 
 /// Cross-validation over the cases (leave-all-but-one-out: fit on one, predict the others,
 /// for each choice), with forward selection over `candidates`: each round adds the
-/// candidate that lowers the mean held-out RMS most; it stops when none lowers it.
+/// candidate that lowers the mean held-out RMS most, by at least min_relative_improvement;
+/// it stops when none does.
 /// `on_step` (may be empty) is called after each candidate is tried, for progress.
 ManoeuvreCrossValidation CrossValidateManoeuvres(const Vehicle& vehicle, const ControllerGains& gains,
     const std::vector<std::string>& candidates, const std::vector<ManoeuvreCase>& cases,

@@ -25,7 +25,10 @@ figure3:
 # (the rates' last printed digit, the pitches' half degree, trajectories in between).
 # The depth set point's rate limit (0.5 m/s) is not a candidate: the set point reaches 15 m
 # 20 s after the order, while the vehicle is still near 7 m with its bow planes at the stop
-# (dive_climb_2p0 flown), so the limit does not bound the manoeuvre.
+# (dive_climb_2p0 flown), so the limit does not bound the manoeuvre.  Nor is the virtual
+# command limit (25 deg): the planes' stops are at 25 deg, so raising it changes no metric
+# (a zero Jacobian column, measured: "does not affect any residual"), and a run that kept it
+# on a 0.3 % drop of the held-out error is why a candidate must now lower it by 2 %.
 manoeuvre_fit:
   sigmas: {rate_mps: 0.01, trajectory_deg: 0.3, pitch_deg: 0.5}
   max_iterations: 12
@@ -37,5 +40,4 @@ manoeuvre_fit:
     - {name: gain.sternplane.pitch, note: "pitch P, rad per rad (0.5, an assumption)"}
     - {name: gain.sternplane.pitch_rate, note: "pitch-rate D, rad per rad/s (3, an assumption)"}
     - {name: pitch_correction_deg, note: "the preset virtual sternplane (paper: 1 deg)"}
-    - {name: virtual_limit_deg, note: "the clamp on each virtual command (25 deg, the plane stops; an assumption)"}
     - {name: bow.effectiveness, note: "bow-plane effectiveness (reconstructed plane size)"}
