@@ -16,23 +16,6 @@ namespace simauv::identify {
 
 namespace {
 
-const char* const kCommandNames[kNumVirtualCommands] = {"rudder", "sternplane", "bowplane", "roll"};
-const char* const kChannelNames[kNumChannels] = {
-    "yaw", "pitch", "roll", "yaw_rate", "pitch_rate", "roll_rate", "depth", "depth_rate"};
-
-ParameterDef ControlDef(const std::string& name, double reference, double scale, double lower,
-    double upper, double file_factor, const std::string& unit) {
-  ParameterDef d;
-  d.name = name;
-  d.reference = reference;
-  d.scale = scale;
-  d.lower = lower;
-  d.upper = upper;
-  d.file_factor = file_factor;
-  d.unit = unit;
-  return d;
-}
-
 double Clamp(const ParameterDef& d, double s) { return std::clamp(s, d.SLower(), d.SUpper()); }
 
 // Normalised residuals of every case, or false when a case does not fly.
@@ -137,60 +120,41 @@ MetricVector ToMetricVector(const DiveClimbMetrics& m) {
       m.max_dive_pitch_rad, m.max_climb_pitch_rad};
 }
 
-std::vector<std::string> ControlParameterNames() {
-  std::vector<std::string> out;
-  for (const char* c : kCommandNames)
-    for (const char* ch : kChannelNames) out.push_back(fmt::format("gain.{}.{}", c, ch));
-  out.insert(out.end(), {"pitch_correction_deg", "virtual_limit_deg", "depth_rate_limit_mps"});
-  return out;
-}
-
 ManoeuvreParameter ResolveManoeuvreParameter(
     const std::string& name, const Vehicle& vehicle, const ControllerGains& gains) {
   ManoeuvreParameter p;
   p.name = name;
-  const double deg = 1.0 / kDegPerRad;
-  if (name.rfind("gain.", 0) == 0) {
-    for (int c = 0; c < kNumVirtualCommands; ++c)
-      for (int ch = 0; ch < kNumChannels; ++ch) {
-        if (name != fmt::format("gain.{}.{}", kCommandNames[c], kChannelNames[ch])) continue;
-        const double ref = gains.feedback(c, ch);
-        const double scale = ref != 0 ? 0.1 * std::abs(ref) : 0.01;
-        // A gain keeps its sign sense (core/controller.h) and stays below ten times its value.
-        const double lo = ref > 0 ? 0.0 : (ref < 0 ? 10 * ref : -1.0);
-        const double hi = ref > 0 ? 10 * ref : (ref < 0 ? 0.0 : 1.0);
-        p.control = true;
-        p.command = c;
-        p.channel = ch;
-        p.def = ControlDef(name, ref, scale, lo, hi, 1.0, "control.yaml units");
-        return p;
-      }
-    throw std::invalid_argument(
-        "manoeuvre parameter '" + name +
-        "': expected gain.<rudder|sternplane|bowplane|roll>.<channel>, channel one "
-        "of yaw, pitch, roll, yaw_rate, pitch_rate, roll_rate, depth, depth_rate");
-  }
-  if (name == "pitch_correction_deg") {
-    p.control = true;
-    p.def =
-        ControlDef(name, gains.pitch_correction_rad, 0.5 * deg, -5 * deg, 5 * deg, kDegPerRad, "deg");
-    return p;
-  }
-  if (name == "virtual_limit_deg") {
-    p.control = true;
-    p.def = ControlDef(name, gains.virtual_limit_rad, 2 * deg, 5 * deg, 45 * deg, kDegPerRad, "deg");
-    return p;
-  }
-  if (name == "depth_rate_limit_mps") {
-    p.control = true;
-    p.def = ControlDef(name, gains.depth_rate_limit_mps, 0.05, 0.02, 2.0, 1.0, "m/s");
-    return p;
-  }
-  p.def = ResolveParameter(name, vehicle);  // throws for an unknown name
+  p.def = ResolveParameter(name, vehicle, gains);  // throws for an unknown name
   if (p.def.per_run)
     throw std::invalid_argument("manoeuvre parameter '" + name +
                                 "': per-run quantities (currents) are not fitted to manoeuvre metrics");
-  // Scales for the manoeuvre: a unit of s moves the metrics visibly.
+  p.control = p.def.kind == ParameterKind::kControl;
+  // Scales for the manoeuvre: a unit of s moves the metrics visibly (10 % of a gain, half a
+  // degree of pitch correction, 10 kg, 5 mm of cg); bounds inside the quantity table's range.
+  const double deg = 1.0 / kDegPerRad;
+  const double ref = p.def.reference;
+  auto narrow = [&p](double lo, double hi) {
+    p.def.lower = std::max(p.def.lower, lo);
+    p.def.upper = std::min(p.def.upper, hi);
+  };
+  if (p.control) {
+    if (name.rfind("control.feedback.", 0) == 0 || name.rfind("control.integral.", 0) == 0 ||
+        name.rfind("control.feedforward.", 0) == 0) {
+      // A gain keeps its sign sense (the row's range) and stays below ten times its value.
+      p.def.scale = ref != 0 ? 0.1 * std::abs(ref) : 0.01;
+      narrow(ref > 0 ? 0.0 : (ref < 0 ? 10 * ref : -1.0), ref > 0 ? 10 * ref : (ref < 0 ? 0.0 : 1.0));
+    } else if (name == "control.pitch_correction_deg") {
+      p.def.scale = 0.5 * deg;
+      narrow(-5 * deg, 5 * deg);
+    } else if (name == "control.virtual_limit_deg") {
+      p.def.scale = 2 * deg;
+      narrow(5 * deg, 45 * deg);
+    } else if (name == "control.set_point_limits.depth_rate_mps") {
+      p.def.scale = 0.05;
+      narrow(0.02, 2.0);
+    }
+    return p;
+  }
   if (p.def.kind == ParameterKind::kNetWeight) p.def.scale = 10.0;
   if (name == "cg_x") p.def.scale = 0.005;
   if (p.def.kind == ParameterKind::kPlaneEffectiveness) p.def.scale = 0.1 * std::abs(p.def.reference);
@@ -200,26 +164,11 @@ ManoeuvreParameter ResolveManoeuvreParameter(
 void ApplyManoeuvreParameters(const std::vector<ManoeuvreParameter>& params,
     const std::vector<double>& s, Vehicle* vehicle, ControllerGains* gains, Environment* env) {
   std::vector<ParameterDef> defs;
-  std::vector<double> vs;
-  for (std::size_t k = 0; k < params.size(); ++k) {
-    const ManoeuvreParameter& p = params[k];
-    const double value = p.def.reference + p.def.scale * s[k];
-    if (!p.control) {
-      defs.push_back(p.def);
-      vs.push_back(s[k]);
-    } else if (p.command >= 0) {
-      gains->feedback(p.command, p.channel) = value;
-    } else if (p.name == "pitch_correction_deg") {
-      gains->pitch_correction_rad = value;
-    } else if (p.name == "virtual_limit_deg") {
-      gains->virtual_limit_rad = value;
-    } else if (p.name == "depth_rate_limit_mps") {
-      gains->depth_rate_limit_mps = value;
-    }
-  }
-  if (defs.empty()) return;
+  defs.reserve(params.size());
+  for (const ManoeuvreParameter& p : params) defs.push_back(p.def);
+  ApplyControlParameters(defs, s.data(), -1, gains);  // kControl only
   SensorOffsets<double> sensors;
-  ApplyParameters<double>(defs, vs.data(), -1, TowPointZ(*vehicle), vehicle, env, &sensors);
+  ApplyParameters<double>(defs, s.data(), -1, TowPointZ(*vehicle), vehicle, env, &sensors);
 }
 
 ManoeuvrePrediction PredictManoeuvre(const Vehicle& vehicle, const ControllerGains& gains,

@@ -44,22 +44,18 @@ struct ManoeuvreCase {
   MetricVector measured{};   ///< SI
 };
 
-/// Control-computer quantities the fit can refit, by name (besides every name of the
-/// parameter registry: net_weight_kg, cg_x, bow.effectiveness, ...):
-///   gain.<command>.<channel>  a feedback gain [G](command, channel), e.g. gain.bowplane.depth,
-///                             gain.bowplane.depth_rate, gain.sternplane.pitch (control.yaml units)
-///   pitch_correction_deg      the preset virtual sternplane correction (deg of pitch)
-///   virtual_limit_deg         the clamp on each virtual command
-///   depth_rate_limit_mps      the depth set point's rate limit
-std::vector<std::string> ControlParameterNames();
+/// The quantities the fit refits are names of the parameter registry
+/// (identify/parameter_registry.h): the control computer's `control.*` rows of the quantity
+/// table (`control.feedback.bowplane.depth`, `control.pitch_correction_deg`,
+/// `control.virtual_limit_deg`, `control.set_point_limits.depth_rate_mps`, ...) and every
+/// vehicle quantity or effect (`net_weight_kg`, `cg_x`, `bow.effectiveness`, ...).
 
 /// A quantity of the manoeuvre fit: a registry parameter, or a control-computer one.
 /// Internal value = reference + scale * s; file value = internal * file_factor.
 struct ManoeuvreParameter {
   std::string name;
-  bool control = false;  ///< true: a control quantity (below); false: `def` (the registry's)
-  ParameterDef def;      ///< registry parameters; also holds reference/scale/bounds of both kinds
-  int command = -1, channel = -1;  ///< gain.<command>.<channel>
+  bool control = false;  ///< a control.yaml quantity (def.kind == kControl)
+  ParameterDef def;      ///< the registry's definition, with the manoeuvre's scale and bounds
 };
 
 /// Resolves `name` for the vehicle and gains; scales are chosen for the manoeuvre (a unit of

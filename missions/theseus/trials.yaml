@@ -35,9 +35,9 @@ manoeuvre_fit:
   candidates:
     - {name: net_weight_kg, note: "a static force: the trials' tank contents were logged, not published"}
     - {name: cg_x, note: "fore/aft trim: the tanks' split between fore and aft"}
-    - {name: gain.bowplane.depth, note: "depth P, rad per m (control.yaml: 0.10, an assumption)"}
-    - {name: gain.bowplane.depth_rate, note: "depth-rate D, rad per m/s (1.0, an assumption)"}
-    - {name: gain.sternplane.pitch, note: "pitch P, rad per rad (0.5, an assumption)"}
-    - {name: gain.sternplane.pitch_rate, note: "pitch-rate D, rad per rad/s (3, an assumption)"}
-    - {name: pitch_correction_deg, note: "the preset virtual sternplane (paper: 1 deg)"}
+    - {name: control.feedback.bowplane.depth, note: "depth P, rad per m (control.yaml: 0.10, an assumption)"}
+    - {name: control.feedback.bowplane.depth_rate, note: "depth-rate D, rad per m/s (1.0, an assumption)"}
+    - {name: control.feedback.sternplane.pitch, note: "pitch P, rad per rad (0.5, an assumption)"}
+    - {name: control.feedback.sternplane.pitch_rate, note: "pitch-rate D, rad per rad/s (3, an assumption)"}
+    - {name: control.pitch_correction_deg, note: "the preset virtual sternplane (paper: 1 deg)"}
     - {name: bow.effectiveness, note: "bow-plane effectiveness (reconstructed plane size)"}

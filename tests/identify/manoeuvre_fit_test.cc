@@ -67,8 +67,8 @@ const std::vector<ManoeuvreCase>& Cases() {
 
 TEST(ManoeuvreFit, RecoversKnownGainsFromSimulatedMetrics) {
   const std::vector<ManoeuvreParameter> params = {
-      ResolveManoeuvreParameter("gain.bowplane.depth", Theseus(), Declared()),
-      ResolveManoeuvreParameter("gain.sternplane.pitch", Theseus(), Declared())};
+      ResolveManoeuvreParameter("control.feedback.bowplane.depth", Theseus(), Declared()),
+      ResolveManoeuvreParameter("control.feedback.sternplane.pitch", Theseus(), Declared())};
   EXPECT_DOUBLE_EQ(params[0].def.reference, Declared().feedback(kBowplane, kDepth));
   const ManoeuvreFit fit = FitManoeuvres(Theseus(), Declared(), params, Cases());
   ASSERT_TRUE(fit.ok) << fit.message;
@@ -97,10 +97,10 @@ TEST(ManoeuvreFit, CrossValidationKeepsOnlyWhatLowersTheHeldOutError) {
   ManoeuvreFitOptions o;
   o.max_iterations = 8;
   const ManoeuvreCrossValidation cv = CrossValidateManoeuvres(
-      Theseus(), Declared(), {"gain.rudder.yaw", "gain.bowplane.depth"}, cases, o);
+      Theseus(), Declared(), {"control.feedback.rudder.yaw", "control.feedback.bowplane.depth"}, cases, o);
   ASSERT_TRUE(cv.ok) << cv.message;
   ASSERT_EQ(cv.kept.size(), 1u);
-  EXPECT_EQ(cv.kept[0], "gain.bowplane.depth");
+  EXPECT_EQ(cv.kept[0], "control.feedback.bowplane.depth");
   EXPECT_LT(cv.held_out_rms, 0.05 * cv.baseline_held_out_rms);
   ASSERT_EQ(cv.folds.size(), 2u);
   for (const ManoeuvreFold& f : cv.folds)
@@ -109,10 +109,10 @@ TEST(ManoeuvreFit, CrossValidationKeepsOnlyWhatLowersTheHeldOutError) {
 
 TEST(ManoeuvreFit, UnknownParameterIsNamed) {
   try {
-    ResolveManoeuvreParameter("gain.bowplane.dpeth", Theseus(), Declared());
+    ResolveManoeuvreParameter("control.feedback.bowplane.dpeth", Theseus(), Declared());
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("gain.bowplane.dpeth"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("control.feedback.bowplane.dpeth"), std::string::npos) << e.what();
   }
 }
 
