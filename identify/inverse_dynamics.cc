@@ -10,6 +10,35 @@
 #include "identify/rigid_body_rk4.h"
 
 namespace simauv::identify {
+namespace {
+
+constexpr Channel kNeed[] = {kChU, kChV, kChW, kChP, kChQ, kChR, kChRoll, kChPitch, kChDepth};
+
+// Savitzky-Golay value (parabola) of the body velocities at sample `k`, over +-half.
+Vec6T<double> SmoothedNu(const LoggedRun& r, std::size_t k, double half) {
+  std::size_t a = k, b = k;
+  while (a > 0 && r.t_s[a - 1] >= r.t_s[k] - half) --a;
+  while (b + 1 < r.size() && r.t_s[b + 1] <= r.t_s[k] + half) ++b;
+  Vec6T<double> out;
+  const int m = static_cast<int>(b - a + 1);
+  if (m < 4) {
+    for (int i = 0; i < 6; ++i) out(i) = r.y[kChU + i][k];
+    return out;
+  }
+  Eigen::MatrixXd V(m, 3), Y(m, 6);
+  for (int j = 0; j < m; ++j) {
+    const double tau = r.t_s[a + j] - r.t_s[k];
+    V(j, 0) = 1;
+    V(j, 1) = tau;
+    V(j, 2) = tau * tau;
+    for (int i = 0; i < 6; ++i) Y(j, i) = r.y[kChU + i][a + j];
+  }
+  const Eigen::MatrixXd C = V.colPivHouseholderQr().solve(Y);
+  for (int i = 0; i < 6; ++i) out(i) = C(0, i);
+  return out;
+}
+
+}  // namespace
 
 bool InverseDynamicsOptions::IsValid(std::string* why) const {
   auto fail = [&](const std::string& m) {
@@ -17,24 +46,23 @@ bool InverseDynamicsOptions::IsValid(std::string* why) const {
     return false;
   };
   if (!(window_s > 0)) return fail("window_s must be > 0");
-  if (poly_order < 1 || poly_order > 4) return fail("poly_order must be 1 to 4");
   if (!(interval_s > 0)) return fail("interval_s must be > 0");
+  if (!(endpoint_window_s >= 0)) return fail("endpoint_window_s must be >= 0");
   return true;
 }
 
 InverseData SmoothTrajectory(const std::vector<LoggedRun>& runs, const Vehicle& vehicle,
-    const SensorOffsets<double>& sensors, const InverseDynamicsOptions& o) {
+    const SensorOffsets<double>& sensors, const InverseDynamicsOptions& o,
+    const std::vector<std::array<std::vector<double>, kNumLogChannels>>* predicted) {
   std::string why;
   if (!o.IsValid(&why)) throw std::invalid_argument("inverse dynamics: " + why);
   InverseData out;
-  const Channel need[] = {kChU, kChV, kChW, kChP, kChQ, kChR, kChRoll, kChPitch, kChDepth};
   for (const LoggedRun& r : runs) {
     out.run_labels.push_back(r.label);
-    for (Channel c : need)
+    for (Channel c : kNeed)
       if (!r.Has(c)) {
         out.skipped = r.label + ": channel " + kChannelColumns[c] +
                       " not logged (inverse dynamics needs u v w p q r roll pitch depth)";
-        out.samples.clear();
         return out;
       }
   }
@@ -44,75 +72,92 @@ InverseData SmoothTrajectory(const std::vector<LoggedRun>& runs, const Vehicle& 
     const LoggedRun& r = runs[ri];
     const std::size_t n = r.size();
     if (n < 3) continue;
+    const auto* pred = predicted != nullptr && ri < predicted->size() ? &(*predicted)[ri] : nullptr;
+    if (pred != nullptr)
+      for (Channel ch : kNeed)
+        if ((*pred)[ch].size() != n) pred = nullptr;
     std::vector<double> dts;
     for (std::size_t k = 1; k < n; ++k) dts.push_back(r.t_s[k] - r.t_s[k - 1]);
-    std::nth_element(dts.begin(), dts.begin() + dts.size() / 2, dts.end());
-    const double dt = dts[dts.size() / 2];
-    const double half = 0.5 * std::max(o.window_s, (o.poly_order + 2) * dt);
-    // Columns: 9 rigid channels, planes, rpm, fore, aft, payload.
-    const int nc = 9 + static_cast<int>(np) + 4;
-    std::size_t a = 0;  // first sample of the window
-    for (double tc = r.t_s.front() + half; tc <= r.t_s.back() - half + 1e-9; tc += o.interval_s) {
-      while (a < n && r.t_s[a] < tc - half - 1e-9) ++a;
-      std::size_t b = a;
-      while (b < n && r.t_s[b] <= tc + half + 1e-9) ++b;
-      const int m = static_cast<int>(b - a);
-      if (m < o.poly_order + 2) continue;
-      bool gap = false;
-      for (std::size_t k = a + 1; k < b; ++k) gap = gap || r.t_s[k] - r.t_s[k - 1] > 3 * dt;
-      if (gap || r.t_s[a] > tc - half + 1.5 * dt || r.t_s[b - 1] < tc + half - 1.5 * dt) continue;
-      Eigen::MatrixXd V(m, o.poly_order + 1), Y(m, nc);
-      for (int j = 0; j < m; ++j) {
-        const std::size_t k = a + j;
-        const double tau = r.t_s[k] - tc;
-        double p = 1;
-        for (int d = 0; d <= o.poly_order; ++d, p *= tau) V(j, d) = p;
-        int c = 0;
-        for (Channel ch : need) Y(j, c++) = r.y[ch][k];
-        for (std::size_t i = 0; i < np; ++i) Y(j, c++) = r.plane_rad[i][k];
-        Y(j, c++) = r.rpm[k];
-        Y(j, c++) = r.fore_kg.empty() ? vehicle.mass.fore.initial_fill_kg : r.fore_kg[k];
-        Y(j, c++) = r.aft_kg.empty() ? vehicle.mass.aft.initial_fill_kg : r.aft_kg[k];
-        Y(j, c++) = r.payload_kg.empty() ? -1.0 : r.payload_kg[k];
+    std::vector<double> sorted = dts;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double dt = sorted[sorted.size() / 2];
+    // The state at sample k, measured (offset = 0) or predicted (offset = the residual).
+    auto state = [&](std::size_t k, bool use_pred, StateVector<double>* x, ActuatorCommand* cmd) {
+      auto y = [&](Channel ch) { return r.y[ch][k] + (use_pred ? (*pred)[ch][k] : 0.0); };
+      *x = StateVector<double>::Zero();
+      for (int i = 0; i < 6; ++i) (*x)(I::kU + i) = y(static_cast<Channel>(kChU + i));
+      (*x)(I::kDown) = y(kChDepth);
+      x->segment<4>(I::kQw) =
+          QuaternionFromEulerT<double>(y(kChRoll) - sensors.roll, y(kChPitch) - sensors.pitch, 0.0);
+      for (std::size_t i = 0; i < np; ++i) {
+        (*x)(I::kDelta + static_cast<int>(i)) = r.plane_rad[i][k];
+        cmd->plane_rad[i] = r.plane_rad[i][k];
       }
-      const Eigen::MatrixXd C = V.colPivHouseholderQr().solve(Y);
+      (*x)(I::kPropN) = r.rpm[k] / 60.0;
+      cmd->rpm = r.rpm[k];
+      (*x)(I::kFore) = r.fore_kg.empty() ? vehicle.mass.fore.initial_fill_kg : r.fore_kg[k];
+      (*x)(I::kAft) = r.aft_kg.empty() ? vehicle.mass.aft.initial_fill_kg : r.aft_kg[k];
+      cmd->payload_kg = r.payload_kg.empty() ? -1.0 : r.payload_kg[k];
+      return x->allFinite();
+    };
+    const double half = 0.5 * o.endpoint_window_s;
+    std::size_t a = 0;
+    while (a < n && r.t_s[a] < r.t_s.front() + half) ++a;
+    for (; a < n;) {
+      std::size_t b = a;
+      while (b + 1 < n && r.t_s[b + 1] <= r.t_s[a] + o.window_s + 0.5 * dt) ++b;
+      if (r.t_s[b] < r.t_s[a] + o.window_s - 0.5 * dt || r.t_s[b] > r.t_s.back() - half) break;
+      bool gap = false;
+      for (std::size_t k = a + 1; k <= b; ++k) gap = gap || dts[k - 1] > 1.5 * dt;
       InverseSample s;
       s.run = static_cast<int>(ri);
-      s.t_s = tc;
-      s.x = StateVector<double>::Zero();
-      for (int i = 0; i < 6; ++i) {
-        s.x(I::kU + i) = C(0, i);
-        s.nu_dot(i) = C(1, i);
+      s.T = r.t_s[b] - r.t_s[a];
+      s.t_s = 0.5 * (r.t_s[a] + r.t_s[b]);
+      s.dnu = SmoothedNu(r, b, half) - SmoothedNu(r, a, half);
+      bool ok = !gap && s.T > 0;
+      s.has_pred = pred != nullptr;
+      for (std::size_t k = a; k <= b && ok; ++k) {
+        StateVector<double> x, xp;
+        ActuatorCommand cmd;
+        ok = state(k, false, &x, &cmd);
+        if (s.has_pred) s.has_pred = state(k, true, &xp, &cmd);
+        s.x.push_back(x);
+        s.x_pred.push_back(s.has_pred ? xp : x);
+        s.cmd.push_back(cmd);
+        const double lo = k > a ? r.t_s[k] - r.t_s[k - 1] : 0.0,
+                     hi = k < b ? r.t_s[k + 1] - r.t_s[k] : 0.0;
+        s.w.push_back(0.5 * (lo + hi) / s.T);
       }
-      const double roll = C(0, 6) - sensors.roll, pitch = C(0, 7) - sensors.pitch;
-      s.x(I::kDown) = C(0, 8);
-      s.x.segment<4>(I::kQw) = QuaternionFromEulerT<double>(roll, pitch, 0.0);
-      int c = 9;
-      for (std::size_t i = 0; i < np; ++i, ++c) {
-        s.x(I::kDelta + static_cast<int>(i)) = C(0, c);
-        s.cmd.plane_rad[i] = C(0, c);
+      if (ok && s.dnu.allFinite()) {
+        if (!s.has_pred) s.x_pred = s.x;
+        out.samples.push_back(std::move(s));
       }
-      s.x(I::kPropN) = C(0, c) / 60.0;
-      s.cmd.rpm = C(0, c++);
-      s.x(I::kFore) = C(0, c++);
-      s.x(I::kAft) = C(0, c++);
-      s.cmd.payload_kg = r.payload_kg.empty() ? -1.0 : C(0, c);
-      out.samples.push_back(s);
+      // Next window start: interval_s later.
+      const double next = r.t_s[a] + o.interval_s;
+      while (a < n && r.t_s[a] < next - 0.5 * dt) ++a;
     }
   }
-  if (out.samples.empty() && out.skipped.empty()) out.skipped = "runs shorter than one smoothing window";
+  if (out.samples.empty() && out.skipped.empty()) out.skipped = "runs shorter than one window";
   return out;
 }
 
-Vec6T<double> ResidualWrench(const Vehicle& v, const InverseSample& s) {
+Vec6T<double> ResidualWrench(const Vehicle& v, const InverseSample& s, bool predicted) {
   using I = StateIndex;
   const Environment env;
-  const StateVector<double> xd = StateDerivative<double>(v, env, s.x, s.cmd);
-  const double payload = s.cmd.payload_kg >= 0 ? s.cmd.payload_kg : v.mass.payload_kg;
-  const MassProperties<double> mp = CombinedMass<double>(v, s.x(I::kFore), s.x(I::kAft), payload);
-  const Mat6T<double> M =
-      RigidBodyMassMatrix<double>(mp) + AddedMassMatrix<double>(v.hull, env.rho_kgpm3);
-  return M * (s.nu_dot - xd.segment<6>(I::kU));
+  const Mat6T<double> MA = AddedMassMatrix<double>(v.hull, env.rho_kgpm3);
+  auto mass = [&](const StateVector<double>& x, const ActuatorCommand& cmd) {
+    const double payload = cmd.payload_kg >= 0 ? cmd.payload_kg : v.mass.payload_kg;
+    return Mat6T<double>(
+        RigidBodyMassMatrix<double>(CombinedMass<double>(v, x(I::kFore), x(I::kAft), payload)) + MA);
+  };
+  const std::vector<StateVector<double>>& xs = predicted ? s.x_pred : s.x;
+  const std::size_t mid = xs.size() / 2;
+  Vec6T<double> tau = Vec6T<double>::Zero();
+  for (std::size_t k = 0; k < xs.size(); ++k) {
+    const StateVector<double> xd = StateDerivative<double>(v, env, xs[k], s.cmd[k]);
+    tau += s.w[k] * (mass(xs[k], s.cmd[k]) * xd.segment<6>(I::kU));
+  }
+  return mass(xs[mid], s.cmd[mid]) * s.dnu / s.T - tau;
 }
 
 }  // namespace simauv::identify

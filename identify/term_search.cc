@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -22,18 +23,21 @@ struct Column {
   std::string name, parameter, unit;
   ParameterDef def;
   bool generic = false;
-  int dof = -1;                    // generic: the DOF it acts in
-  std::vector<Vec6T<double>> phi;  // per sample: d(residual reduction)/d(coefficient)
+  int dof = -1;                     // generic: the DOF it acts in
+  std::vector<Vec6T<double>> phi;   // per sample: d(residual reduction)/d(coefficient)
+  std::vector<Vec6T<double>> zeta;  // the same at the fit's predicted state: the instrument
 };
 
 // Sufficient statistics of the whitened regression, per run and DOF.
 struct Grams {
   // [run][dof]
-  std::vector<std::array<Eigen::MatrixXd, 6>> G;
-  std::vector<std::array<Eigen::VectorXd, 6>> b;
+  // G = Phi'Phi, b = Phi'y, yy = y'y (the residual sums of squares); A = Z'Phi, z = Z'y,
+  // ZZ = Z'Z (the instrumental-variable estimate c = A^-1 z and its covariance).
+  std::vector<std::array<Eigen::MatrixXd, 6>> G, A;
+  std::vector<std::array<Eigen::VectorXd, 6>> b, z;
   std::vector<std::array<double, 6>> yy;
-  Eigen::MatrixXd Gt;
-  Eigen::VectorXd bt;
+  Eigen::MatrixXd Gt, At, ZZt;
+  Eigen::VectorXd bt, zt;
   double yyt = 0;
   long rows = 0;
 };
@@ -43,34 +47,47 @@ Grams MakeGrams(const InverseData& d, const std::vector<Vec6T<double>>& r0,
   const int P = static_cast<int>(cols.size());
   Grams g;
   g.G.resize(runs);
+  g.A.resize(runs);
   g.b.resize(runs);
+  g.z.resize(runs);
   g.yy.resize(runs);
   for (int ri = 0; ri < runs; ++ri)
     for (int k = 0; k < 6; ++k) {
-      g.G[ri][k] = Eigen::MatrixXd::Zero(P, P);
-      g.b[ri][k] = Eigen::VectorXd::Zero(P);
+      g.G[ri][k] = g.A[ri][k] = Eigen::MatrixXd::Zero(P, P);
+      g.b[ri][k] = g.z[ri][k] = Eigen::VectorXd::Zero(P);
       g.yy[ri][k] = 0;
     }
-  Eigen::VectorXd a(P);
+  g.ZZt = Eigen::MatrixXd::Zero(P, P);
+  Eigen::VectorXd a(P), zeta(P);
   for (std::size_t i = 0; i < d.samples.size(); ++i) {
     const int ri = d.samples[i].run;
     for (int k = 0; k < 6; ++k) {
-      for (int j = 0; j < P; ++j) a(j) = cols[j].phi[i](k) / sigma[k];
+      for (int j = 0; j < P; ++j) {
+        a(j) = cols[j].phi[i](k) / sigma[k];
+        zeta(j) = cols[j].zeta[i](k) / sigma[k];
+      }
       const double y = r0[i](k) / sigma[k];
       g.G[ri][k].selfadjointView<Eigen::Lower>().rankUpdate(a);
+      g.A[ri][k].noalias() += zeta * a.transpose();
+      g.ZZt.selfadjointView<Eigen::Lower>().rankUpdate(zeta);
       g.b[ri][k] += y * a;
+      g.z[ri][k] += y * zeta;
       g.yy[ri][k] += y * y;
       ++g.rows;
     }
   }
-  g.Gt = Eigen::MatrixXd::Zero(P, P);
-  g.bt = Eigen::VectorXd::Zero(P);
+  const Eigen::MatrixXd zz = g.ZZt.selfadjointView<Eigen::Lower>();
+  g.ZZt = zz;
+  g.Gt = g.At = Eigen::MatrixXd::Zero(P, P);
+  g.bt = g.zt = Eigen::VectorXd::Zero(P);
   for (int ri = 0; ri < runs; ++ri)
     for (int k = 0; k < 6; ++k) {
       const Eigen::MatrixXd full = g.G[ri][k].selfadjointView<Eigen::Lower>();
       g.G[ri][k] = full;
       g.Gt += g.G[ri][k];
+      g.At += g.A[ri][k];
       g.bt += g.b[ri][k];
+      g.zt += g.z[ri][k];
       g.yyt += g.yy[ri][k];
     }
   return g;
@@ -88,10 +105,11 @@ Eigen::VectorXd Sub(const Eigen::VectorXd& b, const std::vector<int>& S) {
   return out;
 }
 
-// Least squares on support S from (G, b): coefficients (empty S: none).
-Eigen::VectorXd Solve(const Eigen::MatrixXd& G, const Eigen::VectorXd& b, const std::vector<int>& S) {
+// Instrumental-variable least squares on support S from (A = Z'Phi, z = Z'y): coefficients
+// (empty S: none).  With Z = Phi it is ordinary least squares.
+Eigen::VectorXd Solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& z, const std::vector<int>& S) {
   if (S.empty()) return {};
-  return Sub(G, S).completeOrthogonalDecomposition().solve(Sub(b, S));
+  return Sub(A, S).completeOrthogonalDecomposition().solve(Sub(z, S));
 }
 
 double Rss(const Eigen::MatrixXd& G, const Eigen::VectorXd& b, double yy, const std::vector<int>& S,
@@ -106,7 +124,7 @@ struct Scorer {
   double n_eff = 1;
 
   double Bic(const std::vector<int>& S) const {
-    const Eigen::VectorXd c = Solve(g.Gt, g.bt, S);
+    const Eigen::VectorXd c = Solve(g.At, g.zt, S);
     const double rss = std::max(Rss(g.Gt, g.bt, g.yyt, S, c), 1e-300);
     return n_eff * std::log(rss / static_cast<double>(g.rows)) +
            static_cast<double>(S.size()) * std::log(n_eff);
@@ -115,8 +133,8 @@ struct Scorer {
   double Loo(const std::vector<int>& S) const {
     double total = 0;
     for (int ri = 0; ri < runs; ++ri) {
-      Eigen::MatrixXd G = g.Gt;
-      Eigen::VectorXd b = g.bt;
+      Eigen::MatrixXd A = g.At;
+      Eigen::VectorXd z = g.zt;
       double Gr_yy = 0;
       Eigen::MatrixXd Gr = Eigen::MatrixXd::Zero(g.Gt.rows(), g.Gt.cols());
       Eigen::VectorXd br = Eigen::VectorXd::Zero(g.bt.size());
@@ -124,10 +142,10 @@ struct Scorer {
         Gr += g.G[ri][k];
         br += g.b[ri][k];
         Gr_yy += g.yy[ri][k];
+        A -= g.A[ri][k];
+        z -= g.z[ri][k];
       }
-      G -= Gr;
-      b -= br;
-      const Eigen::VectorXd c = Solve(G, b, S);
+      const Eigen::VectorXd c = Solve(A, z, S);
       total += Rss(Gr, br, Gr_yy, S, c);
     }
     return total;
@@ -260,7 +278,10 @@ TermSearch SearchResidualTerms(
   SensorOffsets<double> sensors;
   const double tow_z = TowPointZ(problem.vehicle());
   ApplyParameters<double>(fit.defs, fit.state.s.data(), -1, tow_z, &v, &env, &sensors);
-  const InverseData data = SmoothTrajectory(problem.runs(), v, sensors, o.smoothing);
+  std::vector<std::array<std::vector<double>, kNumLogChannels>> predicted;
+  for (const RunResiduals& rr : fit.residuals) predicted.push_back(rr.r);
+  const InverseData data = SmoothTrajectory(problem.runs(), v, sensors, o.smoothing,
+      predicted.size() == problem.runs().size() ? &predicted : nullptr);
   if (!data.skipped.empty()) {
     out.skipped = data.skipped;
     return done();
@@ -293,18 +314,23 @@ TermSearch SearchResidualTerms(
     c.name = c.parameter = name;
     c.unit = c.def.unit;
     c.phi.resize(N);
+    c.zeta.resize(N);
+    Vehicle vk[2] = {v, v};
+    for (int k = 0; k < 2; ++k) {
+      Environment ek;
+      SensorOffsets<double> sk;
+      const double s = k == 0 ? -1.0 : 1.0;
+      ApplyParameters<double>({c.def}, &s, -1, tow_z, &vk[k], &ek, &sk);
+    }
     double norm = 0;
     for (int i = 0; i < N; ++i) {
-      Vec6T<double> rr[2];
-      for (int k = 0; k < 2; ++k) {
-        Vehicle vk = v;
-        Environment ek;
-        SensorOffsets<double> sk;
-        const double s = k == 0 ? -1.0 : 1.0;
-        ApplyParameters<double>({c.def}, &s, -1, tow_z, &vk, &ek, &sk);
-        rr[k] = ResidualWrench(vk, data.samples[i]);
+      const InverseSample& smp = data.samples[i];
+      c.phi[i] = 0.5 * (ResidualWrench(vk[0], smp) - ResidualWrench(vk[1], smp));
+      if (smp.has_pred) {
+        c.zeta[i] = 0.5 * (ResidualWrench(vk[0], smp, true) - ResidualWrench(vk[1], smp, true));
+      } else {
+        c.zeta[i] = c.phi[i];
       }
-      c.phi[i] = 0.5 * (rr[0] - rr[1]);
       norm += c.phi[i].squaredNorm();
     }
     if (norm > 0 && std::isfinite(norm)) cols.push_back(std::move(c));
@@ -325,6 +351,7 @@ TermSearch SearchResidualTerms(
         c.phi.assign(N, Vec6T<double>::Zero());
         for (int i = 0; i < N; ++i)
           c.phi[i](k) = kind == 0 ? 1.0 : (data.samples[i].t_s - t_mid[data.samples[i].run]) / 3600.0;
+        c.zeta = c.phi;  // exact regressors: their own instruments
         cols.push_back(std::move(c));
       }
     }
@@ -355,7 +382,7 @@ TermSearch SearchResidualTerms(
           if (std::find(S.begin(), S.end(), j) != S.end() || g.Gt(j, j) <= 0) continue;
           std::vector<int> T = S;
           T.push_back(j);
-          const double r = Rss(g.Gt, g.bt, g.yyt, T, Solve(g.Gt, g.bt, T));
+          const double r = Rss(g.Gt, g.bt, g.yyt, T, Solve(g.At, g.zt, T));
           if (jbest < 0 || r < rbest - 1e-12 * g.yyt) jbest = j, rbest = r;
         }
         if (jbest < 0) break;
@@ -364,10 +391,13 @@ TermSearch SearchResidualTerms(
       }
     }
     {
-      Eigen::VectorXd dn(P);
-      for (int j = 0; j < P; ++j) dn(j) = g.Gt(j, j) > 0 ? 1 / std::sqrt(g.Gt(j, j)) : 0;
-      const Eigen::MatrixXd Gn = dn.asDiagonal() * g.Gt * dn.asDiagonal();
-      const Eigen::VectorXd bn = dn.asDiagonal() * g.bt;
+      Eigen::VectorXd dn(P), dz(P);
+      for (int j = 0; j < P; ++j) {
+        dn(j) = g.Gt(j, j) > 0 ? 1 / std::sqrt(g.Gt(j, j)) : 0;
+        dz(j) = g.ZZt(j, j) > 0 ? 1 / std::sqrt(g.ZZt(j, j)) : 0;
+      }
+      const Eigen::MatrixXd Gn = dz.asDiagonal() * g.At * dn.asDiagonal();
+      const Eigen::VectorXd bn = dz.asDiagonal() * g.zt;
       std::vector<int> all;
       for (int j = 0; j < P; ++j)
         if (dn(j) > 0) all.push_back(j);
@@ -395,7 +425,7 @@ TermSearch SearchResidualTerms(
       std::vector<int> R;  // the largest stepwise support
       for (const auto& sup : supports)
         if (sup.second == "stepwise" && sup.first.size() > R.size()) R = sup.first;
-      const Eigen::VectorXd c = Solve(g.Gt, g.bt, R);
+      const Eigen::VectorXd c = Solve(g.At, g.zt, R);
       double num = 0, den = 0;
       std::array<double, 6> prev{};
       for (int i = 0; i < N; ++i) {
@@ -437,17 +467,18 @@ TermSearch SearchResidualTerms(
     }
     out.rejected.clear();
     while (!best.empty()) {
-      coef = Solve(g.Gt, g.bt, best);
+      coef = Solve(g.At, g.zt, best);
       const double rss = Rss(g.Gt, g.bt, g.yyt, best, coef);
       const double s2 = rss / std::max(1.0, sc.n_eff - best.size());
-      const Eigen::MatrixXd cov = Sub(g.Gt, best).completeOrthogonalDecomposition().pseudoInverse() * s2;
+      const Eigen::MatrixXd Ainv = Sub(g.At, best).completeOrthogonalDecomposition().pseudoInverse();
+      const Eigen::MatrixXd cov = Ainv * Sub(g.ZZt, best) * Ainv.transpose() * s2;
       int worst = -1;
       std::string reason;
       for (std::size_t i = 0; i < best.size(); ++i) {
         const double z = std::abs(coef(i)) / std::sqrt(std::max(cov(i, i), 1e-300));
         std::vector<int> T = best;
         T.erase(T.begin() + i);
-        const Eigen::VectorXd cT = Solve(g.Gt, g.bt, T);
+        const Eigen::VectorXd cT = Solve(g.At, g.zt, T);
         double explained = 0;
         for (int k = 0; k < 6; ++k) {
           const double empty = sc.DofRss(k, {}, {});
@@ -484,14 +515,24 @@ TermSearch SearchResidualTerms(
   }
   out.ran = true;
 
+  // Below the force-domain evidence, the top-ranked stepwise term (if it predicts the left-out
+  // runs better) is a candidate for the output error to decide: that fit sees the same force
+  // through the whole trajectory, where the window noise of the measured state is absent.
+  if (best.empty() && o.screen_by_output_error) {
+    for (const TermSupport& p : out.path)
+      if (p.source == "stepwise" && p.terms.size() == 1 && p.loo < out.loo_empty)
+        for (int j = 0; j < P; ++j)
+          if (cols[j].name == p.terms[0] && !cols[j].generic) best = {j}, out.screened = true;
+  }
   // The selected terms: values, statements, confusable partners.
   if (!best.empty()) {
     const Grams g = MakeGrams(data, r0, cols, out.sigma, runs);
     Scorer sc{g, runs, out.n_eff};
-    coef = Solve(g.Gt, g.bt, best);
+    coef = Solve(g.At, g.zt, best);
     const double rss = Rss(g.Gt, g.bt, g.yyt, best, coef);
     const double s2 = rss / std::max(1.0, sc.n_eff - best.size());
-    const Eigen::MatrixXd cov = Sub(g.Gt, best).completeOrthogonalDecomposition().pseudoInverse() * s2;
+    const Eigen::MatrixXd Ainv = Sub(g.At, best).completeOrthogonalDecomposition().pseudoInverse();
+    const Eigen::MatrixXd cov = Ainv * Sub(g.ZZt, best) * Ainv.transpose() * s2;
     const double bic = sc.Bic(best);
     for (std::size_t i = 0; i < best.size(); ++i) {
       const Column& c = cols[best[i]];
@@ -511,7 +552,7 @@ TermSearch SearchResidualTerms(
       }
       std::vector<int> T = best;
       T.erase(T.begin() + i);
-      const Eigen::VectorXd cT = Solve(g.Gt, g.bt, T);
+      const Eigen::VectorXd cT = Solve(g.At, g.zt, T);
       for (int k = 0; k < 6; ++k) {
         const double empty = sc.DofRss(k, {}, {});
         if (empty > 0)
@@ -557,17 +598,25 @@ TermSearch SearchResidualTerms(
       defs.push_back(ResolveParameter(t.parameter, problem.vehicle()));
     }
   if (o.refit && !added.empty()) {
+    // Output error at the fit's channel sigmas (so chi-square compares), from its solution.
     out.refit = true;
-    const LogFitResult r = problem.FitWithNoise(defs);
+    LogFitState start = fit.state;
+    start.s.resize(defs.size(), 0.0);
+    const LogFitResult r = problem.Fit(defs, &start, fit.sigma);
     out.refit_ok = r.ok;
     out.refit_message = r.message;
     out.refit_iterations = r.iterations;
     out.refit_converged = r.ok && r.iterations < problem.options().max_iterations;
-    out.stats_after = r.stats;
-    out.refit_parameters = r.parameters;
-    out.refit_defs = r.defs;
-    out.refit_s = r.state.s;
+    const double n_eff = std::max(r.n_eff, 1.0);
+    out.refit_delta_bic = r.ok && fit.chi2 > 0 ? n_eff * std::log(r.chi2 / fit.chi2) +
+                                                     static_cast<double>(added.size()) * std::log(n_eff)
+                                               : 0.0;
+    double best_drop = 0;
+    for (int c = 0; c < kNumLogChannels; ++c)
+      if (fit.stats[c].n > 0 && fit.stats[c].rms > 0)
+        best_drop = std::max(best_drop, 1 - r.stats[c].rms / fit.stats[c].rms);
     std::size_t a = 0;
+    double min_z = std::numeric_limits<double>::infinity();
     for (SelectedTerm& t : out.selected) {
       if (t.parameter.empty()) continue;
       const std::size_t k = added[a++];
@@ -575,11 +624,32 @@ TermSearch SearchResidualTerms(
         t.refit_value = r.parameters[k].value;
         t.refit_sigma =
             r.parameters[k].sigma_inflated > 0 ? r.parameters[k].sigma_inflated : r.parameters[k].sigma;
+        min_z = std::min(
+            min_z, t.refit_sigma > 0 ? std::abs(t.refit_value - t.declared) / t.refit_sigma : 0.0);
         const Column* c = nullptr;
         for (const Column& cc : cols)
           if (cc.name == t.term) c = &cc;
         if (c) t.statement = Statement(*c, t.declared, t.refit_value, t.refit_sigma);
       }
+    }
+    const bool accepted = r.ok && out.refit_delta_bic < o.bic_threshold &&
+                          best_drop >= o.min_rms_reduction && min_z >= o.min_significance;
+    if (accepted) {
+      out.stats_after = r.stats;
+      out.refit_parameters = r.parameters;
+      out.refit_defs = r.defs;
+      out.refit_s = r.state.s;
+    } else {
+      for (const SelectedTerm& t : out.selected)
+        out.rejected.push_back(
+            fmt::format("{}: not confirmed by the output-error refit (delta BIC {:+.1f}, best channel "
+                        "RMS drop {:.1f} %, "
+                        "{:.1f} sigma; rules {} , {} %, {} sigma){}",
+                t.term, out.refit_delta_bic, 100 * best_drop, min_z, o.bic_threshold,
+                100 * o.min_rms_reduction, o.min_significance, r.ok ? "" : ": " + r.message));
+      out.selected.clear();
+      out.refit = false;
+      out.rms_after = out.rms_before;
     }
   }
   return done();

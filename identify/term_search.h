@@ -33,6 +33,13 @@ struct TermSearchOptions {
   double swap_bic = 10;
   int max_terms = 4;
   bool refit = true;  ///< refit the fit's parameters plus the selected ones by output error
+  /// When no set passes in the force domain, refit the top-ranked stepwise term by output
+  /// error and keep it if that fit accepts it (the rules below).
+  bool screen_by_output_error = true;
+  /// The output-error refit must lower BIC (N_eff) by more than bic_threshold, lower some
+  /// channel's RMS by this fraction, and leave each new parameter min_significance sigmas
+  /// from its declared value; otherwise every selected term is rejected.
+  double min_rms_reduction = 0.05;
 
   bool IsValid(std::string* why) const;
 };
@@ -77,7 +84,9 @@ struct TermSearch {
   std::vector<SelectedTerm> selected;
   std::vector<std::string> rejected;  ///< terms of the best support dropped, with the rule
   // Output-error refit.
+  bool screened = false;  ///< the term came from the output-error screen, not the force-domain BIC
   bool refit = false, refit_ok = false, refit_converged = false;
+  double refit_delta_bic = 0;  ///< output-error BIC (N_eff) of the refit against the fit
   std::string refit_message;
   int refit_iterations = 0;
   std::array<ChannelStats, kNumLogChannels> stats_before{}, stats_after{};

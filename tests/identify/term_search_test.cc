@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <cstdlib>
 #include <random>
 
 #include "identify/synthetic_logs.h"
@@ -48,7 +49,7 @@ Vehicle TruthFolder(const std::string& tag, const std::string& file, const std::
 // for a depth-dependent buoyancy and a speed-dependent force to separate), 2 Hz.
 SyntheticLogOptions Runs() {
   SyntheticLogOptions o;
-  o.runs = {{1.5, 0, 20, 150}, {2.0, 180, 60, 150}, {1.8, 90, 100, 150}};
+  o.runs = {{1.5, 0, 20, 150}, {2.0, 180, 100, 150}, {1.8, 90, 180, 150}};
   o.output_interval_s = 0.5;
   o.plane_noise_rad = 0;
   o.rpm_noise = 0;
@@ -105,6 +106,18 @@ Outcome FlyAndSearch(const Vehicle& truth, unsigned long seed) {
   // The figures for the README (printed, never a pass condition).
   std::cout << "[figures] search " << o.search.wall_s << " s, " << o.search.samples << " points, N_eff "
             << o.search.n_eff << ", selected " << o.search.selected.size() << Describe(o.search) << "\n";
+  if (std::getenv("TERM_SEARCH_DEBUG") != nullptr) {
+    std::cout << "[debug] bic_empty " << o.search.bic_empty << " loo_empty " << o.search.loo_empty
+              << "\n";
+    for (int k = 0; k < 6; ++k)
+      std::cout << "[debug] " << kDofNames[k] << " rms " << o.search.rms_before[k] << " sigma "
+                << o.search.sigma[k] << "\n";
+    for (const auto& p : o.search.path) {
+      std::cout << "[debug] " << p.source << " bic " << p.bic << " loo " << p.loo << ":";
+      for (const auto& t : p.terms) std::cout << " " << t;
+      std::cout << "\n";
+    }
+  }
   for (const auto& t : o.search.selected)
     std::cout << "[figures] " << t.term << " regression " << t.value << " +- " << t.sigma << ", refit "
               << t.refit_value << " +- " << t.refit_sigma << "\n";
