@@ -143,7 +143,8 @@ TEST(Dynamics, ThrustAndTorqueFactorsScaleTheScrewLoad) {
   v.propulsion.torque_factor = 1.1;
   StateDerivative<double>(v, env, x, ActuatorCommand{}, &fouled);
   EXPECT_NEAR(fouled.thrust_N, 0.9 * clean.thrust_N, 1e-9 * clean.thrust_N);
-  EXPECT_NEAR(fouled.propeller_torque_Nm, 1.1 * clean.propeller_torque_Nm, 1e-9 * clean.propeller_torque_Nm);
+  EXPECT_NEAR(
+      fouled.propeller_torque_Nm, 1.1 * clean.propeller_torque_Nm, 1e-9 * clean.propeller_torque_Nm);
   EXPECT_NEAR(fouled.tau_prop(0), 0.9 * clean.tau_prop(0), 1e-9 * std::abs(clean.tau_prop(0)));
 }
 
