@@ -81,8 +81,9 @@ void AddTermSearch(const TermSearch& t, json* logs_json, std::string* md) {
   json j = {{"ran", t.ran}, {"skipped", t.skipped}, {"samples", t.samples}, {"n_eff", Num(t.n_eff, 1)},
       {"rho1", Num(t.rho1, 4)}, {"bic_empty", Num(t.bic_empty, 2)}, {"loo_empty", Num(t.loo_empty, 2)},
       {"dictionary", t.dictionary}, {"rejected", t.rejected}, {"refit", t.refit},
-      {"refit_ok", t.refit_ok}, {"converged", t.refit ? t.refit_converged : true},
-      {"refit_message", t.refit_message}, {"refit_iterations", t.refit_iterations}};
+      {"refit_ok", t.refit_ok}, {"screened", t.screened}, {"refit_delta_bic", Num(t.refit_delta_bic, 2)},
+      {"converged", t.refit ? t.refit_converged : true}, {"refit_message", t.refit_message},
+      {"refit_iterations", t.refit_iterations}};
   json dof = json::object();
   for (int k = 0; k < 6; ++k)
     dof[std::string(kDofNames[k]) + "_" + kDofUnits[k]] = {{"rms_before", Num(t.rms_before[k], 6)},
@@ -113,10 +114,14 @@ void AddTermSearch(const TermSearch& t, json* logs_json, std::string* md) {
     return;
   }
   *md += fmt::format(
-      "The force and moment residual of the fitted model along the smoothed logged motion ({} points, "
-      "N_eff {:.0f}), regressed on {} named terms; selection by BIC and leave-one-run-out.\n\n",
+      "The force and moment residual of the fitted model, time-averaged over {} windows of the logged "
+      "motion ("
+      "N_eff {:.0f}), regressed on {} named terms (instrumental variables at the fit's prediction); "
+      "selection by BIC and leave-one-run-out, confirmed by the output-error refit.\n\n",
       t.samples, t.n_eff, t.dictionary.size());
   if (t.selected.empty()) *md += "No term selected: the residual wrench holds no named term.\n\n";
+  if (t.screened && !t.selected.empty())
+    *md += "Below the force-domain evidence; taken from the output-error screen.\n\n";
   for (const SelectedTerm& s : t.selected) {
     *md += fmt::format("- **{}**: {}", s.term, s.statement);
     if (!s.confusable.empty())
