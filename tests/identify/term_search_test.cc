@@ -144,6 +144,33 @@ void ExpectAtNoise(const TermSearch& s, std::initializer_list<Channel> channels,
         << kChannelNames[c] << " before " << s.stats_before[c].rms << " after " << s.stats_after[c].rms;
 }
 
+// The integral-form residual against a second model: on a noise-free flight of a vehicle with
+// 10 % less thrust, the declared vehicle's residual X in each window is the missing thrust,
+// -0.1 of the truth's propeller force averaged over the window (truth: 0.9 of the declared).
+TEST(InverseDynamics, ResidualIsTheMissingForceOfTheTruthVehicle) {
+  Vehicle truth = Theseus();
+  truth.propulsion.thrust_factor = 0.9;
+  SyntheticLogOptions o = Runs();
+  o.runs = {{1.8, 0, 50, 90}};
+  const SyntheticLog log = MakeSyntheticLog(truth, Gains(), o);
+  ASSERT_TRUE(log.ok) << log.message;
+  const InverseData d =
+      SmoothTrajectory(log.clean, Theseus(), SensorOffsets<double>{}, InverseDynamicsOptions{});
+  ASSERT_TRUE(d.skipped.empty()) << d.skipped;
+  ASSERT_GE(d.samples.size(), 10u);
+  for (const InverseSample& s : d.samples) {
+    double missing = 0;  // -(declared - truth) propeller X, window mean
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      DynamicsOutputs<double> out;
+      StateDerivative<double>(truth, Environment{}, s.x[k], s.cmd[k], &out);
+      missing += s.w[k] * (out.tau_prop(0) - out.tau_prop(0) / 0.9);
+    }
+    ASSERT_GT(std::abs(missing), 5.0);  // N: a tenth of the thrust
+    const Vec6T<double> r = ResidualWrench(Theseus(), s);
+    EXPECT_NEAR(r(0), missing, 0.05 * std::abs(missing)) << "window at " << s.t_s << " s";
+  }
+}
+
 TEST(TermSearch, ThrustLossIsNamedAsThrustOrItsConfusableDrag) {
   const Vehicle truth = TruthFolder("thrust", "propulsion.yaml",
       "thrust_factor: {value: 0.90, source: assumption, note: \"test truth: 10 % thrust loss\"}");
