@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <cstdlib>
 #include <random>
 
 #include "identify/synthetic_logs.h"
@@ -48,7 +49,7 @@ Vehicle TruthFolder(const std::string& tag, const std::string& file, const std::
 // for a depth-dependent buoyancy and a speed-dependent force to separate), 2 Hz.
 SyntheticLogOptions Runs() {
   SyntheticLogOptions o;
-  o.runs = {{1.5, 0, 20, 150}, {2.0, 180, 60, 150}, {1.8, 90, 100, 150}};
+  o.runs = {{1.5, 0, 20, 150}, {2.0, 180, 100, 150}, {1.8, 90, 180, 150}};
   o.output_interval_s = 0.5;
   o.plane_noise_rad = 0;
   o.rpm_noise = 0;
@@ -105,6 +106,18 @@ Outcome FlyAndSearch(const Vehicle& truth, unsigned long seed) {
   // The figures for the README (printed, never a pass condition).
   std::cout << "[figures] search " << o.search.wall_s << " s, " << o.search.samples << " points, N_eff "
             << o.search.n_eff << ", selected " << o.search.selected.size() << Describe(o.search) << "\n";
+  if (std::getenv("TERM_SEARCH_DEBUG") != nullptr) {
+    std::cout << "[debug] bic_empty " << o.search.bic_empty << " loo_empty " << o.search.loo_empty
+              << "\n";
+    for (int k = 0; k < 6; ++k)
+      std::cout << "[debug] " << kDofNames[k] << " rms " << o.search.rms_before[k] << " sigma "
+                << o.search.sigma[k] << "\n";
+    for (const auto& p : o.search.path) {
+      std::cout << "[debug] " << p.source << " bic " << p.bic << " loo " << p.loo << ":";
+      for (const auto& t : p.terms) std::cout << " " << t;
+      std::cout << "\n";
+    }
+  }
   for (const auto& t : o.search.selected)
     std::cout << "[figures] " << t.term << " regression " << t.value << " +- " << t.sigma << ", refit "
               << t.refit_value << " +- " << t.refit_sigma << "\n";
@@ -129,6 +142,33 @@ void ExpectAtNoise(const TermSearch& s, std::initializer_list<Channel> channels,
   for (Channel c : channels)
     EXPECT_LT(s.stats_after[c].rms, factor * sigma[c])
         << kChannelNames[c] << " before " << s.stats_before[c].rms << " after " << s.stats_after[c].rms;
+}
+
+// The integral-form residual against a second model: on a noise-free flight of a vehicle with
+// 10 % less thrust, the declared vehicle's residual X in each window is the missing thrust,
+// -0.1 of the truth's propeller force averaged over the window (truth: 0.9 of the declared).
+TEST(InverseDynamics, ResidualIsTheMissingForceOfTheTruthVehicle) {
+  Vehicle truth = Theseus();
+  truth.propulsion.thrust_factor = 0.9;
+  SyntheticLogOptions o = Runs();
+  o.runs = {{1.8, 0, 50, 90}};
+  const SyntheticLog log = MakeSyntheticLog(truth, Gains(), o);
+  ASSERT_TRUE(log.ok) << log.message;
+  const InverseData d =
+      SmoothTrajectory(log.clean, Theseus(), SensorOffsets<double>{}, InverseDynamicsOptions{});
+  ASSERT_TRUE(d.skipped.empty()) << d.skipped;
+  ASSERT_GE(d.samples.size(), 10u);
+  for (const InverseSample& s : d.samples) {
+    double missing = 0;  // -(declared - truth) propeller X, window mean
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      DynamicsOutputs<double> out;
+      StateDerivative<double>(truth, Environment{}, s.x[k], s.cmd[k], &out);
+      missing += s.w[k] * (out.tau_prop(0) - out.tau_prop(0) / 0.9);
+    }
+    ASSERT_GT(std::abs(missing), 5.0);  // N: a tenth of the thrust
+    const Vec6T<double> r = ResidualWrench(Theseus(), s);
+    EXPECT_NEAR(r(0), missing, 0.05 * std::abs(missing)) << "window at " << s.t_s << " s";
+  }
 }
 
 TEST(TermSearch, ThrustLossIsNamedAsThrustOrItsConfusableDrag) {
