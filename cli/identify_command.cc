@@ -2,7 +2,10 @@
 // effects the model lacks, write the report and the corrected vehicle folder.
 #include <fmt/core.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 
 #include "cli/command.h"
 #include "cli/identify_inputs.h"
@@ -88,10 +91,17 @@ int RunIdentify(const IdentifyArgs& a) {
   o.log.rk4_step_s = a.rk4_step_s;
   o.log.robust = a.robust;
   if (a.no_effects) o.effects.max_effects = 0;
+  const bool terminal = isatty(fileno(stderr)) != 0;
+  if (terminal)  // one progress line, redrawn in place
+    o.effects.progress = [](const std::string& line) {
+      fmt::print(stderr, "\r{:<96.96}", line);
+      std::fflush(stderr);
+    };
   o.mode = a.mode;
   const std::vector<LoggedRun> runs = ReadLoggedRuns(a.logs, v, a.mode);
   const std::vector<SteadyRun> rows = ReadSteadyRows(a.steady);
   const Identification id = Identify(v, gains, runs, rows, o);
+  if (terminal) fmt::print(stderr, "\r{:96}\r", "");
   const fs::path out(a.out);
   WriteIdentification(out, id, runs);
   if (a.json) {

@@ -54,8 +54,8 @@ double MinimumEffectSize(const std::string& parameter, const Vehicle& v) {
     return 0.02 * std::abs(v.hull.prime[HullIdx("Xuu")]) * L * L;  // 2 % of the hull's own drag area
   }
   if (parameter == "pitch_offset_deg" || parameter == "roll_offset_deg")
-    return 0.05;  // deg: a good AHRS's stated attitude accuracy
-  if (parameter == "heading_offset_deg") return 0.2;  // deg: a fibre-optic compass's accuracy
+    return 0.05;                                         // deg: a good AHRS's stated attitude accuracy
+  if (parameter == "heading_offset_deg") return 0.2;     // deg: a fibre-optic compass's accuracy
   if (parameter == "sternplane.offset_deg") return 0.1;  // deg: plane rigging and encoder resolution
   if (parameter.find(".effectiveness") != std::string::npos) return 0.03;  // 3 % of the declared lift
   return 0;
@@ -134,8 +134,8 @@ std::pair<double, std::string> SizeAgainstMinimum(const std::vector<ParameterDef
 }
 
 // Channel sigmas re-estimated from a fit's residual RMS (channels with a given sigma keep it).
-std::array<double, kNumLogChannels> ReestimatedSigma(const LogProblem& P, const LogFitResult& f,
-    const std::array<double, kNumLogChannels>& prev) {
+std::array<double, kNumLogChannels> ReestimatedSigma(
+    const LogProblem& P, const LogFitResult& f, const std::array<double, kNumLogChannels>& prev) {
   std::array<double, kNumLogChannels> s = prev;
   for (int c = 0; c < kNumLogChannels; ++c)
     if (!(P.options().sigma[c] > 0) && f.stats[c].n > 0 && f.stats[c].rms > 0) s[c] = f.stats[c].rms;
@@ -211,7 +211,8 @@ double LeaveOneRunOut(const LogProblem& P, const std::vector<ParameterDef>& defs
 // Largest canonical correlation between the parameter blocks a and b of the information S
 // (segment states already eliminated): the cosine of the smallest angle between the spans of
 // their sensitivity columns.  1: some combination of a is a combination of b on these runs.
-double CanonicalCorrelation(const Eigen::MatrixXd& S, const std::vector<int>& a, const std::vector<int>& b) {
+double CanonicalCorrelation(
+    const Eigen::MatrixXd& S, const std::vector<int>& a, const std::vector<int>& b) {
   auto block = [&](const std::vector<int>& r, const std::vector<int>& c) {
     Eigen::MatrixXd m(r.size(), c.size());
     for (std::size_t i = 0; i < r.size(); ++i)
@@ -230,6 +231,68 @@ double CanonicalCorrelation(const Eigen::MatrixXd& S, const std::vector<int>& a,
   const Eigen::MatrixXd M = inv_sqrt(block(a, a)) * block(a, b) * inv_sqrt(block(b, b));
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(M);
   return svd.singularValues().size() ? std::min(1.0, svd.singularValues()(0)) : 0.0;
+}
+
+// Leave-one-run-out chi-square to second order, without refits (issue 11, part 5): at the full
+// fit, the reduced information and gradient of each run (segment states eliminated) give the
+// training fit without run r as one Gauss-Newton step, delta = -(S - S_r)^+ (g - g_r) over the
+// shared and the other runs' parameters, and run r's held-out chi-square with its own segment
+// states and per-run parameters refit at theta + delta as the quadratic
+//   chi2_r + 2 g_sh' d + d' S_sh,sh d - v' S_pr,pr^+ v,   v = g_pr + S_pr,sh d.
+// Exact for a model linear in the parameters; LeaveOneRunOut refits (EffectSearchOptions::exact_loo).
+double ApproximateLeaveOneRunOut(const LogProblem& P, const std::vector<ParameterDef>& defs,
+    const LogFitResult& at, const std::array<double, kNumLogChannels>& sigma) {
+  const int nr = static_cast<int>(P.runs().size());
+  if (nr < 2) return std::numeric_limits<double>::quiet_NaN();
+  const int np = static_cast<int>(defs.size());
+  const ReducedInformation tot = np > 0 ? P.Score(defs, at.state, {}, sigma) : ReducedInformation{};
+  double total = 0;
+  for (int r = 0; r < nr; ++r) {
+    double chi2_r = 0;
+    for (const RunResiduals& rr : at.residuals)
+      if (rr.label == P.runs()[r].label)
+        for (int c = 0; c < kNumLogChannels; ++c)
+          for (double v : rr.r[c])
+            if (std::isfinite(v) && sigma[c] > 0) chi2_r += (v / sigma[c]) * (v / sigma[c]);
+    if (np == 0) {
+      total += chi2_r;
+      continue;
+    }
+    const ReducedInformation one = P.Score(defs, at.state, {}, sigma, {r}, /*with_priors=*/false);
+    std::vector<int> train, sh, pr;
+    for (int k = 0; k < np; ++k) {
+      const bool own = defs[k].per_run && defs[k].run == r;
+      if (!own) train.push_back(k);
+      if (!defs[k].per_run) sh.push_back(k);
+      if (own) pr.push_back(k);
+    }
+    auto sub = [](const Eigen::MatrixXd& M, const std::vector<int>& a, const std::vector<int>& b) {
+      Eigen::MatrixXd out(a.size(), b.size());
+      for (std::size_t i = 0; i < a.size(); ++i)
+        for (std::size_t j = 0; j < b.size(); ++j) out(i, j) = M(a[i], b[j]);
+      return out;
+    };
+    auto subv = [](const Eigen::VectorXd& v, const std::vector<int>& a) {
+      Eigen::VectorXd out(a.size());
+      for (std::size_t i = 0; i < a.size(); ++i) out(i) = v(a[i]);
+      return out;
+    };
+    const Eigen::MatrixXd St = sub(tot.S - one.S, train, train);
+    const Eigen::VectorXd gt = subv(tot.g - one.g, train);
+    const Eigen::VectorXd dt = -(St.completeOrthogonalDecomposition().pseudoInverse() * gt);
+    Eigen::VectorXd d(sh.size());
+    for (std::size_t i = 0; i < sh.size(); ++i)
+      d(i) = dt(std::find(train.begin(), train.end(), sh[i]) - train.begin());
+    double f = chi2_r;
+    if (!sh.empty()) f += 2 * subv(one.g, sh).dot(d) + d.dot(sub(one.S, sh, sh) * d);
+    if (!pr.empty()) {
+      Eigen::VectorXd v = subv(one.g, pr);
+      if (!sh.empty()) v += sub(one.S, pr, sh) * d;
+      f -= v.dot(sub(one.S, pr, pr).completeOrthogonalDecomposition().pseudoInverse() * v);
+    }
+    total += std::max(f, 0.0);
+  }
+  return total;
 }
 
 }  // namespace
@@ -360,12 +423,15 @@ LogEffectSearch SearchLogEffects(
             100 * reduction, channel < 0 ? "-" : kChannelNames[channel], 100 * o.min_rms_reduction);
       } else {
         if (P.runs().size() >= 2) {
+          progress(fmt::format("effect search: round {}, leave-one-run-out: {}", round, dec.effect));
           if (!have_loo) {
-            cur_loo = LeaveOneRunOut(P, cur_defs, cur.state, sigma);
+            cur_loo = o.exact_loo ? LeaveOneRunOut(P, cur_defs, cur.state, sigma)
+                                  : ApproximateLeaveOneRunOut(P, cur_defs, cur, sigma);
             have_loo = true;
           }
           dec.loo_before = cur_loo;
-          dec.loo_after = LeaveOneRunOut(P, trial, f.state, sigma);
+          dec.loo_after = o.exact_loo ? LeaveOneRunOut(P, trial, f.state, sigma)
+                                      : ApproximateLeaveOneRunOut(P, trial, f, sigma);
           if (!(dec.loo_after < dec.loo_before)) {
             dec.reason = fmt::format("leave-one-run-out chi-square does not improve ({:.1f} -> {:.1f})",
                 dec.loo_before, dec.loo_after);
@@ -505,15 +571,30 @@ std::vector<Confusion> FindConfusions(
       if (&a == &b || (b.accepted && b.c->name < a.c->name)) continue;  // each accepted pair once
       const double rho = CanonicalCorrelation(info.S, a.cols, b.cols);
       if (!(rho >= o.confusable_correlation)) continue;
+      // Correlated is not yet confusable: fitted together with everything, can the runs still
+      // pin the rival (or, for two accepted effects, the second) down to its minimum physical
+      // size?  Then they are told apart, however parallel the sensitivities.
+      const int t = b.cols.front();
+      const double m = MinimumEffectSize(t < nd ? defs[t].name : extra[t - nd].name, P.vehicle());
+      const Eigen::MatrixXd cov = info.S.completeOrthogonalDecomposition().pseudoInverse();
+      const ParameterDef& td = t < nd ? defs[t] : extra[t - nd];
+      const double inflate =
+          cur.n_eff > 0 ? std::sqrt(static_cast<double>(cur.n_residuals) / cur.n_eff) : 1.0;
+      const double sg = td.FileSigma(std::sqrt(std::max(0.0, cov(t, t)))) * inflate;
+      if (m > 0 && 3 * sg < m) continue;
       Confusion cf;
+      cf.parameter = td.Label();
+      cf.unit = td.unit;
+      cf.sigma_now = sg;
       cf.effect = a.c->name;
       cf.other = b.c->name;
       cf.other_accepted = b.accepted;
       cf.correlation = rho;
       cf.statement = fmt::format(
           "{} and {} cannot be told apart well on these runs (canonical correlation of their "
-          "sensitivities {:.3f}): the first shows as {}; the second as {}. {}",
-          a.c->name, b.c->name, rho, a.c->signature, b.c->signature,
+          "sensitivities {:.3f}; fitted together, sigma of {} {:.3g} {} against a minimum physical size "
+          "of {:.3g}): the first shows as {}; the second as {}. {}",
+          a.c->name, b.c->name, rho, td.Label(), sg, td.unit, m, a.c->signature, b.c->signature,
           b.accepted ? "Both are in the model; their estimates trade against each other."
                      : "The residual the first removed could partly be the second's.");
       out.push_back(cf);

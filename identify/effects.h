@@ -44,6 +44,9 @@ struct EffectSearchOptions {
   /// Confusable causes: two effects whose sensitivities on these runs have a canonical
   /// correlation above this cannot be told apart (report them).
   double confusable_correlation = 0.9;
+  /// Leave-one-run-out by refitting (2 fits per run and model) rather than by its second-order
+  /// approximation from each run's reduced information (effects.cc, the default: no refits).
+  bool exact_loo = false;
   /// Called with one line of progress (round, candidate being refit); may be empty.
   std::function<void(const std::string&)> progress;
 

@@ -8,6 +8,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "identify/separation.h"
+
 namespace simauv::identify {
 namespace {
 
@@ -82,6 +84,7 @@ Identification Identify(const Vehicle& vehicle, const ControllerGains& gains,
     }
     const LogProblem problem(vehicle, Environment{}, runs, options.log);
     L.search = SearchLogEffects(problem, options.defs, options.effects);
+    SuggestSeparatingRuns(problem, gains, &L.search);
     const LogFitResult& f = L.search.final;
     if (!f.ok) id.ok = false, id.failure = "time-series fit: " + f.message;
     for (const auto& w : f.identifiability.warnings) id.warnings.push_back("logs: " + w);

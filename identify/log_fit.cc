@@ -357,7 +357,7 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
     const LogFitState* start, const std::array<double, kNumLogChannels>& sigma,
     const std::vector<int>& runs_used_in, const std::vector<bool>& held_in,
     const std::vector<std::vector<double>>* weights, const std::vector<ParameterDef>* extra_for_score,
-    ReducedInformation* score, bool solve = true) {
+    ReducedInformation* score, bool solve = true, bool priors_in_information = true) {
   const auto wall0 = std::chrono::steady_clock::now();
   LogFitResult out;
   out.defs = defs;
@@ -554,7 +554,7 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
     for (int k : active) fixed.push_back(P.segs[k].fixed);
     Accumulated acc = Reduce(J, res, static_cast<int>(active.size()), fixed, keep, na);
     // Priors add their information to the parameters they bind.
-    for (std::size_t i = 0; i < pidx.size(); ++i) {
+    for (std::size_t i = 0; i < pidx.size() && priors_in_information; ++i) {
       const auto it = std::find(keep.begin(), keep.end(), pidx[i]);
       if (it != keep.end()) {
         const int q = static_cast<int>(it - keep.begin());
@@ -608,10 +608,12 @@ LogFitResult LogProblem::Fit(const std::vector<ParameterDef>& defs, const LogFit
 }
 
 ReducedInformation LogProblem::Score(const std::vector<ParameterDef>& defs, const LogFitState& at,
-    const std::vector<ParameterDef>& extra, const std::array<double, kNumLogChannels>& sigma) const {
+    const std::vector<ParameterDef>& extra, const std::array<double, kNumLogChannels>& sigma,
+    const std::vector<int>& runs_used, bool with_priors) const {
   ReducedInformation info;
   LogFitState start = at;
-  FitImpl(*impl_, defs, &start, sigma, {}, {}, nullptr, &extra, &info, /*solve=*/false);
+  FitImpl(
+      *impl_, defs, &start, sigma, runs_used, {}, nullptr, &extra, &info, /*solve=*/false, with_priors);
   return info;
 }
 

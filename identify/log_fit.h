@@ -123,8 +123,12 @@ class LogProblem {
   /// Score test at `at` (a fit of `defs`): for candidate parameters `extra` (held at
   /// reference, s = 0), the reduced information and gradient over [defs, extra] with the
   /// segment states eliminated.
+  /// `runs_used` (empty: all) restricts the data (per-run parameters of other runs get zero
+  /// rows and columns); `with_priors` false leaves the priors' information out (one run's
+  /// share of the data, for the approximate leave-one-run-out of effects.cc).
   ReducedInformation Score(const std::vector<ParameterDef>& defs, const LogFitState& at,
-      const std::vector<ParameterDef>& extra, const std::array<double, kNumLogChannels>& sigma) const;
+      const std::vector<ParameterDef>& extra, const std::array<double, kNumLogChannels>& sigma,
+      const std::vector<int>& runs_used = {}, bool with_priors = true) const;
 
   struct Impl;  ///< opaque: segments and data (log_fit.cc)
 

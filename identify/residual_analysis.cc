@@ -110,22 +110,29 @@ std::pair<double, double> VariogramNoise(const std::vector<std::vector<double>>&
     if (cnt[k] < 8) return {0.0, 0.0};
     D[k] /= static_cast<double>(cnt[k]);
   }
-  // For each phi on a grid: D_k = a (1 - phi^k) + c k^2, a, c >= 0, least squares relative to
-  // D_k (each lag's error as a fraction); the best phi wins.
+  // For each phi on a grid: D_k = a (1 - phi^k) + c k^2 + d k^4 (a, c >= 0; d takes the
+  // curvature of a periodic misfit over the lags), least squares relative to D_k (each lag's
+  // error as a fraction); the best phi wins.
   double best_sse = std::numeric_limits<double>::infinity(), best_a = 0, best_phi = 0;
   for (int i = 0; i <= 96; ++i) {
     const double phi = 0.01 * i;
-    Eigen::MatrixXd X(lags, 2);
+    Eigen::MatrixXd X(lags, 3);
     Eigen::VectorXd y(lags);
     for (int k = 1; k <= lags; ++k) {
       const double w = D[k] > 0 ? 1 / D[k] : 0.0;
       X(k - 1, 0) = w * (1 - std::pow(phi, k));
       X(k - 1, 1) = w * k * k;
+      X(k - 1, 2) = w * std::pow(k, 4) / (lags * lags);
       y(k - 1) = w * D[k];
     }
-    Eigen::Vector2d beta = X.colPivHouseholderQr().solve(y);
-    if (beta(1) < 0) beta = {X.col(0).dot(y) / X.col(0).squaredNorm(), 0.0};
-    if (beta(0) < 0) beta = {0.0, X.col(1).dot(y) / X.col(1).squaredNorm()};
+    Eigen::Vector3d beta = X.colPivHouseholderQr().solve(y);
+    if (beta(1) < 0 || beta(0) < 0) {
+      // On the boundary: drop the negative one (and the quartic with it) and refit.
+      const int k = beta(0) < 0 ? 1 : 0;
+      const Eigen::VectorXd b = X.col(k).dot(y) / X.col(k).squaredNorm() * Eigen::VectorXd::Ones(1);
+      beta.setZero();
+      beta(k) = std::max(0.0, b(0));
+    }
     const double sse = (X * beta - y).squaredNorm();
     if (sse < best_sse) best_sse = sse, best_a = beta(0), best_phi = phi;
   }
@@ -178,14 +185,16 @@ ResidualAnalysis AnalyseResiduals(const LogFitResult& fit, const ResidualAnalysi
       if (static_cast<int>(x.size()) <= 2 * options.ljung_box_lags + 1) continue;
       std::vector<double> e(x.size() - 1);
       for (std::size_t j = 1; j < x.size(); ++j) e[j - 1] = x[j] - ch.noise_phi * x[j - 1];
-      ch.innovation_q += LjungBox(Autocorrelation(e, options.ljung_box_lags), e.size(), options.ljung_box_lags);
+      ch.innovation_q +=
+          LjungBox(Autocorrelation(e, options.ljung_box_lags), e.size(), options.ljung_box_lags);
       idof += options.ljung_box_lags;
     }
     ch.innovation_q95 = ChiSquare95(idof);
     ch.innovations_white = idof > 0 && ch.innovation_q < ch.innovation_q95;
     const double ratio = ch.noise > 0 ? ch.rms / ch.noise : 0.0;
-    ch.unexplained = ch.noise > 0 && (ratio > options.max_rms_of_noise ||
-                                         (!ch.innovations_white && ratio > options.nonwhite_rms_of_noise));
+    ch.unexplained =
+        ch.noise > 0 && (ratio > options.max_rms_of_noise ||
+                            (!ch.innovations_white && ratio > options.nonwhite_rms_of_noise));
 
     // Across runs: each run's bias, weighted by its sample count.
     std::vector<int> used;

@@ -49,8 +49,8 @@ struct ChannelResiduals {
   double innovation_q = 0, innovation_q95 = 0;
   bool innovations_white = false;
   double period_s = 0, period_amplitude = 0;  ///< strongest periodic component of the residual
-  bool unexplained = false;  ///< RMS well above the noise, or not white and above it
-  std::string statement;     ///< "an unexplained residual remains in pitch: RMS ..."
+  bool unexplained = false;                   ///< RMS well above the noise, or not white and above it
+  std::string statement;                      ///< "an unexplained residual remains in pitch: RMS ..."
 };
 
 struct ResidualAnalysis {
@@ -70,10 +70,10 @@ struct ResidualAnalysisOptions {
   /// (LogFitResult::sigma): a trend of 1e-10 m in a position channel fitted to its
   /// segment starts is not one.
   double min_change_of_noise = 0.2;
-  int variogram_lags = 10;      ///< lags of the noise estimate
+  int variogram_lags = 10;        ///< lags of the noise estimate
   double max_rms_of_noise = 1.5;  ///< RMS above this many noise sigmas: unexplained
   /// ... or above this many with innovations that are not white: unexplained.
-  double nonwhite_rms_of_noise = 1.2;
+  double nonwhite_rms_of_noise = 1.3;
   /// Trends: a regressor whose correlation with an earlier one across the runs is beyond this
   /// is refused (the runs cannot tell the two apart).
   double max_regressor_correlation = 0.99;

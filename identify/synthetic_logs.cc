@@ -85,6 +85,10 @@ SyntheticLog MakeSyntheticLog(
         sp(0.4 * T, r.depth_m + r.depth_step_m, r.heading_deg + r.heading_step_deg, r.speed_mps),
         sp(0.6 * T, r.depth_m, r.heading_deg + r.heading_step_deg, r.speed_mps),
         sp(0.75 * T, r.depth_m, r.heading_deg + r.heading_step_deg, r.speed_mps + r.speed_step_mps)};
+    if (k < o.schedules.size() && !o.schedules[k].empty()) {
+      m.schedule.clear();
+      for (const auto& row : o.schedules[k]) m.schedule.push_back(sp(row[0], row[1], row[2], row[3]));
+    }
     m.output_interval_s = o.output_interval_s;
     m.stop.max_time_s = T;
     const MissionResult res = RunMission(truth, gains, m);

@@ -37,6 +37,10 @@ struct SyntheticLogOptions {
   double rpm_noise = 0.2;
   double output_interval_s = 0.5;  ///< the controller runs at least this often
   unsigned long seed = 1;
+  /// Per run (may be shorter than `runs`): explicit set points (t_s, depth_m, heading_deg,
+  /// speed_mps), first at t = 0, replacing that run's steps when not empty (the manoeuvres of
+  /// identify/separation.h).
+  std::vector<std::vector<std::array<double, 4>>> schedules;
 
   bool IsValid(std::string* why) const;
 };

@@ -80,8 +80,8 @@ json ResidualJson(const ResidualAnalysis& ra) {
         {"trends", trends}};
     if (ch.unexplained)
       out[ChannelKey(ch.channel)]["statement"] = ch.statement,
-                                 out[ChannelKey(ch.channel)]["period_s"] = Num(ch.period_s, 4),
-                                 out[ChannelKey(ch.channel)]["period_amplitude"] = Num(ch.period_amplitude, 6);
+      out[ChannelKey(ch.channel)]["period_s"] = Num(ch.period_s, 4),
+      out[ChannelKey(ch.channel)]["period_amplitude"] = Num(ch.period_amplitude, 6);
   }
   return out;
 }
@@ -230,7 +230,7 @@ std::string ResidualMarkdown(const ResidualAnalysis& before, const ResidualAnaly
       "Whiteness: Ljung-Box Q over 20 lags per run, summed, against the chi-square 95 % point. "
       "Noise: model-free, an AR(1) fitted to the residual's variogram at lags 1-10 (with a term for a "
       "smooth misfit); innovations: the residual with that AR(1) removed, Ljung-Box again. A channel "
-      "is unexplained when its RMS exceeds 1.5 noise sigmas, or 1.2 with innovations not white.\n\n"
+      "is unexplained when its RMS exceeds 1.5 noise sigmas, or 1.3 with innovations not white.\n\n"
       "| channel | rho1 before | Q before | rho1 after | Q after | Q 95 % | white after | noise | "
       "AR(1) phi | RMS / noise | innovations white | unexplained "
       "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -239,7 +239,8 @@ std::string ResidualMarkdown(const ResidualAnalysis& before, const ResidualAnaly
     const ChannelResiduals* b = nullptr;
     for (const auto& c : before.channels)
       if (c.channel == a.channel) b = &c;
-    md += fmt::format("| {} ({}) | {} | {} | {:.3f} | {:.4g} | {:.4g} | {} | {:.3g} | {:.2f} | {} | {} | {} |\n",
+    md += fmt::format(
+        "| {} ({}) | {} | {} | {:.3f} | {:.4g} | {:.4g} | {} | {:.3g} | {:.2f} | {} | {} | {} |\n",
         kChannelNames[a.channel], kChannelUnits[a.channel], b ? fmt::format("{:.3f}", b->rho1) : "-",
         b ? fmt::format("{:.4g}", b->ljung_box_q) : "-", a.rho1, a.ljung_box_q, a.q_critical,
         a.dof == 0 ? "-"
@@ -426,8 +427,9 @@ std::string IdentificationMarkdown(const Identification& id) {
     for (const Confusion& c : id.logs->search.confusions) {
       md += "- " + c.statement;
       if (!c.manoeuvre.empty())
-        md += fmt::format(" The run that separates them best: **{}** (predicted sigma of {} {} → {} {}).",
-            c.manoeuvre, c.parameter, Fmt(c.sigma_now), Fmt(c.sigma_with), c.unit);
+        md +=
+            fmt::format(" The run that separates them best: **{}** (predicted sigma of {} {} → {} {}).",
+                c.manoeuvre, c.parameter, Fmt(c.sigma_now), Fmt(c.sigma_with), c.unit);
       md += "\n";
     }
     md += "\n";
