@@ -120,4 +120,37 @@ TEST(ResidualAnalysis, TwoRunsGiveNoTrendSigma) {
 }
 
 }  // namespace
+TEST(ResidualAnalysis, CollinearRegressorAndUndeterminedHeadingSinusoidAreRefused) {
+  // MakeFit's rpm is 120 x speed: the runs cannot tell an rpm trend from a speed trend.
+  LogFitResult fit = MakeFit(
+      4, 300, 0.0, 0.05 * kDeg, [](int r) { return 0.1 * r * kDeg; }, 17);
+  for (int r = 0; r < 4; ++r) fit.residuals[r].mean_heading_rad = (r % 2) * M_PI;  // 0, 180, 0, 180
+  const ChannelResiduals c = Pitch(AnalyseResiduals(fit));
+  EXPECT_TRUE(Trend(c, "speed").fitted);
+  EXPECT_FALSE(Trend(c, "rpm").fitted);
+  EXPECT_NE(Trend(c, "rpm").refused.find("collinear with speed"), std::string::npos)
+      << Trend(c, "rpm").refused;
+  EXPECT_FALSE(Trend(c, "heading").fitted);
+  EXPECT_NE(Trend(c, "heading").refused.find("cannot determine a sinusoid"), std::string::npos);
+}
+
+TEST(ResidualAnalysis, VariogramNoiseRecoversAr1UnderASlowMisfit) {
+  // AR(1) noise of sigma 0.1 and phi 0.6 under a 60-sample-period sine of amplitude 0.2: the
+  // noise estimate must be the AR(1)'s, not the total RMS (0.17).
+  std::mt19937 rng(23);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const double phi = 0.6, sigma = 0.1;
+  std::vector<std::vector<double>> series(4);
+  for (auto& x : series) {
+    double e = sigma * g(rng);
+    for (int i = 0; i < 2000; ++i) {
+      x.push_back(e + 0.2 * std::sin(2 * M_PI * i / 60.0));
+      e = phi * e + std::sqrt(1 - phi * phi) * sigma * g(rng);
+    }
+  }
+  const auto [noise, phi_est] = VariogramNoise(series, 10);
+  EXPECT_NEAR(noise, sigma, 0.02);
+  EXPECT_NEAR(phi_est, phi, 0.15);
+}
+
 }  // namespace simauv::identify
