@@ -96,8 +96,8 @@ TEST(ManoeuvreFit, CrossValidationKeepsOnlyWhatLowersTheHeldOutError) {
     c.measured = PredictManoeuvre(Theseus(), truth, c, c.spec.environment).metrics;
   ManoeuvreFitOptions o;
   o.max_iterations = 8;
-  const ManoeuvreCrossValidation cv = CrossValidateManoeuvres(
-      Theseus(), Declared(), {"control.feedback.rudder.yaw", "control.feedback.bowplane.depth"}, cases, o);
+  const ManoeuvreCrossValidation cv = CrossValidateManoeuvres(Theseus(), Declared(),
+      {"control.feedback.rudder.yaw", "control.feedback.bowplane.depth"}, cases, o);
   ASSERT_TRUE(cv.ok) << cv.message;
   ASSERT_EQ(cv.kept.size(), 1u);
   EXPECT_EQ(cv.kept[0], "control.feedback.bowplane.depth");
@@ -112,7 +112,8 @@ TEST(ManoeuvreFit, UnknownParameterIsNamed) {
     ResolveManoeuvreParameter("control.feedback.bowplane.dpeth", Theseus(), Declared());
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("control.feedback.bowplane.dpeth"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("control.feedback.bowplane.dpeth"), std::string::npos)
+        << e.what();
   }
 }
 
