@@ -91,10 +91,18 @@ std::string BuiltinVehiclesFooter() {
   const std::vector<std::string> names = BuiltinVehicleNames();
   if (names.empty())
     return "Built-in vehicles: none found (set SIMAUV_DATA_DIR to a data folder with vehicles/).";
-  std::string list;
-  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-  return "Built-in vehicles (--vehicle NAME): " + list + "\n  in " +
-         (DataDirectory() / "vehicles").string();
+  // A folder without vehicle.yaml (REMUS 100 today: geometry, hydrodynamics, planes and
+  // control only) serves `derive`, but cannot be flown: it is not listed as a vehicle.
+  const std::filesystem::path dir = DataDirectory() / "vehicles";
+  std::string list, partial;
+  for (const std::string& n : names) {
+    std::string& into = std::filesystem::is_regular_file(dir / n / "vehicle.yaml") ? list : partial;
+    into += (into.empty() ? "" : ", ") + n;
+  }
+  std::string out = "Built-in vehicles (--vehicle NAME): " + (list.empty() ? "none" : list);
+  if (!partial.empty())
+    out += "\n  partial folders (derive only: no vehicle.yaml, cannot be flown): " + partial;
+  return out + "\n  in " + dir.string();
 }
 
 std::filesystem::path ResolveVehicle(const std::string& arg) {
