@@ -10,6 +10,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/units.h"
+
 namespace simauv::identify {
 
 const std::vector<CandidateEffect>& CandidateLibrary() {
@@ -60,9 +62,17 @@ double MinimumEffectSize(const std::string& parameter, const Vehicle& v) {
   if (parameter == "current_north_mps" || parameter == "current_east_mps")
     return 0.02;  // m/s: a DVL's bottom-track accuracy, the smallest current a log can show
   if (parameter == "towed_drag_m2") {
+    // 2 % of the hull's own drag area: the constant Xuu, or the friction line's A_F (C_F + dC_F)
+    // at Re = 2e7 (C_F = 0.075 / (log10 2e7 - 2)^2 = 0.00269), about 2 m/s for a 10 m hull.
     const double L = v.hull.length_m;
-    return 0.02 * std::abs(v.hull.prime[HullIdx("Xuu")]) * L * L;  // 2 % of the hull's own drag area
+    const double friction = v.hull.friction_area_m2 * (0.00269 + v.hull.friction_roughness);
+    return 0.02 * (std::abs(v.hull.prime[HullIdx("Xuu")]) * L * L + friction);
   }
+  // Issue 11's propulsion and hydrostatic quantities: what a trials log can show.
+  if (parameter == "thrust_factor" || parameter == "torque_factor")
+    return 0.02;  // 2 % of the declared thrust or torque: light fouling, a shaft-speed calibration
+  if (parameter == "volume_loss_m3_per_m")
+    return 0.5 / (kSeaWaterDensityKgpm3 * 100.0);  // m^3/m: 0.5 kg of buoyancy lost per 100 m of depth
   if (parameter == "pitch_offset_deg" || parameter == "roll_offset_deg")
     return 0.05;                                         // deg: a good AHRS's stated attitude accuracy
   if (parameter == "heading_offset_deg") return 0.2;     // deg: a fibre-optic compass's accuracy
