@@ -11,6 +11,7 @@
 #include "missions/control_reader.h"
 #include "missions/trials_reader.h"
 #include "missions/vehicle_reader.h"
+#include "tests/identify/truth_logs.h"
 #include "missions/vehicle_writer.h"
 
 namespace simauv::identify {
@@ -18,16 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kTheseus = fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus";
+const fs::path kTheseus = test::TheseusFolder();
 
-const Vehicle& Theseus() {
-  static const Vehicle v = ReadVehicle(kTheseus);
-  return v;
-}
-const ControllerGains& Gains() {
-  static const ControllerGains g = ReadControllerGains(kTheseus, Theseus());
-  return g;
-}
+using test::Gains;
+using test::Theseus;
 
 // Two short runs at two speeds on reciprocal headings, each with depth, heading and speed steps.
 SyntheticLogOptions ShortRuns(double seconds) {

@@ -12,6 +12,7 @@
 #include "identify/residual_analysis.h"
 #include "missions/control_reader.h"
 #include "missions/vehicle_reader.h"
+#include "tests/identify/truth_logs.h"
 #include "missions/vehicle_writer.h"
 
 namespace simauv::identify {
@@ -19,16 +20,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kTheseus = fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus";
+const fs::path kTheseus = test::TheseusFolder();
 
-const Vehicle& Theseus() {
-  static const Vehicle v = ReadVehicle(kTheseus);
-  return v;
-}
-const ControllerGains& Gains() {
-  static const ControllerGains g = ReadControllerGains(kTheseus, Theseus());
-  return g;
-}
+using test::Gains;
+using test::Theseus;
 
 // The truth vehicle as a folder: theseus with its cg moved `dx_m` aft-to-fore, written and read
 // back, so the truth comes from files as a user's would.
@@ -104,28 +99,12 @@ std::vector<LoggedRun> Fly(const Vehicle& truth, const Eigen::Vector3d& current_
 
 // Coloured sensor noise: AR(1) with coefficient phi per sample and stationary sigma per channel
 // (an INS/DVL-like level: 0.5 m position, 0.02 m depth, 0.05 deg roll and pitch, 0.1 deg
-// heading, 0.01 m/s velocity, 0.02 deg/s rates, 0.02 m/s speeds).
+// heading, 0.01 m/s velocity, 0.02 deg/s rates, 0.02 m/s speeds), 0.05 deg on the planes.
 std::vector<LoggedRun> WithAr1Noise(std::vector<LoggedRun> runs, double phi, unsigned long seed) {
   const double d = 1 / kDegPerRad;
-  const double sigma[kNumLogChannels] = {0.5, 0.5, 0.02, 0.05 * d, 0.05 * d, 0.1 * d, 0.01, 0.01, 0.01,
-      0.02 * d, 0.02 * d, 0.02 * d, 0.02, 0.02};
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> n01(0.0, 1.0);
-  const double innov = std::sqrt(1 - phi * phi);
-  for (LoggedRun& r : runs) {
-    for (int c = 0; c < kNumLogChannels; ++c) {
-      double e = sigma[c] * n01(rng);
-      for (double& v : r.y[c]) {
-        v += e;
-        e = phi * e + innov * sigma[c] * n01(rng);
-      }
-    }
-    for (double& h : r.y[kChHeading]) h = std::fmod(h + 4 * M_PI, 2 * M_PI);
-    for (auto& p : r.plane_rad)
-      for (double& v : p) v += 0.05 * d * n01(rng);
-    for (double& v : r.rpm) v += 0.2 * n01(rng);
-  }
-  return runs;
+  const std::array<double, kNumLogChannels> sigma = {0.5, 0.5, 0.02, 0.05 * d, 0.05 * d, 0.1 * d, 0.01,
+      0.01, 0.01, 0.02 * d, 0.02 * d, 0.02 * d, 0.02, 0.02};
+  return test::WithAr1Noise(std::move(runs), phi, sigma, 0.05 * d, seed);
 }
 
 std::string Added(const LogEffectSearch& s) {

@@ -15,21 +15,16 @@
 #include "identify/synthetic_logs.h"
 #include "missions/control_reader.h"
 #include "missions/vehicle_reader.h"
+#include "tests/identify/truth_logs.h"
 
 namespace simauv::identify {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kTheseus = fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus";
+const fs::path kTheseus = test::TheseusFolder();
 
-const Vehicle& Theseus() {
-  static const Vehicle v = ReadVehicle(kTheseus);
-  return v;
-}
-const ControllerGains& Gains() {
-  static const ControllerGains g = ReadControllerGains(kTheseus, Theseus());
-  return g;
-}
+using test::Gains;
+using test::Theseus;
 
 // A copy of the theseus folder with one line appended to one file: the truth vehicle.
 Vehicle TruthFolder(const std::string& tag, const std::string& file, const std::string& line) {
@@ -61,24 +56,7 @@ constexpr double kAr1 = 0.7;  // lag-1 correlation of the sensor noise
 // The noise-free flight with seeded AR(1) noise of the realistic sigmas (made here, not by
 // the identifier's generator), plus white noise on the plane angles and rpm.
 std::vector<LoggedRun> WithColouredNoise(std::vector<LoggedRun> runs, unsigned long seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> n01(0.0, 1.0);
-  const auto sigma = RealisticNoise();
-  const double innov = std::sqrt(1 - kAr1 * kAr1);
-  for (LoggedRun& r : runs) {
-    for (int c = 0; c < kNumLogChannels; ++c) {
-      double e = sigma[c] * n01(rng);
-      for (double& y : r.y[c]) {
-        y += e;
-        e = kAr1 * e + innov * sigma[c] * n01(rng);
-      }
-    }
-    for (double& h : r.y[kChHeading]) h = std::fmod(h + 4 * M_PI, 2 * M_PI);
-    for (auto& p : r.plane_rad)
-      for (double& d : p) d += 0.02 / kDegPerRad * n01(rng);
-    for (double& n : r.rpm) n += 0.2 * n01(rng);
-  }
-  return runs;
+  return test::WithAr1Noise(std::move(runs), kAr1, RealisticNoise(), 0.02 / kDegPerRad, seed);
 }
 
 std::string Describe(const TermSearch& s) {
