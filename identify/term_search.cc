@@ -42,6 +42,18 @@ struct Grams {
   long rows = 0;
 };
 
+// RMS per DOF of the residual wrench the selected columns leave (none selected: r0's own).
+Vec6T<double> RemainingRms(const std::vector<Vec6T<double>>& r0, const std::vector<Column>& cols,
+    const std::vector<int>& selected, const Eigen::VectorXd& coef) {
+  Vec6T<double> ss = Vec6T<double>::Zero();
+  for (std::size_t i = 0; i < r0.size(); ++i) {
+    Vec6T<double> e = r0[i];
+    for (std::size_t j = 0; j < selected.size(); ++j) e -= coef(j) * cols[selected[j]].phi[i];
+    ss += e.cwiseProduct(e);
+  }
+  return (ss / static_cast<double>(r0.size())).cwiseSqrt();
+}
+
 Grams MakeGrams(const InverseData& d, const std::vector<Vec6T<double>>& r0,
     const std::vector<Column>& cols, const std::array<double, 6>& sigma, int runs) {
   const int P = static_cast<int>(cols.size());
@@ -502,15 +514,8 @@ TermSearch SearchResidualTerms(
     }
     if (best.empty()) break;
     if (pass == 0) {
-      for (int k = 0; k < 6; ++k) {
-        double ss = 0;
-        for (int i = 0; i < N; ++i) {
-          double e = r0[i](k);
-          for (std::size_t j = 0; j < best.size(); ++j) e -= coef(j) * cols[best[j]].phi[i](k);
-          ss += e * e;
-        }
-        out.sigma[k] = std::max(std::sqrt(ss / N), 1e-6 * out.sigma[k]);
-      }
+      const Vec6T<double> rms = RemainingRms(r0, cols, best, coef);
+      for (int k = 0; k < 6; ++k) out.sigma[k] = std::max(rms(k), 1e-6 * out.sigma[k]);
     }
   }
   out.ran = true;
@@ -574,15 +579,8 @@ TermSearch SearchResidualTerms(
       }
       out.selected.push_back(t);
     }
-    for (int k = 0; k < 6; ++k) {
-      double ss = 0;
-      for (int i = 0; i < N; ++i) {
-        double e = r0[i](k);
-        for (std::size_t j = 0; j < best.size(); ++j) e -= coef(j) * cols[best[j]].phi[i](k);
-        ss += e * e;
-      }
-      out.rms_after[k] = std::sqrt(ss / N);
-    }
+    const Vec6T<double> rms = RemainingRms(r0, cols, best, coef);
+    for (int k = 0; k < 6; ++k) out.rms_after[k] = rms(k);
   } else {
     out.rms_after = out.rms_before;
   }
