@@ -20,6 +20,9 @@ foreach(src ${SIMAUV_TEST_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SIMAUV_DATA_DIR="${SIMAUV_DATA_DIR}"
                              SIMAUV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  if(SIMAUV_SANITIZE)
+    target_compile_definitions(${name} PRIVATE SIMAUV_SANITIZED=1)  # tests/heavy_test.h
+  endif()
   gtest_discover_tests(${name} TEST_PREFIX "${test_prefix}" DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}")
 endforeach()
 

@@ -13,6 +13,7 @@
 #include "missions/vehicle_reader.h"
 #include "tests/identify/truth_logs.h"
 #include "missions/vehicle_writer.h"
+#include "tests/heavy_test.h"
 
 namespace simauv::identify {
 namespace {
@@ -42,6 +43,7 @@ std::vector<SteadyRun> Table1() {
 }
 
 TEST(IdentifyLogFit, RecoversKnownParametersAndSigmasMatchSpreadOverSeeds) {
+  SIMAUV_HEAVY_TEST();  // lighter: IdentifyEffects cg_x
   // One truth (friction area 5 % high, cg 4 mm forward), 20 noise seeds; the fit uses the
   // true sigmas.
   constexpr int kSeeds = 20;
@@ -93,6 +95,7 @@ class IdentifyEffects : public ::testing::TestWithParam<EffectCase> {};
 
 TEST_P(IdentifyEffects, InjectedEffectIsFoundAndEstimated) {
   const EffectCase& c = GetParam();
+  if (c.parameter != "cg_x") SIMAUV_HEAVY_TEST();  // lighter: the cg_x case
   SyntheticLogOptions o = ShortRuns(120);
   o.truth = {{c.parameter, c.value}};
   const SyntheticLog log = MakeSyntheticLog(Theseus(), Gains(), o);

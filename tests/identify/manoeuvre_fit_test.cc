@@ -12,6 +12,7 @@
 #include "missions/control_reader.h"
 #include "missions/mission_reader.h"
 #include "missions/vehicle_reader.h"
+#include "tests/heavy_test.h"
 
 namespace simauv::identify {
 namespace {
@@ -87,6 +88,7 @@ TEST(ManoeuvreFit, RecoversKnownGainsFromSimulatedMetrics) {
 }
 
 TEST(ManoeuvreFit, CrossValidationKeepsOnlyWhatLowersTheHeldOutError) {
+  SIMAUV_HEAVY_TEST();  // lighter: ManoeuvreFit.RecoversKnownGainsFromSimulatedMetrics
   // The depth gain is wrong in the declared loop, the yaw gain plays no part in a dive at
   // constant heading: the first is kept, the second cannot lower the held-out error.
   ControllerGains truth = Declared();

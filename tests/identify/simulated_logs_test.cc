@@ -14,6 +14,7 @@
 #include "missions/vehicle_reader.h"
 #include "tests/identify/truth_logs.h"
 #include "missions/vehicle_writer.h"
+#include "tests/heavy_test.h"
 
 namespace simauv::identify {
 namespace {
@@ -120,6 +121,7 @@ std::string Unexplained(const ResidualAnalysis& ra) {
 }
 
 TEST(IdentifySimulatedLogs, LargeCgOffsetAndSmallCurrentAreBothFound) {
+  SIMAUV_HEAVY_TEST();  // lighter: IdentifyCleanSeeds seed 3
   // 10 mm of cg shift (119 kg m of trim moment: pitch residuals of degrees) and a 0.08 m/s
   // current: with the channel weights frozen at the declared model's misfit, the current
   // could not become significant after the cg offset.
@@ -156,6 +158,7 @@ TEST(IdentifySimulatedLogs, LargeCgOffsetAndSmallCurrentAreBothFound) {
 class IdentifyCleanSeeds : public ::testing::TestWithParam<unsigned long> {};
 
 TEST_P(IdentifyCleanSeeds, NothingAddedAndNothingUnexplained) {
+  if (GetParam() != 3ul) SIMAUV_HEAVY_TEST();  // lighter: seed 3
   const std::vector<LoggedRun> runs =
       WithAr1Noise(Fly(Theseus(), Eigen::Vector3d::Zero(), 150), 0.6, GetParam());
   const LogProblem P(Theseus(), Environment{}, runs, LogFitOptions{});
@@ -175,6 +178,7 @@ TEST_P(IdentifyCleanSeeds, NothingAddedAndNothingUnexplained) {
 INSTANTIATE_TEST_SUITE_P(TwoSeeds, IdentifyCleanSeeds, ::testing::Values(3ul, 4ul));
 
 TEST(IdentifySimulatedLogs, PeriodicPitchDisturbanceIsReportedAsUnexplained) {
+  SIMAUV_HEAVY_TEST();  // lighter: IdentifyCleanSeeds seed 3
   // A 0.3 deg, 23 s periodic disturbance in the logged pitch (a sensor mounting resonance,
   // say): no candidate explains it.  It must be said, and nothing spurious added.
   std::vector<LoggedRun> runs = WithAr1Noise(Fly(Theseus(), Eigen::Vector3d::Zero(), 150), 0.6, 5);

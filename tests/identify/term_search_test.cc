@@ -16,6 +16,7 @@
 #include "missions/control_reader.h"
 #include "missions/vehicle_reader.h"
 #include "tests/identify/truth_logs.h"
+#include "tests/heavy_test.h"
 
 namespace simauv::identify {
 namespace {
@@ -170,6 +171,7 @@ TEST(TermSearch, ThrustLossIsNamedAsThrustOrItsConfusableDrag) {
 }
 
 TEST(TermSearch, WeakerBowPlanesAreNamedWithTheirLiftRatio) {
+  SIMAUV_HEAVY_TEST();  // lighter: TermSearch.ThrustLoss...
   Vehicle truth = TruthFolder("bow", "", "");
   for (auto& p : truth.planes)
     if (p.name.rfind("bow", 0) == 0) p.effectiveness = 0.7;
@@ -182,6 +184,7 @@ TEST(TermSearch, WeakerBowPlanesAreNamedWithTheirLiftRatio) {
 }
 
 TEST(TermSearch, DepthDependentBuoyancyIsNamedAsHullCompression) {
+  SIMAUV_HEAVY_TEST();  // lighter: TermSearch.ThrustLoss...
   // 2e-5 m^3 per metre: 2 kg of buoyancy lost per 100 m.
   const Vehicle truth = TruthFolder("compression", "mass.yaml",
       "volume_loss_m3_per_m: {value: 2.0e-5, source: assumption, note: \"test truth\"}");
@@ -195,6 +198,7 @@ TEST(TermSearch, DepthDependentBuoyancyIsNamedAsHullCompression) {
 }
 
 TEST(TermSearch, DeclaredVehicleWithColouredNoiseAddsNothing) {
+  SIMAUV_HEAVY_TEST();  // lighter: TermSearch.ThrustLoss...
   for (unsigned long seed : {21ul, 22ul}) {
     const Outcome o = FlyAndSearch(Theseus(), seed);
     ASSERT_TRUE(o.search.ran) << o.search.skipped;
