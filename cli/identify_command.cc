@@ -25,6 +25,7 @@ using namespace simauv::identify;
 struct IdentifyArgs {
   std::string vehicle = "theseus";
   std::vector<std::string> logs;
+  std::string log_map;
   std::string steady;
   std::string fit;
   std::vector<std::string> priors;
@@ -42,31 +43,6 @@ struct IdentifyArgs {
   double duration_s = 300;
   double interval_s = 0.5;
 };
-
-std::vector<ParameterDef> FitDefs(const IdentifyArgs& a, const Vehicle& v, const ControllerGains& g) {
-  std::vector<ParameterDef> defs;
-  for (const std::string& n : SplitList(a.fit)) {
-    try {
-      defs.push_back(ResolveParameter(n, v, g));
-    } catch (const std::invalid_argument& e) {
-      throw InputError("--fit", 0, "", e.what(), "registry names (identify/README.md)");
-    }
-  }
-  for (const std::string& p : a.priors) {
-    const auto eq = p.find('='), colon = p.find(':');
-    if (eq == std::string::npos || colon == std::string::npos || colon < eq)
-      throw InputError("--prior", 0, "", "'" + p + "'", "NAME=MEAN:SIGMA in file units");
-    const std::string name = p.substr(0, eq);
-    Prior pr{ParseNumber(p.substr(eq + 1, colon - eq - 1), "--prior"),
-        ParseNumber(p.substr(colon + 1), "--prior")};
-    if (!(pr.sigma > 0)) throw InputError("--prior", 0, "", "'" + p + "'", "a positive sigma");
-    bool found = false;
-    for (auto& d : defs)
-      if (d.name == name) d.prior = pr, found = true;
-    if (!found) throw InputError("--prior", 0, "", "'" + name + "'", "a name also given to --fit");
-  }
-  return defs;
-}
 
 int RunIdentify(const IdentifyArgs& a) {
   if (!a.make_synthetic.empty()) {
@@ -86,7 +62,7 @@ int RunIdentify(const IdentifyArgs& a) {
   o.steady = a.steady;
   o.fit = a.fit;
   o.priors = a.priors;
-  o.defs = FitDefs(a, v, gains);
+  o.defs = FitDefs(a.fit, a.priors, v, gains);
   o.log.segment_s = a.segment_s;
   o.log.rk4_step_s = a.rk4_step_s;
   o.log.robust = a.robust;
@@ -98,7 +74,9 @@ int RunIdentify(const IdentifyArgs& a) {
       std::fflush(stderr);
     };
   o.mode = a.mode;
-  const std::vector<LoggedRun> runs = ReadLoggedRuns(a.logs, v, a.mode);
+  std::string found;
+  const std::vector<LoggedRun> runs = ReadLoggedRuns(a.logs, a.log_map, v, a.mode, &found);
+  if (!a.json) fmt::print("{}", found);
   const std::vector<SteadyRun> rows = ReadSteadyRows(a.steady);
   const Identification id = Identify(v, gains, runs, rows, o);
   if (terminal) fmt::print(stderr, "\r{:96}\r", "");
@@ -126,7 +104,9 @@ void RegisterIdentify(CLI::App& app, Action* action) {
   CLI::App* sub = app.add_subcommand(
       "identify", "Refit a vehicle from trials logs and steady runs; find the effects it lacks");
   sub->add_option("--vehicle", a->vehicle, "vehicle folder or built-in name")->capture_default_str();
-  sub->add_option("--log", a->logs, "time-series log CSV (repeatable)");
+  sub->add_option(
+      "--log", a->logs, "time-series log: simauv CSV, or any CSV/alog with --log-map (repeatable)");
+  sub->add_option("--log-map", a->log_map, "mapping file for every --log (missions/mapped_log.h)");
   sub->add_option("--steady", a->steady, "steady-run table CSV");
   sub->add_option(
       "--fit", a->fit, "comma-separated parameter names to refit (Xuu,pitch_ratio,cg_x,...)");

@@ -6,9 +6,11 @@
 #include <cmath>
 
 #include "cli/command.h"
+#include "identify/parameter_registry.h"
 #include "identify/synthetic_logs.h"
 #include "missions/control_reader.h"
 #include "missions/input_error.h"
+#include "missions/mapped_log.h"
 #include "missions/trials_reader.h"
 #include "missions/vehicle_reader.h"
 
@@ -40,10 +42,47 @@ double ParseNumber(const std::string& s, const std::string& option) {
   return v[0];
 }
 
-std::vector<LoggedRun> ReadLoggedRuns(const std::vector<std::string>& logs, const Vehicle& v, int mode) {
+std::vector<ParameterDef> FitDefs(const std::string& fit, const std::vector<std::string>& priors,
+    const Vehicle& v, const ControllerGains& g) {
+  std::vector<ParameterDef> defs;
+  for (const std::string& n : SplitList(fit)) {
+    try {
+      defs.push_back(ResolveParameter(n, v, g));
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--fit", 0, "", e.what(), "registry names (identify/README.md)");
+    }
+  }
+  for (const std::string& p : priors) {
+    const auto eq = p.find('='), colon = p.find(':');
+    if (eq == std::string::npos || colon == std::string::npos || colon < eq)
+      throw InputError("--prior", 0, "", "'" + p + "'", "NAME=MEAN:SIGMA in file units");
+    const std::string name = p.substr(0, eq);
+    Prior pr{ParseNumber(p.substr(eq + 1, colon - eq - 1), "--prior"),
+        ParseNumber(p.substr(colon + 1), "--prior")};
+    if (!(pr.sigma > 0)) throw InputError("--prior", 0, "", "'" + p + "'", "a positive sigma");
+    bool found = false;
+    for (auto& d : defs)
+      if (d.name == name) d.prior = pr, found = true;
+    if (!found) throw InputError("--prior", 0, "", "'" + name + "'", "a name also given to --fit");
+  }
+  return defs;
+}
+
+std::vector<LoggedRun> ReadLoggedRuns(const std::vector<std::string>& logs, const std::string& mapping,
+    const Vehicle& v, int mode, std::string* found) {
   std::vector<LoggedRun> runs;
   for (const std::string& f : logs) {
-    const TrialsLog log = ReadTrialsLog(f, v);
+    if (mapping.empty() && fs::path(f).extension() == ".alog")
+      throw InputError(
+          "--log", 0, "", f, "a simauv log CSV; an alog is read with --log-map MAPPING.yaml");
+    TrialsLog log;
+    if (mapping.empty()) {
+      log = ReadTrialsLog(f, v);
+    } else {
+      MappedLog m = ReadMappedLog(f, mapping, v);
+      *found += m.summary;
+      log = std::move(m.log);
+    }
     const std::string name = fs::path(f).filename().string();
     for (const TrialsLogRun& r : log.runs)
       runs.push_back(

@@ -14,6 +14,10 @@
 namespace simauv {
 namespace {
 
+// The measured outputs a log may carry (identify/trials_data.h kChannelColumns).
+constexpr const char* kLogOutputColumns[] = {"north_m", "east_m", "depth_m", "roll_deg", "pitch_deg",
+    "heading_deg", "u_mps", "v_mps", "w_mps", "p_dps", "q_dps", "r_dps", "sog_mps", "stw_mps"};
+
 const std::set<std::string> kUnitSuffixes = {"rad", "deg", "m", "ft", "mps", "kn", "kt", "knots", "kts",
     "dps", "degps", "radps", "rps", "rpm", "s", "ms", "min", "h", "kg", "lb", "mm", "cm", "km"};
 
@@ -86,14 +90,26 @@ void CheckUnits(const CsvTable& t, const std::set<std::string>& known) {
 
 }  // namespace
 
+std::set<std::string> KnownLogColumns(const Vehicle& vehicle) {
+  std::set<std::string> known = {"rpm", "rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg",
+      "fore_kg", "aft_kg", "payload_kg"};
+  for (const char* c : kLogOutputColumns) known.insert(c);
+  for (const auto& p : vehicle.planes) known.insert(p.name + "_deg");
+  return known;
+}
+
+bool KnownLogOutputColumn(const std::string& column) {
+  for (const char* c : kLogOutputColumns)
+    if (column == c) return true;
+  return false;
+}
+
 TrialsLog ReadTrialsLog(const std::filesystem::path& path, const Vehicle& vehicle) {
   const CsvTable t = ReadTable(path);
   TrialsLog log;
   log.file = t.file;
-  std::set<std::string> known = {"t_s", "rpm", "north_m", "east_m", "depth_m", "roll_deg", "pitch_deg",
-      "heading_deg", "u_mps", "v_mps", "w_mps", "p_dps", "q_dps", "r_dps", "sog_mps", "stw_mps",
-      "rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg", "fore_kg", "aft_kg", "payload_kg"};
-  for (const auto& p : vehicle.planes) known.insert(p.name + "_deg");
+  std::set<std::string> known = KnownLogColumns(vehicle);
+  known.insert("t_s");
   CheckUnits(t, known);
   const int it = t.Require("t_s");
   t.Require("rpm");
@@ -101,9 +117,7 @@ TrialsLog ReadTrialsLog(const std::filesystem::path& path, const Vehicle& vehicl
   for (const auto& p : vehicle.planes) any_plane = any_plane || t.Find(p.name + "_deg") >= 0;
   for (const char* v : {"rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg"})
     any_virtual = any_virtual || t.Find(v) >= 0;
-  for (const char* v : {"north_m", "east_m", "depth_m", "roll_deg", "pitch_deg", "heading_deg", "u_mps",
-           "v_mps", "w_mps", "p_dps", "q_dps", "r_dps", "sog_mps", "stw_mps"})
-    any_output = any_output || t.Find(v) >= 0;
+  for (const std::string& c : t.columns) any_output = any_output || KnownLogOutputColumn(c);
   if (!any_plane && !any_virtual) {
     std::string planes;
     for (const auto& p : vehicle.planes) planes += (planes.empty() ? "" : ", ") + p.name + "_deg";

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,12 @@ struct TrialsLog {
   std::vector<TrialsLogRun> runs;
   std::vector<std::string> used_columns, ignored_columns;
 };
+
+/// The columns a time-series log may have besides t_s and run: rpm, the measured outputs,
+/// `<plane>_deg` for the vehicle's planes, the virtual plane commands and the tank masses.
+std::set<std::string> KnownLogColumns(const Vehicle& vehicle);
+/// True for a measured-output column (north_m ... stw_mps).
+bool KnownLogOutputColumn(const std::string& column);
 
 /// Reads a time-series log: CSV with unit-carrying headers (every `simauv simulate`
 /// timeseries.csv is one).  Recognised columns: t_s, run, rpm, north_m, east_m, depth_m,

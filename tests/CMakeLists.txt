@@ -33,3 +33,10 @@ set_tests_properties(cli.EndToEnd PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMA
 # The command's habits: --version, "did you mean", --help's vehicles, exit codes by error type.
 add_test(NAME cli.Habits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_habits_test.sh $<TARGET_FILE:simauv> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.Habits PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 120)
+
+# An alog through a mapping file identifies what its CSV does (scripts/log_to_alog.py); two
+# identifications, so the optimised build only.
+if(NOT SIMAUV_SANITIZE)
+  add_test(NAME cli.MappedLogIdentify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_mapped_log_test.sh $<TARGET_FILE:simauv> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli.MappedLogIdentify PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 600)
+endif()
