@@ -9,6 +9,7 @@
 #include "core/vehicle.h"
 #include "identify/parameter_registry.h"
 #include "identify/trials_data.h"
+#include "missions/log_inputs.h"
 
 namespace simauv::cli {
 
@@ -22,16 +23,6 @@ double ParseNumber(const std::string& s, const std::string& option);
 /// @throws InputError naming the flag for an unknown name or a malformed prior
 std::vector<identify::ParameterDef> FitDefs(const std::string& fit,
     const std::vector<std::string>& priors, const Vehicle& v, const ControllerGains& g);
-
-/// The runs of the logs (labelled by file name, and run if a file has several), plane
-/// commands mixed with control mode `mode` (1-3).  With a mapping file every log is read
-/// through it (missions/mapped_log.h) and `found` gets what the reader found per channel;
-/// an .alog without one is refused.
-std::vector<identify::LoggedRun> ReadLoggedRuns(const std::vector<std::string>& logs,
-    const std::string& mapping, const Vehicle& v, int mode, std::string* found);
-
-/// The rows of a steady-run table (labelled by file name and line); none for an empty name.
-std::vector<identify::SteadyRun> ReadSteadyRows(const std::string& file);
 
 /// What --make-synthetic writes.
 struct SyntheticLogRequest {

@@ -14,10 +14,15 @@ namespace simauv {
 
 MissionRun FlyMissionFile(
     const std::filesystem::path& mission_file, const std::function<void(double)>& progress) {
+  return FlyMissionFile(mission_file, nullptr, nullptr, progress);
+}
+
+MissionRun FlyMissionFile(const std::filesystem::path& mission_file, const Vehicle* vehicle,
+    const ControllerGains* vehicle_gains, const std::function<void(double)>& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   MissionFile mf = ReadMission(mission_file);
-  Vehicle v = ReadVehicle(mf.vehicle_folder);
-  ControllerGains gains = ReadControllerGains(mf.vehicle_folder, v);
+  Vehicle v = vehicle ? *vehicle : ReadVehicle(mf.vehicle_folder);
+  ControllerGains gains = vehicle_gains ? *vehicle_gains : ReadControllerGains(mf.vehicle_folder, v);
   mf.controller.ApplyTo(&gains);
   MissionRun run{std::move(mf), std::move(v), gains, IntegratorOptions{}, std::nullopt, {}, {}, 0, 0};
   if (run.mission.origin) run.frame.emplace(*run.mission.origin);

@@ -36,6 +36,12 @@ struct MissionRun {
 MissionRun FlyMissionFile(
     const std::filesystem::path& mission_file, const std::function<void(double)>& progress = {});
 
+/// As above with the mission's vehicle and control computer replaced by `vehicle` and
+/// `gains` (null: the mission's own), e.g. a vehicle whose quantities were changed in Python;
+/// the mission's controller overrides still apply on top of `gains`.
+MissionRun FlyMissionFile(const std::filesystem::path& mission_file, const Vehicle* vehicle,
+    const ControllerGains* gains, const std::function<void(double)>& progress = {});
+
 /// The open-loop inputs as given on the command line (degrees, 1-based mode).
 struct PilotInputs {
   std::string vehicle = "theseus";       ///< as given

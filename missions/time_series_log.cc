@@ -110,14 +110,21 @@ void AppendHeader(const std::vector<Column>& columns, std::string* s) {
   s->push_back('\n');
 }
 
-void AppendRow(const std::vector<Column>& columns, const Environment& env, double t,
-    const StateVector<double>& x, const ActuatorCommand& cmd, const DynamicsOutputs<double>& out,
-    const MissionSample* mission, const LocalGeoFrame* frame, std::string* s) {
+RowView MakeRow(const Environment& env, double t, const StateVector<double>& x,
+    const ActuatorCommand& cmd, const DynamicsOutputs<double>& out, const MissionSample* mission,
+    const LocalGeoFrame* frame) {
   const Eigen::Matrix3d R = RotationFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
   RowView row{t, x, cmd, out, mission,
       EulerFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz)),
       R * x.segment<3>(I::kU) + env.current_N_mps, GeoPoint{}};
   if (frame) row.geo = frame->ToGeographic(x(I::kNorth), x(I::kEast));
+  return row;
+}
+
+void AppendRow(const std::vector<Column>& columns, const Environment& env, double t,
+    const StateVector<double>& x, const ActuatorCommand& cmd, const DynamicsOutputs<double>& out,
+    const MissionSample* mission, const LocalGeoFrame* frame, std::string* s) {
+  const RowView row = MakeRow(env, t, x, cmd, out, mission, frame);
   auto it = std::back_inserter(*s);
   for (std::size_t k = 0; k < columns.size(); ++k) {
     if (k) s->push_back(',');
@@ -152,6 +159,20 @@ std::string TimeSeriesCsv(const Vehicle& vehicle, const Environment& env, const 
   for (const MissionSample& smp : result.samples)
     AppendRow(columns, env, smp.t_s, smp.x, smp.command, smp.out, &smp, frame, &s);
   return s;
+}
+
+TimeSeriesValues TimeSeriesColumnValues(const Vehicle& vehicle, const Environment& env,
+    const MissionResult& result, const LocalGeoFrame* frame) {
+  const std::vector<Column> columns = Columns(vehicle, vehicle.power, {true, frame != nullptr});
+  TimeSeriesValues v;
+  for (const Column& c : columns) v.names.push_back(c.name);
+  v.columns.assign(columns.size(), std::vector<double>(result.samples.size()));
+  for (std::size_t j = 0; j < result.samples.size(); ++j) {
+    const MissionSample& smp = result.samples[j];
+    const RowView row = MakeRow(env, smp.t_s, smp.x, smp.command, smp.out, &smp, frame);
+    for (std::size_t k = 0; k < columns.size(); ++k) v.columns[k][j] = columns[k].value(row);
+  }
+  return v;
 }
 
 CsvTable ReadTimeSeries(const std::filesystem::path& path) {

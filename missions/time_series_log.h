@@ -38,6 +38,15 @@ std::string TimeSeriesCsv(
 std::string TimeSeriesCsv(const Vehicle& vehicle, const Environment& env, const MissionResult& result,
     const LocalGeoFrame* frame = nullptr);
 
+/// The columns of a mission's time history as numbers at full precision (the Python
+/// module's arrays): the names and values of TimeSeriesCsv, column by column.
+struct TimeSeriesValues {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> columns;  ///< [column][sample]
+};
+TimeSeriesValues TimeSeriesColumnValues(const Vehicle& vehicle, const Environment& env,
+    const MissionResult& result, const LocalGeoFrame* frame = nullptr);
+
 /// Reads a timeseries.csv back: the columns it has (any of the groups above), one row per
 /// sample.  @throws InputError for the CSV's errors (missions/csv_table.h: no rows, a cell
 ///         that is not a finite number, ...) or no t_s column
