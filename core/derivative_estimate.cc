@@ -9,6 +9,8 @@
 #include <stdexcept>
 
 #include "core/hull_coefficients.h"
+#include "core/hull_forces.h"
+#include "core/hydroplanes.h"
 #include "core/units.h"
 
 namespace simauv {
@@ -419,6 +421,147 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
         "[1/(2 pi 0.9) + 1/(pi 2 AR)]^-1, AR = " + Num(p.aspect_ratio) + ", hull as reflection plane";
   }
   return est;
+}
+
+std::vector<TotalDerivative> TotalDerivatives(const HullT<double>& hull,
+    const std::vector<PlaneT<double>>& planes, const std::vector<double>& rudder_mix,
+    const std::vector<double>& sternplane_mix, double rho_kgpm3, double u_mps, double nu_m2ps) {
+  if (rudder_mix.size() != planes.size() || sternplane_mix.size() != planes.size()) {
+    throw std::invalid_argument("TotalDerivatives: mixing columns of " +
+                                std::to_string(rudder_mix.size()) + " and " +
+                                std::to_string(sternplane_mix.size()) + " entries for " +
+                                std::to_string(planes.size()) + " planes (expected one per plane)");
+  }
+  if (!std::isfinite(u_mps) || u_mps <= 0) {
+    throw std::invalid_argument("TotalDerivatives: u_mps = " + Num(u_mps) + " (expected > 0)");
+  }
+  const double rho = rho_kgpm3;
+  const Mat6T<double> MA = AddedMassMatrix<double>(hull, rho);
+  std::vector<TotalDerivative> out;
+  auto add = [&](const char* name, double value, const std::string& method) {
+    out.push_back({name, value, method});
+  };
+  enum { X = 0, Y, Z, K, M, N };
+  enum { U = 0, V, W, P, Q, R };
+
+  // Acceleration terms: -M_A.
+  const std::string ma = "-M_A entry (strip theory, Lamb, planes' roll inertia)";
+  add("X_udot", -MA(X, U), ma);
+  add("Y_vdot", -MA(Y, V), ma);
+  add("Y_rdot", -MA(Y, R), ma);
+  add("Z_wdot", -MA(Z, W), ma);
+  add("Z_qdot", -MA(Z, Q), ma);
+  add("K_pdot", -MA(K, P), ma);
+  add("M_wdot", -MA(M, W), ma);
+  add("M_qdot", -MA(M, Q), ma);
+  add("N_vdot", -MA(N, V), ma);
+  add("N_rdot", -MA(N, R), ma);
+
+  // Axial drag of the hull alone.
+  {
+    Vec6T<double> nu = Vec6T<double>::Zero();
+    nu(U) = u_mps;
+    const double x = (HullDerivativeWrench<double>(hull, rho, nu) +
+                      FrictionDragWrench<double>(hull, rho, nu_m2ps, nu))(X);
+    add("X_uu", x / (u_mps * u_mps),
+        "hull axial drag (Xuu or the ITTC-57 friction model) at " + Num(u_mps) +
+            " m/s over u^2; planes' drag excluded");
+  }
+
+  // Lift-type (linear) wrench: hull derivative terms, planes, ideal-fluid coupling; the
+  // crossflow stations are quadratic and left out (their regularisation at zero crossflow
+  // is not a derivative of the model's physics).
+  auto linear = [&](const Vec6T<double>& nu, double rudder, double stern) {
+    Vec6T<double> f = HullDerivativeWrench<double>(hull, rho, nu) - AddedMassCoriolis<double>(MA, nu);
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+      f += PlaneWrench<double>(planes[i], rudder * rudder_mix[i] + stern * sternplane_mix[i], nu, rho);
+    }
+    return f;
+  };
+  constexpr double kStep = 1e-5;  // m/s, rad/s, rad: central differences
+  auto d_velocity = [&](int dof, int col) {
+    Vec6T<double> a = Vec6T<double>::Zero(), b = Vec6T<double>::Zero();
+    a(U) = b(U) = u_mps;
+    a(col) += kStep;
+    b(col) -= kStep;
+    return (linear(a, 0, 0)(dof) - linear(b, 0, 0)(dof)) / (2 * kStep) / u_mps;
+  };
+  const std::string lin = "d/d(state) of hull terms + planes - C_A(nu) nu at u = " + Num(u_mps) +
+                          " m/s, over u (central difference)";
+  add("Y_uv", d_velocity(Y, V), lin);
+  add("Y_ur", d_velocity(Y, R), lin);
+  add("Z_uw", d_velocity(Z, W), lin);
+  add("Z_uq", d_velocity(Z, Q), lin);
+  add("M_uw", d_velocity(M, W), lin);
+  add("M_uq", d_velocity(M, Q), lin);
+  add("N_uv", d_velocity(N, V), lin);
+  add("N_ur", d_velocity(N, R), lin);
+  auto d_command = [&](int dof, bool rudder) {
+    Vec6T<double> nu = Vec6T<double>::Zero();
+    nu(U) = u_mps;
+    const double up = rudder ? linear(nu, kStep, 0)(dof) : linear(nu, 0, kStep)(dof);
+    const double dn = rudder ? linear(nu, -kStep, 0)(dof) : linear(nu, 0, -kStep)(dof);
+    return (up - dn) / (2 * kStep) / (u_mps * u_mps);
+  };
+  const std::string fin = "d/d(virtual command) of the planes at u = " + Num(u_mps) + " m/s, over u^2";
+  add("Y_uudr", d_command(Y, true), fin);
+  add("N_uudr", d_command(N, true), fin);
+  add("Z_uuds", d_command(Z, false), fin);
+  add("M_uuds", d_command(M, false), fin);
+
+  // Quadratic terms: pure motion at unit speed, u = 0.
+  auto pure = [&](int col) {
+    Vec6T<double> nu = Vec6T<double>::Zero();
+    nu(col) = 1.0;
+    Vec6T<double> f =
+        HullDerivativeWrench<double>(hull, rho, nu) + CrossflowDragWrench<double>(hull, rho, nu);
+    Vec6T<double> fp = Vec6T<double>::Zero();
+    for (const PlaneT<double>& p : planes) fp += PlaneWrench<double>(p, 0.0, nu, rho);
+    return std::make_pair(f, fp);
+  };
+  auto quad = [&](const char* name, int dof, int col) {
+    const auto [f, fp] = pure(col);
+    add(name, f(dof) + fp(dof),
+        "pure motion at unit speed, u = 0: crossflow stations + quadratic hull terms " + Num(f(dof)) +
+            ", planes " + Num(fp(dof)));
+  };
+  quad("Y_vv", Y, V);
+  quad("Z_ww", Z, W);
+  quad("M_ww", M, W);
+  quad("N_vv", N, V);
+  quad("Y_rr", Y, R);
+  quad("Z_qq", Z, Q);
+  quad("M_qq", M, Q);
+  quad("N_rr", N, R);
+  quad("K_pp", K, P);
+
+  // Ideal-fluid products: -C_A(nu) nu is a quadratic form, so a mixed central difference is
+  // exact: d2F/(da db) for a != b; for a == b the coefficient of a^2 is half of d2F/da2.
+  auto ideal = [&](const char* name, int dof, int a, int b) {
+    auto f = [&](double sa, double sb) {
+      Vec6T<double> nu = Vec6T<double>::Zero();
+      nu(a) += sa;
+      nu(b) += sb;
+      return -AddedMassCoriolis<double>(MA, nu)(dof);
+    };
+    const double h = 1e-3;
+    const double value = a == b ? (f(h, 0) + f(-h, 0) - 2 * f(0, 0)) / (2 * h * h)
+                                : (f(h, h) - f(h, -h) - f(-h, h) + f(-h, -h)) / (4 * h * h);
+    add(name, value, "ideal fluid, -C_A(nu) nu from M_A");
+  };
+  ideal("X_wq", X, W, Q);
+  ideal("X_qq", X, Q, Q);
+  ideal("X_vr", X, V, R);
+  ideal("X_rr", X, R, R);
+  ideal("Y_wp", Y, W, P);
+  ideal("Y_pq", Y, P, Q);
+  ideal("Z_vp", Z, V, P);
+  ideal("Z_rp", Z, R, P);
+  ideal("M_vp", M, V, P);
+  ideal("M_rp", M, R, P);
+  ideal("N_wp", N, W, P);
+  ideal("N_pq", N, P, Q);
+  return out;
 }
 
 }  // namespace simauv

@@ -115,4 +115,33 @@ struct DerivativeEstimate {
 DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
     const std::vector<PlaneT<double>>& planes, const EstimateOptions& options);
 
+/// One derivative of a Prestero-style (2001) dimensional set: the total the model exerts as
+/// the dynamics fly it (hull terms, crossflow stations, planes, ideal-fluid coupling).
+struct TotalDerivative {
+  std::string name;    ///< Prestero's name, e.g. "M_uq", "Y_uudr", "Z_wdot"
+  double value = 0;    ///< SI: kg, kg m, kg m^2, kg/m, ... (force = value x monomial)
+  std::string method;  ///< how it was taken from the model
+};
+
+/// The totals of a hull and its planes as Prestero (2001) tabulates them (SI, angles in
+/// rad), for comparison with a published set.  Every term is taken from the force
+/// functions the dynamics integrate (core/hull_forces.h, core/hydroplanes.h):
+///  * acceleration terms: -M_A entries;
+///  * u x terms (Y_uv, Z_uw, M_uw, N_uv, Y_ur, Z_uq, M_uq, N_ur): central differences of the
+///    hull derivative terms + planes - C_A(nu) nu at surge speed `u_mps`, divided by u;
+///  * fin terms (Y_uudr, Z_uuds, M_uuds, N_uudr): central differences in the virtual rudder
+///    and sternplane commands (`rudder_mix`, `sternplane_mix`: deflection of each plane per
+///    unit command, a column of the vehicle's mixing), divided by u^2;
+///  * quadratic terms (Y_vv, Z_ww, M_ww, N_vv, Y_rr, Z_qq, M_qq, N_rr, K_pp): the pure motion
+///    at unit speed and u = 0: crossflow stations and quadratic hull terms + planes;
+///  * ideal-fluid products (X_wq, X_qq, X_vr, X_rr, Y_wp, Y_pq, Z_vp, Z_rp, M_vp, M_rp, N_wp,
+///    N_pq): mixed differences of -C_A(nu) nu;
+///  * X_uu: the hull's axial drag at `u_mps` (friction model or Xuu) / u^2, planes excluded.
+/// Throws std::invalid_argument if a mixing column's length differs from planes.size() or
+/// u_mps <= 0.
+std::vector<TotalDerivative> TotalDerivatives(const HullT<double>& hull,
+    const std::vector<PlaneT<double>>& planes, const std::vector<double>& rudder_mix,
+    const std::vector<double>& sternplane_mix, double rho_kgpm3, double u_mps,
+    double nu_m2ps = kSeaWaterKinematicViscosityM2ps);
+
 }  // namespace simauv

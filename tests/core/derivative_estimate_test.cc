@@ -6,7 +6,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <functional>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -477,5 +479,207 @@ TEST(EstimateDerivatives, TheseusAddedMassMatrixIsSymmetricPositiveDefinite) {
   EXPECT_NEAR(e.plane_lift_slope_per_rad[0], PlaneLiftSlope(0.33 * 0.33 / 0.32), 1e-12);
   EXPECT_NEAR(e.plane_lift_slope_per_rad[2], PlaneLiftSlope(1.2), 1e-12);
 }
+
+// ---------------------------------------------------------------- REMUS 100 against Prestero
+
+// Prestero's (2001) crossflow formulas (hydrodynamics.md s2) evaluated on his Myring profile
+// independently of the estimator: Simpson's rule with 20,000 intervals on the analytic radius
+// (not the 1 cm stations and trapezoid of the dynamics), moments with the rigid-body sign
+// M = -int x dZ, N = int x dY, and his fin crossflow 2 (1/2 rho S_fin C_df) per pair of fins
+// normal to the motion (C_df = 0.56) at x_fin; roll: the same drag on strips of the four
+// fins' spans, K = -4 (1/2 rho C_df c) int_R^a r^3 dr.
+struct PresteroCrossflow {
+  double Yvv, Mww, Yrr, Mqq, Kpp;
+};
+PresteroCrossflow PresteroCrossflowFormulas(double rho) {
+  const double a = 0.191, a_off = 0.0165, b = 0.654, c = 0.541, c_off = 0.0368, theta = 0.436, d = 0.191,
+               x_nose = 0.610, cdc = 1.1, cdf = 0.56, s_fin = 0.00665, x_fin = -0.638;
+  const double length = (a - a_off) + b + (c - c_off);
+  auto radius = [&](double xi) {
+    if (xi < a - a_off) {
+      const double s = (xi + a_off - a) / a;
+      return 0.5 * d * std::sqrt(std::max(0.0, 1 - s * s));
+    }
+    if (xi < a - a_off + b) return 0.5 * d;
+    const double t = xi - (a - a_off + b);
+    return 0.5 * d - (3 * d / (2 * c * c) - std::tan(theta) / c) * t * t +
+           (d / (c * c * c) - std::tan(theta) / (c * c)) * t * t * t;
+  };
+  const int n = 20000;
+  const double h = length / n;
+  double i0 = 0, i1 = 0, i2 = 0, i3 = 0;
+  for (int k = 0; k <= n; ++k) {
+    const double xi = k * h, x = x_nose - xi;
+    const double w = (k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+    const double f = w * h / 3 * 2 * radius(xi);
+    i0 += f;
+    i1 += f * x;
+    i2 += f * x * std::abs(x);
+    i3 += f * std::abs(x) * x * x;
+  }
+  const double hull = 0.5 * rho * cdc, fin = 2 * 0.5 * rho * s_fin * cdf;
+  const double span = std::sqrt(1.105 * s_fin), chord = s_fin / span;
+  const double r_root = radius(x_nose - x_fin), r_tip = r_root + span;
+  PresteroCrossflow out;
+  out.Yvv = -hull * i0 - fin;
+  out.Mww = hull * i1 + x_fin * fin;
+  out.Yrr = -hull * i2 - x_fin * std::abs(x_fin) * fin;
+  out.Mqq = -hull * i3 - std::pow(std::abs(x_fin), 3) * fin;
+  out.Kpp = -4 * 0.5 * rho * cdf * chord * (std::pow(r_tip, 4) - std::pow(r_root, 4)) / 4;
+  return out;
+}
+
+// One row of the comparison: Prestero's published value, the value the estimator is held to
+// (the published one unless it is disputed) and the band on estimate / reference.
+struct PresteroRow {
+  const char* name;
+  double published;
+  double reference;
+  double lo, hi;
+  const char* reason;  // for references other than the published value or bands beyond 20 %
+};
+
+// Prestero's REMUS 100 (hydrodynamics.md s3, resolved values) against the totals of the
+// estimate on his geometry, flown as the dynamics fly it (TotalDerivatives at 1.54 m/s).
+// References other than the published figure, and why (the report of issue 13 has the table):
+//  * fins: Prestero's Y_uudr = 1/2 rho c_La S_fin counts one fin of each pair; his c_La (3.12,
+//    AR_e = 2 AR: the hull as a reflection plane) presupposes that the pair acts as one wing
+//    of area 2 S_fin, so each fin lifts 1/2 rho c_La S_fin and the pair twice his figure
+//    (PythonVehicleSimulator issue 7 doubled the rudder area for the same reason).  The
+//    reference counts the second fin: his fin part once more in every term it enters
+//    (Y_uv -9.64, M_uw -6.15, Y_ur +6.15, M_uq -3.92).  The 11 % left is his 9.64 against
+//    his own formula's 10.7.
+//  * Y_ur, Z_uq, M_uq, N_ur: Prestero has no hull part; the estimator takes the hull's body
+//    lift at the local crossflow of its centre of pressure (as he takes the fins').  The
+//    reference adds the hull part his own Y_uv and M_uw imply (Z_uw,hull = -18.96 kg/m with
+//    its centre 0.233 m aft: Y_ur +4.42, M_uq -1.03; tests/vehicles/vehicle_data_test.cc).
+//  * K_pdot: -0.0704 in most copies, but Prestero's own M_rp = 4.86 = -N_rdot + K_pdot and
+//    N_pq = -4.86 = M_qdot - K_pdot need K_pdot = -0.02 +- 0.005 (3-digit rounding), as
+//    SCRIMMAGE's -0.0141 and Blevins' cruciform 2 rho a^4 / pi over the fin chord do; -0.0704
+//    gives 4.81.  Reference -0.0141.
+//  * quadratic terms: Prestero's formulas on his profile (PresteroCrossflowFormulas).  The
+//    published M_ww = +3.18 / N_vv = -3.18 have the sign of a moment written +int x dZ (the
+//    sign error hydrodynamics.md s6 describes in a widely copied source): the profile's
+//    planform centroid lies aft of the centre of buoyancy, so heave crossflow drag pitches
+//    the nose down, M_ww < 0.  The published M_qq = -188 / N_rr = -94.0 are 22 and 11 times
+//    the formula (-8.45) and SCRIMMAGE's -9.40 for both (the factor-10 slip of Y_vv -1310);
+//    the published Y_rr = 0.632 is a fifth of its own formula on this profile (3.15).
+//    Band 0.9 - 1.6 where the fins weigh: the per-plane model's crossflow on a fin is its
+//    stalled lift, c_La alpha_s tanh(pi / (2 alpha_s)) = 1.09 against Prestero's C_df 0.56.
+//  * X_udot: Lamb's k1 (0.0360) on the profile's displaced mass (32.6 kg, parallel midbody)
+//    where Prestero applies it to the spheroid's 26.2 kg (0.945 kg): 1.24 of the 1.26; band 30 %.
+//  * X_uu: ITTC-57 C_F 0.0042 + 0.0004 roughness at Re 1.7e6 with Hoerner's form factor, where
+//    Prestero takes Hoerner's C_sf = 0.0034: 1.35 on the friction; band 30 % (between his
+//    -1.62 and the -2.94 of the measured C_d 0.2).
+TEST(EstimateDerivatives, RemusTotalsAgainstPresteroTermByTerm) {
+  constexpr double kRho = 1030, kU = 1.54;
+  EstimateOptions o;
+  o.rho_kgpm3 = kRho;
+  o.speed_mps = kU;
+  const DerivativeEstimate e = EstimateDerivatives(MyringRemusGeometry(), RemusFins(), o);
+  std::vector<PlaneT<double>> fins = RemusFins();
+  for (std::size_t i = 0; i < fins.size(); ++i)
+    fins[i].lift_slope_per_rad = e.plane_lift_slope_per_rad[i];
+  fins[0].stall_rad = fins[1].stall_rad = fins[2].stall_rad = fins[3].stall_rad = 20 * kPi / 180;
+  // Dihedral 270, 90, 0, 180: upper and lower rudder, starboard and port stern plane.
+  const std::vector<double> rudder = {1, -1, 0, 0}, sternplane = {0, 0, -1, 1};
+  std::map<std::string, double> est;
+  for (const TotalDerivative& t : TotalDerivatives(e.hull, fins, rudder, sternplane, kRho, kU)) {
+    est[t.name] = t.value;
+  }
+  const PresteroCrossflow f = PresteroCrossflowFormulas(kRho);
+  const char* fin2 = "both fins of each pair (Prestero counts one)";
+  const char* hull_rate = "both fins, plus the hull rate term Prestero's hull lift implies";
+  const char* quad = "Prestero's formula on his profile; fins' crossflow 1.09 vs his C_df 0.56";
+  const std::vector<PresteroRow> rows = {
+      {"X_udot", -0.930, -0.930, 0.7, 1.3,
+          "Lamb k1 on the profile's displaced mass, not the spheroid's"},
+      {"Y_vdot", -35.5, -35.5, 0.8, 1.2, ""},
+      {"Z_wdot", -35.5, -35.5, 0.8, 1.2, ""},
+      {"Y_rdot", 1.93, 1.93, 0.8, 1.2, ""},
+      {"N_vdot", 1.93, 1.93, 0.8, 1.2, ""},
+      {"Z_qdot", -1.93, -1.93, 0.8, 1.2, ""},
+      {"M_wdot", -1.93, -1.93, 0.8, 1.2, ""},
+      {"M_qdot", -4.88, -4.88, 0.8, 1.2, ""},
+      {"N_rdot", -4.88, -4.88, 0.8, 1.2, ""},
+      {"K_pdot", -0.0704, -0.0141, 0.8, 1.2, "Prestero's own M_rp, N_pq imply -0.02 +- 0.005"},
+      {"X_uu", -1.62, -1.62, 0.7, 1.3, "ITTC-57 + roughness against Hoerner's C_sf 0.0034"},
+      {"Y_uv", -28.6, -28.6 - 9.64, 0.8, 1.2, fin2},
+      {"Z_uw", -28.6, -28.6 - 9.64, 0.8, 1.2, fin2},
+      {"M_uw", 24.0, 24.0 - 6.15, 0.8, 1.2, fin2},
+      {"N_uv", -24.0, -24.0 + 6.15, 0.8, 1.2, fin2},
+      {"Y_ur", 5.22, 5.22 + 6.15 + 4.42, 0.8, 1.2, hull_rate},
+      {"Z_uq", -5.22, -5.22 - 6.15 - 4.42, 0.8, 1.2, hull_rate},
+      {"M_uq", -2.00, -2.00 - 3.92 - 1.03, 0.8, 1.2, hull_rate},
+      {"N_ur", -2.00, -2.00 - 3.92 - 1.03, 0.8, 1.2, hull_rate},
+      {"Y_uudr", 9.64, 2 * 9.64, 0.8, 1.2, fin2},
+      {"Z_uuds", -9.64, -2 * 9.64, 0.8, 1.2, fin2},
+      {"M_uuds", -6.15, -2 * 6.15, 0.8, 1.2, fin2},
+      {"N_uudr", -6.15, -2 * 6.15, 0.8, 1.2, fin2},
+      {"Y_vv", -131.0, f.Yvv, 0.8, 1.2, "Prestero's formula on his profile (published -131)"},
+      {"Z_ww", -131.0, f.Yvv, 0.8, 1.2, "Prestero's formula on his profile (published -131)"},
+      {"M_ww", 3.18, f.Mww, 0.9, 1.6, quad},
+      {"N_vv", -3.18, -f.Mww, 0.9, 1.6, quad},
+      {"Y_rr", 0.632, f.Yrr, 0.9, 1.6, quad},
+      {"Z_qq", -0.632, -f.Yrr, 0.9, 1.6, quad},
+      {"M_qq", -188.0, f.Mqq, 0.9, 1.6, quad},
+      {"N_rr", -94.0, f.Mqq, 0.9, 1.6, quad},
+      {"K_pp", -0.130, f.Kpp, 0.9, 1.6, quad},
+      {"X_wq", -35.5, -35.5, 0.8, 1.2, ""},
+      {"X_qq", -1.93, -1.93, 0.8, 1.2, ""},
+      {"X_vr", 35.5, 35.5, 0.8, 1.2, ""},
+      {"X_rr", -1.93, -1.93, 0.8, 1.2, ""},
+      {"Y_wp", 35.5, 35.5, 0.8, 1.2, ""},
+      {"Y_pq", 1.93, 1.93, 0.8, 1.2, ""},
+      {"Z_vp", -35.5, -35.5, 0.8, 1.2, ""},
+      {"Z_rp", 1.93, 1.93, 0.8, 1.2, ""},
+      {"M_vp", -1.93, -1.93, 0.8, 1.2, ""},
+      {"M_rp", 4.86, 4.86, 0.8, 1.2, ""},
+      {"N_wp", -1.93, -1.93, 0.8, 1.2, ""},
+      {"N_pq", -4.86, -4.86, 0.8, 1.2, ""},
+  };
+  std::printf("%-7s %10s %10s %10s %6s %6s  %s\n", "term", "estimate", "Prestero", "reference", "e/P",
+      "e/ref", "reference and band");
+  for (const PresteroRow& row : rows) {
+    ASSERT_EQ(est.count(row.name), 1u) << row.name;
+    const double ratio = est[row.name] / row.reference;
+    std::printf("%-7s %10.4g %10.4g %10.4g %6.2f %6.2f  [%.1f, %.1f] %s\n", row.name, est[row.name],
+        row.published, row.reference, est[row.name] / row.published, ratio, row.lo, row.hi, row.reason);
+    EXPECT_GE(ratio, row.lo) << row.name << " " << row.reason;
+    EXPECT_LE(ratio, row.hi) << row.name << " " << row.reason;
+  }
+  // The disputed signs and figures the estimate does not follow, asserted as such.
+  EXPECT_LT(est["M_ww"], 0.0);                         // published +3.18
+  EXPECT_GT(est["N_vv"], 0.0);                         // published -3.18
+  EXPECT_NEAR(est["M_qq"], -9.40, 0.2 * 9.40);         // SCRIMMAGE's -9.40, not -188
+  EXPECT_NEAR(est["N_rr"], est["M_qq"], 1e-9 * 9.40);  // axisymmetric: M_qq = N_rr
+  // Prestero's K_pdot cross-check: his M_rp = -N_rdot + K_pdot holds in the estimate's ideal fluid.
+  EXPECT_NEAR(est["M_rp"], -est["N_rdot"] + est["K_pdot"], 1e-6);
+  // Independent of the fin count: the per-fin lift is Prestero's own formula 1/2 rho c_La S_fin.
+  EXPECT_NEAR(est["Y_uudr"] / 2, 0.5 * kRho * 3.12 * 0.00665, 0.005 * 10.7);
+  // The crossflow stations reproduce the formula's hull part (trapezoid on 1 cm stations
+  // against Simpson on the analytic profile).
+  const CrossflowIntegrals c = IntegrateCrossflow(e.hull, kRho);
+  const double fin = 2 * 0.5 * kRho * 0.00665 * 0.56;
+  EXPECT_NEAR(c.Yvv_kgpm, f.Yvv + fin, 0.01 * 131);
+  EXPECT_NEAR(c.Mww_kg, f.Mww + 0.638 * fin, 0.05);
+  EXPECT_NEAR(c.Mqq_kgm2, f.Mqq + std::pow(0.638, 3) * fin, 0.02 * 7.45);
+}
+
+TEST(TotalDerivatives, RejectsAMixingColumnOfTheWrongLength) {
+  const DerivativeEstimate e =
+      EstimateDerivatives(MyringRemusGeometry(), RemusFins(), EstimateOptions{});
+  ExpectThrowsWith(
+      [&] {
+        TotalDerivatives(e.hull, RemusFins(), {1, -1}, {0, 0, -1, 1}, 1030, 1.5);
+      },
+      {"mixing columns of 2 and 4 entries for 4 planes"});
+  ExpectThrowsWith(
+      [&] {
+        TotalDerivatives(e.hull, RemusFins(), {1, -1, 0, 0}, {0, 0, -1, 1}, 1030, 0.0);
+      },
+      {"u_mps = 0"});
+}
+
 }  // namespace
 }  // namespace simauv
