@@ -325,11 +325,15 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
   set(HullIdx("Mwdot"), dg.int_x_mh / half_rho_L(4), "strip theory, +int x m_h dx (= Zqdot)");
   set(HullIdx("Nrdot"), -dg.int_x2_ms / half_rho_L(5), "strip theory, -int x^2 m_s dx");
   set(HullIdx("Mqdot"), -dg.int_x2_mh / half_rho_L(5), "strip theory, -int x^2 m_h dx");
-  // Roll: a body of revolution has no roll added inertia; the planes give it.
+  // Roll: a body of revolution has no roll added inertia; the planes give it.  On Prestero's
+  // REMUS this gives -0.0155 kg m^2.  Most transcriptions of Prestero (2001) list -0.0704,
+  // but his own M_rp = 4.86 = -N_rdot + K_pdot and N_pq = -4.86 = M_qdot - K_pdot need
+  // K_pdot = -0.02 +- 0.005 (SCRIMMAGE lists -0.0141): the estimate follows the formula.
   if (dg.int_mp > 0) {
     set(HullIdx("Kpdot"), -dg.int_mp / half_rho_L(5),
         "planes: -int k rho a^4 dx over the chords, a = tip radius, k = pi/16 per panel of a "
-        "pair, 1/(2 pi) per panel of a cruciform (Blevins), hull neglected");
+        "pair, 1/(2 pi) per panel of a cruciform (Blevins), hull neglected (REMUS: -0.0155 kg m^2, "
+        "Prestero's own M_rp and N_pq imply -0.02; the -0.0704 of most copies is not taken)");
   } else if (options.ixx_kgm2 > 0) {
     set(HullIdx("Kpdot"), -0.3 * options.ixx_kgm2 / half_rho_L(5),
         "no planes: Fossen's -0.3 Ixx, Ixx = " + Num(options.ixx_kgm2) + " kg m^2");
@@ -389,7 +393,8 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
   const std::string rate =
       "quasi-steady body lift at the local crossflow of its centre of pressure "
       "x_cp = " +
-      Num(dg.body_lift_cp_x_m) + " m (as Prestero derives the fins' rate terms): ";
+      Num(dg.body_lift_cp_x_m) +
+      " m (as Prestero derives the fins' rate terms; his set has no hull part): ";
   set(HullIdx("Zq"), -xi * zw, rate + "Z_uq = -x_cp Z_uw");
   set(HullIdx("Mq"), xi * xi * zw, rate + "M_uq = x_cp^2 Z_uw");
   set(HullIdx("Yr"), xi * zw, rate + "Y_ur = x_cp Y_uv");
@@ -407,18 +412,33 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
   hull.station_x_m = prof.x;
   for (double r : prof.r) hull.station_diameter_m.push_back(2.0 * r);
   hull.station_cd.assign(prof.x.size(), geometry.crossflow_cd);
+  // The dynamics take the moments by rigid-body kinematics (local crossflow w - x q, M = -int
+  // x dZ).  On REMUS the planform centroid lies aft of the centre of buoyancy, so M_ww < 0;
+  // Prestero's published M_ww = +3.18 / N_vv = -3.18 have the sign of a moment written
+  // +int x dZ (hydrodynamics.md s6), which the estimate does not follow.  His M_qq = -188 /
+  // N_rr = -94.0 are 22 and 11 times what his own formula gives on his profile (-8.45 kg m^2;
+  // SCRIMMAGE lists -9.40 for both); the stations give M_qq = N_rr, as axisymmetry requires.
   est.method["crossflow"] = "profile stations, 2-D crossflow Cd = " + Num(geometry.crossflow_cd) +
-                            " (Hoerner circular cylinder), integrated by the dynamics";
+                            " (Hoerner circular cylinder), integrated by the dynamics with "
+                            "M = -int x dZ, N = int x dY (Prestero's published M_ww, N_vv have "
+                            "the opposite sign; hydrodynamics.md s6)";
   for (const char* name : {"Yvabsv", "Zwabsw", "Mwabsw", "Nvabsv", "Yrabsr", "Zqabsq"}) {
     est.method[name] = "zero: the crossflow-drag stations give this term (integrated by the dynamics)";
   }
 
   // --- Plane lift slopes ---
+  // Each plane lifts 1/2 rho c_La S on its own, c_La with AR_e = 2 AR (the hull as a
+  // reflection plane: a pair acts as one wing of area 2 S), so a pair gives rho c_La S.
+  // Prestero (2001) tabulates Y_uudr = 9.64 for a pair, about 1/2 rho c_La S_fin (10.7 with
+  // his constants): one fin of each pair.  The estimate counts both (as PythonVehicleSimulator
+  // issue 7 doubled its rudder area); on REMUS its fin terms are 2.2 times his.
   for (const PlaneT<double>& p : planes) {
     const double cla = PlaneLiftSlope(p.aspect_ratio);
     est.plane_lift_slope_per_rad.push_back(cla);
     est.method["lift_slope:" + p.name] =
-        "[1/(2 pi 0.9) + 1/(pi 2 AR)]^-1, AR = " + Num(p.aspect_ratio) + ", hull as reflection plane";
+        "[1/(2 pi 0.9) + 1/(pi 2 AR)]^-1, AR = " + Num(p.aspect_ratio) +
+        ", hull as reflection plane; each plane lifts 1/2 rho c_La S on its own, a pair twice "
+        "the fin terms Prestero (2001) tabulates (he counts one fin per pair)";
   }
   return est;
 }
