@@ -31,8 +31,19 @@ int RunDerive(const DeriveArgs& a) {
   opt.rho_kgpm3 = a.rho;
   opt.speed_mps = a.speed_mps;
   const DerivativeEstimate est = EstimateDerivatives(*geometry, v.planes, opt);
+  // The totals as flown (hull, stations, planes with the estimated slopes, ideal fluid), for
+  // comparison with a published dimensional set such as Prestero's (2001).
+  std::vector<PlaneT<double>> planes = v.planes;
+  std::vector<double> rudder, sternplane;
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    planes[i].lift_slope_per_rad = est.plane_lift_slope_per_rad[i];
+    rudder.push_back(v.mixing[0](static_cast<int>(i), 0));
+    sternplane.push_back(v.mixing[0](static_cast<int>(i), 1));
+  }
+  const std::vector<TotalDerivative> totals =
+      TotalDerivatives(est.hull, planes, rudder, sternplane, a.rho, a.speed_mps);
   if (a.json) {
-    fmt::print("{}", DerivativeEstimateJson(est, v, a.rho));
+    fmt::print("{}", DerivativeEstimateJson(est, v, a.rho, &totals));
   } else {
     fmt::print("{}: derivatives estimated from geometry (L = {:.3f} m, rho = {:.0f} kg/m3)\n", v.name,
         est.hull.length_m, a.rho);
@@ -53,20 +64,10 @@ int RunDerive(const DeriveArgs& a) {
     for (std::size_t i = 0; i < v.planes.size(); ++i)
       fmt::print("plane {:<16} lift slope {:.3f} /rad (aspect ratio {:.2f})\n", v.planes[i].name,
           est.plane_lift_slope_per_rad[i], v.planes[i].aspect_ratio);
-    // The totals as flown (hull, stations, planes with the estimated slopes, ideal fluid), for
-    // comparison with a published dimensional set such as Prestero's (2001).
-    std::vector<PlaneT<double>> planes = v.planes;
-    std::vector<double> rudder, sternplane;
-    for (std::size_t i = 0; i < planes.size(); ++i) {
-      planes[i].lift_slope_per_rad = est.plane_lift_slope_per_rad[i];
-      rudder.push_back(v.mixing[0](static_cast<int>(i), 0));
-      sternplane.push_back(v.mixing[0](static_cast<int>(i), 1));
-    }
     fmt::print(
         "totals as Prestero (2001) tabulates them (SI, rad; u = {:g} m/s, mixing of mode '{}'):\n",
         a.speed_mps, v.mode_names[0]);
-    for (const TotalDerivative& t :
-        TotalDerivatives(est.hull, planes, rudder, sternplane, a.rho, a.speed_mps))
+    for (const TotalDerivative& t : totals)
       fmt::print("  {:<7} {:>11.4g}  {}\n", t.name, t.value, t.method);
   }
   if (!a.out.empty()) {

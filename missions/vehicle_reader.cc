@@ -469,8 +469,8 @@ void WriteHydrodynamicsYaml(const HullT<double>& hull,
   WriteAtomically(file, HydrodynamicsText(hull, method_notes));
 }
 
-std::string DerivativeEstimateJson(
-    const DerivativeEstimate& estimate, const Vehicle& vehicle, double rho_kgpm3) {
+std::string DerivativeEstimateJson(const DerivativeEstimate& estimate, const Vehicle& vehicle,
+    double rho_kgpm3, const std::vector<TotalDerivative>* totals) {
   nlohmann::json derivatives = nlohmann::json::object(), planes = nlohmann::json::array();
   for (int i = 0; i < kNumHullTerms; ++i) {
     const double c = estimate.hull.prime[i];
@@ -491,6 +491,12 @@ std::string DerivativeEstimateJson(
     j["friction"] = {{"area_m2", JsonNumber(estimate.hull.friction_area_m2)},
         {"roughness", JsonNumber(estimate.hull.friction_roughness)},
         {"method", it == estimate.method.end() ? "" : it->second}};
+  }
+  if (totals) {
+    nlohmann::json t = nlohmann::json::array();
+    for (const TotalDerivative& d : *totals)
+      t.push_back({{"name", d.name}, {"value", JsonNumber(d.value)}, {"method", d.method}});
+    j["totals"] = t;
   }
   return j.dump(2) + "\n";
 }

@@ -48,8 +48,9 @@ void WriteHydrodynamicsYaml(const HullT<double>& hull,
 
 /// `simauv derive --json`: the estimate as JSON text, {vehicle, reference_length_m, rho_kgpm3,
 /// derivatives: {SNAME: {value, method}} (nonzero ones), planes: [{name, lift_slope_per_rad,
-/// aspect_ratio}]}.
-std::string DerivativeEstimateJson(
-    const DerivativeEstimate& estimate, const Vehicle& vehicle, double rho_kgpm3);
+/// aspect_ratio}]}, and if `totals` is given, totals: [{name, value, method}] (SI, in its order;
+/// core/derivative_estimate.h, TotalDerivatives).
+std::string DerivativeEstimateJson(const DerivativeEstimate& estimate, const Vehicle& vehicle,
+    double rho_kgpm3, const std::vector<TotalDerivative>* totals = nullptr);
 
 }  // namespace simauv
