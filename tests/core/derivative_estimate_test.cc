@@ -666,6 +666,50 @@ TEST(EstimateDerivatives, RemusTotalsAgainstPresteroTermByTerm) {
   EXPECT_NEAR(c.Mqq_kgm2, f.Mqq + std::pow(0.638, 3) * fin, 0.02 * 7.45);
 }
 
+// The ideal-fluid part of the u x terms against Prestero's (2001) closed forms for them (his
+// "added-mass cross terms"): Z_uq = -X_udot, Y_ur = X_udot, M_uw = -(Z_wdot - X_udot),
+// N_uv = -(X_udot - Y_vdot), M_uq = -Z_qdot, N_ur = Y_rdot; and a lone fin pair's terms
+// against the lift of its two fins at x_fin: Y_uudr = rho c_La S, N_uudr = x_fin Y_uudr,
+// Y_ur = x_fin Y_uv = -x_fin rho c_La S (local crossflow v + x_fin r), N_ur = -x_fin^2 rho c_La S.
+TEST(TotalDerivatives, IdealFluidAndFinPartsHaveTheirClosedForms) {
+  constexpr double kRho = 1030, kU = 1.5;
+  DerivativeEstimate e = EstimateDerivatives(MyringRemusGeometry(), RemusFins(), EstimateOptions{});
+  HullT<double> ideal = e.hull;  // keep the added mass only
+  for (int i = 0; i < kNumHullTerms; ++i) {
+    if (kHullTerms[i].monomial != Monomial::kAccel) ideal.prime[i] = 0.0;
+  }
+  ideal.station_x_m.clear();
+  ideal.station_diameter_m.clear();
+  ideal.station_cd.clear();
+  ideal.friction_area_m2 = 0.0;
+  std::map<std::string, double> t;
+  for (const TotalDerivative& d : TotalDerivatives(ideal, {}, {}, {}, kRho, kU)) t[d.name] = d.value;
+  const double tol = 1e-6;
+  EXPECT_NEAR(t["Z_uq"], -t["X_udot"], tol);
+  EXPECT_NEAR(t["Y_ur"], t["X_udot"], tol);
+  EXPECT_NEAR(t["M_uw"], -(t["Z_wdot"] - t["X_udot"]), tol);
+  EXPECT_NEAR(t["N_uv"], -(t["X_udot"] - t["Y_vdot"]), tol);
+  EXPECT_NEAR(t["M_uq"], -t["Z_qdot"], tol);
+  EXPECT_NEAR(t["N_ur"], t["Y_rdot"], tol);
+  EXPECT_EQ(t["Y_uudr"], 0.0);
+
+  HullT<double> none = ideal;
+  none.prime.fill(0.0);
+  std::vector<PlaneT<double>> rudders = {RemusFins()[0], RemusFins()[1]};
+  for (PlaneT<double>& p : rudders) p.lift_slope_per_rad = 3.0;
+  t.clear();
+  for (const TotalDerivative& d : TotalDerivatives(none, rudders, {1, -1}, {0, 0}, kRho, kU)) {
+    t[d.name] = d.value;
+  }
+  const double pair = kRho * 3.0 * 0.00665, x_fin = -0.638;
+  EXPECT_NEAR(t["Y_uudr"], pair, 1e-6 * pair);
+  EXPECT_NEAR(t["N_uudr"], x_fin * pair, 1e-6 * pair);
+  EXPECT_NEAR(t["Y_uv"], -pair, 1e-4 * pair);          // atan2 and tanh are linear to 1e-10 here
+  EXPECT_NEAR(t["Y_ur"], x_fin * -pair, 1e-4 * pair);  // Y = Y_uv u (v + x_fin r)
+  EXPECT_NEAR(t["N_ur"], -x_fin * x_fin * pair, 1e-4 * pair);
+  EXPECT_EQ(t["Z_uuds"], 0.0);
+}
+
 TEST(TotalDerivatives, RejectsAMixingColumnOfTheWrongLength) {
   const DerivativeEstimate e =
       EstimateDerivatives(MyringRemusGeometry(), RemusFins(), EstimateOptions{});
