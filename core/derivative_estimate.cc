@@ -9,6 +9,8 @@
 #include <stdexcept>
 
 #include "core/hull_coefficients.h"
+#include "core/hull_forces.h"
+#include "core/hydroplanes.h"
 #include "core/units.h"
 
 namespace simauv {
@@ -323,11 +325,15 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
   set(HullIdx("Mwdot"), dg.int_x_mh / half_rho_L(4), "strip theory, +int x m_h dx (= Zqdot)");
   set(HullIdx("Nrdot"), -dg.int_x2_ms / half_rho_L(5), "strip theory, -int x^2 m_s dx");
   set(HullIdx("Mqdot"), -dg.int_x2_mh / half_rho_L(5), "strip theory, -int x^2 m_h dx");
-  // Roll: a body of revolution has no roll added inertia; the planes give it.
+  // Roll: a body of revolution has no roll added inertia; the planes give it.  On Prestero's
+  // REMUS this gives -0.0155 kg m^2.  Most transcriptions of Prestero (2001) list -0.0704,
+  // but his own M_rp = 4.86 = -N_rdot + K_pdot and N_pq = -4.86 = M_qdot - K_pdot need
+  // K_pdot = -0.02 +- 0.005 (SCRIMMAGE lists -0.0141): the estimate follows the formula.
   if (dg.int_mp > 0) {
     set(HullIdx("Kpdot"), -dg.int_mp / half_rho_L(5),
         "planes: -int k rho a^4 dx over the chords, a = tip radius, k = pi/16 per panel of a "
-        "pair, 1/(2 pi) per panel of a cruciform (Blevins), hull neglected");
+        "pair, 1/(2 pi) per panel of a cruciform (Blevins), hull neglected (REMUS: -0.0155 kg m^2, "
+        "Prestero's own M_rp and N_pq imply -0.02; the -0.0704 of most copies is not taken)");
   } else if (options.ixx_kgm2 > 0) {
     set(HullIdx("Kpdot"), -0.3 * options.ixx_kgm2 / half_rho_L(5),
         "no planes: Fossen's -0.3 Ixx, Ixx = " + Num(options.ixx_kgm2) + " kg m^2");
@@ -387,7 +393,8 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
   const std::string rate =
       "quasi-steady body lift at the local crossflow of its centre of pressure "
       "x_cp = " +
-      Num(dg.body_lift_cp_x_m) + " m (as Prestero derives the fins' rate terms): ";
+      Num(dg.body_lift_cp_x_m) +
+      " m (as Prestero derives the fins' rate terms; his set has no hull part): ";
   set(HullIdx("Zq"), -xi * zw, rate + "Z_uq = -x_cp Z_uw");
   set(HullIdx("Mq"), xi * xi * zw, rate + "M_uq = x_cp^2 Z_uw");
   set(HullIdx("Yr"), xi * zw, rate + "Y_ur = x_cp Y_uv");
@@ -405,20 +412,176 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
   hull.station_x_m = prof.x;
   for (double r : prof.r) hull.station_diameter_m.push_back(2.0 * r);
   hull.station_cd.assign(prof.x.size(), geometry.crossflow_cd);
+  // The dynamics take the moments by rigid-body kinematics (local crossflow w - x q, M = -int
+  // x dZ).  On REMUS the planform centroid lies aft of the centre of buoyancy, so M_ww < 0;
+  // Prestero's published M_ww = +3.18 / N_vv = -3.18 have the sign of a moment written
+  // +int x dZ (hydrodynamics.md s6), which the estimate does not follow.  His M_qq = -188 /
+  // N_rr = -94.0 are 22 and 11 times what his own formula gives on his profile (-8.45 kg m^2;
+  // SCRIMMAGE lists -9.40 for both); the stations give M_qq = N_rr, as axisymmetry requires.
   est.method["crossflow"] = "profile stations, 2-D crossflow Cd = " + Num(geometry.crossflow_cd) +
-                            " (Hoerner circular cylinder), integrated by the dynamics";
+                            " (Hoerner circular cylinder), integrated by the dynamics with "
+                            "M = -int x dZ, N = int x dY (Prestero's published M_ww, N_vv have "
+                            "the opposite sign; hydrodynamics.md s6)";
   for (const char* name : {"Yvabsv", "Zwabsw", "Mwabsw", "Nvabsv", "Yrabsr", "Zqabsq"}) {
     est.method[name] = "zero: the crossflow-drag stations give this term (integrated by the dynamics)";
   }
 
   // --- Plane lift slopes ---
+  // Each plane lifts 1/2 rho c_La S on its own, c_La with AR_e = 2 AR (the hull as a
+  // reflection plane: a pair acts as one wing of area 2 S), so a pair gives rho c_La S.
+  // Prestero (2001) tabulates Y_uudr = 9.64 for a pair, about 1/2 rho c_La S_fin (10.7 with
+  // his constants): one fin of each pair.  The estimate counts both (as PythonVehicleSimulator
+  // issue 7 doubled its rudder area); on REMUS its fin terms are 2.2 times his.
   for (const PlaneT<double>& p : planes) {
     const double cla = PlaneLiftSlope(p.aspect_ratio);
     est.plane_lift_slope_per_rad.push_back(cla);
     est.method["lift_slope:" + p.name] =
-        "[1/(2 pi 0.9) + 1/(pi 2 AR)]^-1, AR = " + Num(p.aspect_ratio) + ", hull as reflection plane";
+        "[1/(2 pi 0.9) + 1/(pi 2 AR)]^-1, AR = " + Num(p.aspect_ratio) +
+        ", hull as reflection plane; each plane lifts 1/2 rho c_La S on its own, a pair twice "
+        "the fin terms Prestero (2001) tabulates (he counts one fin per pair)";
   }
   return est;
+}
+
+std::vector<TotalDerivative> TotalDerivatives(const HullT<double>& hull,
+    const std::vector<PlaneT<double>>& planes, const std::vector<double>& rudder_mix,
+    const std::vector<double>& sternplane_mix, double rho_kgpm3, double u_mps, double nu_m2ps) {
+  if (rudder_mix.size() != planes.size() || sternplane_mix.size() != planes.size()) {
+    throw std::invalid_argument("TotalDerivatives: mixing columns of " +
+                                std::to_string(rudder_mix.size()) + " and " +
+                                std::to_string(sternplane_mix.size()) + " entries for " +
+                                std::to_string(planes.size()) + " planes (expected one per plane)");
+  }
+  if (!std::isfinite(u_mps) || u_mps <= 0) {
+    throw std::invalid_argument("TotalDerivatives: u_mps = " + Num(u_mps) + " (expected > 0)");
+  }
+  const double rho = rho_kgpm3;
+  const Mat6T<double> MA = AddedMassMatrix<double>(hull, rho);
+  std::vector<TotalDerivative> out;
+  auto add = [&](const char* name, double value, const std::string& method) {
+    out.push_back({name, value, method});
+  };
+  enum { X = 0, Y, Z, K, M, N };
+  enum { U = 0, V, W, P, Q, R };
+
+  // Acceleration terms: -M_A.
+  const std::string ma = "-M_A entry (strip theory, Lamb, planes' roll inertia)";
+  add("X_udot", -MA(X, U), ma);
+  add("Y_vdot", -MA(Y, V), ma);
+  add("Y_rdot", -MA(Y, R), ma);
+  add("Z_wdot", -MA(Z, W), ma);
+  add("Z_qdot", -MA(Z, Q), ma);
+  add("K_pdot", -MA(K, P), ma);
+  add("M_wdot", -MA(M, W), ma);
+  add("M_qdot", -MA(M, Q), ma);
+  add("N_vdot", -MA(N, V), ma);
+  add("N_rdot", -MA(N, R), ma);
+
+  // Axial drag of the hull alone.
+  {
+    Vec6T<double> nu = Vec6T<double>::Zero();
+    nu(U) = u_mps;
+    const double x = (HullDerivativeWrench<double>(hull, rho, nu) +
+                      FrictionDragWrench<double>(hull, rho, nu_m2ps, nu))(X);
+    add("X_uu", x / (u_mps * u_mps),
+        "hull axial drag (Xuu or the ITTC-57 friction model) at " + Num(u_mps) +
+            " m/s over u^2; planes' drag excluded");
+  }
+
+  // Lift-type (linear) wrench: hull derivative terms, planes, ideal-fluid coupling; the
+  // crossflow stations are quadratic and left out (their regularisation at zero crossflow
+  // is not a derivative of the model's physics).
+  auto linear = [&](const Vec6T<double>& nu, double rudder, double stern) {
+    Vec6T<double> f = HullDerivativeWrench<double>(hull, rho, nu) - AddedMassCoriolis<double>(MA, nu);
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+      f += PlaneWrench<double>(planes[i], rudder * rudder_mix[i] + stern * sternplane_mix[i], nu, rho);
+    }
+    return f;
+  };
+  constexpr double kStep = 1e-5;  // m/s, rad/s, rad: central differences
+  auto d_velocity = [&](int dof, int col) {
+    Vec6T<double> a = Vec6T<double>::Zero(), b = Vec6T<double>::Zero();
+    a(U) = b(U) = u_mps;
+    a(col) += kStep;
+    b(col) -= kStep;
+    return (linear(a, 0, 0)(dof) - linear(b, 0, 0)(dof)) / (2 * kStep) / u_mps;
+  };
+  const std::string lin = "d/d(state) of hull terms + planes - C_A(nu) nu at u = " + Num(u_mps) +
+                          " m/s, over u (central difference)";
+  add("Y_uv", d_velocity(Y, V), lin);
+  add("Y_ur", d_velocity(Y, R), lin);
+  add("Z_uw", d_velocity(Z, W), lin);
+  add("Z_uq", d_velocity(Z, Q), lin);
+  add("M_uw", d_velocity(M, W), lin);
+  add("M_uq", d_velocity(M, Q), lin);
+  add("N_uv", d_velocity(N, V), lin);
+  add("N_ur", d_velocity(N, R), lin);
+  auto d_command = [&](int dof, bool rudder) {
+    Vec6T<double> nu = Vec6T<double>::Zero();
+    nu(U) = u_mps;
+    const double up = rudder ? linear(nu, kStep, 0)(dof) : linear(nu, 0, kStep)(dof);
+    const double dn = rudder ? linear(nu, -kStep, 0)(dof) : linear(nu, 0, -kStep)(dof);
+    return (up - dn) / (2 * kStep) / (u_mps * u_mps);
+  };
+  const std::string fin = "d/d(virtual command) of the planes at u = " + Num(u_mps) + " m/s, over u^2";
+  add("Y_uudr", d_command(Y, true), fin);
+  add("N_uudr", d_command(N, true), fin);
+  add("Z_uuds", d_command(Z, false), fin);
+  add("M_uuds", d_command(M, false), fin);
+
+  // Quadratic terms: pure motion at unit speed, u = 0.
+  auto pure = [&](int col) {
+    Vec6T<double> nu = Vec6T<double>::Zero();
+    nu(col) = 1.0;
+    Vec6T<double> f =
+        HullDerivativeWrench<double>(hull, rho, nu) + CrossflowDragWrench<double>(hull, rho, nu);
+    Vec6T<double> fp = Vec6T<double>::Zero();
+    for (const PlaneT<double>& p : planes) fp += PlaneWrench<double>(p, 0.0, nu, rho);
+    return std::make_pair(f, fp);
+  };
+  auto quad = [&](const char* name, int dof, int col) {
+    const auto [f, fp] = pure(col);
+    add(name, f(dof) + fp(dof),
+        "pure motion at unit speed, u = 0: crossflow stations + quadratic hull terms " + Num(f(dof)) +
+            ", planes " + Num(fp(dof)));
+  };
+  quad("Y_vv", Y, V);
+  quad("Z_ww", Z, W);
+  quad("M_ww", M, W);
+  quad("N_vv", N, V);
+  quad("Y_rr", Y, R);
+  quad("Z_qq", Z, Q);
+  quad("M_qq", M, Q);
+  quad("N_rr", N, R);
+  quad("K_pp", K, P);
+
+  // Ideal-fluid products: -C_A(nu) nu is a quadratic form, so a mixed central difference is
+  // exact: d2F/(da db) for a != b; for a == b the coefficient of a^2 is half of d2F/da2.
+  auto ideal = [&](const char* name, int dof, int a, int b) {
+    auto f = [&](double sa, double sb) {
+      Vec6T<double> nu = Vec6T<double>::Zero();
+      nu(a) += sa;
+      nu(b) += sb;
+      return -AddedMassCoriolis<double>(MA, nu)(dof);
+    };
+    const double h = 1e-3;
+    const double value = a == b ? (f(h, 0) + f(-h, 0) - 2 * f(0, 0)) / (2 * h * h)
+                                : (f(h, h) - f(h, -h) - f(-h, h) + f(-h, -h)) / (4 * h * h);
+    add(name, value, "ideal fluid, -C_A(nu) nu from M_A");
+  };
+  ideal("X_wq", X, W, Q);
+  ideal("X_qq", X, Q, Q);
+  ideal("X_vr", X, V, R);
+  ideal("X_rr", X, R, R);
+  ideal("Y_wp", Y, W, P);
+  ideal("Y_pq", Y, P, Q);
+  ideal("Z_vp", Z, V, P);
+  ideal("Z_rp", Z, R, P);
+  ideal("M_vp", M, V, P);
+  ideal("M_rp", M, R, P);
+  ideal("N_wp", N, W, P);
+  ideal("N_pq", N, P, Q);
+  return out;
 }
 
 }  // namespace simauv
