@@ -7,13 +7,13 @@
 rate_hz: {value: 10, source: assumption, note: "a small vehicle's autopilot runs faster than Theseus's"}
 mode: {value: standard, source: assumption, note: "the one REMUS mode: rudder pair for yaw, stern-plane pair for pitch"}
 feedback:
-  rudder: {value: [1.0, 0, 0, 0.5, 0, 0, 0, 0], source: assumption, note: "yaw P 1 rad/rad, yaw-rate D 0.5 s"}
-  sternplane: {value: [0, 1.5, 0, 0, 0.6, 0, -0.15, -0.3], source: assumption, note: "pitch P 1.5, pitch-rate D 0.6 s; depth through pitch: -0.15 rad/m (0.1 rad of pitch per m of error), depth rate -0.3 rad per m/s"}
+  rudder: {value: [1.0, 0, 0, 2.0, 0, 0, 0, 0], source: assumption, note: "yaw P 1 rad/rad, yaw-rate D 2 s. Prestero's REMUS is directionally unstable with the rudder fixed (C = Y_v N_r - N_v (Y_r - m u) = -550 u^2 < 0 from Y_uv -28.6, N_uv -24.0, Y_ur 5.22, N_ur -2.00, m 30.51); the yaw-rate gain K adds -6.15 u^2 K to N_r and +9.64 u^2 K to Y_r, and C > 0 needs u K > 1.35 m, K > 0.90 s at 1.5 m/s (1.35 s at 1 m/s). With the earlier 0.5 s the loop was linearly unstable and the heading swung +-6 deg with a 6.6 s period, held by the quadratic yaw damping (a limit cycle); 2 s is stable from 0.8 to 2.5 m/s"}
+  sternplane: {value: [0, 2.0, 0, 0, 2.0, 0, -0.2, -0.4], source: assumption, note: "pitch P 2 rad/rad, pitch-rate D 2 s (the vertical plane has the same instability as the horizontal, M_uw +24.0 against a small BG moment, 5.9 N m/rad: with D 0.6 s pitch rang +-1.5 deg at a 12 s period after a depth step); depth through pitch: -0.2 rad/m (0.1 rad of pitch per m of error), depth rate -0.4 rad per m/s (0.2 rad of pitch per m/s)"}
   bowplane: {value: [0, 0, 0, 0, 0, 0, 0, 0], source: assumption, note: "no bow planes"}
   roll: {value: [0, 0, 0, 0, 0, 0, 0, 0], source: assumption, note: "no roll control: roll is left to the metacentric height"}
 integral:
   rudder: {value: [0.02, 0, 0, 0, 0, 0, 0, 0], source: assumption, note: "slow heading integral against currents"}
-  sternplane: {value: [0, 0, 0, 0, 0, 0, -0.01, 0], source: assumption, note: "slow depth integral against residual buoyancy"}
+  sternplane: {value: [0, 0, 0, 0, 0, 0, -0.002, 0], source: assumption, note: "slow depth integral against residual buoyancy; -0.01 wound up during the 0.5 m/s rate-limited ramp of a depth order (3 m behind the set point for 20 s) and overshot a 10 m step by 0.43 m, -0.002 by 0.08 m"}
 pitch_correction_deg: {value: 0, source: assumption, note: "no preset pitch correction on REMUS"}
 virtual_limit_deg: {value: 13.6, source: assumption, note: "the fin stop of planes.yaml"}
 integrator_limit: {value: 10, source: assumption, note: "rad s or m s: 0.1 rad of fin from the depth integral"}
