@@ -1,3 +1,7 @@
+# REMUS 100 step responses with its own controller (control.yaml, 10 Hz), heading mode:
+# level at 10 m and 1.5 m/s, a 10 m depth order at 20 s (the set point ramps at the
+# control file's 0.5 m/s depth-rate limit), a 30 deg heading order at 120 s (ramped at
+# 10 deg/s).  tests/missions/remus100_test.cc holds the settling times and overshoots.
 name: remus_steps
 description: "REMUS 100 at 1.5 m/s: a 10 m depth step at 20 s, a 30 deg heading step at 120 s"
 vehicle: remus100

@@ -21,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The shipped vehicle and the readers' test fixture (remus100 ships only hydrodynamics and planes).
+// The shipped vehicles and the readers' test fixture.
 fs::path Shipped(const std::string& name) {
   return name == "minimal" ? fs::path(SIMAUV_TEST_DATA_DIR) / "vehicles" / name
                            : fs::path(SIMAUV_DATA_DIR) / "vehicles" / name;
@@ -130,7 +130,7 @@ TEST_P(ShippedVehicle, WriterRoundTripOfEveryRow) {
   fs::remove_all(out);
 }
 
-INSTANTIATE_TEST_SUITE_P(Vehicles, ShippedVehicle, ::testing::Values("theseus", "minimal"));
+INSTANTIATE_TEST_SUITE_P(Vehicles, ShippedVehicle, ::testing::Values("theseus", "remus100", "minimal"));
 
 TEST(QuantityTable, NamesAreUniqueAndEveryPatternExpands) {
   const Vehicle v = ReadVehicle(Shipped("theseus"));

@@ -78,10 +78,8 @@ TEST(ControlReader, TheseusFileReadsWithUnitsConverted) {
 }
 
 TEST(ControlReader, Remus100FileReads) {
-  // The REMUS folder has no mass or power file yet: its mode names stand in for the vehicle.
-  Vehicle v;
-  v.mode_names = {"standard", "standard_2", "standard_3"};
-  const ControllerGains g = ReadControllerGains(fs::path(SIMAUV_DATA_DIR) / "vehicles" / "remus100", v);
+  const fs::path folder = fs::path(SIMAUV_DATA_DIR) / "vehicles" / "remus100";
+  const ControllerGains g = ReadControllerGains(folder, ReadVehicle(folder));
   EXPECT_EQ(g.mode, 0);
   EXPECT_EQ(g.rate_hz, 10.0);
   EXPECT_LT(g.feedback(kSternplane, kDepth), 0) << "depth through pitch: too deep wants nose up";
