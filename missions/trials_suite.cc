@@ -91,9 +91,16 @@ std::optional<double> Cell(const Table2& t, const std::string& q, const std::str
 }
 
 // A mission file flown with the vehicle folder given (its control.yaml and the mission's
-// overrides), summarised with the analyses it asks for.
-TrialsFlight Fly(const fs::path& mission, const fs::path& vehicle_folder) {
-  const MissionFile mf = ReadMission(mission);
+// overrides), summarised with the analyses it asks for.  `flown_sog_mps` > 0 replaces the
+// mission's start speed and every speed-over-ground set point of its schedule (the Table 1
+// cases fly at the speed the trials achieved, not at their set point).
+TrialsFlight Fly(const fs::path& mission, const fs::path& vehicle_folder, double flown_sog_mps = 0) {
+  MissionFile mf = ReadMission(mission);
+  if (flown_sog_mps > 0) {
+    mf.spec.start_speed_mps = flown_sog_mps;
+    for (TimedSetPoints& entry : mf.spec.schedule)
+      if (entry.set_points.speed_control) entry.set_points.speed_mps = flown_sog_mps;
+  }
   const Vehicle v = ReadVehicle(vehicle_folder);
   ControllerGains gains = ReadControllerGains(vehicle_folder, v);
   mf.controller.ApplyTo(&gains);
@@ -239,7 +246,10 @@ TrialsScoreboard RunTrialsSuite(
   b.compare = compare.string();
   const CsvTable t1 = ReadCsvTable(suite.table1);
   const Table2 t2 = ReadTable2(suite.table2);
-  // The rows, with the trials and the paper's columns.
+  // The rows, with the trials and the paper's columns.  Table 1 is flown at the achieved
+  // speeds (trials_speed_mps), where the drag was calibrated: the rpm rows then compare
+  // like with like, and the speed row is the condition flown, not a prediction.
+  std::vector<double> level_sog_mps;
   for (const TrialsCase& c : suite.level) {
     int row = -1;
     const int sp = t1.Require("speed_setpoint_mps");
@@ -250,6 +260,7 @@ TrialsScoreboard RunTrialsSuite(
           "a Table 1 row for each level case of " + suite.file.string());
     const std::vector<double>& v = t1.rows[row];
     const auto col = [&](const char* n) { return v[t1.Require(n)]; };
+    level_sog_mps.push_back(col("trials_speed_mps"));
     b.rows.push_back({"Table 1", "speed", "m/s", Condition(c.speed_mps), col("trials_speed_mps"),
         col("trials_speed_sigma_mps"), col("simauv_paper_speed_mps"), {}, {}, {},
         suite.level_calibration});
@@ -275,7 +286,8 @@ TrialsScoreboard RunTrialsSuite(
   }
   auto fly_all = [&](const fs::path& folder) {
     std::vector<TrialsFlight> out;
-    for (const TrialsCase& c : suite.level) out.push_back(Fly(c.mission, folder));
+    for (std::size_t c = 0; c < suite.level.size(); ++c)
+      out.push_back(Fly(suite.level[c].mission, folder, level_sog_mps[c]));
     for (const TrialsCase& c : suite.dive_climb) out.push_back(Fly(c.mission, folder));
     if (suite.figure3) out.push_back(Fly(*suite.figure3, folder));
     return out;

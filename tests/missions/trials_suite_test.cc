@@ -8,11 +8,15 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <nlohmann/json.hpp>
 
 #include "core/units.h"
 #include "missions/input_error.h"
+#include "core/trim.h"
 #include "missions/simulation_run.h"
+#include "missions/vehicle_reader.h"
 #include "scratch_folder.h"
 
 namespace simauv {
@@ -57,9 +61,27 @@ TEST(TrialsSuite, ScoreboardAgainstThePaperAndSimulate) {
   EXPECT_DOUBLE_EQ(*b.rows[3].trials, -0.07);
   EXPECT_DOUBLE_EQ(*b.rows[8].paper, 3.90);
   EXPECT_FALSE(b.rows[8].calibration);
-  // The simauv column is what simulate flies for the same mission file.
-  const MissionRun level = FlyMissionFile(s.level[0].mission);
+  // The simauv column is what simulate flies for the same mission file, Table 1 at the
+  // speed the trials achieved (1.534 m/s) instead of the 1.5 m/s set point.
+  std::ifstream in(s.level[0].mission);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t at = 0; (at = text.find("speed_mps: 1.5}", at)) != std::string::npos;)
+    text.replace(at, 15, "speed_mps: 1.534}");
+  const testing::ScratchFolder dir;
+  const MissionRun level = FlyMissionFile(dir.Write("level_1p534.yaml", text));
+  EXPECT_NEAR(level.summary.steady->sog_mps, 1.534, 1e-3);
   EXPECT_DOUBLE_EQ(*b.rows[1].simauv, level.summary.steady->rpm);
+  EXPECT_DOUBLE_EQ(*b.rows[0].simauv, level.summary.steady->stw_mps);
+  // At the achieved speed the closed loop turns the rpm of the trim table at 1.534 m/s
+  // (173.32, a steady solve with the planes at zero) to within 1 rpm: the closed loop holds
+  // 0.65 deg of pitch with its preset 1 deg pitch correction, whose plane and induced drag
+  // cost about 0.4 %.  At the 1.5 m/s set point it turned 170.3, 2 % low.
+  TrimOptions o;
+  o.speed_mps = 1.534;
+  const TrimResult trim = SolveTrim(ReadVehicle(kTheseus), Environment{}, o);
+  ASSERT_TRUE(trim.converged);
+  EXPECT_NEAR(*b.rows[1].simauv, trim.rpm, 1.0);
+  EXPECT_NEAR(*b.rows[1].simauv, 173.9, 2.1) << "inside Table 1's one-sigma band";
   const MissionRun dive = FlyMissionFile(s.dive_climb[0].mission);
   EXPECT_DOUBLE_EQ(*b.rows[7].simauv, dive.summary.dive_climb->metrics.max_dive_pitch_rad * kDegPerRad);
   // summary.json declares its kind and carries the rows.
