@@ -72,6 +72,11 @@ void ReadEnvironment(MapReader& e, Environment* env) {
   env->rho_kgpm3 = e.OptionalPlainNumber(
                         "water_density_kgpm3", Interval::Closed(980, 1100), "fresh to dense sea water")
                        .value_or(env->rho_kgpm3);
+  // Fresh water at 40 C (0.66e-6) to sea water at -2 C (about 1.9e-6); ITTC (2011) tables.
+  env->kinematic_viscosity_m2ps =
+      e.OptionalPlainNumber("kinematic_viscosity_m2ps", Interval::Closed(0.6e-6, 2.0e-6),
+           "water between -2 and 40 C in m^2/s (sea water at 15 C: 1.19e-6, the default)")
+          .value_or(env->kinematic_viscosity_m2ps);
   if (std::optional<MapReader> c = e.OptionalSub("current")) {
     const Interval range = Interval::Closed(-kMaxCurrentMps, kMaxCurrentMps);
     if (OneOf(*c, "north_mps", "speed_mps", "north_mps and east_mps", "speed_mps and towards_deg",

@@ -56,6 +56,7 @@ json SpecJson(const MissionFile& mf, const LocalGeoFrame* frame) {
   }
   j["environment"] = {{"water_density_kgpm3", s.environment.rho_kgpm3},
       {"gravity_mps2", s.environment.gravity_mps2},
+      {"kinematic_viscosity_m2ps", s.environment.kinematic_viscosity_m2ps},
       {"current_north_mps", s.environment.current_N_mps.x()},
       {"current_east_mps", s.environment.current_N_mps.y()}};
   for (const TimedSetPoints& t : s.schedule) {

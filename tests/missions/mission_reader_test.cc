@@ -9,7 +9,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/hull_forces.h"
+#include "core/units.h"
 #include "missions/input_error.h"
+#include "missions/vehicle_reader.h"
 #include "tests/missions/scratch_folder.h"
 
 namespace simauv {
@@ -37,6 +40,7 @@ controller: {{rate_hz: 4, mode: no_roll}}
 start: {{north_m: 10, east_m: -5, depth_m: 10, heading_deg: 90, speed_mps: 1.5}}
 environment:
   water_density_kgpm3: 1020
+  kinematic_viscosity_m2ps: 1.83e-6
   current: {{speed_mps: 0.2, towards_deg: 90}}
 navigation:
   mode: pilot
@@ -99,6 +103,7 @@ TEST(MissionReader, PilotMissionReadsWithUnitsConverted) {
   EXPECT_EQ(s.start_east_m, -5);
   EXPECT_DOUBLE_EQ(s.start_heading_rad, 90 * kRad);
   EXPECT_EQ(s.environment.rho_kgpm3, 1020);
+  EXPECT_EQ(s.environment.kinematic_viscosity_m2ps, 1.83e-6);
   EXPECT_NEAR(s.environment.current_N_mps.x(), 0.0, 1e-15);
   EXPECT_DOUBLE_EQ(s.environment.current_N_mps.y(), 0.2) << "towards east";
   EXPECT_EQ(s.mode, NavigationMode::kPilot);
@@ -126,6 +131,34 @@ TEST(MissionReader, PilotMissionReadsWithUnitsConverted) {
   ASSERT_TRUE(mf.steady);
   EXPECT_EQ(mf.steady->from_s, 10.0);
   EXPECT_TRUE(std::isinf(mf.steady->to_s));
+}
+
+// The mission's water sets the Reynolds number of the hull's friction drag: Theseus's
+// axial drag (the ITTC-57 line times the calibrated friction area) in the pilot mission's
+// 1.83e-6 m^2/s (sea water near 0 C) against the default 1.19e-6 (15 C), at 2 m/s, equals
+// the ratio of the line's coefficients worked by hand; the default is unchanged when the
+// mission does not give the key.
+TEST(MissionReader, FrictionDragFollowsTheMissionsViscosity) {
+  ScratchFolder scratch;
+  const MissionSpec cold = ReadMission(scratch.Write("cold.yaml", PilotMission())).spec;
+  const MissionSpec plain = ReadMission(scratch.Write("plain.yaml", WaypointMission())).spec;
+  EXPECT_EQ(plain.environment.kinematic_viscosity_m2ps, kSeaWaterKinematicViscosityM2ps);
+  const Vehicle theseus = ReadVehicle(fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus");
+  Vec6T<double> nu = Vec6T<double>::Zero();
+  nu(0) = 2.0;
+  const auto drag = [&](const Environment& env) {
+    return -FrictionDragWrench<double>(theseus.hull, env.rho_kgpm3, env.kinematic_viscosity_m2ps, nu)(
+               0) /
+           env.rho_kgpm3;
+  };
+  const auto cf = [&](double nu_m2ps) {
+    const double re = 2.0 * theseus.hull.length_m / nu_m2ps;
+    return 0.075 / std::pow(std::log10(re) - 2, 2) + theseus.hull.friction_roughness;
+  };
+  const double expected = cf(1.83e-6) / cf(kSeaWaterKinematicViscosityM2ps);
+  // 1e-5: the friction line is held below Re 1e5 (kFrictionReFloor), 2e-7 of C_F at Re 1e7.
+  EXPECT_NEAR(drag(cold.environment) / drag(plain.environment), expected, 1e-5);
+  EXPECT_GT(expected, 1.04) << "cold water: about 5 % more friction drag";
 }
 
 TEST(MissionReader, GeographicWaypointRoundTripsThroughTheLocalPlane) {
@@ -255,6 +288,17 @@ TEST(MissionReaderError, OutOfRange) {
   const Outcome o = ReadPilotEdited("battery_reserve_soc: 0.2", "battery_reserve_soc: 20");
   EXPECT_EQ(o.message,
       o.at + "key 'stop.battery_reserve_soc' = 20: expected a number in [0, 1) (state of charge)");
+}
+
+TEST(MissionReaderError, ViscosityInTheWrongUnit) {
+  // 1.19 is the sea-water value in mm^2/s (centistokes): the key's unit is m^2/s.
+  const Outcome o =
+      ReadPilotEdited("kinematic_viscosity_m2ps: 1.83e-6", "kinematic_viscosity_m2ps: 1.19");
+  EXPECT_EQ(
+      o.message, o.at +
+                     "key 'environment.kinematic_viscosity_m2ps' = 1.19: expected a number in [6e-07, "
+                     "2e-06] (water between -2 and 40 C in m^2/s (sea water at 15 C: 1.19e-6, the "
+                     "default))");
 }
 
 TEST(MissionReaderError, BothAlternatives) {
