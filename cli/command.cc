@@ -91,8 +91,8 @@ std::string BuiltinVehiclesFooter() {
   const std::vector<std::string> names = BuiltinVehicleNames();
   if (names.empty())
     return "Built-in vehicles: none found (set SIMAUV_DATA_DIR to a data folder with vehicles/).";
-  // A folder without vehicle.yaml (REMUS 100 today: geometry, hydrodynamics, planes and
-  // control only) serves `derive`, but cannot be flown: it is not listed as a vehicle.
+  // A folder without vehicle.yaml (e.g. geometry, hydrodynamics, planes and control only)
+  // serves `derive`, but cannot be flown: it is not listed as a vehicle.
   const std::filesystem::path dir = DataDirectory() / "vehicles";
   std::string list, partial;
   for (const std::string& n : names) {

@@ -22,7 +22,10 @@ expect "mistyped flag with =" 2 "did you mean '--vehicle'?" "$SIMAUV" trim --veh
 expect "mistyped subcommand" 2 "unknown subcommand 'trm': did you mean 'trim'?" "$SIMAUV" trm --speed 2
 expect "--help lists the built-in vehicles" 0 "Built-in vehicles (--vehicle NAME): .*theseus" "$SIMAUV" --help
 expect "trim --help lists the built-in vehicles" 0 "Built-in vehicles (--vehicle NAME): .*theseus" "$SIMAUV" trim --help
+expect "--help lists remus100 as flyable (it has a vehicle.yaml)" 0 "Built-in vehicles (--vehicle NAME): .*remus100" "$SIMAUV" --help
 expect "bad input is 2" 2 "bad input: --vehicle" "$SIMAUV" trim --vehicle nosuch
+expect "the --vehicle error lists remus100" 2 "expected a vehicle folder or one of: .*remus100" "$SIMAUV" trim --vehicle nosuch
+expect "remus100 trims" 0 "REMUS 100 steady level flight" "$SIMAUV" trim --vehicle remus100 --speed 1.51 --rho 1030 --depth 10
 expect "unwritable output is 4" 4 "I/O error: /dev/null/x" \
   "$SIMAUV" simulate "$SRC/missions/theseus/level_2p0.yaml" --out /dev/null/x
 if [ $failures -ne 0 ]; then
