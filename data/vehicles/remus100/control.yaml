@@ -1,6 +1,11 @@
 # REMUS 100 control computer, in simauv's set-point law (core/controller.h).  Hydroid does
-# not publish its autopilot gains; these are plausible PD(+I) values for a 1.6 m, 37 kg
-# vehicle at 1.5 m/s with 13.6 deg fins, all assumptions.  REMUS has no bow planes and no
+# not publish its autopilot gains; these are PD(+I) assumptions for Prestero's 1.33 m,
+# 30.5 kg vehicle at 1.5 m/s with 13.6 deg fins.  The rate gains are set by the vehicle's
+# open-loop instability (Munk moment against little rate damping, see the rudder note):
+# flown with them (missions/remus100/step_depth_heading.yaml) a 10 m depth step overshoots
+# 0.08 m and settles within 0.2 m 42 s after the order, a 30 deg heading step overshoots
+# 2.5 deg and settles within 1 deg in 10 s, and both stay stable from 0.8 to 2.5 m/s and at
+# 2 to 50 Hz.  REMUS has no bow planes and no
 # roll control: depth is held by the stern planes through pitch (negative depth gains on the
 # sternplane row: too deep wants nose up, a negative sternplane).
 # Row order [yaw, pitch, roll, yaw_rate, pitch_rate, roll_rate, depth, depth_rate].
