@@ -71,10 +71,37 @@ Vec6T<T> PropellerWrench(
   return tau;
 }
 
-/// State derivative xdot = f(x, command) (docs/equations.md).  `out` may be null.
+/// What the right-hand side needs that changes only with the tank fills, the payload and
+/// the water density: the combined mass, the added mass M_A and the factored generalised
+/// mass matrix M = M_RB + M_A.  An integrator keeps one while the tanks stand still.
+template <typename T>
+struct MassModel {
+  MassProperties<T> mp;
+  Mat6T<T> MA;
+  Eigen::PartialPivLU<Mat6T<T>> lu;  ///< of M_RB + M_A
+};
+
+/// The payload mass the right-hand side uses for a command (< 0: the vehicle file's).
+template <typename T>
+double PayloadOf(const VehicleT<T>& v, const ActuatorCommand& cmd) {
+  return cmd.payload_kg >= 0 ? cmd.payload_kg : v.mass.payload_kg;
+}
+
+template <typename T>
+MassModel<T> MassModelAt(
+    const VehicleT<T>& v, double rho, const T& fore_kg, const T& aft_kg, double payload_kg) {
+  MassModel<T> mm;
+  mm.mp = CombinedMass<T>(v, fore_kg, aft_kg, payload_kg);
+  mm.MA = AddedMassMatrix<T>(v.hull, rho);
+  mm.lu.compute(RigidBodyMassMatrix<T>(mm.mp) + mm.MA);
+  return mm;
+}
+
+/// State derivative xdot = f(x, command) with the mass model of x's tank fills and the
+/// command's payload (MassModelAt; the caller guarantees they match).  `out` may be null.
 template <typename T>
 StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env, const StateVector<T>& x,
-    const ActuatorCommand& cmd, DynamicsOutputs<T>* out = nullptr) {
+    const ActuatorCommand& cmd, const MassModel<T>& mass, DynamicsOutputs<T>* out = nullptr) {
   using I = StateIndex;
   using std::abs;
   StateVector<T> xd = StateVector<T>::Zero();
@@ -84,10 +111,8 @@ StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env,
   const Eigen::Matrix<T, 3, 3> R = RotationFromQuaternion<T>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
   const Vec3T<T> down_B = R.transpose().col(2);
 
-  const double payload = cmd.payload_kg >= 0 ? cmd.payload_kg : v.mass.payload_kg;
-  const MassProperties<T> mp = CombinedMass<T>(v, x(I::kFore), x(I::kAft), payload);
-  const Mat6T<T> MA = AddedMassMatrix<T>(v.hull, rho);
-  const Mat6T<T> M = RigidBodyMassMatrix<T>(mp) + MA;
+  const MassProperties<T>& mp = mass.mp;
+  const Mat6T<T>& MA = mass.MA;
 
   DynamicsOutputs<T> o;
   o.tau_hull = HullDerivativeWrench<T>(v.hull, rho, nu) + CrossflowDragWrench<T>(v.hull, rho, nu) +
@@ -102,7 +127,7 @@ StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env,
 
   const Vec6T<T> tau = o.tau_hull + o.tau_planes + o.tau_prop + o.tau_hydrostatic -
                        RigidBodyCoriolis<T>(mp, nu) - AddedMassCoriolis<T>(MA, nu);
-  xd.template segment<6>(I::kU) = M.partialPivLu().solve(tau);
+  xd.template segment<6>(I::kU) = mass.lu.solve(tau);
 
   // Kinematics: ground velocity = through-water velocity + current.
   const Vec3T<T> vel_N = R * nu.template head<3>() + env.current_N_mps;
@@ -152,6 +177,15 @@ StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env,
   xd(I::kEnergy) = o.electrical_power_W;
   if (out) *out = o;
   return xd;
+}
+
+/// State derivative xdot = f(x, command) (docs/equations.md).  `out` may be null.
+template <typename T>
+StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env, const StateVector<T>& x,
+    const ActuatorCommand& cmd, DynamicsOutputs<T>* out = nullptr) {
+  using I = StateIndex;
+  return StateDerivative<T>(
+      v, env, x, cmd, MassModelAt<T>(v, env.rho_kgpm3, x(I::kFore), x(I::kAft), PayloadOf(v, cmd)), out);
 }
 
 /// Kinetic energy 0.5 nu' (M_RB + M_A) nu of the vehicle and its added mass (J).

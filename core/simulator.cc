@@ -31,6 +31,31 @@ bool IntegratorOptions::IsValid(std::string* why) const {
   return true;
 }
 
+namespace {
+
+// The mass model (combined mass, added mass, the factored 6 x 6 mass matrix) kept while the
+// tank fills and the payload stay exactly the same: they change only during ballast moves
+// and payload drops, so the Alert mission refactors it in a few per cent of its calls.
+// Equal inputs give the same factors, so the right-hand side is bit for bit the same.
+struct MassCache {
+  bool valid = false;
+  double fore_kg = 0, aft_kg = 0, payload_kg = 0;
+  MassModel<double> model;
+
+  const MassModel<double>& At(const Vehicle& v, double rho, double fore, double aft, double payload) {
+    if (!valid || fore != fore_kg || aft != aft_kg || payload != payload_kg) {
+      model = MassModelAt<double>(v, rho, fore, aft, payload);
+      fore_kg = fore;
+      aft_kg = aft;
+      payload_kg = payload;
+      valid = true;
+    }
+    return model;
+  }
+};
+
+}  // namespace
+
 struct Integrator::Impl {
   SUNContext ctx = nullptr;
   N_Vector y = nullptr;
@@ -40,6 +65,7 @@ struct Integrator::Impl {
   void* mem = nullptr;
   std::string last_error;
   bool initialised = false;
+  MassCache mass;
 
   ~Impl() {
     if (mem) CVodeFree(&mem);
@@ -57,12 +83,16 @@ struct RhsData {
   const Vehicle* vehicle;
   const Environment* env;
   const ActuatorCommand* command;
+  MassCache* mass;
 };
 
 int Rhs(realtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) {
   const auto* d = static_cast<const RhsData*>(user_data);
+  using I = StateIndex;
   Eigen::Map<const StateVector<double>> x(N_VGetArrayPointer(y));
-  const StateVector<double> xd = StateDerivative<double>(*d->vehicle, *d->env, x, *d->command);
+  const MassModel<double>& mm = d->mass->At(
+      *d->vehicle, d->env->rho_kgpm3, x(I::kFore), x(I::kAft), PayloadOf(*d->vehicle, *d->command));
+  const StateVector<double> xd = StateDerivative<double>(*d->vehicle, *d->env, x, *d->command, mm);
   if (!xd.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
   Eigen::Map<StateVector<double>>(N_VGetArrayPointer(ydot)) = xd;
   return 0;
@@ -75,6 +105,44 @@ int Rhs(realtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) {
 struct FixedLu {
   Eigen::PartialPivLU<Eigen::Matrix<double, StateIndex::kSize, StateIndex::kSize>> lu;
 };
+
+// CVODE forms the Newton matrix from its saved Jacobian at every linear setup (copy, then
+// A = -gamma A + I).  SUNDIALS' dense versions walk the columns element by element through
+// their pointers (23 % of a 1000 s REMUS manoeuvre in perf); these do the same arithmetic on
+// the contiguous column-major storage in one pass each, so the results are bit for bit the
+// same.  Installed on CVODE's matrix and on its clones (the saved Jacobian).
+using DenseMap = Eigen::Map<Eigen::Matrix<double, StateIndex::kSize, StateIndex::kSize>>;
+
+int FastZero(SUNMatrix A) {
+  DenseMap(SUNDenseMatrix_Data(A)).setZero();
+  return SUNMAT_SUCCESS;
+}
+
+int FastCopy(SUNMatrix A, SUNMatrix B) {
+  DenseMap(SUNDenseMatrix_Data(B)) = DenseMap(SUNDenseMatrix_Data(A));
+  return SUNMAT_SUCCESS;
+}
+
+int FastScaleAddI(realtype c, SUNMatrix A) {
+  DenseMap a(SUNDenseMatrix_Data(A));
+  a *= c;
+  a.diagonal().array() += 1.0;
+  return SUNMAT_SUCCESS;
+}
+
+SUNMatrix FastClone(SUNMatrix A);
+
+SUNMatrix NewFastDense(SUNContext ctx) {
+  SUNMatrix A = SUNDenseMatrix(StateIndex::kSize, StateIndex::kSize, ctx);
+  if (!A) return nullptr;
+  A->ops->zero = FastZero;
+  A->ops->copy = FastCopy;
+  A->ops->scaleaddi = FastScaleAddI;
+  A->ops->clone = FastClone;
+  return A;
+}
+
+SUNMatrix FastClone(SUNMatrix A) { return NewFastDense(A->sunctx); }
 
 SUNLinearSolver_Type LuType(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
 
@@ -152,7 +220,7 @@ void Integrator::Reset(double t, const StateVector<double>& x) {
     impl_->mem = CVodeCreate(CV_BDF, impl_->ctx);
     CVodeInit(impl_->mem, Rhs, t, impl_->y);
     CVodeSVtolerances(impl_->mem, options_.relative_tolerance, impl_->abstol);
-    impl_->A = SUNDenseMatrix(StateIndex::kSize, StateIndex::kSize, impl_->ctx);
+    impl_->A = NewFastDense(impl_->ctx);
     impl_->LS = NewFixedLu(impl_->ctx);
     CVodeSetLinearSolver(impl_->mem, impl_->LS, impl_->A);
     CVodeSetErrHandlerFn(impl_->mem, ErrorHandler, &impl_->last_error);
@@ -178,7 +246,7 @@ AdvanceResult Integrator::AdvanceTo(double t_end) {
     res.t_reached = t_;
     return res;
   }
-  RhsData data{&vehicle_, &env_, &command_};
+  RhsData data{&vehicle_, &env_, &command_, &impl_->mass};
   CVodeSetUserData(impl_->mem, &data);
   CVodeSetStopTime(impl_->mem, t_end);
   realtype t_out = t_;
