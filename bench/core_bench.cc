@@ -1,6 +1,10 @@
 // Core speed on the Theseus vehicle: one right-hand side, one trim solve, an open-loop run,
-// and the whole 1996 Alert mission closed loop (issue 3's bar: 2 s).
+// the whole 1996 Alert mission closed loop (issue 13's bar: 1 s) and a 1000 s REMUS 100
+// manoeuvre (issue 13: 20 000 x real time).
 #include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <string>
 
 #include "core/simulator.h"
 #include "core/trim.h"
@@ -80,6 +84,42 @@ void BM_AlertMission(benchmark::State& state) {
       benchmark::Counter(t_end * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_AlertMission)->Unit(benchmark::kSecond)->Iterations(3);
+
+// bench/missions/remus100_depth_heading_1000s.yaml: 1000 s of REMUS 100 depth and heading
+// steps under its 10 Hz control computer, fast fins (15 rad/s) on a 1.6 m vehicle (issue 13:
+// 20 000 x real time).  SIMAUV_REMUS_MISSION=FILE flies another mission file instead (e.g.
+// one naming a hand-completed vehicle folder before data/vehicles/remus100 can fly); the
+// bench says why it skipped when the mission or its vehicle cannot be read.
+void BM_RemusManoeuvre(benchmark::State& state) {
+  const char* env_file = std::getenv("SIMAUV_REMUS_MISSION");
+  const std::string file =
+      env_file ? std::string(env_file)
+               : std::string(SIMAUV_BENCH_DIR) + "/missions/remus100_depth_heading_1000s.yaml";
+  simauv::MissionFile mf;
+  simauv::Vehicle v;
+  simauv::ControllerGains gains;
+  try {
+    mf = simauv::ReadMission(file);
+    v = simauv::ReadVehicle(mf.vehicle_folder);
+    gains = simauv::ReadControllerGains(mf.vehicle_folder, v);
+  } catch (const std::exception& e) {
+    state.SkipWithError((std::string("cannot fly ") + file + ": " + e.what()).c_str());
+    return;
+  }
+  mf.controller.ApplyTo(&gains);
+  simauv::MissionResult res;
+  for (auto _ : state) res = simauv::RunMission(v, gains, mf.spec);
+  const double t_end = res.samples.empty() ? 0.0 : res.samples.back().t_s;
+  state.counters["sim_s"] = t_end;
+  state.counters["cvode_steps"] = static_cast<double>(res.stats.steps);
+  state.counters["error_test_fails"] = static_cast<double>(res.stats.error_test_fails);
+  state.counters["linear_setups"] = static_cast<double>(res.stats.linear_setups);
+  state.counters["rhs_evals"] = static_cast<double>(res.stats.rhs_evals);
+  state.counters["ticks"] = static_cast<double>(res.controller_ticks);
+  state.counters["sim_s_per_wall_s"] =
+      benchmark::Counter(t_end * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RemusManoeuvre)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
