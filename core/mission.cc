@@ -54,7 +54,10 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
   const auto wall0 = std::chrono::steady_clock::now();
   std::string why;
   if (!spec.IsValid(&why)) throw std::invalid_argument("mission: " + why);
-  const Environment& env = spec.environment;
+  // The water at the start (a tide's current referred to t = 0) for the trim and the
+  // feed-forward; the integrator and the measurements take the current at each time.
+  const Environment& water_env = spec.environment;
+  const Environment env = water_env.AtTime(0.0);
 
   // Payload and its compensation split: a fore, 1 - a aft keeps the cg where it was.
   const MassT<double>& mass = vehicle.mass;
@@ -105,7 +108,7 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
   const long ticks_per_sample = std::max(1L, std::lround(spec.output_interval_s * gains.rate_hz));
   const long max_ticks = static_cast<long>(std::ceil(spec.stop.max_time_s * gains.rate_hz - 1e-9));
 
-  Integrator integ(vehicle, env, options);
+  Integrator integ(vehicle, water_env, options);
   integ.Reset(0.0, x);
   ActuatorCommand cmd = trim.command;
   cmd.payload_kg = spec.payload.initial_kg;
@@ -156,7 +159,7 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
     s.leg = guidance ? g.leg : -1;
     s.distance_ground_m = ground_m;
     s.distance_water_m = water_m;
-    s.out = EvaluateOutputs(vehicle, env, s.x, cmd);
+    s.out = EvaluateOutputs(vehicle, water_env.AtTime(t), s.x, cmd);
     result.samples.push_back(std::move(s));
   };
 
@@ -195,7 +198,7 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
     }
 
     const SetPoints sp = set_points_at(t, xs, dt);
-    controller.Update(Measure(xs, env), sp, dt, &cmd);
+    controller.Update(Measure(xs, water_env.AtTime(t)), sp, dt, &cmd);
     tank_targets(t);
     integ.SetCommand(cmd);
 

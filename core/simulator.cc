@@ -59,10 +59,13 @@ struct RhsData {
   const ActuatorCommand* command;
 };
 
-int Rhs(realtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) {
+int Rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
   const auto* d = static_cast<const RhsData*>(user_data);
   Eigen::Map<const StateVector<double>> x(N_VGetArrayPointer(y));
-  const StateVector<double> xd = StateDerivative<double>(*d->vehicle, *d->env, x, *d->command);
+  // A tide: the current at this time (StateDerivative reads current_N_mps).
+  const StateVector<double> xd =
+      d->env->HasCurrentRate() ? StateDerivative<double>(*d->vehicle, d->env->AtTime(t), x, *d->command)
+                               : StateDerivative<double>(*d->vehicle, *d->env, x, *d->command);
   if (!xd.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
   Eigen::Map<StateVector<double>>(N_VGetArrayPointer(ydot)) = xd;
   return 0;
@@ -238,7 +241,7 @@ SimulationResult SimulatePilot(const Vehicle& vehicle, const Environment& env,
   };
   integ.SetCommand(command_at(0.0));
   result.samples.push_back(
-      {0.0, x0, integ.command(), EvaluateOutputs(vehicle, env, x0, integ.command())});
+      {0.0, x0, integ.command(), EvaluateOutputs(vehicle, env.AtTime(0.0), x0, integ.command())});
   const long n_out = static_cast<long>(std::ceil(duration_s / output_interval_s - 1e-9));
   for (long i = 1; i <= n_out; ++i) {
     const double t_next = std::min(duration_s, i * output_interval_s);
@@ -261,7 +264,7 @@ SimulationResult SimulatePilot(const Vehicle& vehicle, const Environment& env,
     }
     integ.SetCommand(command_at(integ.time()));
     result.samples.push_back({integ.time(), integ.state(), integ.command(),
-        EvaluateOutputs(vehicle, env, integ.state(), integ.command())});
+        EvaluateOutputs(vehicle, env.AtTime(integ.time()), integ.state(), integ.command())});
   }
   result.stats = integ.Stats();
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -153,14 +153,34 @@ struct VehicleT {
 
 using Vehicle = VehicleT<double>;
 
-/// Water and gravity; the current is constant in N.  The current is of scalar type T so
-/// identify/ can estimate it with Jets.
+/// Water and gravity; the current is uniform in space and linear in time (a tide):
+///   c_N(t) = current_N_mps + current_rate_N_mps2 * (t - current_reference_time_s),
+/// t the mission time (s).  StateDerivative has no time argument and reads current_N_mps:
+/// callers that integrate in time evaluate it with AtTime(t) (core/simulator.cc's right-hand
+/// side, core/mission.cc's measurements).  The current is of scalar type T so identify/ can
+/// estimate it (and its rate) with Jets.
 template <typename T>
 struct EnvironmentT {
   double rho_kgpm3 = kSeaWaterDensityKgpm3;
   double gravity_mps2 = kStandardGravityMps2;
   double kinematic_viscosity_m2ps = kSeaWaterKinematicViscosityM2ps;  ///< for Reynolds numbers
-  Vec3T<T> current_N_mps = Vec3T<T>::Zero();
+  Vec3T<T> current_N_mps = Vec3T<T>::Zero();                          ///< at current_reference_time_s
+  Vec3T<T> current_rate_N_mps2 = Vec3T<T>::Zero();  ///< d(current)/dt, m/s per s (tide)
+  double current_reference_time_s = 0;              ///< mission time of current_N_mps
+
+  /// True when the current changes in time (a non-zero rate).
+  bool HasCurrentRate() const {
+    for (int i = 0; i < 3; ++i)
+      if (current_rate_N_mps2(i) != 0.0) return true;
+    return false;
+  }
+  /// The same water referred to time t: current_N_mps is the current at t (the rate kept).
+  EnvironmentT AtTime(double t_s) const {
+    EnvironmentT e = *this;
+    e.current_N_mps = current_N_mps + current_rate_N_mps2 * T(t_s - current_reference_time_s);
+    e.current_reference_time_s = t_s;
+    return e;
+  }
 
   template <typename U>
   EnvironmentT<U> Cast() const {
@@ -169,6 +189,8 @@ struct EnvironmentT {
     e.gravity_mps2 = gravity_mps2;
     e.kinematic_viscosity_m2ps = kinematic_viscosity_m2ps;
     e.current_N_mps = current_N_mps.template cast<U>();
+    e.current_rate_N_mps2 = current_rate_N_mps2.template cast<U>();
+    e.current_reference_time_s = current_reference_time_s;
     return e;
   }
 };

@@ -24,6 +24,7 @@ constexpr double kMaxDepthM = 11000;
 constexpr double kMaxSpeedMps = 10;
 constexpr double kMaxRpm = 10000;
 constexpr double kMaxCurrentMps = 5;
+constexpr double kMaxTideRateMpsPerH = 2.5;  // m/s per hour: see ReadEnvironment
 constexpr double kMaxAttitudeDeg = 45;
 constexpr std::size_t kMaxListLength = 1000000;
 
@@ -84,6 +85,16 @@ void ReadEnvironment(MapReader& e, Environment* env) {
           c->PlainNumber("towards_deg", kHeading, "the direction the water flows to") * kRadPerDeg;
       env->current_N_mps = Vec3(speed * std::cos(towards), speed * std::sin(towards), 0);
     }
+    // A tide: the current changes linearly in time about reference_time_s (mission time).
+    // Range: a 5 m/s M2 tidal stream (the current limit above) changes at most
+    // 2 pi 5 m/s / 12.42 h = 2.5 m/s per hour (source: the M2 period, a harmonic tide).
+    const Interval rate = Interval::Closed(-kMaxTideRateMpsPerH, kMaxTideRateMpsPerH);
+    const double rn =
+        c->OptionalPlainNumber("rate_north_mps_per_h", rate, "a tide's rate").value_or(0.0);
+    const double re = c->OptionalPlainNumber("rate_east_mps_per_h", rate, "a tide's rate").value_or(0.0);
+    env->current_rate_N_mps2 = Vec3(rn, re, 0) / kSecondsPerHour;
+    env->current_reference_time_s =
+        c->OptionalPlainNumber("reference_time_s", Interval::Closed(-1e7, 1e7)).value_or(0.0);
     c->Finish();
   }
   e.Finish();

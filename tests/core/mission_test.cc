@@ -146,6 +146,22 @@ TEST(Mission, WaypointsReachedWithBoundedCrossTrackInCrossCurrent) {
   EXPECT_EQ(r.samples.back().leg, 2);
 }
 
+// A tide (a current changing linearly in time) carries the vehicle as its integral: heading
+// north with the east current c(t) = r (t - t_ref), the east position is the analytic
+// r (T^2 / 2 - t_ref T) more than in still water (the heading loop keeps the water track north).
+TEST(Mission, TideCurrentIsIntegratedAsALinearFunctionOfTime) {
+  const double T = 600, r = 0.36 / 3600, t_ref = 200;  // 0.36 m/s per hour
+  MissionSpec m = Pilot(30, 0, {{0, Sp(30, 0)}}, T);
+  const MissionResult still = RunMission(Theseus(), Gains(), m);
+  m.environment.current_rate_N_mps2 = Vec3(0, r, 0);
+  m.environment.current_reference_time_s = t_ref;
+  const MissionResult tide = RunMission(Theseus(), Gains(), m);
+  ASSERT_TRUE(still.ok && tide.ok) << still.message << tide.message;
+  const double drift = tide.samples.back().x(I::kEast) - still.samples.back().x(I::kEast);
+  const double want = r * (0.5 * T * T - t_ref * T);  // 6 m
+  EXPECT_NEAR(drift, want, 0.02 * std::abs(want));
+}
+
 // The battery energy used equals the integral of electrical power (trapezoid over 1 s
 // samples of a smooth cruise), and the state of charge follows.
 TEST(Mission, EnergyDrawnEqualsIntegralOfElectricalPower) {

@@ -257,6 +257,27 @@ TEST(MissionReaderError, OutOfRange) {
       o.at + "key 'stop.battery_reserve_soc' = 20: expected a number in [0, 1) (state of charge)");
 }
 
+TEST(MissionReader, TideRatePerHourBecomesSiAboutItsReferenceTime) {
+  const std::string text = Replace(PilotMission(), "current: {speed_mps: 0.2, towards_deg: 90}",
+      "current: {north_mps: 0.1, east_mps: 0, rate_north_mps_per_h: -0.36, reference_time_s: 600}");
+  ScratchFolder scratch;
+  const fs::path file = scratch.Write("tide.yaml", text);
+  const MissionSpec s = ReadMission(file).spec;
+  EXPECT_DOUBLE_EQ(s.environment.current_rate_N_mps2.x(), -0.36 / 3600.0) << "per hour -> per s";
+  EXPECT_EQ(s.environment.current_rate_N_mps2.y(), 0.0);
+  EXPECT_EQ(s.environment.current_reference_time_s, 600);
+  // 0.1 m/s at 600 s, falling 0.36 m/s per hour: 0.1 + 1e-4 * 600 = 0.16 m/s at t = 0.
+  EXPECT_NEAR(s.environment.AtTime(0).current_N_mps.x(), 0.16, 1e-12);
+}
+
+TEST(MissionReaderError, TideRateOutOfRange) {
+  const Outcome o = ReadPilotEdited("current: {speed_mps: 0.2, towards_deg: 90}",
+      "current: {speed_mps: 0.2, towards_deg: 90, rate_east_mps_per_h: 4}");
+  EXPECT_EQ(o.message, o.at +
+                           "key 'environment.current.rate_east_mps_per_h' = 4: expected a number in "
+                           "[-2.5, 2.5] (a tide's rate)");
+}
+
 TEST(MissionReaderError, BothAlternatives) {
   const Outcome o = ReadPilotEdited(
       "{t_s: 60, depth_m: 10, rpm: 900}", "{t_s: 60, depth_m: 10, rpm: 900, speed_mps: 2}");
