@@ -49,6 +49,29 @@ const std::vector<CandidateEffect>& CandidateLibrary() {
       {"hull compression (depth-dependent buoyancy)", {"volume_loss_m3_per_m"},
           "net weight growing with depth: heave and pitch bias ~ depth, w != 0 at held depth", false},
       // --- end issue 11 part 1 block
+      // --- Issue 11, session 5 (helper B1): the tide and the sensor scale factors ---------
+      // A tide: one current for all runs at the logs' mid-time plus its rate (the log's t_s is
+      // the clock).  With the per-run "ocean current" already in the model only the rates are
+      // added (CandidateDefs); with the tide in, the per-run current is not a rival.
+      {"tide (current changing linearly in time)",
+          {"tide_north_mps", "tide_east_mps", "current_rate_north_mps_per_h",
+              "current_rate_east_mps_per_h"},
+          "ground-track and speed-over-ground residuals ~ cos/sin(heading) that grow linearly "
+          "with the log's time, none in the water-relative channels",
+          false, {"current_rate_north_mps_per_h", "current_rate_east_mps_per_h"}},
+      {"speed log scale factor", {"speed_log_scale"},
+          "water-speed channels (u, v, w, STW) off by a fixed fraction of the speed while the ground "
+          "track agrees with the dynamics: confusable with thrust or drag where position is poor",
+          false},
+      {"depth sensor scale factor", {"depth_scale"},
+          "depth changes (steps, the depth rate) read larger or smaller than the pitch and speed "
+          "give, in proportion to the depth",
+          false},
+      {"tachometer scale factor", {"rpm_scale"},
+          "the logged rpm off by a fraction: thrust and torque at the logged rpm off as n^2 K(J): "
+          "confusable with the propeller's thrust and torque factors",
+          false},
+      // --- end issue 11 session 5 block
   };
   return lib;
 }
@@ -73,6 +96,17 @@ double MinimumEffectSize(const std::string& parameter, const Vehicle& v) {
     return 0.02;  // 2 % of the declared thrust or torque: light fouling, a shaft-speed calibration
   if (parameter == "volume_loss_m3_per_m")
     return 0.5 / (kSeaWaterDensityKgpm3 * 100.0);  // m^3/m: 0.5 kg of buoyancy lost per 100 m of depth
+  // Issue 11, session 5: the tide and the sensor scale factors.
+  if (parameter == "tide_north_mps" || parameter == "tide_east_mps")
+    return 0.02;  // m/s: as the ocean current (a DVL's bottom-track accuracy)
+  if (parameter == "current_rate_north_mps_per_h" || parameter == "current_rate_east_mps_per_h")
+    return 0.02;  // m/s per hour: the smallest current a log can show (0.02 m/s) gained in an hour
+  if (parameter == "speed_log_scale")
+    return 0.01;  // 1 %: an electromagnetic speed log's stated accuracy; a DVL water track's 0.3-1 %
+  if (parameter == "depth_scale")
+    return 0.002;  // 0.2 %: a strain-gauge pressure sensor's full-scale accuracy (0.1-0.25 % FS)
+  if (parameter == "rpm_scale")
+    return 0.01;  // 1 %: a tachogenerator's accuracy (a shaft encoder is exact: nothing to find)
   if (parameter == "pitch_offset_deg" || parameter == "roll_offset_deg")
     return 0.05;                                         // deg: a good AHRS's stated attitude accuracy
   if (parameter == "heading_offset_deg") return 0.2;     // deg: a fibre-optic compass's accuracy
@@ -113,9 +147,77 @@ bool Overlaps(const CandidateEffect& c, const std::vector<ParameterDef>& defs) {
   return false;
 }
 
-double Significance(const std::vector<FittedParameter>& ps, std::size_t first) {
+bool IsCurrent(const ParameterDef& d) {
+  return d.kind == ParameterKind::kCurrentNorth || d.kind == ParameterKind::kCurrentEast;
+}
+
+// The parameters candidate `c` adds to a model of `defs` (expanded per run), or false when it
+// is not a candidate there: a parameter already in the model; the currents nest (the tide's
+// one current is the ocean current's per-run currents made equal): with per-run currents in,
+// the tide adds its rates only; with the tide's current in, the per-run current is no rival.
+bool CandidateDefs(const CandidateEffect& c, const std::vector<ParameterDef>& defs, const LogProblem& P,
+    std::vector<ParameterDef>* out) {
+  if (Overlaps(c, defs)) return false;
+  bool per_run_current = false, shared_current = false;
+  for (const ParameterDef& d : defs)
+    if (IsCurrent(d)) (d.per_run ? per_run_current : shared_current) = true;
+  out->clear();
+  for (const auto& n : c.parameters) {
+    const ParameterDef d = ResolveParameter(n, P.vehicle());
+    if (IsCurrent(d) && d.per_run && shared_current) return false;
+    if (IsCurrent(d) && !d.per_run && per_run_current) continue;
+    out->push_back(d);
+  }
+  *out = P.Expand(*out);
+  return !out->empty();
+}
+
+// A physical statement of an accepted effect whose parameters need one beyond their values:
+// the tide's rate as a speed and direction, a scale factor as a percentage.  Empty otherwise.
+std::string EffectStatement(const std::vector<FittedParameter>& ps) {
+  const FittedParameter *rn = nullptr, *re = nullptr;
+  for (const FittedParameter& p : ps) {
+    if (p.label == "current_rate_north_mps_per_h") rn = &p;
+    if (p.label == "current_rate_east_mps_per_h") re = &p;
+  }
+  std::string out;
+  if (rn && re) {
+    const double n = rn->value, e = re->value, rate = std::hypot(n, e);
+    const double towards = std::fmod(std::atan2(e, n) * kDegPerRad + 360.0, 360.0);
+    // sigma of the magnitude along the rate's direction (first order)
+    const double sg = rate > 0 ? std::hypot(n * rn->sigma_inflated, e * re->sigma_inflated) / rate
+                               : std::hypot(rn->sigma_inflated, re->sigma_inflated);
+    out = fmt::format(
+        "the current changed by {:.3f} +- {:.3f} m/s per hour towards {:.0f} deg "
+        "(north {:+.3f} +- {:.3f}, east {:+.3f} +- {:.3f} m/s per hour)",
+        rate, sg, towards, n, rn->sigma_inflated, e, re->sigma_inflated);
+  }
+  static const std::pair<const char*, const char*> kScales[] = {{"speed_log_scale", "the speed log"},
+      {"depth_scale", "the depth sensor"}, {"rpm_scale", "the tachometer"}};
+  for (const FittedParameter& p : ps)
+    for (const auto& [name, what] : kScales)
+      if (p.label == name) {
+        const double pc = 100 * (p.value - 1);
+        out += fmt::format("{}{} reads {:.2f} +- {:.2f} % {} (scale factor {:.4f} +- {:.4f})",
+            out.empty() ? "" : "; ", what, std::abs(pc), 100 * p.sigma_inflated,
+            pc >= 0 ? "high" : "low", p.value, p.sigma_inflated);
+      }
+  return out;
+}
+
+// Whether parameter `label` is one that must carry an effect's significance and size: every
+// parameter, or only the candidate's `defining` ones (the tide's rates: a steady current that
+// the tide's current carries with a zero rate is the ocean current's, not a tide).
+bool Defining(const CandidateEffect* c, const std::string& label) {
+  if (!c || c->defining.empty()) return true;
+  return std::find(c->defining.begin(), c->defining.end(), label) != c->defining.end();
+}
+
+double Significance(
+    const std::vector<FittedParameter>& ps, std::size_t first, const CandidateEffect* c = nullptr) {
   double best = 0;
   for (std::size_t k = first; k < ps.size(); ++k) {
+    if (!Defining(c, ps[k].label)) continue;
     const double s = ps[k].sigma_inflated;
     if (s > 0 && std::isfinite(s)) best = std::max(best, std::abs(ps[k].value - ps[k].initial) / s);
   }
@@ -139,10 +241,12 @@ std::pair<int, double> LargestRmsReduction(
 // The largest size of a candidate's parameters against its minimum (|change| / minimum), and
 // the parameter that has it.  +inf when no parameter has a minimum.
 std::pair<double, std::string> SizeAgainstMinimum(const std::vector<ParameterDef>& defs,
-    const std::vector<FittedParameter>& ps, std::size_t first, const Vehicle& v) {
+    const std::vector<FittedParameter>& ps, std::size_t first, const Vehicle& v,
+    const CandidateEffect* c = nullptr) {
   std::pair<double, std::string> best{0.0, ""};
   bool any = false;
   for (std::size_t k = first; k < ps.size() && k < defs.size(); ++k) {
+    if (!Defining(c, defs[k].name)) continue;
     const double m = MinimumEffectSize(defs[k].name, v);
     if (!(m > 0)) continue;
     any = true;
@@ -346,10 +450,8 @@ LogEffectSearch SearchLogEffects(
     std::vector<ParameterDef> extra;
     std::vector<std::pair<int, int>> span;
     for (const CandidateEffect& c : CandidateLibrary()) {
-      if (done.count(c.name) || !Considered(c, o) || Overlaps(c, cur_defs)) continue;
       std::vector<ParameterDef> d;
-      for (const auto& n : c.parameters) d.push_back(ResolveParameter(n, P.vehicle()));
-      d = P.Expand(d);
+      if (done.count(c.name) || !Considered(c, o) || !CandidateDefs(c, cur_defs, P, &d)) continue;
       cands.push_back(&c);
       span.push_back({static_cast<int>(extra.size()), static_cast<int>(d.size())});
       extra.insert(extra.end(), d.begin(), d.end());
@@ -420,7 +522,7 @@ LogEffectSearch SearchLogEffects(
         continue;
       }
       dec.delta_bic = LogDeltaBic(cur, f, CountParameters(trial) - CountParameters(cur_defs));
-      dec.significance = Significance(f.parameters, cur_defs.size());
+      dec.significance = Significance(f.parameters, cur_defs.size(), cands[rk.i]);
       const bool new_null = f.identifiability.warned && !cur.identifiability.warned;
       if (dec.delta_bic >= o.bic_threshold) {
         dec.reason = fmt::format("BIC change {:.1f} not below {:.0f}", dec.delta_bic, o.bic_threshold);
@@ -430,7 +532,7 @@ LogEffectSearch SearchLogEffects(
       } else if (new_null) {
         dec.reason = "creates a near-unidentifiable direction: " + f.identifiability.weakest_combination;
       } else if (const auto [size, label] =
-                     SizeAgainstMinimum(trial, f.parameters, cur_defs.size(), P.vehicle());
+                     SizeAgainstMinimum(trial, f.parameters, cur_defs.size(), P.vehicle(), cands[rk.i]);
                  size < 1) {
         dec.reason = fmt::format(
             "below its minimum physical size: {} is {:.2g} of the smallest change that matters", label,
@@ -542,10 +644,12 @@ LogEffectSearch SearchLogEffects(
           cur.parameters[k].label, cur.parameters[k].initial, cur.parameters[k].unit));
     }
   // The accepted effects' parameters as finally estimated.
-  for (AddedEffect& e : out.added)
+  for (AddedEffect& e : out.added) {
     for (FittedParameter& p : e.parameters)
       for (const FittedParameter& q : cur.parameters)
         if (q.label == p.label) p = q;
+    e.statement = EffectStatement(e.parameters);
+  }
   out.final = cur;
   out.confusions = FindConfusions(P, out, o);
   return out;
@@ -574,10 +678,10 @@ std::vector<Confusion> FindConfusions(
         for (const auto& n : c.parameters)
           if (defs[k].name == n) g.cols.push_back(k);
     } else {
-      if (Overlaps(c, defs)) continue;  // a requested parameter: not a rival cause
+      // A requested parameter, or one nested in the model (the currents): not a rival cause.
       std::vector<ParameterDef> d;
-      for (const auto& n : c.parameters) d.push_back(ResolveParameter(n, P.vehicle()));
-      for (const ParameterDef& e : P.Expand(d)) {
+      if (!CandidateDefs(c, defs, P, &d)) continue;
+      for (const ParameterDef& e : d) {
         g.cols.push_back(nd + static_cast<int>(extra.size()));
         extra.push_back(e);
       }

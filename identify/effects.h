@@ -18,6 +18,9 @@ struct CandidateEffect {
   std::vector<std::string> parameters;  ///< registry names
   std::string signature;                ///< the physical signature, for the report
   bool for_steady = true;               ///< meaningful for steady tables
+  /// The parameters that must pass the significance and minimum-size rules (empty: any of
+  /// them).  The tide's rates: its current with a zero rate is a steady current.
+  std::vector<std::string> defining = {};
 };
 
 /// The library (identify/README.md, "Closing the loop").
@@ -71,6 +74,9 @@ struct AddedEffect {
   std::vector<FittedParameter> parameters;
   std::string signature;
   std::string evidence;  ///< the residual pattern it removed
+  /// In words where the values need it (the tide's rate and direction, a sensor scale factor
+  /// in %); empty otherwise.
+  std::string statement;
   double delta_bic = 0, loo_before = 0, loo_after = 0;
 };
 

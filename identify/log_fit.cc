@@ -78,6 +78,8 @@ struct LogProblem::Impl {
   double tow_z = 0;
   std::vector<Segment> segs;
   long dropped = 0;
+  /// Mid-time of all runs (the log's clock): a tide's reference time.
+  double t_mid_s = 0;
 
   InputSample InputAt(const LoggedRun& r, double t) const {
     const auto it = std::upper_bound(r.t_s.begin(), r.t_s.end(), t);
@@ -89,6 +91,7 @@ struct LogProblem::Impl {
       return v.size() < 2 ? (v.empty() ? 0.0 : v[0]) : v[k] + f * (v[k + 1] - v[k]);
     };
     InputSample in;
+    in.t_s = t;
     in.n_rps = lerp(r.rpm) / 60.0;
     for (std::size_t i = 0; i < r.plane_rad.size() && i < kMaxPlanes; ++i)
       in.plane_rad[i] = lerp(r.plane_rad[i]);
@@ -99,6 +102,10 @@ struct LogProblem::Impl {
   }
 
   void Build() {
+    double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo;
+    for (const LoggedRun& r : runs)
+      if (!r.t_s.empty()) t_lo = std::min(t_lo, r.t_s.front()), t_hi = std::max(t_hi, r.t_s.back());
+    t_mid_s = std::isfinite(t_lo) ? 0.5 * (t_lo + t_hi) : 0.0;
     for (std::size_t ri = 0; ri < runs.size(); ++ri) {
       const LoggedRun& r = runs[ri];
       const std::size_t n = r.size();
@@ -197,7 +204,9 @@ struct SegmentCost {
     const Segment& S = P->segs[seg];
     const LoggedRun& run = P->runs[S.run];
     VehicleT<T> v = P->vehicle.template Cast<T>();
-    EnvironmentT<T> env = P->env.template Cast<T>();
+    // The current's reference time (a tide) is the logs' mid-time on the logs' clock, for the
+    // tide's one current and for per-run currents alike (one model whatever the parameter set).
+    EnvironmentT<T> env = P->env.AtTime(P->t_mid_s).template Cast<T>();
     SensorOffsets<T> off;
     const std::size_t np = defs->size();
     if (np > 0) {
@@ -205,15 +214,16 @@ struct SegmentCost {
       for (std::size_t k = 0; k < np; ++k) th[k] = theta_block ? p[1][k] : T(theta_const[k]);
       ApplyParameters<T>(*defs, th.data(), S.run, P->tow_z, &v, &env, &off);
     }
+    const T n_factor = T(1.0) / off.rpm_scale;  // true shaft speed = logged / tachometer scale
     const std::size_t nodes = S.steps.size() + 1;
     std::vector<RigidState<T>> X(nodes), F(nodes);
     X[0] = RigidFromStart<T>(p[0]);
     for (std::size_t k = 0; k < S.steps.size(); ++k) {
       const Step& st = S.steps[k];
-      F[k] = RigidDerivative<T>(v, env, X[k], st.in0);
-      X[k + 1] = Rk4Step<T>(v, env, X[k], F[k], st.in0, st.mid, st.in1, st.h);
+      F[k] = RigidDerivative<T>(v, env, X[k], st.in0, n_factor);
+      X[k + 1] = Rk4Step<T>(v, env, X[k], F[k], st.in0, st.mid, st.in1, st.h, n_factor);
     }
-    F[nodes - 1] = RigidDerivative<T>(v, env, X[nodes - 1], S.steps.back().in1);
+    F[nodes - 1] = RigidDerivative<T>(v, env, X[nodes - 1], S.steps.back().in1, n_factor);
     int r = 0;
     for (int j = 0; j < S.count; ++j) {
       const int nd = S.node[j];
@@ -222,7 +232,9 @@ struct SegmentCost {
           tau == 0.0 ? X[nd] : Hermite<T>(X[nd], F[nd], X[nd + 1], F[nd + 1], S.steps[nd].h, tau);
       const std::size_t sample = static_cast<std::size_t>(S.first + j);
       for (int c : S.channels) {
-        T d = PredictChannel<T>(c, xs, env, off) - run.y[c][sample];
+        T d = (c == kChSog ? PredictChannel<T>(c, xs, env.AtTime(run.t_s[sample]), off)
+                           : PredictChannel<T>(c, xs, env, off)) -
+              run.y[c][sample];
         if (c == kChHeading) {
           const double dv = ValueOf(d);
           d -= kTwoPi * std::round(dv / kTwoPi);

@@ -15,8 +15,10 @@ namespace {
 
 // Typical sizes of the effect parameters: the solver variable s is one of these per unit.
 // (Vehicle-file quantities take theirs from core/quantity_table.h.)
-constexpr double kAngleScale = 1e-3;    // rad, 0.057 deg
-constexpr double kCurrentScale = 0.01;  // m/s
+constexpr double kAngleScale = 1e-3;                          // rad, 0.057 deg
+constexpr double kCurrentScale = 0.01;                        // m/s
+constexpr double kCurrentRateScale = 0.01 / kSecondsPerHour;  // m/s per s: 0.01 m/s per hour
+constexpr double kScaleFactorScale = 1e-3;                    // 0.1 % of a sensor scale factor
 
 std::size_t EditDistance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
@@ -92,8 +94,10 @@ std::vector<std::string> KnownParameterNames(const Vehicle& v) {
   for (const QuantityRow& r : QuantityRows(v))
     if (r.file != "planes.yaml") names.push_back(r.name);
   for (const char* n : {"current_north_mps", "current_east_mps", "pitch_offset_deg", "roll_offset_deg",
-           "heading_offset_deg", "net_weight_kg", "towed_drag_m2", "sternplane.offset_deg",
-           "bowplane.offset_deg", "rudder.offset_deg"})
+           "heading_offset_deg", "net_weight_kg", "towed_drag_m2", "tide_north_mps", "tide_east_mps",
+           "current_rate_north_mps_per_h", "current_rate_east_mps_per_h", "speed_log_scale",
+           "depth_scale", "rpm_scale", "sternplane.offset_deg", "bowplane.offset_deg",
+           "rudder.offset_deg"})
     names.emplace_back(n);
   std::vector<std::string> groups = {"planes"};
   for (const auto& p : v.planes) {
@@ -139,6 +143,30 @@ ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
     return Make(name, ParameterKind::kRollSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
   if (name == "heading_offset_deg")
     return Make(name, ParameterKind::kHeadingSensorOffset, 0, kAngleScale, kDegPerRad, "deg");
+  if (name == "tide_north_mps" || name == "tide_east_mps") {
+    // The tide's current at the logs' mid-time, one for every run (the per-run
+    // current_*_mps are the "ocean current" candidate).
+    return Make(name,
+        name == "tide_north_mps" ? ParameterKind::kCurrentNorth : ParameterKind::kCurrentEast, 0,
+        kCurrentScale, 1, "m/s");
+  }
+  if (name == "current_rate_north_mps_per_h" || name == "current_rate_east_mps_per_h") {
+    ParameterDef d = Make(name,
+        name == "current_rate_north_mps_per_h" ? ParameterKind::kCurrentRateNorth
+                                               : ParameterKind::kCurrentRateEast,
+        0, kCurrentRateScale, kSecondsPerHour, "m/s/h");
+    return d;
+  }
+  if (name == "speed_log_scale" || name == "depth_scale" || name == "rpm_scale") {
+    ParameterDef d = Make(name,
+        name == "speed_log_scale" ? ParameterKind::kSpeedLogScale
+        : name == "depth_scale"   ? ParameterKind::kDepthScale
+                                  : ParameterKind::kRpmScale,
+        1.0, kScaleFactorScale, 1, "");
+    d.lower = 0.5;  // a sensor reading half or twice the truth is broken, not miscalibrated
+    d.upper = 2.0;
+    return d;
+  }
   if (name == "current_north_mps" || name == "current_east_mps") {
     ParameterDef d = Make(name,
         name == "current_north_mps" ? ParameterKind::kCurrentNorth : ParameterKind::kCurrentEast, 0,
@@ -201,7 +229,9 @@ ParameterDef ResolveParameter(const std::string& name, const Vehicle& v) {
       "; known: hull derivatives (Xuu, Zw, Mq, ...), crossflow_scale, pitch_ratio, wake_fraction, "
       "thrust_deduction, propeller_diameter_m, mass_kg, volume_m3, cg_x, cg_y, cg_z, cb_x, cb_y, cb_z, "
       "<planes>.lift_slope|offset_deg|effectiveness, sternplane.offset_deg, current_north_mps, "
-      "current_east_mps, pitch_offset_deg, roll_offset_deg, heading_offset_deg, net_weight_kg, "
+      "current_east_mps, tide_north_mps, tide_east_mps, current_rate_north_mps_per_h, "
+      "current_rate_east_mps_per_h, speed_log_scale, depth_scale, rpm_scale, pitch_offset_deg, "
+      "roll_offset_deg, heading_offset_deg, net_weight_kg, "
       "towed_drag_m2, control.<control.yaml quantity> (control.pitch_correction_deg, "
       "control.speed.kp_rpm_per_mps, control.feedback.sternplane.pitch, ...)";
   throw std::invalid_argument(msg);
@@ -230,7 +260,11 @@ Vehicle VehicleWithValues(
   for (std::size_t k = 0; k < defs.size(); ++k) {
     const ParameterKind kd = defs[k].kind;
     if (defs[k].per_run || kd == ParameterKind::kPitchSensorOffset ||
-        kd == ParameterKind::kRollSensorOffset || kd == ParameterKind::kHeadingSensorOffset)
+        kd == ParameterKind::kRollSensorOffset || kd == ParameterKind::kHeadingSensorOffset ||
+        kd == ParameterKind::kCurrentNorth || kd == ParameterKind::kCurrentEast ||
+        kd == ParameterKind::kCurrentRateNorth || kd == ParameterKind::kCurrentRateEast ||
+        kd == ParameterKind::kSpeedLogScale || kd == ParameterKind::kDepthScale ||
+        kd == ParameterKind::kRpmScale)
       continue;
     own.push_back(defs[k]);
     vals.push_back(s[k]);

@@ -26,6 +26,15 @@ enum class ParameterKind {
   kPitchSensorOffset,
   kRollSensorOffset,
   kHeadingSensorOffset,
+  /// Tide: the rate of change of the current, shared by the runs, about the logs' mid-time
+  /// (file unit m/s per hour, internal m/s per s; identify/README.md, "Tide").
+  kCurrentRateNorth,
+  kCurrentRateEast,
+  /// Sensor scale factors (measured = scale * true; 1 = calibrated): the speed log / DVL water
+  /// track (u, v, w and STW), the depth (pressure) sensor, the tachometer (logged rpm).
+  kSpeedLogScale,
+  kDepthScale,
+  kRpmScale,
   kNetWeight,  ///< weight minus buoyancy added at the hull's cg, kg
   kTowedDrag,  ///< drag area of a towed float or wire, m^2: axial drag only, no moment
   /// One row of ControlQuantityRows (control.yaml: `control.pitch_correction_deg`,
@@ -99,10 +108,14 @@ ParameterDef ResolveParameter(const std::string& name, const Vehicle& vehicle);
 /// added drag is axial, issue 11), the argument of ApplyParameters stays for its callers.
 double TowPointZ(const Vehicle& vehicle);
 
-/// Sensor offsets applied to the measured attitude (measured = true + offset), rad.
+/// The measurement model's sensor errors: offsets of the measured attitude (measured = true +
+/// offset, rad) and scale factors (measured = scale * true) of the speed log / DVL water
+/// track (u, v, w, STW), the depth sensor and the tachometer (the logged rpm, an input: the
+/// true shaft speed is logged / rpm_scale).
 template <typename T>
 struct SensorOffsets {
   T roll{0.0}, pitch{0.0}, heading{0.0};
+  T speed_scale{1.0}, depth_scale{1.0}, rpm_scale{1.0};
 };
 
 /// Writes the values `s` of `defs` into a vehicle, environment and sensor offsets already
@@ -148,6 +161,21 @@ void ApplyParameters(const std::vector<ParameterDef>& defs, const T* s, int run,
         break;
       case ParameterKind::kHeadingSensorOffset:
         sensors->heading = value;
+        break;
+      case ParameterKind::kCurrentRateNorth:
+        env->current_rate_N_mps2(0) = value;
+        break;
+      case ParameterKind::kCurrentRateEast:
+        env->current_rate_N_mps2(1) = value;
+        break;
+      case ParameterKind::kSpeedLogScale:
+        sensors->speed_scale = value;
+        break;
+      case ParameterKind::kDepthScale:
+        sensors->depth_scale = value;
+        break;
+      case ParameterKind::kRpmScale:
+        sensors->rpm_scale = value;
         break;
       case ParameterKind::kNetWeight:
       case ParameterKind::kTowedDrag:

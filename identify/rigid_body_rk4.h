@@ -24,6 +24,7 @@ inline constexpr int kStartStates = 12;
 
 /// Actuator and ballast inputs at one instant (from the log, interpolated).
 struct InputSample {
+  double t_s = 0;  ///< the log's time of the sample (a tide's current is evaluated at it)
   double n_rps = 0;
   std::array<double, kMaxPlanes> plane_rad{};
   double fore_kg = 0, aft_kg = 0, payload_kg = -1;
@@ -51,11 +52,15 @@ RigidState<T> RigidFromStart(const T* x0) {
   return x;
 }
 
-/// d/dt of the rigid-body states: StateDerivative with the actuator states set from the input.
+/// d/dt of the rigid-body states: StateDerivative with the actuator states set from the input,
+/// the current taken at the input's time (a tide, EnvironmentT::AtTime) and the shaft speed
+/// the logged one times `n_factor` (1 / the tachometer's scale factor).
 template <typename T>
-RigidState<T> RigidDerivative(
-    const VehicleT<T>& v, const EnvironmentT<T>& env, const RigidState<T>& x, const InputSample& in) {
+RigidState<T> RigidDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env_ref,
+    const RigidState<T>& x, const InputSample& in, const T& n_factor = T(1.0)) {
   using I = StateIndex;
+  // Always re-referred (not only when the rate is non-zero): a Jet rate at 0 carries a derivative.
+  const EnvironmentT<T> env = env_ref.AtTime(in.t_s);
   StateVector<T> full = StateVector<T>::Zero();
   full.template head<kRigidStates>() = x;
   ActuatorCommand cmd;
@@ -63,7 +68,7 @@ RigidState<T> RigidDerivative(
     full(I::kDelta + static_cast<int>(i)) = T(in.plane_rad[i]);
     cmd.plane_rad[i] = in.plane_rad[i];
   }
-  full(I::kPropN) = T(in.n_rps);
+  full(I::kPropN) = T(in.n_rps) * n_factor;
   full(I::kFore) = T(in.fore_kg);
   full(I::kAft) = T(in.aft_kg);
   cmd.rpm = in.n_rps * 60.0;
@@ -77,10 +82,12 @@ RigidState<T> RigidDerivative(
 template <typename T>
 RigidState<T> Rk4Step(const VehicleT<T>& v, const EnvironmentT<T>& env, const RigidState<T>& x,
     const RigidState<T>& f0, const InputSample& in0, const InputSample& in_mid, const InputSample& in1,
-    double h) {
-  const RigidState<T> k2 = RigidDerivative<T>(v, env, RigidState<T>(x + (0.5 * h) * f0), in_mid);
-  const RigidState<T> k3 = RigidDerivative<T>(v, env, RigidState<T>(x + (0.5 * h) * k2), in_mid);
-  const RigidState<T> k4 = RigidDerivative<T>(v, env, RigidState<T>(x + h * k3), in1);
+    double h, const T& n_factor = T(1.0)) {
+  const RigidState<T> k2 =
+      RigidDerivative<T>(v, env, RigidState<T>(x + (0.5 * h) * f0), in_mid, n_factor);
+  const RigidState<T> k3 =
+      RigidDerivative<T>(v, env, RigidState<T>(x + (0.5 * h) * k2), in_mid, n_factor);
+  const RigidState<T> k4 = RigidDerivative<T>(v, env, RigidState<T>(x + h * k3), in1, n_factor);
   (void)in0;
   return x + (h / 6.0) * (f0 + 2.0 * k2 + 2.0 * k3 + k4);
 }
@@ -94,7 +101,9 @@ RigidState<T> Hermite(const RigidState<T>& x0, const RigidState<T>& f0, const Ri
   return h00 * x0 + (h10 * h) * f0 + h01 * x1 + (h11 * h) * f1;
 }
 
-/// Predicted measurement of channel c from the rigid-body state (SI; heading not wrapped).
+/// Predicted measurement of channel c from the rigid-body state (SI; heading not wrapped): the
+/// measurement equation y = scale * h(x) + offset (identify/README.md, "Measurement model");
+/// `env` holds the current at the sample's time (for the speed over ground).
 template <typename T>
 T PredictChannel(
     int c, const RigidState<T>& x, const EnvironmentT<T>& env, const SensorOffsets<T>& off) {
@@ -105,13 +114,13 @@ T PredictChannel(
     case kChEast:
       return x(7);
     case kChDepth:
-      return x(8);
+      return off.depth_scale * x(8);
     case kChU:
-      return x(0);
+      return off.speed_scale * x(0);
     case kChV:
-      return x(1);
+      return off.speed_scale * x(1);
     case kChW:
-      return x(2);
+      return off.speed_scale * x(2);
     case kChP:
       return x(3);
     case kChQ:
@@ -119,7 +128,7 @@ T PredictChannel(
     case kChR:
       return x(5);
     case kChStw:
-      return sqrt(x(0) * x(0) + x(1) * x(1) + x(2) * x(2));
+      return off.speed_scale * sqrt(x(0) * x(0) + x(1) * x(1) + x(2) * x(2));
     default:
       break;
   }

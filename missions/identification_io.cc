@@ -52,7 +52,7 @@ json EffectJson(const AddedEffect& e, const char* data, int loo_decimals) {
   for (const auto& p : e.parameters) ps.push_back(ParamJson(p));
   return {{"name", e.name}, {"value", Num(e.parameters[0].value)}, {"sigma", Num(e.parameters[0].sigma)},
       {"unit", e.parameters[0].unit}, {"parameters", ps}, {"evidence", e.evidence},
-      {"signature", e.signature}, {"delta_bic", Num(e.delta_bic, 2)},
+      {"signature", e.signature}, {"statement", e.statement}, {"delta_bic", Num(e.delta_bic, 2)},
       {"loo_chi2_before", Num(e.loo_before, loo_decimals)},
       {"loo_chi2_after", Num(e.loo_after, loo_decimals)}, {"data", data}};
 }
@@ -408,6 +408,7 @@ std::string LogsMarkdown(const Identification& id, const LogIdentification& L) {
   if (s.added.empty()) md += "None passed (BIC, significance, materiality, leave-one-run-out).\n";
   for (const auto& e : s.added) {
     md += fmt::format("- **{}**: ", e.name);
+    if (!e.statement.empty()) md += e.statement + ". ";
     for (const auto& p : e.parameters)
       md += fmt::format("{} = {} ± {} {}; ", p.label, Fmt(p.value), Fmt(p.sigma), p.unit);
     md += fmt::format("ΔBIC {:.1f}, leave-one-out χ² {:.1f} → {:.1f}. Evidence: {}. Signature: {}.\n",

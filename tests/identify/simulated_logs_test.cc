@@ -36,65 +36,11 @@ Vehicle TruthFolder(double dx_m, const std::string& tag) {
   return ReadVehicle(out);
 }
 
-struct Leg {
-  double speed_mps, heading_deg;
-};
-
-// Four legs on four headings at two speeds, each with a 5 m depth step, a 30 deg heading step
-// and a 0.3 m/s speed step; sampled at 2 Hz (noise-free).
+// Four legs of 2 Hz logs flown in a steady current (tests/identify/truth_logs.h).
 std::vector<LoggedRun> Fly(const Vehicle& truth, const Eigen::Vector3d& current_N_mps, double seconds) {
-  const std::vector<Leg> legs = {{1.5, 0}, {2.0, 90}, {1.5, 180}, {2.0, 270}};
-  std::vector<LoggedRun> out;
-  for (std::size_t k = 0; k < legs.size(); ++k) {
-    MissionSpec m;
-    m.name = "leg";
-    m.start_depth_m = 50;
-    m.start_heading_rad = legs[k].heading_deg / kDegPerRad;
-    m.start_speed_mps = legs[k].speed_mps;
-    m.environment.current_N_mps = current_N_mps;
-    m.mode = NavigationMode::kHeading;
-    auto sp = [&](double t, double depth, double dpsi_deg, double dspeed) {
-      TimedSetPoints ts;
-      ts.t_s = t;
-      ts.set_points.depth_m = depth;
-      ts.set_points.heading_rad = (legs[k].heading_deg + dpsi_deg) / kDegPerRad;
-      ts.set_points.speed_control = true;
-      ts.set_points.speed_mps = legs[k].speed_mps + dspeed;
-      return ts;
-    };
-    const double T = seconds;
-    m.schedule = {sp(0, 50, 0, 0), sp(0.2 * T, 55, 0, 0), sp(0.4 * T, 55, 30, 0), sp(0.6 * T, 50, 30, 0),
-        sp(0.75 * T, 50, 30, 0.3)};
-    m.output_interval_s = 0.5;
-    m.stop.max_time_s = T;
-    ControllerGains g = Gains();
-    g.rate_hz = std::max(g.rate_hz, 2.0);
-    const MissionResult res = RunMission(truth, g, m);
-    EXPECT_TRUE(res.ok) << res.message;
-    LoggedRun lr;
-    lr.label = "leg " + std::to_string(k + 1);
-    lr.plane_rad.assign(truth.planes.size(), {});
-    using I = StateIndex;
-    for (const MissionSample& s : res.samples) {
-      const auto& x = s.x;
-      const Eigen::Vector3d e = EulerFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
-      const Eigen::Matrix3d R =
-          RotationFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
-      const Eigen::Vector3d vg = R * x.segment<3>(I::kU) + current_N_mps;
-      lr.t_s.push_back(s.t_s);
-      const double y[kNumLogChannels] = {x(I::kNorth), x(I::kEast), x(I::kDown), e(0), e(1),
-          std::fmod(e(2) + 4 * M_PI, 2 * M_PI), x(I::kU), x(I::kV), x(I::kW), x(I::kP), x(I::kQ),
-          x(I::kR), vg.head<2>().norm(), x.segment<3>(I::kU).norm()};
-      for (int c = 0; c < kNumLogChannels; ++c) lr.y[c].push_back(y[c]);
-      for (std::size_t i = 0; i < truth.planes.size(); ++i)
-        lr.plane_rad[i].push_back(x(I::kDelta + static_cast<int>(i)));
-      lr.rpm.push_back(x(I::kPropN) * 60.0);
-      lr.fore_kg.push_back(x(I::kFore));
-      lr.aft_kg.push_back(x(I::kAft));
-    }
-    out.push_back(std::move(lr));
-  }
-  return out;
+  Environment water;
+  water.current_N_mps = current_N_mps;
+  return test::FlyFourLegs(truth, water, seconds);
 }
 
 // Coloured sensor noise: AR(1) with coefficient phi per sample and stationary sigma per channel

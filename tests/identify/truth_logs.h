@@ -7,8 +7,11 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
+#include "core/mission.h"
 #include "core/units.h"
 #include "identify/trials_data.h"
 #include "missions/control_reader.h"
@@ -27,6 +30,72 @@ inline const Vehicle& Theseus() {
 inline const ControllerGains& Gains() {
   static const ControllerGains g = ReadControllerGains(TheseusFolder(), Theseus());
   return g;
+}
+
+/// Four legs on four headings at two speeds (1.5/2.0/1.5/2.0 m/s, 0/90/180/270 deg), each with a
+/// 5 m depth step, a 30 deg heading step and a 0.3 m/s speed step, flown closed loop by
+/// RunMission in `water` and sampled at 2 Hz (noise-free).  Leg k starts at `k (seconds + gap_s)`
+/// on the log's clock (t_s), and the water's tide, if any, is referred to that clock: its
+/// current_reference_time_s is a clock time.
+inline std::vector<LoggedRun> FlyFourLegs(
+    const Vehicle& truth, const Environment& water, double seconds, double gap_s = 0) {
+  struct Leg {
+    double speed_mps, heading_deg;
+  };
+  const std::vector<Leg> legs = {{1.5, 0}, {2.0, 90}, {1.5, 180}, {2.0, 270}};
+  std::vector<LoggedRun> out;
+  for (std::size_t k = 0; k < legs.size(); ++k) {
+    const double t0 = static_cast<double>(k) * (seconds + gap_s);
+    MissionSpec m;
+    m.name = "leg";
+    m.start_depth_m = 50;
+    m.start_heading_rad = legs[k].heading_deg / kDegPerRad;
+    m.start_speed_mps = legs[k].speed_mps;
+    m.environment = water;
+    m.environment.current_reference_time_s = water.current_reference_time_s - t0;  // mission time
+    m.mode = NavigationMode::kHeading;
+    auto sp = [&](double t, double depth, double dpsi_deg, double dspeed) {
+      TimedSetPoints ts;
+      ts.t_s = t;
+      ts.set_points.depth_m = depth;
+      ts.set_points.heading_rad = (legs[k].heading_deg + dpsi_deg) / kDegPerRad;
+      ts.set_points.speed_control = true;
+      ts.set_points.speed_mps = legs[k].speed_mps + dspeed;
+      return ts;
+    };
+    const double T = seconds;
+    m.schedule = {sp(0, 50, 0, 0), sp(0.2 * T, 55, 0, 0), sp(0.4 * T, 55, 30, 0), sp(0.6 * T, 50, 30, 0),
+        sp(0.75 * T, 50, 30, 0.3)};
+    m.output_interval_s = 0.5;
+    m.stop.max_time_s = T;
+    ControllerGains g = Gains();
+    g.rate_hz = std::max(g.rate_hz, 2.0);
+    const MissionResult res = RunMission(truth, g, m);
+    if (!res.ok) throw std::runtime_error("FlyFourLegs: " + res.message);
+    LoggedRun lr;
+    lr.label = "leg " + std::to_string(k + 1);
+    lr.plane_rad.assign(truth.planes.size(), {});
+    using I = StateIndex;
+    for (const MissionSample& s : res.samples) {
+      const auto& x = s.x;
+      const Eigen::Vector3d e = EulerFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
+      const Eigen::Matrix3d R =
+          RotationFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
+      const Eigen::Vector3d vg = R * x.segment<3>(I::kU) + m.environment.AtTime(s.t_s).current_N_mps;
+      lr.t_s.push_back(t0 + s.t_s);
+      const double y[kNumLogChannels] = {x(I::kNorth), x(I::kEast), x(I::kDown), e(0), e(1),
+          std::fmod(e(2) + 4 * M_PI, 2 * M_PI), x(I::kU), x(I::kV), x(I::kW), x(I::kP), x(I::kQ),
+          x(I::kR), vg.head<2>().norm(), x.segment<3>(I::kU).norm()};
+      for (int c = 0; c < kNumLogChannels; ++c) lr.y[c].push_back(y[c]);
+      for (std::size_t i = 0; i < truth.planes.size(); ++i)
+        lr.plane_rad[i].push_back(x(I::kDelta + static_cast<int>(i)));
+      lr.rpm.push_back(x(I::kPropN) * 60.0);
+      lr.fore_kg.push_back(x(I::kFore));
+      lr.aft_kg.push_back(x(I::kAft));
+    }
+    out.push_back(std::move(lr));
+  }
+  return out;
 }
 
 /// AR(1) noise with coefficient `phi` per sample and stationary `sigma` per channel added to
