@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <string>
 
 #include "core/units.h"
@@ -35,6 +36,20 @@ std::string Added(const LogEffectSearch& s) {
   return a;
 }
 
+// The figures of a run for the README (printed, never a pass condition).
+void Print(const LogEffectSearch& s, std::initializer_list<int> channels) {
+  for (const AddedEffect& e : s.added) {
+    std::cout << "added: " << e.name << ": " << e.statement << "\n";
+    for (const FittedParameter& p : e.parameters)
+      std::cout << "  " << p.label << " = " << p.value << " +- " << p.sigma_inflated << " " << p.unit
+                << "\n";
+  }
+  for (const Confusion& c : s.confusions) std::cout << "confusion: " << c.statement << "\n";
+  for (int c : channels)
+    std::cout << kChannelNames[c] << " RMS " << s.before.stats[c].rms * kChannelFileFactor[c] << " -> "
+              << s.final.stats[c].rms * kChannelFileFactor[c] << " " << kChannelUnits[c] << "\n";
+}
+
 const AddedEffect* Find(const LogEffectSearch& s, const std::string& name) {
   for (const AddedEffect& e : s.added)
     if (e.name == name) return &e;
@@ -61,6 +76,7 @@ TEST(IdentifyTide, LinearTideOverThirtyMinutesIsFoundWithItsRate) {
   const std::vector<LoggedRun> runs = Noisy(test::FlyFourLegs(Theseus(), water, T, gap), 31);
   const LogProblem P(Theseus(), Environment{}, runs, LogFitOptions{});
   const LogEffectSearch s = SearchLogEffects(P, {}, EffectSearchOptions{});
+  Print(s, {kChSog, kChNorth, kChEast});
   const AddedEffect* tide = Find(s, "tide (current changing linearly in time)");
   ASSERT_NE(tide, nullptr) << Added(s);
   const FittedParameter* rn = Param(*tide, "current_rate_north_mps_per_h");
@@ -69,8 +85,9 @@ TEST(IdentifyTide, LinearTideOverThirtyMinutesIsFoundWithItsRate) {
   EXPECT_NEAR(rn->value, rate_mps_per_h, 2 * rn->sigma_inflated) << tide->statement;
   EXPECT_NEAR(re->value, 0.0, 2 * re->sigma_inflated) << tide->statement;
   EXPECT_LT(rn->sigma_inflated, 0.5 * rate_mps_per_h) << "the rate is determined";
-  if (const FittedParameter* cn = Param(*tide, "tide_north_mps"))
+  if (const FittedParameter* cn = Param(*tide, "tide_north_mps")) {
     EXPECT_NEAR(cn->value, c_mid, std::max(2 * cn->sigma_inflated, 0.005)) << tide->statement;
+  }
   EXPECT_NE(tide->statement.find("towards"), std::string::npos) << tide->statement;
   // Error to the noise: the SOG residual within 25 % of the 0.02 m/s put in.
   EXPECT_LT(s.final.stats[kChSog].rms, 1.25 * 0.02) << "before " << s.before.stats[kChSog].rms;
@@ -89,6 +106,7 @@ TEST(IdentifySensorScale, FivePercentSpeedLogScaleIsFound) {
   runs = Noisy(std::move(runs), 32);
   const LogProblem P(Theseus(), Environment{}, runs, LogFitOptions{});
   const LogEffectSearch s = SearchLogEffects(P, {}, EffectSearchOptions{});
+  Print(s, {kChU, kChStw, kChSog});
   const AddedEffect* log = Find(s, "speed log scale factor");
   bool named = log != nullptr;
   for (const Confusion& c : s.confusions)
@@ -113,6 +131,7 @@ TEST(IdentifySensorScale, TachometerScaleIsFoundOrNamedWithTheThrustFactor) {
   runs = Noisy(std::move(runs), 33);
   const LogProblem P(Theseus(), Environment{}, runs, LogFitOptions{});
   const LogEffectSearch s = SearchLogEffects(P, {}, EffectSearchOptions{});
+  Print(s, {kChU, kChSog});
   ASSERT_FALSE(s.added.empty()) << Added(s);
   const std::string first = s.added.front().name;
   bool ok = first == "tachometer scale factor";
