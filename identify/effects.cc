@@ -99,8 +99,10 @@ double MinimumEffectSize(const std::string& parameter, const Vehicle& v) {
   // Issue 11, session 5: the tide and the sensor scale factors.
   if (parameter == "tide_north_mps" || parameter == "tide_east_mps")
     return 0.02;  // m/s: as the ocean current (a DVL's bottom-track accuracy)
+  // m/s per hour: the smallest current a log can show (0.02 m/s) gained in an hour; the search
+  // raises it to 0.02 m/s over the logs' clock span when that is shorter (MinimumSizeOnTheseLogs).
   if (parameter == "current_rate_north_mps_per_h" || parameter == "current_rate_east_mps_per_h")
-    return 0.02;  // m/s per hour: the smallest current a log can show (0.02 m/s) gained in an hour
+    return 0.02;
   if (parameter == "speed_log_scale")
     return 0.01;  // 1 %: an electromagnetic speed log's stated accuracy; a DVL water track's 0.3-1 %
   if (parameter == "depth_scale")
@@ -147,6 +149,15 @@ bool Overlaps(const CandidateEffect& c, const std::vector<ParameterDef>& defs) {
   return false;
 }
 
+// Whether the runs' t_s can be one clock: in order, each run starting after the last ended.
+bool OneClock(const LogProblem& P) {
+  const std::vector<LoggedRun>& runs = P.runs();
+  for (std::size_t r = 1; r < runs.size(); ++r)
+    if (runs[r].t_s.empty() || runs[r - 1].t_s.empty() || runs[r].t_s.front() <= runs[r - 1].t_s.back())
+      return false;
+  return true;
+}
+
 bool IsCurrent(const ParameterDef& d) {
   return d.kind == ParameterKind::kCurrentNorth || d.kind == ParameterKind::kCurrentEast;
 }
@@ -158,6 +169,10 @@ bool IsCurrent(const ParameterDef& d) {
 bool CandidateDefs(const CandidateEffect& c, const std::vector<ParameterDef>& defs, const LogProblem& P,
     std::vector<ParameterDef>* out) {
   if (Overlaps(c, defs)) return false;
+  // A tide needs one clock for all runs: runs of one vehicle cannot overlap in time, so runs
+  // that do (each restarting at t = 0) have no common clock and no tide is considered.
+  for (const auto& n : c.parameters)
+    if (n.rfind("current_rate_", 0) == 0 && !OneClock(P)) return false;
   bool per_run_current = false, shared_current = false;
   for (const ParameterDef& d : defs)
     if (IsCurrent(d)) (d.per_run ? per_run_current : shared_current) = true;
@@ -240,14 +255,33 @@ std::pair<int, double> LargestRmsReduction(
 
 // The largest size of a candidate's parameters against its minimum (|change| / minimum), and
 // the parameter that has it.  +inf when no parameter has a minimum.
+// The logs' clock span (h): first to last t_s over all runs.
+double ClockSpanHours(const LogProblem& P) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const LoggedRun& r : P.runs())
+    if (!r.t_s.empty()) lo = std::min(lo, r.t_s.front()), hi = std::max(hi, r.t_s.back());
+  return hi > lo ? (hi - lo) / kSecondsPerHour : 0.0;
+}
+
+// A tide's rate must also change the current by the smallest current a log can show
+// (MinimumEffectSize of a current, 0.02 m/s) over the logs' clock span: a rate the span cannot
+// turn into a visible current change is no tide (runs that each restart at t = 0 span minutes).
+double MinimumSizeOnTheseLogs(const std::string& name, const Vehicle& v, double span_h) {
+  const double m = MinimumEffectSize(name, v);
+  if (name == "current_rate_north_mps_per_h" || name == "current_rate_east_mps_per_h")
+    return span_h > 0 ? std::max(m, MinimumEffectSize("current_north_mps", v) / span_h)
+                      : std::numeric_limits<double>::infinity();
+  return m;
+}
+
 std::pair<double, std::string> SizeAgainstMinimum(const std::vector<ParameterDef>& defs,
-    const std::vector<FittedParameter>& ps, std::size_t first, const Vehicle& v,
+    const std::vector<FittedParameter>& ps, std::size_t first, const Vehicle& v, double span_h,
     const CandidateEffect* c = nullptr) {
   std::pair<double, std::string> best{0.0, ""};
   bool any = false;
   for (std::size_t k = first; k < ps.size() && k < defs.size(); ++k) {
     if (!Defining(c, defs[k].name)) continue;
-    const double m = MinimumEffectSize(defs[k].name, v);
+    const double m = MinimumSizeOnTheseLogs(defs[k].name, v, span_h);
     if (!(m > 0)) continue;
     any = true;
     const double r = std::abs(ps[k].value - ps[k].initial) / m;
@@ -529,14 +563,18 @@ LogEffectSearch SearchLogEffects(
       } else if (dec.significance < o.min_significance) {
         dec.reason = fmt::format(
             "not significant: |estimate|/sigma {:.2f} < {:.0f}", dec.significance, o.min_significance);
+        // A tide whose rate fails is a steady current, carried by its nested candidate (the
+        // ocean current): it does not use up a try of the round.
+        if (!cands[rk.i]->defining.empty()) --tries;
       } else if (new_null) {
         dec.reason = "creates a near-unidentifiable direction: " + f.identifiability.weakest_combination;
-      } else if (const auto [size, label] =
-                     SizeAgainstMinimum(trial, f.parameters, cur_defs.size(), P.vehicle(), cands[rk.i]);
+      } else if (const auto [size, label] = SizeAgainstMinimum(
+                     trial, f.parameters, cur_defs.size(), P.vehicle(), ClockSpanHours(P), cands[rk.i]);
                  size < 1) {
         dec.reason = fmt::format(
             "below its minimum physical size: {} is {:.2g} of the smallest change that matters", label,
             size);
+        if (!cands[rk.i]->defining.empty()) --tries;  // as above: a steady current, not a tide
       } else if (const auto [channel, reduction] = LargestRmsReduction(cur, f, out.before);
                  reduction < o.min_rms_reduction) {
         dec.reason = fmt::format(
