@@ -33,7 +33,7 @@ void BM_TrimSolve(benchmark::State& state) {
   const simauv::Vehicle& v = Theseus();
   simauv::Environment env;
   simauv::TrimOptions o;
-  o.speed_mps = 1.8;
+  o.stw_mps = 1.8;
   for (auto _ : state) benchmark::DoNotOptimize(simauv::SolveTrim(v, env, o));
 }
 BENCHMARK(BM_TrimSolve)->Unit(benchmark::kMicrosecond);

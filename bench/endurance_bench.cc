@@ -34,7 +34,7 @@ Study QuickStudy() {
       c.capacity_kWh = kWh;
       c.hotel_W = 2000;
       if (i == 17) c.speed = SpeedChoice::kOptimal;
-      else c.speed_mps = 1.0 + 0.1 * i;
+      else c.stw_mps = 1.0 + 0.1 * i;
       s.cases.push_back(c);
     }
   }
@@ -49,7 +49,7 @@ Study FullStudy() {
     CaseSpec c;
     c.capacity_kWh = 250;
     c.hotel_W = 2000;
-    c.speed_mps = v;
+    c.stw_mps = v;
     c.confirm = true;
     s.cases.push_back(c);
   }

@@ -15,7 +15,7 @@ struct DeriveArgs {
   std::string vehicle;
   std::string out;
   bool json = false;
-  double speed_mps = 2.0;
+  double stw_mps = 2.0;
   double rho = kSeaWaterDensityKgpm3;
 };
 
@@ -29,7 +29,7 @@ int RunDerive(const DeriveArgs& a) {
         "a hull profile (docs/vehicle_format.md, geometry.yaml)");
   EstimateOptions opt;
   opt.rho_kgpm3 = a.rho;
-  opt.speed_mps = a.speed_mps;
+  opt.stw_mps = a.stw_mps;
   const DerivativeEstimate est = EstimateDerivatives(*geometry, v.planes, opt);
   if (a.json) {
     fmt::print("{}", DerivativeEstimateJson(est, v, a.rho));
@@ -72,7 +72,7 @@ void RegisterDerive(CLI::App& app, Action* action) {
   sub->add_option("--vehicle", a->vehicle, "vehicle folder or built-in name")->required();
   sub->add_option("--out", a->out, "output folder: writes OUT/hydrodynamics.yaml");
   sub->add_flag("--json", a->json, "print the estimate as JSON");
-  sub->add_option("--speed", a->speed_mps, "speed for Reynolds-number-dependent terms, m/s")
+  sub->add_option("--speed", a->stw_mps, "speed for Reynolds-number-dependent terms, m/s")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 20.0));
   sub->add_option("--rho", a->rho, "water density, kg/m3")

@@ -36,9 +36,9 @@ void PrintCases(const StudyResult& res, std::size_t w) {
     std::string label = r.spec.label.size() > w ? r.spec.label.substr(0, w - 3) + "..." : r.spec.label;
     fmt::print("{:>4}  {:<{}} {} {} {} {} {} {} {} {} {} {} {} {} {}{}\n", r.index, label, w,
         Fixed(r.conditions.usable_J / kJPerKWh, 7, 1), Fixed(r.conditions.hotel_W, 6, 0),
-        Fixed(r.speed_mps, 6, 3, r.speed_mps > 0), Fixed(r.conditions.current_mps, 6, 2),
+        Fixed(r.stw_mps, 6, 3, r.stw_mps > 0), Fixed(r.conditions.current_mps, 6, 2),
         Fixed(q.power_W, 7, 0, f), Fixed(q.range_m / 1e3, 7, 1, f), Fixed(q.endurance_s / 3600, 7, 1, f),
-        Fixed(q.energy_per_m_J * 1e3 / kJPerWh, 7, 1, f), Fixed(r.optimal.speed_mps, 6, 3, r.optimal.ok),
+        Fixed(q.energy_per_m_J * 1e3 / kJPerWh, 7, 1, f), Fixed(r.optimal.stw_mps, 6, 3, r.optimal.ok),
         Fixed(q.margin_J / kJPerKWh, 8, 1, f), Fixed(100 * q.margin_fraction, 7, 1, f),
         Fixed(full ? r.full->range_m / 1e3 : NAN, 8, 1, full),
         Fixed(100 * r.range_difference, 6, 2, full),
@@ -65,8 +65,8 @@ void PrintRangeTable(const StudyOptions& o, const StudyReport& report) {
     fmt::print("{}\n", t.at_design_speed[i] ? "  <- design speed" : "");
   }
   if (o.design_point)
-    fmt::print("design point: {:.2f} m/s, {:.0f} km\n", o.design_point->speed_mps,
-        o.design_point->range_m / 1e3);
+    fmt::print(
+        "design point: {:.2f} m/s, {:.0f} km\n", o.design_point->stw_mps, o.design_point->range_m / 1e3);
 }
 
 }  // namespace

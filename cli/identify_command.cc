@@ -43,31 +43,6 @@ struct IdentifyArgs {
   double interval_s = 0.5;
 };
 
-std::vector<ParameterDef> FitDefs(const IdentifyArgs& a, const Vehicle& v, const ControllerGains& g) {
-  std::vector<ParameterDef> defs;
-  for (const std::string& n : SplitList(a.fit)) {
-    try {
-      defs.push_back(ResolveParameter(n, v, g));
-    } catch (const std::invalid_argument& e) {
-      throw InputError("--fit", 0, "", e.what(), "registry names (identify/README.md)");
-    }
-  }
-  for (const std::string& p : a.priors) {
-    const auto eq = p.find('='), colon = p.find(':');
-    if (eq == std::string::npos || colon == std::string::npos || colon < eq)
-      throw InputError("--prior", 0, "", "'" + p + "'", "NAME=MEAN:SIGMA in file units");
-    const std::string name = p.substr(0, eq);
-    Prior pr{ParseNumber(p.substr(eq + 1, colon - eq - 1), "--prior"),
-        ParseNumber(p.substr(colon + 1), "--prior")};
-    if (!(pr.sigma > 0)) throw InputError("--prior", 0, "", "'" + p + "'", "a positive sigma");
-    bool found = false;
-    for (auto& d : defs)
-      if (d.name == name) d.prior = pr, found = true;
-    if (!found) throw InputError("--prior", 0, "", "'" + name + "'", "a name also given to --fit");
-  }
-  return defs;
-}
-
 int RunIdentify(const IdentifyArgs& a) {
   if (!a.make_synthetic.empty()) {
     fmt::print("{}",
@@ -86,7 +61,7 @@ int RunIdentify(const IdentifyArgs& a) {
   o.steady = a.steady;
   o.fit = a.fit;
   o.priors = a.priors;
-  o.defs = FitDefs(a, v, gains);
+  o.defs = FitDefinitions(a.fit, a.priors, v, gains);
   o.log.segment_s = a.segment_s;
   o.log.rk4_step_s = a.rk4_step_s;
   o.log.robust = a.robust;

@@ -97,4 +97,30 @@ std::string WriteSyntheticLog(const SyntheticLogRequest& a) {
       "wrote {} ({} runs, {} samples each)\n", a.make_synthetic, log.runs.size(), log.runs[0].size());
 }
 
+std::vector<ParameterDef> FitDefinitions(const std::string& fit, const std::vector<std::string>& priors,
+    const Vehicle& v, const ControllerGains& g) {
+  std::vector<ParameterDef> defs;
+  for (const std::string& n : SplitList(fit)) {
+    try {
+      defs.push_back(ResolveParameter(n, v, g));
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--fit", 0, "", e.what(), "registry names (identify/README.md)");
+    }
+  }
+  for (const std::string& p : priors) {
+    const auto eq = p.find('='), colon = p.find(':');
+    if (eq == std::string::npos || colon == std::string::npos || colon < eq)
+      throw InputError("--prior", 0, "", "'" + p + "'", "NAME=MEAN:SIGMA in file units");
+    const std::string name = p.substr(0, eq);
+    Prior pr{ParseNumber(p.substr(eq + 1, colon - eq - 1), "--prior"),
+        ParseNumber(p.substr(colon + 1), "--prior")};
+    if (!(pr.sigma > 0)) throw InputError("--prior", 0, "", "'" + p + "'", "a positive sigma");
+    bool found = false;
+    for (auto& d : defs)
+      if (d.name == name) d.prior = pr, found = true;
+    if (!found) throw InputError("--prior", 0, "", "'" + name + "'", "a name also given to --fit");
+  }
+  return defs;
+}
+
 }  // namespace simauv::cli

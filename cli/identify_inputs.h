@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "core/controller.h"
 #include "core/vehicle.h"
+#include "identify/parameter_registry.h"
 #include "identify/trials_data.h"
 
 namespace simauv::cli {
@@ -23,6 +25,11 @@ std::vector<identify::LoggedRun> ReadLoggedRuns(
 
 /// The rows of a steady-run table (labelled by file name and line); none for an empty name.
 std::vector<identify::SteadyRun> ReadSteadyRows(const std::string& file);
+
+/// The parameters --fit names, with the --prior NAME=MEAN:SIGMA given to them.
+/// @throws InputError naming --fit or --prior for an unknown name or a malformed prior
+std::vector<identify::ParameterDef> FitDefinitions(const std::string& fit,
+    const std::vector<std::string>& priors, const Vehicle& v, const ControllerGains& g);
 
 /// What --make-synthetic writes.
 struct SyntheticLogRequest {

@@ -37,7 +37,7 @@ void PrintComparison(const PlanResult& r) {
     fmt::print("no single constant speed is feasible: {}\n", c.message);
     return;
   }
-  fmt::print("best constant speed {:.3f} m/s: {:.1f} km in {:.2f} h, {:.2f} kWh", c.speed_mps,
+  fmt::print("best constant speed {:.3f} m/s: {:.1f} km in {:.2f} h, {:.2f} kWh", c.stw_mps,
       c.range_m / 1000, c.duration_s / 3600, c.energy_J / kJPerKWh);
   const double pct = std::abs(r.gain.fraction) < kNoGain ? 0.0 : 100 * r.gain.fraction;
   if (r.gain.objective == Objective::kMaxRange)

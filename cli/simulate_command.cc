@@ -94,8 +94,8 @@ void RegisterSimulate(CLI::App& app, Action* action) {
       sub->add_option("--interval", p.interval_s, "open loop: output interval, s")
           ->capture_default_str()
           ->check(CLI::Range(1e-3, 3600.0)),
-      sub->add_option("--start-speed", p.start_speed_mps,
-             "open loop: initial trimmed speed through the water, m/s")
+      sub->add_option(
+             "--start-speed", p.start_stw_mps, "open loop: initial trimmed speed through the water, m/s")
           ->capture_default_str()
           ->check(CLI::Range(0.1, 10.0)),
       sub->add_option("--depth", p.depth_m, "open loop: initial depth, m")

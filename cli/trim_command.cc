@@ -42,10 +42,10 @@ void PrintTable(const TrimTable& t) {
         "{:6.3f} {:5.2f} {:7.2f} {:6.2f} {:6.2f} {:6.2f} {:7.1f} {:7.1f} {:6.3f} {:6.4f} {:7.4f} "
         "{:5.3f} {:6.2f} "
         "{:6.0f} {:7.0f} {:8.1f} {:7.1f} {}\n",
-        r.speed_mps, r.speed_mps / kMpsPerKnot, r.rpm, r.pitch_rad * kDegPerRad, r.roll_rad * kDegPerRad,
+        r.stw_mps, r.stw_mps / kMpsPerKnot, r.rpm, r.pitch_rad * kDegPerRad, r.roll_rad * kDegPerRad,
         r.sternplane_rad * kDegPerRad, r.thrust_N, r.drag_N, r.advance_ratio, r.KT, 10 * r.KQ,
         r.propeller_efficiency, r.motor_torque_Nm, r.shaft_power_W, r.electrical_power_W, hours,
-        hours * 3.6 * r.speed_mps,
+        hours * 3.6 * r.stw_mps,
         !r.converged ? "NOT CONVERGED: " + r.message : (r.motor_limited ? "beyond motor limit" : ""));
   }
   fmt::print(
@@ -65,7 +65,7 @@ int RunTrim(const TrimArgs& a) {
     if (!row.trim.converged)
       throw NumericalFailure(
           fmt::format("trim at {:.3f} m/s did not converge: {} (residual {:.3g}, {} evaluations)",
-              row.trim.speed_mps, row.trim.message, row.trim.residual_norm, row.trim.evaluations));
+              row.trim.stw_mps, row.trim.message, row.trim.residual_norm, row.trim.evaluations));
   return kDone;
 }
 

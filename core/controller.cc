@@ -51,27 +51,27 @@ Measurements Measure(const StateVector<double>& x, const Environment& env) {
   return m;
 }
 
-void SpeedFeedForward(const Vehicle& vehicle, const Environment& env, std::vector<double>* speed_mps,
+void SpeedFeedForward(const Vehicle& vehicle, const Environment& env, std::vector<double>* stw_mps,
     std::vector<double>* rpm) {
   Environment still = env;
   still.current_N_mps.setZero();
-  speed_mps->clear();
+  stw_mps->clear();
   rpm->clear();
-  speed_mps->push_back(0.0);
+  stw_mps->push_back(0.0);
   rpm->push_back(0.0);
   const double rpm_max = vehicle.propulsion.motor_speed_max_rpm / vehicle.propulsion.gear_ratio;
   for (double v = 0.1; v < 15.0; v += 0.05) {
     double n = 0, p = 0;
     if (!SteadyPropellerSpeed(vehicle, still, v, &n, &p)) break;
-    speed_mps->push_back(v);
+    stw_mps->push_back(v);
     rpm->push_back(n * 60);
     if (n * 60 > rpm_max) break;
   }
 }
 
-Controller::Controller(const Vehicle& vehicle, ControllerGains gains, std::vector<double> ff_speed_mps,
+Controller::Controller(const Vehicle& vehicle, ControllerGains gains, std::vector<double> ff_stw_mps,
     std::vector<double> ff_rpm)
-    : vehicle_(vehicle), gains_(gains), ff_speed_(std::move(ff_speed_mps)), ff_rpm_(std::move(ff_rpm)) {
+    : vehicle_(vehicle), gains_(gains), ff_speed_(std::move(ff_stw_mps)), ff_rpm_(std::move(ff_rpm)) {
   std::string why;
   if (!gains_.IsValid(&why)) throw std::invalid_argument("controller gains: " + why);
   if (ff_speed_.size() < 2 || ff_speed_.size() != ff_rpm_.size())
@@ -97,7 +97,7 @@ void Controller::Reset(const Measurements& m, const SetPoints& sp) {
   // the set-point rate limits rather than as a step.
   shaped_.depth_m = m.depth_m;
   shaped_.heading_rad = m.heading_rad;
-  shaped_.speed_mps = m.sog_mps;
+  shaped_.sog_mps = m.sog_mps;
 }
 
 void Controller::Update(const Measurements& m, const SetPoints& sp, double dt, ActuatorCommand* cmd) {
@@ -113,7 +113,7 @@ void Controller::Update(const Measurements& m, const SetPoints& sp, double dt, A
       WrapAngle(shaped_.heading_rad + std::clamp(WrapAngle(sp.heading_rad - shaped_.heading_rad),
                                           -gains_.heading_rate_limit_radps * dt,
                                           gains_.heading_rate_limit_radps * dt));
-  shaped_.speed_mps = approach(shaped_.speed_mps, sp.speed_mps, gains_.speed_rate_limit_mps2 * dt);
+  shaped_.sog_mps = approach(shaped_.sog_mps, sp.sog_mps, gains_.speed_rate_limit_mps2 * dt);
   shaped_.pitch_rad = sp.pitch_rad;
   shaped_.roll_rad = sp.roll_rad;
   shaped_.speed_control = sp.speed_control;
@@ -175,14 +175,14 @@ void Controller::Update(const Measurements& m, const SetPoints& sp, double dt, A
     cmd->rpm = std::clamp(shaped_.rpm, 0.0, rpm_max);
     return;
   }
-  const double e = shaped_.speed_mps - m.sog_mps;
+  const double e = shaped_.sog_mps - m.sog_mps;
   const double de = have_last_speed_error_ && dt > 0 ? (e - last_speed_error_) / dt : 0.0;
   last_speed_error_ = e;
   have_last_speed_error_ = true;
   // The feed-forward table is still-water rpm against speed through the water: look it up
   // at the through-water speed the SOG set point implies, set point minus the along-track
   // current the computer measures (SOG - STW); in still water that is the set point itself.
-  const double ff = FeedForwardRpm(shaped_.speed_mps - (m.sog_mps - m.stw_mps));
+  const double ff = FeedForwardRpm(shaped_.sog_mps - (m.sog_mps - m.stw_mps));
   const double pd = gains_.speed_kp_rpm_per_mps * e + gains_.speed_kd_rpm_s_per_mps * de;
   const double trial_rpm = ff + pd + gains_.speed_ki_rpm_per_m * speed_integral_;
   if (!((trial_rpm >= rpm_max && e > 0) || (trial_rpm <= 0 && e < 0)))

@@ -75,7 +75,7 @@ struct SetPoints {
   double pitch_rad = 0;
   double roll_rad = 0;
   bool speed_control = true;  ///< true: hold speed over ground; false: command rpm directly
-  double speed_mps = 0;       ///< speed over ground set point
+  double sog_mps = 0;         ///< speed over ground set point
   double rpm = 0;             ///< direct propeller command when !speed_control
 };
 
@@ -93,7 +93,7 @@ class Controller {
  public:
   /// `rpm_feedforward` gives propeller rpm for a steady speed (m/s) in still water, from
   /// the core's own propulsion model (see SpeedFeedForward).
-  Controller(const Vehicle& vehicle, ControllerGains gains, std::vector<double> ff_speed_mps,
+  Controller(const Vehicle& vehicle, ControllerGains gains, std::vector<double> ff_stw_mps,
       std::vector<double> ff_rpm);
 
   /// Starts the set-point shapers at the vehicle's present condition.
@@ -106,7 +106,7 @@ class Controller {
   /// The set points after shaping (what the loops actually track) and the last outputs.
   const SetPoints& shaped() const { return shaped_; }
   const Eigen::Matrix<double, kNumVirtualCommands, 1>& virtual_command() const { return virt_; }
-  double FeedForwardRpm(double speed_mps) const;
+  double FeedForwardRpm(double stw_mps) const;
   const ControllerGains& gains() const { return gains_; }
 
  private:
@@ -123,7 +123,7 @@ class Controller {
 
 /// Feed-forward table: rpm that holds each speed in steady level flight in still water,
 /// from SteadyPropellerSpeed over [0.1, max] m/s (max where the motor saturates).
-void SpeedFeedForward(const Vehicle& vehicle, const Environment& env, std::vector<double>* speed_mps,
+void SpeedFeedForward(const Vehicle& vehicle, const Environment& env, std::vector<double>* stw_mps,
     std::vector<double>* rpm);
 
 /// Angle wrapped to [-pi, pi).

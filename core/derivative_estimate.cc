@@ -114,7 +114,7 @@ void ValidatePlanes(const std::vector<PlaneT<double>>& planes) {
 
 void ValidateOptions(const EstimateOptions& o) {
   CheckFinitePositive(o.rho_kgpm3, "options.rho_kgpm3");
-  CheckFinitePositive(o.speed_mps, "options.speed_mps");
+  CheckFinitePositive(o.stw_mps, "options.stw_mps");
   CheckFinitePositive(o.nu_m2ps, "options.nu_m2ps");
   if (!std::isfinite(o.ixx_kgm2) || o.ixx_kgm2 < 0) {
     Fail("options.ixx_kgm2 = " + Num(o.ixx_kgm2) + " (expected a finite value >= 0)");
@@ -334,7 +334,7 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
   }
 
   // --- Axial drag: ITTC-57 friction with Hoerner's form factor, on the wetted area ---
-  dg.reynolds = options.speed_mps * dg.profile_length_m / options.nu_m2ps;
+  dg.reynolds = options.stw_mps * dg.profile_length_m / options.nu_m2ps;
   const double log_re = std::log10(dg.reynolds) - 2.0;
   dg.friction_cf = 0.075 / (log_re * log_re) + geometry.roughness_allowance;
   const double d_over_l = dg.max_diameter_m / dg.profile_length_m;
@@ -347,7 +347,7 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
   } else {
     // The friction model carries the axial drag at every speed (core/hull_forces.h
     // FrictionDragWrench): area = form factor x wetted area; Xuu stays zero.  The Cd at
-    // options.speed_mps is reported for comparison with constant-Xuu models.
+    // options.stw_mps is reported for comparison with constant-Xuu models.
     dg.axial_cd = dg.friction_cf * dg.form_factor * dg.wetted_area_m2 / dg.frontal_area_m2;
     hull.friction_area_m2 = dg.form_factor * dg.wetted_area_m2;
     hull.friction_roughness = geometry.roughness_allowance;
@@ -355,7 +355,7 @@ DerivativeEstimate EstimateDerivatives(const HullGeometry& geometry,
         "Hoerner form factor " + Num(dg.form_factor) + " x wetted area " + Num(dg.wetted_area_m2) +
         " m^2, with the ITTC-57 C_F at each speed (" +
         Num(dg.friction_cf - geometry.roughness_allowance) + " at Re " + Num(dg.reynolds, 3) + ", " +
-        Num(options.speed_mps) + " m/s: Cd = " + Num(dg.axial_cd) + " on the frontal area, as Xuu " +
+        Num(options.stw_mps) + " m/s: Cd = " + Num(dg.axial_cd) + " on the frontal area, as Xuu " +
         Num(-dg.axial_cd * dg.frontal_area_m2 / (L * L)) + ")";
     est.method["friction_roughness"] = "roughness allowance of the geometry file";
     est.method["Xuu"] =

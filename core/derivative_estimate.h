@@ -22,7 +22,7 @@ struct HullGeometry {
 /// Options of the estimate.
 struct EstimateOptions {
   double rho_kgpm3 = kSeaWaterDensityKgpm3;
-  double speed_mps = 2.0;  ///< speed at which Reynolds-dependent terms are taken
+  double stw_mps = 2.0;  ///< speed at which Reynolds-dependent terms are taken
   double nu_m2ps = kSeaWaterKinematicViscosityM2ps;  ///< kinematic viscosity (15 C seawater)
   /// Roll inertia of the vehicle (kg m^2).  Used only when no plane spans the hull: then
   /// Kpdot = -0.3 Ixx (Fossen, PythonVehicleSimulator torpedo.py).  0: Kpdot stays zero.

@@ -34,7 +34,7 @@ MissionSpec LegMission(
   m.mode = NavigationMode::kPilot;
   m.start_depth_m = leg.planned_depth_m;
   m.start_heading_rad = leg.heading_rad;
-  m.start_speed_mps = std::clamp(leg.start_stw_mps, 0.06, 19.9);
+  m.start_stw_mps = std::clamp(leg.start_stw_mps, 0.06, 19.9);
   for (const FlightStep& step : leg.steps) {
     TimedSetPoints ts;
     ts.t_s = step.t_s;
@@ -43,9 +43,9 @@ MissionSpec LegMission(
     ts.set_points.speed_control = true;
     // Still water: the through-water speed that makes `w` over ground when crabbing.
     const double c = leg.current_along_mps, x = leg.current_cross_mps;
-    ts.set_points.speed_mps = leg.speed_over_ground
-                                  ? std::sqrt((step.speed_mps - c) * (step.speed_mps - c) + x * x)
-                                  : step.speed_mps;
+    // (The set point is over ground, and equal to the speed through the water in still water.)
+    ts.set_points.sog_mps =
+        step.sog_mps > 0 ? std::sqrt((step.sog_mps - c) * (step.sog_mps - c) + x * x) : step.stw_mps;
     m.schedule.push_back(ts);
   }
   if (leg.fore_fill_kg >= 0 || leg.aft_fill_kg >= 0) {

@@ -22,8 +22,11 @@ using TrackCurrent = std::function<void(double distance_m, double* along_mps, do
 /// A speed and depth held from a time on (s from the leg's start).
 struct FlightStep {
   double t_s = 0;
-  double speed_mps = 0;  ///< through the water, or over ground (FlightLeg::speed_over_ground)
+  double stw_mps = 0;  ///< through the water (used when sog_mps is 0)
   double depth_m = 0;
+  /// > 0: the step is a speed over ground instead, flown in still water at the through-water
+  /// V = sqrt((sog - c_along)^2 + c_cross^2) that makes it with the leg's current.
+  double sog_mps = 0;
 };
 
 /// One leg of a plan, flown from the trim at `start_stw_mps` (core/mission.h: a fresh
@@ -33,8 +36,6 @@ struct FlightLeg {
   double duration_s = 0;
   double start_stw_mps = 1.0;
   std::vector<FlightStep> steps;  ///< the first at t = 0
-  bool speed_over_ground =
-      false;  ///< the steps are speeds over ground: flown at V = sqrt((w - c)^2 + c_perp^2)
   double heading_rad = 0;
   double hotel_W = -1;  ///< < 0: the vehicle's
   double payload_kg = 0;

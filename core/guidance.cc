@@ -49,7 +49,7 @@ GuidanceOutput WaypointGuidance::Update(double n, double e, double dt) {
     out.along_track_m = along;
     out.leg_length_m = len;
     out.depth_m = w.depth_m;
-    out.speed_mps = w.speed_mps;
+    out.sog_mps = w.sog_mps;
     return out;
   }
 }

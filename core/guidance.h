@@ -11,7 +11,7 @@ namespace simauv {
 struct Waypoint {
   double north_m = 0, east_m = 0;
   double depth_m = 0;
-  double speed_mps = 0;
+  double sog_mps = 0;
 };
 
 struct GuidanceOptions {
@@ -28,7 +28,7 @@ struct GuidanceOutput {
   double cross_track_m = 0;  ///< signed distance from the leg's line, + to starboard
   double along_track_m = 0;  ///< distance along the leg from its start
   double leg_length_m = 0;
-  double depth_m = 0, speed_mps = 0;
+  double depth_m = 0, sog_mps = 0;
 };
 
 /// The route: legs from the start point (leg 0) and then between consecutive waypoints.

@@ -28,7 +28,7 @@ bool MissionSpec::IsValid(std::string* why) const {
     return false;
   };
   if (!(start_depth_m >= 0)) return fail("start depth must be >= 0");
-  if (!(start_speed_mps > 0.05)) return fail("start speed must be above 0.05 m/s");
+  if (!(start_stw_mps > 0.05)) return fail("start speed must be above 0.05 m/s");
   if (!(output_interval_s > 0)) return fail("output interval must be positive");
   if (!(stop.max_time_s > 0)) return fail("the time limit must be positive");
   if (!(stop.soc_reserve >= 0 && stop.soc_reserve < 1))
@@ -68,7 +68,7 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
 
   // The start: trimmed at the start speed and depth, with the payload aboard.
   TrimOptions to;
-  to.speed_mps = spec.start_speed_mps;
+  to.stw_mps = spec.start_stw_mps;
   to.depth_m = spec.start_depth_m;
   to.control_mode = gains.mode;
   to.payload_kg = spec.payload.initial_kg;
@@ -120,7 +120,7 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
       sp.depth_m = g.depth_m;
       sp.heading_rad = g.heading_rad;
       sp.speed_control = true;
-      sp.speed_mps = g.speed_mps;
+      sp.sog_mps = g.sog_mps;
     } else {
       while (sched_k + 1 < spec.schedule.size() && spec.schedule[sched_k + 1].t_s <= t + 1e-9) ++sched_k;
       sp = spec.schedule[sched_k].set_points;

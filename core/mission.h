@@ -50,7 +50,7 @@ struct StopConditions {
 struct MissionSpec {
   std::string name;
   double start_north_m = 0, start_east_m = 0, start_depth_m = 0, start_heading_rad = 0;
-  double start_speed_mps = 0;  ///< through the water, trimmed at the start
+  double start_stw_mps = 0;  ///< through the water, trimmed at the start
   Environment environment;
   NavigationMode mode = NavigationMode::kPilot;
   std::vector<TimedSetPoints> schedule;  ///< pilot and heading modes (first at t = 0)

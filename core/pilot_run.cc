@@ -11,7 +11,7 @@ bool PilotRun::IsValid(std::string* why) const {
     if (why) *why = s;
     return false;
   };
-  if (!(start_speed_mps > 0)) return fail("the start speed must be positive");
+  if (!(start_stw_mps > 0)) return fail("the start speed must be positive");
   if (!(depth_m >= 0)) return fail("the depth must be >= 0");
   if (control_mode < 0 || control_mode > 2) return fail("the control mode must be 0, 1 or 2");
   if (!(duration_s > 0)) return fail("the duration must be positive");
@@ -26,14 +26,14 @@ PilotResult FlyPilot(const Vehicle& vehicle, const PilotRun& run, const Integrat
   if (!run.IsValid(&why)) throw std::invalid_argument("pilot run: " + why);
   PilotResult r;
   TrimOptions to;
-  to.speed_mps = run.start_speed_mps;
+  to.stw_mps = run.start_stw_mps;
   to.depth_m = run.depth_m;
   to.control_mode = run.control_mode;
   r.trim = SolveTrim(vehicle, run.environment, to);
   if (!r.trim.converged) {
     r.status = PilotStatus::kTrimFailure;
     std::ostringstream m;
-    m << "initial trim at " << run.start_speed_mps << " m/s failed: " << r.trim.message;
+    m << "initial trim at " << run.start_stw_mps << " m/s failed: " << r.trim.message;
     r.message = m.str();
     r.summary.ok = false;
     r.summary.message = r.message;

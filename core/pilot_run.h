@@ -13,7 +13,7 @@ namespace simauv {
 
 /// What to fly open loop.  An empty schedule holds the initial trim's command throughout.
 struct PilotRun {
-  double start_speed_mps = 2.0;  ///< through the water, trimmed at the start
+  double start_stw_mps = 2.0;  ///< through the water, trimmed at the start
   double depth_m = 50;
   double heading_rad = 0;
   int control_mode = 0;  ///< 0, 1, 2: the vehicle's mixing mode for the trim

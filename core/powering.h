@@ -24,11 +24,11 @@ struct AxialBalance {
 /// (no trim angles; 1.9 % below trim's propulsion power at 0.8 m/s on Theseus, 0.05 % at 2).
 /// `hotel_W` < 0 means the vehicle's power.hotel_W.
 template <typename T>
-AxialBalance<T> SteadyAxialBalance(const VehicleT<T>& v, const EnvironmentT<T>& env, const T& speed_mps,
+AxialBalance<T> SteadyAxialBalance(const VehicleT<T>& v, const EnvironmentT<T>& env, const T& stw_mps,
     const T& n_rps, double hotel_W = -1) {
   const double rho = env.rho_kgpm3;
   Vec6T<T> nu = Vec6T<T>::Zero();
-  nu(0) = speed_mps;
+  nu(0) = stw_mps;
   const Vec6T<T> hull = HullDerivativeWrench<T>(v.hull, rho, nu) +
                         CrossflowDragWrench<T>(v.hull, rho, nu) +
                         FrictionDragWrench<T>(v.hull, rho, env.kinematic_viscosity_m2ps, nu);
@@ -50,20 +50,20 @@ AxialBalance<T> SteadyAxialBalance(const VehicleT<T>& v, const EnvironmentT<T>& 
 
 /// Propeller speed (rev/s) that balances resistance at speed V, by Newton's method on the
 /// double model; and the electrical power there.  Returns false if it does not converge.
-inline bool SteadyPropellerSpeed(const Vehicle& v, const Environment& env, double speed_mps,
-    double* n_rps, double* electrical_W, double hotel_W = -1) {
+inline bool SteadyPropellerSpeed(const Vehicle& v, const Environment& env, double stw_mps, double* n_rps,
+    double* electrical_W, double hotel_W = -1) {
   const double D = v.propulsion.diameter_m;
-  double n = speed_mps * (1 - v.propulsion.wake_fraction) / (0.6 * D);
+  double n = stw_mps * (1 - v.propulsion.wake_fraction) / (0.6 * D);
   for (int it = 0; it < 60; ++it) {
     const double h = 1e-6 * std::max(1.0, n);
-    const double f = SteadyAxialBalance<double>(v, env, speed_mps, n, hotel_W).surplus_N;
-    const double fp = SteadyAxialBalance<double>(v, env, speed_mps, n + h, hotel_W).surplus_N;
+    const double f = SteadyAxialBalance<double>(v, env, stw_mps, n, hotel_W).surplus_N;
+    const double fp = SteadyAxialBalance<double>(v, env, stw_mps, n + h, hotel_W).surplus_N;
     const double step = f * h / (fp - f);
     n -= step;
     if (n <= 0) n = 1e-3;
     if (std::abs(step) < 1e-12 * std::max(1.0, n)) {
       *n_rps = n;
-      *electrical_W = SteadyAxialBalance<double>(v, env, speed_mps, n, hotel_W).electrical_power_W;
+      *electrical_W = SteadyAxialBalance<double>(v, env, stw_mps, n, hotel_W).electrical_power_W;
       return true;
     }
   }

@@ -269,10 +269,10 @@ SimulationResult SimulatePilot(const Vehicle& vehicle, const Environment& env,
 }
 
 StateVector<double> InitialState(
-    const Vehicle& vehicle, double depth_m, double speed_mps, double rpm, double heading_rad) {
+    const Vehicle& vehicle, double depth_m, double stw_mps, double rpm, double heading_rad) {
   using I = StateIndex;
   StateVector<double> x = StateVector<double>::Zero();
-  x(I::kU) = speed_mps;
+  x(I::kU) = stw_mps;
   x(I::kDown) = depth_m;
   const Eigen::Vector4d q = QuaternionFromEuler(0.0, 0.0, heading_rad);
   x.segment<4>(I::kQw) = q;

@@ -66,6 +66,6 @@ inline Eigen::Vector4d QuaternionFromEuler(double roll, double pitch, double yaw
 /// A state at rest at the vehicle's initial tank fills, level, at the given depth and
 /// through-water surge speed, propeller at `rpm`.
 StateVector<double> InitialState(
-    const Vehicle& vehicle, double depth_m, double speed_mps, double rpm, double heading_rad = 0.0);
+    const Vehicle& vehicle, double depth_m, double stw_mps, double rpm, double heading_rad = 0.0);
 
 }  // namespace simauv

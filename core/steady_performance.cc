@@ -48,7 +48,7 @@ bool SteadyPerformanceOptions::IsValid(std::string* why) const {
 
 TrimOptions SteadyTrimOptions(const SteadyPerformanceOptions& options, double stw_mps) {
   TrimOptions o;
-  o.speed_mps = stw_mps;
+  o.stw_mps = stw_mps;
   o.depth_m = options.depth_m;
   o.control_mode = options.control_mode;
   o.payload_kg = options.payload_kg;

@@ -14,7 +14,7 @@ bool TrimOptions::IsValid(std::string* why) const {
     if (why) *why = s;
     return false;
   };
-  if (!(speed_mps > 0.05 && speed_mps < 20)) return fail("speed_mps must be in (0.05, 20) m/s");
+  if (!(stw_mps > 0.05 && stw_mps < 20)) return fail("stw_mps must be in (0.05, 20) m/s");
   if (!(depth_m >= 0)) return fail("depth_m must be >= 0");
   if (control_mode < 0 || control_mode >= kNumControlModes)
     return fail("control_mode must be 0, 1 or 2");
@@ -45,7 +45,7 @@ struct TrimProblem {
     if (opt.controller && HasIntegral(kPitch)) theta = opt.pitch_set_point_rad;
     if (opt.controller && HasIntegral(kRoll)) phi = opt.roll_set_point_rad;
     // Level flight: the NED vertical velocity vanishes; |v_r| = U.
-    const double U = opt.speed_mps;
+    const double U = opt.stw_mps;
     const double a = std::tan(theta) / std::cos(phi), b = std::tan(phi);
     const double A = 1 + a * a, B = -2 * a * b * v, C = v * v * (1 + b * b) - U * U;
     const double disc = std::max(0.0, B * B - 4 * A * C);
@@ -133,7 +133,7 @@ TrimResult SolveTrim(const Vehicle& vehicle, const Environment& env, const TrimO
   Eigen::VectorXd z = Eigen::VectorXd::Zero(kN);
   const double D = ValueOf(vehicle.propulsion.diameter_m);
   const double w = ValueOf(vehicle.propulsion.wake_fraction);
-  z(0) = options.speed_mps * (1 - w) / (0.6 * D) / kScale(0);  // J about 0.6 as a start
+  z(0) = options.stw_mps * (1 - w) / (0.6 * D) / kScale(0);  // J about 0.6 as a start
   Eigen::HybridNonLinearSolver<TrimProblem> solver(problem);
   solver.parameters.xtol = 1e-12;
   solver.parameters.maxfev = 2000;
@@ -172,7 +172,7 @@ TrimResult SolveTrim(const Vehicle& vehicle, const Environment& env, const TrimO
   DynamicsOutputs<double> out;
   StateDerivative<double>(vehicle, env, x, cmd, &out);
   const PropulsionT<double>& p = vehicle.propulsion;
-  r.speed_mps = options.speed_mps;
+  r.stw_mps = options.stw_mps;
   r.rpm = zs(0) * 60.0;
   const Eigen::Vector3d eul = EulerFromQuaternion<double>(
       x(StateIndex::kQw), x(StateIndex::kQx), x(StateIndex::kQy), x(StateIndex::kQz));

@@ -14,7 +14,7 @@ namespace simauv {
 /// and virtual rudder; the bowplane and roll commands are given (their controllers' steady
 /// values), as is the tank state.
 struct TrimOptions {
-  double speed_mps = 2.0;  ///< through the water
+  double stw_mps = 2.0;  ///< through the water
   double depth_m = 50.0;
   int control_mode = 0;  ///< 0, 1, 2: the vehicle's mixing modes
   double bowplane_rad = 0.0;
@@ -41,7 +41,7 @@ struct TrimResult {
   std::string message;
   double residual_norm = 0;  ///< |nu_dot| at the solution, m/s^2 and rad/s^2
   int evaluations = 0;
-  double speed_mps = 0, rpm = 0, pitch_rad = 0, roll_rad = 0, sway_mps = 0;
+  double stw_mps = 0, rpm = 0, pitch_rad = 0, roll_rad = 0, sway_mps = 0;
   double sternplane_rad = 0, rudder_rad = 0, bowplane_rad = 0, roll_command_rad = 0;
   std::vector<double> plane_rad;  ///< each plane's deflection
   /// Closed loop: the steady depth and heading errors (measured - set point) the P-only

@@ -28,7 +28,7 @@ TrimTable SolveTrimTable(const Vehicle& vehicle, const std::vector<double>& spee
   env.rho_kgpm3 = rho_kgpm3;
   for (double s : speeds_mps) {
     TrimOptions o;
-    o.speed_mps = s;
+    o.stw_mps = s;
     o.depth_m = depth_m;
     o.control_mode = control_mode;
     TrimRow row;
@@ -36,7 +36,7 @@ TrimTable SolveTrimTable(const Vehicle& vehicle, const std::vector<double>& spee
     if (c.battery_capacity_J > 0 && row.trim.electrical_power_W > 0) {
       row.has_endurance = true;
       row.endurance_s = c.battery_capacity_J * c.initial_soc / row.trim.electrical_power_W;
-      row.range_m = row.endurance_s * row.trim.speed_mps;
+      row.range_m = row.endurance_s * row.trim.stw_mps;
     }
     t.rows.push_back(std::move(row));
   }

@@ -17,13 +17,13 @@ constexpr double kTimeMargin_s = 120.0;
 }  // namespace
 
 FullSimulationFigures ConfirmByMission(const Vehicle& vehicle, const ControllerGains& gains,
-    const Environment& env, const CaseBallast& ballast, double speed_mps, double current_mps,
+    const Environment& env, const CaseBallast& ballast, double stw_mps, double current_mps,
     double depth_m, double usable_J, const ConfirmOptions& options,
     const IntegratorOptions& integrator) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("confirmation: " + why);
   FullSimulationFigures f;
-  const double sog = speed_mps + current_mps;
+  const double sog = stw_mps + current_mps;
   if (!(sog > 0)) {
     f.message = "the vehicle makes no way over ground";
     return f;
@@ -31,9 +31,11 @@ FullSimulationFigures ConfirmByMission(const Vehicle& vehicle, const ControllerG
   // One leg of core/flight_check.h's plan: flown in still water at the through-water speed
   // that makes V + c over ground, the current added to the ground distance.
   FlightLeg leg;
-  leg.start_stw_mps = speed_mps;
-  leg.steps = {{0.0, sog, depth_m}};
-  leg.speed_over_ground = true;
+  leg.start_stw_mps = stw_mps;
+  FlightStep step;
+  step.depth_m = depth_m;
+  step.sog_mps = sog;
+  leg.steps = {step};
   leg.current_along_mps = current_mps;
   leg.heading_rad = 0.0;
   leg.payload_kg = ballast.payload_kg;
@@ -76,7 +78,7 @@ FullSimulationFigures ConfirmByMission(const Vehicle& vehicle, const ControllerG
   f.mean_pitch_rad = w.mean_pitch_rad;
   f.energy_per_m_J = f.window_energy_J / f.window_m;
   f.power_W = f.window_energy_J / dt;
-  f.ground_speed_mps = f.window_m / dt;
+  f.sog_mps = f.window_m / dt;
   f.range_m = usable_J / f.energy_per_m_J;
   f.endurance_s = usable_J / f.power_W;
   f.ok = true;

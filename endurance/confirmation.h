@@ -21,7 +21,7 @@ struct FullSimulationFigures {
   double window_energy_J = 0;                   ///< energy drawn in the window
   double energy_per_m_J = 0;                    ///< dE / ds
   double power_W = 0;                           ///< dE / dt
-  double ground_speed_mps = 0;                  ///< ds / dt
+  double sog_mps = 0;                           ///< ds / dt
   double mean_rpm = 0, mean_pitch_rad = 0;      ///< over the window's samples
   double range_m = 0;                           ///< E_u / e_full
   double endurance_s = 0;                       ///< E_u / P_full
@@ -38,7 +38,7 @@ struct FullSimulationFigures {
 /// case.
 /// @throws std::invalid_argument if `options` is invalid
 FullSimulationFigures ConfirmByMission(const Vehicle& vehicle, const ControllerGains& gains,
-    const Environment& env, const CaseBallast& ballast, double speed_mps, double current_mps,
+    const Environment& env, const CaseBallast& ballast, double stw_mps, double current_mps,
     double depth_m, double usable_J, const ConfirmOptions& options,
     const IntegratorOptions& integrator = {});
 

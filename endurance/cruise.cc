@@ -50,23 +50,23 @@ CruiseModel::CruiseModel(const Vehicle& vehicle, const Environment& env, QuickMo
 
 CruiseModel::~CruiseModel() = default;
 
-SteadyPerformancePoint CruiseModel::Performance(double speed_mps) const {
-  if (!(speed_mps > 0.05)) {
+SteadyPerformancePoint CruiseModel::Performance(double stw_mps) const {
+  if (!(stw_mps > 0.05)) {
     SteadyPerformancePoint p;
-    p.stw_mps = speed_mps;
-    p.message = "speed " + Speed(speed_mps) + " is below the 0.05 m/s the models accept";
+    p.stw_mps = stw_mps;
+    p.message = "speed " + Speed(stw_mps) + " is below the 0.05 m/s the models accept";
     return p;
   }
   // Outside the table's range the point is the trim itself (the table interpolates it).
-  if (table_ && table_->ok() && speed_mps >= table_->lower_mps() && speed_mps <= table_->upper_mps())
-    return table_->At(speed_mps);
-  return TrimmedPerformance(vehicle_, env_, options_, speed_mps);
+  if (table_ && table_->ok() && stw_mps >= table_->lower_mps() && stw_mps <= table_->upper_mps())
+    return table_->At(stw_mps);
+  return TrimmedPerformance(vehicle_, env_, options_, stw_mps);
 }
 
-CruisePoint CruiseModel::At(double speed_mps) const {
-  const SteadyPerformancePoint s = Performance(speed_mps);
+CruisePoint CruiseModel::At(double stw_mps) const {
+  const SteadyPerformancePoint s = Performance(stw_mps);
   CruisePoint p;
-  p.speed_mps = speed_mps;
+  p.stw_mps = stw_mps;
   p.ok = s.ok;
   p.message = s.message;
   if (!s.ok) return p;
@@ -85,11 +85,11 @@ double CruiseModel::TopSpeed(double lo, double hi) const {
       std::numeric_limits<double>::infinity(), kTopSpeedTolerance);
 }
 
-CruiseFigures EvaluateCruise(const CruisePoint& point, double current_mps, double usable_J,
-    double route_m, double min_ground_speed_mps) {
+CruiseFigures EvaluateCruise(
+    const CruisePoint& point, double current_mps, double usable_J, double route_m, double min_sog_mps) {
   CruiseFigures f;
-  f.speed_mps = point.speed_mps;
-  f.ground_speed_mps = point.speed_mps + current_mps;
+  f.stw_mps = point.stw_mps;
+  f.sog_mps = point.stw_mps + current_mps;
   f.rpm = point.rpm;
   f.power_W = point.power_W;
   if (!point.ok) {
@@ -99,15 +99,15 @@ CruiseFigures EvaluateCruise(const CruisePoint& point, double current_mps, doubl
   if (!point.within_motor_limits) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "beyond the motor at %.3f m/s: %.2f N m needed, %.2f N m available",
-        point.speed_mps, point.motor_torque_Nm, point.torque_available_Nm);
+        point.stw_mps, point.motor_torque_Nm, point.torque_available_Nm);
     f.reason = buf;
     return f;
   }
-  if (!(f.ground_speed_mps >= min_ground_speed_mps)) {
+  if (!(f.sog_mps >= min_sog_mps)) {
     char buf[160];
     std::snprintf(buf, sizeof buf,
         "cannot stem the current: %.3f m/s through the water in %.3f m/s gives %.3f m/s over ground",
-        point.speed_mps, current_mps, f.ground_speed_mps);
+        point.stw_mps, current_mps, f.sog_mps);
     f.reason = buf;
     return f;
   }
@@ -117,8 +117,8 @@ CruiseFigures EvaluateCruise(const CruisePoint& point, double current_mps, doubl
   }
   f.feasible = true;
   f.endurance_s = usable_J / point.power_W;
-  f.range_m = f.ground_speed_mps * f.endurance_s;
-  f.energy_per_m_J = point.power_W / f.ground_speed_mps;
+  f.range_m = f.sog_mps * f.endurance_s;
+  f.energy_per_m_J = point.power_W / f.sog_mps;
   f.route_energy_J = f.energy_per_m_J * route_m;
   f.margin_J = usable_J - f.route_energy_J;
   f.margin_fraction = usable_J > 0 ? f.margin_J / usable_J : -std::numeric_limits<double>::infinity();
@@ -126,15 +126,15 @@ CruiseFigures EvaluateCruise(const CruisePoint& point, double current_mps, doubl
   return f;
 }
 
-OptimalSpeed OptimalCruiseSpeed(const CruiseModel& model, double current_mps, double speed_min_mps,
-    double speed_max_mps, double min_ground_speed_mps) {
+OptimalSpeed OptimalCruiseSpeed(const CruiseModel& model, double current_mps, double stw_min_mps,
+    double stw_max_mps, double min_sog_mps) {
   OptimalSpeed o;
-  const double lo = std::max({speed_min_mps, -current_mps + min_ground_speed_mps, 0.06});
-  const double hi = model.TopSpeed(lo, speed_max_mps);
+  const double lo = std::max({stw_min_mps, -current_mps + min_sog_mps, 0.06});
+  const double hi = model.TopSpeed(lo, stw_max_mps);
   o.lower_mps = lo;
   o.upper_mps = hi;
   if (!(hi >= lo)) {
-    o.message = "no speed in [" + Speed(lo) + ", " + Speed(speed_max_mps) +
+    o.message = "no speed in [" + Speed(lo) + ", " + Speed(stw_max_mps) +
                 "] is within the motor's torque and makes way over ground";
     return o;
   }
@@ -171,7 +171,7 @@ OptimalSpeed OptimalCruiseSpeed(const CruiseModel& model, double current_mps, do
   if (f[0] < fs) vs = v[0], fs = f[0];
   if (f[kGridSpeeds - 1] < fs) vs = v[kGridSpeeds - 1], fs = f[kGridSpeeds - 1];
   o.ok = std::isfinite(fs);
-  o.speed_mps = vs;
+  o.stw_mps = vs;
   o.energy_per_m_J = fs;
   o.at_bound = vs - lo < 10 * kSpeedTolerance || hi - vs < 10 * kSpeedTolerance;
   if (!o.ok) o.message = "the steady model failed near the optimum";

@@ -23,7 +23,7 @@ struct CaseBallast {
 struct CruisePoint {
   bool ok = false;      ///< the balance (or trim) converged
   std::string message;  ///< why not
-  double speed_mps = 0;
+  double stw_mps = 0;
   double rpm = 0;      ///< propeller
   double power_W = 0;  ///< battery power, hotel load included
   double motor_torque_Nm = 0;
@@ -57,13 +57,13 @@ class CruiseModel {
 
   /// The steady point at speed V (m/s).  Never throws for a speed > 0.05 m/s; a failed
   /// balance is `ok = false` with the reason.
-  CruisePoint At(double speed_mps) const;
+  CruisePoint At(double stw_mps) const;
 
   /// The largest V in [lo, hi] at which the balance holds within the motor's torque, by
   /// core/steady_performance.h TopSpeed to 1e-6 m/s; a value below lo if lo is beyond it.
   double TopSpeed(double lo, double hi) const;
   /// The core's point at V (what At converts).
-  SteadyPerformancePoint Performance(double speed_mps) const;
+  SteadyPerformancePoint Performance(double stw_mps) const;
 
   QuickModel model() const { return model_; }
   const Vehicle& vehicle() const { return vehicle_; }
@@ -80,9 +80,9 @@ class CruiseModel {
 /// A cruise's figures at one speed (endurance/README.md §2), SI units.
 struct CruiseFigures {
   bool feasible = false;
-  std::string reason;           ///< why not: balance failed, beyond the motor, cannot stem the current
-  double speed_mps = 0;         ///< through the water
-  double ground_speed_mps = 0;  ///< V + c
+  std::string reason;  ///< why not: balance failed, beyond the motor, cannot stem the current
+  double stw_mps = 0;  ///< through the water
+  double sog_mps = 0;  ///< V + c
   double rpm = 0;
   double power_W = 0;          ///< battery power, hotel included
   double endurance_s = 0;      ///< E_u / P
@@ -96,15 +96,15 @@ struct CruiseFigures {
 
 /// The figures of `point` in an along-track current (m/s, > 0 following) with usable energy
 /// `usable_J` on a route of `route_m`.  Infeasible when the point failed, exceeds the motor,
-/// or the ground speed is below `min_ground_speed_mps`.
+/// or the ground speed is below `min_sog_mps`.
 CruiseFigures EvaluateCruise(const CruisePoint& point, double current_mps, double usable_J,
-    double route_m, double min_ground_speed_mps = 0.05);
+    double route_m, double min_sog_mps = 0.05);
 
 /// The speed of least energy per metre over the ground.
 struct OptimalSpeed {
   bool ok = false;
   std::string message;
-  double speed_mps = 0;
+  double stw_mps = 0;
   double energy_per_m_J = 0;
   double lower_mps = 0, upper_mps = 0;  ///< the interval searched
   bool at_bound = false;  ///< the optimum is at an end of the interval (a speed limit binds)
@@ -115,8 +115,8 @@ struct OptimalSpeed {
 /// speed)]: a grid of 64 speeds, then golden-section search to 1e-7 m/s around the best.
 /// The function is convex there for the cubic law (optimisation.md §1), so this is the global
 /// minimum for the core's near-cubic model.
-OptimalSpeed OptimalCruiseSpeed(const CruiseModel& model, double current_mps, double speed_min_mps,
-    double speed_max_mps, double min_ground_speed_mps = 0.05);
+OptimalSpeed OptimalCruiseSpeed(const CruiseModel& model, double current_mps, double stw_min_mps,
+    double stw_max_mps, double min_sog_mps = 0.05);
 
 /// The closed form for P = P_h + k V^3 (optimisation.md §1): the positive root of
 /// 2k V^3 + 3k c V^2 - P_h = 0 with V > max(0, -c), by bisection to 1e-12 m/s; for c = 0 it is

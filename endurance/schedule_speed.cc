@@ -20,14 +20,13 @@ std::mutex& OptimiserMutex() {
 }  // namespace
 
 ScheduleAnswer ScheduleSpeed(const Vehicle& vehicle, double current_mps, double reserve_fraction,
-    double speed_min_mps, double speed_max_mps, double min_ground_speed_mps,
-    double water_density_kgpm3) {
+    double stw_min_mps, double stw_max_mps, double min_sog_mps, double water_density_kgpm3) {
   optimize::SpeedProblem p;
   p.name = "endurance case";
   p.objective = optimize::Objective::kMaxRange;
-  p.speed_min_mps = speed_min_mps;
-  p.speed_max_mps = speed_max_mps;
-  p.min_ground_speed_mps = min_ground_speed_mps;
+  p.stw_min_mps = stw_min_mps;
+  p.stw_max_mps = stw_max_mps;
+  p.min_sog_mps = min_sog_mps;
   p.water_density_kgpm3 = water_density_kgpm3;
   p.battery.capacity_J = vehicle.power.battery_capacity_J;
   p.battery.initial_soc = vehicle.power.initial_soc;
@@ -65,10 +64,10 @@ ScheduleAnswer ScheduleSpeed(const Vehicle& vehicle, double current_mps, double 
     return a;
   }
   double num = 0, den = 0;
-  a.min_speed_mps = a.max_speed_mps = s.nodes.front().stw_mps;
+  a.min_stw_mps = a.max_stw_mps = s.nodes.front().stw_mps;
   for (std::size_t i = 0; i < s.nodes.size(); ++i) {
-    a.min_speed_mps = std::min(a.min_speed_mps, s.nodes[i].stw_mps);
-    a.max_speed_mps = std::max(a.max_speed_mps, s.nodes[i].stw_mps);
+    a.min_stw_mps = std::min(a.min_stw_mps, s.nodes[i].stw_mps);
+    a.max_stw_mps = std::max(a.max_stw_mps, s.nodes[i].stw_mps);
     if (i + 1 == s.nodes.size()) break;
     const double ds = s.nodes[i + 1].distance_m - s.nodes[i].distance_m;
     if (ds <= 0) continue;
@@ -79,7 +78,7 @@ ScheduleAnswer ScheduleSpeed(const Vehicle& vehicle, double current_mps, double 
     a.message = "the schedule covers no distance";
     return a;
   }
-  a.mean_speed_mps = num / den;
+  a.mean_stw_mps = num / den;
   a.ok = true;
   return a;
 }

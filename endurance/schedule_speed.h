@@ -14,10 +14,10 @@ struct ScheduleAnswer {
   std::string message;
   std::string solver;  ///< "ipopt"
   int iterations = 0;
-  int nodes = 0;                                ///< schedule rows
-  double mean_speed_mps = 0;                    ///< distance-weighted mean speed through the water
-  double min_speed_mps = 0, max_speed_mps = 0;  ///< over the rows
-  double range_m = 0;                           ///< the schedule's range until the budget is spent
+  int nodes = 0;                            ///< schedule rows
+  double mean_stw_mps = 0;                  ///< distance-weighted mean speed through the water
+  double min_stw_mps = 0, max_stw_mps = 0;  ///< over the rows
+  double range_m = 0;                       ///< the schedule's range until the budget is spent
   double energy_J = 0;
   double duration_s = 0;
 };
@@ -28,6 +28,6 @@ struct ScheduleAnswer {
 /// and water density `rho`.  Calls are serialised by a process-wide mutex: Ipopt 3.11 with
 /// MUMPS is not thread-safe (optimisation.md §4).  Solver failures are in the answer.
 ScheduleAnswer ScheduleSpeed(const Vehicle& vehicle, double current_mps, double reserve_fraction,
-    double speed_min_mps, double speed_max_mps, double min_ground_speed_mps, double water_density_kgpm3);
+    double stw_min_mps, double stw_max_mps, double min_sog_mps, double water_density_kgpm3);
 
 }  // namespace simauv::endurance

@@ -54,8 +54,8 @@ bool CaseSpec::IsValid(std::string* why) const {
   if (!(temperature_factor > 0 && temperature_factor <= 1.2))
     return Fail(why, "temperature_factor must be in (0, 1.2]");
   if (!std::isfinite(hotel_W)) return Fail(why, "hotel_W must be finite");
-  if (speed == SpeedChoice::kFixed && !(speed_mps > 0.05 && speed_mps <= 10))
-    return Fail(why, "speed_mps must be in (0.05, 10] m/s");
+  if (speed == SpeedChoice::kFixed && !(stw_mps > 0.05 && stw_mps <= 10))
+    return Fail(why, "stw_mps must be in (0.05, 10] m/s");
   if (!(std::abs(current_mps) <= 5)) return Fail(why, "current_mps must be in [-5, 5] m/s");
   if (!std::isfinite(payload_kg)) return Fail(why, "payload_kg must be finite");
   if (!(depth_m >= 0 && depth_m <= 11000)) return Fail(why, "depth_m must be in [0, 11000] m");
@@ -74,7 +74,7 @@ bool ConfirmOptions::IsValid(std::string* why) const {
 bool StudyOptions::IsValid(std::string* why) const {
   if (!(route_length_m > 0 && std::isfinite(route_length_m)))
     return Fail(why, "the route length must be > 0");
-  if (design_point && !(design_point->speed_mps > 0 && design_point->range_m > 0))
+  if (design_point && !(design_point->stw_mps > 0 && design_point->range_m > 0))
     return Fail(why, "the design point's speed and range must be > 0");
   if (!(water_density_kgpm3 >= 900 && water_density_kgpm3 <= 1100))
     return Fail(why, "the water density must be in [900, 1100] kg/m3");
@@ -82,9 +82,9 @@ bool StudyOptions::IsValid(std::string* why) const {
     return Fail(why, "initial_soc must be in (0, 1] (or < 0 for the vehicle's)");
   if (!(reserve_fraction >= 0 && reserve_fraction < 1))
     return Fail(why, "reserve_fraction must be in [0, 1)");
-  if (!(speed_min_mps > 0.05 && speed_max_mps > speed_min_mps && speed_max_mps <= 10))
+  if (!(stw_min_mps > 0.05 && stw_max_mps > stw_min_mps && stw_max_mps <= 10))
     return Fail(why, "the speed limits must satisfy 0.05 < min < max <= 10 m/s");
-  if (!(min_ground_speed_mps > 0)) return Fail(why, "the least ground speed must be > 0");
+  if (!(min_sog_mps > 0)) return Fail(why, "the least ground speed must be > 0");
   return confirmation.IsValid(why);
 }
 

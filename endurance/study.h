@@ -11,7 +11,7 @@ namespace simauv::endurance {
 
 /// How a case's transit speed is chosen (endurance/README.md §2).
 enum class SpeedChoice {
-  kFixed,     ///< CaseSpec::speed_mps
+  kFixed,     ///< CaseSpec::stw_mps
   kOptimal,   ///< the speed of least energy per metre over the ground (1-D search)
   kSchedule,  ///< the optimiser's max-range schedule (optimize/speed_optimizer.h)
 };
@@ -43,7 +43,7 @@ struct CaseSpec {
   double temperature_factor = 1.0;  ///< cold-water capacity derating, (0, 1.2]
   double hotel_W = -1;              ///< < 0: the vehicle's power.hotel_W
   SpeedChoice speed = SpeedChoice::kFixed;
-  double speed_mps = 2.0;    ///< through the water, kFixed only
+  double stw_mps = 2.0;      ///< through the water, kFixed only
   double current_mps = 0.0;  ///< along-track, > 0 following
   double payload_kg = -1;    ///< in-water payload mass; < 0: the vehicle's
   double depth_m = 50.0;
@@ -64,7 +64,7 @@ struct ConfirmOptions {
 
 /// The point the design was sized for, marked in the report.
 struct DesignPoint {
-  double speed_mps = 0;
+  double stw_mps = 0;
   double range_m = 0;
 };
 
@@ -78,9 +78,9 @@ struct StudyOptions {
   double water_density_kgpm3 = kSeaWaterDensityKgpm3;
   double initial_soc = -1;        ///< < 0: the vehicle's power.initial_soc
   double reserve_fraction = 0.0;  ///< of capacity, kept back
-  double speed_min_mps = 0.3;     ///< the optimal-speed search and the optimiser
-  double speed_max_mps = 3.0;
-  double min_ground_speed_mps = 0.05;
+  double stw_min_mps = 0.3;       ///< the optimal-speed search and the optimiser
+  double stw_max_mps = 3.0;
+  double min_sog_mps = 0.05;
   PayloadBallast payload_ballast = PayloadBallast::kUncompensated;
   ConfirmOptions confirmation;
 

@@ -14,10 +14,10 @@ std::optional<DesignPointSummary> SummarizeDesignPoint(const Study& study, const
   const StudyOptions& o = study.options;
   if (!o.design_point) return std::nullopt;
   DesignPointSummary d;
-  d.speed_mps = o.design_point->speed_mps;
+  d.stw_mps = o.design_point->stw_mps;
   d.range_m = o.design_point->range_m;
   for (const CaseResult& r : res.cases) {
-    if (r.spec.speed != SpeedChoice::kFixed || std::abs(r.speed_mps - d.speed_mps) > kSameSpeed_mps)
+    if (r.spec.speed != SpeedChoice::kFixed || std::abs(r.stw_mps - d.stw_mps) > kSameSpeed_mps)
       continue;
     DesignPointCase c;
     c.series = r.spec.series;
@@ -42,9 +42,8 @@ RangeTable SummarizeRangeTable(const Study& study, const StudyResult& res) {
     if (r.spec.speed != SpeedChoice::kFixed || !r.quick.feasible) continue;
     if (std::find(series.begin(), series.end(), r.spec.series) == series.end())
       series.push_back(r.spec.series);
-    if (std::find(speeds.begin(), speeds.end(), r.speed_mps) == speeds.end())
-      speeds.push_back(r.speed_mps);
-    cell[{r.spec.series, r.speed_mps}] = static_cast<int>(i);
+    if (std::find(speeds.begin(), speeds.end(), r.stw_mps) == speeds.end()) speeds.push_back(r.stw_mps);
+    cell[{r.spec.series, r.stw_mps}] = static_cast<int>(i);
   }
   std::sort(speeds.begin(), speeds.end());
   // Only series swept over speed make columns, and only speeds one of them has make rows.
@@ -66,7 +65,7 @@ RangeTable SummarizeRangeTable(const Study& study, const StudyResult& res) {
       row.push_back(it == cell.end() ? -1 : it->second);
     }
     t.cell.push_back(row);
-    t.at_design_speed.push_back(design && std::abs(sp - design->speed_mps) < kSameSpeed_mps);
+    t.at_design_speed.push_back(design && std::abs(sp - design->stw_mps) < kSameSpeed_mps);
   }
   return t;
 }
@@ -82,7 +81,7 @@ StudyReport SummarizeStudy(const Study& study, StudyResult result) {
   for (const CaseResult& c : res.cases)
     if (c.quick.feasible && (!best || c.quick.range_m > best->quick.range_m)) best = &c;
   if (best)
-    r.longest_range = LongestRange{best->index, best->spec.label, best->quick.range_m, best->speed_mps};
+    r.longest_range = LongestRange{best->index, best->spec.label, best->quick.range_m, best->stw_mps};
   r.range_table = SummarizeRangeTable(study, res);
   r.failed = res.failed > 0;
   return r;

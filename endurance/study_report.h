@@ -30,7 +30,7 @@ struct DesignPointCase {
 
 /// The design point, and the fixed-speed cases flown at its speed.
 struct DesignPointSummary {
-  double speed_mps = 0;
+  double stw_mps = 0;
   double range_m = 0;
   std::vector<DesignPointCase> at_design_speed;
 };
@@ -40,7 +40,7 @@ struct LongestRange {
   int case_index = 0;
   std::string label;
   double range_m = 0;
-  double speed_mps = 0;
+  double stw_mps = 0;
 };
 
 /// Quick range against speed, one column per series swept over two or more fixed speeds.

@@ -112,17 +112,15 @@ CaseResult RunCase(const Vehicle& base, const ControllerGains& gains, const Stud
   env.rho_kgpm3 = options.water_density_kgpm3;
   const CruiseModel model(v, env, options.quick_model, gains, c.ballast, c.depth_m, table);
   const double route_m = options.route_length_m;
-  const double wmin = options.min_ground_speed_mps;
+  const double wmin = options.min_sog_mps;
 
-  r.optimal =
-      OptimalCruiseSpeed(model, c.current_mps, options.speed_min_mps, options.speed_max_mps, wmin);
+  r.optimal = OptimalCruiseSpeed(model, c.current_mps, options.stw_min_mps, options.stw_max_mps, wmin);
   if (r.optimal.ok)
-    r.at_optimal =
-        EvaluateCruise(model.At(r.optimal.speed_mps), c.current_mps, c.usable_J, route_m, wmin);
+    r.at_optimal = EvaluateCruise(model.At(r.optimal.stw_mps), c.current_mps, c.usable_J, route_m, wmin);
 
   switch (spec.speed) {
     case SpeedChoice::kFixed:
-      r.speed_mps = spec.speed_mps;
+      r.stw_mps = spec.stw_mps;
       break;
     case SpeedChoice::kOptimal:
       if (!r.optimal.ok) {
@@ -130,21 +128,21 @@ CaseResult RunCase(const Vehicle& base, const ControllerGains& gains, const Stud
         r.message = "no optimal speed: " + r.optimal.message;
         return r;
       }
-      r.speed_mps = r.optimal.speed_mps;
+      r.stw_mps = r.optimal.stw_mps;
       break;
     case SpeedChoice::kSchedule:
-      r.schedule = ScheduleSpeed(v, c.current_mps, c.reserve_fraction, options.speed_min_mps,
-          options.speed_max_mps, wmin, options.water_density_kgpm3);
+      r.schedule = ScheduleSpeed(v, c.current_mps, c.reserve_fraction, options.stw_min_mps,
+          options.stw_max_mps, wmin, options.water_density_kgpm3);
       if (!r.schedule->ok) {
         r.status = r.schedule->status == "infeasible" ? CaseStatus::kInfeasible : CaseStatus::kFailed;
         r.message = "optimiser (" + r.schedule->status + "): " + r.schedule->message;
         return r;
       }
-      r.speed_mps = r.schedule->mean_speed_mps;
+      r.stw_mps = r.schedule->mean_stw_mps;
       break;
   }
 
-  const CruisePoint point = model.At(r.speed_mps);
+  const CruisePoint point = model.At(r.stw_mps);
   r.quick = EvaluateCruise(point, c.current_mps, c.usable_J, route_m, wmin);
   if (!r.quick.feasible) {
     r.status = point.ok ? CaseStatus::kInfeasible : CaseStatus::kFailed;
@@ -152,8 +150,8 @@ CaseResult RunCase(const Vehicle& base, const ControllerGains& gains, const Stud
     return r;
   }
   if (spec.confirm) {
-    r.full = ConfirmByMission(v, gains, env, c.ballast, r.speed_mps, c.current_mps, c.depth_m,
-        c.usable_J, options.confirmation, integrator);
+    r.full = ConfirmByMission(v, gains, env, c.ballast, r.stw_mps, c.current_mps, c.depth_m, c.usable_J,
+        options.confirmation, integrator);
     if (!r.full->ok) {
       r.status = CaseStatus::kFailed;
       r.message = "full simulation: " + r.full->message;
@@ -163,8 +161,8 @@ CaseResult RunCase(const Vehicle& base, const ControllerGains& gains, const Stud
   }
   r.status = CaseStatus::kOk;
   if (r.optimal.ok && r.optimal.at_bound)
-    r.message = Format("the optimal speed %.3f m/s is at a limit of [%.3f, %.3f] m/s",
-        r.optimal.speed_mps, r.optimal.lower_mps, r.optimal.upper_mps);
+    r.message = Format("the optimal speed %.3f m/s is at a limit of [%.3f, %.3f] m/s", r.optimal.stw_mps,
+        r.optimal.lower_mps, r.optimal.upper_mps);
   return r;
 }
 

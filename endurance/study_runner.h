@@ -47,8 +47,8 @@ struct CaseResult {
   CaseConditions conditions;
   CaseStatus status = CaseStatus::kFailed;
   std::string message;                        ///< why not ok; notes otherwise
-  double speed_mps = 0;                       ///< flown (fixed, optimal or the schedule's mean)
-  CruiseFigures quick;                        ///< at speed_mps, by the quick model
+  double stw_mps = 0;                         ///< flown (fixed, optimal or the schedule's mean)
+  CruiseFigures quick;                        ///< at stw_mps, by the quick model
   OptimalSpeed optimal;                       ///< least energy per metre for the same conditions
   CruiseFigures at_optimal;                   ///< the quick figures at the optimal speed
   std::optional<ScheduleAnswer> schedule;     ///< SpeedChoice::kSchedule

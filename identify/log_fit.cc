@@ -466,7 +466,7 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
       if (r.Has(kChHeading)) sc += std::cos(r.y[kChHeading][j]), ss += std::sin(r.y[kChHeading][j]);
     }
     const double n = static_cast<double>(r.size());
-    rr.mean_speed_mps = su / n;
+    rr.mean_stw_mps = su / n;
     rr.mean_rpm = srpm / n;
     rr.mean_depth_m = sd / n;
     rr.mean_heading_rad = std::atan2(ss, sc);

@@ -48,7 +48,7 @@ struct RunResiduals {
   std::string label;
   std::vector<double> t_s;
   std::array<std::vector<double>, kNumLogChannels> r;
-  double mean_speed_mps = 0, mean_rpm = 0, mean_depth_m = 0, mean_heading_rad = 0;
+  double mean_stw_mps = 0, mean_rpm = 0, mean_depth_m = 0, mean_heading_rad = 0;
 };
 
 /// A fitted parameter in file units.

@@ -206,8 +206,8 @@ ResidualAnalysis AnalyseResiduals(const LogFitResult& fit, const ResidualAnalysi
       const RunResiduals& rr = fit.residuals[used[i]];
       y(i) = fit.run_stats[used[i]][c].bias * f;
       w(i) = static_cast<double>(fit.run_stats[used[i]][c].n);
-      speed(i) = rr.mean_speed_mps;
-      inv_u2(i) = rr.mean_speed_mps > 0.05 ? 1.0 / (rr.mean_speed_mps * rr.mean_speed_mps) : 0.0;
+      speed(i) = rr.mean_stw_mps;
+      inv_u2(i) = rr.mean_stw_mps > 0.05 ? 1.0 / (rr.mean_stw_mps * rr.mean_stw_mps) : 0.0;
       rpm(i) = rr.mean_rpm;
       depth(i) = rr.mean_depth_m;
       psi(i) = rr.mean_heading_rad;

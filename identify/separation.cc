@@ -91,7 +91,7 @@ void SuggestSeparatingRuns(const LogProblem& P, const ControllerGains& gains, Lo
   for (const Manoeuvre& m : ManoeuvreList(su / std::max(n, 1L), sz / std::max(n, 1L), psi0)) {
     SyntheticLogOptions o;
     SyntheticRunSpec spec;
-    spec.speed_mps = m.schedule.front()[3];
+    spec.sog_mps = m.schedule.front()[3];
     spec.heading_deg = m.schedule.front()[2];
     spec.depth_m = m.schedule.front()[1];
     spec.duration_s = m.duration_s;

@@ -14,7 +14,7 @@
 
 namespace simauv::identify {
 
-/// One manoeuvre of the short list: set points (t_s, depth_m, heading_deg, speed_mps).
+/// One manoeuvre of the short list: set points (t_s, depth_m, heading_deg, sog_mps).
 struct Manoeuvre {
   std::string name;  ///< "speed steps", "zig-zag", "dive-climb", "turn"
   std::vector<std::array<double, 4>> schedule;
@@ -24,7 +24,7 @@ struct Manoeuvre {
 /// The short list about a base speed, depth and heading: speed steps (+0.5, -0.4, +0.5 m/s),
 /// a +-20 deg zig-zag every 30 s, a dive-climb (+15 m, then 10 m above the start), a turn
 /// through 270 deg in 90 deg steps; 240 s each.
-std::vector<Manoeuvre> ManoeuvreList(double speed_mps, double depth_m, double heading_deg);
+std::vector<Manoeuvre> ManoeuvreList(double sog_mps, double depth_m, double heading_deg);
 
 /// Fills each confusion's manoeuvre, parameter, sigma_now, sigma_with and
 /// sigma_by_manoeuvre: the run of the list after which the parameter (the rival's first shared

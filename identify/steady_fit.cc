@@ -19,7 +19,7 @@ bool SteadyFitOptions::IsValid(std::string* why) const {
     if (why) *why = s;
     return false;
   };
-  if (!(speed_sigma_mps > 0 && rpm_sigma > 0 && pitch_sigma_rad > 0 && roll_sigma_rad > 0))
+  if (!(stw_sigma_mps > 0 && rpm_sigma > 0 && pitch_sigma_rad > 0 && roll_sigma_rad > 0))
     return fail("default sigmas must be positive");
   if (!(relative_step > 0 && relative_step < 0.1)) return fail("relative_step must be in (0, 0.1)");
   if (max_iterations < 1) return fail("max_iterations must be >= 1");
@@ -27,7 +27,7 @@ bool SteadyFitOptions::IsValid(std::string* why) const {
 }
 
 SteadyPrediction PredictSteady(const Vehicle& vehicle, const ControllerGains& gains,
-    const std::vector<ParameterDef>& defs, const std::vector<double>& s, double speed_mps,
+    const std::vector<ParameterDef>& defs, const std::vector<double>& s, double stw_mps,
     const SteadyRun& row) {
   Vehicle v = vehicle;
   Environment env;
@@ -41,7 +41,7 @@ SteadyPrediction PredictSteady(const Vehicle& vehicle, const ControllerGains& ga
   env.current_N_mps.setZero();
   SteadyPrediction p;
   TrimOptions to;
-  to.speed_mps = speed_mps;
+  to.stw_mps = stw_mps;
   to.depth_m = row.depth_m;
   to.controller = &g;
   to.tolerance = 1e-12;
@@ -69,11 +69,11 @@ struct Sigmas {
 };
 
 Sigmas RowSigmas(const SteadyRun& r, const SteadyFitOptions& o) {
-  Sigmas s{r.speed_sigma_mps > 0 ? r.speed_sigma_mps : o.speed_sigma_mps,
+  Sigmas s{r.stw_sigma_mps > 0 ? r.stw_sigma_mps : o.stw_sigma_mps,
       r.rpm_sigma > 0 ? r.rpm_sigma : o.rpm_sigma,
       r.pitch_sigma_rad > 0 ? r.pitch_sigma_rad : o.pitch_sigma_rad,
       r.roll_sigma_rad > 0 ? r.roll_sigma_rad : o.roll_sigma_rad, false};
-  s.assumed = !(r.speed_sigma_mps > 0) || !(r.rpm_sigma > 0) ||
+  s.assumed = !(r.stw_sigma_mps > 0) || !(r.rpm_sigma > 0) ||
               (r.has_pitch && !(r.pitch_sigma_rad > 0)) || (r.has_roll && !(r.roll_sigma_rad > 0));
   return s;
 }
@@ -96,7 +96,7 @@ struct RowCost {
     const SteadyPrediction pr = PredictSteady(*v, *g, *defs, s, speed, *row);
     if (!pr.converged) return false;
     int k = 0;
-    r[k++] = (speed - row->speed_mps) / sig.v;
+    r[k++] = (speed - row->stw_mps) / sig.v;
     r[k++] = (pr.rpm - row->rpm) / sig.rpm;
     if (row->has_pitch) r[k++] = (pr.pitch_rad - row->pitch_rad) / sig.pitch;
     if (row->has_roll) r[k++] = (pr.roll_rad - row->roll_rad) / sig.roll;
@@ -119,7 +119,7 @@ ceres::CostFunction* MakeRowCost(RowCost* f, int np, const SteadyFitOptions& o) 
 
 double SteadyRowChi2(const Vehicle& vehicle, const ControllerGains& gains, const SteadyRun& row,
     const std::vector<ParameterDef>& defs, const std::vector<double>& s, const SteadyFitOptions& o) {
-  double speed = row.speed_mps;
+  double speed = row.stw_mps;
   ceres::Problem problem;
   RowCost* f = new RowCost{&vehicle, &gains, &row, &defs, RowSigmas(row, o), false, s};
   problem.AddResidualBlock(MakeRowCost(f, 0, o), nullptr, &speed);
@@ -150,7 +150,7 @@ SteadyFitResult FitSteadyRuns(const Vehicle& vehicle, const ControllerGains& gai
   std::vector<ceres::ResidualBlockId> rids;
   for (std::size_t i = 0; i < rows_used.size(); ++i) {
     const SteadyRun& r = runs[rows_used[i]];
-    speed[i] = r.speed_mps;
+    speed[i] = r.stw_mps;
     RowCost* f = new RowCost{&vehicle, &gains, &r, &out.defs, RowSigmas(r, o), np > 0, out.s};
     std::vector<double*> blocks = {&speed[i]};
     if (np > 0) blocks.push_back(out.s.data());
@@ -182,7 +182,7 @@ SteadyFitResult FitSteadyRuns(const Vehicle& vehicle, const ControllerGains& gai
     const Sigmas sg = RowSigmas(r, o);
     SteadyRowResult rr;
     rr.label = r.label;
-    rr.speed_measured = r.speed_mps;
+    rr.speed_measured = r.stw_mps;
     rr.speed_sigma = sg.v;
     rr.rpm_measured = r.rpm;
     rr.rpm_sigma = sg.rpm;
@@ -193,7 +193,7 @@ SteadyFitResult FitSteadyRuns(const Vehicle& vehicle, const ControllerGains& gai
     rr.roll_measured = r.roll_rad;
     rr.roll_sigma = sg.roll;
     rr.sigmas_assumed = sg.assumed;
-    const SteadyPrediction b = PredictSteady(vehicle, gains, defs, zero, r.speed_mps, r);
+    const SteadyPrediction b = PredictSteady(vehicle, gains, defs, zero, r.stw_mps, r);
     rr.rpm_before = b.rpm;
     rr.pitch_before = b.pitch_rad;
     rr.roll_before = b.roll_rad;

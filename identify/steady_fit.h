@@ -16,7 +16,7 @@ namespace simauv::identify {
 
 struct SteadyFitOptions {
   /// Sigmas used where a row gives none (SI).
-  double speed_sigma_mps = 0.04;
+  double stw_sigma_mps = 0.04;
   double rpm_sigma = 2.0;
   double pitch_sigma_rad = 0.2 / kDegPerRad;
   double roll_sigma_rad = 0.3 / kDegPerRad;
@@ -34,11 +34,11 @@ struct SteadyPrediction {
   double rpm = 0, pitch_rad = 0, roll_rad = 0, sternplane_rad = 0, bowplane_rad = 0;
 };
 
-/// The closed-loop steady state at through-water `speed_mps` with the parameters applied:
+/// The closed-loop steady state at through-water `stw_mps` with the parameters applied:
 /// the vehicle's to the vehicle, the control.yaml ones (kControl) to a copy of `gains`
 /// (sensor offsets added to the predicted attitude).
 SteadyPrediction PredictSteady(const Vehicle& vehicle, const ControllerGains& gains,
-    const std::vector<ParameterDef>& defs, const std::vector<double>& s, double speed_mps,
+    const std::vector<ParameterDef>& defs, const std::vector<double>& s, double stw_mps,
     const SteadyRun& row);
 
 struct SteadyRowResult {

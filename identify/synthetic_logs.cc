@@ -19,7 +19,7 @@ bool SyntheticLogOptions::IsValid(std::string* why) const {
   };
   if (runs.empty()) return fail("at least one run");
   for (const auto& r : runs)
-    if (!(r.speed_mps > 0.3 && r.duration_s > 10 && r.depth_m >= 0))
+    if (!(r.sog_mps > 0.3 && r.duration_s > 10 && r.depth_m >= 0))
       return fail("runs need speed > 0.3 m/s, duration > 10 s, depth >= 0");
   if (!(output_interval_s > 0 && output_interval_s <= 10))
     return fail("output_interval_s must be in (0, 10]");
@@ -67,7 +67,7 @@ SyntheticLog MakeSyntheticLog(
     m.name = fmt::format("synthetic run {}", k + 1);
     m.start_depth_m = r.depth_m;
     m.start_heading_rad = r.heading_deg / kDegPerRad;
-    m.start_speed_mps = r.speed_mps;
+    m.start_stw_mps = r.sog_mps;
     m.environment = env;
     m.mode = NavigationMode::kHeading;
     auto sp = [&](double t, double depth, double heading_deg, double speed) {
@@ -76,15 +76,15 @@ SyntheticLog MakeSyntheticLog(
       ts.set_points.depth_m = depth;
       ts.set_points.heading_rad = heading_deg / kDegPerRad;
       ts.set_points.speed_control = true;
-      ts.set_points.speed_mps = speed;
+      ts.set_points.sog_mps = speed;
       return ts;
     };
     const double T = r.duration_s;
-    m.schedule = {sp(0, r.depth_m, r.heading_deg, r.speed_mps),
-        sp(0.2 * T, r.depth_m + r.depth_step_m, r.heading_deg, r.speed_mps),
-        sp(0.4 * T, r.depth_m + r.depth_step_m, r.heading_deg + r.heading_step_deg, r.speed_mps),
-        sp(0.6 * T, r.depth_m, r.heading_deg + r.heading_step_deg, r.speed_mps),
-        sp(0.75 * T, r.depth_m, r.heading_deg + r.heading_step_deg, r.speed_mps + r.speed_step_mps)};
+    m.schedule = {sp(0, r.depth_m, r.heading_deg, r.sog_mps),
+        sp(0.2 * T, r.depth_m + r.depth_step_m, r.heading_deg, r.sog_mps),
+        sp(0.4 * T, r.depth_m + r.depth_step_m, r.heading_deg + r.heading_step_deg, r.sog_mps),
+        sp(0.6 * T, r.depth_m, r.heading_deg + r.heading_step_deg, r.sog_mps),
+        sp(0.75 * T, r.depth_m, r.heading_deg + r.heading_step_deg, r.sog_mps + r.sog_step_mps)};
     if (k < o.schedules.size() && !o.schedules[k].empty()) {
       m.schedule.clear();
       for (const auto& row : o.schedules[k]) m.schedule.push_back(sp(row[0], row[1], row[2], row[3]));

@@ -16,13 +16,13 @@ namespace simauv::identify {
 /// One run: a level leg at a speed, heading and depth, with a depth step down and back and a
 /// heading change (excitation for the vertical and horizontal planes) and a speed change.
 struct SyntheticRunSpec {
-  double speed_mps = 2.0;  ///< speed-over-ground set point
+  double sog_mps = 2.0;  ///< speed-over-ground set point
   double heading_deg = 0;
   double depth_m = 50;
   double duration_s = 300;
   double depth_step_m = 5;       ///< at 20 % of the run, back at 60 %
   double heading_step_deg = 30;  ///< at 40 %
-  double speed_step_mps = 0.3;   ///< at 75 %
+  double sog_step_mps = 0.3;     ///< at 75 %
 };
 
 struct SyntheticLogOptions {
@@ -38,7 +38,7 @@ struct SyntheticLogOptions {
   double output_interval_s = 0.5;  ///< the controller runs at least this often
   unsigned long seed = 1;
   /// Per run (may be shorter than `runs`): explicit set points (t_s, depth_m, heading_deg,
-  /// speed_mps), first at t = 0, replacing that run's steps when not empty (the manoeuvres of
+  /// sog_mps), first at t = 0, replacing that run's steps when not empty (the manoeuvres of
   /// identify/separation.h).
   std::vector<std::vector<std::array<double, 4>>> schedules;
 

@@ -69,12 +69,12 @@ SteadyRun SteadyRunFromValues(std::string label, const std::map<std::string, dou
     const auto it = row.find(name);
     return it == row.end() ? std::nullopt : std::optional<double>(it->second);
   };
-  const auto sp = get("speed_setpoint_mps"), speed = get("speed_mps"), rpm = get("rpm");
+  const auto sp = get("sog_setpoint_mps"), speed = get("stw_mps"), rpm = get("rpm");
   if (!rpm || !(speed || sp))
-    throw std::invalid_argument(s.label + ": a steady run needs speed_mps and rpm");
-  s.speed_setpoint_mps = sp.value_or(speed.value_or(0));
-  s.speed_mps = speed.value_or(s.speed_setpoint_mps);
-  s.speed_sigma_mps = get("speed_sigma_mps").value_or(0);
+    throw std::invalid_argument(s.label + ": a steady run needs stw_mps and rpm");
+  s.sog_setpoint_mps = sp.value_or(speed.value_or(0));
+  s.stw_mps = speed.value_or(s.sog_setpoint_mps);
+  s.stw_sigma_mps = get("stw_sigma_mps").value_or(0);
   s.rpm = *rpm;
   s.rpm_sigma = get("rpm_sigma").value_or(0);
   if (const auto p = get("pitch_deg")) {

@@ -72,8 +72,8 @@ LoggedRun LoggedRunFromColumns(std::string label,
 /// "not given" (estimated from the residuals, or assumed, as the report says).
 struct SteadyRun {
   std::string label;
-  double speed_setpoint_mps = 0;
-  double speed_mps = 0, speed_sigma_mps = 0;  ///< achieved speed (taken as through the water)
+  double sog_setpoint_mps = 0;
+  double stw_mps = 0, stw_sigma_mps = 0;  ///< achieved speed (taken as through the water)
   double rpm = 0, rpm_sigma = 0;
   bool has_pitch = false, has_roll = false;
   double pitch_rad = 0, pitch_sigma_rad = 0;
@@ -83,9 +83,9 @@ struct SteadyRun {
 };
 
 /// Builds a steady run from a row of a steady-run table in file units (column names of
-/// missions/trials_reader.h: speed_setpoint_mps, speed_mps, speed_sigma_mps, rpm, rpm_sigma,
+/// missions/trials_reader.h: sog_setpoint_mps, stw_mps, stw_sigma_mps, rpm, rpm_sigma,
 /// pitch_deg, pitch_sigma_deg, roll_deg, roll_sigma_deg, depth_m, heading_deg).
-/// @throws std::invalid_argument if speed_mps (or speed_setpoint_mps) or rpm is missing
+/// @throws std::invalid_argument if stw_mps (or sog_setpoint_mps) or rpm is missing
 SteadyRun SteadyRunFromValues(std::string label, const std::map<std::string, double>& row, int line = 0);
 
 }  // namespace simauv::identify

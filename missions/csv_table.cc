@@ -68,6 +68,7 @@ CsvTable ReadCsvTable(const std::filesystem::path& path) {
                 t.file, line_no, "", "column '" + cells[i] + "' appears twice", "unique column names");
       }
       t.columns = cells;
+      t.header_line = line_no;
       have_header = true;
       continue;
     }

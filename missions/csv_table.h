@@ -14,6 +14,7 @@ struct CsvTable {
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
   std::vector<int> row_line;  ///< 1-based file line of each row
+  int header_line = 1;        ///< 1-based file line of the header
 
   /// Index of a column, or -1.
   int Find(const std::string& name) const;

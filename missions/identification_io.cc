@@ -219,8 +219,8 @@ json SteadyJson(const Identification& id, const SteadyIdentification& S) {
   for (std::size_t k = 0; k < s.base.parameters.size(); ++k)
     sf.push_back(ParamJson(s.final.parameters[k]));
   for (const auto& r : s.final.rows)
-    rj.push_back({{"row", r.label}, {"speed_measured_mps", r.speed_measured},
-        {"speed_fitted_mps", Num(r.speed_fitted, 4)}, {"rpm_measured", r.rpm_measured},
+    rj.push_back({{"row", r.label}, {"stw_measured_mps", r.speed_measured},
+        {"stw_fitted_mps", Num(r.speed_fitted, 4)}, {"rpm_measured", r.rpm_measured},
         {"rpm_before", Num(r.rpm_before, 3)}, {"rpm_after", Num(r.rpm_after, 3)},
         {"pitch_measured_deg", Num(r.pitch_measured * kDegPerRad, 4)},
         {"pitch_before_deg", Num(r.pitch_before * kDegPerRad, 4)},
@@ -428,7 +428,7 @@ std::string LogsMarkdown(const Identification& id, const LogIdentification& L) {
       if (s.final.run_stats[r][c].n == 0) continue;
       const double f = kChannelFileFactor[c];
       md += fmt::format("| {} | {:.2f} | {:.0f} | {} | {:+.3g} | {:+.3g} | {:.3g} |\n",
-          s.final.residuals[r].label, s.final.residuals[r].mean_speed_mps,
+          s.final.residuals[r].label, s.final.residuals[r].mean_stw_mps,
           s.final.residuals[r].mean_heading_rad * kDegPerRad, kChannelNames[c],
           s.before.run_stats[r][c].bias * f, s.final.run_stats[r][c].bias * f,
           s.final.run_stats[r][c].rms * f);
@@ -641,7 +641,7 @@ StoredIdentification ReadIdentification(const fs::path& folder) {
     if (j["steady"].contains("rows") && j["steady"]["rows"].is_array())
       for (const json& r : j["steady"]["rows"])
         s.steady_rows.push_back(
-            {Text(r, "row"), Number(r, "speed_measured_mps"), Number(r, "rpm_measured"),
+            {Text(r, "row"), Number(r, "stw_measured_mps"), Number(r, "rpm_measured"),
                 Number(r, "rpm_before"), Number(r, "rpm_after"), Number(r, "pitch_measured_deg"),
                 Number(r, "pitch_before_deg"), Number(r, "pitch_after_deg")});
   }

@@ -45,7 +45,7 @@ using StoredChannels = std::map<std::string, double>;
 /// One steady-table row as stored: measured, model before and after (file units).
 struct StoredSteadyRow {
   std::string row;
-  double speed_measured_mps = 0;
+  double stw_measured_mps = 0;
   double rpm_measured = 0, rpm_before = 0, rpm_after = 0;
   double pitch_measured_deg = 0, pitch_before_deg = 0, pitch_after_deg = 0;
 };

@@ -35,7 +35,7 @@ class JsonFields {
   std::string Dump(const std::string& key, int indent = 2) const;
 
   const std::string& file() const { return file_; }
-  /// `key`'s dotted path from the file's top ("cases[3].optimal.speed_mps").
+  /// `key`'s dotted path from the file's top ("cases[3].optimal.stw_mps").
   std::string KeyPath(const std::string& key) const;
 
  private:

@@ -121,11 +121,12 @@ void ReadSchedule(MapReader& nav, MissionSpec* s) {
     sp.heading_rad = WrapAngle(heading_deg * kRadPerDeg);
     if (auto p = e.OptionalPlainNumber("pitch_deg", kAttitude)) sp.pitch_rad = *p * kRadPerDeg;
     if (auto r = e.OptionalPlainNumber("roll_deg", kAttitude)) sp.roll_rad = *r * kRadPerDeg;
-    const int which = OneOf(e, "speed_mps", "rpm", "speed_mps (a speed-over-ground set point)",
+    e.RefuseRenamed("speed_mps", "sog_mps", "the speed-over-ground set point");
+    const int which = OneOf(e, "sog_mps", "rpm", "sog_mps (a speed-over-ground set point)",
         "rpm (a direct propeller command)", i == 0);
     if (which == 1) {
       sp.speed_control = true;
-      sp.speed_mps = e.PlainNumber("speed_mps", Interval::Closed(0, kMaxSpeedMps));
+      sp.sog_mps = e.PlainNumber("sog_mps", Interval::Closed(0, kMaxSpeedMps));
     } else if (which == 2) {
       sp.speed_control = false;
       sp.rpm =
@@ -145,7 +146,8 @@ void ReadWaypoints(MapReader& nav, const std::optional<LocalGeoFrame>& frame, Mi
     Waypoint w;
     ReadPosition(e, frame, &w.north_m, &w.east_m);
     w.depth_m = depth = Inherited(e, i, "depth_m", depth, kDepthRange);
-    w.speed_mps = speed = Inherited(e, i, "speed_mps", speed, Interval::OpenClosed(0, kMaxSpeedMps));
+    e.RefuseRenamed("speed_mps", "sog_mps", "the leg's speed-over-ground set point");
+    w.sog_mps = speed = Inherited(e, i, "sog_mps", speed, Interval::OpenClosed(0, kMaxSpeedMps));
     e.Finish();
     s->waypoints.push_back(w);
   }
@@ -157,8 +159,8 @@ void ReadNavigation(MapReader& nav, const std::optional<LocalGeoFrame>& frame, M
   if (mode == "waypoint") {
     s->mode = NavigationMode::kWaypoint;
     if (nav.Has("schedule"))
-      nav.Fail("schedule",
-          "no schedule in waypoint mode: each waypoint gives its leg's depth_m and speed_mps");
+      nav.Fail(
+          "schedule", "no schedule in waypoint mode: each waypoint gives its leg's depth_m and sog_mps");
     ReadWaypoints(nav, frame, s);
     GuidanceOptions& g = s->guidance;
     g.acceptance_radius_m = nav.OptionalPlainNumber("acceptance_radius_m", Interval::Positive())
@@ -385,7 +387,8 @@ MissionFile ReadMission(const fs::path& path) {
   }
   s.start_depth_m = st.PlainNumber("depth_m", kDepthRange);
   s.start_heading_rad = WrapAngle(st.PlainNumber("heading_deg", kHeading) * kRadPerDeg);
-  s.start_speed_mps = st.PlainNumber("speed_mps", Interval{0.05, kMaxSpeedMps, true, false},
+  st.RefuseRenamed("speed_mps", "stw_mps", "the start speed through the water");
+  s.start_stw_mps = st.PlainNumber("stw_mps", Interval{0.05, kMaxSpeedMps, true, false},
       "through the water; the vehicle starts trimmed at it");
   st.Finish();
 

@@ -143,7 +143,7 @@ json SummaryJson(const PilotFlight& flight) {
   j["energy_Wh"] = JsonNumber(s.final_state.energy_J / kJPerWh, 3);
   j["final_soc"] = JsonNumber(s.final_state.soc, 6);
   PutExtremes(s.extremes, false, &j);
-  j["initial_trim"] = {{"speed_mps", JsonNumber(trim.speed_mps, 4)}, {"rpm", JsonNumber(trim.rpm, 3)},
+  j["initial_trim"] = {{"stw_mps", JsonNumber(trim.stw_mps, 4)}, {"rpm", JsonNumber(trim.rpm, 3)},
       {"pitch_deg", JsonNumber(trim.pitch_rad * kDegPerRad, 4)}};
   j["integrator"] = IntegratorJson(s.integrator, IntegratorOptions{});
   j["wall_time_s"] = JsonNumber(s.wall_time_s, 4);
@@ -352,7 +352,7 @@ StoredSimulation ReadSimulationSummary(const fs::path& file) {
     s.name = "pilot";
     r.ok = s.status == "done";
     r.stop_reason = f.StringOr("stop_reason", r.ok ? "time" : s.status);
-    s.initial_trim = StoredTrim{f.Number("initial_trim.speed_mps"), f.Number("initial_trim.rpm"),
+    s.initial_trim = StoredTrim{f.Number("initial_trim.stw_mps"), f.Number("initial_trim.rpm"),
         f.Number("initial_trim.pitch_deg") / kDegPerRad};
   } else {
     s.name = f.String("mission");

@@ -25,7 +25,7 @@ void WriteRunFolder(const std::filesystem::path& out, const PilotFlight& flight)
 
 /// The initial trim of an open-loop run, as stored.
 struct StoredTrim {
-  double speed_mps = 0, rpm = 0, pitch_rad = 0;
+  double stw_mps = 0, rpm = 0, pitch_rad = 0;
 };
 
 /// summary.json of a simulate run as read back: SI units and radians again (the stored

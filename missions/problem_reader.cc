@@ -88,6 +88,7 @@ void Lists(MapReader& m, std::string_view x_key, std::string_view y_key, const I
 }
 
 void ReadSpeedBounds(MapReader& parent, std::string_view key, double* lo, double* hi) {
+  parent.RefuseRenamed("speed_mps", key, "the bounds on the speed through the water");
   std::optional<MapReader> b = parent.OptionalSub(key);
   if (!b) return;
   const std::optional<double> mn = OptionalPlain(*b, "min", Interval::Positive());
@@ -220,7 +221,7 @@ Leg ReadLeg(
   }
   if (auto h = OptionalPlain(l, "hotel_W", Interval::NonNegative())) leg.hotel_W = *h;
   if (auto m = OptionalPlain(l, "payload_kg", Interval::NonNegative())) leg.payload_kg = *m;
-  ReadSpeedBounds(l, "speed_mps", &leg.speed_min_mps, &leg.speed_max_mps);
+  ReadSpeedBounds(l, "stw_mps", &leg.stw_min_mps, &leg.stw_max_mps);
   if (auto a = OptionalPlain(l, "arrive_after_h", Interval::Any()))
     leg.arrive_after_s = *a * kSecondsPerHour;
   if (auto b = OptionalPlain(l, "arrive_by_h", Interval::Any())) leg.arrive_by_s = *b * kSecondsPerHour;
@@ -245,9 +246,9 @@ SpeedProblemFile ReadSpeedProblem(const std::filesystem::path& file) {
       Choice(root, "objective", {"max_range", "min_energy", "min_time", "round_trip"}));
   if (auto rho = OptionalPlain(root, "water_density_kgpm3", Interval::Closed(900, 1100)))
     p.water_density_kgpm3 = *rho;
-  ReadSpeedBounds(root, "speed_mps", &p.speed_min_mps, &p.speed_max_mps);
-  if (auto w = OptionalPlain(root, "min_ground_speed_mps", Interval::Positive()))
-    p.min_ground_speed_mps = *w;
+  ReadSpeedBounds(root, "stw_mps", &p.stw_min_mps, &p.stw_max_mps);
+  root.RefuseRenamed("min_ground_speed_mps", "min_sog_mps", "the least speed over ground");
+  if (auto w = OptionalPlain(root, "min_sog_mps", Interval::Positive())) p.min_sog_mps = *w;
   if (auto t = OptionalPlain(root, "time_limit_h", Interval::Positive()))
     p.time_limit_s = *t * kSecondsPerHour;
   {

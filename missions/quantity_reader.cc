@@ -549,6 +549,13 @@ void MapReader::Fail(std::string_view key, const std::string& expected) const {
   Throw(*impl_->doc, e->line, impl_->Path(key), ValueText(value), expected);
 }
 
+void MapReader::RefuseRenamed(
+    std::string_view old_key, std::string_view new_key, std::string_view meaning) const {
+  if (!Has(old_key)) return;
+  Fail(old_key, fmt::format("'{}' instead: key '{}' was renamed to '{}' ({})", new_key, old_key, new_key,
+                    meaning));
+}
+
 void MapReader::Finish() const { impl_->Finish(); }
 
 const std::string& MapReader::path() const { return impl_->path; }

@@ -117,6 +117,10 @@ class MapReader {
   /// Throws InputError for `key` (its line and value if present, else this mapping's line
   /// and "is missing") with `expected`; for checks that involve several keys.
   [[noreturn]] void Fail(std::string_view key, const std::string& expected) const;
+  /// Throws InputError if the mapping has `old_key`, a key that was renamed to `new_key`
+  /// (`meaning` says what it holds, e.g. "the speed through the water"): old files are
+  /// refused by name, not read with another meaning.
+  void RefuseRenamed(std::string_view old_key, std::string_view new_key, std::string_view meaning) const;
   /// Throws InputError for the first key in file order that no accessor asked for.
   void Finish() const;
 

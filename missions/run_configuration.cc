@@ -45,7 +45,7 @@ json SpecJson(const MissionFile& mf, const LocalGeoFrame* frame) {
   j["name"] = s.name;
   j["navigation_mode"] = NavigationModeName(s.mode);
   j["start"] = {{"north_m", s.start_north_m}, {"east_m", s.start_east_m}, {"depth_m", s.start_depth_m},
-      {"heading_deg", s.start_heading_rad * kDegPerRad}, {"speed_mps", s.start_speed_mps}};
+      {"heading_deg", s.start_heading_rad * kDegPerRad}, {"stw_mps", s.start_stw_mps}};
   if (frame) {
     j["origin"] = {{"latitude_deg", frame->origin().latitude_deg},
         {"longitude_deg", frame->origin().longitude_deg},
@@ -63,13 +63,13 @@ json SpecJson(const MissionFile& mf, const LocalGeoFrame* frame) {
         {"heading_deg", t.set_points.heading_rad * kDegPerRad},
         {"pitch_deg", t.set_points.pitch_rad * kDegPerRad},
         {"roll_deg", t.set_points.roll_rad * kDegPerRad}};
-    if (t.set_points.speed_control) e["speed_mps"] = t.set_points.speed_mps;
+    if (t.set_points.speed_control) e["sog_mps"] = t.set_points.sog_mps;
     else e["rpm"] = t.set_points.rpm;
     j["schedule"].push_back(e);
   }
   for (const Waypoint& w : s.waypoints) {
-    json e = {{"north_m", w.north_m}, {"east_m", w.east_m}, {"depth_m", w.depth_m},
-        {"speed_mps", w.speed_mps}};
+    json e = {
+        {"north_m", w.north_m}, {"east_m", w.east_m}, {"depth_m", w.depth_m}, {"sog_mps", w.sog_mps}};
     if (frame) {
       const GeoPoint p = frame->ToGeographic(w.north_m, w.east_m);
       e["latitude_deg"] = p.latitude_deg;
@@ -117,7 +117,7 @@ json MissionConfigurationJson(const MissionRun& run) {
 
 json PilotConfigurationJson(const PilotInputs& a) {
   return {{"vehicle", a.vehicle}, {"pilot", a.pilot_file}, {"duration_s", a.duration_s},
-      {"interval_s", a.interval_s}, {"start_speed_mps", a.start_speed_mps}, {"depth_m", a.depth_m},
+      {"interval_s", a.interval_s}, {"start_stw_mps", a.start_stw_mps}, {"depth_m", a.depth_m},
       {"heading_deg", a.heading_deg}, {"mode", a.mode}, {"current_north_mps", a.current_north_mps},
       {"current_east_mps", a.current_east_mps}};
 }

@@ -37,7 +37,7 @@ std::string ScheduleCsv(const ScheduleRecord& r) {
 }
 
 json ConstantJson(const ConstantSpeedPlan& c) {
-  return {{"feasible", c.feasible}, {"speed_mps", Num(c.speed_mps, 6)}, {"rpm", Num(c.rpm_first, 3)},
+  return {{"feasible", c.feasible}, {"stw_mps", Num(c.stw_mps, 6)}, {"rpm", Num(c.rpm_first, 3)},
       {"range_m", Num(c.range_m, 3)}, {"energy_Wh", Num(c.energy_J / kJPerWh, 4)},
       {"duration_s", Num(c.duration_s, 3)}, {"message", c.message}};
 }
@@ -100,7 +100,7 @@ json SummaryJson(const ScheduleRecord& r) {
     const Infeasibility& f = *r.infeasibility;
     j["infeasibility"] = {{"reason", f.reason}, {"message", f.message},
         {"needed_Wh", Num(f.needed_J / kJPerWh, 3)}, {"available_Wh", Num(f.available_J / kJPerWh, 3)},
-        {"farthest_m", Num(f.farthest_m, 3)}, {"farthest_speed_mps", Num(f.farthest_speed_mps, 4)},
+        {"farthest_m", Num(f.farthest_m, 3)}, {"farthest_stw_mps", Num(f.farthest_stw_mps, 4)},
         {"farthest_duration_s", Num(f.farthest_duration_s, 3)}};
   }
   if (r.flight) j["flight_check"] = FlightJson(*r.flight);
@@ -226,7 +226,7 @@ ScheduleRecord ReadScheduleRun(const fs::path& dir) {
   const JsonFields cj = j.Object("constant_speed");
   ConstantSpeedPlan& c = r.constant;
   c.feasible = cj.Flag("feasible");
-  c.speed_mps = cj.Number("speed_mps");
+  c.stw_mps = cj.Number("stw_mps");
   c.rpm_first = cj.Number("rpm");
   c.range_m = cj.Number("range_m");
   c.energy_J = cj.Number("energy_Wh") * kJPerWh;
@@ -248,7 +248,7 @@ ScheduleRecord ReadScheduleRun(const fs::path& dir) {
     x.needed_J = f.Number("needed_Wh") * kJPerWh;
     x.available_J = f.Number("available_Wh") * kJPerWh;
     x.farthest_m = f.Number("farthest_m");
-    x.farthest_speed_mps = f.Number("farthest_speed_mps");
+    x.farthest_stw_mps = f.Number("farthest_stw_mps");
     x.farthest_duration_s = f.Number("farthest_duration_s");
     r.infeasibility = x;
   }

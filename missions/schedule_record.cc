@@ -21,7 +21,7 @@ json ProblemJson(const SpeedProblem& p, const DischargeModel& d) {
         {"open", l.open}, {"heading_deg", JsonNumber(l.heading_rad * kDegPerRad, 4)},
         {"depth_m", l.depth_m}, {"current_along_mps", l.current_along_mps},
         {"current_cross_mps", l.current_cross_mps}, {"hotel_W", l.hotel_W}, {"payload_kg", l.payload_kg},
-        {"speed_min_mps", l.speed_min_mps}, {"speed_max_mps", l.speed_max_mps},
+        {"stw_min_mps", l.stw_min_mps}, {"stw_max_mps", l.stw_max_mps},
         {"arrive_after_s", JsonNumber(l.arrive_after_s)}, {"arrive_by_s", JsonNumber(l.arrive_by_s)}};
     if (!l.profile.empty())
       j["current_profile"] = {{"distance_m", l.profile.distance_m}, {"along_mps", l.profile.along_mps},
@@ -49,8 +49,8 @@ json ProblemJson(const SpeedProblem& p, const DischargeModel& d) {
     battery["temperature_derating"] = {{"water_temperature_C", b.derating.water_temperature_C},
         {"temperature_C", b.derating.temperature_C}, {"capacity_factor", b.derating.capacity_factor}};
   return {{"name", p.name}, {"objective", ObjectiveName(p.objective)},
-      {"water_density_kgpm3", p.water_density_kgpm3}, {"speed_min_mps", p.speed_min_mps},
-      {"speed_max_mps", p.speed_max_mps}, {"min_ground_speed_mps", p.min_ground_speed_mps},
+      {"water_density_kgpm3", p.water_density_kgpm3}, {"stw_min_mps", p.stw_min_mps},
+      {"stw_max_mps", p.stw_max_mps}, {"min_sog_mps", p.min_sog_mps},
       {"time_limit_s", JsonNumber(p.time_limit_s)}, {"return_payload_kg", p.return_payload_kg},
       {"start", {{"distance_m", p.start.distance_m}, {"soc", p.start.soc}, {"time_s", p.start.time_s}}},
       {"battery", battery}, {"legs", legs}};

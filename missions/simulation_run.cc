@@ -34,7 +34,7 @@ MissionRun FlyMissionFile(
 PilotFlight FlyPilotInputs(const PilotInputs& in) {
   PilotFlight f{in, ReadVehicle(in.vehicle_folder), {}};
   PilotRun run;
-  run.start_speed_mps = in.start_speed_mps;
+  run.start_stw_mps = in.start_stw_mps;
   run.depth_m = in.depth_m;
   run.heading_rad = in.heading_deg / kDegPerRad;
   run.control_mode = in.mode - 1;

@@ -42,8 +42,8 @@ struct PilotInputs {
   std::filesystem::path vehicle_folder;  ///< resolved
   std::string pilot_file;                ///< empty: hold the initial trim
   double duration_s = 300;
-  double interval_s = 1.0;       ///< output interval
-  double start_speed_mps = 2.0;  ///< through the water
+  double interval_s = 1.0;     ///< output interval
+  double start_stw_mps = 2.0;  ///< through the water
   double depth_m = 50;
   double heading_deg = 0;
   int mode = 1;  ///< control mode 1, 2 or 3

@@ -42,12 +42,11 @@ std::string Cell(double x, int decimals, bool applies = true) {
 }
 
 const char* kCsvColumns[] = {"case", "label", "series", "capacity_kWh", "capacity_fraction",
-    "temperature_factor", "usable_kWh", "hotel_W", "speed_choice", "speed_mps", "current_mps",
-    "payload_kg", "depth_m", "rpm", "power_W", "ground_speed_mps", "range_km", "endurance_h",
-    "energy_Wh_per_km", "optimal_speed_mps", "optimal_range_km", "route_km", "route_energy_kWh",
-    "margin_kWh", "margin_pct", "reaches_route", "optimiser_range_km", "confirmed", "full_range_km",
-    "full_endurance_h", "full_energy_Wh_per_km", "full_power_W", "range_difference_pct", "status",
-    "message"};
+    "temperature_factor", "usable_kWh", "hotel_W", "speed_choice", "stw_mps", "current_mps",
+    "payload_kg", "depth_m", "rpm", "power_W", "sog_mps", "range_km", "endurance_h", "energy_Wh_per_km",
+    "optimal_stw_mps", "optimal_range_km", "route_km", "route_energy_kWh", "margin_kWh", "margin_pct",
+    "reaches_route", "optimiser_range_km", "confirmed", "full_range_km", "full_endurance_h",
+    "full_energy_Wh_per_km", "full_power_W", "range_difference_pct", "status", "message"};
 
 std::string CasesCsv(const StudyRecord& rec) {
   std::string s;
@@ -62,11 +61,10 @@ std::string CasesCsv(const StudyRecord& rec) {
     std::vector<std::string> cells = {std::to_string(r.index), CsvText(r.label), CsvText(r.series),
         Cell(c.capacity_J / kJPerKWh, 3), Cell(c.capacity_fraction, 4), Cell(c.temperature_factor, 4),
         Cell(c.usable_J / kJPerKWh, 3), Cell(c.hotel_W, 1), r.speed_choice,
-        Cell(r.speed_mps, 4, r.speed_mps > 0), Cell(c.current_mps, 3), Cell(c.ballast.payload_kg, 1),
-        Cell(c.depth_m, 1), Cell(q.rpm, 2, have), Cell(q.power_W, 1, have),
-        Cell(q.ground_speed_mps, 4, have), Cell(q.range_m / 1e3, 3, have),
-        Cell(q.endurance_s / 3600, 3, have), Cell(q.energy_per_m_J * 1e3 / kJPerWh, 2, have),
-        Cell(r.optimal.speed_mps, 4, r.optimal.ok),
+        Cell(r.stw_mps, 4, r.stw_mps > 0), Cell(c.current_mps, 3), Cell(c.ballast.payload_kg, 1),
+        Cell(c.depth_m, 1), Cell(q.rpm, 2, have), Cell(q.power_W, 1, have), Cell(q.sog_mps, 4, have),
+        Cell(q.range_m / 1e3, 3, have), Cell(q.endurance_s / 3600, 3, have),
+        Cell(q.energy_per_m_J * 1e3 / kJPerWh, 2, have), Cell(r.optimal.stw_mps, 4, r.optimal.ok),
         Cell(r.at_optimal.range_m / 1e3, 3, r.at_optimal.feasible), Cell(route_km, 3),
         Cell(q.route_energy_J / kJPerKWh, 3, have), Cell(q.margin_J / kJPerKWh, 3, have),
         Cell(100 * q.margin_fraction, 2, have), have ? (q.reaches_route ? "1" : "0") : "",
@@ -87,9 +85,8 @@ std::string CasesCsv(const StudyRecord& rec) {
 
 json CruiseJson(const CruiseFigures& f) {
   if (!f.feasible) return {{"feasible", false}, {"reason", f.reason}};
-  return {{"feasible", true}, {"speed_mps", Num(f.speed_mps, 6)},
-      {"ground_speed_mps", Num(f.ground_speed_mps, 6)}, {"rpm", Num(f.rpm, 3)},
-      {"power_W", Num(f.power_W, 2)}, {"range_km", Num(f.range_m / 1e3, 4)},
+  return {{"feasible", true}, {"stw_mps", Num(f.stw_mps, 6)}, {"sog_mps", Num(f.sog_mps, 6)},
+      {"rpm", Num(f.rpm, 3)}, {"power_W", Num(f.power_W, 2)}, {"range_km", Num(f.range_m / 1e3, 4)},
       {"endurance_h", Num(f.endurance_s / 3600, 4)},
       {"energy_Wh_per_km", Num(f.energy_per_m_J * 1e3 / kJPerWh, 3)},
       {"route_energy_kWh", Num(f.route_energy_J / kJPerKWh, 4)},
@@ -106,7 +103,7 @@ json CaseJson(const StudyCaseRecord& r) {
   j["status"] = r.status;
   if (!r.message.empty()) j["message"] = r.message;
   j["speed_choice"] = r.speed_choice;
-  j["speed_mps"] = Num(r.speed_mps, 6);
+  j["stw_mps"] = Num(r.stw_mps, 6);
   j["conditions"] = {{"capacity_kWh", Num(c.capacity_J / kJPerKWh, 6)},
       {"capacity_fraction", c.capacity_fraction}, {"temperature_factor", c.temperature_factor},
       {"effective_capacity_kWh", Num(c.effective_capacity_J / kJPerKWh, 6)},
@@ -118,7 +115,7 @@ json CaseJson(const StudyCaseRecord& r) {
   j["quick"] = CruiseJson(r.quick);
   json o = {{"ok", r.optimal.ok}};
   if (r.optimal.ok) {
-    o["speed_mps"] = Num(r.optimal.speed_mps, 6);
+    o["stw_mps"] = Num(r.optimal.stw_mps, 6);
     o["energy_Wh_per_km"] = Num(r.optimal.energy_per_m_J * 1e3 / kJPerWh, 4);
     o["range_km"] = r.at_optimal.feasible ? Num(r.at_optimal.range_m / 1e3, 4) : json(nullptr);
     o["endurance_h"] = r.at_optimal.feasible ? Num(r.at_optimal.endurance_s / 3600, 4) : json(nullptr);
@@ -131,8 +128,8 @@ json CaseJson(const StudyCaseRecord& r) {
   if (r.schedule) {
     const ScheduleAnswer& s = *r.schedule;
     j["optimiser"] = {{"ok", s.ok}, {"solver", s.solver}, {"status", s.status}, {"message", s.message},
-        {"iterations", s.iterations}, {"nodes", s.nodes}, {"mean_speed_mps", Num(s.mean_speed_mps, 6)},
-        {"min_speed_mps", Num(s.min_speed_mps, 6)}, {"max_speed_mps", Num(s.max_speed_mps, 6)},
+        {"iterations", s.iterations}, {"nodes", s.nodes}, {"mean_stw_mps", Num(s.mean_stw_mps, 6)},
+        {"min_stw_mps", Num(s.min_stw_mps, 6)}, {"max_stw_mps", Num(s.max_stw_mps, 6)},
         {"range_km", Num(s.range_m / 1e3, 4)}, {"energy_kWh", Num(s.energy_J / kJPerKWh, 4)},
         {"duration_h", Num(s.duration_s / 3600, 4)}};
   }
@@ -145,7 +142,7 @@ json CaseJson(const StudyCaseRecord& r) {
           {"window_km", Num(f.window_m / 1e3, 6)},
           {"window_energy_Wh", Num(f.window_energy_J / kJPerWh, 4)},
           {"energy_Wh_per_km", Num(f.energy_per_m_J * 1e3 / kJPerWh, 4)}, {"power_W", Num(f.power_W, 3)},
-          {"ground_speed_mps", Num(f.ground_speed_mps, 6)}, {"mean_rpm", Num(f.mean_rpm, 3)},
+          {"sog_mps", Num(f.sog_mps, 6)}, {"mean_rpm", Num(f.mean_rpm, 3)},
           {"mean_pitch_deg", Num(f.mean_pitch_rad * kDegPerRad, 4)},
           {"range_km", Num(f.range_m / 1e3, 4)}, {"endurance_h", Num(f.endurance_s / 3600, 4)},
           {"range_difference_pct", Num(100 * r.range_difference, 4)}});
@@ -180,12 +177,12 @@ json SummaryJson(const StudyRecord& r) {
       series.push_back(s);
     }
     j["design_point"] = {
-        {"speed_mps", d.speed_mps}, {"range_km", d.range_m / 1e3}, {"at_design_speed", series}};
+        {"stw_mps", d.stw_mps}, {"range_km", d.range_m / 1e3}, {"at_design_speed", series}};
   }
   if (r.longest_range)
     j["longest_range"] = {{"case", r.longest_range->case_index}, {"label", r.longest_range->label},
         {"range_km", Num(r.longest_range->range_m / 1e3, 3)},
-        {"speed_mps", Num(r.longest_range->speed_mps, 4)}};
+        {"stw_mps", Num(r.longest_range->stw_mps, 4)}};
   j["quick_vs_full"] = {{"confirmed", r.confirmed},
       {"max_abs_range_difference_pct", Num(100 * r.max_abs_range_difference, 4)},
       {"requirement_pct", Num(100 * r.requirement, 6)}};
@@ -204,8 +201,8 @@ CruiseFigures ReadCruise(const JsonFields& q) {
     f.reason = q.Text("reason");
     return f;
   }
-  f.speed_mps = q.Number("speed_mps");
-  f.ground_speed_mps = q.Number("ground_speed_mps");
+  f.stw_mps = q.Number("stw_mps");
+  f.sog_mps = q.Number("sog_mps");
   f.rpm = q.Number("rpm");
   f.power_W = q.Number("power_W");
   f.range_m = q.Number("range_km") * 1e3;
@@ -226,7 +223,7 @@ StudyCaseRecord ReadCase(const JsonFields& j) {
   r.status = j.Text("status");
   r.message = j.TextOr("message", "");
   r.speed_choice = j.Text("speed_choice");
-  r.speed_mps = j.Number("speed_mps");
+  r.stw_mps = j.Number("stw_mps");
   const JsonFields c = j.Object("conditions");
   CaseConditions& k = r.conditions;
   k.capacity_J = c.Number("capacity_kWh") * kJPerKWh;
@@ -247,7 +244,7 @@ StudyCaseRecord ReadCase(const JsonFields& j) {
   const JsonFields o = j.Object("optimal");
   r.optimal.ok = o.Flag("ok");
   if (r.optimal.ok) {
-    r.optimal.speed_mps = o.Number("speed_mps");
+    r.optimal.stw_mps = o.Number("stw_mps");
     r.optimal.energy_per_m_J = o.Number("energy_Wh_per_km") * kJPerWh / 1e3;
     r.at_optimal.range_m = o.Number("range_km") * 1e3;
     r.at_optimal.endurance_s = o.Number("endurance_h") * 3600;
@@ -270,9 +267,9 @@ StudyCaseRecord ReadCase(const JsonFields& j) {
     a.message = s.Text("message");
     a.iterations = s.Integer("iterations");
     a.nodes = s.Integer("nodes");
-    a.mean_speed_mps = s.Number("mean_speed_mps");
-    a.min_speed_mps = s.Number("min_speed_mps");
-    a.max_speed_mps = s.Number("max_speed_mps");
+    a.mean_stw_mps = s.Number("mean_stw_mps");
+    a.min_stw_mps = s.Number("min_stw_mps");
+    a.max_stw_mps = s.Number("max_stw_mps");
     a.range_m = s.Number("range_km") * 1e3;
     a.energy_J = s.Number("energy_kWh") * kJPerKWh;
     a.duration_s = s.Number("duration_h") * 3600;
@@ -294,7 +291,7 @@ StudyCaseRecord ReadCase(const JsonFields& j) {
       x.window_energy_J = f.Number("window_energy_Wh") * kJPerWh;
       x.energy_per_m_J = f.Number("energy_Wh_per_km") * kJPerWh / 1e3;
       x.power_W = f.Number("power_W");
-      x.ground_speed_mps = f.Number("ground_speed_mps");
+      x.sog_mps = f.Number("sog_mps");
       x.mean_rpm = f.Number("mean_rpm");
       x.mean_pitch_rad = f.Number("mean_pitch_deg") / kDegPerRad;
       x.range_m = f.Number("range_km") * 1e3;
@@ -366,8 +363,8 @@ std::vector<StudyCaseRow> ReadCaseRows(const fs::path& file) {
     double* fields[] = {
         &r.capacity_kWh, &r.capacity_fraction, &r.temperature_factor, &r.usable_kWh, &r.hotel_W};
     for (std::size_t k = 0; k < 5; ++k) *fields[k] = number(3 + k);
-    double* more[] = {&r.speed_mps, &r.current_mps, &r.payload_kg, &r.depth_m, &r.rpm, &r.power_W,
-        &r.ground_speed_mps, &r.range_km, &r.endurance_h, &r.energy_Wh_per_km, &r.optimal_speed_mps,
+    double* more[] = {&r.stw_mps, &r.current_mps, &r.payload_kg, &r.depth_m, &r.rpm, &r.power_W,
+        &r.sog_mps, &r.range_km, &r.endurance_h, &r.energy_Wh_per_km, &r.optimal_stw_mps,
         &r.optimal_range_km, &r.route_km, &r.route_energy_kWh, &r.margin_kWh, &r.margin_pct,
         &r.reaches_route, &r.optimiser_range_km};
     for (std::size_t k = 0; k < 18; ++k) *more[k] = number(9 + k);
@@ -419,7 +416,7 @@ StudyRecord ReadStudyRun(const fs::path& dir) {
   if (j.Has("design_point")) {
     const JsonFields d = j.Object("design_point");
     DesignPointSummary s;
-    s.speed_mps = d.Number("speed_mps");
+    s.stw_mps = d.Number("stw_mps");
     s.range_m = d.Number("range_km") * 1e3;
     for (const JsonFields& c : d.Objects("at_design_speed")) {
       DesignPointCase x;
@@ -438,7 +435,7 @@ StudyRecord ReadStudyRun(const fs::path& dir) {
   if (j.Has("longest_range")) {
     const JsonFields l = j.Object("longest_range");
     r.longest_range = LongestRange{
-        l.Integer("case"), l.Text("label"), l.Number("range_km") * 1e3, l.Number("speed_mps")};
+        l.Integer("case"), l.Text("label"), l.Number("range_km") * 1e3, l.Number("stw_mps")};
   }
   const JsonFields q = j.Object("quick_vs_full");
   r.max_abs_range_difference = q.Number("max_abs_range_difference_pct") / 100;

@@ -24,7 +24,7 @@ struct StudyCaseRecord {
   std::string message;
   std::string speed_choice;  ///< SpeedChoiceName
   bool confirm = false;
-  double speed_mps = 0;
+  double stw_mps = 0;
   endurance::CaseConditions conditions;
   endurance::CruiseFigures quick;
   endurance::OptimalSpeed optimal;
@@ -41,9 +41,9 @@ struct StudyCaseRow {
   std::string label, series, speed_choice, status, message;
   double capacity_kWh = NAN, capacity_fraction = NAN, temperature_factor = NAN, usable_kWh = NAN,
          hotel_W = NAN;
-  double speed_mps = NAN, current_mps = NAN, payload_kg = NAN, depth_m = NAN, rpm = NAN, power_W = NAN;
-  double ground_speed_mps = NAN, range_km = NAN, endurance_h = NAN, energy_Wh_per_km = NAN;
-  double optimal_speed_mps = NAN, optimal_range_km = NAN, route_km = NAN, route_energy_kWh = NAN;
+  double stw_mps = NAN, current_mps = NAN, payload_kg = NAN, depth_m = NAN, rpm = NAN, power_W = NAN;
+  double sog_mps = NAN, range_km = NAN, endurance_h = NAN, energy_Wh_per_km = NAN;
+  double optimal_stw_mps = NAN, optimal_range_km = NAN, route_km = NAN, route_energy_kWh = NAN;
   double margin_kWh = NAN, margin_pct = NAN, reaches_route = NAN, optimiser_range_km = NAN;
   bool confirmed = false;
   double full_range_km = NAN, full_endurance_h = NAN, full_energy_Wh_per_km = NAN, full_power_W = NAN;

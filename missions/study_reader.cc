@@ -33,7 +33,16 @@ constexpr std::size_t kMaxAxisValues = 10000;
 constexpr double kLabelRounding = 1e10;  // range values rounded to 1e-10 for clean labels
 
 const std::vector<std::string> kCaseKeys = {"capacity_kWh", "capacity_fraction", "temperature_factor",
-    "hotel_W", "speed_mps", "current_mps", "payload_kg", "depth_m"};
+    "hotel_W", "stw_mps", "current_mps", "payload_kg", "depth_m"};
+
+struct RenamedKey {
+  const char* old_key;
+  const char* new_key;
+  const char* meaning;
+};
+constexpr RenamedKey kRenamedKeys[] = {{"speed_mps", "stw_mps", "the speed through the water"},
+    {"speed_limits_mps", "stw_limits_mps", "the limits on the speed through the water"},
+    {"min_ground_speed_mps", "min_sog_mps", "the least speed over ground"}};
 
 // One YAML mapping, key by key: duplicate keys rejected, every key accounted for by Finish.
 class Map {
@@ -117,6 +126,17 @@ class Map {
   /// reading, so a misspelt key is reported rather than the key it should have been.
   void RejectUnknown(const std::vector<std::string>& allowed) const { Check(allowed, false); }
 
+  /// Throws if `key` is present and one of the keys renamed so that speeds name their frame
+  /// (kRenamedKeys): old files are refused by name, with the new key.
+  void RefuseRenamed(const std::string& key) const {
+    if (!entries_.count(key)) return;
+    for (const RenamedKey& r : kRenamedKeys)
+      if (key == r.old_key)
+        throw InputError(file_, entries_.at(key).line, KeyPath(key), ValueText(entries_.at(key).node),
+            fmt::format("'{}' instead: key '{}' was renamed to '{}' ({})", r.new_key, r.old_key,
+                r.new_key, r.meaning));
+  }
+
   /// Throws for the first key no accessor asked for, naming the nearest allowed one.
   void Finish(const std::vector<std::string>& allowed) const { Check(allowed, true); }
 
@@ -126,6 +146,9 @@ class Map {
       if (unused ? used_.count(key) > 0
                  : std::find(allowed.begin(), allowed.end(), key) != allowed.end())
         continue;
+      for (const RenamedKey& r : kRenamedKeys)
+        if (key == r.old_key && std::find(allowed.begin(), allowed.end(), r.new_key) != allowed.end())
+          RefuseRenamed(key);
       const std::string nearest = NearestName(key, allowed);
       std::string list;
       for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -165,7 +188,7 @@ std::string LabelOf(const KeyValue& kv) {
   if (kv.key == "capacity_fraction") return "health " + n;
   if (kv.key == "temperature_factor") return "cold factor " + n;
   if (kv.key == "hotel_W") return "hotel " + n + " W";
-  if (kv.key == "speed_mps") {
+  if (kv.key == "stw_mps") {
     if (kv.speed == SpeedChoice::kOptimal) return "optimal speed";
     if (kv.speed == SpeedChoice::kSchedule) return "optimiser schedule";
     return (n.find_first_of(".e") == std::string::npos ? n + ".0" : n) + " m/s";
@@ -181,9 +204,9 @@ void Apply(const KeyValue& kv, CaseSpec* c) {
   if (kv.key == "capacity_fraction") c->capacity_fraction = kv.number;
   if (kv.key == "temperature_factor") c->temperature_factor = kv.number;
   if (kv.key == "hotel_W") c->hotel_W = kv.number;
-  if (kv.key == "speed_mps") {
+  if (kv.key == "stw_mps") {
     c->speed = kv.speed;
-    if (kv.speed == SpeedChoice::kFixed) c->speed_mps = kv.number;
+    if (kv.speed == SpeedChoice::kFixed) c->stw_mps = kv.number;
   }
   if (kv.key == "current_mps") c->current_mps = kv.number;
   if (kv.key == "payload_kg") c->payload_kg = kv.number;
@@ -201,7 +224,7 @@ Range RangeOf(const std::string& key) {
   if (key == "capacity_fraction") return {0, 1, true, "a state-of-health fraction in (0, 1]"};
   if (key == "temperature_factor") return {0, 1.2, true, "a capacity derating factor in (0, 1.2]"};
   if (key == "hotel_W") return {0, 1e6, false, "a hotel load in W >= 0"};
-  if (key == "speed_mps")
+  if (key == "stw_mps")
     return {0.05, 10, true, "a speed through the water in (0.05, 10] m/s, optimal or schedule"};
   if (key == "current_mps")
     return {-5, 5, false, "an along-track current in [-5, 5] m/s (> 0 following)"};
@@ -217,7 +240,7 @@ KeyValue ReadKeyValue(const std::string& file, const std::string& key, const YAM
   kv.key = key;
   const Range r = RangeOf(key);
   const int at = YamlLine(node) > 0 ? YamlLine(node) : line;
-  if (key == "speed_mps" && node.IsScalar() && !IsQuoted(node)) {
+  if (key == "stw_mps" && node.IsScalar() && !IsQuoted(node)) {
     if (node.Scalar() == "optimal") {
       kv.speed = SpeedChoice::kOptimal;
       return kv;
@@ -274,7 +297,7 @@ struct Axis {
 Axis ReadAxis(Map& sweep, const std::string& name) {
   Axis axis;
   axis.name = name;
-  axis.speed = name == "speed_mps";
+  axis.speed = name == "stw_mps";
   const bool scalar_axis = std::find(kCaseKeys.begin(), kCaseKeys.end(), name) != kCaseKeys.end();
   const YAML::Node node = sweep.Get(name);
   const std::string path = sweep.KeyPath(name);
@@ -371,8 +394,8 @@ StudyFile ReadStudy(const fs::path& path) {
   Map r(file, root, "", 1);
   const std::vector<std::string> kTopKeys = {"name", "description", "vehicle", "route_length_km",
       "design_point", "quick_model", "water_density_kgpm3", "initial_soc", "reserve_fraction",
-      "speed_limits_mps", "min_ground_speed_mps", "payload_ballast", "confirm", "confirmation", "base",
-      "sweep", "cases"};
+      "stw_limits_mps", "min_sog_mps", "payload_ballast", "confirm", "confirmation", "base", "sweep",
+      "cases"};
   r.RejectUnknown(kTopKeys);
   endurance::Study& study = sf.study;
   endurance::StudyOptions& o = study.options;
@@ -391,13 +414,13 @@ StudyFile ReadStudy(const fs::path& path) {
   o.route_length_m = 1e3 * r.Number("route_length_km", 0, 1e5, true, "a route length in km > 0");
   if (r.Has("design_point")) {
     Map d = r.Sub("design_point");
-    d.RejectUnknown({"speed_mps", "range_km"});
+    d.RejectUnknown({"stw_mps", "range_km"});
     endurance::DesignPoint dp;
-    if (!d.Has("speed_mps")) d.Missing("speed_mps", "the design speed in m/s");
+    if (!d.Has("stw_mps")) d.Missing("stw_mps", "the design speed in m/s");
     if (!d.Has("range_km")) d.Missing("range_km", "the design range in km");
-    dp.speed_mps = d.Number("speed_mps", 0, 10, true, "a speed in (0, 10] m/s");
+    dp.stw_mps = d.Number("stw_mps", 0, 10, true, "a speed in (0, 10] m/s");
     dp.range_m = 1e3 * d.Number("range_km", 0, 1e5, true, "a range in km > 0");
-    d.Finish({"speed_mps", "range_km"});
+    d.Finish({"stw_mps", "range_km"});
     o.design_point = dp;
   }
   if (r.Has("quick_model"))
@@ -413,19 +436,18 @@ StudyFile ReadStudy(const fs::path& path) {
   if (o.initial_soc >= 0 && o.reserve_fraction >= o.initial_soc)
     r.Fail("reserve_fraction",
         fmt::format("a reserve below the initial state of charge {}", o.initial_soc));
-  if (r.Has("speed_limits_mps")) {
-    Map s = r.Sub("speed_limits_mps");
+  if (r.Has("stw_limits_mps")) {
+    Map s = r.Sub("stw_limits_mps");
     if (auto x = s.OptionalNumber("min", 0.05, 10, true, "a speed in (0.05, 10] m/s"))
-      o.speed_min_mps = *x;
+      o.stw_min_mps = *x;
     if (auto x = s.OptionalNumber("max", 0.05, 10, true, "a speed in (0.05, 10] m/s"))
-      o.speed_max_mps = *x;
-    if (!(o.speed_max_mps > o.speed_min_mps))
-      s.Fail(s.Has("max") ? "max" : "min",
-          fmt::format("max above min ({} m/s)", Shortest(o.speed_min_mps)));
+      o.stw_max_mps = *x;
+    if (!(o.stw_max_mps > o.stw_min_mps))
+      s.Fail(
+          s.Has("max") ? "max" : "min", fmt::format("max above min ({} m/s)", Shortest(o.stw_min_mps)));
     s.Finish({"min", "max"});
   }
-  if (auto x = r.OptionalNumber("min_ground_speed_mps", 0, 10, true, "a speed > 0 m/s"))
-    o.min_ground_speed_mps = *x;
+  if (auto x = r.OptionalNumber("min_sog_mps", 0, 10, true, "a speed > 0 m/s")) o.min_sog_mps = *x;
   if (r.Has("payload_ballast"))
     o.payload_ballast = static_cast<endurance::PayloadBallast>(
         r.Choice("payload_ballast", {"uncompensated", "compensated"}));
@@ -455,6 +477,7 @@ StudyFile ReadStudy(const fs::path& path) {
     if (s.Keys().empty()) r.Fail("sweep", "at least one axis");
     std::size_t product = 1;
     for (const std::string& name : s.Keys()) {
+      s.RefuseRenamed(name);
       axes.push_back(ReadAxis(s, name));
       product *= axes.back().values.size();
       if (product > kMaxCases)

@@ -17,7 +17,7 @@ json CaseSpecJson(const CaseSpec& c) {
   j["capacity_fraction"] = c.capacity_fraction;
   j["temperature_factor"] = c.temperature_factor;
   j["hotel_W"] = c.hotel_W >= 0 ? json(c.hotel_W) : json("vehicle");
-  j["speed_mps"] = c.speed == SpeedChoice::kFixed ? json(c.speed_mps) : json(SpeedChoiceName(c.speed));
+  j["stw_mps"] = c.speed == SpeedChoice::kFixed ? json(c.stw_mps) : json(SpeedChoiceName(c.speed));
   j["current_mps"] = c.current_mps;
   j["payload_kg"] = c.payload_kg >= 0 ? json(c.payload_kg) : json("vehicle");
   j["depth_m"] = c.depth_m;
@@ -40,9 +40,8 @@ json ConfigurationJson(const StudyFile& sf, const Vehicle& v) {
       {"water_density_kgpm3", o.water_density_kgpm3},
       {"initial_soc", o.initial_soc >= 0 ? json(o.initial_soc) : json("vehicle")},
       {"reserve_fraction", o.reserve_fraction},
-      {"speed_limits_mps", {{"min", o.speed_min_mps}, {"max", o.speed_max_mps}}},
-      {"min_ground_speed_mps", o.min_ground_speed_mps},
-      {"payload_ballast", PayloadBallastName(o.payload_ballast)},
+      {"stw_limits_mps", {{"min", o.stw_min_mps}, {"max", o.stw_max_mps}}},
+      {"min_sog_mps", o.min_sog_mps}, {"payload_ballast", PayloadBallastName(o.payload_ballast)},
       {"confirmation",
           {{"settle_s", o.confirmation.settle_s}, {"length_km", o.confirmation.length_m / 1e3},
               {"output_interval_s", o.confirmation.output_interval_s},
@@ -67,7 +66,7 @@ StudyCaseRecord CaseRecord(const CaseResult& r) {
   c.message = r.message;
   c.speed_choice = SpeedChoiceName(r.spec.speed);
   c.confirm = r.spec.confirm;
-  c.speed_mps = r.speed_mps;
+  c.stw_mps = r.stw_mps;
   c.conditions = r.conditions;
   c.quick = r.quick;
   c.optimal = r.optimal;

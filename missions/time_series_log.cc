@@ -79,7 +79,7 @@ std::vector<Column> Columns(const Vehicle& v, const PowerT& power, const TimeSer
             [](const RowView& r) { return Heading360(r.mission->set_points.heading_rad); }},
         {"pitch_sp_deg", 4,
             [](const RowView& r) { return r.mission->set_points.pitch_rad * kDegPerRad; }},
-        {"speed_sp_mps", 5, [](const RowView& r) { return r.mission->set_points.speed_mps; }},
+        {"sog_sp_mps", 5, [](const RowView& r) { return r.mission->set_points.sog_mps; }},
         {"rudder_deg", 4,
             [](const RowView& r) { return r.mission->virtual_command(kRudder) * kDegPerRad; }},
         {"sternplane_deg", 4,

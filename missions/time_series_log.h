@@ -19,7 +19,7 @@ namespace simauv {
 /// u_mps, v_mps, w_mps, p_dps, q_dps, r_dps, sog_mps, stw_mps, rpm, rpm_cmd, thrust_N,
 /// shaft_power_W, electrical_power_W, energy_Wh, soc, fore_kg, aft_kg, then per plane
 /// `<name>_deg`, `<name>_cmd_deg`.  The closed-loop group (missions) adds depth_sp_m,
-/// heading_sp_deg, pitch_sp_deg, speed_sp_mps, rudder_deg, sternplane_deg, bowplane_deg,
+/// heading_sp_deg, pitch_sp_deg, sog_sp_mps, rudder_deg, sternplane_deg, bowplane_deg,
 /// roll_cmd_deg, fore_cmd_kg, aft_cmd_kg, payload_kg, cross_track_m, leg,
 /// distance_ground_m, distance_water_m; the geographic group latitude_deg, longitude_deg.
 struct TimeSeriesLayout {

@@ -163,17 +163,26 @@ TrialsLog ReadTrialsLog(const std::filesystem::path& path, const Vehicle& vehicl
 
 SteadyRunTable ReadSteadyRuns(const std::filesystem::path& path) {
   const CsvTable t = ReadTable(path);
-  const std::set<std::string> known = {"speed_setpoint_mps", "speed_mps", "speed_sigma_mps", "rpm",
+  const std::set<std::string> known = {"sog_setpoint_mps", "stw_mps", "stw_sigma_mps", "rpm",
       "rpm_sigma", "pitch_deg", "pitch_sigma_deg", "roll_deg", "roll_sigma_deg", "depth_m",
       "heading_deg"};
+  // Columns renamed so that speeds name their frame: refused by name, with the new column.
+  const std::pair<const char*, const char*> renamed[] = {
+      {"speed_setpoint_mps", "sog_setpoint_mps (the speed-over-ground set point)"},
+      {"speed_mps", "stw_mps (the achieved speed, taken as through the water)"},
+      {"speed_sigma_mps", "stw_sigma_mps (its sigma)"}};
+  for (const auto& [old_name, new_name] : renamed)
+    if (t.Find(old_name) >= 0)
+      throw InputError(t.file, t.header_line, "", fmt::format("column '{}'", old_name),
+          fmt::format("column {} instead: '{}' was renamed", new_name, old_name));
   CheckUnits(t, known);
   for (const auto& c : t.columns)
     if (!known.count(c))
       throw InputError(t.file, 1, c, "",
-          "a steady-run column: speed_setpoint_mps, speed_mps, speed_sigma_mps, rpm, rpm_sigma, "
+          "a steady-run column: sog_setpoint_mps, stw_mps, stw_sigma_mps, rpm, rpm_sigma, "
           "pitch_deg, pitch_sigma_deg, roll_deg, roll_sigma_deg, depth_m, heading_deg");
   t.Require("rpm");
-  if (t.Find("speed_mps") < 0 && t.Find("speed_setpoint_mps") < 0) t.Require("speed_mps");
+  if (t.Find("stw_mps") < 0 && t.Find("sog_setpoint_mps") < 0) t.Require("stw_mps");
   SteadyRunTable out;
   out.file = t.file;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -182,7 +191,7 @@ SteadyRunTable ReadSteadyRuns(const std::filesystem::path& path) {
       const std::string& name = t.columns[c];
       const double v = t.rows[r][c];
       const bool sigma = name.find("sigma") != std::string::npos;
-      if ((sigma && v < 0) || ((name == "speed_mps" || name == "speed_setpoint_mps") && !(v > 0)) ||
+      if ((sigma && v < 0) || ((name == "stw_mps" || name == "sog_setpoint_mps") && !(v > 0)) ||
           (name == "rpm" && v < 0))
         throw InputError(t.file, t.row_line[r], name, fmt::format("{}", v),
             sigma ? "a sigma >= 0 (0: not known)" : "a positive value");

@@ -41,7 +41,7 @@ struct SteadyRunTable {
   std::vector<std::map<std::string, double>> rows;
 };
 
-/// Reads a steady-run table: speed_setpoint_mps, speed_mps, speed_sigma_mps, rpm, rpm_sigma,
+/// Reads a steady-run table: sog_setpoint_mps, stw_mps, stw_sigma_mps, rpm, rpm_sigma,
 /// pitch_deg, pitch_sigma_deg, roll_deg, roll_sigma_deg, depth_m, heading_deg (rpm and one of
 /// the speeds required; others optional; unknown columns rejected).
 /// @throws InputError naming file, line and column for bad input, including wrong units and

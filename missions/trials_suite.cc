@@ -181,7 +181,8 @@ TrialsSuite ReadTrialsSuite(const fs::path& file) {
     for (MapReader& c : l.List("cases", 1, 20)) {
       TrialsCase tc;
       tc.mission = ExistingFile(c, "mission", base);
-      tc.speed_mps = c.PlainNumber("speed_setpoint_mps", Interval::Closed(0.1, 10.0));
+      c.RefuseRenamed("speed_setpoint_mps", "sog_setpoint_mps", "the speed-over-ground set point");
+      tc.sog_setpoint_mps = c.PlainNumber("sog_setpoint_mps", Interval::Closed(0.1, 10.0));
       c.Finish();
       s.level.push_back(tc);
     }
@@ -194,7 +195,8 @@ TrialsSuite ReadTrialsSuite(const fs::path& file) {
     for (MapReader& c : d.List("cases", 1, 20)) {
       TrialsCase tc;
       tc.mission = ExistingFile(c, "mission", base);
-      tc.speed_mps = c.PlainNumber("speed_mps", Interval::Closed(0.1, 10.0));
+      c.RefuseRenamed("speed_mps", "sog_setpoint_mps", "the speed-over-ground set point");
+      tc.sog_setpoint_mps = c.PlainNumber("sog_setpoint_mps", Interval::Closed(0.1, 10.0));
       tc.column = c.String("column");
       c.Finish();
       s.dive_climb.push_back(tc);
@@ -242,27 +244,26 @@ TrialsScoreboard RunTrialsSuite(
   // The rows, with the trials and the paper's columns.
   for (const TrialsCase& c : suite.level) {
     int row = -1;
-    const int sp = t1.Require("speed_setpoint_mps");
+    const int sp = t1.Require("sog_setpoint_mps");
     for (std::size_t k = 0; k < t1.rows.size(); ++k)
-      if (std::abs(t1.rows[k][sp] - c.speed_mps) < 1e-9) row = static_cast<int>(k);
+      if (std::abs(t1.rows[k][sp] - c.sog_setpoint_mps) < 1e-9) row = static_cast<int>(k);
     if (row < 0)
-      throw InputError(t1.file, 0, "speed_setpoint_mps", fmt::format("{}", c.speed_mps),
+      throw InputError(t1.file, 0, "sog_setpoint_mps", fmt::format("{}", c.sog_setpoint_mps),
           "a Table 1 row for each level case of " + suite.file.string());
     const std::vector<double>& v = t1.rows[row];
     const auto col = [&](const char* n) { return v[t1.Require(n)]; };
-    b.rows.push_back({"Table 1", "speed", "m/s", Condition(c.speed_mps), col("trials_speed_mps"),
-        col("trials_speed_sigma_mps"), col("simauv_paper_speed_mps"), {}, {}, {},
-        suite.level_calibration});
-    b.rows.push_back({"Table 1", "rpm", "rpm", Condition(c.speed_mps), col("trials_rpm"),
+    b.rows.push_back({"Table 1", "speed", "m/s", Condition(c.sog_setpoint_mps), col("trials_stw_mps"),
+        col("trials_stw_sigma_mps"), col("simauv_paper_stw_mps"), {}, {}, {}, suite.level_calibration});
+    b.rows.push_back({"Table 1", "rpm", "rpm", Condition(c.sog_setpoint_mps), col("trials_rpm"),
         col("trials_rpm_sigma"), col("simauv_paper_rpm"), {}, {}, {}, suite.level_calibration});
-    b.rows.push_back({"Table 1", "pitch", "deg", Condition(c.speed_mps), col("trials_pitch_deg"),
+    b.rows.push_back({"Table 1", "pitch", "deg", Condition(c.sog_setpoint_mps), col("trials_pitch_deg"),
         col("trials_pitch_sigma_deg"), col("simauv_paper_pitch_deg"), {}, {}, {},
         suite.level_calibration});
   }
   for (const TrialsCase& c : suite.dive_climb)
     for (int k = 0; k < kNumManoeuvreMetrics; ++k)
-      b.rows.push_back({"Table 2", kTable2Keys[k], IsRate(k) ? "m/s" : "deg", Condition(c.speed_mps),
-          Cell(t2, kTable2Keys[k], "trials_" + c.column), {},
+      b.rows.push_back({"Table 2", kTable2Keys[k], IsRate(k) ? "m/s" : "deg",
+          Condition(c.sog_setpoint_mps), Cell(t2, kTable2Keys[k], "trials_" + c.column), {},
           Cell(t2, kTable2Keys[k], "simauv_paper_" + c.column), {}, {}, {},
           suite.dive_climb_calibration});
   if (suite.figure3) {
@@ -295,7 +296,7 @@ std::vector<identify::ManoeuvreCase> TrialsManoeuvreCases(const TrialsSuite& sui
   for (const TrialsCase& c : suite.dive_climb) {
     const MissionFile mf = ReadMission(c.mission);
     identify::ManoeuvreCase mc;
-    mc.label = Condition(c.speed_mps);
+    mc.label = Condition(c.sog_setpoint_mps);
     mc.spec = mf.spec;
     if (!mf.dive_climb)
       throw InputError(

@@ -16,7 +16,7 @@ namespace simauv {
 /// A case of the suite: a mission file and the reference column it is compared with.
 struct TrialsCase {
   std::filesystem::path mission;  ///< resolved against the suite file's folder
-  double speed_mps = 0;           ///< the trial's speed set point
+  double sog_setpoint_mps = 0;    ///< the trial's speed set point (over ground)
   std::string column;             ///< Table 2's column suffix ("1p5"); empty for Table 1
 };
 

@@ -14,7 +14,7 @@ namespace {
 nlohmann::json RowJson(const TrimRow& row, const TrimConditions& c) {
   const TrimResult& r = row.trim;
   nlohmann::json j;
-  j["speed_mps"] = JsonNumber(r.speed_mps, 4);
+  j["stw_mps"] = JsonNumber(r.stw_mps, 4);
   j["converged"] = r.converged;
   j["rpm"] = JsonNumber(r.rpm, 3);
   j["motor_rpm"] = JsonNumber(r.motor_rpm, 2);

@@ -169,7 +169,7 @@ struct CollocationProblem::Impl {
     const double x_local = s.free ? 0.0 : pt->fraction * s.length_m;
     s.CurrentAt(x_local, &pt->along, &pt->cross);
     pt->v_lo = plan.SpeedLowerBound(s, x_local);
-    pt->v_hi = s.speed_max_mps;
+    pt->v_hi = s.stw_max_mps;
   }
 
   bool PointValues(const Point& pt, const double* x, double* g) const {
@@ -198,7 +198,7 @@ CollocationProblem::CollocationProblem(
   if (plan.vehicle == nullptr || plan.segments.empty())
     throw std::invalid_argument("collocation: the plan has no vehicle or no segments");
   const int S = static_cast<int>(plan.segments.size());
-  if (static_cast<int>(guess.speed_mps.size()) != S)
+  if (static_cast<int>(guess.stw_mps.size()) != S)
     throw std::invalid_argument("collocation: the guess needs one speed per segment");
   if (plan.goal == Goal::kMaxRange && !plan.HasFree())
     throw std::invalid_argument("collocation: a max_range plan needs a free segment");
@@ -311,7 +311,7 @@ CollocationProblem::CollocationProblem(
   double p_max = 1.0;
   for (std::size_t i = 0; i < m.points.size(); ++i) {
     const Point& pt = m.points[i];
-    const double V = std::clamp(guess.speed_mps[pt.segment], pt.v_lo, pt.v_hi);
+    const double V = std::clamp(guess.stw_mps[pt.segment], pt.v_lo, pt.v_hi);
     const SteadyPoint sp = steady.At(V);
     if (!sp.ok) throw std::invalid_argument("collocation: the steady balance failed at the guess speed");
     const double P = sp.ElectricalPower(v, pt.hotel_W);
@@ -345,7 +345,7 @@ CollocationProblem::CollocationProblem(
   }
   m.time_scale = std::max(1.0, t_acc);
   m.energy_scale = std::max({1.0, e_acc, plan.energy_capped ? plan.battery.budget_J : 0.0});
-  m.point_scales.speed_mps = 1.0;
+  m.point_scales.stw_mps = 1.0;
   m.point_scales.n_rps = n_top;
   m.point_scales.power_W = p_max;
   if (m.free_var >= 0) {
@@ -386,7 +386,7 @@ CollocationProblem::CollocationProblem(
         s.CurrentAt(s.free ? 0.0 : 0.5 * (pa.fraction + pb.fraction) * s.length_m, &d.along_mps[1],
             &d.cross_mps[1]);
       }
-      d.speed_scale = m.point_scales.speed_mps;
+      d.speed_scale = m.point_scales.stw_mps;
       d.power_scale = m.point_scales.power_W;
       d.time_scale = m.time_scale;
       d.energy_scale = m.energy_scale;
@@ -421,7 +421,7 @@ CollocationProblem::CollocationProblem(
   m.x0.assign(m.n_vars, 0.0);
   for (std::size_t i = 0; i < m.points.size(); ++i) {
     const Point& pt = m.points[i];
-    m.x0[pt.iv] = gp[i].V / m.point_scales.speed_mps;
+    m.x0[pt.iv] = gp[i].V / m.point_scales.stw_mps;
     m.x0[pt.in] = gp[i].n / m.point_scales.n_rps;
     m.x0[pt.ip] = gp[i].P / m.point_scales.power_W;
     if (pt.it >= 0) {
@@ -454,8 +454,8 @@ void CollocationProblem::Bounds(double* x_lo, double* x_hi, double* g_lo, double
   const double ceiling = plan.battery.power_ceiling_W / m.point_scales.power_W;
   const double e_hi = plan.energy_capped ? std::max(0.0, plan.battery.budget_J) / m.energy_scale : kInf;
   for (const Point& pt : m.points) {
-    x_lo[pt.iv] = pt.v_lo / m.point_scales.speed_mps;
-    x_hi[pt.iv] = pt.v_hi / m.point_scales.speed_mps;
+    x_lo[pt.iv] = pt.v_lo / m.point_scales.stw_mps;
+    x_hi[pt.iv] = pt.v_hi / m.point_scales.stw_mps;
     x_lo[pt.in] = kNScaledMin;
     x_hi[pt.in] = 1.0;
     x_lo[pt.ip] = 0.0;
@@ -701,7 +701,7 @@ void CollocationProblem::Extract(const double* x, Schedule* out) const {
       n.segment = static_cast<int>(k);
       n.outbound = seg.outbound;
       n.midpoint = pt.midpoint;
-      n.stw_mps = x[pt.iv] * m.point_scales.speed_mps;
+      n.stw_mps = x[pt.iv] * m.point_scales.stw_mps;
       n.sog_mps = GroundSpeed<double>(n.stw_mps, pt.along, pt.cross);
       n.rpm = RpmFromRps(x[pt.in]) * m.point_scales.n_rps;
       n.power_W = x[pt.ip] * m.point_scales.power_W;

@@ -36,7 +36,7 @@ const char* SchemeName(Scheme scheme);
 /// The starting point: one speed per segment (clamped into each point's bounds) and the
 /// free length (ignored without a free segment).
 struct CollocationGuess {
-  std::vector<double> speed_mps;
+  std::vector<double> stw_mps;
   double free_length_m = 0;
 };
 

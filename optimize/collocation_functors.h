@@ -41,9 +41,9 @@ struct MotorLimits {
 
 /// Scales of the point rows and their inputs.
 struct PointScales {
-  double speed_mps = 1.0;  ///< V = z0 * speed_mps
-  double n_rps = 1.0;      ///< n = z1 * n_rps
-  double power_W = 1.0;    ///< power row divisor (and P's scale)
+  double stw_mps = 1.0;  ///< V = z0 * stw_mps
+  double n_rps = 1.0;    ///< n = z1 * n_rps
+  double power_W = 1.0;  ///< power row divisor (and P's scale)
 };
 
 /// rows[0] = (n - n_trim(V)) / n_s (= 0), rows[1] = P_el / P_s (the assembler subtracts
@@ -52,7 +52,7 @@ struct PointScales {
 template <typename T>
 void PointRows(const SteadyPerformance& table, double distribution_efficiency, const MotorLimits& m,
     const PointScales& s, double hotel_W, const T& v_scaled, const T& n_scaled, T* rows) {
-  const T V = v_scaled * s.speed_mps;
+  const T V = v_scaled * s.stw_mps;
   const T n = n_scaled * s.n_rps;
   const SteadyPerformance::Values<T> trim = table.Evaluate<T>(V);
   rows[0] = (n - trim.n_rps) / s.n_rps;

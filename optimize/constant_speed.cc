@@ -58,8 +58,8 @@ void ConstantSpeedInterval(
   for (const Segment& s : plan.segments) {
     *lo = std::max(*lo, plan.SegmentSpeedLowerBound(s));
     const double top =
-        steady.TopSpeed(s.speed_min_mps, s.speed_max_mps, s.hotel_W, plan.battery.power_ceiling_W);
-    *hi = std::min({*hi, s.speed_max_mps, top});
+        steady.TopSpeed(s.stw_min_mps, s.stw_max_mps, s.hotel_W, plan.battery.power_ceiling_W);
+    *hi = std::min({*hi, s.stw_max_mps, top});
   }
 }
 
@@ -173,7 +173,7 @@ ConstantSpeedPlan BestConstantSpeed(const PlanningProblem& plan, const SteadyMod
   ConstantSpeedRun r;
   cost(V, &r);
   best.feasible = r.feasible;
-  best.speed_mps = V;
+  best.stw_mps = V;
   best.range_m = r.range_m;
   best.energy_J = r.energy_J;
   best.duration_s = r.duration_s;

@@ -22,7 +22,7 @@ struct ConstantSpeedRun {
 
 /// Per-segment time integral of dx / w(V, x) over [0, length] (exact for a constant
 /// current, 8-point Gauss-Legendre per profile piece otherwise).
-double SegmentTime(const Segment& segment, double speed_mps, double length_m);
+double SegmentTime(const Segment& segment, double stw_mps, double length_m);
 
 /// The speed limits every segment allows: [max of the lower bounds, min of the upper
 /// bounds and of SteadyModel::TopSpeed with each segment's hotel load].
@@ -31,7 +31,7 @@ void ConstantSpeedInterval(
 
 /// Flies `plan` at V (free segment: as far as the budget allows, up to its bound).
 ConstantSpeedRun RunAtConstantSpeed(
-    const PlanningProblem& plan, const SteadyModel& steady, double speed_mps);
+    const PlanningProblem& plan, const SteadyModel& steady, double stw_mps);
 
 /// The V that is best for the plan's goal (most range, least energy or least time) with
 /// every window, limit and (when capped) the budget satisfied: a grid of 200 speeds over

@@ -202,7 +202,7 @@ FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env_i
     Vehicle veh = vehicle;
     veh.power.hotel_W = a.hotel_W;
     TrimOptions to;
-    to.speed_mps = std::clamp(v_mean, 0.06, 19.9);
+    to.stw_mps = std::clamp(v_mean, 0.06, 19.9);
     to.depth_m = a.depth_m;
     to.control_mode = options.control_mode;
     to.payload_kg = a.payload_kg;

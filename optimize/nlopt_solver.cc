@@ -247,7 +247,7 @@ NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& s
     const NloptSettings& settings, const CollocationGuess& guess) {
   std::string why;
   if (!settings.IsValid(&why)) throw std::invalid_argument(why);
-  if (guess.speed_mps.size() != plan.segments.size())
+  if (guess.stw_mps.size() != plan.segments.size())
     throw std::invalid_argument("nlopt: the guess needs one speed per segment");
   NloptOutcome out;
   SolverReport& rep = out.report;
@@ -260,7 +260,7 @@ NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& s
     const Segment& s = plan.segments[k];
     const int np = s.free ? 1 : settings.pieces_per_segment;
     const double top =
-        steady.TopSpeed(s.speed_min_mps, s.speed_max_mps, s.hotel_W, plan.battery.power_ceiling_W);
+        steady.TopSpeed(s.stw_min_mps, s.stw_max_mps, s.hotel_W, plan.battery.power_ceiling_W);
     for (int i = 0; i < np; ++i) {
       Piece pc;
       pc.segment = static_cast<int>(k);
@@ -276,7 +276,7 @@ NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& s
         for (double x : s.current_x_m)
           if (x > pc.a_m && x < pc.b_m) pc.v_lo = std::max(pc.v_lo, plan.SpeedLowerBound(s, x));
       }
-      pc.v_hi = std::min(s.speed_max_mps, top);
+      pc.v_hi = std::min(s.stw_max_mps, top);
       red.pieces.push_back(pc);
     }
   }
@@ -295,7 +295,7 @@ NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& s
   // Scales from the guess.
   std::vector<double> x(red.n);
   for (int j = 0; j < np; ++j)
-    x[j] = std::clamp(guess.speed_mps[red.pieces[j].segment], red.pieces[j].v_lo, red.pieces[j].v_hi);
+    x[j] = std::clamp(guess.stw_mps[red.pieces[j].segment], red.pieces[j].v_lo, red.pieces[j].v_hi);
   double free_upper = kInf;
   for (const Segment& s : plan.segments)
     if (s.free) free_upper = std::min(free_upper, s.length_m);
@@ -397,7 +397,7 @@ NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& s
     out.message = "NLopt's final iterate is outside the model's domain";
     return out;
   }
-  out.piece_speed_mps.assign(x.begin(), x.begin() + np);
+  out.piece_stw_mps.assign(x.begin(), x.begin() + np);
   out.free_length_m = red.free_var >= 0 ? x[red.free_var] * red.length_scale : 0.0;
   Schedule& sch = out.schedule;
   sch.interpolation = ControlInterpolation::kPiecewiseConstant;

@@ -26,7 +26,7 @@ struct NloptOutcome {
   PlanStatus status = PlanStatus::kSolverFailure;
   std::string message;
   SolverReport report;
-  std::vector<double> piece_speed_mps;  ///< per piece, in route order
+  std::vector<double> piece_stw_mps;  ///< per piece, in route order
   double free_length_m = 0;
   Schedule schedule;  ///< nodes (two per piece, plus profile points), totals, interpolation
 };

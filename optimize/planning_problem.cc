@@ -45,9 +45,9 @@ double PlanningProblem::SpeedLowerBound(const Segment& segment, double x) const 
   segment.CurrentAt(x, &along, &cross);
   // Ground speed w = c + sqrt(V^2 - c_perp^2) >= w_min, and V^2 > c_perp^2 with a margin so
   // that the square root keeps a finite derivative.
-  const double need = std::max(0.0, min_ground_speed_mps - along);
+  const double need = std::max(0.0, min_sog_mps - along);
   const double crab = std::abs(cross) * (1 + 1e-6) + 1e-6;
-  return std::max({segment.speed_min_mps, std::sqrt(cross * cross + need * need), crab});
+  return std::max({segment.stw_min_mps, std::sqrt(cross * cross + need * need), crab});
 }
 
 double PlanningProblem::SegmentSpeedLowerBound(const Segment& segment) const {
@@ -72,8 +72,8 @@ Segment LegSegment(const Vehicle& vehicle, const SpeedProblem& problem, int inde
   if (!outbound && problem.return_payload_kg >= 0) s.payload_kg = problem.return_payload_kg;
   s.depth_m = leg.depth_m;
   s.heading_rad = outbound ? leg.heading_rad : std::remainder(leg.heading_rad + M_PI, 2 * M_PI);
-  s.speed_min_mps = leg.speed_min_mps >= 0 ? leg.speed_min_mps : problem.speed_min_mps;
-  s.speed_max_mps = leg.speed_max_mps >= 0 ? leg.speed_max_mps : problem.speed_max_mps;
+  s.stw_min_mps = leg.stw_min_mps >= 0 ? leg.stw_min_mps : problem.stw_min_mps;
+  s.stw_max_mps = leg.stw_max_mps >= 0 ? leg.stw_max_mps : problem.stw_max_mps;
   if (outbound) {
     s.arrive_after_s = leg.arrive_after_s;
     s.arrive_by_s = leg.arrive_by_s;
@@ -126,7 +126,7 @@ PlanningProblem BuildPlanningProblem(const Vehicle& vehicle, const SpeedProblem&
   PlanningProblem plan;
   plan.vehicle = &vehicle;
   plan.env.rho_kgpm3 = problem.water_density_kgpm3;
-  plan.min_ground_speed_mps = problem.min_ground_speed_mps;
+  plan.min_sog_mps = problem.min_sog_mps;
   plan.time_limit_s = problem.time_limit_s;
   plan.start_time_s = problem.start.time_s;
   plan.start_distance_m = problem.start.distance_m;
@@ -174,7 +174,7 @@ PlanningProblem BuildPlanningProblem(const Vehicle& vehicle, const SpeedProblem&
   }
   double v_lo = kInf, v_hi = 0;
   for (const Segment& s : plan.segments)
-    v_lo = std::min(v_lo, s.speed_min_mps), v_hi = std::max(v_hi, s.speed_max_mps);
+    v_lo = std::min(v_lo, s.stw_min_mps), v_hi = std::max(v_hi, s.stw_max_mps);
   plan.performance =
       std::make_shared<SteadyPerformance>(vehicle, plan.env, OptimiserSteadyOptions(v_lo, v_hi));
   return plan;

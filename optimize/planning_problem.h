@@ -28,7 +28,7 @@ struct Segment {
   double payload_kg = 0;
   double depth_m = 50;
   double heading_rad = 0;
-  double speed_min_mps = 0.3, speed_max_mps = 4.0;  ///< the leg's bounds through the water
+  double stw_min_mps = 0.3, stw_max_mps = 4.0;  ///< the leg's bounds through the water
   bool ends_leg = true;  ///< the segment's end is its leg's end (windows apply there)
   double arrive_after_s = -kInf, arrive_by_s = kInf;
 
@@ -55,7 +55,7 @@ struct PlanningProblem {
   bool energy_capped = false;  ///< E <= battery.budget_J at every node
   double start_time_s = 0;
   double time_limit_s = kInf;  ///< at the end
-  double min_ground_speed_mps = 0.05;
+  double min_sog_mps = 0.05;
   double start_distance_m = 0;  ///< where segment 0 starts along the unrolled route
   /// The trimmed steady model tabulated over the segments' speed bounds (core/
   /// steady_performance.h); null: each back end tabulates its own.

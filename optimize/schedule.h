@@ -59,7 +59,7 @@ struct DefectReport {
 struct ConstantSpeedPlan {
   bool feasible = false;
   std::string message;
-  double speed_mps = 0;
+  double stw_mps = 0;
   double range_m = 0;   ///< distance flown (max_range: until the budget is spent)
   double energy_J = 0;  ///< effective energy used
   double duration_s = 0;
@@ -68,12 +68,12 @@ struct ConstantSpeedPlan {
 
 /// Why a request cannot be met, and the best that can be done instead.
 struct Infeasibility {
-  std::string reason;             ///< "energy", "current", "window", "time_limit"
-  std::string message;            ///< the sentence for the reader
-  double needed_J = 0;            ///< least energy the request needs (energy reasons)
-  double available_J = 0;         ///< the budget
-  double farthest_m = 0;          ///< farthest along the route (round trip: turn-around point)
-  double farthest_speed_mps = 0;  ///< distance-weighted mean speed through the water there
+  std::string reason;           ///< "energy", "current", "window", "time_limit"
+  std::string message;          ///< the sentence for the reader
+  double needed_J = 0;          ///< least energy the request needs (energy reasons)
+  double available_J = 0;       ///< the budget
+  double farthest_m = 0;        ///< farthest along the route (round trip: turn-around point)
+  double farthest_stw_mps = 0;  ///< distance-weighted mean speed through the water there
   double farthest_duration_s = 0;
 };
 

@@ -26,8 +26,8 @@ std::string LegLabel(const SpeedProblem& p, int leg) {
 void SegmentSpeedRange(
     const PlanningProblem& plan, const SteadyModel& steady, const Segment& s, double* lo, double* hi) {
   *lo = plan.SegmentSpeedLowerBound(s);
-  *hi = std::min(s.speed_max_mps,
-      steady.TopSpeed(s.speed_min_mps, s.speed_max_mps, s.hotel_W, plan.battery.power_ceiling_W));
+  *hi = std::min(s.stw_max_mps,
+      steady.TopSpeed(s.stw_min_mps, s.stw_max_mps, s.hotel_W, plan.battery.power_ceiling_W));
 }
 
 double MeanThroughWaterSpeed(const Schedule& s) {
@@ -186,12 +186,12 @@ void AnswerFarthest(const SpeedProblem& problem, const PlanningProblem& plan, co
     for (const ScheduleNode& n : far.nodes)
       if (n.outbound) turn = std::max(turn, n.distance_m);
     inf.farthest_m = turn;
-    inf.farthest_speed_mps = MeanThroughWaterSpeed(far);
+    inf.farthest_stw_mps = MeanThroughWaterSpeed(far);
     inf.farthest_duration_s = far.duration_s;
     inf.message += fmt::format(
         "; the farthest turn-around point is {:.1f} km out, in {}: {:.1f} km there and back at a mean "
         "{:.2f} m/s through the water",
-        turn / 1000, LegLabel(problem, turn_leg), far.range_m / 1000, inf.farthest_speed_mps);
+        turn / 1000, LegLabel(problem, turn_leg), far.range_m / 1000, inf.farthest_stw_mps);
     KeepFarthest(far, out);
   } else {
     const Schedule far = FarthestOneWay(plan, steady, options);
@@ -200,11 +200,11 @@ void AnswerFarthest(const SpeedProblem& problem, const PlanningProblem& plan, co
       return;
     }
     inf.farthest_m = far.end_distance_m;
-    inf.farthest_speed_mps = MeanThroughWaterSpeed(far);
+    inf.farthest_stw_mps = MeanThroughWaterSpeed(far);
     inf.farthest_duration_s = far.duration_s;
     inf.message +=
         fmt::format("; the farthest it can go is {:.1f} km, at a mean {:.2f} m/s through the water",
-            far.end_distance_m / 1000, inf.farthest_speed_mps);
+            far.end_distance_m / 1000, inf.farthest_stw_mps);
     KeepFarthest(far, out);
   }
   bool windows = std::isfinite(plan.time_limit_s);
@@ -274,8 +274,8 @@ SegmentOptimum LeastEnergySpeed(
       fd = per_m(d);
     }
   }
-  o.speed_mps = 0.5 * (a + b);
-  o.energy_per_m_J = per_m(o.speed_mps);
+  o.stw_mps = 0.5 * (a + b);
+  o.energy_per_m_J = per_m(o.stw_mps);
   o.feasible = std::isfinite(o.energy_per_m_J);
   return o;
 }
@@ -288,12 +288,11 @@ Schedule SolvePlan(
   CollocationGuess guess;
   for (const Segment& s : plan.segments) {
     const SegmentOptimum o = LeastEnergySpeed(plan, steady, s);
-    double v =
-        out.constant.feasible ? out.constant.speed_mps : (o.feasible ? o.speed_mps : s.speed_min_mps);
+    double v = out.constant.feasible ? out.constant.stw_mps : (o.feasible ? o.stw_mps : s.stw_min_mps);
     // The fastest constant speed spends the whole budget: start a little slower, inside it.
     if (plan.goal == Goal::kMinTime && out.constant.feasible)
-      v = std::max(o.speed_mps, v * kInteriorFraction);
-    guess.speed_mps.push_back(v);
+      v = std::max(o.stw_mps, v * kInteriorFraction);
+    guess.stw_mps.push_back(v);
   }
   if (plan.HasFree()) {
     if (out.constant.feasible) {
@@ -376,8 +375,8 @@ Schedule OptimizeSpeedSchedule(
                       "(current {:+.2f} m/s along, {:.2f} m/s across, bound {:.2f}) but the vehicle "
                       "gives at most {:.2f} m/s (bound {:.2f} m/s, motor and power limits)",
               LegLabel(problem, s.leg), s.outbound ? "" : " on the way home", lo,
-              s.current_along_mps.front(), std::abs(s.current_cross_mps.front()), s.speed_min_mps, hi,
-              s.speed_max_mps));
+              s.current_along_mps.front(), std::abs(s.current_cross_mps.front()), s.stw_min_mps, hi,
+              s.stw_max_mps));
       out.infeasibility.available_J = plan.battery.budget_J;
       if (k > 0) {
         PlanningProblem before = plan;
@@ -388,11 +387,11 @@ Schedule OptimizeSpeedSchedule(
         if (far.HasAnswer()) {
           KeepFarthest(far, &out);
           out.infeasibility.farthest_m = far.end_distance_m;
-          out.infeasibility.farthest_speed_mps = MeanThroughWaterSpeed(far);
+          out.infeasibility.farthest_stw_mps = MeanThroughWaterSpeed(far);
           out.infeasibility.farthest_duration_s = far.duration_s;
           out.infeasibility.message +=
               fmt::format("; the farthest it can go is {:.1f} km at {:.2f} m/s, before that leg",
-                  far.end_distance_m / 1000, out.infeasibility.farthest_speed_mps);
+                  far.end_distance_m / 1000, out.infeasibility.farthest_stw_mps);
         }
       } else {
         out.infeasibility.farthest_m = plan.start_distance_m;

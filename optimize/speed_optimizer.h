@@ -46,7 +46,7 @@ Schedule SolvePlan(
 /// golden-section search over its admissible speeds (the per-segment energy is convex in V).
 struct SegmentOptimum {
   bool feasible = false;
-  double speed_mps = 0;
+  double stw_mps = 0;
   double energy_per_m_J = 0;  ///< over its whole length (profile averaged)
 };
 SegmentOptimum LeastEnergySpeed(

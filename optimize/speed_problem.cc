@@ -47,9 +47,9 @@ const char* BatteryModelName(BatteryModel model) {
 
 bool SpeedProblem::IsValid(std::string* why) const {
   if (legs.empty()) return Fail(why, "the route has no legs");
-  if (!(speed_min_mps > 0 && speed_max_mps > speed_min_mps && std::isfinite(speed_max_mps)))
+  if (!(stw_min_mps > 0 && stw_max_mps > stw_min_mps && std::isfinite(stw_max_mps)))
     return Fail(why, "speed bounds need 0 < min < max (finite)");
-  if (!(min_ground_speed_mps > 0)) return Fail(why, "min_ground_speed_mps must be > 0");
+  if (!(min_sog_mps > 0)) return Fail(why, "min_sog_mps must be > 0");
   if (!(time_limit_s > 0)) return Fail(why, "time_limit must be > 0");
   if (!(water_density_kgpm3 >= 900 && water_density_kgpm3 <= 1100))
     return Fail(why, "water density must be in [900, 1100] kg/m3");
@@ -77,8 +77,8 @@ bool SpeedProblem::IsValid(std::string* why) const {
         if (!(p.distance_m[k] > p.distance_m[k - 1]))
           return Fail(why, name + ": the current profile distances must strictly increase");
     }
-    const double lo = leg.speed_min_mps >= 0 ? leg.speed_min_mps : speed_min_mps;
-    const double hi = leg.speed_max_mps >= 0 ? leg.speed_max_mps : speed_max_mps;
+    const double lo = leg.stw_min_mps >= 0 ? leg.stw_min_mps : stw_min_mps;
+    const double hi = leg.stw_max_mps >= 0 ? leg.stw_max_mps : stw_max_mps;
     if (!(lo > 0 && hi > lo && std::isfinite(hi)))
       return Fail(why, name + ": its speed bounds need 0 < min < max");
     if (!(leg.arrive_after_s <= leg.arrive_by_s))

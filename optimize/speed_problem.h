@@ -42,11 +42,11 @@ struct Leg {
   double depth_m = 50;     ///< for the 6-DOF check only
   double current_along_mps = 0;
   double current_cross_mps = 0;
-  CurrentProfile profile;                         ///< if not empty, replaces the two constants
-  double hotel_W = -1;                            ///< < 0: the vehicle's power.hotel_W
-  double payload_kg = -1;                         ///< < 0: the vehicle's payload (6-DOF check only)
-  double speed_min_mps = -1, speed_max_mps = -1;  ///< < 0: the problem's bounds
-  double arrive_after_s = -kInf;                  ///< window on reaching the leg's end, mission time
+  CurrentProfile profile;                     ///< if not empty, replaces the two constants
+  double hotel_W = -1;                        ///< < 0: the vehicle's power.hotel_W
+  double payload_kg = -1;                     ///< < 0: the vehicle's payload (6-DOF check only)
+  double stw_min_mps = -1, stw_max_mps = -1;  ///< < 0: the problem's bounds
+  double arrive_after_s = -kInf;              ///< window on reaching the leg's end, mission time
   double arrive_by_s = kInf;
 };
 
@@ -77,9 +77,9 @@ struct SpeedProblem {
   std::vector<Leg> legs;
   BatterySpec battery;
   Objective objective = Objective::kMaxRange;
-  double speed_min_mps = 0.3;
-  double speed_max_mps = 4.0;  ///< the motor limits may lower it
-  double min_ground_speed_mps = 0.05;
+  double stw_min_mps = 0.3;
+  double stw_max_mps = 4.0;  ///< the motor limits may lower it
+  double min_sog_mps = 0.05;
   double time_limit_s = kInf;     ///< the finish (round trip: home) by then
   double return_payload_kg = -1;  ///< round trip: payload on the way home; < 0 as outbound
   double water_density_kgpm3 = kSeaWaterDensityKgpm3;

@@ -9,10 +9,10 @@ namespace {
 constexpr double kTopSpeedTolerance_mps = 1e-10;
 }
 
-SteadyPerformanceOptions OptimiserSteadyOptions(double speed_min_mps, double speed_max_mps) {
+SteadyPerformanceOptions OptimiserSteadyOptions(double stw_min_mps, double stw_max_mps) {
   SteadyPerformanceOptions o;
-  o.stw_min_mps = std::max(0.06, std::min(o.stw_min_mps, speed_min_mps));
-  o.stw_max_mps = std::min(19.0, std::max(o.stw_max_mps, speed_max_mps + 0.1));
+  o.stw_min_mps = std::max(0.06, std::min(o.stw_min_mps, stw_min_mps));
+  o.stw_max_mps = std::min(19.0, std::max(o.stw_max_mps, stw_max_mps + 0.1));
   return o;
 }
 

@@ -15,7 +15,7 @@ using SteadyPoint = SteadyPerformancePoint;
 /// The trim options of the optimiser's steady model: `simauv trim`'s defaults (open loop in
 /// the vehicle's first control mode, 50 m, the vehicle's payload and fills), the table
 /// spanning [min(0.3, lowest bound), max(4.5, highest bound + 0.1)] m/s.
-SteadyPerformanceOptions OptimiserSteadyOptions(double speed_min_mps, double speed_max_mps);
+SteadyPerformanceOptions OptimiserSteadyOptions(double stw_min_mps, double stw_max_mps);
 
 /// Evaluates steady points of one vehicle from a shared table of trims.
 class SteadyModel {
@@ -26,7 +26,7 @@ class SteadyModel {
   explicit SteadyModel(std::shared_ptr<const SteadyPerformance> table);
 
   /// The table's point at V: propeller speed, propulsion power and dP/dV, motor torque.
-  SteadyPoint At(double speed_mps) const { return table_->At(speed_mps); }
+  SteadyPoint At(double stw_mps) const { return table_->At(stw_mps); }
   /// core/steady_performance.h TopSpeed on this table, to 1e-10 m/s.
   double TopSpeed(double v_lo, double v_hi, double hotel_W, double power_ceiling_W) const;
 

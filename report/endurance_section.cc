@@ -65,12 +65,11 @@ std::vector<CaseRow> CaseRows(const StudyRecord& rec) {
     CaseRow r;
     r.index = c.index, r.label = c.label, r.series = c.series, r.choice = c.speed_choice;
     r.status = c.status, r.message = c.message;
-    r.speed = c.speed_mps, r.usable = c.usable_kWh;
+    r.speed = c.stw_mps, r.usable = c.usable_kWh;
     r.conditions = {c.hotel_W, c.current_mps, c.payload_kg, c.depth_m};
     r.range = c.range_km, r.endurance = c.endurance_h, r.energy = c.energy_Wh_per_km;
     r.margin = c.margin_kWh, r.margin_pct = c.margin_pct;
-    r.optimal_speed = c.optimal_speed_mps, r.optimal_range = c.optimal_range_km,
-    r.full = c.full_range_km;
+    r.optimal_speed = c.optimal_stw_mps, r.optimal_range = c.optimal_range_km, r.full = c.full_range_km;
     rows.push_back(r);
   }
   return rows;
@@ -93,7 +92,7 @@ void EnduranceSection(const SectionContext& ctx) {
   const double route_km = rec.case_rows.empty() ? NAN : rec.case_rows.front().route_km;
   std::optional<std::pair<double, double>> design;
   if (rec.design_point)
-    design = std::make_pair(rec.design_point->speed_mps, rec.design_point->range_m / 1e3);
+    design = std::make_pair(rec.design_point->stw_mps, rec.design_point->range_m / 1e3);
 
   // Series of fixed-speed feasible cases, in order of first appearance.
   std::vector<Series> all;
@@ -181,7 +180,7 @@ void EnduranceSection(const SectionContext& ctx) {
   const std::string kSeriesData = "endurance_series.dat";
   {
     std::ostringstream d;
-    d << "# one block per series (gnuplot index i): 1:speed_mps 2:range_km 3:endurance_h "
+    d << "# one block per series (gnuplot index i): 1:stw_mps 2:range_km 3:endurance_h "
          "4:energy_Wh_per_km "
          "5:usable_kWh\n";
     for (std::size_t i = 0; i < series.size(); ++i) {
@@ -196,7 +195,7 @@ void EnduranceSection(const SectionContext& ctx) {
   const std::string kOptimalData = "endurance_optimal.dat";
   {
     std::ostringstream d;
-    d << "# optimal speed per series: 1:speed_mps 2:range_km 3:endurance_h 4:energy_Wh_per_km\n";
+    d << "# optimal speed per series: 1:stw_mps 2:range_km 3:endurance_h 4:energy_Wh_per_km\n";
     for (const Series& s : series)
       if (std::isfinite(s.optimal_range))
         d << fmt::format("{:.6g} {:.6g} {:.6g} {:.6g}\n", s.optimal_speed, s.optimal_range,
@@ -208,7 +207,7 @@ void EnduranceSection(const SectionContext& ctx) {
   int full_points = 0;
   {
     std::ostringstream d;
-    d << "# confirmed cases: 1:speed_mps 2:quick_range_km 3:full_range_km 4:case\n";
+    d << "# confirmed cases: 1:stw_mps 2:quick_range_km 3:full_range_km 4:case\n";
     for (std::size_t r = 0; r < t.size(); ++r) {
       const double full = t[r].full;
       if (!std::isfinite(full)) continue;
@@ -226,7 +225,7 @@ void EnduranceSection(const SectionContext& ctx) {
   }
   const std::string kDesignData = "endurance_design.dat";
   if (design)
-    ctx.WriteData(kDesignData, fmt::format("# design point: 1:speed_mps 2:range_km\n{:.6g} {:.6g}\n",
+    ctx.WriteData(kDesignData, fmt::format("# design point: 1:stw_mps 2:range_km\n{:.6g} {:.6g}\n",
                                    design->first, design->second));
 
   FigureSpec s;
@@ -388,7 +387,7 @@ void EnduranceSection(const SectionContext& ctx) {
     // Resampled on a regular grid (gnuplot's image needs one): exact in usable energy (the
     // figures are linear in it), linear between the study's speeds.
     std::ostringstream d;
-    d << "# endurance on a regular grid: 1:speed_mps 2:usable_kWh 3:endurance_h (rows by usable "
+    d << "# endurance on a regular grid: 1:stw_mps 2:usable_kWh 3:endurance_h (rows by usable "
          "energy)\n";
     for (int j = 0; j < kGridY; ++j) {
       const double u = usable.front() + (usable.back() - usable.front()) * j / (kGridY - 1);
@@ -407,7 +406,7 @@ void EnduranceSection(const SectionContext& ctx) {
     ctx.WriteData("endurance_grid.dat", d.str());
     // The usable energy the route needs at each speed: route x energy per km of the group.
     std::ostringstream need;
-    need << "# usable energy the route needs: 1:speed_mps 2:usable_kWh\n";
+    need << "# usable energy the route needs: 1:stw_mps 2:usable_kWh\n";
     const Series& first = *group->front();
     std::vector<double> sv, ev;
     for (const Point& p : first.points) sv.push_back(p.speed), ev.push_back(p.energy);
@@ -416,7 +415,7 @@ void EnduranceSection(const SectionContext& ctx) {
     ctx.WriteData("endurance_need.dat", need.str());
     if (design)
       ctx.WriteData("endurance_design_need.dat",
-          fmt::format("# design point: 1:speed_mps 2:usable_kWh for the design range\n{:.6g} {:.6g}\n",
+          fmt::format("# design point: 1:stw_mps 2:usable_kWh for the design range\n{:.6g} {:.6g}\n",
               design->first, design->second * Interp(sv, ev, design->first) / 1e3));
     const double emin = [&] {
       double m = INFINITY;

@@ -141,10 +141,10 @@ std::vector<std::pair<std::string, std::string>> Summary(const StoredIdentificat
 int SteadyFigures(const SectionContext& ctx, const std::vector<StoredSteadyRow>& rows) {
   if (rows.empty()) return 0;
   std::ostringstream d;
-  d << "# steady rows of report.json: 1:speed_measured_mps 2:rpm_measured 3:rpm_before 4:rpm_after "
+  d << "# steady rows of report.json: 1:stw_measured_mps 2:rpm_measured 3:rpm_before 4:rpm_after "
        "5:pitch_measured_deg 6:pitch_before_deg 7:pitch_after_deg\n";
   for (const StoredSteadyRow& r : rows) {
-    const double v[] = {r.speed_measured_mps, r.rpm_measured, r.rpm_before, r.rpm_after,
+    const double v[] = {r.stw_measured_mps, r.rpm_measured, r.rpm_before, r.rpm_after,
         r.pitch_measured_deg, r.pitch_before_deg, r.pitch_after_deg};
     for (std::size_t i = 0; i < std::size(v); ++i)
       d << (i ? " " : "") << (std::isfinite(v[i]) ? fmt::format("{:.8g}", v[i]) : "NaN");
@@ -153,9 +153,9 @@ int SteadyFigures(const SectionContext& ctx, const std::vector<StoredSteadyRow>&
   ctx.WriteData("identify_steady_rows.dat", d.str());
   ctx.page->Heading(2, "Measured against model (steady rows)");
   ChannelFigure(ctx, "identify_steady_rows_rpm", "identify_steady_rows.dat", "rpm",
-      AxisLabel("speed_measured_mps"), 1, 2, 3, 4, "the steady-run table", true);
+      AxisLabel("stw_measured_mps"), 1, 2, 3, 4, "the steady-run table", true);
   ChannelFigure(ctx, "identify_steady_rows_pitch_deg", "identify_steady_rows.dat", "pitch_deg",
-      AxisLabel("speed_measured_mps"), 1, 5, 6, 7, "the steady-run table", true);
+      AxisLabel("stw_measured_mps"), 1, 5, 6, 7, "the steady-run table", true);
   return 2;
 }
 

@@ -33,7 +33,7 @@ std::vector<std::pair<std::string, std::string>> Facts(const ScheduleRecord& r) 
   }
   if (r.constant.feasible)
     f.push_back(
-        {"best constant speed", fmt::format("{:.3f} m/s: {:.3f} km, {:.3f} kWh", r.constant.speed_mps,
+        {"best constant speed", fmt::format("{:.3f} m/s: {:.3f} km, {:.3f} kWh", r.constant.stw_mps,
                                     r.constant.range_m / 1e3, r.constant.energy_J / 3.6e6)});
   if (!r.gain_measure.empty())
     f.push_back({"gain over the constant speed (" + r.gain_measure + ")",

@@ -87,7 +87,7 @@ Rows SummaryRows(const StoredSimulation& s) {
   }
   if (s.initial_trim)
     rows.emplace_back("initial trim",
-        fmt::format("{}, {} rpm, pitch {}", Number(s.initial_trim->speed_mps, "m/s"),
+        fmt::format("{}, {} rpm, pitch {}", Number(s.initial_trim->stw_mps, "m/s"),
             Number(s.initial_trim->rpm, ""), Number(s.initial_trim->pitch_rad * kDegPerRad, "deg")));
   rows.emplace_back("wall time", fmt::format("{} ({} x real time)", Number(r.wall_time_s, "s"),
                                      Number(std::round(r.RealTimeFactor()), "")));
@@ -116,7 +116,7 @@ void SimulationSection(const SectionContext& ctx) {
   const std::string& vehicle = summary.vehicle;
 
   // The data file: the columns the panels use, NaN where the run has no such column.
-  std::vector<Column> cols = {{"t_s"}, {"sog_mps"}, {"speed_sp_mps"}, {"north_m"}, {"east_m"}, {"rpm"},
+  std::vector<Column> cols = {{"t_s"}, {"sog_mps"}, {"sog_sp_mps"}, {"north_m"}, {"east_m"}, {"rpm"},
       {"rpm_cmd"}, {"pitch_deg"}, {"depth_m"}, {"depth_sp_m"}, {"roll_deg"}, {"pitch_sp_deg"},
       {"stw_mps"}};
   for (Column& c : cols) c.index = t.Find(c.name);
@@ -182,7 +182,7 @@ void SimulationSection(const SectionContext& ctx) {
   };
   const Panel panels[] = {
       {"sim_speed", "Speed over ground against time", "speed over ground (m/s)", "sog_mps",
-          "speed over ground", "speed_sp_mps", "set point (shaped)", ""},
+          "speed over ground", "sog_sp_mps", "set point (shaped)", ""},
       {"sim_rpm", "Propeller speed against time", "propeller speed (rpm)", "rpm", "propeller rpm",
           "rpm_cmd", "commanded rpm", ""},
       {"sim_pitch", "Pitch angle against time", "pitch (deg)", "pitch_deg", "pitch", "pitch_sp_deg",

@@ -13,7 +13,7 @@
 name: alert_1996
 description: "Alert 1996: 175 km out under the ice laying cable, and back (about 350 km)"
 vehicle: theseus
-start: {latitude_deg: 82.52, longitude_deg: -62.30, depth_m: 20, heading_deg: 340, speed_mps: 2.0}
+start: {latitude_deg: 82.52, longitude_deg: -62.30, depth_m: 20, heading_deg: 340, stw_mps: 2.0}
 environment:
   water_density_kgpm3: 1027
   current: {north_mps: 0, east_mps: 0}
@@ -22,7 +22,7 @@ navigation:
   acceptance_radius_m: 100
   lookahead_m: 60
   waypoints:
-    - {latitude_deg: 82.56206, longitude_deg: -62.41828, depth_m: 50, speed_mps: 2.0}
+    - {latitude_deg: 82.56206, longitude_deg: -62.41828, depth_m: 50, sog_mps: 2.0}
     - {latitude_deg: 82.72996, longitude_deg: -62.90498, depth_m: 150}
     - {latitude_deg: 83.02246, longitude_deg: -63.81263, depth_m: 250}
     - {latitude_deg: 83.35442, longitude_deg: -64.94693, depth_m: 350}

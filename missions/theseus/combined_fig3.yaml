@@ -11,7 +11,7 @@
 name: combined_fig3
 description: "Figure 3 combined manoeuvre: dive and climb, then starboard and port turns, 2 m/s"
 vehicle: theseus
-start: {north_m: 0, east_m: 0, depth_m: 5, heading_deg: 0, speed_mps: 2.0}
+start: {north_m: 0, east_m: 0, depth_m: 5, heading_deg: 0, stw_mps: 2.0}
 environment:
   water_density_kgpm3: 1025
 navigation:
@@ -19,7 +19,7 @@ navigation:
   acceptance_radius_m: 20
   lookahead_m: 40
   waypoints:
-    - {north_m: 80, east_m: 0, depth_m: 5, speed_mps: 2.0}
+    - {north_m: 80, east_m: 0, depth_m: 5, sog_mps: 2.0}
     - {north_m: 260, east_m: 0, depth_m: 15}
     - {north_m: 420, east_m: 0, depth_m: 5}
     - {north_m: 420, east_m: 200}

@@ -7,13 +7,13 @@
 name: dive_climb_2p3
 description: "Table 2 dive and climb, 5 -> 15 -> 5 m at 2.3 m/s"
 vehicle: theseus
-start: {north_m: 0, east_m: 0, depth_m: 5, heading_deg: 0, speed_mps: 2.3}
+start: {north_m: 0, east_m: 0, depth_m: 5, heading_deg: 0, stw_mps: 2.3}
 environment:
   water_density_kgpm3: 1025
 navigation:
   mode: pilot
   schedule:
-    - {t_s: 0, depth_m: 5, heading_deg: 0, speed_mps: 2.3}
+    - {t_s: 0, depth_m: 5, heading_deg: 0, sog_mps: 2.3}
     - {t_s: 60, depth_m: 15}
     - {t_s: 300, depth_m: 5}
 output: {interval_s: 0.5}

@@ -8,9 +8,9 @@ name: Theseus range and endurance against speed
 description: "range, endurance and margin on the 450 km design route, 1.0-2.6 m/s, four battery sizes and an aged cold pack"
 vehicle: theseus
 route_length_km: 450
-design_point: {speed_mps: 2.0, range_km: 450}
+design_point: {stw_mps: 2.0, range_km: 450}
 quick_model: steady
-speed_limits_mps: {min: 0.5, max: 3.0}
+stw_limits_mps: {min: 0.5, max: 3.0}
 confirmation: {settle_s: 300, length_km: 10}
 base:
   hotel_W: 2000
@@ -23,14 +23,14 @@ sweep:
     - {label: "250 kWh", capacity_kWh: 250}
     - {label: "300 kWh", capacity_kWh: 300}
     - {label: "250 kWh aged 80 %, cold (x0.85)", capacity_kWh: 250, capacity_fraction: 0.8, temperature_factor: 0.85}
-  speed_mps: {from: 1.0, to: 2.6, step: 0.1, extra: [optimal]}
+  stw_mps: {from: 1.0, to: 2.6, step: 0.1, extra: [optimal]}
 cases:
-  - {label: "design point 250 kWh, 2.0 m/s: full simulation", capacity_kWh: 250, speed_mps: 2.0, confirm: true}
-  - {label: "250 kWh at the optimal speed: full simulation", capacity_kWh: 250, speed_mps: optimal, confirm: true}
-  - {label: "250 kWh, optimiser schedule (Ipopt)", capacity_kWh: 250, speed_mps: schedule}
-  - {label: "250 kWh, head current 0.3 m/s, optimal speed", capacity_kWh: 250, current_mps: -0.3, speed_mps: optimal}
-  - {label: "250 kWh, head current 0.3 m/s at 2.0 m/s", capacity_kWh: 250, current_mps: -0.3, speed_mps: 2.0}
-  - {label: "250 kWh, following current 0.3 m/s, optimal speed", capacity_kWh: 250, current_mps: 0.3, speed_mps: optimal}
-  - {label: "250 kWh, hotel 1 kW, optimal speed", capacity_kWh: 250, hotel_W: 1000, speed_mps: optimal}
-  - {label: "250 kWh, hotel 3 kW, optimal speed", capacity_kWh: 250, hotel_W: 3000, speed_mps: optimal}
-  - {label: "aged cold pack, head current 0.3 m/s at 2.0 m/s: full simulation", capacity_kWh: 250, capacity_fraction: 0.8, temperature_factor: 0.85, current_mps: -0.3, speed_mps: 2.0, confirm: true}
+  - {label: "design point 250 kWh, 2.0 m/s: full simulation", capacity_kWh: 250, stw_mps: 2.0, confirm: true}
+  - {label: "250 kWh at the optimal speed: full simulation", capacity_kWh: 250, stw_mps: optimal, confirm: true}
+  - {label: "250 kWh, optimiser schedule (Ipopt)", capacity_kWh: 250, stw_mps: schedule}
+  - {label: "250 kWh, head current 0.3 m/s, optimal speed", capacity_kWh: 250, current_mps: -0.3, stw_mps: optimal}
+  - {label: "250 kWh, head current 0.3 m/s at 2.0 m/s", capacity_kWh: 250, current_mps: -0.3, stw_mps: 2.0}
+  - {label: "250 kWh, following current 0.3 m/s, optimal speed", capacity_kWh: 250, current_mps: 0.3, stw_mps: optimal}
+  - {label: "250 kWh, hotel 1 kW, optimal speed", capacity_kWh: 250, hotel_W: 1000, stw_mps: optimal}
+  - {label: "250 kWh, hotel 3 kW, optimal speed", capacity_kWh: 250, hotel_W: 3000, stw_mps: optimal}
+  - {label: "aged cold pack, head current 0.3 m/s at 2.0 m/s: full simulation", capacity_kWh: 250, capacity_fraction: 0.8, temperature_factor: 0.85, current_mps: -0.3, stw_mps: 2.0, confirm: true}

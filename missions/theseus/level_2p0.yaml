@@ -6,14 +6,14 @@
 name: level_2p0
 description: "Table 1 level flight, 2.0 m/s speed-over-ground set point, 50 m"
 vehicle: theseus
-start: {north_m: 0, east_m: 0, depth_m: 50, heading_deg: 0, speed_mps: 2.0}
+start: {north_m: 0, east_m: 0, depth_m: 50, heading_deg: 0, stw_mps: 2.0}
 environment:
   water_density_kgpm3: 1025
   current: {north_mps: 0, east_mps: 0}
 navigation:
   mode: pilot
   schedule:
-    - {t_s: 0, depth_m: 50, heading_deg: 0, speed_mps: 2.0}
+    - {t_s: 0, depth_m: 50, heading_deg: 0, sog_mps: 2.0}
 output: {interval_s: 1}
 stop: {max_time_s: 1500}
 analysis:

@@ -8,7 +8,7 @@
 name: Alert cable lay, out and home
 vehicle: theseus
 objective: round_trip
-speed_mps: {min: 0.8, max: 2.6}
+stw_mps: {min: 0.8, max: 2.6}
 time_limit_h: 100
 battery:
   reserve_fraction: 0.1

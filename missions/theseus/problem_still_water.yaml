@@ -3,7 +3,7 @@
 name: Theseus transit, still water
 vehicle: theseus
 objective: max_range
-speed_mps: {min: 0.8, max: 2.6}
+stw_mps: {min: 0.8, max: 2.6}
 battery:
   reserve_fraction: 0.1
   model: ideal

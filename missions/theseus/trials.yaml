@@ -8,15 +8,15 @@ level_flight:
   table: ../../data/reference/theseus_table1.csv
   calibration: true   # drag (Xuu) was fitted to these rows, and identify's net weight to their pitch
   cases:
-    - {mission: level_1p5.yaml, speed_setpoint_mps: 1.5}
-    - {mission: level_2p0.yaml, speed_setpoint_mps: 2.0}
+    - {mission: level_1p5.yaml, sog_setpoint_mps: 1.5}
+    - {mission: level_2p0.yaml, sog_setpoint_mps: 2.0}
 dive_climb:
   table: ../../data/reference/theseus_table2.csv
   calibration: false  # validation data; the manoeuvre fit uses them only under cross-validation
   cases:
-    - {mission: dive_climb_1p5.yaml, speed_mps: 1.5, column: 1p5}
-    - {mission: dive_climb_2p0.yaml, speed_mps: 2.0, column: 2p0}
-    - {mission: dive_climb_2p3.yaml, speed_mps: 2.3, column: 2p3}
+    - {mission: dive_climb_1p5.yaml, sog_setpoint_mps: 1.5, column: 1p5}
+    - {mission: dive_climb_2p0.yaml, sog_setpoint_mps: 2.0, column: 2p0}
+    - {mission: dive_climb_2p3.yaml, sog_setpoint_mps: 2.3, column: 2p3}
 figure3:
   mission: combined_fig3.yaml   # the figure is not tabulated: simauv's figures only
 # The manoeuvre-metric identification (simauv trials --cross-validate): fit on one speed,

@@ -56,7 +56,7 @@ fi
 
 # optimize still water: the optimum is one constant speed, equal to the best constant speed.
 if "$SIMAUV" optimize "$SRC/missions/theseus/problem_still_water.yaml" --nodes 50 --out "$WORK/opt" --json > "$WORK/opt.json"; then
-  v=$(json "$WORK/opt/summary.json" "j['constant_speed']['speed_mps']")
+  v=$(json "$WORK/opt/summary.json" "j['constant_speed']['stw_mps']")
   r=$(json "$WORK/opt/summary.json" "j['range_m']")
   rc=$(json "$WORK/opt/summary.json" "j['constant_speed']['range_m']")
   near "$r" "$rc" 1 && pass "optimize range $r m = constant speed $v m/s" || fail "optimize range $r against $rc"

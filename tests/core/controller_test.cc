@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/mission.h"
@@ -51,7 +52,7 @@ SetPoints PitchSetPoint(double pitch_rad) {
   SetPoints sp;
   sp.depth_m = 10.0;  // = measured depth, heading 0 = measured: only the pitch loop acts
   sp.pitch_rad = pitch_rad;
-  sp.speed_mps = 2.0;
+  sp.sog_mps = 2.0;
   return sp;
 }
 
@@ -139,11 +140,11 @@ TEST(Controller, CommandsChangeOnlyAtTheControlComputersTicks) {
     g.rate_hz = rate;
     MissionSpec m;
     m.start_depth_m = 10;
-    m.start_speed_mps = 2.0;
+    m.start_stw_mps = 2.0;
     m.mode = NavigationMode::kPilot;
     SetPoints sp;
     sp.depth_m = 12;
-    sp.speed_mps = 2.0;
+    sp.sog_mps = 2.0;
     m.schedule = {{0.0, sp}};
     m.stop.max_time_s = 20;
     m.output_interval_s = 0.1;  // finer than the ticks: samples still come only at ticks
@@ -171,7 +172,7 @@ TEST(Controller, FeedForwardInAHeadCurrentIsTheRpmOfTheSpeedThroughTheWater) {
   Environment env;
   env.current_N_mps = Eigen::Vector3d(-0.3, 0.0, 0.0);  // head current, heading north
   TrimOptions o;
-  o.speed_mps = 2.0;
+  o.stw_mps = 2.0;
   const TrimResult t = SolveTrim(v, env, o);
   ASSERT_TRUE(t.converged) << t.message;
   std::vector<double> ff_v, ff_rpm;
@@ -183,12 +184,12 @@ TEST(Controller, FeedForwardInAHeadCurrentIsTheRpmOfTheSpeedThroughTheWater) {
   sp.depth_m = m.depth_m;
   sp.heading_rad = m.heading_rad;
   sp.speed_control = true;
-  sp.speed_mps = m.sog_mps;  // holding the speed over ground it makes: no PID error
+  sp.sog_mps = m.sog_mps;  // holding the speed over ground it makes: no PID error
   c.Reset(m, sp);
   ActuatorCommand cmd;
   c.Update(m, sp, 1.0 / gains.rate_hz, &cmd);
   // With zero error and zero integral the command is the feed-forward alone.
-  const double before = c.FeedForwardRpm(sp.speed_mps) - t.rpm;  // the old lookup: at the SOG set point
+  const double before = c.FeedForwardRpm(sp.sog_mps) - t.rpm;  // the old lookup: at the SOG set point
   const double after = cmd.rpm - t.rpm;
   std::printf(
       "feed-forward error at SOG %.3f m/s in a 0.3 m/s head current (trim %.2f rpm): before %.2f rpm, "
@@ -198,13 +199,67 @@ TEST(Controller, FeedForwardInAHeadCurrentIsTheRpmOfTheSpeedThroughTheWater) {
   EXPECT_GT(std::abs(before), 0.1 * t.rpm);  // 0.3 / 2.0 m/s of a near-linear rpm law
 }
 
+// The same flown: a 0.3 m/s head current, the speed loop holding 1.7 m/s over ground, so
+// 2.0 m/s through the water.  The rpm the loop settles on is the still-water rpm of the
+// through-water speed, by an independent model (the closed-loop trim of the same control
+// computer in still water at the run's mean through-water speed), and the feed-forward looked
+// up at the through-water speed is already within 1 % of it (the integrator carries little),
+// where a lookup at the over-ground set point would be about 15 % low.
+TEST(Controller, InAHeadCurrentTheLoopSettlesOnTheStillWaterRpmOfTheSpeedThroughTheWater) {
+  const fs::path dir = fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus";
+  const Vehicle v = ReadVehicle(dir);
+  const ControllerGains gains = ReadControllerGains(dir, v);
+  constexpr double kCurrent_mps = 0.3, kSog_mps = 1.7, kDepth_m = 50;
+  MissionSpec m;
+  m.mode = NavigationMode::kPilot;
+  m.environment.current_N_mps = Eigen::Vector3d(-kCurrent_mps, 0.0, 0.0);  // heading north: head on
+  m.start_depth_m = kDepth_m;
+  m.start_stw_mps = kSog_mps + kCurrent_mps;
+  SetPoints sp;
+  sp.depth_m = kDepth_m;
+  sp.sog_mps = kSog_mps;
+  m.schedule = {{0.0, sp}};
+  m.stop.max_time_s = 1500;
+  m.output_interval_s = 1.0;
+  const MissionResult r = RunMission(v, gains, m);
+  ASSERT_TRUE(r.ok) << r.message;
+  // Means over the last 500 s (the integrators settle in the first few hundred).
+  double rpm = 0, sog = 0, stw = 0;
+  int n = 0;
+  for (const MissionSample& s : r.samples) {
+    if (s.t_s < 1000) continue;
+    const Measurements meas = Measure(s.x, m.environment);
+    rpm += s.command.rpm, sog += meas.sog_mps, stw += meas.stw_mps, ++n;
+  }
+  ASSERT_GT(n, 100);
+  rpm /= n, sog /= n, stw /= n;
+  EXPECT_NEAR(sog, kSog_mps, 2e-3);
+  EXPECT_NEAR(stw, kSog_mps + kCurrent_mps, 5e-3);
+  TrimOptions o;
+  o.stw_mps = stw;
+  o.depth_m = kDepth_m;
+  o.controller = &gains;
+  const TrimResult t = SolveTrim(v, Environment{}, o);
+  ASSERT_TRUE(t.converged) << t.message;
+  std::vector<double> ff_v, ff_rpm;
+  SpeedFeedForward(v, Environment{}, &ff_v, &ff_rpm);
+  Controller c(v, gains, ff_v, ff_rpm);
+  std::printf(
+      "head current %.1f m/s, %.3f m/s over ground, %.4f through the water: loop %.2f rpm, "
+      "still-water closed-loop trim %.2f rpm, feed-forward at STW %.2f, at SOG %.2f\n",
+      kCurrent_mps, sog, stw, rpm, t.rpm, c.FeedForwardRpm(stw), c.FeedForwardRpm(sog));
+  EXPECT_NEAR(rpm, t.rpm, 2e-3 * t.rpm);
+  EXPECT_NEAR(c.FeedForwardRpm(stw), rpm, kFeedForwardTolerance * rpm);
+  EXPECT_LT(c.FeedForwardRpm(sog), 0.9 * rpm);
+}
+
 TEST(Controller, StillWaterFeedForwardIsTheTableAtTheSetPoint) {
   const fs::path dir = fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus";
   const Vehicle v = ReadVehicle(dir);
   const ControllerGains gains = ReadControllerGains(dir, v);
   const Environment env;
   TrimOptions o;
-  o.speed_mps = 1.6;
+  o.stw_mps = 1.6;
   const TrimResult t = SolveTrim(v, env, o);
   ASSERT_TRUE(t.converged);
   std::vector<double> ff_v, ff_rpm;
@@ -215,11 +270,11 @@ TEST(Controller, StillWaterFeedForwardIsTheTableAtTheSetPoint) {
   SetPoints sp;
   sp.depth_m = m.depth_m;
   sp.speed_control = true;
-  sp.speed_mps = m.sog_mps;
+  sp.sog_mps = m.sog_mps;
   c.Reset(m, sp);
   ActuatorCommand cmd;
   c.Update(m, sp, 1.0 / gains.rate_hz, &cmd);
-  EXPECT_DOUBLE_EQ(cmd.rpm, c.FeedForwardRpm(sp.speed_mps));
+  EXPECT_DOUBLE_EQ(cmd.rpm, c.FeedForwardRpm(sp.sog_mps));
 }
 
 }  // namespace

@@ -290,7 +290,7 @@ TEST(EstimateDerivatives, AxialDragIsIttcWithHoernerFormFactorOrTheGivenCd) {
   g.diameter_m = {1.0, 1.0};
   g.roughness_allowance = 0.0004;
   EstimateOptions o;
-  o.speed_mps = 2.0;
+  o.stw_mps = 2.0;
   o.nu_m2ps = 1.19e-6;
   const DerivativeEstimate e = EstimateDerivatives(g, {}, o);
   const double re = 2.0 * 10.0 / 1.19e-6;

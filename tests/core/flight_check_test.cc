@@ -28,11 +28,13 @@ const Fixture& Theseus() {
   return f;
 }
 
-FlightPlan OneLeg(double speed_mps, bool over_ground, double current_mps, double duration_s) {
+FlightPlan OneLeg(double v_mps, bool over_ground, double current_mps, double duration_s) {
   FlightLeg leg;
-  leg.start_stw_mps = over_ground ? speed_mps - current_mps : speed_mps;
-  leg.steps = {{0.0, speed_mps, 50.0}};
-  leg.speed_over_ground = over_ground;
+  leg.start_stw_mps = over_ground ? v_mps - current_mps : v_mps;
+  FlightStep step;
+  step.depth_m = 50.0;
+  (over_ground ? step.sog_mps : step.stw_mps) = v_mps;
+  leg.steps = {step};
   leg.current_along_mps = current_mps;
   leg.planned_depth_m = 50.0;
   leg.duration_s = duration_s;
@@ -63,12 +65,12 @@ TEST(FlightPlan, StillWaterPlusCurrentAgreesWithTheMissionInTheRealCurrent) {
 
   MissionSpec m;
   m.start_depth_m = 50;
-  m.start_speed_mps = w - c;
+  m.start_stw_mps = w - c;
   m.environment.current_N_mps = Vec3(c, 0, 0);  // heading north: along the track
   TimedSetPoints sp;
   sp.set_points.depth_m = 50;
   sp.set_points.speed_control = true;
-  sp.set_points.speed_mps = w;
+  sp.set_points.sog_mps = w;
   m.schedule = {sp};
   m.output_interval_s = 10;
   m.stop.max_time_s = T;

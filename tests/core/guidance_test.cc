@@ -14,7 +14,7 @@ Waypoint At(double north_m, double east_m) {
   w.north_m = north_m;
   w.east_m = east_m;
   w.depth_m = 20;
-  w.speed_mps = 2;
+  w.sog_mps = 2;
   return w;
 }
 

@@ -35,7 +35,7 @@ MissionSpec Pilot(double depth0, double heading0, std::vector<TimedSetPoints> sc
   MissionSpec m;
   m.start_depth_m = depth0;
   m.start_heading_rad = heading0;
-  m.start_speed_mps = 2.0;
+  m.start_stw_mps = 2.0;
   m.mode = NavigationMode::kPilot;
   m.schedule = std::move(sched);
   m.stop.max_time_s = duration;
@@ -47,7 +47,7 @@ SetPoints Sp(double depth, double heading, double speed = 2.0) {
   SetPoints s;
   s.depth_m = depth;
   s.heading_rad = heading;
-  s.speed_mps = speed;
+  s.sog_mps = speed;
   return s;
 }
 
@@ -118,7 +118,7 @@ TEST(Mission, HeadingWrapsThroughNorth) {
 TEST(Mission, WaypointsReachedWithBoundedCrossTrackInCrossCurrent) {
   MissionSpec m;
   m.start_depth_m = 30;
-  m.start_speed_mps = 2.0;
+  m.start_stw_mps = 2.0;
   m.mode = NavigationMode::kWaypoint;
   m.environment.current_N_mps = Vec3(0.0, 0.3, 0.0);  // towards east
   m.waypoints = {{1500, 0, 30, 2.0}, {1500, 1500, 40, 2.0}, {0, 1500, 30, 2.0}};

@@ -19,7 +19,7 @@ constexpr double kSpeedRelative = 1e-3;
 TEST(PilotRun, HoldingTheTrimIsSteadyLevelFlight) {
   const Vehicle v = testing::MakeTestTorpedo();
   PilotRun run;
-  run.start_speed_mps = 2.0;
+  run.start_stw_mps = 2.0;
   run.depth_m = 20;
   run.heading_rad = M_PI / 2;  // east
   run.duration_s = 60;

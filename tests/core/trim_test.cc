@@ -17,7 +17,7 @@ TEST(Trim, ResidualsVanishOverSpeedRange) {
   Environment env;
   for (double U : {0.5, 1.0, 1.5, 2.0, 2.5}) {
     TrimOptions o;
-    o.speed_mps = U;
+    o.stw_mps = U;
     const TrimResult r = SolveTrim(v, env, o);
     ASSERT_TRUE(r.converged) << U << ": " << r.message;
     const StateVector<double> xd = StateDerivative<double>(v, env, r.state, r.command);
@@ -34,8 +34,8 @@ TEST(Trim, PropellerSpeedGrowsWithSpeedAtNearlyConstantAdvanceRatio) {
   const Vehicle v = testing::MakeTestTorpedo(0.02);
   Environment env;
   TrimOptions a, b;
-  a.speed_mps = 1.0;
-  b.speed_mps = 2.0;
+  a.stw_mps = 1.0;
+  b.stw_mps = 2.0;
   const TrimResult ra = SolveTrim(v, env, a), rb = SolveTrim(v, env, b);
   EXPECT_GT(rb.rpm, ra.rpm);
   // Resistance ~ U^2 (quadratic drag dominates) so J is almost the same at both speeds.
@@ -48,7 +48,7 @@ TEST(Trim, QuickPoweringModelAgreesWithFullTrim) {
   const Vehicle v = testing::MakeTestTorpedo(0.02);
   Environment env;
   TrimOptions o;
-  o.speed_mps = 1.8;
+  o.stw_mps = 1.8;
   const TrimResult r = SolveTrim(v, env, o);
   double n = 0, p = 0;
   ASSERT_TRUE(SteadyPropellerSpeed(v, env, 1.8, &n, &p));
@@ -61,7 +61,7 @@ TEST(Trim, OpenLoopRunFromTrimStaysOnIt) {
   const Vehicle v = testing::MakeTestTorpedo(0.02);
   Environment env;
   TrimOptions o;
-  o.speed_mps = 1.5;
+  o.stw_mps = 1.5;
   const TrimResult r = SolveTrim(v, env, o);
   ASSERT_TRUE(r.converged);
   PilotSchedule s{{0.0}, {r.command}};
@@ -84,7 +84,7 @@ TEST(Trim, OpenLoopRunFromTrimStaysOnIt) {
 TEST(Trim, InvalidOptionsThrow) {
   const Vehicle v = testing::MakeTestTorpedo(0.02);
   TrimOptions o;
-  o.speed_mps = -1;
+  o.stw_mps = -1;
   EXPECT_THROW(SolveTrim(v, Environment{}, o), std::invalid_argument);
 }
 

@@ -44,11 +44,11 @@ const Fixture& Theseus() {
   return f;
 }
 
-CaseSpec Case(double capacity_kWh, double hotel_W, double speed_mps, double current_mps = 0) {
+CaseSpec Case(double capacity_kWh, double hotel_W, double stw_mps, double current_mps = 0) {
   CaseSpec c;
   c.capacity_kWh = capacity_kWh;
   c.hotel_W = hotel_W;
-  c.speed_mps = speed_mps;
+  c.stw_mps = stw_mps;
   c.current_mps = current_mps;
   c.label = "test";
   return c;
@@ -62,7 +62,7 @@ TEST(Cruise, RangeEquationsFromPowerAndUsableEnergy) {
   CruisePoint p;
   p.ok = true;
   p.within_motor_limits = true;
-  p.speed_mps = 2.0;
+  p.stw_mps = 2.0;
   p.power_W = 4000;
   const double usable = 100 * 3.6e6;  // 100 kWh
   const CruiseFigures f = EvaluateCruise(p, -0.5, usable, 300e3);
@@ -79,7 +79,7 @@ TEST(Cruise, ACurrentTheVehicleCannotStemIsInfeasible) {
   CruisePoint p;
   p.ok = true;
   p.within_motor_limits = true;
-  p.speed_mps = 1.0;
+  p.stw_mps = 1.0;
   p.power_W = 3000;
   const CruiseFigures f = EvaluateCruise(p, -1.2, 1e8, 1e5);
   EXPECT_FALSE(f.feasible);
@@ -117,10 +117,10 @@ TEST(Cruise, RangeFallsWithHotelLoadAtAFixedAndAtTheOptimalSpeed) {
     EXPECT_LT(r.quick.range_m, fixed) << hotel;
     EXPECT_LT(r.at_optimal.range_m, optimal) << hotel;
     // A larger hotel load pays for a faster transit (optimisation.md §1).
-    EXPECT_GT(r.optimal.speed_mps, v_star) << hotel;
+    EXPECT_GT(r.optimal.stw_mps, v_star) << hotel;
     fixed = r.quick.range_m;
     optimal = r.at_optimal.range_m;
-    v_star = r.optimal.speed_mps;
+    v_star = r.optimal.stw_mps;
   }
 }
 
@@ -134,7 +134,7 @@ TEST(Cruise, OptimalSpeedMatchesAnIndependentOneDimensionalSearch) {
     ASSERT_TRUE(o.ok) << o.message;
     const double oracle = testing::GoldenSectionMinimum(
         [&](double V) { return CorePower(v, V, 2000) / (V + c); }, 0.5, 3.0);
-    EXPECT_NEAR(o.speed_mps, oracle, kSearchTolerance_mps) << "current " << c;
+    EXPECT_NEAR(o.stw_mps, oracle, kSearchTolerance_mps) << "current " << c;
     EXPECT_FALSE(o.at_bound);
   }
 }
@@ -170,10 +170,10 @@ TEST(Cruise, OptimalSpeedMatchesTheCubicClosedFormWithCurrents) {
     const double closed = PowerLawOptimalSpeed(hotel_at_battery, k, n, c);
     const OptimalSpeed o = OptimalCruiseSpeed(model, c, 0.5, 3.0);
     ASSERT_TRUE(o.ok) << o.message;
-    EXPECT_NEAR(o.speed_mps / closed, 1.0, kCubicLawTolerance) << "current " << c;
+    EXPECT_NEAR(o.stw_mps / closed, 1.0, kCubicLawTolerance) << "current " << c;
     // Speed up into a head current, slow down with a following one.
-    EXPECT_LT(o.speed_mps, previous);
-    previous = o.speed_mps;
+    EXPECT_LT(o.stw_mps, previous);
+    previous = o.stw_mps;
   }
   // No current: the closed form (P_h / ((n - 1) k))^(1/n); n = 3 is the cubic law's.
   EXPECT_NEAR(PowerLawOptimalSpeed(hotel_at_battery, k, n, 0.0),
@@ -192,18 +192,17 @@ TEST(Cruise, CubicClosedFormReproducesTheWorkedExample) {
 TEST(Cruise, OptimalSpeedMatchesTheOptimisersSchedule) {
   const Fixture& t = Theseus();
   StudyOptions o;
-  o.speed_min_mps = 0.5;
-  o.speed_max_mps = 3.0;
+  o.stw_min_mps = 0.5;
+  o.stw_max_mps = 3.0;
   for (double c : {0.0, -0.3}) {
     CaseSpec spec = Case(250, 2000, 2.0, c);
     spec.speed = SpeedChoice::kSchedule;
     const CaseResult r = RunCase(t.vehicle, t.gains, o, spec, 0);
     ASSERT_EQ(r.status, CaseStatus::kOk) << r.message;
     ASSERT_TRUE(r.schedule && r.schedule->ok) << r.message;
-    EXPECT_NEAR(r.schedule->mean_speed_mps, r.optimal.speed_mps, kOptimiserSpeedTolerance_mps)
+    EXPECT_NEAR(r.schedule->mean_stw_mps, r.optimal.stw_mps, kOptimiserSpeedTolerance_mps)
         << "current " << c;
-    EXPECT_NEAR(
-        r.schedule->max_speed_mps - r.schedule->min_speed_mps, 0.0, kOptimiserSpeedTolerance_mps);
+    EXPECT_NEAR(r.schedule->max_stw_mps - r.schedule->min_stw_mps, 0.0, kOptimiserSpeedTolerance_mps);
     EXPECT_NEAR(r.schedule->range_m / r.at_optimal.range_m, 1.0, kOptimiserRangeTolerance)
         << "current " << c;
   }

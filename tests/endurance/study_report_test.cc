@@ -13,7 +13,7 @@ CaseResult Case(int index, const std::string& series, SpeedChoice choice, double
   r.spec.series = series;
   r.spec.label = series + " " + std::to_string(v);
   r.spec.speed = choice;
-  r.speed_mps = v;
+  r.stw_mps = v;
   r.status = CaseStatus::kOk;
   r.quick.feasible = range_m > 0;
   r.quick.range_m = range_m;

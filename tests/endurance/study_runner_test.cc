@@ -40,7 +40,7 @@ Study SmallStudy() {
       CaseSpec c;
       c.capacity_kWh = kWh;
       c.hotel_W = 2000;
-      c.speed_mps = v;
+      c.stw_mps = v;
       c.label = std::to_string(kWh) + " kWh, " + std::to_string(v) + " m/s";
       c.series = std::to_string(kWh);
       s.cases.push_back(c);
@@ -62,7 +62,7 @@ TEST(StudyRunner, QuickModelAndFullSimulationAgreeWithinTwoPercentInRange) {
   CaseSpec c;
   c.capacity_kWh = 250;
   c.hotel_W = 2000;
-  c.speed_mps = 2.0;
+  c.stw_mps = 2.0;
   c.confirm = true;
   const CaseResult r = RunCase(t.vehicle, t.gains, o, c, 0);
   ASSERT_EQ(r.status, CaseStatus::kOk) << r.message;
@@ -71,7 +71,7 @@ TEST(StudyRunner, QuickModelAndFullSimulationAgreeWithinTwoPercentInRange) {
       << "quick " << r.quick.range_m / 1e3 << " km, full " << r.full->range_m / 1e3 << " km";
   EXPECT_NEAR(r.full->endurance_s / r.quick.endurance_s, 1.0, kQuickVsFullTolerance);
   // The loop held the set point over ground.
-  EXPECT_NEAR(r.full->ground_speed_mps, 2.0, 0.01);
+  EXPECT_NEAR(r.full->sog_mps, 2.0, 0.01);
   EXPECT_GE(r.full->window_m, 4000);
   EXPECT_NEAR(r.range_difference, r.full->range_m / r.quick.range_m - 1, 1e-15);
 }
@@ -84,12 +84,12 @@ TEST(StudyRunner, InAHeadCurrentTheLoopHoldsSpeedOverGroundAndTheModelsAgree) {
   CaseSpec c;
   c.capacity_kWh = 170;
   c.hotel_W = 2000;
-  c.speed_mps = 2.0;
+  c.stw_mps = 2.0;
   c.current_mps = -0.3;
   c.confirm = true;
   const CaseResult r = RunCase(t.vehicle, t.gains, o, c, 0);
   ASSERT_EQ(r.status, CaseStatus::kOk) << r.message;
-  EXPECT_NEAR(r.full->ground_speed_mps, 1.7, 0.01);
+  EXPECT_NEAR(r.full->sog_mps, 1.7, 0.01);
   EXPECT_NEAR(r.full->range_m / r.quick.range_m, 1.0, kQuickVsFullTolerance);
 }
 
@@ -110,7 +110,7 @@ TEST(StudyRunner, SameOutputWhateverTheThreadCount) {
     EXPECT_EQ(b.cases[i].spec.label, s.cases[i].label);
     // Bit for bit: every case is computed the same way on any thread.
     EXPECT_EQ(a.cases[i].quick.range_m, b.cases[i].quick.range_m);
-    EXPECT_EQ(a.cases[i].optimal.speed_mps, b.cases[i].optimal.speed_mps);
+    EXPECT_EQ(a.cases[i].optimal.stw_mps, b.cases[i].optimal.stw_mps);
     EXPECT_EQ(a.cases[i].status, CaseStatus::kOk) << a.cases[i].message;
   }
   EXPECT_EQ(a.ok, static_cast<int>(s.cases.size()));
@@ -130,7 +130,7 @@ TEST(StudyRunner, SharedSteadyTablesGiveEachCaseItsOwnTablesFigures) {
     const CaseResult own = RunCase(t.vehicle, t.gains, s.options, s.cases[i], static_cast<int>(i));
     EXPECT_EQ(shared.cases[i].quick.power_W, own.quick.power_W) << i;
     EXPECT_EQ(shared.cases[i].quick.range_m, own.quick.range_m) << i;
-    EXPECT_EQ(shared.cases[i].optimal.speed_mps, own.optimal.speed_mps) << i;
+    EXPECT_EQ(shared.cases[i].optimal.stw_mps, own.optimal.stw_mps) << i;
   }
 }
 

@@ -19,8 +19,8 @@ LogFitResult MakeFit(int runs, int n, double phi, double noise_rad,
   for (int r = 0; r < runs; ++r) {
     RunResiduals rr;
     rr.label = "run " + std::to_string(r);
-    rr.mean_speed_mps = 1.2 + 0.3 * r;
-    rr.mean_rpm = 120 * rr.mean_speed_mps;
+    rr.mean_stw_mps = 1.2 + 0.3 * r;
+    rr.mean_rpm = 120 * rr.mean_stw_mps;
     rr.mean_depth_m = 20 + 5 * r;
     rr.mean_heading_rad = r * M_PI / 2;
     double e = 0;

@@ -37,7 +37,7 @@ Vehicle TruthFolder(double dx_m, const std::string& tag) {
 }
 
 struct Leg {
-  double speed_mps, heading_deg;
+  double stw_mps, heading_deg;
 };
 
 // Four legs on four headings at two speeds, each with a 5 m depth step, a 30 deg heading step
@@ -50,7 +50,7 @@ std::vector<LoggedRun> Fly(const Vehicle& truth, const Eigen::Vector3d& current_
     m.name = "leg";
     m.start_depth_m = 50;
     m.start_heading_rad = legs[k].heading_deg / kDegPerRad;
-    m.start_speed_mps = legs[k].speed_mps;
+    m.start_stw_mps = legs[k].stw_mps;
     m.environment.current_N_mps = current_N_mps;
     m.mode = NavigationMode::kHeading;
     auto sp = [&](double t, double depth, double dpsi_deg, double dspeed) {
@@ -59,7 +59,7 @@ std::vector<LoggedRun> Fly(const Vehicle& truth, const Eigen::Vector3d& current_
       ts.set_points.depth_m = depth;
       ts.set_points.heading_rad = (legs[k].heading_deg + dpsi_deg) / kDegPerRad;
       ts.set_points.speed_control = true;
-      ts.set_points.speed_mps = legs[k].speed_mps + dspeed;
+      ts.set_points.sog_mps = legs[k].stw_mps + dspeed;
       return ts;
     };
     const double T = seconds;

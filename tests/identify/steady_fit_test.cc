@@ -46,17 +46,17 @@ const ControllerGains& FileGains() {
   return g;
 }
 
-// One row of a steady table: level flight at `speed_mps` over ground (still water) held by
+// One row of a steady table: level flight at `stw_mps` over ground (still water) held by
 // the vehicle's control computer with `gains`, averaged once settled.
-SteadyRun FlyRow(const ControllerGains& gains, double speed_mps) {
+SteadyRun FlyRow(const ControllerGains& gains, double stw_mps) {
   MissionSpec spec;
   spec.name = "steady row";
   spec.start_depth_m = 50;
-  spec.start_speed_mps = speed_mps;
+  spec.start_stw_mps = stw_mps;
   spec.mode = NavigationMode::kPilot;
   TimedSetPoints sp;
   sp.set_points.depth_m = 50;
-  sp.set_points.speed_mps = speed_mps;
+  sp.set_points.sog_mps = stw_mps;
   spec.schedule = {sp};
   spec.output_interval_s = 2;
   spec.stop.max_time_s = kFlightS;
@@ -76,10 +76,10 @@ SteadyRun FlyRow(const ControllerGains& gains, double speed_mps) {
     ++n;
   }
   SteadyRun row;
-  row.label = "flown at " + std::to_string(speed_mps);
-  row.speed_setpoint_mps = speed_mps;
-  row.speed_mps = stw / n;
-  row.speed_sigma_mps = kSpeedSigma;
+  row.label = "flown at " + std::to_string(stw_mps);
+  row.sog_setpoint_mps = stw_mps;
+  row.stw_mps = stw / n;
+  row.stw_sigma_mps = kSpeedSigma;
   row.rpm = rpm / n;
   row.rpm_sigma = kRpmSigma;
   row.has_pitch = true;

@@ -34,14 +34,14 @@ std::string PilotMission() {
 description: "a mission of every pilot-mode key"
 vehicle: {}
 controller: {{rate_hz: 4, mode: no_roll}}
-start: {{north_m: 10, east_m: -5, depth_m: 10, heading_deg: 90, speed_mps: 1.5}}
+start: {{north_m: 10, east_m: -5, depth_m: 10, heading_deg: 90, stw_mps: 1.5}}
 environment:
   water_density_kgpm3: 1020
   current: {{speed_mps: 0.2, towards_deg: 90}}
 navigation:
   mode: pilot
   schedule:
-    - {{t_s: 0, depth_m: 10, heading_deg: 90, speed_mps: 1.5}}
+    - {{t_s: 0, depth_m: 10, heading_deg: 90, sog_mps: 1.5}}
     - {{t_s: 30, depth_m: 12, pitch_deg: 2}}
     - {{t_s: 60, depth_m: 10, rpm: 900}}
 ballast:
@@ -70,12 +70,12 @@ std::string WaypointMission() {
   const GeoPoint far = Geodesic(kStart, 60, 10000);
   return fmt::format(R"(name: waypoint_test
 vehicle: {}
-start: {{latitude_deg: {}, longitude_deg: {}, depth_m: 5, heading_deg: 0, speed_mps: 1.5}}
+start: {{latitude_deg: {}, longitude_deg: {}, depth_m: 5, heading_deg: 0, stw_mps: 1.5}}
 navigation:
   mode: waypoint
   waypoints:
-    - {{latitude_deg: {:.10f}, longitude_deg: {:.10f}, depth_m: 8, speed_mps: 1.5}}
-    - {{north_m: 0, east_m: 0, speed_mps: 1.2}}
+    - {{latitude_deg: {:.10f}, longitude_deg: {:.10f}, depth_m: 8, sog_mps: 1.5}}
+    - {{north_m: 0, east_m: 0, sog_mps: 1.2}}
   acceptance_radius_m: 10
   lookahead_m: 15
   integral_gain: 0
@@ -107,7 +107,7 @@ TEST(MissionReader, PilotMissionReadsWithUnitsConverted) {
   EXPECT_DOUBLE_EQ(s.schedule[1].set_points.heading_rad, 90 * kRad) << "inherited";
   EXPECT_DOUBLE_EQ(s.schedule[1].set_points.pitch_rad, 2 * kRad);
   EXPECT_TRUE(s.schedule[1].set_points.speed_control);
-  EXPECT_EQ(s.schedule[1].set_points.speed_mps, 1.5) << "inherited";
+  EXPECT_EQ(s.schedule[1].set_points.sog_mps, 1.5) << "inherited";
   EXPECT_FALSE(s.schedule[2].set_points.speed_control);
   EXPECT_EQ(s.schedule[2].set_points.rpm, 900);
   ASSERT_EQ(s.ballast.size(), 2u);
@@ -154,7 +154,7 @@ TEST(MissionReader, GeographicWaypointRoundTripsThroughTheLocalPlane) {
 
   EXPECT_EQ(w.depth_m, 8);
   EXPECT_EQ(s.waypoints[1].depth_m, 8) << "inherited";
-  EXPECT_EQ(s.waypoints[1].speed_mps, 1.2);
+  EXPECT_EQ(s.waypoints[1].sog_mps, 1.2);
   EXPECT_EQ(s.guidance.acceptance_radius_m, 10);
   EXPECT_EQ(s.guidance.integral_gain, 0);
   EXPECT_EQ(s.payload.initial_kg, 0.5);
@@ -228,13 +228,27 @@ TEST(MissionReaderError, UnknownKeyInAListEntry) {
 }
 
 TEST(MissionReaderError, MissingKeyPointsAtTheLookAlike) {
-  const Outcome o = ReadPilotEdited("east_m: -5, depth_m: 10, heading_deg: 90, speed_mps: 1.5}",
+  const Outcome o = ReadPilotEdited("east_m: -5, depth_m: 10, heading_deg: 90, stw_mps: 1.5}",
       "east_m: -5, depth_m: 10, heading_deg: 90, speed: 1.5}", "start: {north_m");
   EXPECT_EQ(o.message,
       o.at +
-          "key 'start.speed_mps' is missing: expected a number in (0.05, 10] (through the water; "
+          "key 'start.stw_mps' is missing: expected a number in (0.05, 10] (through the water; "
           "the vehicle starts trimmed at it) (is 'speed' on line " +
           std::to_string(LineOf(PilotMission(), "start: {north_m")) + " a misspelling?)");
+}
+
+// Speeds name their frame: a file with the old key is refused by name, not read.
+TEST(MissionReaderError, TheOldSpeedKeysAreRefusedWithTheirNewNames) {
+  Outcome o = ReadPilotEdited(
+      "heading_deg: 90, stw_mps: 1.5}", "heading_deg: 90, speed_mps: 1.5}", "start: {north_m");
+  EXPECT_EQ(o.message, o.at +
+                           "key 'start.speed_mps' = 1.5: expected 'stw_mps' instead: key 'speed_mps' "
+                           "was renamed to 'stw_mps' (the start speed through the water)");
+  o = ReadPilotEdited("{t_s: 0, depth_m: 10, heading_deg: 90, sog_mps: 1.5}",
+      "{t_s: 0, depth_m: 10, heading_deg: 90, speed_mps: 1.5}");
+  EXPECT_EQ(o.message, o.at +
+                           "key 'navigation.schedule[0].speed_mps' = 1.5: expected 'sog_mps' instead: "
+                           "key 'speed_mps' was renamed to 'sog_mps' (the speed-over-ground set point)");
 }
 
 TEST(MissionReaderError, TextForANumber) {
@@ -259,18 +273,18 @@ TEST(MissionReaderError, OutOfRange) {
 
 TEST(MissionReaderError, BothAlternatives) {
   const Outcome o = ReadPilotEdited(
-      "{t_s: 60, depth_m: 10, rpm: 900}", "{t_s: 60, depth_m: 10, rpm: 900, speed_mps: 2}");
+      "{t_s: 60, depth_m: 10, rpm: 900}", "{t_s: 60, depth_m: 10, rpm: 900, sog_mps: 2}");
   EXPECT_EQ(o.message,
       o.at +
-          "key 'navigation.schedule[2].rpm' = 900: expected either speed_mps (a speed-over-ground "
+          "key 'navigation.schedule[2].rpm' = 900: expected either sog_mps (a speed-over-ground "
           "set point) or rpm (a direct propeller command), not both");
 }
 
 TEST(MissionReaderError, NeitherAlternativeOnTheFirstEntry) {
-  const Outcome o = ReadPilotEdited("{t_s: 0, depth_m: 10, heading_deg: 90, speed_mps: 1.5}",
-      "{t_s: 0, depth_m: 10, heading_deg: 90}");
+  const Outcome o = ReadPilotEdited(
+      "{t_s: 0, depth_m: 10, heading_deg: 90, sog_mps: 1.5}", "{t_s: 0, depth_m: 10, heading_deg: 90}");
   EXPECT_EQ(o.message, o.at +
-                           "key 'navigation.schedule[0].speed_mps' is missing: expected speed_mps (a "
+                           "key 'navigation.schedule[0].sog_mps' is missing: expected sog_mps (a "
                            "speed-over-ground set point) or rpm (a direct propeller command)");
 }
 

@@ -29,11 +29,11 @@ std::string DiveMission() {
   return fmt::format(R"(name: io_test
 vehicle: {}
 origin: {{latitude_deg: 45.0, longitude_deg: -63.0}}
-start: {{north_m: 0, east_m: 0, depth_m: 4, heading_deg: 0, speed_mps: 1.5}}
+start: {{north_m: 0, east_m: 0, depth_m: 4, heading_deg: 0, stw_mps: 1.5}}
 navigation:
   mode: pilot
   schedule:
-    - {{t_s: 0, depth_m: 4, heading_deg: 0, speed_mps: 1.5}}
+    - {{t_s: 0, depth_m: 4, heading_deg: 0, sog_mps: 1.5}}
     - {{t_s: 20, depth_m: 14}}
     - {{t_s: 100, depth_m: 4}}
 output: {{interval_s: 1}}
@@ -140,7 +140,7 @@ TEST(MissionResultIo, PilotSummaryReadsBackWithItsTrim) {
   in.vehicle = "minimal";
   in.vehicle_folder = Fixture();
   in.duration_s = 20;
-  in.start_speed_mps = 1.5;
+  in.start_stw_mps = 1.5;
   in.depth_m = 10;
   const PilotFlight f = FlyPilotInputs(in);
   ASSERT_EQ(f.result.status, PilotStatus::kDone) << f.result.message;
@@ -149,7 +149,7 @@ TEST(MissionResultIo, PilotSummaryReadsBackWithItsTrim) {
   EXPECT_TRUE(s.open_loop);
   EXPECT_EQ(s.status, "done");
   ASSERT_TRUE(s.initial_trim.has_value());
-  EXPECT_NEAR(s.initial_trim->speed_mps, f.result.trim.speed_mps, Half(4));
+  EXPECT_NEAR(s.initial_trim->stw_mps, f.result.trim.stw_mps, Half(4));
   EXPECT_NEAR(s.initial_trim->rpm, f.result.trim.rpm, Half(3));
   EXPECT_NEAR(s.summary.duration_s, 20, Half(3));
   EXPECT_NEAR(s.summary.extremes.max_depth_m, f.result.summary.extremes.max_depth_m, Half(3));

@@ -20,7 +20,7 @@ const fs::path kExamples = fs::path(SIMAUV_DATA_DIR).parent_path() / "missions" 
 constexpr const char* kBase = R"(name: test
 vehicle: minimal
 objective: min_energy
-speed_mps: {min: 0.5, max: 2.0}
+stw_mps: {min: 0.5, max: 2.0}
 battery:
   capacity_kWh: 2
   reserve_fraction: 0.1
@@ -167,8 +167,12 @@ INSTANTIATE_TEST_SUITE_P(Cases, ProblemReaderErrors,
             ":22: key 'round_trip' = {return_payload_kg: 0}: expected no round_trip section unless "
             "objective is "
             "round_trip"},
-        BadCase{"speed_bounds", "speed_mps: {min: 0.5, max: 2.0}", "speed_mps: {min: 2.5, max: 2.0}",
-            ":4: key 'speed_mps.max' = 2.0: expected a speed above min (2.5 m/s)"},
+        BadCase{"speed_bounds", "stw_mps: {min: 0.5, max: 2.0}", "stw_mps: {min: 2.5, max: 2.0}",
+            ":4: key 'stw_mps.max' = 2.0: expected a speed above min (2.5 m/s)"},
+        BadCase{"old_speed_key", "stw_mps: {min: 0.5, max: 2.0}", "speed_mps: {min: 0.5, max: 2.0}",
+            ":4: key 'speed_mps' = {min: 0.5, max: 2.0}: expected 'stw_mps' instead: key 'speed_mps' "
+            "was "
+            "renamed to 'stw_mps' (the bounds on the speed through the water)"},
         BadCase{"no_vehicle", "vehicle: minimal\n", "", ": key 'vehicle' is missing: expected text"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
 

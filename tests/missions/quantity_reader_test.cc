@@ -111,10 +111,10 @@ TEST(MapReader, EveryAccessorsErrorNamesFileLineKeyValueAndExpectation) {
           },
           3, "planes[1].area_m2", "-1", "a number > 0"},
       {"table columns of unequal length",
-          "curve:\n  source: paper\n  speed_mps: [1, 2, 3]\n  rpm: [100, 200]\n",
+          "curve:\n  source: paper\n  stw_mps: [1, 2, 3]\n  rpm: [100, 200]\n",
           [](MapReader& r) {
             MapReader t = r.Table("curve");
-            t.Column("speed_mps");
+            t.Column("stw_mps");
             t.Column("rpm");
           },
           4, "curve.rpm", "[100, 200]", "3"},
@@ -196,7 +196,7 @@ TEST(NearestName, ShortNamesAllowOneEditOnly) {
 }
 
 TEST(NearestName, PrefersTheCloserCandidate) {
-  EXPECT_EQ(NearestName("speedd", {"speed_mps", "speed"}), "speed");
+  EXPECT_EQ(NearestName("speedd", {"stw_mps", "speed"}), "speed");
 }
 
 }  // namespace

@@ -78,7 +78,7 @@ inline ScheduleRecord SampleScheduleRecord() {
   r.defect.max_defect = 2e-7;
   r.defect.substeps = 400;
   r.constant.feasible = true;
-  r.constant.speed_mps = 1.95;
+  r.constant.stw_mps = 1.95;
   r.constant.range_m = r.range_m;
   r.constant.energy_J = 1.001 * e;
   r.constant.duration_s = 1.02 * t;
@@ -110,7 +110,7 @@ inline double SamplePower_W(double v) { return 2041 + 145 * v * v * v; }
 
 inline void CruiseFiguresOf(endurance::CruiseFigures& q, double v, double P, double E, double route) {
   q.feasible = true;
-  q.speed_mps = q.ground_speed_mps = v;
+  q.stw_mps = q.sog_mps = v;
   q.rpm = 110 * v;
   q.power_W = P;
   q.endurance_s = E / P;
@@ -129,14 +129,14 @@ inline StudyCaseRecord SampleCase(int index, double kWh, double v, const std::st
   c.label = fmt::format("{:g} kWh, {:g} m/s", kWh, v);
   c.status = "ok";
   c.speed_choice = choice;
-  c.speed_mps = v;
+  c.stw_mps = v;
   c.conditions.capacity_J = c.conditions.effective_capacity_J = c.conditions.usable_J = kWh * 3.6e6;
   c.conditions.hotel_W = 2000;
   c.conditions.ballast.payload_kg = 0;
   const double P = SamplePower_W(v), E = kWh * 3.6e6, route = 450e3;
   CruiseFiguresOf(c.quick, v, P, E, route);
   c.optimal.ok = true;
-  c.optimal.speed_mps = 1.917;
+  c.optimal.stw_mps = 1.917;
   c.optimal.energy_per_m_J = SamplePower_W(1.917) / 1.917;
   c.optimal.lower_mps = 0.3, c.optimal.upper_mps = 3.0;
   CruiseFiguresOf(c.at_optimal, 1.917, SamplePower_W(1.917), E, route);
@@ -174,10 +174,10 @@ inline StudyRecord SampleStudyRecord() {
   r.confirmed = 1;
   r.max_abs_range_difference = 0.01;
   endurance::DesignPointSummary d;
-  d.speed_mps = 2.0;
+  d.stw_mps = 2.0;
   d.range_m = 450e3;
   for (const StudyCaseRecord& x : r.case_records)
-    if (x.speed_choice == "fixed" && x.speed_mps == 2.0)
+    if (x.speed_choice == "fixed" && x.stw_mps == 2.0)
       d.at_design_speed.push_back({x.series, x.index, true, x.quick.range_m,
           x.quick.range_m >= d.range_m, x.quick.range_m / d.range_m - 1});
   r.design_point = d;
@@ -185,7 +185,7 @@ inline StudyRecord SampleStudyRecord() {
   for (const StudyCaseRecord& x : r.case_records)
     if (x.quick.range_m > best->quick.range_m) best = &x;
   r.longest_range =
-      endurance::LongestRange{best->index, best->label, best->quick.range_m, best->speed_mps};
+      endurance::LongestRange{best->index, best->label, best->quick.range_m, best->stw_mps};
   r.configuration = {{"quick_model", "steady"}, {"route_length_km", 450.0}, {"cases", {1, 2}}};
   return r;
 }

@@ -45,7 +45,7 @@ TEST(ScheduleIo, WhatIsWrittenReadsBackAsTheSameRecord) {
   EXPECT_TRUE(b.defect.computed);
   EXPECT_EQ(b.defect.substeps, a.defect.substeps);
   EXPECT_TRUE(b.constant.feasible);
-  EXPECT_NEAR(b.constant.speed_mps, a.constant.speed_mps, 0.5e-6);
+  EXPECT_NEAR(b.constant.stw_mps, a.constant.stw_mps, 0.5e-6);
   EXPECT_EQ(b.gain_measure, "energy_fraction");
   EXPECT_NEAR(b.gain_fraction, a.gain_fraction, 0.5e-6);
   EXPECT_FALSE(b.infeasibility.has_value());

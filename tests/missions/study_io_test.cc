@@ -45,7 +45,7 @@ TEST(StudyIo, WhatIsWrittenReadsBackAsTheSameRecord) {
   EXPECT_NEAR(b.max_abs_range_difference, 0.01, 1e-6);
   EXPECT_NEAR(b.requirement, endurance::kQuickVsFullRequirement, 1e-12);
   ASSERT_TRUE(b.design_point.has_value());
-  EXPECT_DOUBLE_EQ(b.design_point->speed_mps, 2.0);
+  EXPECT_DOUBLE_EQ(b.design_point->stw_mps, 2.0);
   ASSERT_EQ(b.design_point->at_design_speed.size(), 2u);
   EXPECT_EQ(b.design_point->at_design_speed[0].series, "150 kWh");
   EXPECT_FALSE(b.design_point->at_design_speed[0].meets_design_range);
@@ -82,10 +82,9 @@ TEST(StudyIo, CasesCsvCarriesRangeAsUsableEnergyTimesSpeedOverPower) {
   for (const StudyCaseRow& r : b.case_rows) {
     EXPECT_EQ(r.label, b.case_records[r.index].label);
     // cases.csv rounds ranges to 1 m, energies per km to 0.01 Wh/km.
-    EXPECT_NEAR(
-        r.range_km, r.usable_kWh * 3.6e6 * r.speed_mps / SamplePower_W(r.speed_mps) / 1e3, 0.5e-3)
+    EXPECT_NEAR(r.range_km, r.usable_kWh * 3.6e6 * r.stw_mps / SamplePower_W(r.stw_mps) / 1e3, 0.5e-3)
         << r.label;
-    EXPECT_NEAR(r.energy_Wh_per_km, SamplePower_W(r.speed_mps) / r.speed_mps / 3.6, 0.5e-2) << r.label;
+    EXPECT_NEAR(r.energy_Wh_per_km, SamplePower_W(r.stw_mps) / r.stw_mps / 3.6, 0.5e-2) << r.label;
     EXPECT_EQ(r.confirmed, r.index == 6) << r.label;
     EXPECT_EQ(std::isfinite(r.full_range_km), r.index == 6) << r.label;
     EXPECT_EQ(r.status, "ok");

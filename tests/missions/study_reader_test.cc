@@ -24,7 +24,7 @@ const fs::path kShipped =
 const char* kGood = R"(name: test study
 vehicle: theseus
 route_length_km: 300
-design_point: {speed_mps: 2.0, range_km: 450}
+design_point: {stw_mps: 2.0, range_km: 450}
 base:
   hotel_W: 1500
   current_mps: -0.1
@@ -32,9 +32,9 @@ sweep:
   battery:
     - {label: "small", capacity_kWh: 100}
     - {capacity_kWh: 200, capacity_fraction: 0.9, confirm: true}
-  speed_mps: {from: 1.0, to: 2.0, step: 0.5, extra: [optimal]}
+  stw_mps: {from: 1.0, to: 2.0, step: 0.5, extra: [optimal]}
 cases:
-  - {speed_mps: schedule, capacity_kWh: 250}
+  - {stw_mps: schedule, capacity_kWh: 250}
 )";
 
 // Expects ReadStudy to throw InputError whose message names file:line, the key and a piece
@@ -57,7 +57,7 @@ TEST(StudyReader, ShippedTheseusStudy) {
   const endurance::Study& s = sf.study;
   EXPECT_EQ(sf.vehicle, "theseus");
   ASSERT_TRUE(s.options.design_point.has_value());
-  EXPECT_DOUBLE_EQ(s.options.design_point->speed_mps, 2.0);
+  EXPECT_DOUBLE_EQ(s.options.design_point->stw_mps, 2.0);
   EXPECT_DOUBLE_EQ(s.options.design_point->range_m, 450e3);
   EXPECT_DOUBLE_EQ(s.options.route_length_m, 450e3);
   ASSERT_EQ(s.axes.size(), 2u);
@@ -82,7 +82,7 @@ TEST(StudyReader, ExpandsTheSweepLastAxisFastestThenTheCases) {
   EXPECT_DOUBLE_EQ(c[0].hotel_W, 1500);
   EXPECT_DOUBLE_EQ(c[0].current_mps, -0.1);
   EXPECT_FALSE(c[0].confirm);
-  EXPECT_DOUBLE_EQ(c[1].speed_mps, 1.5);
+  EXPECT_DOUBLE_EQ(c[1].stw_mps, 1.5);
   EXPECT_EQ(c[3].speed, SpeedChoice::kOptimal);
   EXPECT_EQ(c[4].series, "200 kWh, health 0.9");
   EXPECT_DOUBLE_EQ(c[4].capacity_fraction, 0.9);
@@ -109,14 +109,13 @@ TEST(StudyReader, BadInputNamesFileLineKeyAndExpectation) {
   ExpectError(write(t), LineOf(t, "hotel_W: -5"), "base.hotel_W", "a hotel load in W >= 0");
 
   t = Replace(good, "extra: [optimal]", "extra: [fastest]");
-  ExpectError(
-      write(t), LineOf(t, "extra: [fastest]"), "sweep.speed_mps.extra[0]", "optimal or schedule");
+  ExpectError(write(t), LineOf(t, "extra: [fastest]"), "sweep.stw_mps.extra[0]", "optimal or schedule");
 
   t = Replace(good, "to: 2.0", "to: 0.5");
-  ExpectError(write(t), LineOf(t, "to: 0.5"), "sweep.speed_mps.to", "a number >= from (1)");
+  ExpectError(write(t), LineOf(t, "to: 0.5"), "sweep.stw_mps.to", "a number >= from (1)");
 
   t = Replace(good, "step: 0.5", "step: 0");
-  ExpectError(write(t), LineOf(t, "step: 0"), "sweep.speed_mps.step", "a step > 0");
+  ExpectError(write(t), LineOf(t, "step: 0"), "sweep.stw_mps.step", "a step > 0");
 
   t = Replace(good, "capacity_fraction: 0.9", "capacity_fraction: 1.2");
   ExpectError(
@@ -125,8 +124,7 @@ TEST(StudyReader, BadInputNamesFileLineKeyAndExpectation) {
   t = Replace(good, "{capacity_kWh: 200, capacity_fraction: 0.9, confirm: true}", "200");
   ExpectError(write(t), LineOf(t, "- 200"), "sweep.battery[1]", "a mapping");
 
-  t = Replace(
-      good, "{speed_mps: schedule, capacity_kWh: 250}", "{speed_mps: schedule, capacity_kwh: 250}");
+  t = Replace(good, "{stw_mps: schedule, capacity_kWh: 250}", "{stw_mps: schedule, capacity_kwh: 250}");
   ExpectError(
       write(t), LineOf(t, "capacity_kwh: 250"), "cases[0].capacity_kwh", "did you mean 'capacity_kWh'");
 
@@ -142,8 +140,20 @@ TEST(StudyReader, BadInputNamesFileLineKeyAndExpectation) {
   t = Replace(good, "design_point:", "quick_model: exact\ndesign_point:");
   ExpectError(write(t), LineOf(t, "quick_model: exact"), "quick_model", "one of steady | trim");
 
-  t = Replace(good, "speed_mps: {from", "speed: {from");
+  t = Replace(good, "stw_mps: {from", "speed: {from");
   ExpectError(write(t), LineOf(t, "speed: {from"), "sweep.speed", "a list of mappings of case keys");
+
+  // Speeds name their frame: the old keys are refused by name, with the new one.
+  t = Replace(good, "stw_mps: {from", "speed_mps: {from");
+  ExpectError(write(t), LineOf(t, "speed_mps: {from"), "sweep.speed_mps",
+      "expected 'stw_mps' instead: key 'speed_mps' was renamed to 'stw_mps' (the speed through the "
+      "water)");
+  t = Replace(good, "design_point: {stw_mps", "design_point: {speed_mps");
+  ExpectError(
+      write(t), LineOf(t, "design_point:"), "design_point.speed_mps", "was renamed to 'stw_mps'");
+  t = Replace(good, "{stw_mps: schedule", "{speed_mps: schedule");
+  ExpectError(
+      write(t), LineOf(t, "{speed_mps: schedule"), "cases[0].speed_mps", "was renamed to 'stw_mps'");
 }
 
 TEST(StudyReader, SyntaxErrorsAndMissingFilesAreLocated) {

@@ -24,7 +24,7 @@ const std::vector<std::string> kPlant = {"t_s", "north_m", "east_m", "depth_m", 
     "starboard_sternplane_deg", "starboard_sternplane_cmd_deg", "port_sternplane_deg",
     "port_sternplane_cmd_deg"};
 const std::vector<std::string> kClosedLoop = {"depth_sp_m", "heading_sp_deg", "pitch_sp_deg",
-    "speed_sp_mps", "rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg", "fore_cmd_kg",
+    "sog_sp_mps", "rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg", "fore_cmd_kg",
     "aft_cmd_kg", "payload_kg", "cross_track_m", "leg", "distance_ground_m", "distance_water_m"};
 const std::vector<std::string> kGeographic = {"latitude_deg", "longitude_deg"};
 

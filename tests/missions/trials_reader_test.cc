@@ -106,12 +106,22 @@ TEST(IdentifyTrialsReader, SteadyTableReadsTable1AndRejectsNegativeSigma) {
   const SteadyRunTable t = ReadSteadyRuns(fs::path(SIMAUV_DATA_DIR) / "trials" / "theseus_table1.csv");
   ASSERT_EQ(t.rows.size(), 2u);
   EXPECT_DOUBLE_EQ(t.rows[1].at("pitch_deg"), -0.90);
-  const fs::path p = Write("steady.csv", "speed_mps,rpm,rpm_sigma\n1.5,170,-1\n");
+  const fs::path p = Write("steady.csv", "stw_mps,rpm,rpm_sigma\n1.5,170,-1\n");
   const std::string e = ErrorOf(p, true);
   EXPECT_NE(e.find(p.string() + ":2"), std::string::npos) << e;
   EXPECT_NE(e.find("rpm_sigma"), std::string::npos) << e;
-  const fs::path q = Write("steady_units.csv", "speed_kn,rpm\n3,170\n");
-  EXPECT_NE(ErrorOf(q, true).find("speed_mps"), std::string::npos) << ErrorOf(q, true);
+  const fs::path q = Write("steady_units.csv", "stw_kn,rpm\n3,170\n");
+  EXPECT_NE(ErrorOf(q, true).find("stw_mps"), std::string::npos) << ErrorOf(q, true);
+}
+
+// Speeds name their frame: a table with the old columns is refused by name, at its header line.
+TEST(IdentifyTrialsReader, SteadyTableWithTheOldSpeedColumnsIsRefused) {
+  const fs::path p =
+      Write("steady_old.csv", "# a comment\nspeed_setpoint_mps,speed_mps,rpm\n1.5,1.53,170\n");
+  const std::string e = ErrorOf(p, true);
+  EXPECT_EQ(e, p.string() +
+                   ":2: column 'speed_setpoint_mps': expected column sog_setpoint_mps (the "
+                   "speed-over-ground set point) instead: 'speed_setpoint_mps' was renamed");
 }
 
 }  // namespace

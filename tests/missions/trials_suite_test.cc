@@ -30,7 +30,7 @@ TEST(TrialsSuite, ShippedSuiteReads) {
   EXPECT_TRUE(s.level_calibration);
   EXPECT_FALSE(s.dive_climb_calibration);
   EXPECT_TRUE(s.figure3.has_value());
-  EXPECT_DOUBLE_EQ(s.dive_climb[2].speed_mps, 2.3);
+  EXPECT_DOUBLE_EQ(s.dive_climb[2].sog_setpoint_mps, 2.3);
   EXPECT_NEAR(s.fit.sigmas.trajectory_rad * kDegPerRad, 0.3, 1e-12);
   EXPECT_FALSE(s.fit.candidates.empty());
   // Table 2's trials figures become the fit's measurements in SI (paper: 2.0 m/s climb 7.1 deg).

@@ -19,7 +19,7 @@ TrimTable Table(const std::vector<double>& speeds) {
   for (double v : speeds) {
     TrimRow r;
     r.trim.converged = true;
-    r.trim.speed_mps = v;
+    r.trim.stw_mps = v;
     r.trim.pitch_rad = 0.01;
     r.trim.plane_rad = {-0.02};
     r.trim.electrical_power_W = 2000 + 150 * v * v * v;

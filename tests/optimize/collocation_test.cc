@@ -34,8 +34,8 @@ struct Case {
 PlanningProblem MakePlan(const Vehicle& v, const Case& c) {
   SpeedProblem p;
   p.objective = c.max_range ? Objective::kMaxRange : Objective::kMinTime;
-  p.speed_min_mps = 0.3;
-  p.speed_max_mps = 3.5;  // beyond the motor's top speed: the rows or the bound matter
+  p.stw_min_mps = 0.3;
+  p.stw_max_mps = 3.5;  // beyond the motor's top speed: the rows or the bound matter
   p.battery.capacity_J = 5e3 * 3600;
   p.battery.model = c.battery;
   p.battery.peukert_exponent = 1.15;
@@ -102,7 +102,7 @@ TEST_P(CollocationDerivatives, JacobianMatchesCentralDifferences) {
   o.scheme = GetParam().scheme;
   o.motor_limit = GetParam().motor;
   CollocationGuess g;
-  g.speed_mps.assign(plan.segments.size(), 1.2);
+  g.stw_mps.assign(plan.segments.size(), 1.2);
   g.free_length_m = 30e3;
   const CollocationProblem nlp(plan, o, g);
   const std::vector<double> x = Perturbed(nlp, 7);
@@ -135,7 +135,7 @@ TEST_P(CollocationDerivatives, HessianMatchesDifferencesOfTheJacobian) {
   o.scheme = GetParam().scheme;
   o.motor_limit = GetParam().motor;
   CollocationGuess g;
-  g.speed_mps.assign(plan.segments.size(), 1.2);
+  g.stw_mps.assign(plan.segments.size(), 1.2);
   g.free_length_m = 30e3;
   const CollocationProblem nlp(plan, o, g);
   const std::vector<double> x = Perturbed(nlp, 11);
@@ -188,7 +188,7 @@ TEST(CollocationMotorLimit, RowsAndSpeedBoundGiveTheSameFastestSchedule) {
   const Vehicle v = testing::MakeTestTorpedo();
   SpeedProblem p;
   p.objective = Objective::kMinTime;
-  p.speed_max_mps = 3.5;
+  p.stw_max_mps = 3.5;
   p.battery.capacity_J = 50e3 * 3600;
   Leg leg;
   leg.length_m = 20e3;
@@ -203,7 +203,7 @@ TEST(CollocationMotorLimit, RowsAndSpeedBoundGiveTheSameFastestSchedule) {
     o.nodes = 30;
     o.motor_limit = motor;
     CollocationGuess g;
-    g.speed_mps = {1.5};
+    g.stw_mps = {1.5};
     const CollocationProblem nlp(plan, o, g);
     EXPECT_EQ(nlp.NumMotorLimitPoints() > 0, motor == MotorLimit::kRows);
     // The speed bound's multiplier is small in a least-time problem, so Ipopt's default 1e-8

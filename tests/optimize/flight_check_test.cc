@@ -25,7 +25,7 @@ constexpr double kTimeTolerance = 0.02;
 SpeedProblem TwoLegs() {
   SpeedProblem p;
   p.objective = Objective::kMinEnergy;
-  p.speed_max_mps = 2.6;
+  p.stw_max_mps = 2.6;
   p.battery.capacity_J = 10e3 * 3600;
   Leg a;
   a.length_m = 8e3;
@@ -86,7 +86,7 @@ TEST(FlightCheck, TheseusFlownByItsOwnControllerUsesThePredictedEnergy) {
   const ControllerGains gains = ReadControllerGains(dir, v);
   SpeedProblem p;
   p.objective = Objective::kMinEnergy;
-  p.speed_max_mps = 2.6;
+  p.stw_max_mps = 2.6;
   p.battery.capacity_J = 250e3 * 3600;
   Leg a;
   a.length_m = 6e3;

@@ -17,8 +17,8 @@ constexpr double kObjectiveAgreement = 1e-6;  // relative
 SpeedProblem MultiLeg(Objective objective) {
   SpeedProblem p;
   p.objective = objective;
-  p.speed_min_mps = 0.3;
-  p.speed_max_mps = 2.6;
+  p.stw_min_mps = 0.3;
+  p.stw_max_mps = 2.6;
   p.battery.capacity_J = 10e3 * 3600;
   p.battery.initial_soc = 1.0;
   p.battery.reserve_fraction = 0.1;

@@ -18,8 +18,8 @@ double CorePower(const Vehicle& v, double V) { return testing::TrimmedBatteryPow
 SpeedProblem Route(Objective objective, double capacity_kWh, std::vector<double> lengths_km) {
   SpeedProblem p;
   p.objective = objective;
-  p.speed_min_mps = 0.3;
-  p.speed_max_mps = 2.6;
+  p.stw_min_mps = 0.3;
+  p.stw_max_mps = 2.6;
   p.battery.capacity_J = capacity_kWh * 3.6e6;
   p.battery.initial_soc = 1.0;
   for (double L : lengths_km) {
@@ -51,7 +51,7 @@ TEST(Infeasible, EnergyShortfallGivesNeedAvailableAndFarthest) {
   EXPECT_NEAR(f.needed_J / (100e3 * per_m), 1.0, 1e-6);
   EXPECT_NEAR(f.available_J, 2.0 * 3.6e6, 1e-6);
   EXPECT_NEAR(f.farthest_m / (2.0 * 3.6e6 / per_m), 1.0, 1e-4);
-  EXPECT_NEAR(f.farthest_speed_mps, v_star, 1e-3);
+  EXPECT_NEAR(f.farthest_stw_mps, v_star, 1e-3);
   EXPECT_NE(f.message.find("the route needs 3.42 kWh, the battery gives 2 kWh above its reserve; the "
                            "farthest it can go is 58.5 km, at a mean 1.24 m/s through the water"),
       std::string::npos)

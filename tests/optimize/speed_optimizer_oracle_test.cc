@@ -37,8 +37,8 @@ SpeedProblem OneLeg(double along_mps, double cross_mps = 0, Objective objective 
   leg.current_along_mps = along_mps;
   leg.current_cross_mps = cross_mps;
   p.legs.push_back(leg);
-  p.speed_min_mps = 0.2;
-  p.speed_max_mps = 2.6;
+  p.stw_min_mps = 0.2;
+  p.stw_max_mps = 2.6;
   p.battery.capacity_J = kCapacity_J;
   p.battery.initial_soc = 1.0;
   return p;
@@ -87,7 +87,7 @@ TEST(SpeedOracle, TheseusStillWaterOptimumIsTrimsNotTheZeroIncidenceOne) {
   const Vehicle v = ReadVehicle(std::filesystem::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus");
   SpeedProblem p = OneLeg(0.0);
   p.legs[0].hotel_W = -1;  // the vehicle's 2 kW
-  p.speed_min_mps = 0.8;
+  p.stw_min_mps = 0.8;
   p.battery.capacity_J = 250e3 * 3600;
   OptimizeOptions o = Options();
   o.collocation.nodes = 60;

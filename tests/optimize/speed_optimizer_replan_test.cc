@@ -12,8 +12,8 @@ namespace {
 SpeedProblem ThreeLegs(Objective objective) {
   SpeedProblem p;
   p.objective = objective;
-  p.speed_min_mps = 0.3;
-  p.speed_max_mps = 2.6;
+  p.stw_min_mps = 0.3;
+  p.stw_max_mps = 2.6;
   p.battery.capacity_J = 8e3 * 3600;
   p.battery.initial_soc = 0.95;
   p.battery.reserve_fraction = 0.05;

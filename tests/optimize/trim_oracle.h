@@ -15,7 +15,7 @@ namespace simauv::testing {
 /// vehicle's own hotel load is swapped for hotel_W (battery power is linear in it).
 inline double TrimmedBatteryPower(const Vehicle& v, double V, double hotel_W) {
   TrimOptions o;
-  o.speed_mps = V;
+  o.stw_mps = V;
   const TrimResult t = SolveTrim(v, Environment{}, o);
   EXPECT_TRUE(t.converged) << V << ": " << t.message;
   return t.electrical_power_W + (hotel_W - v.power.hotel_W) / v.power.distribution_efficiency;

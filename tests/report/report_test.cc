@@ -255,7 +255,7 @@ TEST(Report, OpenLoopSimulationShowsItsTrimAndNoWaypoints) {
   in.vehicle = "minimal";
   in.vehicle_folder = fs::path(SIMAUV_TEST_DATA_DIR) / "vehicles" / "minimal";
   in.duration_s = 30;
-  in.start_speed_mps = 1.5;
+  in.start_stw_mps = 1.5;
   in.depth_m = 10;
   WriteRunFolder(f.dir() / "pilot", FlyPilotInputs(in));
   const ReportResult r = RenderReport(f.dir() / "pilot", f.dir() / "pilot" / "report");

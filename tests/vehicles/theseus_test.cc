@@ -20,7 +20,7 @@ const Vehicle& Theseus() {
 
 TrimResult TrimAt(double speed) {
   TrimOptions o;
-  o.speed_mps = speed;
+  o.stw_mps = speed;
   return SolveTrim(Theseus(), Environment{}, o);
 }
 
@@ -110,7 +110,7 @@ TEST(Theseus, PitchCorrectionIsAPresetSternplaneWhoseEffectGrowsWithSpeed) {
   double added[4], inv_r[4];
   for (int i = 0; i < 4; ++i) {
     TrimOptions o;
-    o.speed_mps = speeds[i];
+    o.stw_mps = speeds[i];
     o.controller = &with;
     const TrimResult a = SolveTrim(Theseus(), Environment{}, o);
     o.controller = &without;

@@ -116,7 +116,7 @@ TEST(TheseusData, HydrodynamicsFileIsTheEstimateOfItsGeometryAndPlanes) {
   const Vehicle& v = committed.vehicle();
   EstimateOptions o;  // as the header of hydrodynamics.yaml states
   o.rho_kgpm3 = 1025;
-  o.speed_mps = 2.0;
+  o.stw_mps = 2.0;
   const DerivativeEstimate e = EstimateDerivatives(*g, v.planes, o);
   EXPECT_EQ(v.hull.length_m, 10.5);
   // The friction area is calibrated to Table 1 (within 10 % of the empirical form factor x
@@ -240,7 +240,7 @@ TEST(RemusData, HullRateDerivativesOfTheEstimateAgainstPresteroHullLift) {
   const Vehicle& prestero = committed.vehicle();
   EstimateOptions o;
   o.rho_kgpm3 = kRho;
-  o.speed_mps = kU;
+  o.stw_mps = kU;
   const DerivativeEstimate e = EstimateDerivatives(*g, prestero.planes, o);
   const auto dimensional = [&](const char* name) {
     const int i = *HullTermIndex(name);

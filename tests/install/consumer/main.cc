@@ -11,7 +11,7 @@ int main() {
       std::filesystem::path(SIMAUV_INSTALLED_DATA_DIR) / "vehicles" / "theseus";
   const simauv::Vehicle vehicle = simauv::ReadVehicle(theseus);
   simauv::TrimOptions options;
-  options.speed_mps = 2.0;
+  options.stw_mps = 2.0;
   options.depth_m = 50.0;
   const simauv::TrimResult trim = simauv::SolveTrim(vehicle, simauv::Environment{}, options);
   if (!trim.converged) {
