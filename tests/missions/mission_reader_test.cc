@@ -229,11 +229,11 @@ TEST(MissionReaderError, UnknownKeyInAListEntry) {
 
 TEST(MissionReaderError, MissingKeyPointsAtTheLookAlike) {
   const Outcome o = ReadPilotEdited("east_m: -5, depth_m: 10, heading_deg: 90, stw_mps: 1.5}",
-      "east_m: -5, depth_m: 10, heading_deg: 90, speed: 1.5}", "start: {north_m");
+      "east_m: -5, depth_m: 10, heading_deg: 90, stw: 1.5}", "start: {north_m");
   EXPECT_EQ(o.message,
       o.at +
           "key 'start.stw_mps' is missing: expected a number in (0.05, 10] (through the water; "
-          "the vehicle starts trimmed at it) (is 'speed' on line " +
+          "the vehicle starts trimmed at it) (is 'stw' on line " +
           std::to_string(LineOf(PilotMission(), "start: {north_m")) + " a misspelling?)");
 }
 
