@@ -40,7 +40,7 @@ inline const ControllerGains& Gains() {
 inline std::vector<LoggedRun> FlyFourLegs(
     const Vehicle& truth, const Environment& water, double seconds, double gap_s = 0) {
   struct Leg {
-    double speed_mps, heading_deg;
+    double stw_mps, heading_deg;
   };
   const std::vector<Leg> legs = {{1.5, 0}, {2.0, 90}, {1.5, 180}, {2.0, 270}};
   std::vector<LoggedRun> out;
@@ -50,7 +50,7 @@ inline std::vector<LoggedRun> FlyFourLegs(
     m.name = "leg";
     m.start_depth_m = 50;
     m.start_heading_rad = legs[k].heading_deg / kDegPerRad;
-    m.start_speed_mps = legs[k].speed_mps;
+    m.start_stw_mps = legs[k].stw_mps;
     m.environment = water;
     m.environment.current_reference_time_s = water.current_reference_time_s - t0;  // mission time
     m.mode = NavigationMode::kHeading;
@@ -60,7 +60,7 @@ inline std::vector<LoggedRun> FlyFourLegs(
       ts.set_points.depth_m = depth;
       ts.set_points.heading_rad = (legs[k].heading_deg + dpsi_deg) / kDegPerRad;
       ts.set_points.speed_control = true;
-      ts.set_points.speed_mps = legs[k].speed_mps + dspeed;
+      ts.set_points.sog_mps = legs[k].stw_mps + dspeed;
       return ts;
     };
     const double T = seconds;
