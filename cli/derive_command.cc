@@ -41,7 +41,7 @@ int RunDerive(const DeriveArgs& a) {
     sternplane.push_back(v.mixing[0](static_cast<int>(i), 1));
   }
   const std::vector<TotalDerivative> totals =
-      TotalDerivatives(est.hull, planes, rudder, sternplane, a.rho, a.speed_mps);
+      TotalDerivatives(est.hull, planes, rudder, sternplane, a.rho, a.stw_mps);
   if (a.json) {
     fmt::print("{}", DerivativeEstimateJson(est, v, a.rho, &totals));
   } else {
@@ -66,7 +66,7 @@ int RunDerive(const DeriveArgs& a) {
           est.plane_lift_slope_per_rad[i], v.planes[i].aspect_ratio);
     fmt::print(
         "totals as Prestero (2001) tabulates them (SI, rad; u = {:g} m/s, mixing of mode '{}'):\n",
-        a.speed_mps, v.mode_names[0]);
+        a.stw_mps, v.mode_names[0]);
     for (const TotalDerivative& t : totals)
       fmt::print("  {:<7} {:>11.4g}  {}\n", t.name, t.value, t.method);
   }

@@ -188,8 +188,8 @@ py::dict Endurance(const std::string& study, const std::string& out, int threads
   py::list label, series, status;
   for (const StudyCaseRow& c : back.case_rows) {
     const double row[] = {static_cast<double>(c.index), c.capacity_kWh, c.capacity_fraction, c.usable_kWh,
-        c.hotel_W, c.speed_mps, c.current_mps, c.payload_kg, c.depth_m, c.rpm, c.power_W, c.ground_speed_mps,
-        c.range_km, c.endurance_h, c.energy_Wh_per_km, c.optimal_speed_mps, c.optimal_range_km,
+        c.hotel_W, c.stw_mps, c.current_mps, c.payload_kg, c.depth_m, c.rpm, c.power_W, c.sog_mps,
+        c.range_km, c.endurance_h, c.energy_Wh_per_km, c.optimal_stw_mps, c.optimal_range_km,
         c.full_range_km, c.range_difference_pct};
     for (std::size_t k = 0; k < names.size(); ++k) cols[k].push_back(row[k]);
     label.append(c.label);

@@ -5,13 +5,13 @@
 name: remus100_depth_heading_1000s
 description: "REMUS 100: depth 10 -> 20 -> 10 -> 15 m and heading 0 -> 90 -> 0 -> -90 deg in 1000 s at 1.5 m/s"
 vehicle: remus100
-start: {north_m: 0, east_m: 0, depth_m: 10, heading_deg: 0, speed_mps: 1.5}
+start: {north_m: 0, east_m: 0, depth_m: 10, heading_deg: 0, stw_mps: 1.5}
 environment:
   water_density_kgpm3: 1025
 navigation:
   mode: heading
   schedule:
-    - {t_s: 0, depth_m: 10, heading_deg: 0, speed_mps: 1.5}
+    - {t_s: 0, depth_m: 10, heading_deg: 0, sog_mps: 1.5}
     - {t_s: 100, depth_m: 20}
     - {t_s: 300, heading_deg: 90}
     - {t_s: 500, depth_m: 10, heading_deg: 0}

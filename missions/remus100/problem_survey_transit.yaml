@@ -4,7 +4,7 @@
 name: REMUS 100 transit, still water
 vehicle: remus100
 objective: max_range
-speed_mps: {min: 0.5, max: 2.5}
+stw_mps: {min: 0.5, max: 2.5}
 battery:
   reserve_fraction: 0.1
   model: ideal

@@ -5,14 +5,14 @@
 name: remus_steps
 description: "REMUS 100 at 1.5 m/s: a 10 m depth step at 20 s, a 30 deg heading step at 120 s"
 vehicle: remus100
-start: {north_m: 0, east_m: 0, depth_m: 10, heading_deg: 0, speed_mps: 1.5}
+start: {north_m: 0, east_m: 0, depth_m: 10, heading_deg: 0, stw_mps: 1.5}
 environment:
   water_density_kgpm3: 1030
   current: {north_mps: 0, east_mps: 0}
 navigation:
   mode: heading
   schedule:
-    - {t_s: 0, depth_m: 10, heading_deg: 0, speed_mps: 1.5}
+    - {t_s: 0, depth_m: 10, heading_deg: 0, sog_mps: 1.5}
     - {t_s: 20, depth_m: 20}
     - {t_s: 120, heading_deg: 30}
 output: {interval_s: 0.1}

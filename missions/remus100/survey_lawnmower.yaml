@@ -5,7 +5,7 @@
 name: remus_survey
 description: "REMUS 100 four-line survey box, 15 m, 1.5 m/s, 0.2 m/s cross current"
 vehicle: remus100
-start: {north_m: 0, east_m: 0, depth_m: 2, heading_deg: 0, speed_mps: 1.5}
+start: {north_m: 0, east_m: 0, depth_m: 2, heading_deg: 0, stw_mps: 1.5}
 environment:
   water_density_kgpm3: 1025
   current: {north_mps: 0, east_mps: 0.2}
@@ -14,7 +14,7 @@ navigation:
   acceptance_radius_m: 10
   lookahead_m: 8
   waypoints:
-    - {north_m: 50, east_m: 0, depth_m: 15, speed_mps: 1.5}
+    - {north_m: 50, east_m: 0, depth_m: 15, sog_mps: 1.5}
     - {north_m: 450, east_m: 0, depth_m: 15}
     - {north_m: 450, east_m: 50, depth_m: 15}
     - {north_m: 50, east_m: 50, depth_m: 15}

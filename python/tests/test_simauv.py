@@ -132,7 +132,7 @@ class EnduranceTest(unittest.TestCase):
             study = os.path.join(d, "s.yaml")
             with open(study, "w") as f:
                 f.write("name: two speeds\nvehicle: theseus\nroute_length_km: 100\n"
-                        "sweep:\n  capacity_kWh: [200]\n  speed_mps: [1.5, 2.0]\n")
+                        "sweep:\n  capacity_kWh: [200]\n  stw_mps: [1.5, 2.0]\n")
             r = simauv.endurance(study)
         c = r.cases
         self.assertEqual(len(c["range_km"]), 2)

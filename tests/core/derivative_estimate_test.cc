@@ -575,7 +575,7 @@ TEST(EstimateDerivatives, RemusTotalsAgainstPresteroTermByTerm) {
   constexpr double kRho = 1030, kU = 1.54;
   EstimateOptions o;
   o.rho_kgpm3 = kRho;
-  o.speed_mps = kU;
+  o.stw_mps = kU;
   const DerivativeEstimate e = EstimateDerivatives(MyringRemusGeometry(), RemusFins(), o);
   std::vector<PlaneT<double>> fins = RemusFins();
   for (std::size_t i = 0; i < fins.size(); ++i)

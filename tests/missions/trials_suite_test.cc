@@ -65,8 +65,9 @@ TEST(TrialsSuite, ScoreboardAgainstThePaperAndSimulate) {
   // speed the trials achieved (1.534 m/s) instead of the 1.5 m/s set point.
   std::ifstream in(s.level[0].mission);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for (std::size_t at = 0; (at = text.find("speed_mps: 1.5}", at)) != std::string::npos;)
-    text.replace(at, 15, "speed_mps: 1.534}");
+  for (const std::string key : {"stw_mps: 1.5}", "sog_mps: 1.5}"})
+    for (std::size_t at = 0; (at = text.find(key, at)) != std::string::npos;)
+      text.replace(at, key.size(), key.substr(0, 12) + "534}");
   const testing::ScratchFolder dir;
   const MissionRun level = FlyMissionFile(dir.Write("level_1p534.yaml", text));
   EXPECT_NEAR(level.summary.steady->sog_mps, 1.534, 1e-3);
@@ -77,7 +78,7 @@ TEST(TrialsSuite, ScoreboardAgainstThePaperAndSimulate) {
   // 0.65 deg of pitch with its preset 1 deg pitch correction, whose plane and induced drag
   // cost about 0.4 %.  At the 1.5 m/s set point it turned 170.3, 2 % low.
   TrimOptions o;
-  o.speed_mps = 1.534;
+  o.stw_mps = 1.534;
   const TrimResult trim = SolveTrim(ReadVehicle(kTheseus), Environment{}, o);
   ASSERT_TRUE(trim.converged);
   EXPECT_NEAR(*b.rows[1].simauv, trim.rpm, 1.0);

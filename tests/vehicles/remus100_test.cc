@@ -33,7 +33,7 @@ TrimResult TrimAtTrial() {
   Environment env;
   env.rho_kgpm3 = 1030;
   TrimOptions o;
-  o.speed_mps = kTrialSpeedMps;
+  o.stw_mps = kTrialSpeedMps;
   o.depth_m = 10;
   return SolveTrim(Remus(), env, o);
 }
