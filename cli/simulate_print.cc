@@ -19,6 +19,21 @@ double NowS() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// "surfaced 2 times: at 212.0 s for 388.0 s (to the end), ...; min depth -0.41 m", or "".
+std::string SurfacingText(const RunExtremes& e) {
+  if (e.surfacings.empty()) return "";
+  std::string s =
+      fmt::format("surfaced {} time{}:", e.surfacings.size(), e.surfacings.size() == 1 ? "" : "s");
+  constexpr std::size_t kListed = 3;
+  for (std::size_t i = 0; i < e.surfacings.size() && i < kListed; ++i) {
+    const SurfacingEvent& ev = e.surfacings[i];
+    s += fmt::format("{} at {:.1f} s for {:.1f} s{}", i ? "," : "", ev.start_s, ev.duration_s,
+        ev.ended ? "" : " (to the end)");
+  }
+  if (e.surfacings.size() > kListed) s += ", ...";
+  return s + fmt::format("; min depth {:.2f} m", e.min_depth_m);
+}
+
 }  // namespace
 
 ProgressBar::ProgressBar() : start_s_(NowS()) {}
@@ -54,6 +69,7 @@ void PrintMissionRun(const MissionRun& run, const std::filesystem::path& out) {
         "{:.2f} deg/s, angle {:.1f} deg\n",
         e.max_depth_m, e.max_abs_pitch_rad * kDegPerRad, e.max_abs_cross_track_m,
         e.max_plane_rate_radps.value * kDegPerRad, e.max_plane_angle_rad.value * kDegPerRad);
+    if (!e.surfacings.empty()) fmt::print("  {}\n", SurfacingText(e));
   }
   if (s.dive_climb) {
     const DiveClimbMetrics& d = s.dive_climb->metrics;
@@ -88,9 +104,10 @@ void PrintPilotFlight(const PilotFlight& flight, const std::filesystem::path& ou
       "distance {:.0f} m over ground, {:.0f} m through water; energy {:.1f} Wh; final SOC {:.4f}\n",
       s.distance_over_ground_m, s.distance_through_water_m, s.final_state.energy_J / kJPerWh,
       s.final_state.soc);
-  fmt::print("depth max {:.2f} m; pitch {:.2f} to {:.2f} deg\nwrote {} and {}\n", e.max_depth_m,
-      e.min_pitch_rad * kDegPerRad, e.max_pitch_rad * kDegPerRad, (out / "timeseries.csv").string(),
-      (out / "summary.json").string());
+  fmt::print("depth max {:.2f} m; pitch {:.2f} to {:.2f} deg\n", e.max_depth_m,
+      e.min_pitch_rad * kDegPerRad, e.max_pitch_rad * kDegPerRad);
+  if (!e.surfacings.empty()) fmt::print("{}\n", SurfacingText(e));
+  fmt::print("wrote {} and {}\n", (out / "timeseries.csv").string(), (out / "summary.json").string());
 }
 
 }  // namespace simauv::cli

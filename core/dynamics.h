@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/battery.h"
+#include "core/free_surface.h"
 #include "core/hull_forces.h"
 #include "core/hydroplanes.h"
 #include "core/motor.h"
@@ -24,10 +25,12 @@ struct DynamicsOutputs {
   T propeller_torque_Nm{0.0};
   T advance_ratio{0.0};
   T KT{0.0}, KQ{0.0};
-  T shaft_power_W{0.0};       ///< 2 pi n Q delivered to the propeller
-  T motor_power_W{0.0};       ///< mechanical power at the motor
-  T electrical_power_W{0.0};  ///< drawn from the battery, hotel load included
-  T drag_N{0.0};              ///< -X of hull and planes (resistance), for reporting
+  T shaft_power_W{0.0};        ///< 2 pi n Q delivered to the propeller
+  T motor_power_W{0.0};        ///< mechanical power at the motor
+  T electrical_power_W{0.0};   ///< drawn from the battery, hotel load included
+  T drag_N{0.0};               ///< -X of hull and planes (resistance), for reporting
+  T hull_immersion{1.0};       ///< submerged fraction of the hull profile's volume (1: under water)
+  T propeller_immersion{1.0};  ///< submerged fraction of the propeller disc
   Vec6T<T> tau_hull = Vec6T<T>::Zero(), tau_planes = Vec6T<T>::Zero(), tau_prop = Vec6T<T>::Zero(),
            tau_hydrostatic = Vec6T<T>::Zero();
 };
@@ -93,12 +96,31 @@ StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env,
   o.tau_hull = HullDerivativeWrench<T>(v.hull, rho, nu) + CrossflowDragWrench<T>(v.hull, rho, nu) +
                FrictionDragWrench<T>(v.hull, rho, env.kinematic_viscosity_m2ps, nu);
   const int np = static_cast<int>(v.planes.size());
+  // The sea surface (core/free_surface.h): the planes' and the screw's forces fade as they
+  // leave the water; buoyancy and its centre follow the submerged part of the hull.  Deep,
+  // every factor is exactly 1 and nothing is multiplied.
+  const T depth = x(I::kDown);
   for (int i = 0; i < np; ++i) {
-    o.tau_planes += PlaneWrench<T>(v.planes[i], x(I::kDelta + i), nu, rho);
+    const Vec6T<T> f = PlaneWrench<T>(v.planes[i], x(I::kDelta + i), nu, rho);
+    const T immersion = PlaneImmersion<T>(v.planes[i], depth, down_B);
+    if (immersion < 1.0) {
+      o.tau_planes += immersion * f;
+    } else {
+      o.tau_planes += f;
+    }
   }
   PropellerLoad<T> load;
   o.tau_prop = PropellerWrench<T>(v.propulsion, x(I::kPropN), nu, rho, &load);
-  o.tau_hydrostatic = HydrostaticWrench<T>(v, mp, down_B, env, x(I::kDown));
+  const T prop_immersion = PropellerImmersion<T>(v.propulsion, depth, down_B);
+  if (prop_immersion < 1.0) {
+    o.tau_prop = prop_immersion * o.tau_prop;
+    load.thrust_N = prop_immersion * load.thrust_N;
+    load.torque_Nm = prop_immersion * load.torque_Nm;
+  }
+  const HullSubmergence<T> surface = SubmergedHull<T>(v.hull, depth, down_B);
+  o.tau_hydrostatic = HydrostaticWrench<T>(v, mp, down_B, env, depth, &surface);
+  o.hull_immersion = surface.volume_fraction;
+  o.propeller_immersion = prop_immersion;
 
   const Vec6T<T> tau = o.tau_hull + o.tau_planes + o.tau_prop + o.tau_hydrostatic -
                        RigidBodyCoriolis<T>(mp, nu) - AddedMassCoriolis<T>(MA, nu);

@@ -15,7 +15,8 @@ using I = StateIndex;
 // Depth, attitude and cross-track extremes, one sample at a time.
 class ExtremesAccumulator {
  public:
-  void Add(const StateVector<double>& x, double cross_track_m) {
+  void Add(double t_s, const StateVector<double>& x, double cross_track_m, double hull_immersion) {
+    AddSurface(t_s, hull_immersion);
     const Eigen::Vector3d e = EulerFromQuaternion<double>(x(I::kQw), x(I::kQx), x(I::kQy), x(I::kQz));
     const double depth = x(I::kDown);
     if (first_) {
@@ -34,6 +35,24 @@ class ExtremesAccumulator {
   RunExtremes* result() { return &r_; }
 
  private:
+  // Opens an event at the first sample with the hull breaking the surface, closes it at the
+  // first sample wholly under water again; an open event lasts to the last sample.
+  void AddSurface(double t_s, double immersion) {
+    std::vector<SurfacingEvent>& ev = r_.surfacings;
+    const bool at_surface = immersion < 1.0;
+    if (at_surface && !open_) {
+      ev.push_back({t_s, 0.0, false, immersion});
+      open_ = true;
+    } else if (open_) {
+      ev.back().duration_s = t_s - ev.back().start_s;
+      ev.back().min_immersion = std::min(ev.back().min_immersion, immersion);
+      if (!at_surface) {
+        ev.back().ended = true;
+        open_ = false;
+      }
+    }
+  }
+  bool open_ = false;
   RunExtremes r_;
   bool first_ = true;
 };
@@ -63,7 +82,8 @@ RunFinalState FinalState(const Vehicle& v, const StateVector<double>& x, double 
 
 RunExtremes MissionExtremes(const Vehicle& vehicle, const MissionResult& result) {
   ExtremesAccumulator acc;
-  for (const MissionSample& s : result.samples) acc.Add(s.x, s.cross_track_m);
+  for (const MissionSample& s : result.samples)
+    acc.Add(s.t_s, s.x, s.cross_track_m, s.out.hull_immersion);
   RunExtremes r = *acc.result();
   r.max_plane_rate_radps = LargestPlane(vehicle, result.max_plane_rate_radps);
   r.max_plane_angle_rad = LargestPlane(vehicle, result.max_plane_angle_rad);
@@ -75,7 +95,7 @@ RunExtremes PilotExtremes(const Vehicle& vehicle, const std::vector<Sample>& sam
   const std::size_t n = vehicle.planes.size();
   std::vector<double> rate(n, 0.0), angle(n, 0.0);
   for (const Sample& s : samples) {
-    acc.Add(s.x, 0.0);
+    acc.Add(s.t_s, s.x, 0.0, s.out.hull_immersion);
     for (std::size_t i = 0; i < n; ++i) {
       const int k = static_cast<int>(i);
       rate[i] = std::max(rate[i], std::abs(s.x(I::kDeltaDot + k)));

@@ -18,6 +18,15 @@ struct PlaneExtreme {
   std::string plane;
 };
 
+/// A time the hull broke the sea surface (part of its profile out of the water,
+/// core/free_surface.h), seen in the output samples.
+struct SurfacingEvent {
+  double start_s = 0;        ///< first sample with the hull breaking the surface
+  double duration_s = 0;     ///< until the first sample wholly under water again, or the run's end
+  bool ended = true;         ///< false: still at the surface when the run ended
+  double min_immersion = 1;  ///< smallest submerged fraction of the hull's volume meanwhile
+};
+
 /// Extremes over a run.  Depth, attitude and cross-track over the output samples; the
 /// planes' |rate| (rad/s) and |angle| (rad) over every controller tick in a mission, over the
 /// output samples in open loop.
@@ -30,6 +39,7 @@ struct RunExtremes {
   double max_abs_cross_track_m = 0;
   PlaneExtreme max_plane_rate_radps;
   PlaneExtreme max_plane_angle_rad;
+  std::vector<SurfacingEvent> surfacings;  ///< in time order; empty: never at the surface
 };
 
 /// The end of a run: where, with how much energy and ballast.

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include "core/free_surface.h"
 #include "core/state.h"
 #include "core/vehicle.h"
 
@@ -69,16 +70,25 @@ Vec6T<T> RigidBodyCoriolis(const MassProperties<T>& mp, const Vec6T<T>& nu) {
 
 /// Weight and buoyancy wrench in B.  `down_B` is the NED down axis expressed in B; the
 /// displaced volume shrinks by volume_loss_m3_per_m per metre of `depth_m` (hull compression).
+/// `surface` (core/free_surface.h SubmergedHull; null: deep) scales the displaced volume by
+/// the submerged fraction of the hull profile and moves the centre of buoyancy by the shift
+/// of the submerged part's centroid.  A whole submergence changes nothing (bit-identical).
 template <typename T>
 Vec6T<T> HydrostaticWrench(const VehicleT<T>& v, const MassProperties<T>& mp, const Vec3T<T>& down_B,
-    const EnvironmentT<T>& env, const T& depth_m = T(0.0)) {
+    const EnvironmentT<T>& env, const T& depth_m = T(0.0), const HullSubmergence<T>* surface = nullptr) {
   const T W = mp.mass_kg * env.gravity_mps2;
-  const T B =
-      env.rho_kgpm3 * env.gravity_mps2 * (v.mass.volume_m3 - v.mass.volume_loss_m3_per_m * depth_m);
+  T B = env.rho_kgpm3 * env.gravity_mps2 * (v.mass.volume_m3 - v.mass.volume_loss_m3_per_m * depth_m);
+  Vec3T<T> cb = v.mass.cb_m;
+  if (surface && !surface->whole) {
+    // Above the surface the hull is not compressed: the volume is the one at depth 0.
+    if (depth_m < 0.0) B = env.rho_kgpm3 * env.gravity_mps2 * v.mass.volume_m3;
+    B = B * surface->volume_fraction;
+    cb += surface->centroid_shift_m;
+  }
   const Vec3T<T> fw = W * down_B, fb = -B * down_B;
   Vec6T<T> out;
   out.template head<3>() = fw + fb;
-  out.template tail<3>() = mp.cg_m.cross(fw) + v.mass.cb_m.cross(fb);
+  out.template tail<3>() = mp.cg_m.cross(fw) + cb.cross(fb);
   return out;
 }
 

@@ -48,6 +48,12 @@ void PutExtremes(const RunExtremes& e, bool cross_track, json* j) {
   if (cross_track) (*j)["max_abs_cross_track_m"] = JsonNumber(e.max_abs_cross_track_m, 3);
   (*j)["max_plane_rate_degps"] = PlaneExtremeJson(e.max_plane_rate_radps);
   (*j)["max_plane_angle_deg"] = PlaneExtremeJson(e.max_plane_angle_rad);
+  json surfacings = json::array();
+  for (const SurfacingEvent& ev : e.surfacings)
+    surfacings.push_back(
+        {{"start_s", JsonNumber(ev.start_s, 3)}, {"duration_s", JsonNumber(ev.duration_s, 3)},
+            {"ended", ev.ended}, {"min_hull_immersion", JsonNumber(ev.min_immersion, 4)}});
+  (*j)["surfacings"] = surfacings;
 }
 
 json DiveClimbJson(const DiveClimbAnalysis& a) {
@@ -241,6 +247,24 @@ RunExtremes ReadExtremes(const JsonFields& f, bool open_loop) {
   if (!open_loop) e.max_abs_cross_track_m = f.Number("max_abs_cross_track_m");
   e.max_plane_rate_radps = ReadPlaneExtreme(f, "max_plane_rate_degps");
   e.max_plane_angle_rad = ReadPlaneExtreme(f, "max_plane_angle_deg");
+  // Absent in summaries written before the sea surface was modelled.
+  if (const json* a = f.Find("surfacings")) {
+    if (!a->is_array())
+      throw InputError(f.file(), 0, "surfacings", a->dump(), "an array of surfacing events");
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      // Keyed by its place in the array, so a miss names "surfacings[i].start_s".
+      const std::string name = "surfacings[" + std::to_string(i) + "]";
+      const json one = {{name, (*a)[i]}};
+      const JsonFields g(f.file(), one);
+      const std::string k = name + ".";
+      SurfacingEvent ev;
+      ev.start_s = g.Number(k + "start_s");
+      ev.duration_s = g.Number(k + "duration_s");
+      ev.ended = g.Bool(k + "ended");
+      ev.min_immersion = g.Number(k + "min_hull_immersion");
+      e.surfacings.push_back(ev);
+    }
+  }
   return e;
 }
 

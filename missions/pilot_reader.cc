@@ -3,7 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <numbers>
+#include <string>
 
 #include "core/controller.h"
 #include "core/units.h"
@@ -45,6 +47,12 @@ PilotSchedule ReadPilotSchedule(const std::filesystem::path& path, const Vehicle
     if (row[irpm] < 0)
       throw InputError(
           file, t.row_line[r], "rpm", fmt::format("{}", row[irpm]), "rpm >= 0 (astern is not modelled)");
+    const double max_rpm = v.propulsion.motor_speed_max_rpm / v.propulsion.gear_ratio;
+    if (row[irpm] > max_rpm)
+      throw InputError(file, t.row_line[r], "rpm", fmt::format("{}", row[irpm]),
+          fmt::format("rpm <= {:.1f}, the most the motor turns the screw (propulsion.yaml: "
+                      "{} motor rpm through a {} gear)",
+              max_rpm, v.propulsion.motor_speed_max_rpm, v.propulsion.gear_ratio));
     ActuatorCommand c;
     c.rpm = row[irpm];
     Eigen::Vector4d virt = Eigen::Vector4d::Zero();
@@ -54,8 +62,36 @@ PilotSchedule ReadPilotSchedule(const std::filesystem::path& path, const Vehicle
       c.plane_rad[i] = v.mixing[mode].row(i).dot(virt);
       if (iplane[i] >= 0) c.plane_rad[i] += row[iplane[i]] / kDegPerRad;
     }
-    c.fore_fill_kg = ifore >= 0 ? row[ifore] : -1;
-    c.aft_fill_kg = iaft >= 0 ? row[iaft] : -1;
+    // A plane command beyond the plane's stop: name the columns that put it there.
+    for (std::size_t i = 0; i < v.planes.size(); ++i) {
+      const PlaneT<double>& p = v.planes[i];
+      if (std::abs(c.plane_rad[i]) <= p.max_deflection_rad * (1 + 1e-12)) continue;
+      std::string keys, values;
+      for (int k = 0; k < kNumVirtualCommands; ++k) {
+        if (ivirt[k] < 0 || v.mixing[mode](static_cast<int>(i), k) == 0.0 || row[ivirt[k]] == 0.0)
+          continue;
+        keys += fmt::format("{}{}", keys.empty() ? "" : "+", virt_names[k]);
+        values += fmt::format("{}{}", values.empty() ? "" : ", ", row[ivirt[k]]);
+      }
+      if (iplane[i] >= 0 && row[iplane[i]] != 0.0) {
+        keys += fmt::format("{}{}_deg", keys.empty() ? "" : "+", p.name);
+        values += fmt::format("{}{}", values.empty() ? "" : ", ", row[iplane[i]]);
+      }
+      throw InputError(file, t.row_line[r], keys, values,
+          fmt::format("commands that keep plane {} within its {:.1f} deg stop (planes.yaml "
+                      "max_deflection; mixed: {:.1f} deg)",
+              p.name, p.max_deflection_rad * kDegPerRad, c.plane_rad[i] * kDegPerRad));
+    }
+    const auto fill = [&](int column, const TankT& tank, const char* key) -> double {
+      if (column < 0) return -1;
+      const double kg = row[column];
+      if (kg < 0 || kg > tank.capacity_kg)
+        throw InputError(file, t.row_line[r], key, fmt::format("{}", kg),
+            fmt::format("0 to {} kg, what the {} tank holds (mass.yaml)", tank.capacity_kg, tank.name));
+      return kg;
+    };
+    c.fore_fill_kg = fill(ifore, v.mass.fore, "fore_fill_kg");
+    c.aft_fill_kg = fill(iaft, v.mass.aft, "aft_fill_kg");
     s.t_s.push_back(row[it]);
     s.command.push_back(c);
   }

@@ -28,8 +28,8 @@ TEST(PilotReader, VirtualCommandsAreMixedAndPlaneColumnsAdded) {
   ScratchFolder f;
   const fs::path p = f.Write("pilot.csv",
       "t_s,rpm,sternplane_deg,bowplane_deg,upper_rudder_deg,aft_fill_kg\n"
-      "0,150,2,4,0,3\n"
-      "30,160,-1,0,5,3.5\n");
+      "0,150,2,4,0,0.3\n"
+      "30,160,-1,0,5,0.35\n");
   const PilotSchedule s = ReadPilotSchedule(p, Fixture(), 2);
   ASSERT_EQ(s.t_s.size(), 2u);
   EXPECT_EQ(s.t_s[1], 30);
@@ -40,7 +40,7 @@ TEST(PilotReader, VirtualCommandsAreMixedAndPlaneColumnsAdded) {
   EXPECT_NEAR(s.command[1].plane_rad[0], 5 * kRad, kRounding);  // the plane's own column, added
   EXPECT_NEAR(s.command[1].plane_rad[2], -1 * kRad, kRounding);
   EXPECT_EQ(s.command[0].fore_fill_kg, -1);  // no column: hold
-  EXPECT_EQ(s.command[1].aft_fill_kg, 3.5);
+  EXPECT_EQ(s.command[1].aft_fill_kg, 0.35);
 }
 
 // The message reading `text` throws.
@@ -82,6 +82,32 @@ TEST(PilotReaderError, FirstRowAtZero) {
   std::string file;
   const std::string m = Message("# a comment\nt_s,rpm\n5,150\n", &file);
   EXPECT_EQ(m, file + ":3: key 't_s' = 5: expected the first row at t_s = 0");
+}
+
+// Limits: the fixture's motor (1500 motor rpm, direct drive) turns the screw at most
+// 1500 rpm; its tanks hold 1 kg; its planes stop at 25 deg.
+TEST(PilotReaderError, RpmBeyondTheMotorIsRefused) {
+  std::string file;
+  const std::string m = Message("t_s,rpm\n0,150\n10,99999\n", &file);
+  EXPECT_EQ(
+      m.rfind(file + ":3: key 'rpm' = 99999: expected rpm <= 1500.0, the most the motor turns", 0), 0u)
+      << m;
+}
+
+TEST(PilotReaderError, TankFillBeyondItsCapacityIsRefused) {
+  std::string file;
+  const std::string m = Message("t_s,rpm,fore_fill_kg\n0,150,0.5\n10,150,1000\n", &file);
+  EXPECT_EQ(m.rfind(file + ":3: key 'fore_fill_kg' = 1000: expected 0 to 1 kg", 0), 0u) << m;
+}
+
+TEST(PilotReaderError, RudderBeyondThePlanesStopIsRefused) {
+  std::string file;
+  const std::string m = Message("t_s,rpm,rudder_deg\n0,150,1000\n", &file);
+  EXPECT_EQ(m.rfind(file + ":2: key 'rudder_deg' = 1000: expected commands that keep plane", 0), 0u)
+      << m;
+  EXPECT_NE(m.find("25.0 deg stop"), std::string::npos) << m;
+  // Within the stop it reads.
+  EXPECT_EQ(Message("t_s,rpm,rudder_deg\n0,150,24\n", &file), "no error");
 }
 
 TEST(PilotReaderError, MissingRpmColumnIsNamed) {
