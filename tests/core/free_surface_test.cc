@@ -209,7 +209,7 @@ TEST(FreeSurface, JetDerivativesMatchFiniteDifferencesAtTheSurface) {
 TEST(FreeSurface, OpenLoopClimbSurfacesAndFloats) {
   const Vehicle v = ReadVehicle(std::string(SIMAUV_DATA_DIR) + "/vehicles/theseus");
   PilotRun run;
-  run.start_speed_mps = 2.0;
+  run.start_stw_mps = 2.0;
   run.depth_m = 50;
   run.duration_s = 900;
   run.output_interval_s = 1.0;
