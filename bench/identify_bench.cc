@@ -1,6 +1,9 @@
 // Wall time to refit ten parameters from thirty minutes of 10 Hz logs (the bar: < 30 s).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "identify/effects.h"
@@ -64,7 +67,17 @@ void BM_EffectSearchThirtyMinutes10HzFourRunsOneCore(benchmark::State& state) {
   fo.num_threads = 1;
   const LogProblem P(v, Environment{}, log.runs, fo);
   for (auto _ : state) {
-    const LogEffectSearch s = SearchLogEffects(P, {}, EffectSearchOptions{});
+    EffectSearchOptions eo;
+    const auto t0 = std::chrono::steady_clock::now();
+    if (std::getenv("SIMAUV_BENCH_PROGRESS"))
+      eo.progress = [t0](const std::string& line) {
+        std::fprintf(stderr, "%8.2f s  %s\n",
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), line.c_str());
+      };
+    const LogEffectSearch s = SearchLogEffects(P, {}, eo);
+    if (std::getenv("SIMAUV_BENCH_PROGRESS"))
+      std::fprintf(stderr, "%8.2f s  done\n",
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     std::string added;
     for (const AddedEffect& e : s.added) added += (added.empty() ? "" : ", ") + e.name;
     state.counters["effects"] = static_cast<double>(s.added.size());

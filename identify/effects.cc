@@ -265,7 +265,13 @@ double ApproximateLeaveOneRunOut(const LogProblem& P, const std::vector<Paramete
   const int nr = static_cast<int>(P.runs().size());
   if (nr < 2) return std::numeric_limits<double>::quiet_NaN();
   const int np = static_cast<int>(defs.size());
-  const ReducedInformation tot = np > 0 ? P.Score(defs, at.state, {}, sigma) : ReducedInformation{};
+  // The fit's own Jacobian already holds the total and each run's share (LogFitResult::
+  // run_information) when it is a fit of these parameters at these weights: no evaluation.
+  bool kept = np > 0 && at.sigma == sigma && static_cast<int>(at.run_information.size()) == nr &&
+              at.information.S.rows() == np && at.defs.size() == defs.size();
+  for (int k = 0; kept && k < np; ++k) kept = at.defs[k].Label() == defs[k].Label();
+  const ReducedInformation tot =
+      kept ? at.information : (np > 0 ? P.Score(defs, at.state, {}, sigma) : ReducedInformation{});
   double total = 0;
   for (int r = 0; r < nr; ++r) {
     double chi2_r = 0;
@@ -278,7 +284,8 @@ double ApproximateLeaveOneRunOut(const LogProblem& P, const std::vector<Paramete
       total += chi2_r;
       continue;
     }
-    const ReducedInformation one = P.Score(defs, at.state, {}, sigma, {r}, /*with_priors=*/false);
+    const ReducedInformation one =
+        kept ? at.run_information[r] : P.Score(defs, at.state, {}, sigma, {r}, /*with_priors=*/false);
     std::vector<int> train, sh, pr;
     for (int k = 0; k < np; ++k) {
       const bool own = defs[k].per_run && defs[k].run == r;
@@ -315,6 +322,52 @@ double ApproximateLeaveOneRunOut(const LogProblem& P, const std::vector<Paramete
   return total;
 }
 
+// The last score test of the search: the information over [defs, extra] at one state and
+// weights.  FindConfusions asks for the same matrix when the last round accepted nothing
+// (the usual end of the search): it takes its columns from here instead of a new Jacobian.
+struct CachedScore {
+  std::vector<std::string> labels;  // defs then extra
+  int n_defs = 0;
+  LogFitState state;
+  std::array<double, kNumLogChannels> sigma{};
+  ReducedInformation info;
+};
+
+bool SameState(const LogFitState& a, const LogFitState& b) {
+  return a.s == b.s && a.segment_x0 == b.segment_x0;
+}
+
+// The information over [defs, extra] from the cache, if it holds every column at this state
+// and these weights (the defs in the same order).
+bool FromCache(const CachedScore* c, const std::vector<ParameterDef>& defs, const LogFitState& state,
+    const std::vector<ParameterDef>& extra, const std::array<double, kNumLogChannels>& sigma,
+    ReducedInformation* out) {
+  if (!c || c->n_defs != static_cast<int>(defs.size()) || c->sigma != sigma ||
+      !SameState(c->state, state))
+    return false;
+  std::vector<int> col;
+  for (std::size_t k = 0; k < defs.size(); ++k) {
+    if (c->labels[k] != defs[k].Label()) return false;
+    col.push_back(static_cast<int>(k));
+  }
+  for (const ParameterDef& e : extra) {
+    const auto it = std::find(c->labels.begin() + c->n_defs, c->labels.end(), e.Label());
+    if (it == c->labels.end()) return false;
+    col.push_back(static_cast<int>(it - c->labels.begin()));
+  }
+  const int n = static_cast<int>(col.size());
+  out->S.resize(n, n);
+  out->g.resize(n);
+  for (int i = 0; i < n; ++i) {
+    out->g(i) = c->info.g(col[i]);
+    for (int j = 0; j < n; ++j) out->S(i, j) = c->info.S(col[i], col[j]);
+  }
+  return true;
+}
+
+std::vector<Confusion> FindConfusionsImpl(const LogProblem& P, const LogEffectSearch& search,
+    const EffectSearchOptions& o, const CachedScore* cache);
+
 }  // namespace
 
 LogEffectSearch SearchLogEffects(
@@ -324,6 +377,9 @@ LogEffectSearch SearchLogEffects(
   LogEffectSearch out;
   const std::vector<ParameterDef> fit = P.Expand(fit_in);
   out.base = P.FitWithNoise(fit, &out.before);
+  if (o.progress)
+    o.progress(fmt::format("effect search: declared-vehicle fit: {} iterations, {:.1f} s",
+        out.base.iterations, out.base.wall_s));
   out.final = out.base;
   out.folds = P.runs().size() >= 2
                   ? fmt::format("leave one run out over {} runs", P.runs().size())
@@ -339,6 +395,7 @@ LogEffectSearch SearchLogEffects(
   double cur_loo = std::numeric_limits<double>::quiet_NaN();
   bool have_loo = false;
   std::set<std::string> done;
+  CachedScore cache;
   for (int round = 1; round <= o.max_effects; ++round) {
     // Score test over every remaining candidate at once.
     std::vector<const CandidateEffect*> cands;
@@ -358,6 +415,13 @@ LogEffectSearch SearchLogEffects(
     if (cands.empty()) break;
     progress(fmt::format("effect search: round {}, score test of {} candidates", round, cands.size()));
     const ReducedInformation info = P.Score(cur_defs, cur.state, extra, sigma);
+    cache.labels.clear();
+    for (const ParameterDef& d : cur_defs) cache.labels.push_back(d.Label());
+    for (const ParameterDef& d : extra) cache.labels.push_back(d.Label());
+    cache.n_defs = static_cast<int>(cur_defs.size());
+    cache.state = cur.state;
+    cache.sigma = sigma;
+    cache.info = info;
     const int nc = static_cast<int>(cur_defs.size());
     std::vector<int> ci;
     for (int k = 0; k < nc; ++k)
@@ -414,6 +478,8 @@ LogEffectSearch SearchLogEffects(
       LogFitState warm = cur.state;
       warm.s.resize(trial.size(), 0.0);
       const LogFitResult f = P.Fit(trial, &warm, sigma);
+      progress(fmt::format("effect search: round {}, refit of {}: {} iterations, {:.1f} s", round,
+          dec.effect, f.iterations, f.wall_s));
       if (!f.ok) {
         dec.reason = "refit failed: " + f.message;
         out.decisions.push_back(dec);
@@ -478,7 +544,13 @@ LogEffectSearch SearchLogEffects(
         // weighted by its misfit).  Leave-one-run-out is redone at the new weights.
         sigma = ReestimatedSigma(P, cur, sigma);
         out.sigma_rounds.push_back(sigma);
-        if (const LogFitResult g = P.Fit(cur_defs, &cur.state, sigma); g.ok) cur = g;
+        if (const LogFitResult g = P.Fit(cur_defs, &cur.state, sigma); g.ok) {
+          progress(
+              fmt::format("effect search: round {}, refit at the new noise sigmas: {} iterations, "
+                          "{:.1f} s",
+                  round, g.iterations, g.wall_s));
+          cur = g;
+        }
         have_loo = false;
         accepted = true;
       }
@@ -547,12 +619,25 @@ LogEffectSearch SearchLogEffects(
       for (const FittedParameter& q : cur.parameters)
         if (q.label == p.label) p = q;
   out.final = cur;
-  out.confusions = FindConfusions(P, out, o);
+  out.confusions = FindConfusionsImpl(P, out, o, &cache);
   return out;
 }
 
 std::vector<Confusion> FindConfusions(
     const LogProblem& P, const LogEffectSearch& search, const EffectSearchOptions& o) {
+  return FindConfusionsImpl(P, search, o, nullptr);
+}
+
+double LeaveOneRunOutChi2(const LogProblem& P, const std::vector<ParameterDef>& defs,
+    const LogFitResult& at, const std::array<double, kNumLogChannels>& sigma, bool exact) {
+  return exact ? LeaveOneRunOut(P, defs, at.state, sigma)
+               : ApproximateLeaveOneRunOut(P, defs, at, sigma);
+}
+
+namespace {
+
+std::vector<Confusion> FindConfusionsImpl(const LogProblem& P, const LogEffectSearch& search,
+    const EffectSearchOptions& o, const CachedScore* cache) {
   std::vector<Confusion> out;
   const LogFitResult& cur = search.final;
   if (search.added.empty() || !cur.ok) return out;
@@ -584,7 +669,9 @@ std::vector<Confusion> FindConfusions(
     }
     if (!g.cols.empty()) groups.push_back(g);
   }
-  const ReducedInformation info = P.Score(defs, cur.state, extra, cur.sigma);
+  ReducedInformation info;
+  if (!FromCache(cache, defs, cur.state, extra, cur.sigma, &info))
+    info = P.Score(defs, cur.state, extra, cur.sigma);
   for (const Group& a : groups) {
     if (!a.accepted) continue;
     for (const Group& b : groups) {
@@ -624,6 +711,8 @@ std::vector<Confusion> FindConfusions(
       [](const Confusion& x, const Confusion& y) { return x.correlation > y.correlation; });
   return out;
 }
+
+}  // namespace
 
 SteadyEffectSearch SearchSteadyEffects(const Vehicle& vehicle, const ControllerGains& gains,
     const std::vector<SteadyRun>& runs, const std::vector<ParameterDef>& fit, const SteadyFitOptions& fo,

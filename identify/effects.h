@@ -119,6 +119,14 @@ LogEffectSearch SearchLogEffects(
 std::vector<Confusion> FindConfusions(
     const LogProblem& problem, const LogEffectSearch& search, const EffectSearchOptions& options);
 
+/// The leave-one-run-out chi-square of the search's acceptance rule for the fit `at` of `defs`
+/// (at weights `sigma`): the sum over runs of the held-out run's whitened chi-square, with the
+/// shared parameters fitted without it and its own segment states and per-run parameters refit.
+/// `exact`: by those refits (2 x runs fits); else from the fit's information, one Gauss-Newton
+/// step per fold (the search's default, EffectSearchOptions::exact_loo).  NaN with one run.
+double LeaveOneRunOutChi2(const LogProblem& problem, const std::vector<ParameterDef>& defs,
+    const LogFitResult& at, const std::array<double, kNumLogChannels>& sigma, bool exact);
+
 struct SteadyEffectSearch {
   SteadyFitResult base, final;
   std::vector<AddedEffect> added;

@@ -255,12 +255,25 @@ ceres::CostFunction* MakeCostFor(SegmentCost* f, int num_residuals, int np_block
 struct Accumulated {
   Eigen::MatrixXd S;
   Eigen::VectorXd g;
+  Eigen::MatrixXd M;  ///< the sandwich's meat J~' Omega J~ (when asked for)
+};
+
+// The row layout of the Jacobian for the sandwich covariance: per active segment its rows
+// (sample-major, `channels` residuals per sample) and the AR(1) coefficient of each channel.
+struct NoiseColour {
+  std::vector<int> rows, channels;
+  std::vector<std::vector<double>> phi;  // per active segment, per channel of the segment
 };
 
 // Reduces the CRS Jacobian J (columns: 12 per active segment, then np parameters) and the
 // residuals onto the parameter columns `keep`, eliminating the segment states.
+// With `seg_run` (the run of each active segment, runs 0..nruns-1) non-null, `per_run`
+// receives each run's own share (rows of its segments, its segments eliminated): they sum to
+// the total, and the leave-one-run-out of effects.cc needs them without a second Jacobian.
 Accumulated Reduce(const ceres::CRSMatrix& J, const std::vector<double>& res, int nseg,
-    const std::vector<std::vector<int>>& fixed, const std::vector<int>& keep, int np) {
+    const std::vector<std::vector<int>>& fixed, const std::vector<int>& keep, int np,
+    const std::vector<int>* seg_run = nullptr, int nruns = 0,
+    std::vector<Accumulated>* per_run = nullptr, const NoiseColour* colour = nullptr) {
   const int p = static_cast<int>(keep.size());
   std::vector<int> pos(np, -1);
   for (int i = 0; i < p; ++i) pos[keep[i]] = i;
@@ -270,6 +283,9 @@ Accumulated Reduce(const ceres::CRSMatrix& J, const std::vector<double>& res, in
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(p, p);
   Eigen::VectorXd gb = Eigen::VectorXd::Zero(p);
   const int theta0 = 12 * nseg;
+  if (per_run)
+    per_run->assign(
+        nruns, Accumulated{Eigen::MatrixXd::Zero(p, p), Eigen::VectorXd::Zero(p), Eigen::MatrixXd()});
   Eigen::Matrix<double, 12, 1> a;
   Eigen::VectorXd b(p);
   for (int row = 0; row < J.num_rows; ++row) {
@@ -294,10 +310,16 @@ Accumulated Reduce(const ceres::CRSMatrix& J, const std::vector<double>& res, in
     }
     C.noalias() += b * b.transpose();
     gb += b * r;
+    if (per_run && seg >= 0) {
+      Accumulated& q = (*per_run)[(*seg_run)[seg]];
+      q.S.noalias() += b * b.transpose();
+      q.g += b * r;
+    }
   }
   Accumulated out;
   out.S = C;
   out.g = gb;
+  std::vector<Eigen::Matrix<double, 12, 12>> Ainvs(colour ? nseg : 0);
   for (int s = 0; s < nseg; ++s) {
     Eigen::Matrix<double, 12, 12> As = A[s];
     for (int f : fixed[s]) As(f, f) = 1.0;
@@ -307,10 +329,47 @@ Accumulated Reduce(const ceres::CRSMatrix& J, const std::vector<double>& res, in
     for (int k = 0; k < 12; ++k)
       if (es.eigenvalues()(k) > 1e-12 * lmax)
         Ainv += es.eigenvectors().col(k) * es.eigenvectors().col(k).transpose() / es.eigenvalues()(k);
+    if (colour) Ainvs[s] = Ainv;
     out.S.noalias() -= B[s].transpose() * Ainv * B[s];
     out.g.noalias() -= B[s].transpose() * (Ainv * ga[s]);
+    if (per_run) {
+      Accumulated& q = (*per_run)[(*seg_run)[s]];
+      q.S.noalias() -= B[s].transpose() * Ainv * B[s];
+      q.g.noalias() -= B[s].transpose() * (Ainv * ga[s]);
+    }
   }
   out.S = 0.5 * (out.S + out.S.transpose());
+  if (per_run)
+    for (Accumulated& q : *per_run) q.S = 0.5 * (q.S + q.S.transpose());
+  if (colour) {
+    // Meat of the sandwich S^-1 M S^-1: the estimate's first-order change is S^-1 sum_t jt r_t
+    // with jt = b - B' A^-1 a the row's parameter sensitivity with its segment's states
+    // projected out.  With AR(1) noise of coefficient phi along each channel's samples,
+    // Cov(r_t, r_s) = phi^|t-s|, so M = sum_t jt jt' + jt qt' + qt jt', qt = phi (q_{t-1} + j_{t-1}).
+    out.M = Eigen::MatrixXd::Zero(p, p);
+    int row = 0;
+    for (int s = 0; s < nseg; ++s) {
+      const Eigen::MatrixXd AB = Ainvs[s] * B[s];  // 12 x p
+      const int nc = colour->channels[s];
+      std::vector<Eigen::VectorXd> q(nc, Eigen::VectorXd::Zero(p)), prev(nc, Eigen::VectorXd::Zero(p));
+      Eigen::VectorXd jt(p);
+      for (int i = 0; i < colour->rows[s]; ++i, ++row) {
+        a.setZero();
+        b.setZero();
+        for (int k = J.rows[row]; k < J.rows[row + 1]; ++k) {
+          const int col = J.cols[k];
+          if (col < theta0) a(col % 12) = J.values[k];
+          else if (pos[col - theta0] >= 0) b(pos[col - theta0]) = J.values[k];
+        }
+        for (int f : fixed[s]) a(f) = 0;
+        const int ci = i % nc;
+        jt.noalias() = b - AB.transpose() * a;
+        q[ci] = colour->phi[s][ci] * (q[ci] + prev[ci]);
+        out.M.noalias() += jt * jt.transpose() + jt * q[ci].transpose() + q[ci] * jt.transpose();
+        prev[ci] = jt;
+      }
+    }
+  }
   return out;
 }
 
@@ -530,6 +589,7 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
   std::vector<int> keep;
   for (int k = 0; k < na; ++k)
     if (k >= np ? (!all[k].per_run || run_active(all[k].run)) : free[k]) keep.push_back(k);
+  Eigen::MatrixXd sandwich;  // covariance of the kept s with coloured residuals (fits only)
   if (!keep.empty()) {
     ceres::Problem::Options eo_opts;
     ceres::Problem ep(eo_opts);
@@ -552,7 +612,42 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
     ep.Evaluate(eo, &cost, &res, nullptr, &J);
     std::vector<std::vector<int>> fixed;
     for (int k : active) fixed.push_back(P.segs[k].fixed);
-    Accumulated acc = Reduce(J, res, static_cast<int>(active.size()), fixed, keep, na);
+    // A fit (no candidate columns) also keeps each run's share of its information: the
+    // approximate leave-one-run-out (effects.cc) needs exactly these, at this solution.
+    std::vector<int> seg_run;
+    for (int k : active) seg_run.push_back(P.segs[k].run);
+    std::vector<Accumulated> per_run;
+    const bool want_runs = !extra_for_score && solve && runs_used.size() == P.runs.size() &&
+                           std::find(free.begin(), free.end(), false) == free.end();
+    // The residuals' colour for the sandwich covariance of a fit: each channel's AR(1)
+    // coefficient, its lag-1 autocorrelation at the solution (at least 0: never narrower
+    // than white).
+    NoiseColour colour;
+    if (!extra_for_score) {
+      for (int k : active) {
+        const Segment& S = P.segs[k];
+        colour.rows.push_back(S.num_residuals);
+        colour.channels.push_back(static_cast<int>(S.channels.size()));
+        std::vector<double> phi;
+        for (int c : S.channels) phi.push_back(std::clamp(out.rho1_channel[c], 0.0, 0.99));
+        colour.phi.push_back(phi);
+      }
+    }
+    Accumulated acc = Reduce(J, res, static_cast<int>(active.size()), fixed, keep, na,
+        want_runs ? &seg_run : nullptr, static_cast<int>(P.runs.size()), want_runs ? &per_run : nullptr,
+        extra_for_score ? nullptr : &colour);
+    if (want_runs) {
+      out.run_information.resize(P.runs.size());
+      for (std::size_t r = 0; r < P.runs.size(); ++r) {
+        ReducedInformation& ri = out.run_information[r];
+        ri.S = Eigen::MatrixXd::Zero(na, na);
+        ri.g = Eigen::VectorXd::Zero(na);
+        for (std::size_t i = 0; i < keep.size(); ++i) {
+          ri.g(keep[i]) = per_run[r].g(i);
+          for (std::size_t j = 0; j < keep.size(); ++j) ri.S(keep[i], keep[j]) = per_run[r].S(i, j);
+        }
+      }
+    }
     // Priors add their information to the parameters they bind.
     for (std::size_t i = 0; i < pidx.size() && priors_in_information; ++i) {
       const auto it = std::find(keep.begin(), keep.end(), pidx[i]);
@@ -561,6 +656,10 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
         acc.S(q, q) += 1.0 / (psig[i] * psig[i]);
         acc.g(q) += (s[pidx[i]] - pmean[i]) / (psig[i] * psig[i]);
       }
+    }
+    if (want_runs) {
+      out.information.S = acc.S;
+      out.information.g = acc.g;
     }
     if (score) {
       // Full-size information over all (defs + extra); held and inactive columns zero.
@@ -575,6 +674,9 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
       std::vector<std::string> names;
       for (int k : keep) names.push_back(defs[k].Label());
       out.identifiability = AnalyseInformation(acc.S, names, P.opt.identifiability);
+      // Sandwich covariance S^+ M S^+ (the priors' information is in S, not in M).
+      const Eigen::MatrixXd& V = out.identifiability.covariance;
+      if (V.rows() == acc.M.rows() && V.rows() > 0) sandwich = V * acc.M * V;
     }
   }
   const double inflate =
@@ -593,7 +695,11 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
     if (it != keep.end() && !extra_for_score && out.identifiability.sigma.size() > 0) {
       const double sg = out.identifiability.sigma(it - keep.begin());
       fp.sigma = std::isfinite(sg) ? defs[k].FileSigma(sg) : std::numeric_limits<double>::infinity();
-      fp.sigma_inflated = fp.sigma * inflate;
+      fp.sigma_neff = fp.sigma * inflate;
+      const long q = it - keep.begin();
+      const double sw = sandwich.rows() > q ? std::sqrt(std::max(0.0, sandwich(q, q))) : 0.0;
+      // The coloured-noise sigma; never below the white one (AR(1) phi >= 0).
+      fp.sigma_inflated = std::isfinite(sg) ? std::max(fp.sigma, defs[k].FileSigma(sw)) : fp.sigma;
     }
     out.parameters.push_back(fp);
   }

@@ -54,7 +54,10 @@ struct RunResiduals {
 /// A fitted parameter in file units.
 struct FittedParameter {
   std::string label, unit;
-  double initial = 0, value = 0, sigma = 0, sigma_inflated = 0;
+  /// sigma: white-noise (S^-1); sigma_inflated: the sandwich S^-1 M S^-1 with each channel's
+  /// residual an AR(1) of its lag-1 autocorrelation (what the search and the report use);
+  /// sigma_neff: the older pooled inflation sigma sqrt(N / N_eff), kept for comparison.
+  double initial = 0, value = 0, sigma = 0, sigma_inflated = 0, sigma_neff = 0;
   std::optional<Prior> prior;
   bool at_bound = false;  ///< stopped at its physical range (ParameterDef::lower/upper): not identified
 };
@@ -88,6 +91,12 @@ struct LogFitResult {
   std::array<long, kNumLogChannels> n_channel{};
   int segments = 0;
   long dropped_samples = 0;
+  /// Each run's share of the reduced information at the solution (indexed by the problem's
+  /// run, over `defs`, priors left out): what `Score(defs, state, {}, sigma, {r}, false)`
+  /// returns, kept from the fit's own Jacobian.  Empty when `defs` is, when a parameter was
+  /// held, or when only some runs were fitted.
+  std::vector<ReducedInformation> run_information;
+  ReducedInformation information;  ///< the total, with the priors (Score(defs, state, {}, sigma))
 };
 
 /// The time-series problem: segments built once from the runs; fits with any parameter set.

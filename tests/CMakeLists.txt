@@ -20,7 +20,13 @@ foreach(src ${SIMAUV_TEST_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SIMAUV_DATA_DIR="${SIMAUV_DATA_DIR}"
                              SIMAUV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  gtest_discover_tests(${name} TEST_PREFIX "${test_prefix}" DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}")
+  # A <file>_heavy_test.cc holds statistical tests over many seeded flights (tens of seconds in
+  # Release): labelled `heavy`, so that a sanitizer run can leave them out (ctest -LE heavy).
+  set(test_labels "")
+  if(src MATCHES "_heavy_test\\.cc$")
+    set(test_labels LABELS heavy)
+  endif()
+  gtest_discover_tests(${name} TEST_PREFIX "${test_prefix}" DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" ${test_labels})
 endforeach()
 
 # The `simauv` executable end to end: every subcommand on the shipped examples, bad input.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numeric>
 
@@ -205,6 +206,42 @@ TEST(IdentifyVehicleWriter, CorrectedFolderReadsBackWithProvenance) {
   EXPECT_EQ(prov["propulsion.yaml"]["propeller.pitch_ratio"].source,
       orig["propulsion.yaml"]["propeller.pitch_ratio"].source);
   EXPECT_TRUE(fs::exists(out / "control.yaml"));
+}
+
+// The search's leave-one-run-out figure from the information matrix (one Gauss-Newton step per
+// fold) against the exact one (refit without each run, then the run's own states and per-run
+// parameters refit).  Exact for a model linear in its parameters; the segment states and
+// these parameters are nearly linear over their fitted changes.  Band: 1e-4 of the figure
+// and 1e-3 of the difference between the two models (what the search compares); measured
+// 2e-7 and 1e-6 (3 runs x 120 s, cg_x, then cg_x + a current per run).
+TEST(IdentifyEffectsLeaveOneRunOut, FromInformationAgreesWithExactRefits) {
+  SyntheticLogOptions o;
+  o.runs = {{1.5, 0, 50, 120}, {2.0, 120, 50, 120}, {1.8, 240, 50, 120}};
+  o.noise = RealisticNoise();
+  o.output_interval_s = 0.5;
+  o.truth = {{"cg_x", 0.004}, {"current_north_mps", 0.08}};
+  const SyntheticLog log = MakeSyntheticLog(Theseus(), Gains(), o);
+  ASSERT_TRUE(log.ok) << log.message;
+  const LogProblem P(Theseus(), Environment{}, log.runs, LogFitOptions{});
+  const std::vector<ParameterDef> small = P.Expand({ResolveParameter("cg_x", Theseus())});
+  std::vector<ParameterDef> rich = small;
+  for (const char* n : {"current_north_mps", "current_east_mps"})
+    for (const ParameterDef& d : P.Expand({ResolveParameter(n, Theseus())})) rich.push_back(d);
+  const LogFitResult a = P.FitWithNoise(small);
+  ASSERT_TRUE(a.ok) << a.message;
+  const LogFitResult b = P.Fit(rich, nullptr, a.sigma);
+  ASSERT_TRUE(b.ok) << b.message;
+  const double approx_a = LeaveOneRunOutChi2(P, small, a, a.sigma, false);
+  const double exact_a = LeaveOneRunOutChi2(P, small, a, a.sigma, true);
+  const double approx_b = LeaveOneRunOutChi2(P, rich, b, a.sigma, false);
+  const double exact_b = LeaveOneRunOutChi2(P, rich, b, a.sigma, true);
+  std::printf("LOO cg_x: approx %.3f exact %.3f; cg_x + current: approx %.3f exact %.3f\n", approx_a,
+      exact_a, approx_b, exact_b);
+  EXPECT_NEAR(approx_a / exact_a, 1.0, 1e-4);
+  EXPECT_NEAR(approx_b / exact_b, 1.0, 1e-4);
+  // The search's comparison: the current lowers the held-out chi-square, by nearly the same.
+  ASSERT_LT(exact_b, exact_a);
+  EXPECT_NEAR((approx_a - approx_b) / (exact_a - exact_b), 1.0, 1e-3);
 }
 
 }  // namespace
