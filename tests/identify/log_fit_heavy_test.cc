@@ -100,5 +100,46 @@ TEST(IdentifySigmaExperiment, ShippedSyntheticLogOverSeeds) {
   }
 }
 
+// The fix tested: AR(1) sensor noise (phi 0.8 per 0.5 s sample, the realistic sigmas) and
+// white plane-angle noise, 20 seeds of one truth.  The white-noise sigma S^-1 understates
+// the scatter of the estimates; the sandwich sigma (sigma_inflated) must match it within the
+// band a 20-seed sample sigma allows (relative sd 1/sqrt(38) = 16 %: 0.7-1.4).
+TEST(IdentifyLogFitSigma, SandwichSigmaMatchesTheScatterOverSeedsUnderColouredNoise) {
+  constexpr int kSeeds = 20;
+  SyntheticLogOptions o;
+  o.runs = {{1.5, 0, 50, 150}, {2.0, 120, 50, 150}, {1.8, 240, 50, 150}};
+  o.noise = {};
+  o.output_interval_s = 0.5;
+  o.truth = {{"cg_x", 0.004}, {"cg_y", 0.002}};
+  const SyntheticLog truth = MakeSyntheticLog(Theseus(), Gains(), o);
+  ASSERT_TRUE(truth.ok) << truth.message;
+  const std::vector<ParameterDef> defs = {
+      ResolveParameter("cg_x", Theseus()), ResolveParameter("cg_y", Theseus())};
+  std::vector<std::vector<double>> est(2), sig(2), sinf(2), sneff(2);
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const LogProblem P(Theseus(), Environment{},
+        test::WithAr1Noise(truth.clean, 0.8, RealisticNoise(), 0.05 / kDegPerRad, 300 + seed),
+        LogFitOptions{});
+    const LogFitResult r = P.FitWithNoise(defs);
+    ASSERT_TRUE(r.ok) << r.message;
+    for (int k = 0; k < 2; ++k) {
+      est[k].push_back(r.parameters[k].value);
+      sig[k].push_back(r.parameters[k].sigma);
+      sinf[k].push_back(r.parameters[k].sigma_inflated);
+      sneff[k].push_back(r.parameters[k].sigma_neff);
+    }
+  }
+  for (int k = 0; k < 2; ++k) {
+    const Scatter s = Summarise(est[k], sig[k], sinf[k], sneff[k]);
+    std::printf(
+        "%s: scatter %.4g, white sigma %.4g (ratio %.2f), pooled N_eff %.4g (%.2f), sandwich "
+        "%.4g (%.2f)\n",
+        defs[k].name.c_str(), s.spread, s.sigma, s.spread / s.sigma, s.sigma_neff,
+        s.spread / s.sigma_neff, s.sigma_inflated, s.spread / s.sigma_inflated);
+    EXPECT_GT(s.spread / s.sigma_inflated, 0.7) << defs[k].name;
+    EXPECT_LT(s.spread / s.sigma_inflated, 1.4) << defs[k].name;
+  }
+}
+
 }  // namespace
 }  // namespace simauv::identify
