@@ -695,11 +695,11 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
     if (it != keep.end() && !extra_for_score && out.identifiability.sigma.size() > 0) {
       const double sg = out.identifiability.sigma(it - keep.begin());
       fp.sigma = std::isfinite(sg) ? defs[k].FileSigma(sg) : std::numeric_limits<double>::infinity();
-      fp.sigma_neff = fp.sigma * inflate;
+      fp.sigma_inflated = fp.sigma * inflate;
       const long q = it - keep.begin();
       const double sw = sandwich.rows() > q ? std::sqrt(std::max(0.0, sandwich(q, q))) : 0.0;
-      // The coloured-noise sigma; never below the white one (AR(1) phi >= 0).
-      fp.sigma_inflated = std::isfinite(sg) ? std::max(fp.sigma, defs[k].FileSigma(sw)) : fp.sigma;
+      // The coloured-noise (AR(1) per channel) sigma; never below the white one.
+      fp.sigma_sandwich = std::isfinite(sg) ? std::max(fp.sigma, defs[k].FileSigma(sw)) : fp.sigma;
     }
     out.parameters.push_back(fp);
   }

@@ -54,10 +54,10 @@ struct RunResiduals {
 /// A fitted parameter in file units.
 struct FittedParameter {
   std::string label, unit;
-  /// sigma: white-noise (S^-1); sigma_inflated: the sandwich S^-1 M S^-1 with each channel's
-  /// residual an AR(1) of its lag-1 autocorrelation (what the search and the report use);
-  /// sigma_neff: the older pooled inflation sigma sqrt(N / N_eff), kept for comparison.
-  double initial = 0, value = 0, sigma = 0, sigma_inflated = 0, sigma_neff = 0;
+  /// sigma: white noise (S^-1); sigma_inflated: sigma sqrt(N / N_eff), the pooled lag-1
+  /// inflation (what the search and the report use); sigma_sandwich: S^-1 M S^-1 with each
+  /// channel's residual an AR(1) of its own lag-1 autocorrelation (reported beside it).
+  double initial = 0, value = 0, sigma = 0, sigma_inflated = 0, sigma_sandwich = 0;
   std::optional<Prior> prior;
   bool at_bound = false;  ///< stopped at its physical range (ParameterDef::lower/upper): not identified
 };
