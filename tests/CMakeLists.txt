@@ -2,6 +2,9 @@
 include(GoogleTest)
 file(GLOB_RECURSE SIMAUV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 foreach(src ${SIMAUV_TEST_SOURCES})
+  if(SIMAUV_SANITIZE AND src MATCHES "_heavy_test\\.cc$")
+    continue()
+  endif()
   # The executable is named <folder>_<file>_test: core/flight_check.cc and
   # optimize/flight_check.cc both have a flight_check_test.
   get_filename_component(file ${src} NAME_WE)
@@ -23,7 +26,13 @@ foreach(src ${SIMAUV_TEST_SOURCES})
   if(SIMAUV_SANITIZE)
     target_compile_definitions(${name} PRIVATE SIMAUV_SANITIZED=1)  # tests/heavy_test.h
   endif()
-  gtest_discover_tests(${name} TEST_PREFIX "${test_prefix}" DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}")
+  # A <file>_heavy_test.cc holds statistical tests over many seeded flights (minutes in
+  # Release): labelled `heavy`, and not built under the sanitizers (CI's hour).
+  set(test_labels "")
+  if(src MATCHES "_heavy_test\\.cc$")
+    set(test_labels LABELS heavy)
+  endif()
+  gtest_discover_tests(${name} TEST_PREFIX "${test_prefix}" DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" ${test_labels})
 endforeach()
 
 # The `simauv` executable end to end: every subcommand on the shipped examples, bad input.
