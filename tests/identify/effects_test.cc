@@ -218,6 +218,7 @@ TEST(IdentifyVehicleWriter, CorrectedFolderReadsBackWithProvenance) {
 // and 1e-3 of the difference between the two models (what the search compares); measured
 // 2e-7 and 1e-6 (3 runs x 120 s, cg_x, then cg_x + a current per run).
 TEST(IdentifyEffectsLeaveOneRunOut, FromInformationAgreesWithExactRefits) {
+  SIMAUV_HEAVY_TEST();  // exact refits per run; lighter: IdentifyEffects cg_x
   SyntheticLogOptions o;
   o.runs = {{1.5, 0, 50, 120}, {2.0, 120, 50, 120}, {1.8, 240, 50, 120}};
   o.noise = RealisticNoise();

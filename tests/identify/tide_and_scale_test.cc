@@ -12,6 +12,7 @@
 #include "identify/effects.h"
 #include "identify/residual_analysis.h"
 #include "tests/identify/truth_logs.h"
+#include "tests/heavy_test.h"
 
 namespace simauv::identify {
 namespace {
@@ -68,6 +69,7 @@ const FittedParameter* Param(const AddedEffect& e, const std::string& label) {
 // rate for the day.  It must be found with the right rate (within 2 sigma), and the ground
 // channels' error must fall to the noise.
 TEST(IdentifyTide, LinearTideOverThirtyMinutesIsFoundWithItsRate) {
+  SIMAUV_HEAVY_TEST();  // lighter: IdentifySensorScale.FivePercentSpeedLogScaleIsFound
   const double rate_mps_per_h = 0.1, c_mid = 0.03, T = 300, gap = 200;
   Environment water;
   water.current_rate_N_mps2 = Eigen::Vector3d(rate_mps_per_h / kSecondsPerHour, 0, 0);
@@ -125,6 +127,7 @@ TEST(IdentifySensorScale, FivePercentSpeedLogScaleIsFound) {
 // factor below 1 would make it.  Either is a right answer only if the pair is stated as
 // confusable, or the scale factor itself is found; nothing else may be added.
 TEST(IdentifySensorScale, TachometerScaleIsFoundOrNamedWithTheThrustFactor) {
+  SIMAUV_HEAVY_TEST();  // lighter: IdentifySensorScale.FivePercentSpeedLogScaleIsFound
   std::vector<LoggedRun> runs = test::FlyFourLegs(Theseus(), Environment{}, 150);
   for (LoggedRun& r : runs)
     for (double& v : r.rpm) v *= 1.04;
