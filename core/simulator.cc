@@ -93,9 +93,10 @@ int Rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
   const MassModel<double>& mm = d->mass->At(
       *d->vehicle, d->env->rho_kgpm3, x(I::kFore), x(I::kAft), PayloadOf(*d->vehicle, *d->command));
   // A tide: the current at this time (StateDerivative reads current_N_mps).
-  const StateVector<double> xd = d->env->HasCurrentRate()
-                                     ? StateDerivative<double>(*d->vehicle, d->env->AtTime(t), x, *d->command, mm)
-                                     : StateDerivative<double>(*d->vehicle, *d->env, x, *d->command, mm);
+  const StateVector<double> xd =
+      d->env->HasCurrentRate()
+          ? StateDerivative<double>(*d->vehicle, d->env->AtTime(t), x, *d->command, mm)
+          : StateDerivative<double>(*d->vehicle, *d->env, x, *d->command, mm);
   if (!xd.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
   Eigen::Map<StateVector<double>>(N_VGetArrayPointer(ydot)) = xd;
   return 0;

@@ -147,11 +147,14 @@ void ApplyParameters(const std::vector<ParameterDef>& defs, const T* s, int run,
         for (std::size_t i = 0; i < d.planes.size(); ++i)
           v->planes[d.planes[i]].effectiveness = value * d.plane_weight[i];
         break;
+      // The currents add their change to the reference: a model (or the score test's joint
+      // columns) may hold the tide's one current and the per-run currents at once, and a set
+      // would let the last overwrite the other's derivative.
       case ParameterKind::kCurrentNorth:
-        env->current_N_mps(0) = value;
+        env->current_N_mps(0) = env->current_N_mps(0) + (value - d.reference);
         break;
       case ParameterKind::kCurrentEast:
-        env->current_N_mps(1) = value;
+        env->current_N_mps(1) = env->current_N_mps(1) + (value - d.reference);
         break;
       case ParameterKind::kPitchSensorOffset:
         sensors->pitch = value;
@@ -163,10 +166,10 @@ void ApplyParameters(const std::vector<ParameterDef>& defs, const T* s, int run,
         sensors->heading = value;
         break;
       case ParameterKind::kCurrentRateNorth:
-        env->current_rate_N_mps2(0) = value;
+        env->current_rate_N_mps2(0) = env->current_rate_N_mps2(0) + (value - d.reference);
         break;
       case ParameterKind::kCurrentRateEast:
-        env->current_rate_N_mps2(1) = value;
+        env->current_rate_N_mps2(1) = env->current_rate_N_mps2(1) + (value - d.reference);
         break;
       case ParameterKind::kSpeedLogScale:
         sensors->speed_scale = value;

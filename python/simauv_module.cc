@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -59,8 +60,8 @@ struct PyVehicle {
   explicit PyVehicle(const std::string& name_or_folder) {
     std::optional<fs::path> f = FindVehicleFolder(name_or_folder);
     if (!f)
-      throw InputError("simauv.Vehicle", 0, "", "'" + name_or_folder + "' is neither a folder nor a built-in vehicle",
-          VehicleExpectation());
+      throw InputError("simauv.Vehicle", 0, "",
+          "'" + name_or_folder + "' is neither a folder nor a built-in vehicle", VehicleExpectation());
     folder = *f;
     vehicle = ReadVehicle(folder);
     if (fs::exists(folder / "control.yaml")) gains = ReadControllerGains(folder, vehicle);
@@ -68,7 +69,8 @@ struct PyVehicle {
 
   const ControllerGains& Gains() const {
     if (!gains)
-      throw InputError((folder / "control.yaml").string(), 0, "", "", "a control.yaml for a closed-loop run");
+      throw InputError(
+          (folder / "control.yaml").string(), 0, "", "", "a control.yaml for a closed-loop run");
     return *gains;
   }
 
@@ -87,7 +89,7 @@ struct PyVehicle {
   void Set(const std::string& name, double value) {
     const auto [row, control] = Row(name);
     if (!std::isfinite(value) || !row.range.Contains(value))
-      throw InputError(row.file, 0, row.key, std::to_string(value),
+      throw InputError(row.file, 0, row.key, (std::ostringstream() << value).str(),
           row.range.Describe() + (row.unit.empty() ? "" : " " + row.unit) +
               (row.why.empty() ? "" : " (" + row.why + ")"));
     if (control) {
@@ -109,7 +111,8 @@ struct PyVehicle {
 
 py::object Json(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
 
-py::dict Columns(const std::vector<std::string>& names, const std::vector<std::vector<double>>& columns) {
+py::dict Columns(
+    const std::vector<std::string>& names, const std::vector<std::vector<double>>& columns) {
   py::dict d;
   for (std::size_t k = 0; k < names.size(); ++k) {
     py::array_t<double> a(static_cast<py::ssize_t>(columns[k].size()));
@@ -121,7 +124,8 @@ py::dict Columns(const std::vector<std::string>& names, const std::vector<std::v
 
 py::dict Trim(const PyVehicle& v, const std::vector<double>& stw_mps, double depth_m, int mode,
     double water_density_kgpm3) {
-  if (mode < 1 || mode > 3) throw InputError("simauv.trim", 0, "mode", std::to_string(mode), "1, 2 or 3");
+  if (mode < 1 || mode > 3)
+    throw InputError("simauv.trim", 0, "mode", std::to_string(mode), "1, 2 or 3");
   TrimTable t;
   {
     py::gil_scoped_release release;
@@ -134,7 +138,8 @@ py::dict Simulate(const std::string& mission, const PyVehicle* vehicle) {
   std::optional<MissionRun> run;
   {
     py::gil_scoped_release release;
-    run = vehicle ? FlyMissionFile(mission, &vehicle->vehicle, &vehicle->Gains()) : FlyMissionFile(mission);
+    run = vehicle ? FlyMissionFile(mission, &vehicle->vehicle, &vehicle->Gains())
+                  : FlyMissionFile(mission);
   }
   const TimeSeriesValues ts = TimeSeriesColumnValues(
       run->vehicle, run->mission.spec.environment, run->result, run->frame ? &*run->frame : nullptr);
@@ -180,16 +185,16 @@ py::dict Endurance(const std::string& study, const std::string& out, int threads
   // Through the one I/O layer: written, and the cases read back as the file has them.
   WriteStudyRun(out, MakeStudyRecord(sf, v, *report));
   const StudyRecord back = ReadStudyRun(out);
-  std::vector<std::string> names = {"index", "capacity_kWh", "capacity_fraction", "usable_kWh", "hotel_W",
-      "stw_mps", "current_mps", "payload_kg", "depth_m", "rpm", "power_W", "sog_mps", "range_km",
-      "endurance_h", "energy_Wh_per_km", "optimal_stw_mps", "optimal_range_km", "full_range_km",
-      "range_difference_pct"};
+  std::vector<std::string> names = {"index", "capacity_kWh", "capacity_fraction", "usable_kWh",
+      "hotel_W", "stw_mps", "current_mps", "payload_kg", "depth_m", "rpm", "power_W", "sog_mps",
+      "range_km", "endurance_h", "energy_Wh_per_km", "optimal_stw_mps", "optimal_range_km",
+      "full_range_km", "range_difference_pct"};
   std::vector<std::vector<double>> cols(names.size());
   py::list label, series, status;
   for (const StudyCaseRow& c : back.case_rows) {
-    const double row[] = {static_cast<double>(c.index), c.capacity_kWh, c.capacity_fraction, c.usable_kWh,
-        c.hotel_W, c.stw_mps, c.current_mps, c.payload_kg, c.depth_m, c.rpm, c.power_W, c.sog_mps,
-        c.range_km, c.endurance_h, c.energy_Wh_per_km, c.optimal_stw_mps, c.optimal_range_km,
+    const double row[] = {static_cast<double>(c.index), c.capacity_kWh, c.capacity_fraction,
+        c.usable_kWh, c.hotel_W, c.stw_mps, c.current_mps, c.payload_kg, c.depth_m, c.rpm, c.power_W,
+        c.sog_mps, c.range_km, c.endurance_h, c.energy_Wh_per_km, c.optimal_stw_mps, c.optimal_range_km,
         c.full_range_km, c.range_difference_pct};
     for (std::size_t k = 0; k < names.size(); ++k) cols[k].push_back(row[k]);
     label.append(c.label);
@@ -235,7 +240,8 @@ py::dict Identify(const PyVehicle& v, const std::vector<std::string>& logs, cons
         found = true;
       }
     if (!found || !(ms.second > 0))
-      throw InputError("simauv.identify", 0, "priors", name, "a name also in fit, with (mean, sigma > 0)");
+      throw InputError(
+          "simauv.identify", 0, "priors", name, "a name also in fit, with (mean, sigma > 0)");
     o.priors.push_back(name);
   }
   if (!effects) o.effects.max_effects = 0;
@@ -270,7 +276,7 @@ PYBIND11_MODULE(_simauv, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
-      py::object err = input_error(e.what());
+      py::object err = py::reinterpret_borrow<py::object>(input_error.ptr())(e.what());
       err.attr("file") = e.file();
       err.attr("line") = e.line();
       err.attr("key") = e.key();
@@ -284,29 +290,35 @@ PYBIND11_MODULE(_simauv, m) {
     }
   });
 
-  py::class_<PyVehicle>(m, "Vehicle", "A vehicle folder (a built-in name or a path) and its control computer")
+  py::class_<PyVehicle>(
+      m, "Vehicle", "A vehicle folder (a built-in name or a path) and its control computer")
       .def(py::init<const std::string&>(), py::arg("name_or_folder"))
       .def_property_readonly("name", [](const PyVehicle& v) { return v.vehicle.name; })
       .def_property_readonly("folder", [](const PyVehicle& v) { return v.folder.string(); })
-      .def("get", &PyVehicle::Get, py::arg("name"), "a quantity's value in its file unit (e.g. cg_x in m)")
+      .def("get", &PyVehicle::Get, py::arg("name"),
+          "a quantity's value in its file unit (e.g. cg_x in m)")
       .def("set", &PyVehicle::Set, py::arg("name"), py::arg("value"),
           "sets a quantity in its file unit; refuses a value outside its range")
       .def("quantities", &PyVehicle::Quantities, "every quantity name")
       .def("unit", [](const PyVehicle& v, const std::string& name) { return v.Row(name).first.unit; })
-      .def("__repr__", [](const PyVehicle& v) { return "<simauv.Vehicle " + v.vehicle.name + " from " + v.folder.string() + ">"; });
+      .def("__repr__", [](const PyVehicle& v) {
+        return "<simauv.Vehicle " + v.vehicle.name + " from " + v.folder.string() + ">";
+      });
 
   m.def("builtin_vehicles", &BuiltinVehicleNames);
-  m.def("trim", &Trim, py::arg("vehicle"), py::arg("stw_mps"), py::arg("depth_m") = 50.0, py::arg("mode") = 1,
-      py::arg("water_density_kgpm3") = kSeaWaterDensityKgpm3,
+  m.def("trim", &Trim, py::arg("vehicle"), py::arg("stw_mps"), py::arg("depth_m") = 50.0,
+      py::arg("mode") = 1, py::arg("water_density_kgpm3") = kSeaWaterDensityKgpm3,
       "steady level flight at each speed through the water: the `simauv trim --json` result");
   m.def("simulate", &Simulate, py::arg("mission"), py::arg("vehicle") = nullptr,
       "flies a mission file (with `vehicle` in place of its own if given): summary and columns");
   m.def("optimize", &Optimize, py::arg("problem"), py::arg("solver") = "ipopt", py::arg("nodes") = 0,
-      py::arg("fly") = false, "the speed schedule of a problem file: the `simauv optimize --json` result");
+      py::arg("fly") = false,
+      "the speed schedule of a problem file: the `simauv optimize --json` result");
   m.def("endurance", &Endurance, py::arg("study"), py::arg("out"), py::arg("threads") = 0,
       "an endurance study, written to `out` and read back: summary and cases");
   m.def("identify", &Identify, py::arg("vehicle"), py::arg("logs") = std::vector<std::string>{},
       py::arg("log_map") = "", py::arg("steady") = "", py::arg("fit") = std::vector<std::string>{},
-      py::arg("priors") = py::dict(), py::arg("effects") = true, py::arg("out") = "", py::arg("mode") = 1,
+      py::arg("priors") = py::dict(), py::arg("effects") = true, py::arg("out") = "",
+      py::arg("mode") = 1,
       "refits the vehicle from logs and/or a steady-run table: the `simauv identify --json` result");
 }

@@ -68,7 +68,7 @@ TEST(IdentifySeparation, PredictedSigmaOfTheSeparatingRunMatchesTheScatterOverSe
   for (const Manoeuvre& man : ManoeuvreList(su / n, sz / n, psi0))
     if (man.name == got.manoeuvre) {
       SyntheticRunSpec spec;
-      spec.speed_mps = man.schedule.front()[3];
+      spec.sog_mps = man.schedule.front()[3];
       spec.heading_deg = man.schedule.front()[2];
       spec.depth_m = man.schedule.front()[1];
       spec.duration_s = man.duration_s;

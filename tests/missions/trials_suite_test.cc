@@ -67,7 +67,7 @@ TEST(TrialsSuite, ScoreboardAgainstThePaperAndSimulate) {
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for (const std::string key : {"stw_mps: 1.5}", "sog_mps: 1.5}"})
     for (std::size_t at = 0; (at = text.find(key, at)) != std::string::npos;)
-      text.replace(at, key.size(), key.substr(0, 12) + "534}");
+      text.replace(at, key.size(), key.substr(0, 11) + "534}");
   const testing::ScratchFolder dir;
   const MissionRun level = FlyMissionFile(dir.Write("level_1p534.yaml", text));
   EXPECT_NEAR(level.summary.steady->sog_mps, 1.534, 1e-3);
