@@ -1,5 +1,11 @@
 # The Python module simauv (pybind11), built into ${CMAKE_BINARY_DIR}/python/simauv so that
 # `PYTHONPATH=build/python python3 -c "import simauv"` works from the build tree.
+# Debian's python3 (the one python3-dev, python3-numpy and pybind11-dev are for), not a
+# pyenv or virtualenv python first on PATH; -DPython3_EXECUTABLE=... overrides.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYTHON_EXECUTABLE ${Python3_EXECUTABLE})  # pybind11's own search
 find_package(Python3 COMPONENTS Interpreter Development QUIET)
 find_package(pybind11 CONFIG QUIET)
 if(NOT Python3_FOUND OR NOT pybind11_FOUND)

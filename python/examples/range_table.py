@@ -17,16 +17,15 @@ study = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "..", "..", "mi
 r = simauv.endurance(study)
 c = r.cases
 speed_key = "stw_mps"
-series = []
-for s in c["series"]:
-    if s not in series:
-        series.append(s)
-# The sweep's cases: one per (speed, series); the explicit cases (optimal, schedule) are
-# listed after the table.
+# The sweep's series: those flown at several speeds (the explicit cases are single points).
+speeds_of = {}
+for k, sr in enumerate(c["series"]):
+    speeds_of.setdefault(sr, set()).add(round(c[speed_key][k], 3))
+series = [sr for sr in dict.fromkeys(c["series"]) if len(speeds_of[sr]) >= 3]
 table = {}
 for k, status in enumerate(c["status"]):
     u = c[speed_key][k]
-    if status != "ok" or not math.isfinite(u) or c["label"][k].startswith(("design point", "250 kWh at", "250 kWh, opt")):
+    if status != "ok" or c["series"][k] not in series or not math.isfinite(u):
         continue
     table.setdefault(round(u, 3), {})[c["series"][k]] = (c["range_km"][k], c["endurance_h"][k])
 
@@ -35,9 +34,8 @@ print(f"{'m/s':>6}" + "".join(f"{s[:20]:>22}" for s in series))
 for u in sorted(table):
     cells = "".join(f"{'%.0f (%.1f)' % table[u][s] if s in table[u] else '-':>22}" for s in series)
     print(f"{u:6.2f}{cells}")
-dp = r.summary.get("design_point")
-if dp:
-    print(f"design point: {dp}")
-print(f"{len(c['status'])} cases; quick model against the full simulation: "
-      f"{r.summary.get('confirmed', 0)} confirmed, largest range difference "
-      f"{100 * r.summary.get('max_abs_range_difference', float('nan')):.2f} %")
+dp = r.summary.design_point
+print(f"design point: {dp.stw_mps:.2f} m/s, {dp.range_km:.0f} km")
+q = r.summary.quick_vs_full
+print(f"quick model against the full simulation: {q.get('confirmed', '?')} case(s) confirmed, largest range "
+      f"difference {q.get('max_abs_range_difference_pct', float('nan')):.2f} %")

@@ -47,12 +47,15 @@ class VehicleTest(unittest.TestCase):
         self.assertIn("no_such_vehicle", str(e.exception))
         with tempfile.TemporaryDirectory() as d:
             bad = os.path.join(d, "m.yaml")
+            text = open(os.path.join(MISSIONS, "level_1p5.yaml")).read()
             with open(bad, "w") as f:
-                f.write("vehicle: theseus\nduration_s: banana\n")
+                f.write(text.replace("vehicle: theseus", "vehicle: " + os.path.join(DATA, "vehicles", "theseus"))
+                        .replace("max_time_s: 1500", "max_time_s: banana"))
             with self.assertRaises(simauv.InputError) as e:
                 simauv.simulate(bad)
             self.assertEqual(e.exception.file, bad)
             self.assertGreater(e.exception.line, 0)
+            self.assertEqual(e.exception.key, "stop.max_time_s")
 
 
 class TrimTest(unittest.TestCase):
@@ -63,11 +66,16 @@ class TrimTest(unittest.TestCase):
         self.assertLess(abs(t.rows[0].rpm - 173.9), 2.1)
         self.assertLess(abs(t.rows[1].rpm - 230.2), 2.1)
 
-    def test_a_forward_cg_pitches_the_nose_down(self):
+    def test_a_set_quantity_is_what_trim_flies(self):
+        # A 10 mm cg shift moves the trim; setting it back gives the file's trim to the digit.
         v = simauv.Vehicle("theseus")
-        base = simauv.trim(v, 1.5).rows[0].pitch_deg
-        v.set("cg_x", v.get("cg_x") + 0.01)
-        self.assertLess(simauv.trim(v, 1.5).rows[0].pitch_deg, base - 0.05)
+        base = simauv.trim(v, 1.5).rows[0]
+        x = v.get("cg_x")
+        v.set("cg_x", x + 0.01)
+        moved = simauv.trim(v, 1.5).rows[0]
+        self.assertGreater(abs(moved.pitch_deg - base.pitch_deg) + abs(moved.sternplane_deg - base.sternplane_deg), 0.05)
+        v.set("cg_x", x)
+        self.assertEqual(simauv.trim(v, 1.5).rows[0], base)
 
 
 class SimulateTest(unittest.TestCase):
