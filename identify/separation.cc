@@ -14,6 +14,16 @@
 
 namespace simauv::identify {
 
+void SetManoeuvreRun(const Manoeuvre& m, SyntheticLogOptions* o) {
+  SyntheticRunSpec spec;
+  spec.sog_mps = m.schedule.front()[3];
+  spec.heading_deg = m.schedule.front()[2];
+  spec.depth_m = m.schedule.front()[1];
+  spec.duration_s = m.duration_s;
+  o->runs = {spec};
+  o->schedules = {m.schedule};
+}
+
 std::vector<Manoeuvre> ManoeuvreList(double u, double z, double psi) {
   auto h = [&](double d) { return std::fmod(psi + d + 720.0, 360.0); };
   const double up = std::max(5.0, z - 10);
@@ -90,13 +100,7 @@ void SuggestSeparatingRuns(const LogProblem& P, const ControllerGains& gains, Lo
   std::vector<Flown> flown;
   for (const Manoeuvre& m : ManoeuvreList(su / std::max(n, 1L), sz / std::max(n, 1L), psi0)) {
     SyntheticLogOptions o;
-    SyntheticRunSpec spec;
-    spec.sog_mps = m.schedule.front()[3];
-    spec.heading_deg = m.schedule.front()[2];
-    spec.depth_m = m.schedule.front()[1];
-    spec.duration_s = m.duration_s;
-    o.runs = {spec};
-    o.schedules = {m.schedule};
+    SetManoeuvreRun(m, &o);
     o.output_interval_s = dt;
     o.plane_noise_rad = 0;
     o.rpm_noise = 0;

@@ -11,6 +11,7 @@
 #include "core/controller.h"
 #include "identify/effects.h"
 #include "identify/log_fit.h"
+#include "identify/synthetic_logs.h"
 
 namespace simauv::identify {
 
@@ -25,6 +26,10 @@ struct Manoeuvre {
 /// a +-20 deg zig-zag every 30 s, a dive-climb (+15 m, then 10 m above the start), a turn
 /// through 270 deg in 90 deg steps; 240 s each.
 std::vector<Manoeuvre> ManoeuvreList(double sog_mps, double depth_m, double heading_deg);
+
+/// Makes `o` fly `m` as one synthetic run: its first set point's speed, heading and depth, its
+/// schedule and its duration (the other options are left as they are).
+void SetManoeuvreRun(const Manoeuvre& m, SyntheticLogOptions* o);
 
 /// Fills each confusion's manoeuvre, parameter, sigma_now, sigma_with and
 /// sigma_by_manoeuvre: the run of the list after which the parameter (the rival's first shared

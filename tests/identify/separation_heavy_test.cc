@@ -66,15 +66,7 @@ TEST(IdentifySeparation, PredictedSigmaOfTheSeparatingRunMatchesTheScatterOverSe
   const double psi0 = P.runs().front().y[kChHeading][0] * kDegPerRad;
   SyntheticLogOptions m = o;
   for (const Manoeuvre& man : ManoeuvreList(su / n, sz / n, psi0))
-    if (man.name == got.manoeuvre) {
-      SyntheticRunSpec spec;
-      spec.sog_mps = man.schedule.front()[3];
-      spec.heading_deg = man.schedule.front()[2];
-      spec.depth_m = man.schedule.front()[1];
-      spec.duration_s = man.duration_s;
-      m.runs = {spec};
-      m.schedules = {man.schedule};
-    }
+    if (man.name == got.manoeuvre) SetManoeuvreRun(man, &m);
   const SyntheticLog flown = MakeSyntheticLog(Theseus(), Gains(), m);
   ASSERT_TRUE(flown.ok) << flown.message;
 
