@@ -13,6 +13,7 @@
 #include "missions/input_error.h"
 #include "missions/io_error.h"
 #include "missions/quantity_reader.h"
+#include "missions/stop_request.h"
 #include "missions/vehicle_locator.h"
 
 namespace simauv::cli {
@@ -24,6 +25,9 @@ int RunAction(const Action& action) {
   };
   try {
     return action ? action() : kBadInput;
+  } catch (const Interrupted& e) {
+    fmt::print(stderr, "simauv: {}\n", e.what());
+    return 128 + e.signal_number();
   } catch (const InputError& e) {
     return report("bad input", e, kBadInput);
   } catch (const std::invalid_argument& e) {

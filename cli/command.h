@@ -24,6 +24,8 @@ namespace simauv::cli {
 ///   6 kDoneNotConverged  the job is done and its files written, but a solver stopped at its
 ///                        iteration limit or left a parameter at its start value (identify:
 ///                        report.json "converged": false, the warnings say which)
+///   130, 143             stopped by SIGINT or SIGTERM (128 + signal): nothing of the run is
+///                        kept, --out holds the previous run untouched (missions/stop_request.h)
 enum ExitCode {
   kDone = 0,
   kBadInput = 2,
@@ -70,6 +72,7 @@ std::filesystem::path ResolveVehicle(const std::string& arg);
 /// Parses "2.0", "1.5,2.0,2.5" or "1.0:2.5:0.25" (first:last:step) into values.
 std::vector<double> ParseValueList(const std::string& text, const std::string& option);
 
+using simauv::RunFolder;
 using simauv::WriteFileAtomically;
 
 }  // namespace simauv::cli

@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include "cli/command.h"
+#include "cli/flag_checks.h"
 #include "core/units.h"
 #include "core/derivative_estimate.h"
 #include "missions/input_error.h"
@@ -90,10 +91,10 @@ void RegisterDerive(CLI::App& app, Action* action) {
   sub->add_flag("--json", a->json, "print the estimate as JSON");
   sub->add_option("--speed", a->stw_mps, "speed for Reynolds-number-dependent terms, m/s")
       ->capture_default_str()
-      ->check(CLI::Range(0.1, 20.0));
+      ->check(InRange(StwRange()));
   sub->add_option("--rho", a->rho, "water density, kg/m3")
       ->capture_default_str()
-      ->check(CLI::Range(900.0, 1100.0));
+      ->check(InRange(DensityRange()));
   sub->callback([a, action] { *action = [a] { return RunDerive(*a); }; });
 }
 

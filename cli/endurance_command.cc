@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "cli/command.h"
+#include "cli/flag_checks.h"
 #include "cli/endurance_print.h"
 #include "cli/progress_bar.h"
 #include "endurance/study_report.h"
@@ -33,15 +34,17 @@ int RunEndurance(const EnduranceArgs& a) {
   const ControllerGains gains = ReadControllerGains(sf.vehicle_folder, v);
   RunOptions ro;
   ro.threads = a.threads;
+  const fs::path out = a.out.empty() ? fs::path("out") / fs::path(a.study).stem() : fs::path(a.out);
+  RunFolder folder(out);
   const bool tty = isatty(fileno(stderr)) != 0;
   ProgressBar bar;
   if (tty) ro.progress = [&bar](int done, int total) { bar.Draw(done, total); };
   const StudyReport report = RunStudyReport(v, gains, sf.study, ro);
   if (tty) bar.Clear();
 
-  const fs::path out = a.out.empty() ? fs::path("out") / fs::path(a.study).stem() : fs::path(a.out);
   const StudyRecord record = MakeStudyRecord(sf, v, report);
-  WriteStudyRun(out, record);
+  WriteStudyRun(folder.staging(), record);
+  folder.Commit();
   const StudyResult& res = report.result;
   if (a.json) {
     fmt::print("{}\n", StudySummaryJson(record));
@@ -72,7 +75,7 @@ void RegisterEndurance(CLI::App& app, Action* action) {
   sub->add_option("--out", a->out, "output folder (default: out/<study file name>)");
   sub->add_option("--threads", a->threads, "worker threads (0: all cores)")
       ->capture_default_str()
-      ->check(CLI::Range(0, 1024));
+      ->check(InRange({0, 1024, "a thread count", "", false, true}));
   sub->add_flag("--json", a->json, "print the summary JSON instead of the table");
   sub->callback([a, action] { *action = [a] { return RunEndurance(*a); }; });
 }

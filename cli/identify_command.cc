@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "cli/command.h"
+#include "cli/flag_checks.h"
 #include "cli/identify_inputs.h"
 #include "identify/identification.h"
 #include "missions/control_reader.h"
@@ -74,14 +75,16 @@ int RunIdentify(const IdentifyArgs& a) {
       std::fflush(stderr);
     };
   o.mode = a.mode;
+  const fs::path out(a.out);
+  RunFolder run_folder(out);
   std::string found;
   const std::vector<LoggedRun> runs = ReadLoggedRuns(a.logs, a.log_map, v, a.mode, &found);
   if (!a.json) fmt::print("{}", found);
   const std::vector<SteadyRun> rows = ReadSteadyRows(a.steady);
   const Identification id = Identify(v, gains, runs, rows, o);
   if (terminal) fmt::print(stderr, "\r{:96}\r", "");
-  const fs::path out(a.out);
-  WriteIdentification(out, id, runs);
+  WriteIdentification(run_folder.staging(), id, runs, out);
+  run_folder.Commit();
   if (a.json) {
     fmt::print("{}", IdentificationJson(id, out));
   } else {
@@ -117,23 +120,25 @@ void RegisterIdentify(CLI::App& app, Action* action) {
   sub->add_flag("--no-effects", a->no_effects, "refit only; no effect search");
   sub->add_option("--segment-s", a->segment_s, "log segment length, s")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 3600.0));
+      ->check(InRange({1.0, 3600.0, "a segment length", "s"}));
   sub->add_option("--rk4-step-s", a->rk4_step_s, "RK4 step, s")
       ->capture_default_str()
-      ->check(CLI::Range(0.01, 10.0));
+      ->check(InRange({0.01, 10.0, "an RK4 step", "s"}));
   sub->add_option("--mode", a->mode, "control mode 1-3 for virtual plane commands in logs")
       ->capture_default_str()
-      ->check(CLI::Range(1, 3));
+      ->check(InRange(ModeRange()));
   sub->add_option("--make-synthetic", a->make_synthetic, "write a synthetic log to this CSV and stop");
   sub->add_option(
       "--truth", a->truth, "with --make-synthetic: NAME=VALUE,... effects of the truth vehicle");
-  sub->add_option("--seed", a->seed, "with --make-synthetic: noise seed")->capture_default_str();
+  sub->add_option("--seed", a->seed, "with --make-synthetic: noise seed")
+      ->capture_default_str()
+      ->check(InRange({0, 4294967295.0, "a seed", "", false, true}));
   sub->add_option("--duration", a->duration_s, "with --make-synthetic: seconds per run")
       ->capture_default_str()
-      ->check(CLI::Range(20.0, 20000.0));
+      ->check(InRange({20.0, 20000.0, "a run length", "s"}));
   sub->add_option("--interval", a->interval_s, "with --make-synthetic: sample interval, s")
       ->capture_default_str()
-      ->check(CLI::Range(0.05, 10.0));
+      ->check(InRange({0.05, 10.0, "a sample interval", "s"}));
   sub->callback([a, action] { *action = [a] { return RunIdentify(*a); }; });
 }
 

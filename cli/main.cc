@@ -5,6 +5,8 @@
 #include <cstdio>
 
 #include "cli/command.h"
+#include "cli/flag_checks.h"
+#include "missions/stop_request.h"
 
 int main(int argc, char** argv) {
   using namespace simauv::cli;
@@ -25,11 +27,15 @@ int main(int argc, char** argv) {
     if (sub->get_option_no_throw("--vehicle") != nullptr) sub->footer(BuiltinVehiclesFooter);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::ValidationError& e) {
+    fmt::print(stderr, "simauv: bad input: {}\n", FlagMessage(e.what()));
+    return kBadInput;
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);  // prints help, the version or the error
     if (code == 0) return kDone;
     fmt::print(stderr, "{}", Suggestions(app));
     return kBadInput;
   }
+  simauv::InstallStopHandlers();
   return RunAction(action);
 }

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/command.h"
+#include "cli/flag_checks.h"
 #include "cli/optimize_print.h"
 #include "missions/control_reader.h"
 #include "missions/input_error.h"
@@ -61,10 +62,12 @@ int RunOptimize(const OptimizeArgs& a) {
   // Reads (and validates) control.yaml: a missing or bad one is an InputError, exit 2.
   if (a.fly) p.gains = ReadControllerGains(folder, vehicle);
 
+  const fs::path out = a.out.empty() ? fs::path("out") / fs::path(a.problem).stem() : fs::path(a.out);
+  RunFolder run_folder(out);
   const PlanResult r = PlanSchedule(vehicle, file.problem, p);
   const ScheduleRecord record = MakeScheduleRecord(file, folder, vehicle.name, p, r);
-  const fs::path out = a.out.empty() ? fs::path("out") / fs::path(a.problem).stem() : fs::path(a.out);
-  WriteScheduleRun(out, record);
+  WriteScheduleRun(run_folder.staging(), record);
+  run_folder.Commit();
 
   if (a.json) {
     fmt::print("{}\n", ScheduleSummaryJson(record));
@@ -94,7 +97,7 @@ void RegisterOptimize(CLI::App& app, Action* action) {
       ->check(CLI::IsMember({"ipopt", "nlopt"}));
   sub->add_option("--nodes", a->nodes, "collocation nodes (ipopt)")
       ->capture_default_str()
-      ->check(CLI::Range(3, 1000000));
+      ->check(InRange({3, 1000000, "a node count", "", false, true}));
   sub->add_option("--scheme", a->scheme, "trapezoidal or hermite-simpson (ipopt)")
       ->capture_default_str()
       ->check(CLI::IsMember({"trapezoidal", "hermite-simpson"}));
@@ -103,7 +106,7 @@ void RegisterOptimize(CLI::App& app, Action* action) {
       ->check(CLI::IsMember({"exact", "limited-memory"}));
   sub->add_option("--pieces", a->pieces, "constant-speed pieces per leg (nlopt)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 1000));
+      ->check(InRange({1, 1000, "a piece count", "", false, true}));
   sub->add_option("--out", a->out, "output folder (default: out/<problem file name>)");
   sub->add_flag("--json", a->json, "print the summary JSON instead of the readable summary");
   sub->add_flag("--fly", a->fly,

@@ -7,9 +7,11 @@
 #include <functional>
 
 #include "cli/command.h"
+#include "cli/flag_checks.h"
 #include "cli/simulate_print.h"
 #include "missions/mission_result_io.h"
 #include "missions/simulation_run.h"
+#include "missions/stop_request.h"
 
 namespace simauv::cli {
 
@@ -34,11 +36,13 @@ int FinishedCode(bool ok, const std::string& why) {
 
 int RunOpenLoop(SimulateArgs a) {
   a.pilot.vehicle_folder = ResolveVehicle(a.pilot.vehicle);
+  const fs::path out(a.out.empty() ? "out/simulate" : a.out);
+  RunFolder folder(out);
   const PilotFlight flight = FlyPilotInputs(a.pilot);
   const PilotResult& r = flight.result;
   if (r.status == PilotStatus::kTrimFailure) return FinishedCode(false, r.message);
-  const fs::path out(a.out.empty() ? "out/simulate" : a.out);
-  WriteRunFolder(out, flight);
+  WriteRunFolder(folder.staging(), flight);
+  folder.Commit();
   if (a.json) fmt::print("{}", SummaryJsonText(flight));
   else PrintPilotFlight(flight, out);
   return FinishedCode(r.status == PilotStatus::kDone, r.message);
@@ -47,12 +51,17 @@ int RunOpenLoop(SimulateArgs a) {
 int RunMissionFile(const SimulateArgs& a) {
   const bool tty = isatty(fileno(stderr)) != 0;
   ProgressBar bar;
-  std::function<void(double)> progress;
-  if (tty) progress = [&bar](double f) { bar.Draw(f); };
+  // Called every few thousand controller ticks: where a SIGINT or SIGTERM stops the run.
+  const std::function<void(double)> progress = [&bar, tty](double f) {
+    ThrowIfStopRequested();
+    if (tty) bar.Draw(f);
+  };
+  const fs::path out(a.out.empty() ? fs::path("out") / fs::path(a.mission).stem() : fs::path(a.out));
+  RunFolder folder(out);
   const MissionRun run = FlyMissionFile(a.mission, progress);
   if (tty) bar.Clear();
-  const fs::path out(a.out.empty() ? fs::path("out") / fs::path(a.mission).stem() : fs::path(a.out));
-  WriteRunFolder(out, run);
+  WriteRunFolder(folder.staging(), run);
+  folder.Commit();
   if (a.json) fmt::print("{}", SummaryJsonText(run));
   else PrintMissionRun(run, out);
   const RunSummary& s = run.summary;
@@ -90,26 +99,29 @@ void RegisterSimulate(CLI::App& app, Action* action) {
           "open loop without a pilot file: hold the initial trim's command"),
       sub->add_option("--duration", p.duration_s, "open loop: simulated time, s")
           ->capture_default_str()
-          ->check(CLI::Range(1e-3, 1e7)),
+          ->check(InRange({1e-3, 1e7, "a simulated time", "s"})),
       sub->add_option("--interval", p.interval_s, "open loop: output interval, s")
           ->capture_default_str()
-          ->check(CLI::Range(1e-3, 3600.0)),
+          ->check(InRange({1e-3, 3600.0, "an output interval", "s"})),
       sub->add_option(
              "--start-speed", p.start_stw_mps, "open loop: initial trimmed speed through the water, m/s")
           ->capture_default_str()
-          ->check(CLI::Range(0.1, 10.0)),
+          ->check(InRange(StwRange())),
       sub->add_option("--depth", p.depth_m, "open loop: initial depth, m")
           ->capture_default_str()
-          ->check(CLI::Range(0.0, 11000.0)),
+          ->check(InRange(DepthRange())),
       sub->add_option("--heading", p.heading_deg, "open loop: initial heading, deg")
-          ->capture_default_str(),
+          ->capture_default_str()
+          ->check(InRange({-360.0, 360.0, "a heading", "deg"})),
       sub->add_option("--mode", p.mode, "open loop: control mode 1, 2 or 3 (mixing of virtual commands)")
           ->capture_default_str()
-          ->check(CLI::Range(1, 3)),
+          ->check(InRange(ModeRange())),
       sub->add_option("--current-north", p.current_north_mps, "open loop: current towards north, m/s")
-          ->capture_default_str(),
+          ->capture_default_str()
+          ->check(InRange(CurrentRange())),
       sub->add_option("--current-east", p.current_east_mps, "open loop: current towards east, m/s")
-          ->capture_default_str()};
+          ->capture_default_str()
+          ->check(InRange(CurrentRange()))};
   for (CLI::Option* o : open_loop) mission->excludes(o);
   sub->get_option("--pilot")->excludes("--hold-trim");
   sub->add_option(

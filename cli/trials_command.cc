@@ -28,6 +28,7 @@ int Run(const TrialsArgs& a) {
   const TrialsSuite suite = ReadTrialsSuite(a.suite);
   const fs::path vehicle = ResolveVehicle(a.vehicle);
   const fs::path compare = a.compare.empty() ? fs::path() : ResolveVehicle(a.compare);
+  RunFolder folder(a.out);
   TrialsScoreboard board = RunTrialsSuite(suite, vehicle, compare);
   if (a.cross_validate) {
     if (suite.fit.candidates.empty())
@@ -50,7 +51,8 @@ int Run(const TrialsArgs& a) {
     }
     AddCrossValidation(cv, suite.fit.candidates, &board);
   }
-  WriteTrialsFolder(a.out, board);
+  WriteTrialsFolder(folder.staging(), board);
+  folder.Commit();
   if (a.json) fmt::print("{}", TrialsJsonText(board));
   else fmt::print("{}\nwrote {}/summary.json, {}/scoreboard.md\n", TrialsMarkdown(board), a.out, a.out);
   if (!board.ok) {

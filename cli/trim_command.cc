@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cli/command.h"
+#include "cli/flag_checks.h"
 #include "core/trim_table.h"
 #include "core/units.h"
 #include "missions/trim_io.h"
@@ -58,6 +59,7 @@ void PrintTable(const TrimTable& t) {
 int RunTrim(const TrimArgs& a) {
   const Vehicle v = ReadVehicle(ResolveVehicle(a.vehicle));
   const std::vector<double> speeds = ParseValueList(a.speed, "--speed");
+  for (double s : speeds) CheckFlagValue("--speed", s, StwRange());
   const TrimTable t = SolveTrimTable(v, speeds, a.depth_m, a.mode - 1, a.rho);
   if (a.json) fmt::print("{}\n", TrimTableJson(t));
   else PrintTable(t);
@@ -81,13 +83,13 @@ void RegisterTrim(CLI::App& app, Action* action) {
       ->capture_default_str();
   sub->add_option("--depth", args->depth_m, "depth, m")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 11000.0));
+      ->check(InRange(DepthRange()));
   sub->add_option("--mode", args->mode, "control mode 1, 2 or 3")
       ->capture_default_str()
-      ->check(CLI::Range(1, 3));
+      ->check(InRange(ModeRange()));
   sub->add_option("--rho", args->rho, "water density, kg/m3")
       ->capture_default_str()
-      ->check(CLI::Range(900.0, 1100.0));
+      ->check(InRange(DensityRange()));
   sub->add_flag(
       "--json", args->json, "print {\"conditions\": {...}, \"rows\": [...]} instead of a table");
   sub->callback([args, action] { *action = [args] { return RunTrim(*args); }; });

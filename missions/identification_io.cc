@@ -559,13 +559,13 @@ std::string PredictionsCsv(const Identification& id, const std::vector<LoggedRun
   return csv;
 }
 
-void WriteIdentification(
-    const fs::path& out, const Identification& id, const std::vector<LoggedRun>& runs) {
+void WriteIdentification(const fs::path& out, const Identification& id,
+    const std::vector<LoggedRun>& runs, const fs::path& shown_out) {
   std::vector<CalibratedQuantity> cal;
   for (const QuantityNote& q : id.calibrated)
     cal.push_back(VehicleQuantityKey(q.quantity, id.corrected, q.note));
   WriteVehicleFolder(id.options.vehicle_folder, id.corrected, cal, out / "vehicle", &id.corrected_gains);
-  WriteFileAtomically(out / "report.json", IdentificationJson(id, out));
+  WriteFileAtomically(out / "report.json", IdentificationJson(id, shown_out.empty() ? out : shown_out));
   WriteFileAtomically(out / "config.json", ConfigJson(id).dump(2) + "\n");
   WriteFileAtomically(out / "report.md", IdentificationMarkdown(id));
   WriteFileAtomically(out / "predictions.csv", PredictionsCsv(id, runs));

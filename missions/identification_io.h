@@ -28,8 +28,10 @@ std::string PredictionsCsv(
 /// the identification was made from) and the corrected vehicle folder `out`/vehicle (from
 /// id.options.vehicle_folder, the calibrated quantities with their notes).
 /// @throws InputError / std::runtime_error as WriteFileAtomically and WriteVehicleFolder do
+/// `shown_out` (empty: `out`) is the folder report.json names, when `out` is a staging folder
+/// that is moved into place afterwards (missions/output_files.h, RunFolder).
 void WriteIdentification(const std::filesystem::path& out, const identify::Identification& id,
-    const std::vector<identify::LoggedRun>& runs);
+    const std::vector<identify::LoggedRun>& runs, const std::filesystem::path& shown_out = {});
 
 /// One fitted parameter or added effect as stored.
 struct StoredParameter {

@@ -43,6 +43,11 @@ set_tests_properties(cli.EndToEnd PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMA
 add_test(NAME cli.Habits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_habits_test.sh $<TARGET_FILE:simauv> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.Habits PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 120)
 
+# Runs whole or absent (SIGINT/SIGTERM mid-run, a busy or unwritable --out), numeric flags
+# range-checked, resource limits (issue 14).
+add_test(NAME cli.Reliability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_reliability_test.sh $<TARGET_FILE:simauv> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.Reliability PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 300)
+
 # An alog through a mapping file identifies what its CSV does (scripts/log_to_alog.py); two
 # identifications, so the optimised build only.
 if(NOT SIMAUV_SANITIZE)

@@ -26,7 +26,9 @@ expect "--help lists remus100 as flyable (it has a vehicle.yaml)" 0 "Built-in ve
 expect "bad input is 2" 2 "bad input: --vehicle" "$SIMAUV" trim --vehicle nosuch
 expect "the --vehicle error lists remus100" 2 "expected a vehicle folder or one of: .*remus100" "$SIMAUV" trim --vehicle nosuch
 expect "remus100 trims" 0 "REMUS 100 steady level flight" "$SIMAUV" trim --vehicle remus100 --speed 1.51 --rho 1030 --depth 10
-expect "unwritable output is 4" 4 "I/O error: /dev/null/x" \
+# An --out that cannot be made is refused before the work (exit 2); 4 stays for a write
+# that fails during the run (disk full).
+expect "an --out that cannot be made is bad input, at once" 2 "bad input: --out: /dev/null/x" \
   "$SIMAUV" simulate "$SRC/missions/theseus/level_2p0.yaml" --out /dev/null/x
 if [ $failures -ne 0 ]; then
   echo "$failures check(s) failed"

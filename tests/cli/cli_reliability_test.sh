@@ -1,0 +1,116 @@
+#!/usr/bin/env bash
+# Runs are whole or absent, flags are range-checked, requests beyond the resource limits are
+# refused (issue 14).  A long run interrupted by SIGINT while it flies, and by SIGTERM while it
+# writes its files, leaves the previous run's folder exactly as it was (same files, same
+# bytes), no temporary folder and no lock; a second run into a busy --out is refused; --out as
+# a file or a read-only folder is refused at once (exit 2) before any work.
+# Usage: cli_reliability_test.sh SIMAUV SOURCE_DIR
+set -uo pipefail
+SIMAUV=$1
+SRC=$2
+WORK=$(mktemp -d)
+trap 'chmod -R u+w "$WORK"; rm -rf "$WORK"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+pass() { echo "ok: $*"; }
+expect() {  # NAME CODE PATTERN COMMAND...: exit CODE, stderr or stdout matches PATTERN
+  local name=$1 code=$2 pattern=$3
+  shift 3
+  "$@" > "$WORK/msg.txt" 2>&1
+  local rc=$?
+  if [ $rc -eq "$code" ] && grep -q -- "$pattern" "$WORK/msg.txt"; then pass "$name"; else fail "$name: exit $rc, output: $(head -c 600 "$WORK/msg.txt")"; fi
+}
+# The level-flight mission, flown for T seconds sampled every DT, with the built-in vehicle.
+mission() {  # FILE T DT
+  sed -e "s/max_time_s: 1500/max_time_s: $2/" -e "s/interval_s: 1}/interval_s: $3}/" -e '/^analysis:/,$d' \
+    "$SRC/missions/theseus/level_2p0.yaml" > "$1"
+}
+digest() { (cd "$1" && find . -type f | sort | xargs md5sum); }
+leftovers() { find "$WORK" -maxdepth 1 -name '.run.*' | wc -l; }
+
+mission "$WORK/short.yaml" 60 1
+mission "$WORK/long.yaml" 20000 0.25
+OUT=$WORK/run
+
+# --- The previous run.
+"$SIMAUV" simulate "$WORK/short.yaml" --out "$OUT" > /dev/null 2>&1 || fail "the short run failed"
+digest "$OUT" > "$WORK/before.txt"
+
+# --- SIGINT while it flies; a second run into the busy folder meanwhile.
+"$SIMAUV" simulate "$WORK/long.yaml" --out "$OUT" > "$WORK/long1.txt" 2>&1 &
+pid=$!
+for _ in $(seq 200); do [ -e "$WORK/.run.lock" ] && break; sleep 0.02; done
+expect "a second run into a busy --out is refused" 2 "another simauv run (pid $pid) is writing it" \
+  "$SIMAUV" simulate "$WORK/short.yaml" --out "$OUT"
+sleep 0.3
+kill -INT $pid
+wait $pid
+rc=$?
+[ $rc -eq 130 ] && grep -q "interrupted by SIGINT" "$WORK/long1.txt" && pass "SIGINT: exit 130" ||
+  fail "SIGINT: exit $rc: $(cat "$WORK/long1.txt")"
+digest "$OUT" | cmp -s - "$WORK/before.txt" && pass "SIGINT: the previous run is intact" ||
+  fail "SIGINT: the previous run changed"
+[ "$(leftovers)" -eq 0 ] && pass "SIGINT: no temporary folder or lock left" ||
+  fail "SIGINT: left $(find "$WORK" -maxdepth 1 -name '.run.*')"
+
+# --- SIGTERM once it has started writing its files (the staging folder has one).
+"$SIMAUV" simulate "$WORK/long.yaml" --out "$OUT" > "$WORK/long2.txt" 2>&1 &
+pid=$!
+caught=0
+for _ in $(seq 1500); do
+  if compgen -G "$WORK/.run.tmp-*/*" > /dev/null; then caught=1; break; fi
+  sleep 0.02
+done
+kill -TERM $pid
+wait $pid
+rc=$?
+if [ $caught -eq 1 ]; then
+  [ $rc -eq 143 ] && pass "SIGTERM while writing: exit 143" || fail "SIGTERM while writing: exit $rc: $(cat "$WORK/long2.txt")"
+  digest "$OUT" | cmp -s - "$WORK/before.txt" && pass "SIGTERM while writing: the previous run is intact" ||
+    fail "SIGTERM while writing: the previous run changed"
+else
+  fail "the long run never started writing (exit $rc)"
+fi
+[ "$(leftovers)" -eq 0 ] && pass "SIGTERM: no temporary folder or lock left" ||
+  fail "SIGTERM: left $(find "$WORK" -maxdepth 1 -name '.run.*')"
+
+# --- A finished run replaces the folder whole: the new summary, none of the old files.
+mission "$WORK/other.yaml" 30 1
+"$SIMAUV" simulate "$WORK/other.yaml" --out "$OUT" > /dev/null 2>&1 || fail "the replacing run failed"
+rows=$(($(grep -vc '^#' "$OUT/timeseries.csv") - 1))
+[ "$rows" -eq 31 ] && [ "$(find "$OUT" -type f | wc -l)" -eq 2 ] && pass "a finished run replaces the folder whole" ||
+  fail "after the replacing run: $rows rows, files $(find "$OUT" -type f)"
+
+# --- --out refused at once.
+touch "$WORK/afile"
+expect "--out a file" 2 "afile: is a file, not a folder" "$SIMAUV" simulate "$WORK/long.yaml" --out "$WORK/afile"
+mkdir "$WORK/ro" && chmod 555 "$WORK/ro"
+expect "--out a read-only folder" 2 "ro: is a read-only folder" "$SIMAUV" simulate "$WORK/long.yaml" --out "$WORK/ro"
+expect "--out in a read-only folder" 2 "its parent folder .*ro is read-only" "$SIMAUV" simulate "$WORK/long.yaml" --out "$WORK/ro/x"
+expect "--out . is refused" 2 "not a folder name of its own" "$SIMAUV" simulate "$WORK/short.yaml" --out .
+
+# --- Numeric flags: the flag, the value and what was expected.
+expect "trim --speed 0" 2 "bad input: --speed 0: expected a speed through the water in (0.05, 20) m/s" \
+  "$SIMAUV" trim --speed 0
+expect "trim --speed 0.05 (trim's open end)" 2 "--speed 0.05: expected a speed through the water in (0.05, 20)" \
+  "$SIMAUV" trim --speed 0.05
+expect "trim --depth nan" 2 "--depth nan: expected a depth in \[0, 11000\] m" "$SIMAUV" trim --depth nan
+expect "trim --rho inf" 2 "--rho inf: expected a water density" "$SIMAUV" trim --rho inf
+expect "simulate --heading nan" 2 "--heading nan: expected a heading in \[-360, 360\] deg" \
+  "$SIMAUV" simulate --hold-trim --heading nan --out "$WORK/x"
+expect "simulate --current-north 1e300" 2 "--current-north 1e300: expected a current component in \[-5, 5\] m/s" \
+  "$SIMAUV" simulate --hold-trim --current-north 1e300 --out "$WORK/x"
+expect "simulate --mode 2.5" 2 "--mode 2.5: expected a whole number" "$SIMAUV" simulate --hold-trim --mode 2.5 --out "$WORK/x"
+expect "optimize --nodes 1e300" 2 "--nodes 1e300: expected a whole number: a node count" \
+  "$SIMAUV" optimize "$SRC/missions/theseus/problem_still_water.yaml" --nodes 1e300
+expect "endurance --threads -1" 2 "--threads -1: expected a whole number: a thread count in \[0, 1024\]" \
+  "$SIMAUV" endurance "$SRC/missions/theseus/endurance_study.yaml" --threads -1
+expect "identify --segment-s nan" 2 "--segment-s nan: expected a segment length" \
+  "$SIMAUV" identify --steady x.csv --segment-s nan
+[ ! -e "$WORK/x" ] && pass "no output folder left by refused flags" || fail "a refused run left $WORK/x"
+
+if [ $failures -ne 0 ]; then
+  echo "$failures check(s) failed"
+  exit 1
+fi
+echo "all checks passed"
