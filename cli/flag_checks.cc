@@ -48,6 +48,17 @@ std::string FlagMessage(const std::string& what) {
 
 // The range TrimOptions::IsValid (core/trim.cc) accepts (open at both ends), so a speed the
 // trim would refuse is refused here, naming the flag.
+void AddResourceFlags(CLI::App* sub, ResourceFlags* flags) {
+  sub->add_option("--max-memory-gb", flags->max_memory_gb,
+         "refuse a request whose estimated memory is above this, GB")
+      ->capture_default_str()
+      ->check(InRange({0.001, 1e6, "a memory limit", "GB"}));
+  sub->add_option("--max-output-gb", flags->max_output_gb,
+         "refuse a request whose estimated output files are above this, GB")
+      ->capture_default_str()
+      ->check(InRange({0.001, 1e6, "an output limit", "GB"}));
+}
+
 FlagRange StwRange() { return {0.05, 20.0, "a speed through the water", "m/s", true}; }
 FlagRange DepthRange() { return {0.0, 11000.0, "a depth", "m"}; }
 FlagRange DensityRange() { return {900.0, 1100.0, "a water density", "kg/m3"}; }

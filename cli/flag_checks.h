@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "missions/run_limits.h"
+
 namespace simauv::cli {
 
 /// A closed [lo, hi] or open (lo, hi) range of a flag's values, with what they are.
@@ -30,6 +32,16 @@ CLI::Validator InRange(const FlagRange& range);
 /// Throws InputError (exit 2) reading `--flag VALUE: expected ...` if `value` is out of
 /// `range`: for flags whose values are parsed later (lists such as trim --speed 1.0:2.5:0.25).
 void CheckFlagValue(const std::string& flag, double value, const FlagRange& range);
+
+/// --max-memory-gb and --max-output-gb (missions/run_limits.h: the defaults and why).
+struct ResourceFlags {
+  double max_memory_gb = ResourceLimits{}.max_memory_bytes / 1e9;
+  double max_output_gb = ResourceLimits{}.max_output_bytes / 1e9;
+  ResourceLimits Limits() const { return {max_memory_gb * 1e9, max_output_gb * 1e9}; }
+};
+
+/// Adds --max-memory-gb and --max-output-gb to `sub`, into `flags`.
+void AddResourceFlags(CLI::App* sub, ResourceFlags* flags);
 
 /// CLI11's "--flag: VALUE: expected ..." (a failed InRange) as "--flag VALUE: expected ...";
 /// other messages as they are.

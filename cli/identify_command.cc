@@ -43,6 +43,7 @@ struct IdentifyArgs {
   unsigned long seed = 1;
   double duration_s = 300;
   double interval_s = 0.5;
+  ResourceFlags limits;
 };
 
 int RunIdentify(const IdentifyArgs& a) {
@@ -53,6 +54,15 @@ int RunIdentify(const IdentifyArgs& a) {
   }
   if (a.logs.empty() && a.steady.empty())
     throw InputError("simauv identify", 0, "", "no data", "--log FILE and/or --steady FILE");
+  std::uintmax_t log_bytes = 0;
+  for (const std::string& log : a.logs) {
+    std::error_code ec;
+    const std::uintmax_t n = fs::file_size(log, ec);
+    if (!ec) log_bytes += n;  // a missing log is the reader's error
+  }
+  CheckResourceLimits(
+      EstimateLogs(log_bytes, fmt::format("identify: {:.3g} MB of --log files", log_bytes / 1e6)),
+      a.limits.Limits());
   const fs::path folder = ResolveVehicle(a.vehicle);
   const Vehicle v = ReadVehicle(folder);
   const ControllerGains gains = ReadControllerGains(folder, v);
@@ -116,6 +126,7 @@ void RegisterIdentify(CLI::App& app, Action* action) {
   sub->add_option("--prior", a->priors, "Gaussian prior NAME=MEAN:SIGMA in file units (repeatable)");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_flag("--json", a->json, "print the JSON report");
+  AddResourceFlags(sub, &a->limits);
   sub->add_flag("--robust", a->robust, "Huber loss on the log residuals (IRLS)");
   sub->add_flag("--no-effects", a->no_effects, "refit only; no effect search");
   sub->add_option("--segment-s", a->segment_s, "log segment length, s")

@@ -31,6 +31,7 @@ struct OptimizeArgs {
   bool json = false;
   bool fly = false;            // with the vehicle's own controller (control.yaml)
   bool fly_open_loop = false;  // the open-loop pilot instead
+  ResourceFlags limits;
 };
 
 // The vehicle a problem names: a folder relative to the problem file, else ResolveVehicle.
@@ -46,6 +47,7 @@ fs::path VehicleFolder(const SpeedProblemFile& f) {
 }
 
 int RunOptimize(const OptimizeArgs& a) {
+  if (a.solver == "ipopt") CheckResourceLimits(EstimateCollocation(a.nodes), a.limits.Limits());
   const SpeedProblemFile file = ReadSpeedProblem(a.problem);
   const fs::path folder = VehicleFolder(file);
   const Vehicle vehicle = ReadVehicle(folder);
@@ -115,6 +117,7 @@ void RegisterOptimize(CLI::App& app, Action* action) {
   sub->add_flag("--fly-open-loop", a->fly_open_loop,
          "as --fly, by the open-loop pilot (trim rpm and planes) instead")
       ->excludes("--fly");
+  AddResourceFlags(sub, &a->limits);
   sub->callback([a, action] { *action = [a] { return RunOptimize(*a); }; });
 }
 

@@ -25,6 +25,7 @@ struct SimulateArgs {
   bool hold_trim = false;
   std::string out;  // default: out/<mission file stem>, or out/simulate in open loop
   bool json = false;
+  ResourceFlags limits;
 };
 
 // Exit code of a finished run: 0 done, 3 numerical failure (said on stderr).
@@ -36,6 +37,10 @@ int FinishedCode(bool ok, const std::string& why) {
 
 int RunOpenLoop(SimulateArgs a) {
   a.pilot.vehicle_folder = ResolveVehicle(a.pilot.vehicle);
+  CheckResourceLimits(EstimateTimeSeries(a.pilot.duration_s, a.pilot.interval_s,
+                          fmt::format("simulate: {:g} s sampled every {:g} s (--duration, --interval)",
+                              a.pilot.duration_s, a.pilot.interval_s)),
+      a.limits.Limits());
   const fs::path out(a.out.empty() ? "out/simulate" : a.out);
   RunFolder folder(out);
   const PilotFlight flight = FlyPilotInputs(a.pilot);
@@ -57,6 +62,14 @@ int RunMissionFile(const SimulateArgs& a) {
     if (tty) bar.Draw(f);
   };
   const fs::path out(a.out.empty() ? fs::path("out") / fs::path(a.mission).stem() : fs::path(a.out));
+  {
+    const MissionFile mf = ReadMission(a.mission);  // read again by FlyMissionFile: small
+    const MissionSpec& spec = mf.spec;
+    CheckResourceLimits(EstimateTimeSeries(spec.stop.max_time_s, spec.output_interval_s,
+                            fmt::format("{}: {:g} s sampled every {:g} s (stop, output.interval_s)",
+                                a.mission, spec.stop.max_time_s, spec.output_interval_s)),
+        a.limits.Limits());
+  }
   RunFolder folder(out);
   const MissionRun run = FlyMissionFile(a.mission, progress);
   if (tty) bar.Clear();
@@ -127,6 +140,7 @@ void RegisterSimulate(CLI::App& app, Action* action) {
   sub->add_option(
       "--out", a->out, "output folder (default: out/<mission file name>, or out/simulate in open loop)");
   sub->add_flag("--json", a->json, "print the summary JSON");
+  AddResourceFlags(sub, &a->limits);
   sub->callback([a, action] { *action = [a] { return Run(*a); }; });
 }
 

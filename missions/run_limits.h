@@ -29,22 +29,23 @@ struct ResourceEstimate {
 /// and written (kTimeSeriesBytesPerRow a row).
 ResourceEstimate EstimateTimeSeries(double duration_s, double interval_s, const std::string& request);
 
-/// A collocation schedule of `nodes` nodes solved by Ipopt (exact Hessian, MUMPS): memory
-/// measured at 2,000 and 20,000 nodes (optimize/README.md, resource limits) and extrapolated
-/// linearly; the output is a CSV row a node.
+/// A collocation schedule of `nodes` nodes solved by Ipopt: kCollocationBytesPerNode a node
+/// (linear in the nodes, as measured); the output is a CSV row (about 200 bytes) a node.
 ResourceEstimate EstimateCollocation(long nodes);
 
-/// Reading logs of `file_bytes` in all: their samples as the identifier holds them
-/// (kLogMemoryPerByte, measured on a 200 MB synthetic log).
+/// Identifying from logs of `file_bytes` in all: kLogMemoryPerByte a byte of log.
 ResourceEstimate EstimateLogs(std::uintmax_t file_bytes, const std::string& request);
 
-/// Ipopt's working set for a collocation schedule: fixed part and per node (measured, see
-/// EstimateCollocation).
-inline constexpr double kCollocationBaseBytes = 0;  // TODO measured
-inline constexpr double kCollocationBytesPerNode = 0;
-/// Log reading: fixed part and bytes of memory per byte of log file (measured, EstimateLogs).
-inline constexpr double kLogBaseBytes = 0;
-inline constexpr double kLogMemoryPerByte = 0;
+/// Ipopt's working set for a collocation schedule (exact Hessian, MUMPS): max RSS measured
+/// 44 MB at 2,000 nodes and 269 MB at 20,000 (problem_still_water), 115 MB at 10,000
+/// (problem_alert_round_trip): 12.5 kB a node at most, here with 30 % margin.
+inline constexpr double kCollocationBaseBytes = 20e6;
+inline constexpr double kCollocationBytesPerNode = 16e3;
+/// An identification from simauv CSV logs: max RSS 485 MB for a 20 MB log (2,000 runs of 300
+/// s, --no-effects): 24 bytes a byte, here 25 (the samples, their segments and the fit's
+/// residual blocks all scale with the log).
+inline constexpr double kLogBaseBytes = 20e6;
+inline constexpr double kLogMemoryPerByte = 25;
 
 /// Bytes of one timeseries.csv row (Theseus, geographic mission: measured 430; with margin).
 inline constexpr double kTimeSeriesBytesPerRow = 500;

@@ -107,6 +107,24 @@ expect "endurance --threads -1" 2 "--threads -1: expected a whole number: a thre
   "$SIMAUV" endurance "$SRC/missions/theseus/endurance_study.yaml" --threads -1
 expect "identify --segment-s nan" 2 "--segment-s nan: expected a segment length" \
   "$SIMAUV" identify --steady x.csv --segment-s nan
+# --- Resource limits: estimated before the work, refused with the estimate and the limit.
+expect "simulate --duration 1e7 --interval 1e-3 is refused" 2 \
+  "1e+10 rows): expected at most 4 GB (--max-memory-gb raises the limit)" \
+  "$SIMAUV" simulate --hold-trim --duration 1e7 --interval 1e-3 --out "$WORK/x"
+# 100,001 rows of MissionSample (815 bytes today) and CSV (500) doubled: 0.263 GB (max RSS
+# measured 0.184 GB), 0.05 GB of CSV (measured 0.040 GB).
+mission "$WORK/wide.yaml" 100000 1
+expect "a mission beyond --max-memory-gb is refused" 2 "needs about 0.2[0-9]* GB of memory (1e+05 rows): expected at most 0.2 GB" \
+  "$SIMAUV" simulate "$WORK/wide.yaml" --out "$WORK/x" --max-memory-gb 0.2 --max-output-gb 0.5
+expect "a mission beyond --max-output-gb is refused" 2 "would write about 0.05 GB of files (1e+05 rows): expected at most 0.04 GB (--max-output-gb" \
+  "$SIMAUV" simulate "$WORK/wide.yaml" --out "$WORK/x" --max-output-gb 0.04
+expect "optimize --nodes 1000000 is refused (16 GB)" 2 "1000000 collocation nodes: needs about 16 GB of memory" \
+  "$SIMAUV" optimize "$SRC/missions/theseus/problem_still_water.yaml" --nodes 1000000 --out "$WORK/x"
+head -c 2000000 /dev/zero > "$WORK/log.csv"
+expect "identify: a log beyond the memory limit is refused" 2 "2 MB of --log files: needs about 0.07 GB of memory: expected at most 0.05 GB" \
+  "$SIMAUV" identify --log "$WORK/log.csv" --max-memory-gb 0.05 --out "$WORK/x"
+expect "--max-memory-gb nan" 2 "--max-memory-gb nan: expected a memory limit" \
+  "$SIMAUV" simulate --hold-trim --max-memory-gb nan --out "$WORK/x"
 [ ! -e "$WORK/x" ] && pass "no output folder left by refused flags" || fail "a refused run left $WORK/x"
 
 if [ $failures -ne 0 ]; then
