@@ -27,7 +27,7 @@ SpeedProblem Example(const char* name) { return ReadSpeedProblem(kExamples / nam
 // Counters of one solve: the solver's own time and iterations, the figures of the answer.
 void Report(benchmark::State& state, const Schedule& s) {
   state.counters["iterations"] = s.solver.iterations;
-  state.counters["solver_s"] = s.solver.solve_time_s;
+  state.counters["solver_s"] = s.solver.solve_wall_s;
   state.counters["nodes"] = s.solver.nodes;
   state.counters["variables"] = s.solver.variables;
   state.counters["optimal"] = s.status == PlanStatus::kOptimal ? 1 : 0;

@@ -91,7 +91,7 @@ void PrintPlan(const PlanResult& r, const std::string& problem_name, const std::
     fmt::print(
         "{} iterations, {:.3f} s; {:.1f} km in {:.2f} h, {:.2f} kWh of the {:.2f} kWh budget, final SOC "
         "{:.1f} %\n",
-        s.solver.iterations, s.solver.solve_time_s, s.range_m / 1000, s.duration_s / 3600,
+        s.solver.iterations, s.solver.solve_wall_s, s.range_m / 1000, s.duration_s / 3600,
         s.energy_J / kJPerKWh, s.budget_J / kJPerKWh, 100 * s.final_soc);
     PrintSegments(r.segments);
     PrintComparison(r);

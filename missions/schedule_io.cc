@@ -70,7 +70,7 @@ json SummaryJson(const ScheduleRecord& r) {
   j["status"] = r.status;
   j["message"] = r.message;
   j["iterations"] = s.iterations;
-  j["solve_time_s"] = Num(s.solve_time_s, 4);
+  j["solve_wall_s"] = Num(s.solve_wall_s, 4);
   j["solver_status"] = s.status;
   j["hessian"] = s.hessian;
   j["scheme"] = s.scheme;
@@ -196,7 +196,11 @@ ScheduleRecord ReadScheduleRun(const fs::path& dir) {
   SolverReport& s = r.solver_report;
   s.solver = r.solver;
   s.iterations = j.Integer("iterations");
-  s.solve_time_s = j.Number("solve_time_s");
+  if (j.Has("solve_time_s"))
+    throw InputError(j.file(), 0, "solve_time_s", "(present)",
+        "'solve_wall_s': the key was renamed (a wall-clock time; written by simauv before session "
+        "6: run optimize again)");
+  s.solve_wall_s = j.Number("solve_wall_s");
   s.status = j.Text("solver_status");
   s.hessian = j.Text("hessian");
   s.scheme = j.Text("scheme");

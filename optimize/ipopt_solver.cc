@@ -220,7 +220,7 @@ IpoptOutcome SolveIpopt(const CollocationProblem& problem, const IpoptSettings& 
   Ipopt::SmartPtr<CollocationTnlp> tnlp = new CollocationTnlp(problem);
   const auto t0 = std::chrono::steady_clock::now();
   status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(tnlp)));
-  r.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.solve_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.status = StatusName(status);
   Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
   if (Ipopt::IsValid(stats)) {

@@ -358,7 +358,7 @@ NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& s
   } catch (const std::runtime_error&) {
     result = nlopt::FAILURE;
   }
-  rep.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  rep.solve_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rep.status = ResultName(result);
   rep.evaluations = red.evaluations;
   rep.iterations = opt.get_numevals();

@@ -83,7 +83,7 @@ struct SolverReport {
   std::string status;  ///< the solver's own status name
   int iterations = 0;
   int evaluations = 0;      ///< objective or constraint evaluations
-  double solve_time_s = 0;  ///< wall time of the solve call
+  double solve_wall_s = 0;  ///< wall-clock time of the solve call
   double objective = 0;     ///< in the solver's scaled units
   double primal_infeasibility = 0;
   double dual_infeasibility = 0;

@@ -17,7 +17,7 @@ std::vector<std::pair<std::string, std::string>> Facts(const ScheduleRecord& r) 
   std::vector<std::pair<std::string, std::string>> f = {{"problem", r.problem_file},
       {"vehicle", r.vehicle}, {"objective", r.objective}, {"solver", r.solver}, {"status", r.status},
       {"message", r.message}, {"iterations", std::to_string(r.solver_report.iterations)},
-      {"solve time", fmt::format("{:.3f} s", r.solver_report.solve_time_s)},
+      {"solve time", fmt::format("{:.3f} s", r.solver_report.solve_wall_s)},
       {"transcription", fmt::format("{} {}, {} nodes, {} variables, {} constraints",
                             r.solver_report.scheme, r.solver_report.hessian, r.solver_report.nodes,
                             r.solver_report.variables, r.solver_report.constraints)},

@@ -42,7 +42,7 @@ inline ScheduleRecord SampleScheduleRecord() {
   r.solver_report.solver = "ipopt";
   r.solver_report.status = "Solve_Succeeded";
   r.solver_report.iterations = 17;
-  r.solver_report.solve_time_s = 0.25;
+  r.solver_report.solve_wall_s = 0.25;
   r.solver_report.hessian = "exact";
   r.solver_report.scheme = "hermite-simpson";
   r.solver_report.nodes = 51;

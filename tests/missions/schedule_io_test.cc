@@ -123,6 +123,17 @@ TEST(ScheduleIo, AWrongKindOrAMissingKeyIsBadInputNamingTheKey) {
   EXPECT_NE(std::string(e.what()).find("summary.json"), std::string::npos) << e.what();
 }
 
+// The wall-clock field was renamed (issue 14): a summary with the old key says so.
+TEST(ScheduleIo, TheOldSolveTimeKeyIsRefusedAsRenamed) {
+  ScratchFolder f;
+  WriteScheduleRun(f.dir() / "run", SampleScheduleRecord());
+  const std::string text = ReadText(f.dir() / "run" / "summary.json");
+  f.Write("run/summary.json", testing::Replace(text, "\"solve_wall_s\"", "\"solve_time_s\""));
+  const InputError e = ReadError(f.dir() / "run");
+  EXPECT_EQ(e.key(), "solve_time_s");
+  EXPECT_NE(e.expected().find("'solve_wall_s': the key was renamed"), std::string::npos) << e.what();
+}
+
 TEST(ScheduleIo, AScheduleCsvOfAnotherShapeIsBadInput) {
   ScratchFolder f;
   WriteScheduleRun(f.dir() / "run", SampleScheduleRecord());
