@@ -60,6 +60,7 @@ bool MarkedReadOnly(const fs::path& p) {
 }  // namespace
 
 RunFolder::RunFolder(const fs::path& out, const std::string& flag) {
+  constexpr const char* kRunMarker = RunFolder::kRunMarker;
   fs::path given = out;
   if (!given.has_filename()) given = given.parent_path();  // "run/" -> "run"
   const std::string name = given.filename().string();
@@ -74,6 +75,12 @@ RunFolder::RunFolder(const fs::path& out, const std::string& flag) {
   std::error_code ec;
   if (fs::exists(given, ec) && !fs::is_directory(given, ec)) refuse("is a file, not a folder");
   if (fs::is_directory(given, ec) && MarkedReadOnly(given)) refuse("is a read-only folder");
+  // The run replaces the whole folder: only one a simauv run wrote (its marker, or from before
+  // the marker its summary.json / report.json), or an empty one.
+  if (fs::is_directory(given, ec) && !fs::is_empty(given, ec) && !fs::exists(given / kRunMarker, ec) &&
+      !fs::exists(given / "summary.json", ec) && !fs::exists(given / "report.json", ec))
+    refuse(std::string("holds files no simauv run wrote (no ") + kRunMarker +
+           "), which the run would replace; give a new or empty folder");
   fs::create_directories(parent, ec);
   if (ec || !fs::is_directory(parent))
     refuse("cannot create its parent folder " + parent.string() + (ec ? " (" + ec.message() + ")" : ""));
@@ -104,6 +111,7 @@ RunFolder::RunFolder(const fs::path& out, const std::string& flag) {
   staging_ = parent / (prefix + pid);
   fs::create_directory(staging_, ec);
   if (ec) refuse("cannot create the folder " + staging_.string() + " beside it (" + ec.message() + ")");
+  WriteFileAtomically(staging_ / kRunMarker, "a folder written whole by one simauv run\n");
 }
 
 RunFolder::~RunFolder() {

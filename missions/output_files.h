@@ -15,7 +15,8 @@ void WriteFileAtomically(const std::filesystem::path& path, const std::string& t
 
 /// A run's output folder, written whole or not at all.  Made before the work starts, so a bad
 /// --out is refused at once:
-///   1. `out` is checked: not a file, not read-only, its parent creatable and writable;
+///   1. `out` is checked: not a file, not read-only, not a folder of other files (kRunMarker),
+///      its parent creatable and writable;
 ///   2. the lock `.<name>.lock` beside it is taken (flock, released by the kernel if the
 ///      process dies): a second run into the same folder is refused while this one runs;
 ///   3. leftovers of killed runs into the same folder (`.<name>.tmp-*`) are removed;
@@ -27,6 +28,11 @@ void WriteFileAtomically(const std::filesystem::path& path, const std::string& t
 /// removed and `out` is as it was.
 class RunFolder {
  public:
+  /// The hidden file every run folder holds: an existing `out` without it (and without the
+  /// summary.json or report.json of an older run) is not replaced, lest a user's own folder
+  /// be.
+  static constexpr const char* kRunMarker = ".simauv_run";
+
   /// @param out   the folder the user asked for (--out)
   /// @param flag  how the user gave it, for messages (e.g. "--out")
   /// @throws InputError (exit 2) for an `out` that is a file, a read-only folder, a folder

@@ -78,7 +78,7 @@ fi
 mission "$WORK/other.yaml" 30 1
 "$SIMAUV" simulate "$WORK/other.yaml" --out "$OUT" > /dev/null 2>&1 || fail "the replacing run failed"
 rows=$(($(grep -vc '^#' "$OUT/timeseries.csv") - 1))
-[ "$rows" -eq 31 ] && [ "$(find "$OUT" -type f | wc -l)" -eq 2 ] && pass "a finished run replaces the folder whole" ||
+[ "$rows" -eq 31 ] && [ "$(find "$OUT" -type f ! -name '.*' | wc -l)" -eq 2 ] && pass "a finished run replaces the folder whole" ||
   fail "after the replacing run: $rows rows, files $(find "$OUT" -type f)"
 
 # --- --out refused at once.
@@ -87,6 +87,10 @@ expect "--out a file" 2 "afile: is a file, not a folder" "$SIMAUV" simulate "$WO
 mkdir "$WORK/ro" && chmod 555 "$WORK/ro"
 expect "--out a read-only folder" 2 "ro: is a read-only folder" "$SIMAUV" simulate "$WORK/long.yaml" --out "$WORK/ro"
 expect "--out in a read-only folder" 2 "its parent folder .*ro is read-only" "$SIMAUV" simulate "$WORK/long.yaml" --out "$WORK/ro/x"
+mkdir "$WORK/mine" && echo "my notes" > "$WORK/mine/notes.txt"
+expect "--out a folder of other files is refused" 2 "mine: holds files no simauv run wrote" \
+  "$SIMAUV" simulate "$WORK/short.yaml" --out "$WORK/mine"
+[ -f "$WORK/mine/notes.txt" ] && pass "the user's folder is untouched" || fail "the user's folder was replaced"
 expect "--out . is refused" 2 "not a folder name of its own" "$SIMAUV" simulate "$WORK/short.yaml" --out .
 
 # --- Numeric flags: the flag, the value and what was expected.

@@ -49,7 +49,7 @@ TEST(RunFolder, ACommittedRunReplacesTheWholeFolder) {
     WriteFileAtomically(r.staging() / "a.txt", "new a\n");
     r.Commit();
   }
-  EXPECT_EQ(Names(out), std::vector<std::string>{"a.txt"});  // b.txt was the old run's
+  EXPECT_EQ(Names(out), (std::vector<std::string>{".simauv_run", "a.txt"}));  // b.txt was the old run's
   EXPECT_EQ(ReadText(out / "a.txt"), "new a\n");
   EXPECT_EQ(Names(f.dir()), std::vector<std::string>{"run"});  // no staging folder, no lock
 }
@@ -70,7 +70,7 @@ TEST(RunFolder, ARunThatFailsOrIsInterruptedLeavesThePreviousOne) {
     EXPECT_THROW(r.Commit(), Interrupted);
     SetStopSignalForTesting(0);
   }
-  EXPECT_EQ(Names(out), (std::vector<std::string>{"a.txt", "b.txt"}));
+  EXPECT_EQ(Names(out), (std::vector<std::string>{".simauv_run", "a.txt", "b.txt"}));
   EXPECT_EQ(ReadText(out / "a.txt"), "old a\n");
   EXPECT_EQ(Names(f.dir()), std::vector<std::string>{"run"});
 }
@@ -97,6 +97,20 @@ TEST(RunFolder, AFileAsTheFolderIsRefusedNamingIt) {
     EXPECT_NE(std::string(e.what()).find("afile: is a file, not a folder"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(RunFolder, AFolderOfOtherFilesIsNotReplaced) {
+  ScratchFolder f;
+  WriteFileAtomically(f.dir() / "mine" / "thesis.tex", "x");
+  try {
+    RunFolder r(f.dir() / "mine");
+    ADD_FAILURE() << "a folder of the user's own files was taken as the run folder";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds files no simauv run wrote"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(fs::exists(f.dir() / "mine" / "thesis.tex"));
+  RunFolder empty(f.dir() / "empty");  // new, or empty: fine
 }
 
 TEST(RunFolder, LeftoversOfAKilledRunAreSwept) {
