@@ -34,6 +34,24 @@ std::string SurfacingText(const RunExtremes& e) {
   return s + fmt::format("; min depth {:.2f} m", e.min_depth_m);
 }
 
+// "faults: 60.0 s plane_jam (...); 95.5 s emergency (...)", or "".
+std::string FaultText(const RunSummary& s) {
+  std::string t;
+  for (const FaultEvent& f : s.fault_events)
+    t += fmt::format("{}{:.1f} s {} ({})", t.empty() ? "faults: " : "; ", f.t_s, f.what, f.detail);
+  return t;
+}
+
+// "at limits: plane tail_port_upper at its stop 12.0 s in 3 episodes, ...", or "".
+std::string LimitText(const RunSummary& s) {
+  std::string t;
+  for (const SaturationCount& c : s.saturations)
+    if (c.episodes > 0)
+      t += fmt::format("{}{} {:.1f} s in {} episode{}", t.empty() ? "at limits: " : ", ", c.what,
+          c.time_s, c.episodes, c.episodes == 1 ? "" : "s");
+  return t;
+}
+
 }  // namespace
 
 ProgressBar::ProgressBar() : start_s_(NowS()) {}
@@ -70,6 +88,8 @@ void PrintMissionRun(const MissionRun& run, const std::filesystem::path& out) {
         e.max_depth_m, e.max_abs_pitch_rad * kDegPerRad, e.max_abs_cross_track_m,
         e.max_plane_rate_radps.value * kDegPerRad, e.max_plane_angle_rad.value * kDegPerRad);
     if (!e.surfacings.empty()) fmt::print("  {}\n", SurfacingText(e));
+    if (!s.fault_events.empty()) fmt::print("  {}\n", FaultText(s));
+    if (const std::string l = LimitText(s); !l.empty()) fmt::print("  {}\n", l);
   }
   if (s.dive_climb) {
     const DiveClimbMetrics& d = s.dive_climb->metrics;

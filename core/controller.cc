@@ -22,7 +22,7 @@ bool ControllerGains::IsValid(std::string* why) const {
   if (!(integrator_limit > 0)) return fail("integrator_limit must be positive");
   if (!(depth_rate_limit_mps > 0 && heading_rate_limit_radps > 0 && speed_rate_limit_mps2 > 0))
     return fail("set-point rate limits must be positive");
-  return true;
+  return emergency.IsValid(why);
 }
 
 double WrapAngle(double a) {

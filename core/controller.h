@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/faults.h"
 #include "core/state.h"
 #include "core/vehicle.h"
 
@@ -64,6 +65,8 @@ struct ControllerGains {
   double depth_rate_limit_mps = 0.5;
   double heading_rate_limit_radps = 0.05;
   double speed_rate_limit_mps2 = 0.02;
+  /// The emergency logic of control.yaml `emergency:` (absent: none; core/faults.h).
+  EmergencyPlan emergency;
 
   bool IsValid(std::string* why) const;
 };

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/fault_runner.h"
 #include "core/trim.h"
 
 namespace simauv {
@@ -45,6 +46,22 @@ bool MissionSpec::IsValid(std::string* why) const {
     if (!(ballast[i].t_s > ballast[i - 1].t_s)) return fail("ballast command times must increase");
   if (!(payload.initial_kg >= 0 && payload.rate_kg_per_m >= 0 && payload.until_m >= 0))
     return fail("payload mass, rate and distance must be >= 0");
+  for (const Fault& f : faults) {
+    const std::string k = FaultKindName(f.kind);
+    if (!(f.at_s >= 0 && f.at_s <= stop.max_time_s))
+      return fail(k + ": at_s must be within the mission");
+    if (f.kind == FaultKind::kPlaneJam &&
+        (f.planes.empty() || f.planes.size() != f.plane_angle_rad.size()))
+      return fail(k + ": needs the planes and one angle each");
+    if (f.kind == FaultKind::kPropellerLoss && !(f.fraction >= 0 && f.fraction < 1))
+      return fail(k + ": the fraction left must be in [0, 1)");
+    if (f.kind == FaultKind::kDropWeight && !(f.mass_kg > 0))
+      return fail(k + ": the mass must be positive");
+    if (f.kind == FaultKind::kFlood && !(f.rate_kgps > 0 && f.until_kg > 0))
+      return fail(k + ": rate and amount must be positive");
+    if (f.kind == FaultKind::kPumpFailure && f.tank != 0 && f.tank != 1)
+      return fail(k + ": tank 0 or 1");
+  }
   return true;
 }
 
@@ -108,13 +125,17 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
   const long ticks_per_sample = std::max(1L, std::lround(spec.output_interval_s * gains.rate_hz));
   const long max_ticks = static_cast<long>(std::ceil(spec.stop.max_time_s * gains.rate_hz - 1e-9));
 
-  Integrator integ(vehicle, water_env, options);
+  // The plant: the vehicle as the faults leave it (mass, tanks, propulsion); the controller
+  // keeps the vehicle it was designed for.
+  Vehicle plant = vehicle;
+  Integrator integ(plant, water_env, options);
   integ.Reset(0.0, x);
   ActuatorCommand cmd = trim.command;
   cmd.payload_kg = spec.payload.initial_kg;
   std::size_t sched_k = 0, ballast_k = 0;
   double ground_m = 0, water_m = 0;
   GuidanceOutput g;
+  FaultRunner faults(vehicle, gains.emergency, spec.faults, dt);
 
   auto set_points_at = [&](double t, const StateVector<double>& xs, double step) {
     SetPoints sp;
@@ -159,19 +180,31 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
     s.leg = guidance ? g.leg : -1;
     s.distance_ground_m = ground_m;
     s.distance_water_m = water_m;
-    s.out = EvaluateOutputs(vehicle, water_env.AtTime(t), s.x, cmd);
+    s.out = EvaluateOutputs(plant, water_env.AtTime(t), s.x, cmd);
     result.samples.push_back(std::move(s));
+  };
+  // One controller tick at time t: faults due, the measurements (stuck sensors), the
+  // control law, the emergency reaction, the faults' overrides, the saturation counts.
+  auto control_tick = [&](double t, const StateVector<double>& xs, double step, bool first) {
+    faults.Count(plant, water_env.rho_kgpm3, xs, cmd, step);
+    bool restart = faults.FireDue(t, &plant, &result.fault_events);
+    SetPoints sp = set_points_at(t, xs, step);
+    Measurements m = faults.Measured(Measure(xs, water_env.AtTime(t)));
+    restart = faults.Emergency(t, m, cmd.rpm, &plant, &result.fault_events, &sp) || restart;
+    if (first) controller.Reset(m, sp);
+    controller.Update(m, sp, dt, &cmd);
+    tank_targets(t);
+    faults.Override(controller.virtual_command(), gains, &cmd);
+    const bool mass_changed = faults.UpdateMass(t + 0.5 * dt, &plant);
+    if (restart || mass_changed) integ.VehicleChanged(restart);
+    integ.SetCommand(cmd);
   };
 
   result.max_plane_rate_radps.assign(vehicle.planes.size(), 0.0);
   result.max_plane_angle_rad.assign(vehicle.planes.size(), 0.0);
   for (std::size_t i = 0; i < vehicle.planes.size(); ++i)
     result.max_plane_angle_rad[i] = std::abs(x(I::kDelta + static_cast<int>(i)));
-  SetPoints sp0 = set_points_at(0.0, x, 0.0);
-  controller.Reset(Measure(x, env), sp0);
-  controller.Update(Measure(x, env), sp0, dt, &cmd);
-  tank_targets(0.0);
-  integ.SetCommand(cmd);
+  control_tick(0.0, x, 0.0, true);
   record(0.0);
   result.stop_reason = "time";
   for (long k = 1; k <= max_ticks; ++k) {
@@ -197,16 +230,14 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
           std::max(result.max_plane_angle_rad[i], std::abs(xs(I::kDelta + k)));
     }
 
-    const SetPoints sp = set_points_at(t, xs, dt);
-    controller.Update(Measure(xs, water_env.AtTime(t)), sp, dt, &cmd);
-    tank_targets(t);
-    integ.SetCommand(cmd);
+    const StateVector<double> xt = xs;  // control_tick may restart the integrator
+    control_tick(t, xt, dt, false);
 
-    const double soc = StateOfCharge(vehicle.power, xs(I::kEnergy));
+    const double soc = StateOfCharge(vehicle.power, xt(I::kEnergy));
     std::string stop;
     if (guidance && g.finished && spec.stop.at_last_waypoint) stop = "last waypoint";
     if (soc <= spec.stop.soc_reserve) stop = "battery reserve";
-    if (xs(I::kDown) > spec.stop.max_depth_m) stop = "max depth";
+    if (xt(I::kDown) > spec.stop.max_depth_m) stop = "max depth";
     if (!stop.empty() || k % ticks_per_sample == 0 || k == max_ticks) record(t);
     if (!stop.empty()) {
       result.stop_reason = stop;
@@ -218,6 +249,7 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
     }
     if (progress && k % 2000 == 0) progress(static_cast<double>(k) / max_ticks);
   }
+  result.saturations = faults.saturations();
   if (progress) progress(1.0);
   result.stats = integ.Stats();
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

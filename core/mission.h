@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/controller.h"
+#include "core/faults.h"
 #include "core/guidance.h"
 #include "core/simulator.h"
 
@@ -60,6 +61,7 @@ struct MissionSpec {
   PayloadPayout payload;
   double output_interval_s = 1.0;
   StopConditions stop;
+  std::vector<Fault> faults;  ///< scheduled faults (core/faults.h), any order
 
   bool IsValid(std::string* why) const;
 };
@@ -90,6 +92,12 @@ struct MissionResult {
   /// Per plane, the largest |rate| (rad/s) and |deflection| (rad) at any controller tick
   /// (not only at the output samples).
   std::vector<double> max_plane_rate_radps, max_plane_angle_rad;
+  /// Faults that fired and the emergency reaction, in time order (core/faults.h).
+  std::vector<FaultEvent> fault_events;
+  /// Time and episodes at each limit, counted at every controller tick: each plane
+  /// commanded to its stop, the motor at its torque limit, each tank empty or full with its
+  /// set point at or past that end.
+  std::vector<SaturationCount> saturations;
 };
 
 /// Flies the mission.  `progress` (may be empty) is called now and then with the fraction

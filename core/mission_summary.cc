@@ -119,6 +119,8 @@ RunSummary SummarizeMission(const Vehicle& vehicle, const MissionSpec& spec, con
   s.integrator = result.stats;
   s.controller_ticks = result.controller_ticks;
   s.wall_time_s = result.wall_time_s;
+  s.fault_events = result.fault_events;
+  s.saturations = result.saturations;
   if (!s.has_samples) return s;
   const MissionSample& last = result.samples.back();
   s.duration_s = last.t_s;

@@ -66,8 +66,10 @@ struct RunSummary {
   std::optional<DiveClimbAnalysis> dive_climb;  ///< Table 2, when the mission asks
   std::optional<SteadyMeans> steady;            ///< Table 1, when the mission asks
   IntegratorStats integrator;
-  long controller_ticks = 0;  ///< missions only
-  double wall_time_s = 0;     ///< of the integration
+  long controller_ticks = 0;                 ///< missions only
+  std::vector<FaultEvent> fault_events;      ///< missions: faults fired, the emergency reaction
+  std::vector<SaturationCount> saturations;  ///< missions: time and episodes at each limit
+  double wall_time_s = 0;                    ///< of the integration
   /// Simulated seconds per wall-clock second (0 when the wall time is 0).
   double RealTimeFactor() const { return wall_time_s > 0 ? duration_s / wall_time_s : 0; }
 };

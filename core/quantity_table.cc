@@ -186,6 +186,50 @@ std::vector<QuantityRow> MakeControlTable() {
   return rows;
 }
 
+// EmergencyRef's index of each row.
+enum EmergencyField {
+  kMaxDepth,
+  kMaxPitch,
+  kNoThrustTime,
+  kNoThrustSpeed,
+  kLeak,
+  kBlowRate,
+  kDropMass,
+  kDropX
+};
+
+std::vector<QuantityRow> MakeEmergencyTable() {
+  const std::string file = "control.yaml";
+  const Interval positive = Interval::Positive(), non_negative = Interval::NonNegative();
+  std::vector<QuantityRow> rows = {
+      Row("control.emergency.max_depth_m", file, "emergency.max_depth_m", "m", 1,
+          Interval::OpenClosed(0, 11000), 0.1, F::kEmergency, kMaxDepth,
+          "the depth that starts the reaction"),
+      Row("control.emergency.max_pitch_deg", file, "emergency.max_pitch_deg", "deg", kDegPerRad,
+          Interval::OpenClosed(0, 90), kAngleScale, F::kEmergency, kMaxPitch,
+          "the |pitch| that starts the reaction"),
+      Row("control.emergency.no_thrust_s", file, "emergency.no_thrust_s", "s", 1, positive, 0.1,
+          F::kEmergency, kNoThrustTime, "how long the speed may stay low with the screw turning"),
+      Row("control.emergency.no_thrust_speed_mps", file, "emergency.no_thrust_speed_mps", "m/s", 1,
+          Interval::Closed(0, 10), 0.01, F::kEmergency, kNoThrustSpeed,
+          "the log speed counted as no thrust"),
+      Row("control.emergency.leak_kg", file, "emergency.leak_kg", "kg", 1, positive, 0.1, F::kEmergency,
+          kLeak, "the flooded mass the leak detector reports"),
+      Row("control.emergency.blow_rate_kgps", file, "emergency.blow_rate_kgps", "kg/s", 1, non_negative,
+          0.01, F::kEmergency, kBlowRate, "0: the pumps empty the tanks at their rate"),
+      Row("control.emergency.drop_weight_kg", file, "emergency.drop_weight_kg", "kg", 1, positive, 0.1,
+          F::kEmergency, kDropMass, "the drop weight carried in the hull's mass"),
+  };
+  for (int i = 0; i < 3; ++i) {
+    QuantityRow r = Row(std::string("control.emergency.drop_weight_") + "xyz"[i] + "_m", file,
+        "emergency.drop_weight_position_m", "m", 1, Interval::Any(), kLengthScale, F::kEmergency,
+        kDropX + i, "the drop weight's body position");
+    r.vector_component = true;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
 bool IsPattern(const QuantityRow& r) { return r.key.find('*') != std::string::npos; }
 
 std::string Replace(std::string s, const std::string& with) {
@@ -241,6 +285,8 @@ const QuantityRow& QuantityAt(std::string_view file, std::string_view key) {
     if (r.file == file && r.key == key) return r;
   for (const QuantityRow& r : ControlQuantityRows())
     if (r.file == file && r.key == key) return r;
+  for (const QuantityRow& r : EmergencyQuantityRows())
+    if (r.file == file && r.key == key) return r;
   throw std::logic_error(
       "core/quantity_table: no row for " + std::string(file) + " " + std::string(key));
 }
@@ -290,6 +336,39 @@ double& ControlRef(ControllerGains& g, const QuantityRow& row) {
       break;
   }
   throw std::invalid_argument("'" + row.name + "' is not a control.yaml quantity");
+}
+
+const std::vector<QuantityRow>& EmergencyQuantityRows() {
+  static const std::vector<QuantityRow> table = MakeEmergencyTable();
+  return table;
+}
+
+double& EmergencyRef(EmergencyPlan& p, const QuantityRow& row) {
+  if (row.field == F::kEmergency) {
+    switch (row.index) {
+      case kMaxDepth:
+        return p.max_depth_m;
+      case kMaxPitch:
+        return p.max_pitch_rad;
+      case kNoThrustTime:
+        return p.no_thrust_s;
+      case kNoThrustSpeed:
+        return p.no_thrust_speed_mps;
+      case kLeak:
+        return p.leak_kg;
+      case kBlowRate:
+        return p.blow_rate_kgps;
+      case kDropMass:
+        return p.drop_weight_kg;
+      case kDropX:
+      case kDropX + 1:
+      case kDropX + 2:
+        return p.drop_weight_position_m(row.index - kDropX);
+      default:
+        break;
+    }
+  }
+  throw std::invalid_argument("'" + row.name + "' is not a control.yaml emergency quantity");
 }
 
 double ControlValue(const ControllerGains& gains, const QuantityRow& row) {

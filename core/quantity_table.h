@@ -49,6 +49,8 @@ enum class QuantityField {
   kFeedbackGain,     ///< feedback(index / kNumChannels, index % kNumChannels), [G]
   kIntegralGain,     ///< integral(...), [I]
   kFeedforwardGain,  ///< feedforward(...), [F]
+  // control.yaml `emergency:` (EmergencyPlan: EmergencyRef)
+  kEmergency,  ///< index: EmergencyField
 };
 
 /// One named vehicle quantity.  Pattern rows (index -1) stand for one row per hull
@@ -151,6 +153,15 @@ std::optional<QuantityRow> FindControlQuantity(std::string_view name);
 /// @throws std::invalid_argument for a row that is not a control.yaml quantity
 double& ControlRef(ControllerGains& gains, const QuantityRow& row);
 double ControlValue(const ControllerGains& gains, const QuantityRow& row);
+
+/// The numbers of control.yaml's optional `emergency:` section (core/faults.h EmergencyPlan),
+/// `control.emergency.<key>`: trigger thresholds, the blow rate, the drop weight's mass.
+/// Logic thresholds, not fitted: not in ControlQuantityRows, so identify/ does not offer them.
+const std::vector<QuantityRow>& EmergencyQuantityRows();
+
+/// The plan's field of an EmergencyQuantityRows row (internal units).
+/// @throws std::invalid_argument for another row
+double& EmergencyRef(EmergencyPlan& plan, const QuantityRow& row);
 
 /// The value of `row` in file units.
 inline double FileValue(const Vehicle& vehicle, const QuantityRow& row) {

@@ -243,6 +243,11 @@ void Integrator::Reset(double t, const StateVector<double>& x) {
   }
 }
 
+void Integrator::VehicleChanged(bool restart) {
+  impl_->mass.valid = false;
+  if (restart && impl_->initialised) Reset(t_, x_);
+}
+
 AdvanceResult Integrator::AdvanceTo(double t_end) {
   AdvanceResult res;
   if (!impl_->initialised) Reset(t_, x_);

@@ -55,6 +55,10 @@ class Integrator {
   /// Sets the command used from now on (held until changed).
   void SetCommand(const ActuatorCommand& cmd) { command_ = cmd; }
   const ActuatorCommand& command() const { return command_; }
+  /// The vehicle (its mass, tanks or propulsion) changed under the integrator, as a fault
+  /// changes it: forgets the cached mass model; with `restart`, restarts CVODE at the present
+  /// (t, x) as after a discontinuity.
+  void VehicleChanged(bool restart);
   /// Integrates to t_end (exactly, not past it).
   AdvanceResult AdvanceTo(double t_end);
   double time() const { return t_; }

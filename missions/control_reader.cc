@@ -102,6 +102,52 @@ GainMatrix ReadMatrix(MapReader& r, const char* key, bool all_rows, ProvenanceMa
   return m;
 }
 
+// The optional `emergency:` section (core/faults.h EmergencyPlan): triggers, actions (each
+// a quantity whose value is true or false, so it has a source), and the drop weight.
+void ReadEmergency(MapReader& e, const Vehicle& vehicle, EmergencyPlan* plan) {
+  plan->defined = true;
+  auto number = [&](MapReader& r, const char* key) -> std::optional<double> {
+    const QuantityRow& q = QuantityAt(kFile, std::string("emergency.") + key);
+    const std::optional<double> v = r.OptionalNumber(key, q.range, q.why);
+    if (v) return *v / q.file_factor;
+    return std::nullopt;
+  };
+  plan->max_depth_m = number(e, "max_depth_m").value_or(EmergencyPlan::kNever);
+  plan->max_pitch_rad = number(e, "max_pitch_deg").value_or(EmergencyPlan::kNever);
+  plan->no_thrust_s = number(e, "no_thrust_s").value_or(EmergencyPlan::kNever);
+  plan->no_thrust_speed_mps = number(e, "no_thrust_speed_mps").value_or(0.0);
+  if ((plan->no_thrust_s < EmergencyPlan::kNever) != e.Has("no_thrust_speed_mps"))
+    e.Fail(e.Has("no_thrust_s") ? "no_thrust_speed_mps" : "no_thrust_s",
+        "no_thrust_s and no_thrust_speed_mps together (how long the log may read below which speed)");
+  plan->leak_kg = number(e, "leak_kg").value_or(EmergencyPlan::kNever);
+  if (!e.Has("max_depth_m") && !e.Has("max_pitch_deg") && !e.Has("no_thrust_s") && !e.Has("leak_kg"))
+    e.Fail("max_depth_m", "at least one trigger: max_depth_m, max_pitch_deg, no_thrust_s, leak_kg");
+  MapReader a = e.Sub("actions");
+  const std::vector<std::string> flag = {"false", "true"};
+  auto action = [&](const char* key) { return a.Has(key) && a.Choice(key, flag) == 1; };
+  plan->blow_tanks = action("blow_tanks");
+  plan->drop_weight = action("drop_weight");
+  plan->planes_full_rise = action("planes_full_rise");
+  plan->stop_propeller = action("stop_propeller");
+  a.Finish();
+  if (plan->ActionNames().empty())
+    e.Fail("actions",
+        "at least one action true: blow_tanks, drop_weight, planes_full_rise, stop_propeller");
+  plan->blow_rate_kgps = number(e, "blow_rate_kgps").value_or(0.0);
+  if (plan->drop_weight) {
+    if (!e.Has("drop_weight_kg"))
+      e.Fail("drop_weight_kg", "the drop weight's mass (actions.drop_weight is true)");
+    plan->drop_weight_kg = *number(e, "drop_weight_kg");
+    if (!(plan->drop_weight_kg < vehicle.mass.mass_kg))
+      e.Fail("drop_weight_kg", fmt::format("less than the vehicle's mass, {} kg", vehicle.mass.mass_kg));
+    plan->drop_weight_position_m = e.Vector3("drop_weight_position_m");
+  } else {
+    for (const char* k : {"drop_weight_kg", "drop_weight_position_m"})
+      if (e.Has(k)) e.Fail(k, "no drop weight unless actions.drop_weight is true");
+  }
+  e.Finish();
+}
+
 }  // namespace
 
 ControllerGains ReadControllerGains(
@@ -131,6 +177,7 @@ ControllerGains ReadControllerGains(
   g.heading_rate_limit_radps = TableNumber(limits, "set_point_limits.heading_rate_degps") * kRadPerDeg;
   g.speed_rate_limit_mps2 = TableNumber(limits, "set_point_limits.speed_rate_mps2");
   limits.Finish();
+  if (std::optional<MapReader> e = r.OptionalSub("emergency")) ReadEmergency(*e, vehicle, &g.emergency);
   r.Finish();
 
   std::string why;

@@ -10,6 +10,8 @@
 
 #include "core/controller.h"
 #include "core/units.h"
+#include "missions/control_reader.h"
+#include "missions/fault_reader.h"
 #include "missions/input_error.h"
 #include "missions/quantity_reader.h"
 #include "missions/vehicle_locator.h"
@@ -430,6 +432,12 @@ MissionFile ReadMission(const fs::path& path) {
   }
   MapReader stop = r.Sub("stop");
   ReadStop(stop, &s);
+  if (r.Has("faults")) {
+    const int mode = mf.controller.mode ? *mf.controller.mode : ReadControllerGains(*folder, v).mode;
+    ReadFaults(r, v, mode, &s);  // after the stop: a fault's time is within the mission
+  } else {
+    r.OptionalSub("faults");  // asked for, so that a misspelling is named
+  }
   if (std::optional<MapReader> a = r.OptionalSub("analysis")) ReadAnalysis(*a, &mf);
   r.Finish();
 

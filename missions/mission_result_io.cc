@@ -56,6 +56,18 @@ void PutExtremes(const RunExtremes& e, bool cross_track, json* j) {
   (*j)["surfacings"] = surfacings;
 }
 
+// Faults fired and the reaction (core/faults.h), and the time at each limit.
+void PutFaultsAndLimits(const RunSummary& s, json* j) {
+  json faults = json::array();
+  for (const FaultEvent& f : s.fault_events)
+    faults.push_back({{"t_s", JsonNumber(f.t_s, 3)}, {"what", f.what}, {"detail", f.detail}});
+  (*j)["faults"] = faults;
+  json limits = json::array();
+  for (const SaturationCount& c : s.saturations)
+    limits.push_back({{"what", c.what}, {"time_s", JsonNumber(c.time_s, 3)}, {"episodes", c.episodes}});
+  (*j)["saturations"] = limits;
+}
+
 json DiveClimbJson(const DiveClimbAnalysis& a) {
   const DiveClimbMetrics& m = a.metrics;
   json d = {{"valid", m.valid}, {"dive_order_s", JsonNumber(a.dive_order_s)},
@@ -123,6 +135,7 @@ json SummaryJson(const MissionRun& run) {
   if (s.steady) j["steady"] = SteadyJson(*s.steady);
   j["integrator"] = IntegratorJson(s.integrator, run.options);
   j["controller_ticks"] = s.controller_ticks;
+  PutFaultsAndLimits(s, &j);
   j["wall_time_s"] = JsonNumber(s.wall_time_s, 4);
   j["real_time_factor"] = JsonNumber(s.RealTimeFactor(), 1);
   j["cpu_time_s"] = JsonNumber(run.cpu_time_s, 4);
@@ -268,6 +281,26 @@ RunExtremes ReadExtremes(const JsonFields& f, bool open_loop) {
   return e;
 }
 
+// Absent in summaries written before faults were modelled.
+void ReadFaultsAndLimits(const JsonFields& f, RunSummary* r) {
+  for (const char* key : {"faults", "saturations"}) {
+    const json* a = f.Find(key);
+    if (!a) continue;
+    if (!a->is_array()) throw InputError(f.file(), 0, key, a->dump(), "an array");
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string name = std::string(key) + "[" + std::to_string(i) + "]";
+      const json one = {{name, (*a)[i]}};
+      const JsonFields g(f.file(), one);
+      const std::string k = name + ".";
+      if (std::string(key) == "faults")
+        r->fault_events.push_back({g.Number(k + "t_s"), g.String(k + "what"), g.String(k + "detail")});
+      else
+        r->saturations.push_back(
+            {g.String(k + "what"), g.Number(k + "time_s"), static_cast<int>(g.Integer(k + "episodes"))});
+    }
+  }
+}
+
 DiveClimbAnalysis ReadDiveClimb(const JsonFields& f) {
   DiveClimbAnalysis a;
   DiveClimbMetrics& m = a.metrics;
@@ -399,6 +432,7 @@ StoredSimulation ReadSimulationSummary(const fs::path& file) {
     if (f.Find("dive_climb")) r.dive_climb = ReadDiveClimb(f);
     if (f.Find("steady")) r.steady = ReadSteady(f);
     r.controller_ticks = f.Integer("controller_ticks");
+    ReadFaultsAndLimits(f, &r);
     s.cpu_time_s = f.Number("cpu_time_s");
     s.total_wall_time_s = f.Number("total_wall_time_s");
   }

@@ -278,9 +278,12 @@ TEST_P(ControlTable, EveryNumberResolvesToARow) {
   const std::string text = ReadText(Folder() / "control.yaml");
   int numbers = 0;
   for (const auto& [key, p] : prov) {
-    if (key == "mode") continue;
+    // The mode and the emergency actions are names (true/false), not numbers.
+    if (key == "mode" || key.rfind("emergency.actions.", 0) == 0) continue;
     std::vector<const QuantityRow*> rows;
     for (const QuantityRow& r : ControlQuantityRows())
+      if (r.key == key) rows.push_back(&r);
+    for (const QuantityRow& r : EmergencyQuantityRows())
       if (r.key == key) rows.push_back(&r);
     ASSERT_FALSE(rows.empty()) << key << " has no row in core/quantity_table";
     // The numbers as written on the key's line (the shipped files give a quantity a line).
@@ -301,8 +304,10 @@ TEST_P(ControlTable, EveryNumberResolvesToARow) {
     for (double x; in >> x;) written.push_back(x);
     ASSERT_EQ(written.size(), rows.size()) << key << ": " << line;
     for (std::size_t k = 0; k < rows.size(); ++k) {
-      EXPECT_NEAR(ControlValue(g, *rows[k]) * rows[k]->file_factor, written[k],
-          1e-12 * (1 + std::abs(written[k])))
+      const bool emergency = rows[k]->field == QuantityField::kEmergency;
+      EmergencyPlan plan = g.emergency;
+      const double value = emergency ? EmergencyRef(plan, *rows[k]) : ControlValue(g, *rows[k]);
+      EXPECT_NEAR(value * rows[k]->file_factor, written[k], 1e-12 * (1 + std::abs(written[k])))
           << rows[k]->name;
       EXPECT_TRUE(rows[k]->range.Contains(written[k])) << rows[k]->name;
     }

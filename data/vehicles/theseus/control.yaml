@@ -31,3 +31,22 @@ set_point_limits:
   depth_rate_mps: {value: 0.5, source: assumption, note: "faster than the vehicle dives or climbs (Table 2: at most 0.32 m/s), so a depth order acts as a step"}
   heading_rate_degps: {value: 3, source: assumption, note: "about the turn rate of a 10.5 m AUV at 2 m/s with 25 deg of rudder"}
   speed_rate_mps2: {value: 0.02, source: assumption, note: "gentle speed changes: 0.5 m/s in 25 s"}
+# The emergency logic (core/faults.h EmergencyPlan).  The paper says Theseus had
+# "fault-tolerant control software" and a working depth of 1000 m, and lists "investigating
+# emergency scenarios" among SIMAUV's uses, but publishes no emergency logic and no drop
+# weight: every number below but the depth is an assumption.  Any trigger runs every action
+# once; they hold to the end, and the depth set point goes to 0 (the surface).
+emergency:
+  max_depth_m: {value: 1000, source: paper, note: "the working depth of 1000 m (s1.0): deeper starts the reaction"}
+  max_pitch_deg: {value: 30, source: assumption, note: "twice the steepest trials pitch (Table 2, about 15 deg): a runaway dive or climb"}
+  no_thrust_s: {value: 60, source: assumption, note: "a minute of log speed below no_thrust_speed_mps with the screw commanded to turn: a lost blade or a dead motor"}
+  no_thrust_speed_mps: {value: 0.5, source: assumption, note: "a quarter of the 2 m/s cruise"}
+  leak_kg: {value: 20, source: assumption, note: "a bilge leak detector that reports 20 kg (20 L) of water aboard"}
+  blow_rate_kgps: {value: 0, source: assumption, note: "no high-pressure air: the pumps empty the tanks at their 0.5 kg/s (mass.yaml)"}
+  drop_weight_kg: {value: 100, source: assumption, note: "a 100 kg lead drop weight (8.8 L) carried in the hull's mass; released it gives 100 kg of buoyancy"}
+  drop_weight_position_m: {value: [0.0, 0.0, 0.5], source: assumption, note: "under the centre of buoyancy, in the keel: its release leaves the trim and raises the cg 4 mm"}
+  actions:
+    blow_tanks: {value: true, source: assumption, note: "empty both trim tanks: 250 kg of buoyancy when half full"}
+    drop_weight: {value: true, source: assumption}
+    planes_full_rise: {value: true, source: assumption, note: "bow planes full rise, sternplane full nose-up (the planes that still answer)"}
+    stop_propeller: {value: true, source: assumption, note: "stop the screw: at speed a jammed plane drives the vehicle deeper"}
