@@ -1,7 +1,7 @@
 # Emergency 2: the payload bay floods at 200 m (1 kg/s, until 300 kg of water is aboard) at
 # 2 m/s.  The leak detector (control.yaml: 20 kg) starts the reaction: the pumps empty both
-# trim tanks (250 kg), the 100 kg drop weight goes, the bow planes rise and the screw
-# stops.  Net: 350 kg of buoyancy regained against 300 kg flooded.
+# trim tanks (250 kg), the 100 kg drop weight goes, the depth set point goes to 0 and the
+# screw stops.  Net: 350 kg of buoyancy regained against 300 kg flooded.
 name: emergency_flood
 description: "flooding at 200 m, blow and drop weight, surface"
 vehicle: theseus

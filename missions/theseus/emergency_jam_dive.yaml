@@ -1,8 +1,8 @@
 # Emergency 1: the tail planes jam at 10 deg of virtual sternplane, nose down, at 2 m/s and
 # 100 m (a plane runaway: every X-tail plane at its sternplane share, so the rudder is lost
 # too).  The control computer's reaction is control.yaml's `emergency:` section: the pitch
-# passing 30 deg starts it (stop the screw, blow the tanks, drop the weight, bow planes full
-# rise).  README.md, "Emergencies", has the outcome.
+# passing 30 deg starts it (stop the screw, blow the tanks, drop the weight, depth set point
+# 0).  README.md, "Emergencies", has the outcome.
 name: emergency_jam_dive
 description: "sternplane jammed dive-down at 2 m/s, 100 m: reaction on pitch"
 vehicle: theseus

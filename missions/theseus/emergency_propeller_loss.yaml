@@ -1,6 +1,6 @@
 # Emergency 3: the propeller loses its blades (no thrust or torque left) at 200 m and
 # 2 m/s.  The vehicle coasts down; a minute below 0.5 m/s with the screw commanded to turn
-# (control.yaml no_thrust) starts the reaction: drop weight, blow, planes full rise.
+# (control.yaml no_thrust) starts the reaction: drop weight, blow, depth set point 0.
 name: emergency_propeller_loss
 description: "propeller loss at 200 m, drop weight and blow, surface"
 vehicle: theseus

@@ -168,7 +168,8 @@ TEST(EmergencyReader, TheseusReadsInSiUnits) {
   EXPECT_NEAR(e.max_pitch_rad, 30 * kRad, 1e-15);
   EXPECT_EQ(e.no_thrust_s, 60);
   EXPECT_EQ(e.leak_kg, 20);
-  EXPECT_TRUE(e.blow_tanks && e.drop_weight && e.planes_full_rise && e.stop_propeller);
+  EXPECT_TRUE(e.blow_tanks && e.drop_weight && e.stop_propeller);
+  EXPECT_FALSE(e.planes_full_rise);
   EXPECT_EQ(e.drop_weight_kg, 100);
 }
 

@@ -48,5 +48,5 @@ emergency:
   actions:
     blow_tanks: {value: true, source: assumption, note: "empty both trim tanks: 250 kg of buoyancy when half full"}
     drop_weight: {value: true, source: assumption}
-    planes_full_rise: {value: true, source: assumption, note: "bow planes full rise, sternplane full nose-up (the planes that still answer)"}
+    planes_full_rise: {value: false, source: assumption, note: "not used: with full-rise planes at 2 m/s (sternplane 17 kN m nose-up against 1.2 kN m of BG restoring) the emergency_flood mission pitched past 85 deg and CVODE stopped; the depth loop, ordered to the surface, climbs within its own limits"}
     stop_propeller: {value: true, source: assumption, note: "stop the screw: at speed a jammed plane drives the vehicle deeper"}
