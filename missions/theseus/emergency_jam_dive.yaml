@@ -14,4 +14,4 @@ navigation:
 faults:
   - {at_s: 60, kind: plane_jam, group: sternplane, angle_deg: 10}
 output: {interval_s: 1}
-stop: {max_time_s: 1200, max_depth_m: 1200}
+stop: {max_time_s: 600, max_depth_m: 1200}

@@ -12,4 +12,4 @@ navigation:
 faults:
   - {at_s: 60, kind: propeller_loss, fraction: 0}
 output: {interval_s: 1}
-stop: {max_time_s: 2400, max_depth_m: 1200}
+stop: {max_time_s: 900, max_depth_m: 1200}
