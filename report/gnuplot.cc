@@ -52,6 +52,10 @@ bool FigureSpec::IsValid(std::string* why) const {
   if (width_px < kMinPx || width_px > kMaxPx || height_px < kMinPx || height_px > kMaxPx)
     return fail("the size must be within [200, 4000] px");
   if (commands.find("plot") == std::string::npos) return fail("no plot command");
+  if (multiplot && (commands.find("set multiplot") == std::string::npos ||
+                       commands.find("unset multiplot") == std::string::npos))
+    return fail("a multiplot figure must set and unset multiplot");
+  if (panels < 1) return fail("no panels");
   return true;
 }
 
@@ -72,22 +76,34 @@ std::string GnuplotScript(const FigureSpec& s) {
     << "# " << s.name << ".svg and " << s.name << ".png (" << s.width_px << " x " << s.height_px
     << " px).\n";
   for (const std::string& d : s.data_files) o << "# data: " << d << "\n";
-  o << "set encoding utf8\n"
-    << "set terminal svg size " << s.width_px << "," << s.height_px << " font '" << kFont
-    << "' noenhanced background rgb 'white'\n"
-    << "set output '" << s.name << ".svg'\n"
-    << "set title " << GnuplotQuote(s.title) << "\n"
+  auto terminal = [&](const char* term, const char* ext) {
+    o << "set terminal " << term << " size " << s.width_px << "," << s.height_px << " font '" << kFont
+      << "' noenhanced background rgb 'white'\n"
+      << "set output '" << s.name << "." << ext << "'\n";
+  };
+  auto body = [&] {
+    o << "set grid lc rgb '#d0d0d0'\n"
+      << "set key box opaque\n"
+      << s.commands;
+    if (!s.commands.empty() && s.commands.back() != '\n') o << "\n";
+  };
+  o << "set encoding utf8\n";
+  terminal("svg", "svg");
+  if (s.multiplot) {
+    body();
+    o << "reset\n";  // the panels' settings; the terminal and output stay
+    terminal("pngcairo", "png");
+    body();
+    o << "unset output\n";
+    return o.str();
+  }
+  o << "set title " << GnuplotQuote(s.title) << "\n"
     << "set xlabel " << GnuplotQuote(s.xlabel) << "\n"
     << "set ylabel " << GnuplotQuote(s.ylabel) << "\n";
   if (!s.cblabel.empty()) o << "set cblabel " << GnuplotQuote(s.cblabel) << "\n";
-  o << "set grid lc rgb '#d0d0d0'\n"
-    << "set key box opaque\n"
-    << s.commands;
-  if (!s.commands.empty() && s.commands.back() != '\n') o << "\n";
-  o << "set terminal pngcairo size " << s.width_px << "," << s.height_px << " font '" << kFont
-    << "' noenhanced background rgb 'white'\n"
-    << "set output '" << s.name << ".png'\n"
-    << "replot\n"
+  body();
+  terminal("pngcairo", "png");
+  o << "replot\n"
     << "unset output\n";
   return o.str();
 }

@@ -17,7 +17,7 @@ class GnuplotError : public std::runtime_error {
 /// One figure: what it shows and the gnuplot commands that draw it.  The script RenderFigure
 /// writes sets the terminal (svg, then pngcairo at the same size), the title and the axis
 /// labels from these fields, then runs `commands`, which must end in one `plot` or `splot`
-/// (redrawn for the PNG by `replot`).
+/// (redrawn for the PNG by `replot`); a `multiplot` figure's commands are run once per terminal.
 struct FigureSpec {
   std::string name;     ///< file stem: figures/<name>.gp, .svg, .png
   std::string title;    ///< says what the figure shows
@@ -28,7 +28,12 @@ struct FigureSpec {
   std::string alt;      ///< alt text of the image
   int width_px = 960;
   int height_px = 600;
-  std::string commands;                 ///< settings and the plot command
+  std::string commands;  ///< settings and the plot command
+  /// A grid of panels: `commands` hold `set multiplot ...`, each panel's labels and plot, and
+  /// `unset multiplot`; the script runs them once per terminal (replot cannot redraw a
+  /// multiplot) and sets no figure-wide title or axis labels (each panel sets its own).
+  bool multiplot = false;
+  int panels = 1;                       ///< panels drawn (figures.json)
   std::vector<std::string> data_files;  ///< written by the caller into the figures folder
 
   /// False with the reason if a field is empty, a label has no "(unit)", or the size is

@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kStyle =
-    "body{font-family:sans-serif;max-width:1040px;margin:2em auto;padding:0 "
+    "body{font-family:sans-serif;max-width:1240px;margin:2em auto;padding:0 "
     "1em;color:#222;line-height:1.45}"
     "h1{font-size:1.6em;border-bottom:2px solid "
     "#446}h2{font-size:1.25em;margin-top:1.8em;border-bottom:1px solid #ccc}"
@@ -22,7 +22,10 @@ constexpr const char* kStyle =
     "td:first-child,th:first-child{text-align:left}"
     "figure{margin:1.2em "
     "0}figcaption{font-size:0.9em;color:#444}img{max-width:100%;height:auto;border:1px solid #ddd}"
-    "pre{background:#f6f6f6;padding:0.6em;overflow-x:auto;font-size:0.8em}";
+    "pre{background:#f6f6f6;padding:0.6em;overflow-x:auto;font-size:0.8em}"
+    "details{margin:0.8em 0;border:1px solid #ddd;padding:0.3em 0.8em}"
+    "summary{cursor:pointer;font-weight:bold;color:#335}"
+    "table.summary{font-size:1em}table.summary td:first-child{font-weight:bold;background:#f4f6fb}";
 
 std::string ReadBytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -135,6 +138,13 @@ void Page::KeyValues(const std::vector<std::pair<std::string, std::string>>& row
   Table({"quantity", "value"}, r);
 }
 
+void Page::Summary(const std::vector<std::pair<std::string, std::string>>& rows) {
+  std::vector<std::vector<std::string>> r;
+  for (const auto& [k, v] : rows) r.push_back({k, v});
+  Table({"at a glance", "value"}, r);
+  blocks_.back().summary = true;
+}
+
 void Page::Preformatted(const std::string& text) {
   Block b;
   b.kind = Kind::kPre;
@@ -149,7 +159,24 @@ void Page::Figure(const RenderedFigure& figure) {
   blocks_.push_back(std::move(b));
 }
 
+void Page::BeginDetails(const std::string& summary) {
+  Block b;
+  b.kind = Kind::kDetailsBegin;
+  b.text = summary;
+  blocks_.push_back(std::move(b));
+  ++open_details_;
+}
+
+void Page::EndDetails() {
+  if (open_details_ == 0) throw std::logic_error("Page::EndDetails without BeginDetails");
+  Block b;
+  b.kind = Kind::kDetailsEnd;
+  blocks_.push_back(std::move(b));
+  --open_details_;
+}
+
 std::string Page::Html() const {
+  if (open_details_ != 0) throw std::logic_error("Page::Html: a details section is still open");
   std::ostringstream o;
   o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\" />\n<title>"
     << HtmlEscape(title_) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n<h1>"
@@ -163,7 +190,7 @@ std::string Page::Html() const {
         o << "<p>" << HtmlEscape(b.text) << "</p>\n";
         break;
       case Kind::kTable:
-        o << "<table>\n<thead><tr>";
+        o << (b.summary ? "<table class=\"summary\">" : "<table>") << "\n<thead><tr>";
         for (const std::string& h : b.header) o << "<th>" << HtmlEscape(h) << "</th>";
         o << "</tr></thead>\n<tbody>\n";
         for (const auto& r : b.rows) {
@@ -175,6 +202,12 @@ std::string Page::Html() const {
         break;
       case Kind::kPre:
         o << "<pre>" << HtmlEscape(b.text) << "</pre>\n";
+        break;
+      case Kind::kDetailsBegin:
+        o << "<details>\n<summary>" << HtmlEscape(b.text) << "</summary>\n";
+        break;
+      case Kind::kDetailsEnd:
+        o << "</details>\n";
         break;
       case Kind::kFigure: {
         const FigureSpec& s = b.figure.spec;
@@ -218,6 +251,12 @@ std::string Page::Markdown(const fs::path& markdown_dir) const {
       }
       case Kind::kPre:
         o << "```\n" << b.text << (b.text.empty() || b.text.back() != '\n' ? "\n" : "") << "```\n\n";
+        break;
+      case Kind::kDetailsBegin:  // GitHub and most viewers render Markdown inside <details>
+        o << "<details>\n<summary>" << HtmlEscape(b.text) << "</summary>\n\n";
+        break;
+      case Kind::kDetailsEnd:
+        o << "</details>\n\n";
         break;
       case Kind::kFigure: {
         const FigureSpec& s = b.figure.spec;

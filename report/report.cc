@@ -88,8 +88,8 @@ ReportResult RenderReport(
     const FigureSpec& s = f.spec;
     manifest["figures"].push_back({{"name", s.name}, {"title", s.title}, {"xlabel", s.xlabel},
         {"ylabel", s.ylabel}, {"cblabel", s.cblabel}, {"alt", s.alt}, {"width_px", s.width_px},
-        {"height_px", s.height_px}, {"script", s.name + ".gp"}, {"svg", s.name + ".svg"},
-        {"png", s.name + ".png"}, {"data", s.data_files}});
+        {"height_px", s.height_px}, {"panels", s.panels}, {"script", s.name + ".gp"},
+        {"svg", s.name + ".svg"}, {"png", s.name + ".png"}, {"data", s.data_files}});
   }
   result.manifest = result.figures_dir / "figures.json";
   WriteFileAtomically(result.manifest, manifest.dump(2) + "\n");

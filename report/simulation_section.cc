@@ -15,11 +15,6 @@ namespace simauv::report {
 
 namespace {
 
-struct Column {
-  const char* name;
-  int index = -1;
-};
-
 using Rows = std::vector<std::pair<std::string, std::string>>;
 
 std::string Number(double x, const char* unit) {
@@ -94,6 +89,81 @@ Rows SummaryRows(const StoredSimulation& s) {
   return rows;
 }
 
+// A duration as a trials engineer reads it: "48.59 h (174910 s)", "12.5 min (750 s)".
+std::string Duration(double s) {
+  if (!std::isfinite(s)) return "-";
+  if (s >= 3 * 3600) return fmt::format("{:.2f} h ({:.0f} s)", s / 3600, s);
+  if (s >= 600) return fmt::format("{:.1f} min ({:.0f} s)", s / 60, s);
+  return fmt::format("{:.1f} s", s);
+}
+
+// A distance in km above 5 km, in m below.
+std::string Distance(double m) {
+  if (!std::isfinite(m)) return "-";
+  return std::abs(m) >= 5000 ? fmt::format("{:.2f} km", m / 1e3) : fmt::format("{:.0f} m", m);
+}
+
+// The first finite value of column `c` of the time history, NaN if none.
+double FirstValue(const CsvTable& t, int c) {
+  if (c < 0) return std::numeric_limits<double>::quiet_NaN();
+  for (const auto& row : t.rows)
+    if (std::isfinite(row[c])) return row[c];
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// What a trials engineer asks first, from the stored summary (and the time history's first
+// state of charge): how far, how long, how much energy, how fast, how deep, why it stopped.
+Rows GlanceRows(const StoredSimulation& s, const CsvTable& t) {
+  const RunSummary& r = s.summary;
+  const RunExtremes& e = r.extremes;
+  Rows rows = {{"vehicle / run", fmt::format("{} / {}", s.vehicle, s.open_loop ? "open loop" : s.name)},
+      {"status", r.message.empty() ? s.status : s.status + ": " + r.message},
+      {"stop reason", r.stop_reason.empty() ? "-" : r.stop_reason}, {"time", Duration(r.duration_s)}};
+  if (!r.has_samples) return rows;
+  rows.emplace_back("distance over ground", Distance(r.distance_over_ground_m));
+  rows.emplace_back("distance through the water", Distance(r.distance_through_water_m));
+  const double T = r.duration_s;
+  if (T > 0) {
+    rows.emplace_back(
+        "mean speed over ground", fmt::format("{:.3f} m/s ({:.2f} kn)", r.distance_over_ground_m / T,
+                                      r.distance_over_ground_m / T / kMpsPerKnot));
+    rows.emplace_back("mean speed through the water",
+        fmt::format("{:.3f} m/s ({:.2f} kn)", r.distance_through_water_m / T,
+            r.distance_through_water_m / T / kMpsPerKnot));
+  }
+  const double kwh = r.final_state.energy_J / 3.6e6;
+  rows.emplace_back("energy used", fmt::format("{:.3f} kWh", kwh));
+  if (T > 0)
+    rows.emplace_back("mean battery power", fmt::format("{:.0f} W", r.final_state.energy_J / T));
+  if (r.distance_over_ground_m > 0)
+    rows.emplace_back(
+        "energy per km over ground", fmt::format("{:.1f} Wh/km", kwh * 1e6 / r.distance_over_ground_m));
+  const double soc0 = FirstValue(t, t.Find("soc"));
+  rows.emplace_back("state of charge",
+      std::isfinite(soc0) ? fmt::format("{:.1f} % at the start, {:.1f} % at the end", 100 * soc0,
+                                100 * r.final_state.soc)
+                          : fmt::format("{:.1f} % at the end", 100 * r.final_state.soc));
+  rows.emplace_back("max depth", fmt::format("{:.1f} m", e.max_depth_m));
+  rows.emplace_back("min depth", fmt::format("{:.1f} m", e.min_depth_m));
+  std::string surf = e.surfacings.empty() ? std::string("none") : std::to_string(e.surfacings.size());
+  if (!e.surfacings.empty()) {
+    double total = 0;
+    for (const SurfacingEvent& ev : e.surfacings) total += ev.duration_s;
+    surf += fmt::format(" (first at {}, {} at the surface in all{})", Duration(e.surfacings[0].start_s),
+        Duration(total), e.surfacings.back().ended ? "" : "; still there at the end");
+  }
+  rows.emplace_back("surfacings", surf);
+  if (r.waypoints_reached >= 0)
+    rows.emplace_back(
+        "waypoints reached", fmt::format("{} of {}", r.waypoints_reached, s.waypoints_ne_m.size()));
+  rows.emplace_back("max |pitch| / max |roll|",
+      fmt::format(
+          "{:.2f} deg / {:.2f} deg", e.max_abs_pitch_rad * kDegPerRad, e.max_abs_roll_rad * kDegPerRad));
+  if (!s.open_loop)
+    rows.emplace_back("max |cross-track|", fmt::format("{:.1f} m", e.max_abs_cross_track_m));
+  return rows;
+}
+
 Rows IntegratorRows(const StoredSimulation& s) {
   const IntegratorStats& i = s.summary.integrator;
   Rows rows = {{"method", s.integrator_method}, {"steps", std::to_string(i.steps)},
@@ -109,29 +179,80 @@ Rows IntegratorRows(const StoredSimulation& s) {
 
 }  // namespace
 
+// The time unit of a run's axes: hours above 3 h, minutes above 10 min, seconds otherwise.
+struct TimeUnit {
+  const char* name;
+  double seconds;
+};
+TimeUnit TimeUnitFor(double duration_s) {
+  if (duration_s > 3 * 3600) return {"h", 3600};
+  if (duration_s > 600) return {"min", 60};
+  return {"s", 1};
+}
+
 void SimulationSection(const SectionContext& ctx) {
   const CsvTable t = ReadTimeSeries(ctx.run_dir / "timeseries.csv");
   const StoredSimulation summary = ReadSimulationSummary(ctx.run_dir / "summary.json");
   const std::string run = summary.open_loop ? std::string("open loop") : summary.name;
   const std::string& vehicle = summary.vehicle;
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-  // The data file: the columns the panels use, NaN where the run has no such column.
-  std::vector<Column> cols = {{"t_s"}, {"sog_mps"}, {"sog_sp_mps"}, {"north_m"}, {"east_m"}, {"rpm"},
-      {"rpm_cmd"}, {"pitch_deg"}, {"depth_m"}, {"depth_sp_m"}, {"roll_deg"}, {"pitch_sp_deg"},
-      {"stw_mps"}};
-  for (Column& c : cols) c.index = t.Find(c.name);
+  // Column extents, for the display units and the depth axis.
+  auto column = [&](const char* name) { return t.Find(name); };
+  auto extent = [&](int c, double* lo, double* hi) {
+    *lo = kNaN, *hi = kNaN;
+    if (c < 0) return;
+    for (const auto& row : t.rows)
+      if (std::isfinite(row[c])) {
+        *lo = std::isfinite(*lo) ? std::min(*lo, row[c]) : row[c];
+        *hi = std::isfinite(*hi) ? std::max(*hi, row[c]) : row[c];
+      }
+  };
+  double t_lo, t_hi, n_lo, n_hi, e_lo, e_hi, w_lo, w_hi;
+  extent(column("t_s"), &t_lo, &t_hi);
+  extent(column("north_m"), &n_lo, &n_hi);
+  extent(column("east_m"), &e_lo, &e_hi);
+  extent(column("energy_Wh"), &w_lo, &w_hi);
+  for (const auto& [north_m, east_m] : summary.waypoints_ne_m) {
+    n_lo = std::isfinite(n_lo) ? std::min(n_lo, north_m) : north_m;
+    n_hi = std::isfinite(n_hi) ? std::max(n_hi, north_m) : north_m;
+    e_lo = std::isfinite(e_lo) ? std::min(e_lo, east_m) : east_m;
+    e_hi = std::isfinite(e_hi) ? std::max(e_hi, east_m) : east_m;
+  }
+  const TimeUnit tu = TimeUnitFor(std::isfinite(t_hi) ? t_hi - std::min(t_lo, 0.0) : 0);
+  const double track_extent = std::max(n_hi - n_lo, e_hi - e_lo);
+  const bool km = std::isfinite(track_extent) && track_extent > 5000;
+  const double track_scale = km ? 1e3 : 1;
+  const char* track_unit = km ? "km" : "m";
+  const bool kwh = std::isfinite(w_hi) && w_hi >= 1000;
+  const double energy_scale = kwh ? 1e3 : 1;
+  const char* energy_unit = kwh ? "kWh" : "Wh";
+
+  // The data file: the columns the panels use in display units, NaN where the run has none.
+  struct Out {
+    const char* name;  // as in figures/timeseries.dat
+    const char* from;  // timeseries.csv column
+    double scale;      // divided by
+    int index = -1;
+  };
+  std::vector<Out> cols = {{"t", "t_s", tu.seconds}, {"sog_mps", "sog_mps", 1},
+      {"sog_sp_mps", "sog_sp_mps", 1}, {"north", "north_m", track_scale},
+      {"east", "east_m", track_scale}, {"rpm", "rpm", 1}, {"rpm_cmd", "rpm_cmd", 1},
+      {"pitch_deg", "pitch_deg", 1}, {"depth_m", "depth_m", 1}, {"depth_sp_m", "depth_sp_m", 1},
+      {"roll_deg", "roll_deg", 1}, {"pitch_sp_deg", "pitch_sp_deg", 1}, {"stw_mps", "stw_mps", 1},
+      {"energy", "energy_Wh", energy_scale}, {"soc_pct", "soc", 0.01}, {"t_s", "t_s", 1}};
+  for (Out& c : cols) c.index = t.Find(c.from);
   const std::size_t stride =
       std::max<std::size_t>(1, (t.rows.size() + ctx.options.max_points - 1) / ctx.options.max_points);
   std::ostringstream d;
   d << "# from " << t.file << (stride > 1 ? fmt::format(", every {}th row", stride) : std::string())
-    << "\n#";
+    << fmt::format("; time in {}, track in {}, energy in {}", tu.name, track_unit, energy_unit) << "\n#";
   for (std::size_t k = 0; k < cols.size(); ++k) d << " " << k + 1 << ":" << cols[k].name;
   d << "\n";
   for (std::size_t r = 0; r < t.rows.size(); r += stride) {
     for (std::size_t k = 0; k < cols.size(); ++k) {
-      const double x =
-          cols[k].index >= 0 ? t.rows[r][cols[k].index] : std::numeric_limits<double>::quiet_NaN();
-      d << (k ? " " : "") << (std::isfinite(x) ? fmt::format("{:.6g}", x) : std::string("NaN"));
+      const double x = cols[k].index >= 0 ? t.rows[r][cols[k].index] / cols[k].scale : kNaN;
+      d << (k ? " " : "") << (std::isfinite(x) ? fmt::format("{:.7g}", x) : std::string("NaN"));
     }
     d << "\n";
   }
@@ -140,29 +261,9 @@ void SimulationSection(const SectionContext& ctx) {
     ctx.notes->push_back(fmt::format(
         "The time history has {} rows; the figures show every {}th.", t.rows.size(), stride));
   auto has = [&](const char* name) {
-    for (const Column& c : cols)
+    for (const Out& c : cols)
       if (std::string(c.name) == name) return c.index >= 0;
     return false;
-  };
-
-  ctx.page->Heading(1, fmt::format("{}: {}", vehicle, run));
-  ctx.page->KeyValues(SummaryRows(summary));
-  ctx.page->Heading(1, "Figure 3 panels");
-  ctx.page->Paragraph(
-      "The panels of the paper's Figure 3 for this run: speed over ground, the track over ground, "
-      "propeller rpm, pitch, depth and roll against time.");
-
-  auto spec = [&](const std::string& name, const std::string& what, const std::string& y) {
-    FigureSpec s;
-    s.name = name;
-    s.title = fmt::format("{} ({}, {})", what, vehicle, run);
-    s.xlabel = "time (s)";
-    s.ylabel = y;
-    s.width_px = ctx.options.width_px;
-    s.height_px = ctx.options.height_px;
-    s.data_files = {"timeseries.dat"};
-    s.alt = fmt::format("Line plot of {} for the {} run", what, run);
-    return s;
   };
   // 1-based column of `name` in timeseries.dat.
   auto col = [&](const char* name) {
@@ -170,78 +271,159 @@ void SimulationSection(const SectionContext& ctx) {
       if (std::string(cols[k].name) == name) return static_cast<int>(k) + 1;
     return 0;
   };
+
+  ctx.page->Heading(1, fmt::format("{}: {}", vehicle, run));
+  ctx.page->Summary(GlanceRows(summary, t));
+  ctx.page->BeginDetails("All summary figures (summary.json)");
+  ctx.page->KeyValues(SummaryRows(summary));
+  ctx.page->EndDetails();
+
+  // --- The paper's Figure 3 as one grid, with energy and state of charge -----------------
+  // The grid's geometry in pixels: two columns, four rows at most; room above each panel for
+  // its title, below for its tick labels and x label, left for the y label.
+  constexpr int kTopPx = 80, kBottomPx = 60, kLeftPx = 80, kRightPx = 20, kHGapPx = 100, kVGapPx = 105;
+  const int width_px = std::min(4000, std::max(1200, ctx.options.width_px * 5 / 4));
+  const int row_px = width_px * 3 / 10;  // a panel's plot area height
+  const double cell_w_px = (width_px - kLeftPx - kRightPx - kHGapPx) / 2.0;
+  const std::string time_label = fmt::format("time ({})", tu.name);
+  const char* kBlue = "#1f5fa8";
+  const char* kRed = "#c0392b";
   struct Panel {
-    const char* name;
-    const char* what;
-    const char* ylabel;
-    const char* value;  // column shown
-    const char* title;
-    const char* set_point;  // its set point column, or nullptr
-    const char* sp_title;
-    const char* extra;  // extra settings
+    std::string title, xlabel, ylabel, settings, plot;
   };
-  const Panel panels[] = {
-      {"sim_speed", "Speed over ground against time", "speed over ground (m/s)", "sog_mps",
-          "speed over ground", "sog_sp_mps", "set point (shaped)", ""},
-      {"sim_rpm", "Propeller speed against time", "propeller speed (rpm)", "rpm", "propeller rpm",
-          "rpm_cmd", "commanded rpm", ""},
-      {"sim_pitch", "Pitch angle against time", "pitch (deg)", "pitch_deg", "pitch", "pitch_sp_deg",
-          "pitch set point", ""},
-      {"sim_depth", "Depth against time", "depth (m)", "depth_m", "depth", "depth_sp_m",
-          "depth set point (shaped)", "set yrange [*:*] reverse\n"},
-      {"sim_roll", "Roll angle against time", "roll (deg)", "roll_deg", "roll", nullptr, nullptr, ""},
+  std::vector<Panel> panels;
+  auto line = [&](const char* value, const char* title, const char* colour, const char* style) {
+    return fmt::format("'timeseries.dat' using 1:{} with lines {} lc rgb '{}' title {}", col(value),
+        style, colour, GnuplotQuote(title));
   };
-  for (const Panel& p : panels) {
-    if (!has(p.value)) {
+  auto time_panel = [&](const std::string& title, const std::string& ylabel, const char* value,
+                        const char* what, const char* set_point, const char* sp_what,
+                        const std::string& settings = "") {
+    if (!has(value)) {
       ctx.notes->push_back(
-          fmt::format("No {} column in timeseries.csv: the '{}' panel is left out.", p.value, p.what));
-      continue;
+          fmt::format("No {} column in timeseries.csv: the '{}' panel is left out.", value, title));
+      return;
     }
-    const bool sp = p.set_point && has(p.set_point);
-    FigureSpec s = spec(p.name, p.what, p.ylabel);
-    std::string plot =
-        fmt::format("plot 'timeseries.dat' using 1:{} with lines lw 2 lc rgb '#1f5fa8' title {}",
-            col(p.value), GnuplotQuote(p.title));
-    if (sp)
-      plot += fmt::format(", '' using 1:{} with lines lw 1.5 dt 2 lc rgb '#c0392b' title {}",
-          col(p.set_point), GnuplotQuote(p.sp_title));
-    s.commands =
-        std::string(p.extra) + "set bmargin 6\nset key outside bottom center horizontal\n" + plot + "\n";
-    s.caption = fmt::format(
-        "{} from timeseries.csv{}.", p.what, sp ? ", with the set point the loops track" : "");
-    ctx.AddFigure(s);
-  }
-  if (has("north_m") && has("east_m")) {
-    FigureSpec s = spec("sim_track", "Track over ground, north against east", "north (m)");
-    s.xlabel = "east (m)";
-    // The mission's waypoints (from the stored configuration), drawn where the track should go.
+    std::string plot = "plot " + line(value, what, kBlue, "lw 2");
+    if (set_point && has(set_point)) plot += ", " + line(set_point, sp_what, kRed, "lw 1.5 dt 2");
+    panels.push_back({title, time_label, ylabel, settings, plot});
+  };
+  std::string letters = "abcdefgh";
+  time_panel(
+      "Speed over ground", "speed (m/s)", "sog_mps", "over ground", "sog_sp_mps", "set point (shaped)");
+  if (!panels.empty() && has("stw_mps"))
+    panels.back().plot += ", " + line("stw_mps", "through the water", "#7f7f7f", "lw 1");
+  if (has("north") && has("east")) {
+    // Equal scales filling the panel: the range of the longer extent (with room for the key
+    // above the track), the other widened to the panel's aspect about its centre.
+    const double aspect = row_px / cell_w_px;  // height over width of the plot area
+    double ex = (e_hi - e_lo) / track_scale, ny = (n_hi - n_lo) / track_scale;
+    const double ec = 0.5 * (e_hi + e_lo) / track_scale;
+    double nc = 0.5 * (n_hi + n_lo) / track_scale;
+    ex = std::max(ex, 1e-3), ny = std::max(ny, 1e-3);
+    ex *= 1.12, ny *= 1.3, nc += 0.1 * ny / 1.3;  // margins; the key's room on top
+    if (ny / ex > aspect) ex = ny / aspect;
+    else ny = ex * aspect;
+    const std::string track_ranges =
+        fmt::format("set xrange [{:.6g}:{:.6g}]\nset yrange [{:.6g}:{:.6g}]\n", ec - ex / 2, ec + ex / 2,
+            nc - ny / 2, nc + ny / 2);
     std::ostringstream wp;
-    for (const auto& [north_m, east_m] : summary.waypoints_ne_m) wp << east_m << ' ' << north_m << '\n';
+    for (const auto& [north_m, east_m] : summary.waypoints_ne_m)
+      wp << east_m / track_scale << ' ' << north_m / track_scale << '\n';
     const bool have_wp = !summary.waypoints_ne_m.empty();
-    if (have_wp) {
-      ctx.WriteData("waypoints.dat", wp.str());
-      s.data_files.push_back("waypoints.dat");
+    if (have_wp) ctx.WriteData("waypoints.dat", wp.str());
+    panels.push_back({"Track over ground", fmt::format("east ({})", track_unit),
+        fmt::format("north ({})", track_unit), "set size ratio -1\n" + track_ranges,
+        fmt::format("plot 'timeseries.dat' using {0}:{1} with lines lw 2 lc rgb '{3}' title 'track', "
+                    "'' every ::0::0 using {0}:{1} with points pt 7 ps 1.5 lc rgb '#2e8b57' title "
+                    "'start'{2}",
+            col("east"), col("north"),
+            have_wp ? fmt::format(", 'waypoints.dat' using 1:2 with points pt 6 ps 1.8 lw 2 lc rgb '{}' "
+                                  "title 'waypoints'",
+                          kRed)
+                    : "",
+            kBlue)});
+  } else {
+    ctx.notes->push_back("No north_m/east_m columns in timeseries.csv: the track panel is left out.");
+  }
+  time_panel("Propeller speed", "propeller speed (rpm)", "rpm", "rpm", "rpm_cmd", "commanded");
+  time_panel("Pitch", "pitch (deg)", "pitch_deg", "pitch", "pitch_sp_deg", "set point");
+  {
+    // Depth down, the sea surface (depth 0) always on the axis and drawn.
+    double lo = kNaN, hi = kNaN, a, b;
+    for (const char* c : {"depth_m", "depth_sp_m"}) {
+      extent(column(c), &a, &b);
+      if (std::isfinite(a)) lo = std::isfinite(lo) ? std::min(lo, a) : a;
+      if (std::isfinite(b)) hi = std::isfinite(hi) ? std::max(hi, b) : b;
     }
-    s.commands = fmt::format(
-        "set size ratio -1\nset bmargin 6\nset key outside bottom center horizontal\n"
-        "plot 'timeseries.dat' using {0}:{1} with lines lw 2 lc rgb '#1f5fa8' title 'track over "
-        "ground', "
-        "'' every ::0::0 using {0}:{1} with points pt 7 ps 1.5 lc rgb '#2e8b57' title 'start'{2}\n",
-        col("east_m"), col("north_m"),
-        have_wp
-            ? ", 'waypoints.dat' using 1:2 with points pt 6 ps 2 lw 2 lc rgb '#c0392b' title 'waypoints'"
-            : "");
-    s.caption =
-        std::string(
-            "Position over ground in the local north/east plane, equal scales; the dot is the start") +
-        (have_wp ? ", the circles the mission's waypoints." : ".");
+    const double top = std::isfinite(lo) ? std::min(lo, 0.0) : 0.0;
+    const double span = std::max((std::isfinite(hi) ? hi : 1.0) - top, 1.0);
+    time_panel("Depth", "depth (m)", "depth_m", "depth", "depth_sp_m", "set point (shaped)",
+        fmt::format(
+            "set yrange [{:.6g}:{:.6g}]\nset key bottom right\n", hi + 0.05 * span, top - 0.12 * span));
+    if (has("depth_m"))
+      panels.back().plot += ", 0 with lines lw 1.5 lc rgb '#2a9df4' title 'sea surface'";
+  }
+  time_panel("Roll", "roll (deg)", "roll_deg", "roll", nullptr, nullptr);
+  time_panel("Energy used", fmt::format("energy drawn ({})", energy_unit), "energy", "from the battery",
+      nullptr, nullptr, "set key top left\n");
+  time_panel("State of charge", "state of charge (%)", "soc_pct", "state of charge", nullptr, nullptr,
+      "set key bottom left\n");
+
+  if (!panels.empty()) {
+    const int rows = static_cast<int>((panels.size() + 1) / 2);
+    FigureSpec s;
+    s.name = "sim_figure3";
+    s.title = fmt::format("Figure 3 panels: {}, {}", vehicle, run);
+    s.xlabel = time_label;
+    s.ylabel = "each panel's quantity (unit in its label)";
+    s.width_px = width_px;
+    s.height_px = std::min(4000, kTopPx + kBottomPx + rows * row_px + (rows - 1) * kVGapPx);
+    s.data_files = {"timeseries.dat"};
+    if (!summary.waypoints_ne_m.empty() && has("north")) s.data_files.push_back("waypoints.dat");
+    s.multiplot = true;
+    s.panels = static_cast<int>(panels.size());
+    s.alt = fmt::format(
+        "A grid of {} plots of the {} run against time in {}: ", panels.size(), run, tu.name);
+    std::ostringstream c;
+    // Margins and spacing as fractions of the canvas.
+    const double W = s.width_px, H = s.height_px;
+    c << fmt::format(
+        "set multiplot layout {},2 rowsfirst title {} font ',15' margins {:.4f},{:.4f},{:.4f},{:.4f} "
+        "spacing {:.4f},{:.4f}\n",
+        rows, GnuplotQuote(s.title), kLeftPx / W, 1 - kRightPx / W, kBottomPx / H, 1 - kTopPx / H,
+        kHGapPx / W, kVGapPx / H);
+    for (std::size_t k = 0; k < panels.size(); ++k) {
+      const Panel& p = panels[k];
+      s.alt += (k ? ", " : "") + p.title;
+      c << "# (" << letters[k] << ") " << p.title << "\n"
+        << "set title " << GnuplotQuote(fmt::format("({}) {}", letters[k], p.title)) << "\n"
+        << "set xlabel " << GnuplotQuote(p.xlabel) << " offset 0,0.4\n"
+        << "set ylabel " << GnuplotQuote(p.ylabel) << "\n"
+        << "set key top right box opaque font ',10' samplen 2 spacing 0.9\n"
+        << "set xrange [*:*]\nset yrange [*:*]\nset autoscale xfix\nset size noratio\n"
+        << "set offsets 0,0,graph 0.2,0\n"  // room for the key above the lines
+        << p.settings << p.plot << "\n";
+    }
+    c << "unset multiplot\n";
+    s.commands = c.str();
+    s.caption = fmt::format(
+        "The panels of the paper's Figure 3 for this run (speed over ground, track, propeller speed, "
+        "pitch, depth, roll), with the energy drawn from the battery and its state of charge; time in "
+        "{}, set points dashed{}{}.",
+        tu.name, summary.waypoints_ne_m.empty() ? "" : ", the circles the mission's waypoints",
+        has("depth_m") ? ", the sea surface (depth 0) drawn on the depth panel" : "");
+    ctx.page->Heading(1, "Figure 3 panels");
     ctx.AddFigure(s);
   }
+
   // What the integrator did, and the configuration as run (to repeat the run exactly).
-  ctx.page->Heading(2, "Integrator");
+  ctx.page->BeginDetails("Integrator statistics");
   ctx.page->KeyValues(IntegratorRows(summary));
-  ctx.page->Heading(2, "Configuration as run");
+  ctx.page->EndDetails();
+  ctx.page->BeginDetails("Configuration as run (to repeat the run exactly)");
   ctx.page->Preformatted(summary.configuration_text);
+  ctx.page->EndDetails();
 }
 
 }  // namespace simauv::report

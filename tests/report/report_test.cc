@@ -12,6 +12,9 @@
 #include <set>
 #include <sstream>
 #include <tuple>
+#include <map>
+
+#include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
@@ -231,21 +234,125 @@ void ExpectValidReport(const ReportResult& r, RunKind kind, std::size_t min_figu
   }
 }
 
-TEST(Report, SimulationShowsTheFigure3Panels) {
+// The value of row `key` of a Markdown key / value table, "" if absent.
+std::string MdValue(const std::string& md, const std::string& key) {
+  const std::string start = "| " + key + " | ";
+  const std::size_t at = md.find(start);
+  if (at == std::string::npos) return "";
+  const std::size_t from = at + start.size();
+  return md.substr(from, md.find(" |", from) - from);
+}
+
+// timeseries.csv as columns by name (simauv's own CSV: one header line, numbers).
+std::map<std::string, std::vector<double>> CsvColumns(const fs::path& csv) {
+  std::istringstream in(ReadText(csv));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  for (std::stringstream h(line); std::getline(h, line, ',');) names.push_back(line);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream r(line);
+    std::string cell;
+    for (std::size_t k = 0; k < names.size() && std::getline(r, cell, ','); ++k)
+      cols[names[k]].push_back(cell.empty() ? NAN : std::stod(cell));
+  }
+  return cols;
+}
+
+// Rewrites timeseries.csv with the named columns multiplied by factors (a longer, larger run
+// of the same shape: the axes' units are what is tested).
+void ScaleColumns(const fs::path& csv, const std::map<std::string, double>& factors) {
+  std::istringstream in(ReadText(csv));
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<double> f;
+  for (std::stringstream h(header); std::getline(h, line, ',');)
+    f.push_back(factors.count(line) ? factors.at(line) : 1.0);
+  std::ostringstream out;
+  out << header << "\n";
+  while (std::getline(in, line)) {
+    std::stringstream r(line);
+    std::string cell;
+    for (std::size_t k = 0; std::getline(r, cell, ','); ++k)
+      out << (k ? "," : "")
+          << (f[k] == 1.0 || cell.empty() ? cell : fmt::format("{:.9g}", std::stod(cell) * f[k]));
+    out << "\n";
+  }
+  std::ofstream(csv, std::ios::binary) << out.str();
+}
+
+TEST(Report, SimulationShowsTheFigure3PanelsAsOneGrid) {
   SKIP_WITHOUT_GNUPLOT();
   ScratchFolder f;
   WriteSimulation(f, "run");
   const ReportResult r = RenderReport(f.dir() / "run", f.dir() / "run" / "report");
-  ExpectValidReport(r, RunKind::kSimulation, 6);
-  std::set<std::string> names;
-  for (const RenderedFigure& g : r.figures) names.insert(g.spec.name);
-  for (const char* n : {"sim_speed", "sim_track", "sim_rpm", "sim_pitch", "sim_depth", "sim_roll"})
-    EXPECT_TRUE(names.count(n)) << n;
+  ExpectValidReport(r, RunKind::kSimulation, 1);
+  ASSERT_EQ(r.figures.size(), 1u);
+  EXPECT_EQ(r.figures[0].spec.name, "sim_figure3");
+  // One PNG of eight panels: the paper's six, energy and state of charge.
+  const nlohmann::json manifest = nlohmann::json::parse(ReadText(r.manifest));
+  EXPECT_EQ(manifest["figures"][0]["panels"].get<int>(), 8);
+  const std::string script = ReadText(r.figures_dir / "sim_figure3.gp");
+  for (const char* panel : {"(a) Speed over ground", "(b) Track over ground", "(c) Propeller speed",
+           "(d) Pitch", "(e) Depth", "(f) Roll", "(g) Energy used", "(h) State of charge"})
+    EXPECT_NE(script.find(std::string("set title '") + panel + "'"), std::string::npos) << panel;
+  // A 300 s run: time in seconds, a 150 m track in metres, the sea surface on the depth panel.
+  EXPECT_NE(script.find("set xlabel 'time (s)'"), std::string::npos);
+  EXPECT_NE(script.find("set xlabel 'east (m)'"), std::string::npos);
+  EXPECT_NE(script.find("title 'sea surface'"), std::string::npos);
   // The mission's two waypoints are drawn on the track, from the stored configuration.
   const std::string waypoints = ReadText(r.figures_dir / "waypoints.dat");
   EXPECT_EQ(std::count(waypoints.begin(), waypoints.end(), '\n'), 2) << waypoints;
+
+  // The summary at the top against the logged time history, computed here independently:
+  // the distance over ground is the integral of the logged speed over ground (trapezoids at
+  // the 1 s output interval), the energy the last logged energy, the mean speed their ratio.
   const std::string md = ReadText(r.markdown);
-  EXPECT_NE(md.find("| waypoints reached | 2 |"), std::string::npos) << md;
+  EXPECT_LT(md.find("| at a glance | value |"), md.find("<details>")) << "the summary comes first";
+  EXPECT_EQ(MdValue(md, "waypoints reached"), "2 of 2");
+  auto cols = CsvColumns(f.dir() / "run" / "timeseries.csv");
+  const auto& t = cols["t_s"];
+  const auto& sog = cols["sog_mps"];
+  ASSERT_GT(t.size(), 10u);
+  double distance = 0;
+  for (std::size_t k = 1; k < t.size(); ++k) distance += 0.5 * (sog[k] + sog[k - 1]) * (t[k] - t[k - 1]);
+  const double shown = std::stod(MdValue(md, "distance over ground"));  // "152 m"
+  EXPECT_NEAR(shown, distance, 1 + 0.01 * distance);
+  EXPECT_NE(MdValue(md, "distance over ground").find(" m"), std::string::npos);
+  const double duration = t.back() - t.front();
+  EXPECT_NEAR(
+      std::stod(MdValue(md, "mean speed over ground")), distance / duration, 0.01 * distance / duration);
+  EXPECT_NEAR(std::stod(MdValue(md, "energy used")), cols["energy_Wh"].back() / 1e3, 0.0015);
+  const std::string soc = MdValue(md, "state of charge");
+  EXPECT_NE(soc.find(fmt::format("{:.1f} % at the end", 100 * cols["soc"].back())), std::string::npos)
+      << soc;
+  const double max_depth = *std::max_element(cols["depth_m"].begin(), cols["depth_m"].end());
+  EXPECT_NEAR(std::stod(MdValue(md, "max depth")), max_depth, 0.051);
+  EXPECT_EQ(MdValue(md, "surfacings"), "none");
+}
+
+TEST(Report, ALongRunIsPlottedInHoursAndKilometres) {
+  SKIP_WITHOUT_GNUPLOT();
+  ScratchFolder f;
+  WriteSimulation(f, "run");
+  // The same run stretched 200 times in time (105 s -> 5.8 h) and 100 times in space (> 5 km).
+  ScaleColumns(f.dir() / "run" / "timeseries.csv", {{"t_s", 200}, {"north_m", 100}, {"east_m", 100}});
+  const ReportResult r = RenderReport(f.dir() / "run", f.dir() / "run" / "report");
+  ExpectValidReport(r, RunKind::kSimulation, 1);
+  const std::string script = ReadText(r.figures_dir / "sim_figure3.gp");
+  EXPECT_NE(script.find("set xlabel 'time (h)'"), std::string::npos);
+  EXPECT_EQ(script.find("set xlabel 'time (s)'"), std::string::npos);
+  EXPECT_NE(script.find("set xlabel 'east (km)'"), std::string::npos);
+  EXPECT_NE(script.find("set ylabel 'north (km)'"), std::string::npos);
+  // The plotted time is the logged time in hours: the last row's first column.
+  const auto cols = CsvColumns(f.dir() / "run" / "timeseries.csv");
+  std::istringstream dat(ReadText(r.figures_dir / "timeseries.dat"));
+  std::string line, last;
+  while (std::getline(dat, line))
+    if (!line.empty() && line[0] != '#') last = line;
+  EXPECT_NEAR(std::stod(last), cols.at("t_s").back() / 3600, 1e-4) << last;
+  EXPECT_GT(cols.at("t_s").back(), 3 * 3600);
 }
 
 TEST(Report, OpenLoopSimulationShowsItsTrimAndNoWaypoints) {
@@ -259,7 +366,7 @@ TEST(Report, OpenLoopSimulationShowsItsTrimAndNoWaypoints) {
   in.depth_m = 10;
   WriteRunFolder(f.dir() / "pilot", FlyPilotInputs(in));
   const ReportResult r = RenderReport(f.dir() / "pilot", f.dir() / "pilot" / "report");
-  ExpectValidReport(r, RunKind::kSimulation, 6);
+  ExpectValidReport(r, RunKind::kSimulation, 1);
   EXPECT_FALSE(fs::exists(r.figures_dir / "waypoints.dat"));
   const std::string md = ReadText(r.markdown);
   EXPECT_NE(md.find("## minimal: open loop"), std::string::npos) << md;
