@@ -135,24 +135,48 @@ void EnduranceSection(const SectionContext& ctx) {
   // --- The page's facts ---------------------------------------------------------------
   ctx.page->Heading(1, fmt::format("{} ({})", study, vehicle));
   if (!rec.description.empty()) ctx.page->Paragraph(rec.description);
+  // At a glance: the route, the design point and whether it is met, the longest range, the
+  // best optimal speed, how the cases ended and how far the quick model is from the full one.
   std::vector<std::pair<std::string, std::string>> facts;
-  facts.push_back({"quick model", rec.quick_model});
-  facts.push_back({"route", Num(route_km, 0) + " km"});
-  if (design)
+  facts.push_back({"study / vehicle", fmt::format("{} / {}", study, vehicle)});
+  if (std::isfinite(route_km)) facts.push_back({"route", Num(route_km, 1) + " km"});
+  if (design) {
+    int meets = 0, at = 0;
+    for (const endurance::DesignPointCase& c : rec.design_point->at_design_speed) {
+      ++at;
+      if (c.feasible && c.meets_design_range) ++meets;
+    }
     facts.push_back(
-        {"design point", fmt::format("{:.2f} m/s, {:.0f} km", design->first, design->second)});
-  facts.push_back({"cases", std::to_string(rec.cases)});
-  facts.push_back({"cases confirmed", std::to_string(rec.confirmed)});
-  facts.push_back({"cases failed", std::to_string(rec.failed)});
-  facts.push_back({"cases infeasible", std::to_string(rec.infeasible)});
-  facts.push_back({"cases ok", std::to_string(rec.ok)});
+        {"design point", fmt::format("{:.2f} m/s for {:.0f} km: met by {} of {} series at that speed",
+                             design->first, design->second, meets, at)});
+  }
   if (rec.longest_range)
     facts.push_back({"longest range",
-        fmt::format("{} km: {}", Figure(rec.longest_range->range_m / 1e3), rec.longest_range->label)});
-  facts.push_back({"quick model vs full simulation",
-      fmt::format("{} confirmed, largest range difference {} % (requirement {} %)", rec.confirmed,
-          Figure(100 * rec.max_abs_range_difference), Figure(100 * rec.requirement))});
-  ctx.page->KeyValues(facts);
+        fmt::format("{} km ({})", Num(rec.longest_range->range_m / 1e3, 1), rec.longest_range->label)});
+  {
+    // The optimal speed across the series: one figure when they agree, the spread otherwise.
+    double lo = NAN, hi = NAN;
+    int n = 0;
+    for (const Series& s : series)
+      if (std::isfinite(s.optimal_speed)) {
+        lo = n ? std::min(lo, s.optimal_speed) : s.optimal_speed;
+        hi = n ? std::max(hi, s.optimal_speed) : s.optimal_speed;
+        ++n;
+      }
+    if (n > 0)
+      facts.push_back({"optimal speed (least energy per km)",
+          hi - lo < 5e-4 ? fmt::format("{} m/s in all {} series", Num(lo, 3), n)
+                         : fmt::format("{} to {} m/s over {} series", Num(lo, 3), Num(hi, 3), n)});
+  }
+  facts.push_back({"cases", fmt::format("{}: {} ok, {} infeasible, {} failed", rec.cases, rec.ok,
+                                rec.infeasible, rec.failed)});
+  facts.push_back({"quick model against the full simulation",
+      rec.confirmed > 0
+          ? fmt::format("{} cases confirmed; largest range difference {} % (requirement {} %)",
+                rec.confirmed, Figure(100 * rec.max_abs_range_difference), Figure(100 * rec.requirement))
+          : std::string("no case confirmed by the full simulation")});
+  facts.push_back({"quick model", rec.quick_model});
+  ctx.page->Summary(facts);
 
   if (design) {
     std::vector<std::vector<std::string>> rows;
@@ -488,15 +512,17 @@ void EnduranceSection(const SectionContext& ctx) {
     rows.push_back({std::to_string(t[r].index), t[r].label, Num(t[r].speed, 3), Num(t[r].range, 1),
         Num(t[r].endurance, 1), Num(t[r].energy, 1), Num(t[r].margin, 1), Num(t[r].margin_pct, 1),
         t[r].status + (t[r].message.empty() ? "" : ": " + t[r].message)});
-  ctx.page->Heading(2, "All cases");
+  ctx.page->BeginDetails(fmt::format("All {} cases (cases.csv)", t.size()));
   if (t.size() > kMaxCaseRows)
     ctx.page->Paragraph(
         fmt::format("The first {} of {} cases; all are in cases.csv.", kMaxCaseRows, t.size()));
   ctx.page->Table({"case", "label", "speed (m/s)", "range (km)", "endurance (h)", "energy (Wh/km)",
                       "margin (kWh)", "margin (%)", "status"},
       rows);
-  ctx.page->Heading(2, "Configuration as run");
+  ctx.page->EndDetails();
+  ctx.page->BeginDetails("Configuration as run");
   ctx.page->Preformatted(ConfigurationShown(rec));
+  ctx.page->EndDetails();
 }
 
 }  // namespace simauv::report

@@ -51,6 +51,65 @@ std::vector<std::pair<std::string, std::string>> Facts(const ScheduleRecord& r) 
   return f;
 }
 
+// What a trials engineer asks of a plan first: how far, how long, how much energy, how fast,
+// and whether the 6-DOF flight of it agreed.
+std::vector<std::pair<std::string, std::string>> Glance(const ScheduleRecord& r) {
+  std::vector<std::pair<std::string, std::string>> g = {
+      {"problem / vehicle", fmt::format("{} / {}", r.name.empty() ? r.problem_file : r.name, r.vehicle)},
+      {"objective", r.objective},
+      {"status", r.message.empty() ? r.status : r.status + " (" + r.message + ")"}};
+  if (r.infeasibility) g.push_back({"infeasible", r.infeasibility->message});
+  if (!r.has_answer) return g;
+  g.push_back({"range (planned)", fmt::format("{:.2f} km", r.range_m / 1e3)});
+  g.push_back({"time", fmt::format("{:.2f} h", r.duration_s / 3600)});
+  g.push_back(
+      {"energy used", fmt::format("{:.2f} kWh of the {:.2f} kWh budget ({:.1f} %)", r.energy_J / 3.6e6,
+                          r.budget_J / 3.6e6, r.budget_J > 0 ? 100 * r.energy_J / r.budget_J : NAN)});
+  g.push_back({"final state of charge", fmt::format("{:.1f} %", 100 * r.final_soc)});
+  // Mean speeds: over the ground the route over the time; through the water the time integral
+  // of the schedule's speed through the water (trapezoids between nodes) over the time.
+  double water_m = 0;
+  for (std::size_t k = 1; k < r.nodes.size(); ++k)
+    water_m += 0.5 * (r.nodes[k].stw_mps + r.nodes[k - 1].stw_mps) *
+               (r.nodes[k].time_s - r.nodes[k - 1].time_s);
+  if (r.duration_s > 0) {
+    const double planned_m =
+        r.nodes.empty() ? r.range_m : r.nodes.back().distance_m - r.nodes.front().distance_m;
+    g.push_back({"mean speed over ground", fmt::format("{:.3f} m/s", planned_m / r.duration_s)});
+    g.push_back({"mean speed through the water", fmt::format("{:.3f} m/s", water_m / r.duration_s)});
+  }
+  if (r.constant.feasible)
+    g.push_back({"best constant speed",
+        fmt::format("{:.3f} m/s: {:.2f} km{}", r.constant.stw_mps, r.constant.range_m / 1e3,
+            r.gain_measure.empty() ? std::string()
+                                   : fmt::format("; the schedule gains {:.3f} % ({})",
+                                         100 * r.gain_fraction, r.gain_measure))});
+  if (r.flight) {
+    const optimize::FlightCheck& f = *r.flight;
+    if (f.ok) {
+      g.push_back({"flown (6-DOF check)",
+          fmt::format(
+              "{:.2f} km in {:.2f} h using {:.2f} kWh: energy {:+.2f} %, time {:+.2f} % against the "
+              "plan",
+              f.distance_m / 1e3, f.simulated_duration_s / 3600, f.simulated_energy_J / 3.6e6,
+              100 * f.energy_error, 100 * f.duration_error)});
+      if (r.budget_J > 0 && r.has_answer)
+        g.push_back({"flown energy against the budget",
+            f.simulated_energy_J > r.budget_J
+                ? fmt::format("{:.2f} kWh over the budget: the plan eats into the reserve",
+                      (f.simulated_energy_J - r.budget_J) / 3.6e6)
+                : fmt::format("{:.2f} kWh to spare", (r.budget_J - f.simulated_energy_J) / 3.6e6)});
+      g.push_back({"flown max pitch / depth error",
+          fmt::format("{:.2f} deg / {:.1f} m", f.max_pitch_deg, f.depth_error_m)});
+    } else {
+      g.push_back({"flown (6-DOF check)", "failed: " + f.message});
+    }
+  } else {
+    g.push_back({"flown (6-DOF check)", "not run (simauv optimize --fly)"});
+  }
+  return g;
+}
+
 }  // namespace
 
 void ScheduleSection(const SectionContext& ctx) {
@@ -72,7 +131,10 @@ void ScheduleSection(const SectionContext& ctx) {
   ctx.WriteData("schedule.dat", d.str());
 
   ctx.page->Heading(1, name);
+  ctx.page->Summary(Glance(r));
+  ctx.page->BeginDetails("All figures of the run (summary.json)");
   ctx.page->KeyValues(Facts(r));
+  ctx.page->EndDetails();
 
   FigureSpec s;
   s.width_px = ctx.options.width_px;
