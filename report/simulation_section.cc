@@ -9,6 +9,7 @@
 #include "core/units.h"
 #include "missions/mission_result_io.h"
 #include "missions/time_series_log.h"
+#include "report/panel_grid.h"
 #include "report/sections.h"
 
 namespace simauv::report {
@@ -279,19 +280,11 @@ void SimulationSection(const SectionContext& ctx) {
   ctx.page->EndDetails();
 
   // --- The paper's Figure 3 as one grid, with energy and state of charge -----------------
-  // The grid's geometry in pixels: two columns, four rows at most; room above each panel for
-  // its title, below for its tick labels and x label, left for the y label.
-  constexpr int kTopPx = 80, kBottomPx = 60, kLeftPx = 80, kRightPx = 20, kHGapPx = 100, kVGapPx = 105;
-  const int width_px = std::min(4000, std::max(1200, ctx.options.width_px * 5 / 4));
-  const int row_px = width_px * 3 / 10;  // a panel's plot area height
-  const double cell_w_px = (width_px - kLeftPx - kRightPx - kHGapPx) / 2.0;
+  const GridGeometry grid = GridGeometry::For(ctx.options.width_px);
   const std::string time_label = fmt::format("time ({})", tu.name);
   const char* kBlue = "#1f5fa8";
   const char* kRed = "#c0392b";
-  struct Panel {
-    std::string title, xlabel, ylabel, settings, plot;
-  };
-  std::vector<Panel> panels;
+  std::vector<GridPanel> panels;
   auto line = [&](const char* value, const char* title, const char* colour, const char* style) {
     return fmt::format("'timeseries.dat' using 1:{} with lines {} lc rgb '{}' title {}", col(value),
         style, colour, GnuplotQuote(title));
@@ -308,7 +301,6 @@ void SimulationSection(const SectionContext& ctx) {
     if (set_point && has(set_point)) plot += ", " + line(set_point, sp_what, kRed, "lw 1.5 dt 2");
     panels.push_back({title, time_label, ylabel, settings, plot});
   };
-  std::string letters = "abcdefgh";
   time_panel(
       "Speed over ground", "speed (m/s)", "sog_mps", "over ground", "sog_sp_mps", "set point (shaped)");
   if (!panels.empty() && has("stw_mps"))
@@ -316,7 +308,7 @@ void SimulationSection(const SectionContext& ctx) {
   if (has("north") && has("east")) {
     // Equal scales filling the panel: the range of the longer extent (with room for the key
     // above the track), the other widened to the panel's aspect about its centre.
-    const double aspect = row_px / cell_w_px;  // height over width of the plot area
+    const double aspect = grid.row_px / grid.CellWidthPx();  // height over width of the plot area
     double ex = (e_hi - e_lo) / track_scale, ny = (n_hi - n_lo) / track_scale;
     const double ec = 0.5 * (e_hi + e_lo) / track_scale;
     double nc = 0.5 * (n_hi + n_lo) / track_scale;
@@ -371,42 +363,13 @@ void SimulationSection(const SectionContext& ctx) {
       "set key bottom left\n");
 
   if (!panels.empty()) {
-    const int rows = static_cast<int>((panels.size() + 1) / 2);
-    FigureSpec s;
-    s.name = "sim_figure3";
-    s.title = fmt::format("Figure 3 panels: {}, {}", vehicle, run);
-    s.xlabel = time_label;
-    s.ylabel = "each panel's quantity (unit in its label)";
-    s.width_px = width_px;
-    s.height_px = std::min(4000, kTopPx + kBottomPx + rows * row_px + (rows - 1) * kVGapPx);
+    FigureSpec s = GridFigure(
+        "sim_figure3", fmt::format("Figure 3 panels: {}, {}", vehicle, run), time_label, panels, grid);
     s.data_files = {"timeseries.dat"};
     if (!summary.waypoints_ne_m.empty() && has("north")) s.data_files.push_back("waypoints.dat");
-    s.multiplot = true;
-    s.panels = static_cast<int>(panels.size());
     s.alt = fmt::format(
         "A grid of {} plots of the {} run against time in {}: ", panels.size(), run, tu.name);
-    std::ostringstream c;
-    // Margins and spacing as fractions of the canvas.
-    const double W = s.width_px, H = s.height_px;
-    c << fmt::format(
-        "set multiplot layout {},2 rowsfirst title {} font ',15' margins {:.4f},{:.4f},{:.4f},{:.4f} "
-        "spacing {:.4f},{:.4f}\n",
-        rows, GnuplotQuote(s.title), kLeftPx / W, 1 - kRightPx / W, kBottomPx / H, 1 - kTopPx / H,
-        kHGapPx / W, kVGapPx / H);
-    for (std::size_t k = 0; k < panels.size(); ++k) {
-      const Panel& p = panels[k];
-      s.alt += (k ? ", " : "") + p.title;
-      c << "# (" << letters[k] << ") " << p.title << "\n"
-        << "set title " << GnuplotQuote(fmt::format("({}) {}", letters[k], p.title)) << "\n"
-        << "set xlabel " << GnuplotQuote(p.xlabel) << " offset 0,0.4\n"
-        << "set ylabel " << GnuplotQuote(p.ylabel) << "\n"
-        << "set key top right box opaque font ',10' samplen 2 spacing 0.9\n"
-        << "set xrange [*:*]\nset yrange [*:*]\nset autoscale xfix\nset size noratio\n"
-        << "set offsets 0,0,graph 0.2,0\n"  // room for the key above the lines
-        << p.settings << p.plot << "\n";
-    }
-    c << "unset multiplot\n";
-    s.commands = c.str();
+    for (std::size_t k = 0; k < panels.size(); ++k) s.alt += (k ? ", " : "") + panels[k].title;
     s.caption = fmt::format(
         "The panels of the paper's Figure 3 for this run (speed over ground, track, propeller speed, "
         "pitch, depth, roll), with the energy drawn from the battery and its state of charge; time in "
