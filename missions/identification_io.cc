@@ -225,7 +225,9 @@ json SteadyJson(const Identification& id, const SteadyIdentification& S) {
         {"pitch_measured_deg", Num(r.pitch_measured * kDegPerRad, 4)},
         {"pitch_before_deg", Num(r.pitch_before * kDegPerRad, 4)},
         {"pitch_after_deg", Num(r.pitch_after * kDegPerRad, 4)},
-        {"sternplane_after_deg", Num(r.sternplane_after * kDegPerRad, 3)}});
+        {"sternplane_after_deg", Num(r.sternplane_after * kDegPerRad, 3)},
+        {"stw_sigma_mps", Num(r.speed_sigma, 4)}, {"rpm_sigma", Num(r.rpm_sigma, 3)},
+        {"pitch_sigma_deg", Num(r.pitch_sigma * kDegPerRad, 4)}, {"sigmas_assumed", r.sigmas_assumed}});
   json err_b = json::object(), err_a = json::object();
   for (const auto& e : s.final.errors) {
     err_b[e.channel + "_" + e.unit] = Num(e.rms_before, 5);
@@ -592,10 +594,57 @@ StoredChannels Channels(const json& j, const char* key) {
 std::vector<StoredParameter> Parameters(const json& j, const char* key) {
   std::vector<StoredParameter> out;
   if (!j.contains(key) || !j[key].is_array()) return out;
-  for (const json& p : j[key])
-    out.push_back({Text(p, "name"), Text(p, "unit"), Number(p, "value"), Number(p, "sigma"),
-        Text(p, "data"), Text(p, "evidence")});
+  for (const json& p : j[key]) {
+    StoredParameter q;
+    q.name = Text(p, "name"), q.unit = Text(p, "unit"), q.value = Number(p, "value");
+    q.sigma = Number(p, "sigma"), q.data = Text(p, "data"), q.evidence = Text(p, "evidence");
+    q.initial = Number(p, "initial");
+    q.delta_bic = Number(p, "delta_bic");
+    q.loo_before = Number(p, "loo_chi2_before");
+    q.loo_after = Number(p, "loo_chi2_after");
+    q.signature = Text(p, "signature");
+    if (p.contains("parameters") && p["parameters"].is_array() && !p["parameters"].empty() &&
+        p["parameters"][0].is_object())
+      q.initial = Number(p["parameters"][0], "initial");
+    out.push_back(q);
+  }
   return out;
+}
+
+// logs.confusions, logs.residual_analysis.after and the accepted decisions' significance.
+void ReadLogExtras(const json& logs, StoredIdentification* s) {
+  if (logs.contains("confusions") && logs["confusions"].is_array())
+    for (const json& c : logs["confusions"])
+      s->confusions.push_back({Text(c, "effect"), Text(c, "other"), Text(c, "parameter"),
+          Text(c, "unit"), Text(c, "manoeuvre"), Text(c, "statement"), Number(c, "correlation"),
+          Number(c, "sigma_now"), Number(c, "sigma_with_manoeuvre")});
+  if (logs.contains("residual_analysis") && logs["residual_analysis"].is_object() &&
+      logs["residual_analysis"].contains("after") && logs["residual_analysis"]["after"].is_object()) {
+    const json& after = logs["residual_analysis"]["after"];
+    for (auto it = after.begin(); it != after.end(); ++it) {
+      const json& c = *it;
+      if (!c.is_object()) continue;
+      StoredWhiteness w;
+      w.channel = it.key();
+      const auto slash = w.channel.find("/s");
+      if (slash != std::string::npos) w.channel.replace(slash, 2, "ps");
+      w.n = c.contains("n") && c["n"].is_number_integer() ? c["n"].get<int>() : 0;
+      w.dof = c.contains("ljung_box_dof") && c["ljung_box_dof"].is_number_integer()
+                  ? c["ljung_box_dof"].get<int>()
+                  : 0;
+      w.rms = Number(c, "rms"), w.noise = Number(c, "noise"), w.rho1 = Number(c, "rho1");
+      w.ljung_box_q = Number(c, "ljung_box_q"), w.q95 = Number(c, "ljung_box_q95");
+      w.white = c.contains("white") && c["white"].is_boolean() && c["white"].get<bool>();
+      w.unexplained =
+          c.contains("unexplained") && c["unexplained"].is_boolean() && c["unexplained"].get<bool>();
+      s->whiteness.push_back(w);
+    }
+  }
+  if (logs.contains("decisions") && logs["decisions"].is_array())
+    for (const json& d : logs["decisions"])
+      if (d.contains("accepted") && d["accepted"].is_boolean() && d["accepted"].get<bool>())
+        for (StoredParameter& e : s->effects)
+          if (e.name == Text(d, "effect")) e.significance = Number(d, "significance");
 }
 
 std::vector<std::string> Strings(const json& j, const char* key) {
@@ -628,23 +677,36 @@ StoredIdentification ReadIdentification(const fs::path& folder) {
   s.vehicle = Text(j, "vehicle");
   s.fitted = Parameters(j, "fitted");
   s.effects = Parameters(j, "effects_added");
+  s.values = Parameters(j, "values");
   s.rms_before = Channels(j, "rms_before");
   s.rms_after = Channels(j, "rms_after");
   s.bias_before = Channels(j, "bias_before");
   s.bias_after = Channels(j, "bias_after");
   s.has_logs = j.contains("logs");
-  if (s.has_logs) s.log_condition_number = Number(j["logs"], "condition_number");
+  if (s.has_logs) {
+    s.log_condition_number = Number(j["logs"], "condition_number");
+    if (j["logs"].is_object()) ReadLogExtras(j["logs"], &s);
+  }
   s.has_steady = j.contains("steady");
   if (s.has_steady) {
     s.steady_rms_before = Channels(j["steady"], "rms_before");
     s.steady_rms_after = Channels(j["steady"], "rms_after");
     s.steady_condition_number = Number(j["steady"], "condition_number");
     if (j["steady"].contains("rows") && j["steady"]["rows"].is_array())
-      for (const json& r : j["steady"]["rows"])
-        s.steady_rows.push_back(
-            {Text(r, "row"), Number(r, "stw_measured_mps"), Number(r, "rpm_measured"),
-                Number(r, "rpm_before"), Number(r, "rpm_after"), Number(r, "pitch_measured_deg"),
-                Number(r, "pitch_before_deg"), Number(r, "pitch_after_deg")});
+      for (const json& r : j["steady"]["rows"]) {
+        StoredSteadyRow row;
+        row.row = Text(r, "row"), row.stw_measured_mps = Number(r, "stw_measured_mps");
+        row.rpm_measured = Number(r, "rpm_measured"), row.rpm_before = Number(r, "rpm_before");
+        row.rpm_after = Number(r, "rpm_after"), row.pitch_measured_deg = Number(r, "pitch_measured_deg");
+        row.pitch_before_deg = Number(r, "pitch_before_deg");
+        row.pitch_after_deg = Number(r, "pitch_after_deg");
+        row.stw_sigma_mps = Number(r, "stw_sigma_mps");
+        row.rpm_sigma = Number(r, "rpm_sigma");
+        row.pitch_sigma_deg = Number(r, "pitch_sigma_deg");
+        row.sigmas_assumed = r.contains("sigmas_assumed") && r["sigmas_assumed"].is_boolean() &&
+                             r["sigmas_assumed"].get<bool>();
+        s.steady_rows.push_back(row);
+      }
   }
   s.warnings = Strings(j, "warnings");
   s.calibrated_quantities = Strings(j, "calibrated_quantities");

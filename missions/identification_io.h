@@ -2,6 +2,7 @@
 // corrected vehicle folder, written from the typed result; report.json read back typed.
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -37,6 +38,26 @@ struct StoredParameter {
   double value = 0, sigma = 0;
   std::string data;      ///< effects: "logs" or "steady"
   std::string evidence;  ///< effects: the residual pattern it removed
+  double initial = NAN;  ///< fitted: the declared value the fit started from (NaN: not stored)
+  /// Effects: the BIC change of the refit, leave-one-run-out chi-square before and after, the
+  /// significance |value| / sigma of the accepted decision (NaN where not stored).
+  double delta_bic = NAN, loo_before = NAN, loo_after = NAN, significance = NAN;
+  std::string signature;  ///< effects: the residual pattern the effect is known by
+};
+
+/// A confusable pair of report.json's `logs.confusions`: an accepted effect and a candidate the
+/// runs cannot tell from it, and the manoeuvre that would separate them best.
+struct StoredConfusion {
+  std::string effect, other, parameter, unit, manoeuvre, statement;
+  double correlation = NAN, sigma_now = NAN, sigma_with = NAN;
+};
+
+/// One channel's residual whiteness after the fit (report.json `logs.residual_analysis.after`).
+struct StoredWhiteness {
+  std::string channel;  ///< "pitch_deg" (the unit's "/" written "p")
+  int n = 0, dof = 0;   ///< samples; Ljung-Box degrees of freedom
+  double rms = NAN, noise = NAN, rho1 = NAN, ljung_box_q = NAN, q95 = NAN;
+  bool white = false, unexplained = false;
 };
 
 /// A residual per channel ("pitch_deg" -> value), as stored.
@@ -48,6 +69,9 @@ struct StoredSteadyRow {
   double stw_measured_mps = 0;
   double rpm_measured = 0, rpm_before = 0, rpm_after = 0;
   double pitch_measured_deg = 0, pitch_before_deg = 0, pitch_after_deg = 0;
+  /// One standard deviation of the row's measurement (the table's, or assumed; NaN: not stored).
+  double stw_sigma_mps = NAN, rpm_sigma = NAN, pitch_sigma_deg = NAN;
+  bool sigmas_assumed = false;  ///< the table gave none: the fit's assumed sigmas
 };
 
 /// report.json read back: what a report renders.
@@ -56,6 +80,11 @@ struct StoredIdentification {
   std::string message;  ///< the failure, if any
   std::string vehicle;
   std::vector<StoredParameter> fitted, effects;
+  /// Every final value with its sigma (report.json `values`: fitted quantities and the effects'
+  /// parameters).
+  std::vector<StoredParameter> values;
+  std::vector<StoredConfusion> confusions;  ///< logs
+  std::vector<StoredWhiteness> whiteness;   ///< logs, after the fit
   StoredChannels rms_before, rms_after, bias_before, bias_after;
   bool has_logs = false, has_steady = false;
   StoredChannels steady_rms_before, steady_rms_after;

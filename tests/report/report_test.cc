@@ -105,6 +105,7 @@ void WriteIdentification(const ScratchFolder& f, const std::string& dir) {
     r.rpm_measured = rpm, r.rpm_before = rpm - 4, r.rpm_after = rpm - 0.3;
     r.pitch_measured = pitch * kDeg, r.pitch_before = (pitch - 0.8) * kDeg,
     r.pitch_after = (pitch - 0.05) * kDeg;
+    r.speed_sigma = 0.02, r.rpm_sigma = 2, r.pitch_sigma = 0.15 * kDeg;
     S.search.final.rows.push_back(r);
   }
   S.search.final.errors = {{"rpm", "rpm", 3.5, -3.5, 0.4, -0.3, 2}};
@@ -385,6 +386,19 @@ TEST(Report, ScheduleShowsSpeedAndStateOfChargeAlongTheRoute) {
   // The page's data: the state of charge in percent against km, as the record has it.
   const std::string dat = ReadText(r.figures_dir / "schedule.dat");
   EXPECT_NE(dat.find("\n200 2.1 1.9 "), std::string::npos) << dat.substr(dat.size() - 120);
+
+  // The summary against the record's nodes, summed here: 50 steps of 4 km, the first 24 at
+  // 2.0 m/s over ground (1.8 through the water), the other 26 at 1.9 (2.1).
+  const std::string md = ReadText(r.markdown);
+  EXPECT_LT(md.find("| at a glance | value |"), md.find("<details>"));
+  const double T = 24 * 4000 / 2.0 + 26 * 4000 / 1.9;                  // s
+  const double water = 24 * 4000 / 2.0 * 1.8 + 26 * 4000 / 1.9 * 2.1;  // m through the water
+  EXPECT_EQ(MdValue(md, "range (planned)"), "200.00 km");
+  EXPECT_NEAR(std::stod(MdValue(md, "time")), T / 3600, 0.006);
+  EXPECT_NEAR(std::stod(MdValue(md, "mean speed over ground")), 200e3 / T, 0.0006);
+  // The trapezoids between nodes smear the one step where the speed changes: within 0.2 %.
+  EXPECT_NEAR(std::stod(MdValue(md, "mean speed through the water")), water / T, 0.002 * water / T);
+  EXPECT_NEAR(std::stod(MdValue(md, "energy used")), 3100 * T / 3.6e6, 0.006);
 }
 
 TEST(Report, IdentificationShowsMeasuredAgainstModelBeforeAndAfter) {
@@ -392,16 +406,39 @@ TEST(Report, IdentificationShowsMeasuredAgainstModelBeforeAndAfter) {
   ScratchFolder f;
   WriteIdentification(f, "id");
   const ReportResult r = RenderReport(f.dir() / "id", f.dir() / "id" / "report");
-  // RMS bars (the fit, the steady fit), the pitch series, the steady rows' rpm and pitch.
-  ExpectValidReport(r, RunKind::kIdentification, 5);
-  std::set<std::string> names;
-  for (const RenderedFigure& g : r.figures) names.insert(g.spec.name);
-  for (const char* n : {"identify_rms", "identify_rms_steady", "identify_pitch_deg",
-           "identify_steady_rows_rpm", "identify_steady_rows_pitch_deg"})
-    EXPECT_TRUE(names.count(n)) << n;
-  // The figure data are the written values: the pitch series measured 1 + sin, after 0.05 deg low.
+  // RMS ratio bars (the fit, the steady fit), the channel grid, the steady rows' grid.
+  ExpectValidReport(r, RunKind::kIdentification, 4);
+  std::map<std::string, int> panels;
+  const nlohmann::json manifest = nlohmann::json::parse(ReadText(r.manifest));
+  for (const auto& g : manifest["figures"])
+    panels[g["name"].get<std::string>()] = g["panels"].get<int>();
+  for (const char* n :
+      {"identify_rms", "identify_rms_steady", "identify_channels", "identify_steady_rows"})
+    EXPECT_TRUE(panels.count(n)) << n;
+  EXPECT_EQ(panels["identify_channels"], 1);     // the one logged channel, pitch
+  EXPECT_EQ(panels["identify_steady_rows"], 2);  // rpm and pitch against speed
+  // The before/after series are the written values: pitch measured 1 + sin, the model 1 deg
+  // low before the fit and 0.05 deg low after (columns t, run, measured, before, after).
   const std::string data = ReadText(r.figures_dir / "predictions.dat");
-  EXPECT_NE(data.find("\n0 1 0 0.95\n"), std::string::npos) << data.substr(0, 200);
+  EXPECT_NE(data.find("\n0 0 1 0 0.95\n"), std::string::npos) << data.substr(0, 200);
+  const std::string grid = ReadText(r.figures_dir / "identify_channels.gp");
+  for (const char* c : {"using 1:3 ", "using 1:4 ", "using 1:5 "})
+    EXPECT_NE(grid.find(c), std::string::npos) << c;
+  // The steady rows with their one-sigma error bars from the table.
+  const std::string steady = ReadText(r.figures_dir / "identify_steady_rows.dat");
+  EXPECT_NE(steady.find("\n1.5 170 166 169.7 1.1 0.3 1.05 0.02 2 0.15\n"), std::string::npos) << steady;
+  EXPECT_NE(
+      ReadText(r.figures_dir / "identify_steady_rows.gp").find("with xyerrorbars"), std::string::npos);
+
+  // The tables: fitted value with its sigma, the residuals before and after (1 and 0.05 deg).
+  const std::string md = ReadText(r.markdown);
+  EXPECT_LT(md.find("| at a glance | value |"), md.find("### Fitted values"))
+      << "the summary comes first";
+  const double cg_x =
+      ReadVehicle(fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus").mass.cg_m(0) + 0.004;
+  EXPECT_NE(md.find(fmt::format("| cg_x | {:.6g} | 0.0001 | m |", cg_x)), std::string::npos) << md;
+  EXPECT_NE(md.find("| pitch (deg) | 1 | 0.05 | -95.0 % |"), std::string::npos) << md;
+  EXPECT_EQ(MdValue(md, "channels improved"), "1 of 1");
 }
 
 TEST(Report, EnduranceShowsRangeAgainstSpeedAndTheEnduranceContour) {
@@ -419,6 +456,19 @@ TEST(Report, EnduranceShowsRangeAgainstSpeedAndTheEnduranceContour) {
   EXPECT_NE(script.find("design point 2.0 m/s, 450 km"), std::string::npos);
   EXPECT_NE(ReadText(r.figures_dir / "endurance_contour.gp").find("set cblabel 'endurance (h)'"),
       std::string::npos);
+  // The summary's counts are the record's.
+  const StudyRecord rec = testing::SampleStudyRecord();
+  const std::string md = ReadText(r.markdown);
+  EXPECT_LT(md.find("| at a glance | value |"), md.find("<details>"));
+  EXPECT_EQ(MdValue(md, "cases"),
+      fmt::format("{}: {} ok, {} infeasible, {} failed", rec.cases, rec.ok, rec.infeasible, rec.failed));
+  int meets = 0;
+  for (const auto& c : rec.design_point->at_design_speed) meets += c.feasible && c.meets_design_range;
+  EXPECT_NE(
+      MdValue(md, "design point")
+          .find(fmt::format("met by {} of {} series", meets, rec.design_point->at_design_speed.size())),
+      std::string::npos)
+      << MdValue(md, "design point");
 }
 
 TEST(Report, AFolderWithoutOutputsIsBadInput) {
