@@ -25,7 +25,8 @@ constexpr const char* kStyle =
     "pre{background:#f6f6f6;padding:0.6em;overflow-x:auto;font-size:0.8em}"
     "details{margin:0.8em 0;border:1px solid #ddd;padding:0.3em 0.8em}"
     "summary{cursor:pointer;font-weight:bold;color:#335}"
-    "table.summary{font-size:1em}table.summary td:first-child{font-weight:bold;background:#f4f6fb}";
+    "table.summary{font-size:1em}table.summary td,table.summary th{text-align:left}"
+    "table.summary td:first-child{font-weight:bold;background:#f4f6fb}";
 
 std::string ReadBytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

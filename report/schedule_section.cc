@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "missions/input_error.h"
+#include "report/panel_grid.h"
 #include "report/sections.h"
 #include "missions/schedule_io.h"
 
@@ -136,46 +137,34 @@ void ScheduleSection(const SectionContext& ctx) {
   ctx.page->KeyValues(Facts(r));
   ctx.page->EndDetails();
 
-  FigureSpec s;
-  s.width_px = ctx.options.width_px;
-  s.height_px = ctx.options.height_px;
+  // One grid: speed, state of charge, battery power and rpm against distance along the route.
+  const std::string x = "distance along the route (km)";
+  auto line = [](int c, const char* colour, const char* title, const char* style) {
+    return fmt::format(
+        "'schedule.dat' using 1:{} with lines lw 2 {} lc rgb '{}' title '{}'", c, style, colour, title);
+  };
+  std::vector<GridPanel> panels = {
+      {"Speed through the water and over the ground", x, "speed (m/s)", "set key bottom right\n",
+          "plot " + line(2, "#1f5fa8", "through the water (set point)", "") + ", " +
+              line(3, "#c0392b", "over the ground", "dt 2")},
+      {"State of charge", x, "state of charge (%)", "set yrange [0:105]\n",
+          "plot " + line(4, "#2e8b57", "state of charge", "")},
+      {"Battery power, hotel load included", x, "battery power (kW)", "set yrange [0:*]\n",
+          "plot " + line(5, "#8e44ad", "battery power", "")},
+      {"Propeller speed", x, "propeller speed (rpm)", "", "plot " + line(6, "#444444", "propeller rpm", "")}};
+  FigureSpec s = GridFigure("schedule_grid", fmt::format("Speed schedule along the route: {}", name), x,
+      panels, GridGeometry::For(ctx.options.width_px, true));
   s.data_files = {"schedule.dat"};
-  s.xlabel = "distance along the route (km)";
-
-  s.name = "schedule_speed";
-  s.title = "Speed schedule along the route: through the water and over the ground";
-  s.ylabel = "speed (m/s)";
-  s.alt = "Line plot of the optimised speed through the water and over the ground against distance";
+  s.alt =
+      "Four plots against distance along the route: the optimised speed through the water and over the "
+      "ground, the state of charge, the battery power and the propeller rpm";
   s.caption =
-      "The optimiser's speed through the water (the set point) and the resulting speed over the ground.";
-  s.commands =
-      "set key bottom right\nplot 'schedule.dat' using 1:2 with lines lw 2 lc rgb '#1f5fa8' title "
-      "'through the water'"
-      ", '' using 1:3 with lines lw 2 dt 2 lc rgb '#c0392b' title 'over the ground'\n";
+      "The optimiser's speed through the water (the set point) and the resulting speed over the ground, "
+      "the "
+      "battery's state of charge (effective energy drawn against the capacity), the battery power with "
+      "the "
+      "hotel load, and the propeller speed, along the schedule.";
   ctx.AddFigure(s);
-
-  s.name = "schedule_soc";
-  s.title = "State of charge along the route";
-  s.ylabel = "state of charge (%)";
-  s.alt = "Line plot of the battery state of charge against distance along the route";
-  s.caption =
-      "The battery's state of charge along the schedule (effective energy drawn against the capacity).";
-  s.commands =
-      "set key top right\nset yrange [0:*]\n"
-      "plot 'schedule.dat' using 1:4 with lines lw 2 lc rgb '#2e8b57' title 'state of charge'\n";
-  ctx.AddFigure(s);
-
-  {
-    s.name = "schedule_power";
-    s.title = "Battery power along the route";
-    s.ylabel = "battery power (kW)";
-    s.alt = "Line plot of the battery power against distance along the route";
-    s.caption = "Battery power, hotel load included, along the schedule.";
-    s.commands =
-        "set key top right\nset yrange [0:*]\n"
-        "plot 'schedule.dat' using 1:5 with lines lw 2 lc rgb '#8e44ad' title 'battery power'\n";
-    ctx.AddFigure(s);
-  }
 }
 
 }  // namespace simauv::report

@@ -49,3 +49,11 @@ if(NOT SIMAUV_SANITIZE)
   add_test(NAME cli.MappedLogIdentify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_mapped_log_test.sh $<TARGET_FILE:simauv> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.MappedLogIdentify PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 600)
 endif()
+
+# Each kind of report in headless Chromium: images decoded at their sizes, no overflow,
+# screenshots (tests/report/browser_check.sh; skipped without chromium).  Minutes on a
+# loaded machine (a browser start per page), so heavy.
+if(NOT SIMAUV_SANITIZE)
+  add_test(NAME report.BrowserCheck COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_check.sh $<TARGET_FILE:simauv> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(report.BrowserCheck PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 900 SKIP_RETURN_CODE 77 LABELS heavy)
+endif()

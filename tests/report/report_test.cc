@@ -379,10 +379,10 @@ TEST(Report, ScheduleShowsSpeedAndStateOfChargeAlongTheRoute) {
   ScratchFolder f;
   WriteSchedule(f, "opt");
   const ReportResult r = RenderReport(f.dir() / "opt", f.dir() / "out");
-  ExpectValidReport(r, RunKind::kSchedule, 3);
-  EXPECT_EQ(r.figures[0].spec.name, "schedule_speed");
-  EXPECT_EQ(r.figures[1].spec.name, "schedule_soc");
-  EXPECT_EQ(r.figures[2].spec.name, "schedule_power");
+  ExpectValidReport(r, RunKind::kSchedule, 1);
+  ASSERT_EQ(r.figures.size(), 1u);
+  EXPECT_EQ(r.figures[0].spec.name, "schedule_grid");
+  EXPECT_EQ(r.figures[0].spec.panels, 4);  // speed, state of charge, power, rpm
   // The page's data: the state of charge in percent against km, as the record has it.
   const std::string dat = ReadText(r.figures_dir / "schedule.dat");
   EXPECT_NE(dat.find("\n200 2.1 1.9 "), std::string::npos) << dat.substr(dat.size() - 120);
