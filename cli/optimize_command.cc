@@ -1,10 +1,14 @@
 // simauv optimize: the speed schedule with the most range or the least energy for a battery.
 #include <fmt/core.h>
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <memory>
 
 #include "cli/command.h"
 #include "cli/optimize_print.h"
+#include "cli/simulate_print.h"
 #include "missions/control_reader.h"
 #include "missions/input_error.h"
 #include "missions/problem_reader.h"
@@ -61,7 +65,12 @@ int RunOptimize(const OptimizeArgs& a) {
   // Reads (and validates) control.yaml: a missing or bad one is an InputError, exit 2.
   if (a.fly) p.gains = ReadControllerGains(folder, vehicle);
 
+  // The flight check's progress on a terminal (it takes seconds to minutes).
+  ProgressBar bar;
+  const bool tty = p.fly != FlightCheckChoice::kNone && isatty(fileno(stderr)) != 0;
+  if (tty) p.flight_progress = [&bar](double fraction) { bar.Draw(fraction); };
   const PlanResult r = PlanSchedule(vehicle, file.problem, p);
+  if (tty) bar.Clear();
   const ScheduleRecord record = MakeScheduleRecord(file, folder, vehicle.name, p, r);
   const fs::path out = a.out.empty() ? fs::path("out") / fs::path(a.problem).stem() : fs::path(a.out);
   WriteScheduleRun(out, record);

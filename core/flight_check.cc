@@ -146,18 +146,26 @@ bool FlightPlan::IsValid(std::string* why) const {
 }
 
 Flight FlyPlan(const Vehicle& vehicle, const ControllerGains& gains, const Environment& env,
-    const FlightPlan& plan, const IntegratorOptions& integrator) {
+    const FlightPlan& plan, const IntegratorOptions& integrator,
+    const std::function<void(double)>& progress) {
   std::string why;
   if (!plan.IsValid(&why)) throw std::invalid_argument("flight plan: " + why);
   if (!gains.IsValid(&why)) throw std::invalid_argument("flight plan: controller gains: " + why);
   Flight f;
   double t_offset = 0, e_offset = 0;
+  double total_s = 0, done_s = 0;  // leg time, for `progress`
+  for (const FlightLeg& leg : plan.legs) total_s += leg.duration_s;
   for (std::size_t k = 0; k < plan.legs.size(); ++k) {
     const FlightLeg& leg = plan.legs[k];
+    std::function<void(double)> leg_progress;
+    if (progress && total_s > 0)
+      leg_progress = [&](double fraction) { progress((done_s + fraction * leg.duration_s) / total_s); };
     Vehicle veh = vehicle;
     if (leg.hotel_W >= 0) veh.power.hotel_W = leg.hotel_W;
     if (plan.battery_capacity_J > 0) veh.power.battery_capacity_J = plan.battery_capacity_J;
-    const MissionResult run = RunMission(veh, gains, LegMission(plan, leg, env, k), integrator);
+    const MissionResult run =
+        RunMission(veh, gains, LegMission(plan, leg, env, k), integrator, leg_progress);
+    done_s += leg.duration_s;
     AddStats(run.stats, &f.stats);
     f.wall_time_s += run.wall_time_s;
     f.stop_reason = run.stop_reason;

@@ -107,8 +107,11 @@ struct Flight {
 /// through the water is the current's carrying the vehicle along (core/dynamics.h), so the
 /// legs are flown in still water and the current added to the ground distance; a speed
 /// over ground w is flown as the through-water speed that gives w in the leg's current.
-/// Numerical failure is in the result.  @throws std::invalid_argument for an invalid plan or gains
+/// Numerical failure is in the result.  `progress` (may be empty) is called now and then with
+/// the fraction of the plan's leg time flown.
+/// @throws std::invalid_argument for an invalid plan or gains
 Flight FlyPlan(const Vehicle& vehicle, const ControllerGains& gains, const Environment& env,
-    const FlightPlan& plan, const IntegratorOptions& integrator = {});
+    const FlightPlan& plan, const IntegratorOptions& integrator = {},
+    const std::function<void(double)>& progress = {});
 
 }  // namespace simauv

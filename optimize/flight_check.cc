@@ -248,6 +248,9 @@ FlightCheck FlyScheduleOpenLoop(const Vehicle& vehicle, const Environment& env_i
       flown.push_back(SampleOf(t_offset + smp.t_s, smp.x, smp.out.electrical_power_W, a.depth_m));
     }
     x = sim.samples.back().x;
+    if (options.progress && rows.back().time_s > rows.front().time_s)
+      options.progress(
+          std::min(1.0, (t_offset + duration) / (rows.back().time_s - rows.front().time_s)));
     t_offset += duration;
   }
 
@@ -309,7 +312,7 @@ FlightCheck FlyScheduleWithController(const Vehicle& vehicle, const ControllerGa
     fc.message = "the schedule has nothing to fly";
     return fc;
   }
-  const Flight flight = FlyPlan(vehicle, gains, env_in, plan, options.integrator);
+  const Flight flight = FlyPlan(vehicle, gains, env_in, plan, options.integrator, options.progress);
   fc.integrator_steps = flight.stats.steps;
   if (!flight.ok) {
     fc.message = "the closed-loop flight failed in segment " +

@@ -1,6 +1,7 @@
 // Flying a schedule through the 6-DOF model: open loop (pilot rpm) and closed loop (the control computer).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,9 @@ struct FlightCheckOptions {
   /// change leaves the open-loop vehicle out of trim for hours.
   bool compensate_payload = true;
   IntegratorOptions integrator;
+  /// Called now and then with the fraction of the schedule's time flown (may be empty): the
+  /// caller's progress display; the library prints nothing.
+  std::function<void(double)> progress;
 
   bool IsValid(std::string* why) const;
 };

@@ -64,10 +64,12 @@ PlanResult PlanSchedule(
         r.gain.fraction = 1 - s.energy_J / s.constant.energy_J;
     }
   }
+  FlightCheckOptions check;
+  check.progress = options.flight_progress;
   if (s.HasAnswer() && options.fly == FlightCheckChoice::kOpenLoop)
-    r.flight = FlyScheduleOpenLoop(vehicle, plan.env, plan.battery, s);
+    r.flight = FlyScheduleOpenLoop(vehicle, plan.env, plan.battery, s, check);
   else if (s.HasAnswer() && options.fly == FlightCheckChoice::kController)
-    r.flight = FlyScheduleWithController(vehicle, *options.gains, plan.env, plan.battery, s);
+    r.flight = FlyScheduleWithController(vehicle, *options.gains, plan.env, plan.battery, s, check);
   if (r.flight && r.flight->ok && s.budget_J > 0 && r.flight->simulated_energy_J > s.budget_J)
     r.flown_over_budget_J = r.flight->simulated_energy_J - s.budget_J;
   return r;

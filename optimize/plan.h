@@ -2,6 +2,7 @@
 // the segments, the gain over the best constant speed, and whether it is flown over budget.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,8 @@ struct PlanOptions {
   FlightCheckChoice fly = FlightCheckChoice::kNone;
   /// The vehicle's control computer, needed for FlightCheckChoice::kController.
   std::optional<ControllerGains> gains;
+  /// The flight check's progress (FlightCheckOptions::progress), may be empty.
+  std::function<void(double)> flight_progress;
 };
 
 /// Distance-weighted figures of one segment of the schedule (rows from `from_m` to `to_m`).
