@@ -32,11 +32,16 @@ struct ReportResult {
 /// self-contained file: figures as base64 PNG data URIs), report.md (figures linked from
 /// figures/), and figures/ with each figure's gnuplot script, data, SVG and PNG, and
 /// figures.json listing them with their titles, axis labels and pixel sizes.
-///  * simulation (timeseries.csv + summary.json): the paper's Figure 3 panels — speed over
-///    ground, track north/east, rpm, pitch, depth, roll against time;
-///  * schedule (schedule.csv + summary.json): speed and state of charge along the route;
-///  * identification (report.json [+ predictions.csv]): measured against model before and
-///    after the fit, RMS residuals per channel;
+/// Every page opens with a curated summary table; the full figures follow collapsed.
+///  * simulation (timeseries.csv + summary.json): the paper's Figure 3 as one grid — speed over
+///    ground, track north/east with the waypoints, rpm, pitch, depth with the sea surface,
+///    roll, energy drawn and state of charge against time (h / min / s by duration);
+///  * schedule (schedule.csv + summary.json): speed, state of charge, power and rpm along the
+///    route (one grid), the flight check against the plan;
+///  * identification (report.json [+ predictions.csv]): fitted values with sigmas, effects
+///    with their evidence, confusable pairs, residuals with whiteness (Ljung-Box p), every
+///    channel measured against the model before and after (one grid), steady rows with error
+///    bars;
 ///  * endurance (cases.csv + summary.json): range, endurance and energy per km against speed
 ///    per series with the design point marked, and the endurance contour (capacity x speed).
 /// @throws InputError for a folder with no run outputs or an unreadable or malformed file

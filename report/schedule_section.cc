@@ -151,7 +151,8 @@ void ScheduleSection(const SectionContext& ctx) {
           "plot " + line(4, "#2e8b57", "state of charge", "")},
       {"Battery power, hotel load included", x, "battery power (kW)", "set yrange [0:*]\n",
           "plot " + line(5, "#8e44ad", "battery power", "")},
-      {"Propeller speed", x, "propeller speed (rpm)", "", "plot " + line(6, "#444444", "propeller rpm", "")}};
+      {"Propeller speed", x, "propeller speed (rpm)", "",
+          "plot " + line(6, "#444444", "propeller rpm", "")}};
   FigureSpec s = GridFigure("schedule_grid", fmt::format("Speed schedule along the route: {}", name), x,
       panels, GridGeometry::For(ctx.options.width_px, true));
   s.data_files = {"schedule.dat"};

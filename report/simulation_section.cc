@@ -352,7 +352,7 @@ void SimulationSection(const SectionContext& ctx) {
     const double span = std::max((std::isfinite(hi) ? hi : 1.0) - top, 1.0);
     time_panel("Depth", "depth (m)", "depth_m", "depth", "depth_sp_m", "set point (shaped)",
         fmt::format(
-            "set yrange [{:.6g}:{:.6g}]\nset key bottom right\n", hi + 0.05 * span, top - 0.12 * span));
+            "set yrange [{:.6g}:{:.6g}]\nset key bottom right\n", hi + 0.3 * span, top - 0.12 * span));
     if (has("depth_m"))
       panels.back().plot += ", 0 with lines lw 1.5 lc rgb '#2a9df4' title 'sea surface'";
   }
@@ -360,7 +360,7 @@ void SimulationSection(const SectionContext& ctx) {
   time_panel("Energy used", fmt::format("energy drawn ({})", energy_unit), "energy", "from the battery",
       nullptr, nullptr, "set key top left\n");
   time_panel("State of charge", "state of charge (%)", "soc_pct", "state of charge", nullptr, nullptr,
-      "set key bottom left\n");
+      "set offsets 0,0,graph 0.03,graph 0.15\nset key bottom left\n");
 
   if (!panels.empty()) {
     FigureSpec s = GridFigure(
