@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <vector>
 
 #include "optimize/flight_check.h"
 #include "optimize/speed_optimizer.h"
@@ -40,6 +41,16 @@ SpeedProblem TwoLegs() {
   return p;
 }
 
+// The progress a flight check reports: more than one call, never backwards, within (0, 1],
+// ending at (nearly) the whole schedule.
+void ExpectProgress(const std::vector<double>& p) {
+  ASSERT_GE(p.size(), 2u);
+  EXPECT_GT(p.front(), 0.0);
+  for (std::size_t k = 1; k < p.size(); ++k) EXPECT_GE(p[k], p[k - 1]) << k;
+  EXPECT_LE(p.back(), 1.0 + 1e-12);
+  EXPECT_GT(p.back(), 0.9);
+}
+
 TEST(FlightCheck, OpenLoopPilotUsesThePredictedEnergyAndTime) {
   const Vehicle v = testing::MakeTestTorpedo();
   const SpeedProblem p = TwoLegs();
@@ -48,8 +59,12 @@ TEST(FlightCheck, OpenLoopPilotUsesThePredictedEnergyAndTime) {
   const Schedule s = OptimizeSpeedSchedule(v, p, o);
   ASSERT_TRUE(s.HasAnswer()) << s.message;
   const PlanningProblem plan = BuildPlanningProblem(v, p);
-  const FlightCheck f = FlyScheduleOpenLoop(v, plan.env, plan.battery, s);
+  std::vector<double> progress;
+  FlightCheckOptions fo;
+  fo.progress = [&](double x) { progress.push_back(x); };
+  const FlightCheck f = FlyScheduleOpenLoop(v, plan.env, plan.battery, s, fo);
   ASSERT_TRUE(f.ok) << f.message;
+  ExpectProgress(progress);
   EXPECT_NEAR(f.predicted_energy_J, s.energy_J, 1e-9 * s.energy_J);
   EXPECT_NEAR(f.energy_error, 0.0, kEnergyTolerance);
   EXPECT_NEAR(f.duration_error, 0.0, kTimeTolerance);
@@ -102,8 +117,12 @@ TEST(FlightCheck, TheseusFlownByItsOwnControllerUsesThePredictedEnergy) {
   const Schedule s = OptimizeSpeedSchedule(v, p, o);
   ASSERT_TRUE(s.HasAnswer()) << s.message;
   const PlanningProblem plan = BuildPlanningProblem(v, p);
-  const FlightCheck f = FlyScheduleWithController(v, gains, plan.env, plan.battery, s);
+  std::vector<double> progress;
+  FlightCheckOptions fo;
+  fo.progress = [&](double x) { progress.push_back(x); };
+  const FlightCheck f = FlyScheduleWithController(v, gains, plan.env, plan.battery, s, fo);
   ASSERT_TRUE(f.ok) << f.message;
+  ExpectProgress(progress);
   EXPECT_NEAR(f.distance_m, 12e3, 1e-6);
   EXPECT_NEAR(f.energy_error, 0.0, kEnergyTolerance)
       << f.simulated_energy_J << " J flown, " << f.predicted_energy_J << " predicted";
