@@ -7,10 +7,13 @@
 #include "cli/command.h"
 #include "cli/endurance_print.h"
 #include "cli/progress_bar.h"
+#include "cli/risk_print.h"
+#include "endurance/risk.h"
 #include "endurance/study_report.h"
 #include "missions/control_reader.h"
 #include "missions/study_io.h"
 #include "missions/study_reader.h"
+#include "missions/study_risk_io.h"
 #include "missions/vehicle_reader.h"
 
 namespace simauv::cli {
@@ -51,6 +54,19 @@ int RunEndurance(const EnduranceArgs& a) {
         res.cases.size(), res.wall_time_s, res.threads,
         res.wall_time_s > 0 ? res.cases.size() / res.wall_time_s : 0.0, (out / "cases.csv").string(),
         (out / "summary.json").string());
+  }
+  if (sf.study.uncertainty) {
+    RiskRunOptions rr;
+    rr.threads = a.threads;
+    if (tty) rr.progress = [&bar](int done, int total) { bar.Draw(done, total); };
+    const std::vector<RiskSample> samples = RunRiskSamples(v, gains, sf.study, res, rr);
+    if (tty) bar.Clear();
+    const RiskResult risk = SummarizeRisk(sf.study, res, samples);
+    WriteRiskRun(out, sf, risk, samples);
+    if (!a.json) {
+      PrintRisk(risk);
+      fmt::print("wrote {} and {}\n", (out / "risk.json").string(), (out / "risk_samples.csv").string());
+    }
   }
   for (const CaseResult& r : res.cases)
     if (r.status == CaseStatus::kFailed)

@@ -96,6 +96,10 @@ bool Study::IsValid(std::string* why) const {
     if (!cases[i].IsValid(&w))
       return Fail(why, "case " + std::to_string(i) + " (" + cases[i].label + "): " + w);
   }
+  if (uncertainty) {
+    std::string w;
+    if (!uncertainty->IsValid(&w)) return Fail(why, "uncertainty: " + w);
+  }
   return true;
 }
 

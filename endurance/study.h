@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/units.h"
+#include "endurance/uncertainty.h"
 
 namespace simauv::endurance {
 
@@ -99,6 +100,8 @@ struct Study {
   CaseSpec base;                ///< the conditions every case starts from
   std::vector<SweepAxis> axes;  ///< the sweep, outermost first
   std::vector<CaseSpec> cases;  ///< the sweep's product, then the explicit cases
+  /// The risk analysis (endurance/README.md §9): each case is a plan flown under it.
+  std::optional<Uncertainty> uncertainty;
 
   /// False with the reason for invalid options, no cases, or an invalid case (named).
   bool IsValid(std::string* why) const;

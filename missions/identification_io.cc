@@ -265,6 +265,24 @@ json ReportJson(const Identification& id) {
   j["kind"] = "identification";
   j["vehicle"] = id.vehicle_name;
   j["fitted"] = fitted;
+  // The correlation of the fitted parameters (the set "fitted" lists: the logs', else the
+  // steady fit's), for a risk study's multivariate normal (endurance/README.md §9).
+  {
+    const Identifiability* ident =
+        id.logs ? &id.logs->search.final.identifiability
+                : (id.steady ? &id.steady->search.final.identifiability : nullptr);
+    if (ident && ident->correlation.rows() == static_cast<Eigen::Index>(fitted.size())) {
+      json names = json::array(), rows = json::array();
+      for (const json& p : fitted) names.push_back(p["name"]);
+      for (Eigen::Index r = 0; r < ident->correlation.rows(); ++r) {
+        json row = json::array();
+        for (Eigen::Index c = 0; c < ident->correlation.cols(); ++c)
+          row.push_back(Num(ident->correlation(r, c), 6));
+        rows.push_back(row);
+      }
+      j["correlation"] = {{"parameters", names}, {"matrix", rows}};
+    }
+  }
   j["effects_added"] = added;
   j["rms_before"] = rms_before;
   j["rms_after"] = rms_after;
@@ -648,6 +666,26 @@ StoredIdentification ReadIdentification(const fs::path& folder) {
   }
   s.warnings = Strings(j, "warnings");
   s.calibrated_quantities = Strings(j, "calibrated_quantities");
+  if (j.contains("correlation") && j["correlation"].is_object()) {
+    const json& c = j["correlation"];
+    s.correlation_parameters = Strings(c, "parameters");
+    const std::size_t n = s.correlation_parameters.size();
+    if (!c.contains("matrix") || !c["matrix"].is_array() || c["matrix"].size() != n)
+      throw InputError(file.string(), 0, "correlation.matrix", "(malformed)",
+          fmt::format("a {} x {} matrix of numbers", n, n));
+    for (const json& row : c["matrix"]) {
+      if (!row.is_array() || row.size() != n)
+        throw InputError(
+            file.string(), 0, "correlation.matrix", row.dump(), fmt::format("a row of {} numbers", n));
+      std::vector<double> r;
+      for (const json& x : row) {
+        if (!x.is_number())
+          throw InputError(file.string(), 0, "correlation.matrix", x.dump(), "a number in [-1, 1]");
+        r.push_back(x.get<double>());
+      }
+      s.correlation.push_back(r);
+    }
+  }
   s.vehicle_folder = Text(j, "vehicle_folder");
   return s;
 }

@@ -63,6 +63,9 @@ struct StoredIdentification {
   double log_condition_number = 0, steady_condition_number = 0;
   std::vector<std::string> warnings, calibrated_quantities;
   std::string vehicle_folder;
+  /// The correlation of the fitted parameters (report.json "correlation"), when written.
+  std::vector<std::string> correlation_parameters;
+  std::vector<std::vector<double>> correlation;
 };
 
 /// predictions.csv read back: per channel ("pitch_deg") the measured, before and after series

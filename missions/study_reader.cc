@@ -15,6 +15,7 @@
 #include <sstream>
 #include <vector>
 
+#include "missions/identification_io.h"
 #include "missions/input_error.h"
 #include "missions/quantity_reader.h"
 #include "missions/vehicle_locator.h"
@@ -375,6 +376,155 @@ Axis ReadAxis(Map& sweep, const std::string& name) {
   return axis;
 }
 
+// One uncertain input: {law: normal | uniform | lognormal, mean, sd | cv, min, max}.
+endurance::Distribution ReadLaw(Map& parent, const std::string& key) {
+  Map m = parent.Sub(key);
+  const std::vector<std::string> keys = {"law", "mean", "sd", "cv", "min", "max"};
+  m.RejectUnknown(keys);
+  endurance::Distribution d;
+  if (!m.Has("law")) m.Missing("law", "the law: normal, uniform or lognormal");
+  d.law = static_cast<endurance::Law>(m.Choice("law", {"normal", "uniform", "lognormal"}));
+  const double big = 1e12;
+  if (auto x = m.OptionalNumber("mean", -big, big, false, "a finite mean (default: the case's value)"))
+    d.mean = *x;
+  if (auto x = m.OptionalNumber("min", -big, big, false, "a finite lower bound")) d.min = *x;
+  if (auto x = m.OptionalNumber("max", -big, big, false, "a finite upper bound")) d.max = *x;
+  if (d.law == endurance::Law::kUniform) {
+    if (m.Has("sd") || m.Has("cv"))
+      m.Fail(m.Has("sd") ? "sd" : "cv", "no sd or cv for a uniform law (min and max)");
+    if (!m.Has("min") || !m.Has("max"))
+      m.Missing(m.Has("min") ? "max" : "min", "min and max of a uniform law");
+  } else {
+    if (m.Has("sd") == m.Has("cv"))
+      m.Fail(m.Has("sd") ? "cv" : "law", "one of sd (absolute) or cv (relative to the mean)");
+    if (m.Has("sd")) d.sd = m.Number("sd", 0, big, false, "a standard deviation >= 0");
+    if (m.Has("cv")) d.cv = m.Number("cv", 0, 10, false, "a coefficient of variation in [0, 10]");
+  }
+  if (m.Has("min") && m.Has("max") && !(d.max > d.min))
+    m.Fail("max", fmt::format("max above min ({})", Shortest(d.min)));
+  std::string why;
+  if (!d.IsValid(&why)) m.Fail("law", "a valid law: " + why);
+  m.Finish(keys);
+  return d;
+}
+
+endurance::Uncertainty ReadUncertainty(Map& r, const fs::path& study_path, double route_m) {
+  Map m = r.Sub("uncertainty");
+  const std::vector<std::string> keys = {"seed", "samples", "full_samples", "sobol", "capacity_kWh",
+      "capacity_fraction", "temperature_factor", "hotel_W", "water_density_kgpm3", "legs", "identified"};
+  m.RejectUnknown(keys);
+  endurance::Uncertainty u;
+  if (auto x = m.OptionalNumber("seed", 0, 9007199254740992.0, false, "a whole number >= 0")) {
+    if (*x != std::floor(*x)) m.Fail("seed", "a whole number >= 0");
+    u.seed = static_cast<unsigned long long>(*x);
+  }
+  auto whole = [&m](const std::string& key, double lo, double hi) {
+    const std::string what = fmt::format("a whole number in [{}, {}]", Shortest(lo), Shortest(hi));
+    const double x = m.Number(key, lo, hi, false, what);
+    if (x != std::floor(x)) m.Fail(key, what);
+    return static_cast<int>(x);
+  };
+  if (m.Has("samples")) u.samples = whole("samples", 2, 1e7);
+  if (m.Has("full_samples")) u.full_samples = whole("full_samples", 0, u.samples);
+  if (m.Has("sobol")) u.sobol = m.Bool("sobol");
+  if (m.Has("capacity_kWh")) u.capacity_kWh = ReadLaw(m, "capacity_kWh");
+  if (m.Has("capacity_fraction")) u.capacity_fraction = ReadLaw(m, "capacity_fraction");
+  if (m.Has("temperature_factor")) u.temperature_factor = ReadLaw(m, "temperature_factor");
+  if (m.Has("hotel_W")) u.hotel_W = ReadLaw(m, "hotel_W");
+  if (m.Has("water_density_kgpm3")) u.water_density_kgpm3 = ReadLaw(m, "water_density_kgpm3");
+  if (m.Has("legs")) {
+    const YAML::Node list = m.Get("legs");
+    if (!list.IsSequence() || list.size() == 0)
+      m.Fail("legs", "a non-empty list of legs {length_km, current_mps, ...}" + KindSuffix(list));
+    double total = 0;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      Map leg(m.file(), list[i], m.KeyPath(fmt::format("legs[{}]", i)),
+          YamlLine(list[i]) > 0 ? YamlLine(list[i]) : m.LineOf("legs"));
+      const std::vector<std::string> lk = {
+          "length_km", "current_mps", "current_sd_mps", "direction_deg", "direction_sd_deg"};
+      leg.RejectUnknown(lk);
+      endurance::RouteLeg l;
+      if (!leg.Has("length_km")) leg.Missing("length_km", "the leg's length in km");
+      l.length_m = 1e3 * leg.Number("length_km", 0, 1e5, true, "a length in km > 0");
+      if (auto x = leg.OptionalNumber("current_mps", 0, 10, false, "a current speed in [0, 10] m/s"))
+        l.current_mps = *x;
+      if (auto x = leg.OptionalNumber("current_sd_mps", 0, 10, false, "a spread in [0, 10] m/s"))
+        l.current_sd_mps = *x;
+      if (auto x = leg.OptionalNumber("direction_deg", -360, 360, false,
+              "a direction relative to the track in [-360, 360] deg (0: following, 180: head)"))
+        l.direction_rad = *x / kDegPerRad;
+      if (auto x = leg.OptionalNumber("direction_sd_deg", 0, 360, false, "a spread in [0, 360] deg"))
+        l.direction_sd_rad = *x / kDegPerRad;
+      leg.Finish(lk);
+      total += l.length_m;
+      u.legs.push_back(l);
+    }
+    if (std::abs(total - route_m) > 1e-6 * route_m)
+      m.Fail("legs", fmt::format("legs adding up to route_length_km = {} (they add up to {} km)",
+                         Shortest(route_m / 1e3), Shortest(total / 1e3)));
+  }
+  if (m.Has("identified")) {
+    Map id = m.Sub("identified");
+    id.RejectUnknown({"from", "parameters"});
+    if (!id.Has("from")) id.Missing("from", "the folder simauv identify wrote (its report.json)");
+    const fs::path folder = study_path.parent_path() / id.String("from");
+    StoredIdentification stored;
+    try {
+      stored = ReadIdentification(folder);
+    } catch (const InputError& e) {
+      id.Fail("from", std::string("an identification folder with a readable report.json: ") + e.what());
+    }
+    std::vector<std::string> wanted;
+    if (id.Has("parameters")) {
+      const YAML::Node list = id.Get("parameters");
+      if (!list.IsSequence() || list.size() == 0)
+        id.Fail("parameters", "a non-empty list of fitted parameter names" + KindSuffix(list));
+      for (const YAML::Node& n : list) wanted.push_back(n.Scalar());
+    } else {
+      for (const StoredParameter& p : stored.fitted) wanted.push_back(p.name);
+    }
+    endurance::IdentifiedParameters ip;
+    ip.source = folder.string();
+    for (const std::string& name : wanted) {
+      auto it = std::find_if(stored.fitted.begin(), stored.fitted.end(),
+          [&](const StoredParameter& p) { return p.name == name; });
+      if (it == stored.fitted.end()) {
+        std::string list;
+        for (const StoredParameter& p : stored.fitted) list += (list.empty() ? "" : ", ") + p.name;
+        id.Fail(id.Has("parameters") ? "parameters" : "from",
+            fmt::format("a parameter the identification fitted ({}); '{}' is not one",
+                list.empty() ? "none" : list, name));
+      }
+      if (!std::isfinite(it->sigma) || !(it->sigma >= 0))
+        id.Fail(
+            "parameters", fmt::format("a parameter with a finite sigma ('{}' has {})", name, it->sigma));
+      ip.names.push_back(name);
+      ip.value.push_back(it->value);
+      ip.sigma.push_back(it->sigma);
+    }
+    const std::size_t n = ip.names.size();
+    ip.correlation.assign(n, std::vector<double>(n, 0.0));
+    for (std::size_t i = 0; i < n; ++i) {
+      ip.correlation[i][i] = 1.0;
+      for (std::size_t k = 0; k < n; ++k) {
+        auto pos = [&](const std::string& s) {
+          auto f =
+              std::find(stored.correlation_parameters.begin(), stored.correlation_parameters.end(), s);
+          return f == stored.correlation_parameters.end()
+                     ? -1
+                     : static_cast<int>(f - stored.correlation_parameters.begin());
+        };
+        const int a = pos(ip.names[i]), b = pos(ip.names[k]);
+        if (i != k && a >= 0 && b >= 0) ip.correlation[i][k] = stored.correlation[a][b];
+      }
+    }
+    id.Finish({"from", "parameters"});
+    u.identified = ip;
+  }
+  m.Finish(keys);
+  return u;
+}
+
 }  // namespace
 
 StudyFile ReadStudy(const fs::path& path) {
@@ -395,7 +545,7 @@ StudyFile ReadStudy(const fs::path& path) {
   const std::vector<std::string> kTopKeys = {"name", "description", "vehicle", "route_length_km",
       "design_point", "quick_model", "water_density_kgpm3", "initial_soc", "reserve_fraction",
       "stw_limits_mps", "min_sog_mps", "payload_ballast", "confirm", "confirmation", "base", "sweep",
-      "cases"};
+      "cases", "uncertainty"};
   r.RejectUnknown(kTopKeys);
   endurance::Study& study = sf.study;
   endurance::StudyOptions& o = study.options;
@@ -551,6 +701,7 @@ StudyFile ReadStudy(const fs::path& path) {
     c.series = o.name;
     study.cases.push_back(c);
   }
+  if (r.Has("uncertainty")) study.uncertainty = ReadUncertainty(r, path, o.route_length_m);
   r.Finish(kTopKeys);
   return sf;
 }

@@ -1,0 +1,64 @@
+// The endurance command's readable summary of a risk analysis.
+#include "cli/risk_print.h"
+
+#include <fmt/core.h>
+
+#include <cmath>
+
+namespace simauv::cli {
+
+namespace {
+
+using namespace simauv::endurance;
+
+std::string Km(const Estimate& e) {
+  if (!std::isfinite(e.value)) return "-";
+  return std::isfinite(e.error) ? fmt::format("{:.1f}±{:.1f}", e.value / 1e3, e.error / 1e3)
+                                : fmt::format("{:.1f}", e.value / 1e3);
+}
+
+std::string Pct(const Estimate& e) {
+  if (!std::isfinite(e.value)) return "-";
+  return fmt::format("{:.1f}±{:.1f}", 100 * e.value, 100 * e.error);
+}
+
+}  // namespace
+
+void PrintRisk(const RiskResult& risk) {
+  fmt::print(
+      "\nrisk: {} evaluations ({} full missions); range km (P5 / P50 / P95, ± one sampling error), %:\n",
+      risk.evaluations, risk.full_flights);
+  fmt::print("{:>4}  {:<28} {:>6} {:>14} {:>14} {:>14} {:>13} {:>11} {:>16}\n", "case", "label", "m/s",
+      "P5", "P50", "P95", "P(reserve) %", "P(stop) %", "full P(reserve)");
+  for (const RiskPlan& p : risk.plans) {
+    const std::string label = p.label.size() > 28 ? p.label.substr(0, 28) : p.label;
+    if (!p.evaluated) {
+      fmt::print("{:>4}  {:<28} {:>6.3f}  (plan infeasible: no samples)\n", p.plan, label, p.stw_mps);
+      continue;
+    }
+    fmt::print("{:>4}  {:<28} {:>6.3f} {:>14} {:>14} {:>14} {:>13} {:>11} {:>16}\n", p.plan, label,
+        p.stw_mps, Km(p.range_m.p5), Km(p.range_m.p50), Km(p.range_m.p95), Pct(p.p_reserve_kept),
+        Pct(p.p_stop),
+        p.full_samples > 0 ? fmt::format("{} (n={})", Pct(p.full_p_reserve_kept), p.full_samples) : "-");
+  }
+  int shown = 0;
+  for (const RiskPlan& p : risk.plans) {
+    if (!p.evaluated || risk.inputs.factors.empty()) continue;
+    if (shown++ > 0 && risk.plans.size() > 3) break;
+    fmt::print("\nwhat drives the range's spread, case {} ({}):\n", p.plan, p.label);
+    for (int f : p.ranking) {
+      int scalar = 0;
+      for (int g = 0; g < f; ++g) scalar += risk.inputs.factors[g].dims;
+      double rho = 0;
+      for (int q = 0; q < risk.inputs.factors[f].dims; ++q)
+        if (std::abs(p.spearman[scalar + q]) > std::abs(rho)) rho = p.spearman[scalar + q];
+      if (!p.sobol_first.empty())
+        fmt::print("  {:<26} Sobol S1 {:6.3f}±{:.3f}  ST {:6.3f}±{:.3f}  Spearman {:+.3f}\n",
+            risk.inputs.factors[f].name, p.sobol_first[f].value, p.sobol_first[f].error,
+            p.sobol_total[f].value, p.sobol_total[f].error, rho);
+      else fmt::print("  {:<26} Spearman {:+.3f}\n", risk.inputs.factors[f].name, rho);
+    }
+  }
+}
+
+}  // namespace simauv::cli

@@ -1,0 +1,192 @@
+// The risk analysis's outputs: risk.json and risk_samples.csv, and risk.json read back.
+#include "missions/study_risk_io.h"
+
+#include <fmt/core.h>
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "core/units.h"
+#include "missions/json_fields.h"
+#include "missions/output_files.h"
+
+namespace simauv {
+
+namespace {
+
+using nlohmann::json;
+using namespace simauv::endurance;
+
+json Num(double x) { return JsonNumber(x); }  // NaN and infinities: null
+
+json Est(const Estimate& e, double scale = 1) {
+  return {{"value", Num(e.value * scale)}, {"error", Num(e.error * scale)}};
+}
+
+json QuantilesJson(const Quantiles& q, double scale) {
+  return {{"p5", Est(q.p5, scale)}, {"p50", Est(q.p50, scale)}, {"p95", Est(q.p95, scale)}};
+}
+
+json LawJson(const std::optional<Distribution>& d) {
+  if (!d) return nullptr;
+  return {{"law", LawName(d->law)}, {"mean", std::isnan(d->mean) ? json("the case's") : Num(d->mean)},
+      {"sd", std::isnan(d->cv) ? Num(d->sd) : json(nullptr)}, {"cv", Num(d->cv)}, {"min", Num(d->min)},
+      {"max", Num(d->max)}};
+}
+
+std::string Cell(double x) { return std::isfinite(x) ? fmt::format("{}", x) : ""; }
+
+}  // namespace
+
+std::string RiskJson(const StudyFile& file, const RiskResult& risk) {
+  const Uncertainty& u = *file.study.uncertainty;
+  json legs = json::array();
+  for (const RouteLeg& l : u.legs)
+    legs.push_back({{"length_km", Num(l.length_m / 1e3)}, {"current_mps", Num(l.current_mps)},
+        {"current_sd_mps", Num(l.current_sd_mps)}, {"direction_deg", Num(l.direction_rad * kDegPerRad)},
+        {"direction_sd_deg", Num(l.direction_sd_rad * kDegPerRad)}});
+  json identified = nullptr;
+  if (u.identified)
+    identified = {{"from", u.identified->source}, {"parameters", u.identified->names},
+        {"value", u.identified->value}, {"sigma", u.identified->sigma},
+        {"correlation", u.identified->correlation}};
+  json factors = json::array();
+  for (const RiskFactor& f : risk.inputs.factors) factors.push_back(f.name);
+  json uncertainty = {{"seed", u.seed}, {"samples", u.samples}, {"full_samples", u.full_samples},
+      {"sobol", u.sobol}, {"capacity_kWh", LawJson(u.capacity_kWh)},
+      {"capacity_fraction", LawJson(u.capacity_fraction)},
+      {"temperature_factor", LawJson(u.temperature_factor)}, {"hotel_W", LawJson(u.hotel_W)},
+      {"water_density_kgpm3", LawJson(u.water_density_kgpm3)}, {"legs", legs},
+      {"identified", identified}};
+  json plans = json::array();
+  for (const RiskPlan& p : risk.plans) {
+    json jp = {{"case", p.plan}, {"label", p.label}, {"series", p.series}, {"stw_mps", Num(p.stw_mps)},
+        {"evaluated", p.evaluated}};
+    if (p.evaluated) {
+      jp["samples"] = p.samples;
+      jp["range_km"] = QuantilesJson(p.range_m, 1e-3);
+      jp["range_km"]["mean"] = Est(p.mean_range_m, 1e-3);
+      jp["range_km"]["sd"] = Num(p.sd_range_m / 1e3);
+      jp["route_energy_kWh"] = QuantilesJson(p.route_energy_J, 1 / kJPerKWh);
+      jp["p_reserve_kept"] = Est(p.p_reserve_kept);
+      jp["p_stop"] = Est(p.p_stop);
+      if (p.full_samples > 0)
+        jp["full"] = {{"samples", p.full_samples}, {"p_reserve_kept", Est(p.full_p_reserve_kept)},
+            {"p_stop", Est(p.full_p_stop)}, {"range_over_quick", Est(p.full_over_quick_range)}};
+      json spearman = json::object();
+      for (std::size_t i = 0; i < p.spearman.size(); ++i)
+        spearman[risk.inputs.scalars[i]] = Num(p.spearman[i]);
+      json sens = json::array();
+      for (int f : p.ranking) {
+        json s = {{"factor", risk.inputs.factors[f].name}};
+        if (!p.sobol_first.empty()) {
+          s["sobol_first"] = Est(p.sobol_first[f]);
+          s["sobol_total"] = Est(p.sobol_total[f]);
+        }
+        double best = 0;
+        int scalar = 0;
+        for (int g = 0; g < f; ++g) scalar += risk.inputs.factors[g].dims;
+        for (int q = 0; q < risk.inputs.factors[f].dims; ++q)
+          if (std::abs(p.spearman[scalar + q]) > std::abs(best)) best = p.spearman[scalar + q];
+        s["spearman"] = Num(best);
+        sens.push_back(s);
+      }
+      jp["spearman"] = spearman;
+      jp["sensitivity"] = sens;
+    }
+    plans.push_back(jp);
+  }
+  json j = {{"kind", "endurance_risk"}, {"study", file.study.options.name}, {"uncertainty", uncertainty},
+      {"factors", factors}, {"scalars", risk.inputs.scalars}, {"evaluations", risk.evaluations},
+      {"full_flights", risk.full_flights}, {"plans", plans}};
+  return j.dump(2) + "\n";
+}
+
+std::string RiskSamplesCsv(const RiskResult& risk, const std::vector<RiskSample>& samples) {
+  std::string csv =
+      "case,sample,feasible,range_km,route_energy_kWh,usable_kWh,reserve_kept,full_flown,full_ok,"
+      "full_power_W,full_range_km,full_reserve_kept";
+  for (const std::string& s : risk.inputs.scalars) {
+    csv += ',';
+    csv += s;
+  }
+  csv += "\n";
+  std::vector<const RiskSample*> rows;
+  for (const RiskSample& s : samples)
+    if (s.block == 0 && s.evaluated) rows.push_back(&s);
+  std::sort(rows.begin(), rows.end(), [](const RiskSample* a, const RiskSample* b) {
+    return a->plan != b->plan ? a->plan < b->plan : a->sample < b->sample;
+  });
+  for (const RiskSample* s : rows) {
+    csv += fmt::format("{},{},{},{},{},{},{},{},", s->plan, s->sample, s->feasible ? 1 : 0,
+        Cell(s->range_m / 1e3), Cell(s->route_energy_J / kJPerKWh), Cell(s->usable_J / kJPerKWh),
+        s->reserve_kept ? 1 : 0, s->full_flown ? 1 : 0);
+    if (s->full_flown)
+      csv += fmt::format("{},{},{},{}", s->full_ok ? 1 : 0, Cell(s->full_power_W),
+          Cell(s->full_range_m / 1e3), s->full_reserve_kept ? 1 : 0);
+    else csv += ",,,";
+    for (std::size_t i = 0; i < risk.inputs.scalars.size(); ++i) {
+      csv += ',';
+      if (i < s->inputs.size()) csv += Cell(s->inputs[i]);
+    }
+    csv += "\n";
+  }
+  return csv;
+}
+
+void WriteRiskRun(const std::filesystem::path& dir, const StudyFile& file, const RiskResult& risk,
+    const std::vector<RiskSample>& samples) {
+  std::filesystem::create_directories(dir);
+  WriteFileAtomically(dir / "risk.json", RiskJson(file, risk));
+  WriteFileAtomically(dir / "risk_samples.csv", RiskSamplesCsv(risk, samples));
+}
+
+StoredRisk ReadRiskRun(const std::filesystem::path& dir) {
+  StoredRisk r;
+  if (!std::filesystem::exists(dir / "risk.json")) return r;
+  const JsonFields j = JsonFields::Read(dir / "risk.json");
+  const JsonFields u = j.Object("uncertainty");
+  r.samples = u.Integer("samples");
+  r.seed = static_cast<unsigned long long>(u.Number("seed"));
+  for (const JsonFields& p : j.Objects("plans")) {
+    StoredRiskPlan s;
+    s.plan = p.Integer("case");
+    s.label = p.Text("label");
+    s.series = p.Text("series");
+    s.stw_mps = p.Number("stw_mps");
+    s.evaluated = p.Flag("evaluated");
+    if (s.evaluated) {
+      s.samples = p.Integer("samples");
+      const JsonFields range = p.Object("range_km");
+      s.range_p5_km = range.Object("p5").Number("value");
+      s.range_p50_km = range.Object("p50").Number("value");
+      s.range_p95_km = range.Object("p95").Number("value");
+      s.range_mean_km = range.Object("mean").Number("value");
+      s.p_reserve_kept = p.Object("p_reserve_kept").Number("value");
+      s.p_reserve_kept_error = p.Object("p_reserve_kept").Number("error");
+      s.p_stop = p.Object("p_stop").Number("value");
+      s.p_stop_error = p.Object("p_stop").Number("error");
+      if (p.Has("full")) {
+        const JsonFields f = p.Object("full");
+        s.full_samples = f.Integer("samples");
+        s.full_p_reserve_kept = f.Object("p_reserve_kept").Number("value");
+        s.full_p_reserve_kept_error = f.Object("p_reserve_kept").Number("error");
+      }
+      for (const JsonFields& e : p.Objects("sensitivity")) {
+        s.ranking.push_back(e.Text("factor"));
+        if (e.Has("sobol_first")) {
+          s.score_kind = "sobol_first";
+          s.ranking_score.push_back(e.Object("sobol_first").Number("value"));
+        } else {
+          s.score_kind = "spearman";
+          s.ranking_score.push_back(std::abs(e.Number("spearman")));
+        }
+      }
+    }
+    r.plans.push_back(s);
+  }
+  return r;
+}
+
+}  // namespace simauv

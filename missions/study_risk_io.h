@@ -1,0 +1,56 @@
+// The risk analysis's outputs (endurance/README.md §9): DIR/risk.json and DIR/risk_samples.csv,
+// written from the typed result and read back (what the report renders).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "endurance/risk.h"
+#include "missions/study_reader.h"
+
+namespace simauv {
+
+/// risk.json's text: the uncertainty as run and each plan's figures (SI converted to the file
+/// units named in the keys: km, kWh), no wall times, so the same study writes the same bytes
+/// whatever the number of threads or processes.
+std::string RiskJson(const StudyFile& file, const endurance::RiskResult& risk);
+
+/// risk_samples.csv's text: one row per plan and Monte Carlo sample (Saltelli's extra
+/// matrices are not written): `case, sample, feasible, range_km, route_energy_kWh, usable_kWh,
+/// reserve_kept, full_flown, full_ok, full_power_W, full_range_km, full_reserve_kept`, then
+/// the sampled inputs (RiskInputs::scalars).  Empty cells where a figure does not apply.
+std::string RiskSamplesCsv(
+    const endurance::RiskResult& risk, const std::vector<endurance::RiskSample>& samples);
+
+/// Writes dir/risk.json and dir/risk_samples.csv atomically.
+void WriteRiskRun(const std::filesystem::path& dir, const StudyFile& file,
+    const endurance::RiskResult& risk, const std::vector<endurance::RiskSample>& samples);
+
+/// One plan of risk.json as read back: what report/ draws (km, kWh as in the file).
+struct StoredRiskPlan {
+  int plan = 0;
+  std::string label, series;
+  double stw_mps = 0;
+  bool evaluated = false;
+  int samples = 0;
+  double range_p5_km = 0, range_p50_km = 0, range_p95_km = 0, range_mean_km = 0;
+  double p_reserve_kept = 0, p_reserve_kept_error = 0, p_stop = 0, p_stop_error = 0;
+  int full_samples = 0;
+  double full_p_reserve_kept = 0, full_p_reserve_kept_error = 0;
+  std::vector<std::string> ranking;   ///< factor names, most influential first
+  std::vector<double> ranking_score;  ///< first-order Sobol index, or |Spearman|
+  std::string score_kind;             ///< "sobol_first" or "spearman"
+};
+
+struct StoredRisk {
+  int samples = 0;
+  unsigned long long seed = 0;
+  std::vector<StoredRiskPlan> plans;
+};
+
+/// Reads dir/risk.json; nullopt-like empty (no plans) when the run has none.
+/// @throws InputError for a malformed file
+StoredRisk ReadRiskRun(const std::filesystem::path& dir);
+
+}  // namespace simauv
