@@ -2,12 +2,15 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "cli/command.h"
 #include "cli/endurance_print.h"
 #include "cli/progress_bar.h"
 #include "cli/risk_print.h"
+#include "endurance/mpi/risk_mpi.h"
 #include "endurance/risk.h"
 #include "endurance/study_report.h"
 #include "missions/control_reader.h"
@@ -28,24 +31,50 @@ struct EnduranceArgs {
   std::string out;  // default: out/<study file stem>
   bool json = false;
   int threads = 0;
+  bool mpi = false;
 };
 
 int RunEndurance(const EnduranceArgs& a) {
+  // Under mpirun (or --mpi) the risk samples are split across the ranks; rank 0 writes.
+  std::optional<MpiSession> mpi;
+  if (a.mpi || LauncherWorldSize() > 1) mpi.emplace();
+  const int rank = mpi ? mpi->rank() : 0, ranks = mpi ? mpi->size() : 1;
   const StudyFile sf = ReadStudy(a.study);
   const Vehicle v = ReadVehicle(sf.vehicle_folder);
   const ControllerGains gains = ReadControllerGains(sf.vehicle_folder, v);
   RunOptions ro;
   ro.threads = a.threads;
-  const bool tty = isatty(fileno(stderr)) != 0;
+  const bool tty = rank == 0 && isatty(fileno(stderr)) != 0;
   ProgressBar bar;
   if (tty) ro.progress = [&bar](int done, int total) { bar.Draw(done, total); };
   const StudyReport report = RunStudyReport(v, gains, sf.study, ro);
   if (tty) bar.Clear();
 
   const fs::path out = a.out.empty() ? fs::path("out") / fs::path(a.study).stem() : fs::path(a.out);
+  const StudyResult& res = report.result;
+  std::optional<RiskResult> risk;
+  std::vector<RiskSample> samples;
+  double risk_wall_s = 0;
+  if (sf.study.uncertainty) {
+    const auto t0 = std::chrono::steady_clock::now();
+    RiskRunOptions rr;
+    rr.threads = a.threads;
+    rr.rank = rank;
+    rr.ranks = ranks;
+    if (tty) rr.progress = [&bar](int done, int total) { bar.Draw(done, total); };
+    samples = RunRiskSamples(v, gains, sf.study, res, rr);
+    if (tty) bar.Clear();
+    if (mpi)
+      samples = GatherRiskSamples(
+          samples, static_cast<int>(DescribeInputs(*sf.study.uncertainty).scalars.size()));
+    risk_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (mpi) risk_wall_s = AllReduceMax(risk_wall_s);
+    if (rank == 0) risk = SummarizeRisk(sf.study, res, samples);
+  }
+  if (rank != 0) return kDone;
   const StudyRecord record = MakeStudyRecord(sf, v, report);
   WriteStudyRun(out, record);
-  const StudyResult& res = report.result;
+  if (risk) WriteRiskRun(out, sf, *risk, samples);
   if (a.json) {
     fmt::print("{}\n", StudySummaryJson(record));
   } else {
@@ -54,18 +83,11 @@ int RunEndurance(const EnduranceArgs& a) {
         res.cases.size(), res.wall_time_s, res.threads,
         res.wall_time_s > 0 ? res.cases.size() / res.wall_time_s : 0.0, (out / "cases.csv").string(),
         (out / "summary.json").string());
-  }
-  if (sf.study.uncertainty) {
-    RiskRunOptions rr;
-    rr.threads = a.threads;
-    if (tty) rr.progress = [&bar](int done, int total) { bar.Draw(done, total); };
-    const std::vector<RiskSample> samples = RunRiskSamples(v, gains, sf.study, res, rr);
-    if (tty) bar.Clear();
-    const RiskResult risk = SummarizeRisk(sf.study, res, samples);
-    WriteRiskRun(out, sf, risk, samples);
-    if (!a.json) {
-      PrintRisk(risk);
-      fmt::print("wrote {} and {}\n", (out / "risk.json").string(), (out / "risk_samples.csv").string());
+    if (risk) {
+      PrintRisk(*risk);
+      fmt::print("{} evaluations in {:.2f} s wall on {} process(es) ({:.0f} /s); wrote {} and {}\n",
+          risk->evaluations, risk_wall_s, ranks, risk_wall_s > 0 ? risk->evaluations / risk_wall_s : 0.0,
+          (out / "risk.json").string(), (out / "risk_samples.csv").string());
     }
   }
   for (const CaseResult& r : res.cases)
@@ -90,6 +112,9 @@ void RegisterEndurance(CLI::App& app, Action* action) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
   sub->add_flag("--json", a->json, "print the summary JSON instead of the table");
+  sub->add_flag("--mpi", a->mpi,
+      "split the risk samples across MPI ranks (automatic under mpirun; an error if this build has no "
+      "MPI)");
   sub->callback([a, action] { *action = [a] { return RunEndurance(*a); }; });
 }
 

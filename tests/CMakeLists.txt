@@ -49,3 +49,10 @@ if(NOT SIMAUV_SANITIZE)
   add_test(NAME cli.MappedLogIdentify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_mapped_log_test.sh $<TARGET_FILE:simauv> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.MappedLogIdentify PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 600)
 endif()
+
+# Issue 16: a risk study under `mpirun -n 2` writes the files one process writes (only when
+# CMake found MPI; without it the build has the stub, which says MPI is absent).
+if(SIMAUV_HAVE_MPI)
+  add_test(NAME cli.RiskMpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_risk_mpi_test.sh $<TARGET_FILE:simauv>)
+  set_tests_properties(cli.RiskMpi PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 300)
+endif()
