@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include <memory>
+#include <optional>
 
 #include "cli/command.h"
 #include "cli/optimize_print.h"
@@ -9,7 +10,10 @@
 #include "missions/input_error.h"
 #include "missions/problem_reader.h"
 #include "missions/schedule_io.h"
+#include "missions/study_risk_io.h"
 #include "missions/vehicle_reader.h"
+#include "endurance/chance_plan.h"
+#include "cli/risk_print.h"
 #include "optimize/plan.h"
 
 namespace simauv::cli {
@@ -61,7 +65,10 @@ int RunOptimize(const OptimizeArgs& a) {
   // Reads (and validates) control.yaml: a missing or bad one is an InputError, exit 2.
   if (a.fly) p.gains = ReadControllerGains(folder, vehicle);
 
-  const PlanResult r = PlanSchedule(vehicle, file.problem, p);
+  // A chance constraint (issue 16): the backoff iteration, its answer the last schedule.
+  std::optional<endurance::ChancePlanResult> chance;
+  if (file.chance) chance = endurance::PlanWithChanceConstraint(vehicle, file.problem, p, *file.chance);
+  const PlanResult r = chance ? chance->plan : PlanSchedule(vehicle, file.problem, p);
   const ScheduleRecord record = MakeScheduleRecord(file, folder, vehicle.name, p, r);
   const fs::path out = a.out.empty() ? fs::path("out") / fs::path(a.problem).stem() : fs::path(a.out);
   WriteScheduleRun(out, record);
@@ -71,6 +78,10 @@ int RunOptimize(const OptimizeArgs& a) {
   } else {
     PrintPlan(r, file.problem.name, vehicle.name, file.problem.objective, o.solver);
     fmt::print("wrote {} and {}\n", (out / "schedule.csv").string(), (out / "summary.json").string());
+  }
+  if (chance) {
+    WriteChanceRun(out, *file.chance, *chance);
+    if (!a.json) PrintChance(*file.chance, *chance);
   }
   const Schedule& s = r.schedule;
   if (s.status == PlanStatus::kSolverFailure)

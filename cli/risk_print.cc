@@ -61,4 +61,27 @@ void PrintRisk(const RiskResult& risk) {
   }
 }
 
+void PrintChance(const ChanceConstraint& c, const ChancePlanResult& r) {
+  fmt::print(
+      "\nchance constraint: P(reserve kept) >= {:.1f} % over {} samples (capacity sd {:.1f} %, hotel cv "
+      "{:.1f} %, current sd {:.3f} m/s)\n",
+      100 * c.probability, c.samples, 100 * c.capacity_sd, 100 * c.hotel_cv, c.current_sd_mps);
+  fmt::print("{:>4} {:>12} {:>9} {:>16} {:>18}\n", "step", "backoff kWh", "reserve", "P(reserve) %",
+      "margin q kWh");
+  for (std::size_t i = 0; i < r.steps.size(); ++i) {
+    const BackoffStep& s = r.steps[i];
+    fmt::print("{:>4} {:>12.2f} {:>9.4f} {:>16} {:>18}\n", i, s.backoff_J / 3.6e6, s.reserve_fraction,
+        s.answered ? Pct(s.p_kept) : "-",
+        s.answered ? fmt::format("{:.2f}", s.margin_quantile_J / 3.6e6) : "-");
+  }
+  fmt::print(
+      "answer: {} ({}); P(reserve kept) {} % on the design samples, {} % on {} independent samples\n",
+      r.ok ? "holds" : "does not hold", r.converged ? "converged" : r.message, Pct(r.p_kept_design),
+      Pct(r.p_kept_check), c.samples);
+  if (std::isfinite(r.full_energy_error))
+    fmt::print(
+        "with the closed-loop flight's energy ({:+.2f} % of the schedule's): P(reserve kept) {} %\n",
+        100 * r.full_energy_error, Pct(r.p_kept_flown));
+}
+
 }  // namespace simauv::cli

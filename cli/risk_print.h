@@ -1,6 +1,7 @@
 // The endurance command's readable summary of a risk analysis.
 #pragma once
 
+#include "endurance/chance_plan.h"
 #include "endurance/risk.h"
 
 namespace simauv::cli {
@@ -9,5 +10,8 @@ namespace simauv::cli {
 /// the full-model check, and the sensitivity ranking of the first plan (or of every plan
 /// when there are at most three).
 void PrintRisk(const endurance::RiskResult& risk);
+
+/// The chance constraint's backoff steps and the probability the answer achieves.
+void PrintChance(const endurance::ChanceConstraint& chance, const endurance::ChancePlanResult& result);
 
 }  // namespace simauv::cli

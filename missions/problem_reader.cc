@@ -293,6 +293,26 @@ SpeedProblemFile ReadSpeedProblem(const std::filesystem::path& file) {
               p.objective == Objective::kRoundTrip ? " out and back" : ""));
     st->Finish();
   }
+  if (std::optional<MapReader> ch = root.OptionalSub("chance")) {
+    // Issue 16: the schedule that keeps the reserve with this probability (endurance/README.md §10).
+    endurance::ChanceConstraint c;
+    if (auto x = OptionalPlain(*ch, "probability", Interval{0.0, 1.0, true, true})) c.probability = *x;
+    if (auto x = OptionalPlain(*ch, "samples", Interval::Closed(10, 1e7))) {
+      if (*x != std::floor(*x)) ch->Fail("samples", "a whole number of samples in [10, 1e7]");
+      c.samples = static_cast<int>(*x);
+    }
+    if (auto x = OptionalPlain(*ch, "seed", Interval::Closed(0, 9007199254740992.0))) {
+      if (*x != std::floor(*x)) ch->Fail("seed", "a whole number >= 0");
+      c.seed = static_cast<unsigned long long>(*x);
+    }
+    if (auto x = OptionalPlain(*ch, "capacity_sd", Interval::ClosedOpen(0, 0.5))) c.capacity_sd = *x;
+    if (auto x = OptionalPlain(*ch, "hotel_cv", Interval::ClosedOpen(0, 2))) c.hotel_cv = *x;
+    if (auto x = OptionalPlain(*ch, "current_sd_mps", Interval::ClosedOpen(0, 5))) c.current_sd_mps = *x;
+    if (auto x = OptionalPlain(*ch, "reserve_fraction", Interval::ClosedOpen(0, 1)))
+      p.battery.reserve_fraction = *x;  // the reserve to keep (as battery.reserve_fraction)
+    ch->Finish();
+    out.chance = c;
+  }
   root.Finish();
   return out;
 }

@@ -4,6 +4,9 @@
 #include <filesystem>
 #include <string>
 
+#include <optional>
+
+#include "endurance/chance.h"
 #include "optimize/speed_problem.h"
 
 namespace simauv {
@@ -13,6 +16,8 @@ struct SpeedProblemFile {
   optimize::SpeedProblem problem;
   std::string vehicle;         ///< a built-in vehicle name or a folder, as written
   std::filesystem::path file;  ///< the file read
+  /// `chance:` (endurance/README.md §10): plan for P(reserve kept) >= probability.
+  std::optional<endurance::ChanceConstraint> chance;
 };
 
 /// Reads `file` (YAML, plain numbers, units in the keys: `_km`, `_h`, `_kWh`, `_mps`, `_W`,

@@ -189,4 +189,32 @@ StoredRisk ReadRiskRun(const std::filesystem::path& dir) {
   return r;
 }
 
+std::string ChanceJson(const ChanceConstraint& c, const ChancePlanResult& r) {
+  json steps = json::array();
+  for (const BackoffStep& st : r.steps)
+    steps.push_back(
+        {{"backoff_kWh", Num(st.backoff_J / kJPerKWh)}, {"reserve_fraction", Num(st.reserve_fraction)},
+            {"answered", st.answered}, {"p_reserve_kept", Est(st.p_kept)},
+            {"margin_quantile_kWh", Num(st.margin_quantile_J / kJPerKWh)}});
+  const json j = {{"kind", "chance_constraint"},
+      {"constraint", {{"probability", c.probability}, {"samples", c.samples}, {"seed", c.seed},
+                         {"capacity_sd", c.capacity_sd}, {"hotel_cv", c.hotel_cv},
+                         {"current_sd_mps", c.current_sd_mps}}},
+      {"ok", r.ok}, {"converged", r.converged}, {"message", r.message},
+      {"nominal_budget_kWh", Num(r.nominal_budget_J / kJPerKWh)},
+      {"backoff_kWh", Num(r.backoff_J / kJPerKWh)},
+      {"duration_h", Num(r.plan.schedule.duration_s / 3600)},
+      {"energy_kWh", Num(r.plan.schedule.energy_J / kJPerKWh)},
+      {"p_reserve_kept_design", Est(r.p_kept_design)}, {"p_reserve_kept_check", Est(r.p_kept_check)},
+      {"flight_energy_error", Num(r.full_energy_error)}, {"p_reserve_kept_flown", Est(r.p_kept_flown)},
+      {"steps", steps}};
+  return j.dump(2) + "\n";
+}
+
+void WriteChanceRun(
+    const std::filesystem::path& dir, const ChanceConstraint& chance, const ChancePlanResult& result) {
+  std::filesystem::create_directories(dir);
+  WriteFileAtomically(dir / "chance.json", ChanceJson(chance, result));
+}
+
 }  // namespace simauv

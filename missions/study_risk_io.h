@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "endurance/chance_plan.h"
 #include "endurance/risk.h"
 #include "missions/study_reader.h"
 
@@ -52,5 +53,14 @@ struct StoredRisk {
 /// Reads dir/risk.json; nullopt-like empty (no plans) when the run has none.
 /// @throws InputError for a malformed file
 StoredRisk ReadRiskRun(const std::filesystem::path& dir);
+
+/// chance.json's text: the constraint, each backoff step, the answer's probability on the
+/// design samples and on the independent check (kWh in the keys' units).
+std::string ChanceJson(
+    const endurance::ChanceConstraint& chance, const endurance::ChancePlanResult& result);
+
+/// Writes dir/chance.json atomically.
+void WriteChanceRun(const std::filesystem::path& dir, const endurance::ChanceConstraint& chance,
+    const endurance::ChancePlanResult& result);
 
 }  // namespace simauv
