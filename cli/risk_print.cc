@@ -82,6 +82,11 @@ void PrintChance(const ChanceConstraint& c, const ChancePlanResult& r) {
     fmt::print(
         "with the closed-loop flight's energy ({:+.2f} % of the schedule's): P(reserve kept) {} %\n",
         100 * r.full_energy_error, Pct(r.p_kept_flown));
+  if (r.full_samples > 0)
+    fmt::print(
+        "full-model Monte Carlo: {} worlds flown closed loop ({} failed): P(reserve kept) {} % ({:.0f} "
+        "s wall)\n",
+        r.full_samples, r.full_failed, Pct(r.p_kept_full), r.full_wall_s);
 }
 
 }  // namespace simauv::cli

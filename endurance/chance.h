@@ -17,6 +17,10 @@ struct ChanceConstraint {
   double capacity_sd = 0.0;     ///< relative
   double hotel_cv = 0.0;
   double current_sd_mps = 0.0;
+  /// Independent check by the full closed-loop model: this many sampled worlds each flown by
+  /// optimize/flight_check.h FlyScheduleWithController (needs the vehicle's controller).
+  int full_samples = 0;
+  int threads = 0;  ///< for the full check; 0: all cores
   int max_iterations = 10;
   double tolerance = 0.002;  ///< of the usable energy: the backoff's convergence
 

@@ -2,11 +2,15 @@
 #include "endurance/chance_plan.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "endurance/risk_statistics.h"
+#include "optimize/flight_check.h"
 
 namespace simauv::endurance {
 
@@ -196,6 +200,47 @@ ChancePlanResult PlanWithChanceConstraint(const Vehicle& vehicle, const optimize
   r.p_kept_check = Kept(check);
   // With a flight check: the same samples with the route energy scaled by the closed-loop
   // flight's energy over the schedule's (one flight of the nominal world, not a flight per sample).
+  if (chance.full_samples > 0) {
+    if (!options.gains)
+      throw std::invalid_argument("chance.full_samples needs the vehicle's controller (--fly)");
+    const auto t0 = std::chrono::steady_clock::now();
+    const int n = chance.full_samples;
+    std::vector<double> margin(n);
+    std::vector<char> failed(n, 0);
+    std::atomic<int> next{0};
+    const optimize::Schedule& base = r.plan.schedule;
+    optimize::SpeedProblem solved = p;  // the environment the optimiser planned in
+    Environment env;
+    env.rho_kgpm3 = solved.water_density_kgpm3;
+    auto worker = [&] {
+      for (int j = next.fetch_add(1); j < n; j = next.fetch_add(1)) {
+        const World w = DrawWorld(chance, legs, 1, j);
+        optimize::Schedule s = base;
+        for (optimize::ScheduleNode& node : s.nodes) {
+          const double sign = node.outbound ? 1.0 : -1.0;
+          node.hotel_W *= w.hotel_factor;
+          if (node.leg < legs) {
+            node.current_along_mps += sign * w.along[node.leg];
+            node.current_cross_mps += w.cross[node.leg];
+          }
+        }
+        const optimize::FlightCheck f =
+            optimize::FlyScheduleWithController(vehicle, *options.gains, env, r.plan.battery, s);
+        failed[j] = f.ok ? 0 : 1;
+        margin[j] = f.ok ? w.capacity_factor * usable - f.simulated_energy_J : -kInf;
+      }
+    };
+    int threads =
+        chance.threads > 0 ? chance.threads : static_cast<int>(std::thread::hardware_concurrency());
+    threads = std::clamp(threads, 1, n);
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (std::thread& t : pool) t.join();
+    r.full_samples = n;
+    for (char c : failed) r.full_failed += c;
+    r.p_kept_full = Kept(margin);
+    r.full_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
   if (r.plan.flight && r.plan.flight->ok) {
     r.full_energy_error = r.plan.flight->energy_error;
     std::vector<double> m =

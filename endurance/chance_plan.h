@@ -39,6 +39,12 @@ struct ChancePlanResult {
   double full_energy_error = std::numeric_limits<double>::quiet_NaN();
   Estimate p_kept_flown{
       std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  /// The full-model Monte Carlo (chance.full_samples worlds of the check's stream, each flown
+  /// closed loop): P(reserve kept) and how many flights failed (counted as not kept).
+  int full_samples = 0, full_failed = 0;
+  Estimate p_kept_full{
+      std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  double full_wall_s = 0;  ///< not written to files
 };
 
 /// The route energy of `schedule` in a world where the hotel load is `hotel_factor` times

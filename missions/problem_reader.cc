@@ -305,6 +305,11 @@ SpeedProblemFile ReadSpeedProblem(const std::filesystem::path& file) {
       if (*x != std::floor(*x)) ch->Fail("seed", "a whole number >= 0");
       c.seed = static_cast<unsigned long long>(*x);
     }
+    if (auto x = OptionalPlain(*ch, "full_samples", Interval::Closed(0, 1e6))) {
+      if (*x != std::floor(*x))
+        ch->Fail("full_samples", "a whole number of full-model flights in [0, 1e6]");
+      c.full_samples = static_cast<int>(*x);
+    }
     if (auto x = OptionalPlain(*ch, "capacity_sd", Interval::ClosedOpen(0, 0.5))) c.capacity_sd = *x;
     if (auto x = OptionalPlain(*ch, "hotel_cv", Interval::ClosedOpen(0, 2))) c.hotel_cv = *x;
     if (auto x = OptionalPlain(*ch, "current_sd_mps", Interval::ClosedOpen(0, 5))) c.current_sd_mps = *x;

@@ -207,7 +207,8 @@ std::string ChanceJson(const ChanceConstraint& c, const ChancePlanResult& r) {
       {"energy_kWh", Num(r.plan.schedule.energy_J / kJPerKWh)},
       {"p_reserve_kept_design", Est(r.p_kept_design)}, {"p_reserve_kept_check", Est(r.p_kept_check)},
       {"flight_energy_error", Num(r.full_energy_error)}, {"p_reserve_kept_flown", Est(r.p_kept_flown)},
-      {"steps", steps}};
+      {"full_samples", r.full_samples}, {"full_failed", r.full_failed},
+      {"p_reserve_kept_full", Est(r.p_kept_full)}, {"steps", steps}};
   return j.dump(2) + "\n";
 }
 

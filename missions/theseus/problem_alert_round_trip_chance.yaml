@@ -23,3 +23,4 @@ route:
     - {name: home across the current, length_km: 60, current_along_mps: 0.15, depth_m: 250, payload_kg: 0}
     - {name: home to the camp, length_km: 60, depth_m: 150, payload_kg: 0}
 chance: {probability: 0.95, samples: 2000, seed: 16, capacity_sd: 0.03, hotel_cv: 0.10, current_sd_mps: 0.05}
+# With --fly, add full_samples: N to fly N of the check's worlds closed loop (about 2 s of CPU each).
