@@ -1,5 +1,8 @@
 simauv_add_library(endurance)
 target_link_libraries(simauv_endurance PUBLIC simauv_core PRIVATE simauv_optimize Threads::Threads)
+# missions/ reads and writes endurance's types (study_reader, study_risk_io) and calls their
+# checks and names (Distribution::IsValid, LawName): it links the library, not only its headers.
+target_link_libraries(simauv_missions PUBLIC simauv_endurance)
 
 # MPI (optional): `mpirun -n N simauv endurance STUDY.yaml` splits a risk study's samples
 # across ranks (endurance/README.md §9).  Without MPI the stub says it is absent.
