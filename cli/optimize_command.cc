@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "cli/command.h"
 #include "cli/flag_checks.h"
@@ -14,7 +15,10 @@
 #include "missions/input_error.h"
 #include "missions/problem_reader.h"
 #include "missions/schedule_io.h"
+#include "missions/study_risk_io.h"
 #include "missions/vehicle_reader.h"
+#include "endurance/chance_plan.h"
+#include "cli/risk_print.h"
 #include "optimize/plan.h"
 
 namespace simauv::cli {
@@ -74,7 +78,10 @@ int RunOptimize(const OptimizeArgs& a) {
   ProgressBar bar;
   const bool tty = p.fly != FlightCheckChoice::kNone && isatty(fileno(stderr)) != 0;
   if (tty) p.flight_progress = [&bar](double fraction) { bar.Draw(fraction); };
-  const PlanResult r = PlanSchedule(vehicle, file.problem, p);
+  // A chance constraint (issue 16): the backoff iteration, its answer the last schedule.
+  std::optional<endurance::ChancePlanResult> chance;
+  if (file.chance) chance = endurance::PlanWithChanceConstraint(vehicle, file.problem, p, *file.chance);
+  const PlanResult r = chance ? chance->plan : PlanSchedule(vehicle, file.problem, p);
   if (tty) bar.Clear();
   const ScheduleRecord record = MakeScheduleRecord(file, folder, vehicle.name, p, r);
   WriteScheduleRun(run_folder.staging(), record);
@@ -85,6 +92,10 @@ int RunOptimize(const OptimizeArgs& a) {
   } else {
     PrintPlan(r, file.problem.name, vehicle.name, file.problem.objective, o.solver);
     fmt::print("wrote {} and {}\n", (out / "schedule.csv").string(), (out / "summary.json").string());
+  }
+  if (chance) {
+    WriteChanceRun(out, *file.chance, *chance);
+    if (!a.json) PrintChance(*file.chance, *chance);
   }
   const Schedule& s = r.schedule;
   if (s.status == PlanStatus::kSolverFailure)
