@@ -1,6 +1,6 @@
 file(GLOB SIMAUV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(simauv ${SIMAUV_CLI_SOURCES})
 target_include_directories(simauv PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(simauv PRIVATE simauv::identify simauv::report simauv::endurance simauv::missions simauv::optimize simauv::core fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(simauv PRIVATE simauv::identify simauv::report simauv::endurance simauv::design simauv::missions simauv::optimize simauv::core fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_source_files_properties(main.cc PROPERTIES COMPILE_DEFINITIONS "SIMAUV_VERSION=\"${SIMAUV_VERSION_TEXT}\"")
 install(TARGETS simauv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

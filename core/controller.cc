@@ -100,6 +100,14 @@ void Controller::Reset(const Measurements& m, const SetPoints& sp) {
   shaped_.sog_mps = m.sog_mps;
 }
 
+void Controller::set_memory(const Memory& m) {
+  integral_ = m.integral;
+  speed_integral_ = m.speed_integral;
+  last_speed_error_ = m.last_speed_error;
+  have_last_speed_error_ = m.have_last_speed_error;
+  shaped_ = m.shaped;
+}
+
 void Controller::Update(const Measurements& m, const SetPoints& sp, double dt, ActuatorCommand* cmd) {
   // Set-point shaping: rate-limited approach to the mission's set points.
   auto approach = [](double from, double to, double max_step) {
@@ -162,9 +170,12 @@ void Controller::Update(const Measurements& m, const SetPoints& sp, double dt, A
   }
   virt_ = (without_integral + Ig * integral_).cwiseMax(-lim).cwiseMin(lim);
 
+  Eigen::Matrix<double, kNumVirtualCommands, 1> applied = virt_;
+  if (break_channel_ >= 0 && break_channel_ < kNumVirtualCommands)
+    applied(break_channel_) = break_value_;
   const auto& mix = vehicle_.mixing[gains_.mode];
   for (std::size_t i = 0; i < vehicle_.planes.size(); ++i) {
-    const double d = mix.row(static_cast<int>(i)).dot(virt_);
+    const double d = mix.row(static_cast<int>(i)).dot(applied);
     const double pl = vehicle_.planes[i].max_deflection_rad;
     cmd->plane_rad[i] = std::clamp(d, -pl, pl);
   }
@@ -173,6 +184,7 @@ void Controller::Update(const Measurements& m, const SetPoints& sp, double dt, A
   const double rpm_max = vehicle_.propulsion.motor_speed_max_rpm / vehicle_.propulsion.gear_ratio;
   if (!shaped_.speed_control) {
     cmd->rpm = std::clamp(shaped_.rpm, 0.0, rpm_max);
+    ApplyRpmBreak(cmd);
     return;
   }
   const double e = shaped_.sog_mps - m.sog_mps;
@@ -189,6 +201,12 @@ void Controller::Update(const Measurements& m, const SetPoints& sp, double dt, A
     speed_integral_ = std::clamp(
         speed_integral_ + e * dt, -gains_.speed_integrator_limit_m, gains_.speed_integrator_limit_m);
   cmd->rpm = std::clamp(ff + pd + gains_.speed_ki_rpm_per_m * speed_integral_, 0.0, rpm_max);
+  ApplyRpmBreak(cmd);
+}
+
+void Controller::ApplyRpmBreak(ActuatorCommand* cmd) {
+  computed_rpm_ = cmd->rpm;
+  if (break_channel_ == kBreakPropeller) cmd->rpm = break_value_;
 }
 
 }  // namespace simauv

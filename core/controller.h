@@ -103,13 +103,40 @@ class Controller {
   /// the time since the previous tick.  Tank and payload fields of `cmd` are left alone.
   void Update(const Measurements& m, const SetPoints& sp, double dt_s, ActuatorCommand* cmd);
 
+  /// Everything the control computer remembers between ticks: the integrators, the speed
+  /// loop's last error and the set-point shapers.  Read and restored by the closed-loop
+  /// linearisation (design/closed_loop.h), which perturbs it like any other state.
+  struct Memory {
+    Eigen::Matrix<double, kNumChannels, 1> integral = Eigen::Matrix<double, kNumChannels, 1>::Zero();
+    double speed_integral = 0, last_speed_error = 0;
+    bool have_last_speed_error = false;
+    SetPoints shaped;
+  };
+  Memory memory() const {
+    return {integral_, speed_integral_, last_speed_error_, have_last_speed_error_, shaped_};
+  }
+  void set_memory(const Memory& m);
+
+  /// Opens one loop for analysis: from now on virtual command `channel` (VirtualCommand), or
+  /// the propeller's rpm (kBreakPropeller), is `value` instead of what the law computes;
+  /// virtual_command() and computed_rpm() still report what the law computed, so (injected
+  /// -> computed) is the loop's transfer.  channel < 0 closes it again.
+  static constexpr int kBreakPropeller = kNumVirtualCommands;
+  void BreakLoop(int channel, double value) {
+    break_channel_ = channel;
+    break_value_ = value;
+  }
+
   /// The set points after shaping (what the loops actually track) and the last outputs.
   const SetPoints& shaped() const { return shaped_; }
   const Eigen::Matrix<double, kNumVirtualCommands, 1>& virtual_command() const { return virt_; }
   double FeedForwardRpm(double stw_mps) const;
   const ControllerGains& gains() const { return gains_; }
+  double computed_rpm() const { return computed_rpm_; }
 
  private:
+  void ApplyRpmBreak(ActuatorCommand* cmd);
+
   const Vehicle& vehicle_;
   ControllerGains gains_;
   std::vector<double> ff_speed_, ff_rpm_;
@@ -119,6 +146,8 @@ class Controller {
   double speed_integral_ = 0, last_speed_error_ = 0;
   bool have_last_speed_error_ = false;
   SetPoints shaped_;
+  int break_channel_ = -1;
+  double break_value_ = 0, computed_rpm_ = 0;
 };
 
 /// Feed-forward table: rpm that holds each speed in steady level flight in still water,

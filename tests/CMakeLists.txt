@@ -14,7 +14,7 @@ foreach(src ${SIMAUV_TEST_SOURCES})
   add_executable(${name} ${src})
   # Every test links every library: a test lives where the file it tests lives
   # (tests/<folder>/<file>_test.cc for <folder>/<file>.cc), whatever that file's readers fill.
-  target_link_libraries(${name} PRIVATE simauv_report simauv_identify simauv_endurance simauv_optimize
+  target_link_libraries(${name} PRIVATE simauv_report simauv_identify simauv_endurance simauv_design simauv_optimize
                         simauv_missions simauv_core Ceres::ceres GTest::gtest_main)
   set(test_prefix "")
   if(src MATCHES "/tests/optimize/")

@@ -1,0 +1,2 @@
+simauv_add_library(design)
+target_link_libraries(simauv_design PUBLIC simauv_core PRIVATE fmt::fmt)
