@@ -65,6 +65,8 @@ void BM_EffectSearchThirtyMinutes10HzFourRunsOneCore(benchmark::State& state) {
   }
   LogFitOptions fo;
   fo.num_threads = 1;
+  // SIMAUV_BENCH_INPUT_DRAWS=0: without the input-noise propagation (the cost of the draws).
+  if (const char* d = std::getenv("SIMAUV_BENCH_INPUT_DRAWS")) fo.input_noise_draws = std::atoi(d);
   const LogProblem P(v, Environment{}, log.runs, fo);
   for (auto _ : state) {
     EffectSearchOptions eo;

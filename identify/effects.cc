@@ -158,6 +158,22 @@ bool OneClock(const LogProblem& P) {
   return true;
 }
 
+// Why the runs' t_s cannot be one clock (empty when they can): the first pair out of order.
+// LoggedRun carries no absolute time (the log format has t_s alone), so runs that each
+// restart at 0 cannot be put on one clock here.
+std::string WhyNotOneClock(const LogProblem& P) {
+  const std::vector<LoggedRun>& runs = P.runs();
+  for (std::size_t r = 1; r < runs.size(); ++r)
+    if (!runs[r].t_s.empty() && !runs[r - 1].t_s.empty() &&
+        runs[r].t_s.front() <= runs[r - 1].t_s.back())
+      return fmt::format(
+          "not considered: {} starts at t = {:.1f} s, before {} ended at {:.1f} s, so the runs' t_s are "
+          "not one clock (each restarts?) and the log carries no absolute time; log every run on one "
+          "clock (e.g. seconds of the trials day) to look for a tide",
+          runs[r].label, runs[r].t_s.front(), runs[r - 1].label, runs[r - 1].t_s.back());
+  return "";
+}
+
 bool IsCurrent(const ParameterDef& d) {
   return d.kind == ParameterKind::kCurrentNorth || d.kind == ParameterKind::kCurrentEast;
 }
@@ -525,6 +541,17 @@ LogEffectSearch SearchLogEffects(
   if (!out.base.ok || o.max_effects == 0) return out;
   std::array<double, kNumLogChannels> sigma = out.base.sigma;
   out.sigma_rounds.push_back(sigma);
+  // Said plainly: a tide the runs' clock cannot carry (round 0: before the search).
+  for (const CandidateEffect& c : CandidateLibrary())
+    if (c.name.rfind("tide", 0) == 0 && Considered(c, o)) {
+      const std::string why_not = WhyNotOneClock(P);
+      if (!why_not.empty()) {
+        EffectDecision dec;
+        dec.effect = c.name;
+        dec.reason = why_not;
+        out.decisions.push_back(dec);
+      }
+    }
   auto progress = [&](const std::string& line) {
     if (o.progress) o.progress(line);
   };

@@ -14,8 +14,11 @@ namespace {
 
 constexpr Channel kNeed[] = {kChU, kChV, kChW, kChP, kChQ, kChR, kChRoll, kChPitch, kChDepth};
 
-// Savitzky-Golay value (parabola) of the body velocities at sample `k`, over +-half.
-Vec6T<double> SmoothedNu(const LoggedRun& r, std::size_t k, double half) {
+// Savitzky-Golay value (parabola) of the body velocities at sample `k`, over +-half; the
+// water-speed channels divided by the speed log's scale factor (measured = k_s true).
+Vec6T<double> SmoothedNu(const LoggedRun& r, std::size_t k, double half, double speed_scale) {
+  const Vec6T<double> unscale =
+      (Vec6T<double>() << 1 / speed_scale, 1 / speed_scale, 1 / speed_scale, 1, 1, 1).finished();
   std::size_t a = k, b = k;
   while (a > 0 && r.t_s[a - 1] >= r.t_s[k] - half) --a;
   while (b + 1 < r.size() && r.t_s[b + 1] <= r.t_s[k] + half) ++b;
@@ -23,7 +26,7 @@ Vec6T<double> SmoothedNu(const LoggedRun& r, std::size_t k, double half) {
   const int m = static_cast<int>(b - a + 1);
   if (m < 4) {
     for (int i = 0; i < 6; ++i) out(i) = r.y[kChU + i][k];
-    return out;
+    return out.cwiseProduct(unscale);
   }
   Eigen::MatrixXd V(m, 3), Y(m, 6);
   for (int j = 0; j < m; ++j) {
@@ -35,7 +38,7 @@ Vec6T<double> SmoothedNu(const LoggedRun& r, std::size_t k, double half) {
   }
   const Eigen::MatrixXd C = V.colPivHouseholderQr().solve(Y);
   for (int i = 0; i < 6; ++i) out(i) = C(0, i);
-  return out;
+  return out.cwiseProduct(unscale);
 }
 
 }  // namespace
@@ -81,20 +84,24 @@ InverseData SmoothTrajectory(const std::vector<LoggedRun>& runs, const Vehicle& 
     std::vector<double> sorted = dts;
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
     const double dt = sorted[sorted.size() / 2];
-    // The state at sample k, measured (offset = 0) or predicted (offset = the residual).
+    // The state at sample k, measured (offset = 0) or predicted (offset = the residual); the
+    // sensors' scale factors taken out (measured = k true: speed log, depth sensor,
+    // tachometer), as the fit's measurement equation puts them in.
+    const double ks = sensors.speed_scale, kz = sensors.depth_scale, kn = sensors.rpm_scale;
     auto state = [&](std::size_t k, bool use_pred, StateVector<double>* x, ActuatorCommand* cmd) {
       auto y = [&](Channel ch) { return r.y[ch][k] + (use_pred ? (*pred)[ch][k] : 0.0); };
       *x = StateVector<double>::Zero();
-      for (int i = 0; i < 6; ++i) (*x)(I::kU + i) = y(static_cast<Channel>(kChU + i));
-      (*x)(I::kDown) = y(kChDepth);
+      for (int i = 0; i < 6; ++i)
+        (*x)(I::kU + i) = y(static_cast<Channel>(kChU + i)) / (i < 3 ? ks : 1.0);
+      (*x)(I::kDown) = y(kChDepth) / kz;
       x->segment<4>(I::kQw) =
           QuaternionFromEulerT<double>(y(kChRoll) - sensors.roll, y(kChPitch) - sensors.pitch, 0.0);
       for (std::size_t i = 0; i < np; ++i) {
         (*x)(I::kDelta + static_cast<int>(i)) = r.plane_rad[i][k];
         cmd->plane_rad[i] = r.plane_rad[i][k];
       }
-      (*x)(I::kPropN) = r.rpm[k] / 60.0;
-      cmd->rpm = r.rpm[k];
+      (*x)(I::kPropN) = r.rpm[k] / kn / 60.0;
+      cmd->rpm = r.rpm[k] / kn;
       (*x)(I::kFore) = r.fore_kg.empty() ? vehicle.mass.fore.initial_fill_kg : r.fore_kg[k];
       (*x)(I::kAft) = r.aft_kg.empty() ? vehicle.mass.aft.initial_fill_kg : r.aft_kg[k];
       cmd->payload_kg = r.payload_kg.empty() ? -1.0 : r.payload_kg[k];
@@ -113,7 +120,7 @@ InverseData SmoothTrajectory(const std::vector<LoggedRun>& runs, const Vehicle& 
       s.run = static_cast<int>(ri);
       s.T = r.t_s[b] - r.t_s[a];
       s.t_s = 0.5 * (r.t_s[a] + r.t_s[b]);
-      s.dnu = SmoothedNu(r, b, half) - SmoothedNu(r, a, half);
+      s.dnu = SmoothedNu(r, b, half, ks) - SmoothedNu(r, a, half, ks);
       bool ok = !gap && s.T > 0;
       s.has_pred = pred != nullptr;
       for (std::size_t k = a; k <= b && ok; ++k) {

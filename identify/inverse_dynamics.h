@@ -46,7 +46,8 @@ struct InverseData {
 
 /// Cuts every run into windows of `window_s` starting `interval_s` apart, with the logged u v
 /// w p q r, roll and pitch (less `sensors`: measured = true + offset), depth, plane angles,
-/// rpm and tank water at each sample.  Needs u v w p q r roll pitch depth logged; otherwise
+/// rpm and tank water at each sample; u v w, depth and rpm divided by `sensors`' scale
+/// factors (speed log, depth sensor, tachometer: measured = k true).  Needs u v w p q r roll pitch depth logged; otherwise
 /// `skipped` says which.
 ///
 /// `predicted` (may be null): the output-error fit's residuals (predicted - measured) of the

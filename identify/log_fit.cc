@@ -11,9 +11,11 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <random>
 #include <stdexcept>
 
 #include "identify/prior_cost.h"
+#include "identify/residual_analysis.h"
 #include "identify/rigid_body_rk4.h"
 
 namespace simauv::identify {
@@ -32,7 +34,42 @@ bool LogFitOptions::IsValid(std::string* why) const {
   if (num_threads < 1) return fail("num_threads must be >= 1");
   for (double s : sigma)
     if (!std::isfinite(s)) return fail("channel sigmas must be finite (<= 0: estimate)");
+  if (input_noise_draws < 0) return fail("input_noise_draws must be >= 0");
+  if (!std::isfinite(rpm_noise) || !std::isfinite(plane_noise_rad))
+    return fail("input noise sigmas must be finite (< 0: estimate)");
   return true;
+}
+
+namespace {
+
+// Robust white-noise sigma of a series' high-frequency part: second differences of white
+// noise have variance 6 sigma^2, a smooth signal's are near zero; the median absolute value
+// ignores the few corners (a plane reaching its rate limit, a speed step).
+double SecondDifferenceNoise(const std::vector<const std::vector<double>*>& series) {
+  std::vector<double> d;
+  for (const auto* x : series)
+    for (std::size_t j = 2; j < x->size(); ++j)
+      d.push_back(std::abs((*x)[j] - 2 * (*x)[j - 1] + (*x)[j - 2]));
+  if (d.size() < 8) return 0.0;
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return 1.4826 * d[d.size() / 2] / std::sqrt(6.0);
+}
+
+}  // namespace
+
+InputNoise EstimateInputNoise(const std::vector<LoggedRun>& runs) {
+  InputNoise n;
+  std::vector<const std::vector<double>*> rpm;
+  std::size_t planes = 0;
+  for (const LoggedRun& r : runs) rpm.push_back(&r.rpm), planes = std::max(planes, r.plane_rad.size());
+  n.rpm = SecondDifferenceNoise(rpm);
+  for (std::size_t i = 0; i < planes; ++i) {
+    std::vector<const std::vector<double>*> x;
+    for (const LoggedRun& r : runs)
+      if (i < r.plane_rad.size()) x.push_back(&r.plane_rad[i]);
+    n.plane_rad.push_back(SecondDifferenceNoise(x));
+  }
+  return n;
 }
 
 std::array<double, kNumLogChannels> DefaultChannelSigma() {
@@ -80,6 +117,7 @@ struct LogProblem::Impl {
   long dropped = 0;
   /// Mid-time of all runs (the log's clock): a tide's reference time.
   double t_mid_s = 0;
+  InputNoise input_noise;  ///< of the logged inputs (given or estimated model-free)
 
   InputSample InputAt(const LoggedRun& r, double t) const {
     const auto it = std::upper_bound(r.t_s.begin(), r.t_s.end(), t);
@@ -197,11 +235,13 @@ struct SegmentCost {
   std::vector<double> theta_const;  // used when the parameters are not a block
   bool theta_block;
   std::array<double, kNumLogChannels> inv_sigma;
-  const std::vector<double>* weight;  // may be null
+  const std::vector<double>* weight;         // may be null
+  const std::vector<Step>* steps = nullptr;  // inputs other than the segment's (perturbed)
 
   template <typename T>
   bool operator()(T const* const* p, T* res) const {
     const Segment& S = P->segs[seg];
+    const std::vector<Step>& St = steps ? *steps : S.steps;
     const LoggedRun& run = P->runs[S.run];
     VehicleT<T> v = P->vehicle.template Cast<T>();
     // The current's reference time (a tide) is the logs' mid-time on the logs' clock, for the
@@ -215,21 +255,21 @@ struct SegmentCost {
       ApplyParameters<T>(*defs, th.data(), S.run, P->tow_z, &v, &env, &off);
     }
     const T n_factor = T(1.0) / off.rpm_scale;  // true shaft speed = logged / tachometer scale
-    const std::size_t nodes = S.steps.size() + 1;
+    const std::size_t nodes = St.size() + 1;
     std::vector<RigidState<T>> X(nodes), F(nodes);
     X[0] = RigidFromStart<T>(p[0]);
-    for (std::size_t k = 0; k < S.steps.size(); ++k) {
-      const Step& st = S.steps[k];
+    for (std::size_t k = 0; k < St.size(); ++k) {
+      const Step& st = St[k];
       F[k] = RigidDerivative<T>(v, env, X[k], st.in0, n_factor);
       X[k + 1] = Rk4Step<T>(v, env, X[k], F[k], st.in0, st.mid, st.in1, st.h, n_factor);
     }
-    F[nodes - 1] = RigidDerivative<T>(v, env, X[nodes - 1], S.steps.back().in1, n_factor);
+    F[nodes - 1] = RigidDerivative<T>(v, env, X[nodes - 1], St.back().in1, n_factor);
     int r = 0;
     for (int j = 0; j < S.count; ++j) {
       const int nd = S.node[j];
       const double tau = S.tau[j];
       const RigidState<T> xs =
-          tau == 0.0 ? X[nd] : Hermite<T>(X[nd], F[nd], X[nd + 1], F[nd + 1], S.steps[nd].h, tau);
+          tau == 0.0 ? X[nd] : Hermite<T>(X[nd], F[nd], X[nd + 1], F[nd + 1], St[nd].h, tau);
       const std::size_t sample = static_cast<std::size_t>(S.first + j);
       for (int c : S.channels) {
         T d = (c == kChSog ? PredictChannel<T>(c, xs, env.AtTime(run.t_s[sample]), off)
@@ -268,6 +308,8 @@ struct Accumulated {
   Eigen::MatrixXd S;
   Eigen::VectorXd g;
   Eigen::MatrixXd M;  ///< the sandwich's meat J~' Omega J~ (when asked for)
+  /// The propagated meat: model-free output noise plus the input noise's draws (when asked).
+  Eigen::MatrixXd M_prop;
 };
 
 // The row layout of the Jacobian for the sandwich covariance: per active segment its rows
@@ -275,6 +317,11 @@ struct Accumulated {
 struct NoiseColour {
   std::vector<int> rows, channels;
   std::vector<std::vector<double>> phi;  // per active segment, per channel of the segment
+  // The propagated covariance: per active segment and channel, the model-free output noise
+  // as a variance in whitened units and its AR(1) coefficient; per active segment, the
+  // whitened residual change of each input-noise draw (empty: none).
+  std::vector<std::vector<double>> out_var, out_phi;
+  std::vector<std::vector<std::vector<double>>> draws;
 };
 
 // Reduces the CRS Jacobian J (columns: 12 per active segment, then np parameters) and the
@@ -296,8 +343,8 @@ Accumulated Reduce(const ceres::CRSMatrix& J, const std::vector<double>& res, in
   Eigen::VectorXd gb = Eigen::VectorXd::Zero(p);
   const int theta0 = 12 * nseg;
   if (per_run)
-    per_run->assign(
-        nruns, Accumulated{Eigen::MatrixXd::Zero(p, p), Eigen::VectorXd::Zero(p), Eigen::MatrixXd()});
+    per_run->assign(nruns, Accumulated{Eigen::MatrixXd::Zero(p, p), Eigen::VectorXd::Zero(p),
+                               Eigen::MatrixXd(), Eigen::MatrixXd()});
   Eigen::Matrix<double, 12, 1> a;
   Eigen::VectorXd b(p);
   for (int row = 0; row < J.num_rows; ++row) {
@@ -359,11 +406,16 @@ Accumulated Reduce(const ceres::CRSMatrix& J, const std::vector<double>& res, in
     // projected out.  With AR(1) noise of coefficient phi along each channel's samples,
     // Cov(r_t, r_s) = phi^|t-s|, so M = sum_t jt jt' + jt qt' + qt jt', qt = phi (q_{t-1} + j_{t-1}).
     out.M = Eigen::MatrixXd::Zero(p, p);
+    out.M_prop = Eigen::MatrixXd::Zero(p, p);
+    const bool prop = !colour->out_var.empty();
     int row = 0;
     for (int s = 0; s < nseg; ++s) {
       const Eigen::MatrixXd AB = Ainvs[s] * B[s];  // 12 x p
       const int nc = colour->channels[s];
       std::vector<Eigen::VectorXd> q(nc, Eigen::VectorXd::Zero(p)), prev(nc, Eigen::VectorXd::Zero(p));
+      std::vector<Eigen::VectorXd> qo(nc, Eigen::VectorXd::Zero(p));
+      const std::size_t nd = prop ? colour->draws[s].size() : 0;
+      std::vector<Eigen::VectorXd> dk(nd, Eigen::VectorXd::Zero(p));
       Eigen::VectorXd jt(p);
       for (int i = 0; i < colour->rows[s]; ++i, ++row) {
         a.setZero();
@@ -378,9 +430,78 @@ Accumulated Reduce(const ceres::CRSMatrix& J, const std::vector<double>& res, in
         jt.noalias() = b - AB.transpose() * a;
         q[ci] = colour->phi[s][ci] * (q[ci] + prev[ci]);
         out.M.noalias() += jt * jt.transpose() + jt * q[ci].transpose() + q[ci] * jt.transpose();
+        if (prop) {
+          // Output noise: the same AR(1) sum with the model-free phi and variance.
+          qo[ci] = colour->out_phi[s][ci] * (qo[ci] + prev[ci]);
+          out.M_prop.noalias() +=
+              colour->out_var[s][ci] *
+              (jt * jt.transpose() + jt * qo[ci].transpose() + qo[ci] * jt.transpose());
+          for (std::size_t d = 0; d < nd; ++d) dk[d] += jt * colour->draws[s][d][i];
+        }
         prev[ci] = jt;
       }
+      // Input noise: E[d d'] per segment (the draws of different segments are independent,
+      // so their cross terms vanish in expectation and are left out).
+      for (std::size_t d = 0; d < nd; ++d) out.M_prop.noalias() += dk[d] * dk[d].transpose() / nd;
     }
+  }
+  return out;
+}
+
+// The whitened residual change of segment `k` under `draws` seeded draws of the input noise
+// (white, per logged sample: rpm and each plane), the segment's start state and the
+// parameters held at the fit's values: samples of S_u du, whose outer products average to
+// S_u Q_u S_u' (the errors-in-variables part of the covariance).
+std::vector<std::vector<double>> InputNoiseDraws(const LogProblem::Impl& P, int k,
+    const std::vector<ParameterDef>* defs, const std::vector<double>& s,
+    const std::array<double, 12>& x0, const std::array<double, kNumLogChannels>& inv_sigma, int draws) {
+  const Segment& S = P.segs[k];
+  const LoggedRun& r = P.runs[S.run];
+  std::vector<std::vector<double>> out;
+  const InputNoise& q = P.input_noise;
+  bool any = q.rpm > 0;
+  for (double v : q.plane_rad) any = any || v > 0;
+  if (draws <= 0 || !any) return out;
+  auto slice = [&](const std::vector<double>& v) {
+    return v.size() < r.size() ? v
+                               : std::vector<double>(v.begin() + S.first, v.begin() + S.first + S.count);
+  };
+  LoggedRun sub;
+  sub.t_s = slice(r.t_s);
+  sub.rpm = slice(r.rpm);
+  for (const auto& pl : r.plane_rad) sub.plane_rad.push_back(slice(pl));
+  sub.fore_kg = slice(r.fore_kg);
+  sub.aft_kg = slice(r.aft_kg);
+  sub.payload_kg = slice(r.payload_kg);
+  auto steps_of = [&](const LoggedRun& in) {
+    std::vector<Step> st = S.steps;
+    for (Step& x : st) {
+      x.in0 = P.InputAt(in, x.in0.t_s);
+      x.mid = P.InputAt(in, x.mid.t_s);
+      x.in1 = P.InputAt(in, x.in1.t_s);
+    }
+    return st;
+  };
+  SegmentCost f{&P, k, defs, s, false, inv_sigma, nullptr};
+  const double* blocks[1] = {x0.data()};
+  const std::vector<Step> base_steps = steps_of(sub);
+  f.steps = &base_steps;
+  std::vector<double> base(S.num_residuals), res(S.num_residuals);
+  f(blocks, base.data());
+  std::mt19937_64 rng(0x5eedULL + 7919ULL * static_cast<unsigned long long>(k));
+  std::normal_distribution<double> n01(0.0, 1.0);
+  for (int d = 0; d < draws; ++d) {
+    LoggedRun pert = sub;
+    if (q.rpm > 0)
+      for (double& v : pert.rpm) v += q.rpm * n01(rng);
+    for (std::size_t i = 0; i < pert.plane_rad.size() && i < q.plane_rad.size(); ++i)
+      if (q.plane_rad[i] > 0)
+        for (double& v : pert.plane_rad[i]) v += q.plane_rad[i] * n01(rng);
+    const std::vector<Step> st = steps_of(pert);
+    f.steps = &st;
+    f(blocks, res.data());
+    for (int i = 0; i < S.num_residuals; ++i) res[i] -= base[i];
+    out.push_back(res);
   }
   return out;
 }
@@ -399,6 +520,11 @@ LogProblem::LogProblem(const Vehicle& vehicle, const Environment& environment,
   impl_->opt = options;
   impl_->tow_z = TowPointZ(vehicle);
   impl_->Build();
+  InputNoise& q = impl_->input_noise;
+  q = EstimateInputNoise(impl_->runs);
+  if (options.rpm_noise >= 0) q.rpm = options.rpm_noise;
+  if (options.plane_noise_rad >= 0)
+    for (double& v : q.plane_rad) v = options.plane_noise_rad;
 }
 
 LogProblem::~LogProblem() = default;
@@ -601,7 +727,8 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
   std::vector<int> keep;
   for (int k = 0; k < na; ++k)
     if (k >= np ? (!all[k].per_run || run_active(all[k].run)) : free[k]) keep.push_back(k);
-  Eigen::MatrixXd sandwich;  // covariance of the kept s with coloured residuals (fits only)
+  Eigen::MatrixXd sandwich;    // covariance of the kept s with coloured residuals (fits only)
+  Eigen::MatrixXd propagated;  // ... with model-free output noise and input noise (fits only)
   if (!keep.empty()) {
     ceres::Problem::Options eo_opts;
     ceres::Problem ep(eo_opts);
@@ -643,6 +770,56 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
         std::vector<double> phi;
         for (int c : S.channels) phi.push_back(std::clamp(out.rho1_channel[c], 0.0, 0.99));
         colour.phi.push_back(phi);
+      }
+    }
+    // The propagated covariance of a fit: each channel's model-free output noise (the
+    // residual's short-lag variogram, whitened units), and the input noise's draws.
+    const bool propagate = !extra_for_score && solve && P.opt.input_noise_draws > 0;
+    if (propagate) {
+      out.input_noise = P.input_noise;
+      for (std::size_t i = 0; i < active.size(); ++i)
+        colour.draws.push_back(InputNoiseDraws(
+            P, active[i], &out.defs, s, x0[active[i]], inv_sigma, P.opt.input_noise_draws));
+      // The input noise's response is slow: in the residual's variogram it reads as an AR(1)
+      // of high phi and would be counted twice.  Its own variogram (the draws', pooled as the
+      // residual's) is taken out first: E[D_k] = D_out,k + D_in,k, the two independent.
+      constexpr int kLags = 10;
+      std::array<std::vector<double>, kNumLogChannels> d_in_sum, d_in_cnt;
+      for (auto& v : d_in_sum) v.assign(kLags + 1, 0.0);
+      for (auto& v : d_in_cnt) v.assign(kLags + 1, 0.0);
+      for (std::size_t i = 0; i < active.size(); ++i) {
+        const Segment& S = P.segs[active[i]];
+        const int nc = static_cast<int>(S.channels.size());
+        for (const std::vector<double>& dr : colour.draws[i])
+          for (int ci = 0; ci < nc; ++ci) {
+            const int c = S.channels[ci];
+            for (int k = 1; k <= kLags; ++k)
+              for (int j = k; j < S.count; ++j) {
+                const double e = dr[j * nc + ci] - dr[(j - k) * nc + ci];
+                d_in_sum[c][k] += e * e;
+                d_in_cnt[c][k] += 1;
+              }
+          }
+      }
+      std::array<double, kNumLogChannels> var{}, phi_out{};
+      for (int c = 0; c < kNumLogChannels; ++c) {
+        if (channel_series[c].empty()) continue;
+        std::vector<double> D = Variogram(channel_series[c], kLags);
+        if (!D.empty())
+          for (int k = 1; k <= kLags; ++k)
+            if (d_in_cnt[c][k] > 0) D[k] = std::max(0.0, D[k] - d_in_sum[c][k] / d_in_cnt[c][k]);
+        const auto [sg, ph] = VariogramNoiseOf(D);
+        // Too few samples for the variogram: the residual itself, white at its lag-1.
+        var[c] = sg > 0 ? sg * sg : 1.0;
+        phi_out[c] = sg > 0 ? ph : std::clamp(out.rho1_channel[c], 0.0, 0.99);
+        out.noise_channel[c] = std::sqrt(var[c]) * sigma[c];
+        out.noise_phi_channel[c] = phi_out[c];
+      }
+      for (std::size_t i = 0; i < active.size(); ++i) {
+        std::vector<double> v, ph;
+        for (int c : P.segs[active[i]].channels) v.push_back(var[c]), ph.push_back(phi_out[c]);
+        colour.out_var.push_back(v);
+        colour.out_phi.push_back(ph);
       }
     }
     Accumulated acc = Reduce(J, res, static_cast<int>(active.size()), fixed, keep, na,
@@ -689,6 +866,15 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
       // Sandwich covariance S^+ M S^+ (the priors' information is in S, not in M).
       const Eigen::MatrixXd& V = out.identifiability.covariance;
       if (V.rows() == acc.M.rows() && V.rows() > 0) sandwich = V * acc.M * V;
+      if (V.rows() == acc.M_prop.rows() && V.rows() > 0 && !colour.out_var.empty()) {
+        // The priors' residuals are unit-variance too: their information is in the meat.
+        Eigen::MatrixXd Mp = acc.M_prop;
+        for (std::size_t i = 0; i < pidx.size(); ++i) {
+          const auto it = std::find(keep.begin(), keep.end(), pidx[i]);
+          if (it != keep.end()) Mp(it - keep.begin(), it - keep.begin()) += 1.0 / (psig[i] * psig[i]);
+        }
+        propagated = V * Mp * V;
+      }
     }
   }
   const double inflate =
@@ -712,6 +898,14 @@ static LogFitResult FitImpl(const LogProblem::Impl& P, const std::vector<Paramet
       const double sw = sandwich.rows() > q ? std::sqrt(std::max(0.0, sandwich(q, q))) : 0.0;
       // The coloured-noise (AR(1) per channel) sigma; never below the white one.
       fp.sigma_sandwich = std::isfinite(sg) ? std::max(fp.sigma, defs[k].FileSigma(sw)) : fp.sigma;
+      if (propagated.rows() > q)
+        fp.sigma_propagated = std::isfinite(sg)
+                                  ? defs[k].FileSigma(std::sqrt(std::max(0.0, propagated(q, q))))
+                                  : std::numeric_limits<double>::infinity();
+      // The sigma the search, the report and the corrected folder use: the propagated one,
+      // never below the pooled N_eff inflation (a guard should the variogram fall short).
+      if (std::isfinite(fp.sigma_propagated))
+        fp.sigma_inflated = std::max(fp.sigma_inflated, fp.sigma_propagated);
     }
     out.parameters.push_back(fp);
   }

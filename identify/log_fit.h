@@ -29,12 +29,28 @@ struct LogFitOptions {
   int max_iterations = 40;
   int num_threads = 2;
   IdentifiabilityOptions identifiability;
+  /// Errors in the inputs (issue 11): the logged plane angles and rpm carry sensor noise the
+  /// fit flies as exact.  Each fit propagates it into `sigma_propagated` by this many seeded
+  /// draws of the input noise per segment (0: not propagated).
+  int input_noise_draws = 8;
+  /// Input noise sigmas (rev/min; rad, every plane); < 0: estimated model-free from the
+  /// logged inputs (`EstimateInputNoise`); 0: the inputs are exact.
+  double rpm_noise = -1, plane_noise_rad = -1;
 
   bool IsValid(std::string* why) const;
 };
 
 /// Default sigma of each channel before it is estimated (SI): a starting weight only.
 std::array<double, kNumLogChannels> DefaultChannelSigma();
+
+/// Model-free white-noise sigma of the logged inputs (SI: rev/min, rad per plane): the
+/// high-frequency part, 1.4826 MAD(second differences) / sqrt(6) pooled over the runs (a
+/// smooth signal's second difference is near zero; white noise's has variance 6 sigma^2).
+struct InputNoise {
+  double rpm = 0;
+  std::vector<double> plane_rad;  ///< per plane of LoggedRun::plane_rad
+};
+InputNoise EstimateInputNoise(const std::vector<LoggedRun>& runs);
 
 /// Error statistics of one channel (SI): residual = predicted - measured.
 struct ChannelStats {
@@ -54,10 +70,17 @@ struct RunResiduals {
 /// A fitted parameter in file units.
 struct FittedParameter {
   std::string label, unit;
-  /// sigma: white noise (S^-1); sigma_inflated: sigma sqrt(N / N_eff), the pooled lag-1
-  /// inflation (what the search and the report use); sigma_sandwich: S^-1 M S^-1 with each
+  /// sigma: white noise (S^-1); sigma_inflated: what the search, the report and the
+  /// corrected folder use: the larger of sigma sqrt(N / N_eff) (the pooled lag-1 inflation)
+  /// and sigma_propagated (when computed); sigma_sandwich: S^-1 M S^-1 with each
   /// channel's residual an AR(1) of its own lag-1 autocorrelation (reported beside it).
+  /// sigma_propagated: S^-1 (M_out + M_in + P) S^-1 with M_out the output noise as each
+  /// channel's model-free AR(1) (the residual's variogram, VariogramNoise), M_in the logged
+  /// inputs' noise propagated through the model along the fit (seeded draws, the segment
+  /// states and parameters held), P the priors' information (identify/README.md §2); 0 when
+  /// not computed (LogFitOptions::input_noise_draws 0, or a score evaluation).
   double initial = 0, value = 0, sigma = 0, sigma_inflated = 0, sigma_sandwich = 0;
+  double sigma_propagated = 0;
   std::optional<Prior> prior;
   bool at_bound = false;  ///< stopped at its physical range (ParameterDef::lower/upper): not identified
 };
@@ -89,6 +112,10 @@ struct LogFitResult {
   double rho1 = 0, n_eff = 0;  ///< pooled lag-1 autocorrelation and effective sample size
   std::array<double, kNumLogChannels> chi2_channel{}, rho1_channel{};  ///< per channel
   std::array<long, kNumLogChannels> n_channel{};
+  /// Model-free output noise of each channel at the solution (SI; AR(1) sigma and phi from
+  /// the residual's variogram): the output part of sigma_propagated.
+  std::array<double, kNumLogChannels> noise_channel{}, noise_phi_channel{};
+  InputNoise input_noise;  ///< the input noise propagated (given or estimated)
   int segments = 0;
   long dropped_samples = 0;
   /// Each run's share of the reduced information at the solution (indexed by the problem's

@@ -96,7 +96,11 @@ std::pair<double, double> StrongestPeriod(
 }  // namespace
 
 std::pair<double, double> VariogramNoise(const std::vector<std::vector<double>>& series, int lags) {
-  if (lags < 2) return {0.0, 0.0};
+  return VariogramNoiseOf(Variogram(series, lags));
+}
+
+std::vector<double> Variogram(const std::vector<std::vector<double>>& series, int lags) {
+  if (lags < 2) return {};
   std::vector<double> D(lags + 1, 0.0);
   std::vector<long> cnt(lags + 1, 0);
   for (const auto& x : series)
@@ -107,9 +111,15 @@ std::pair<double, double> VariogramNoise(const std::vector<std::vector<double>>&
         ++cnt[k];
       }
   for (int k = 1; k <= lags; ++k) {
-    if (cnt[k] < 8) return {0.0, 0.0};
+    if (cnt[k] < 8) return {};
     D[k] /= static_cast<double>(cnt[k]);
   }
+  return D;
+}
+
+std::pair<double, double> VariogramNoiseOf(const std::vector<double>& D) {
+  const int lags = static_cast<int>(D.size()) - 1;
+  if (lags < 2) return {0.0, 0.0};
   // For each phi on a grid: D_k = a (1 - phi^k) + c k^2 + d k^4 (a, c >= 0; d takes the
   // curvature of a periodic misfit over the lags), least squares relative to D_k (each lag's
   // error as a fraction); the best phi wins.

@@ -62,6 +62,12 @@ struct ResidualAnalysis {
 /// Model-free noise of a residual: AR(1) sigma and phi from the variogram at lags 1..lags of
 /// each series (pooled), with a c k^2 term for a smooth misfit.  {0, 0} for too few samples.
 std::pair<double, double> VariogramNoise(const std::vector<std::vector<double>>& series, int lags);
+/// The pooled variogram D_k = mean (x_j - x_(j-k))^2, k = 0..lags (D_0 = 0); empty for too
+/// few samples.  VariogramNoise = VariogramNoiseOf(Variogram(series, lags)).
+std::vector<double> Variogram(const std::vector<std::vector<double>>& series, int lags);
+/// The AR(1) noise fit of VariogramNoise to a variogram already formed (e.g. one with a
+/// known part taken out: the log fit's input-noise response).
+std::pair<double, double> VariogramNoiseOf(const std::vector<double>& D);
 
 struct ResidualAnalysisOptions {
   int ljung_box_lags = 20;

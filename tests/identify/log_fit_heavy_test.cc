@@ -9,6 +9,7 @@
 
 #include "identify/log_fit.h"
 #include "identify/synthetic_logs.h"
+#include "tests/heavy_test.h"
 #include "tests/identify/truth_logs.h"
 
 namespace simauv::identify {
@@ -18,7 +19,7 @@ using test::Gains;
 using test::Theseus;
 
 struct Scatter {
-  double mean = 0, spread = 0, sigma = 0, sandwich = 0, sigma_neff = 0;
+  double mean = 0, spread = 0, sigma = 0, propagated = 0, sigma_neff = 0;
 };
 
 Scatter Summarise(const std::vector<double>& est, const std::vector<double>& sig,
@@ -30,7 +31,7 @@ Scatter Summarise(const std::vector<double>& est, const std::vector<double>& sig
   for (double e : est) var += (e - s.mean) * (e - s.mean);
   s.spread = std::sqrt(var / (n - 1));
   s.sigma = std::accumulate(sig.begin(), sig.end(), 0.0) / n;
-  s.sandwich = std::accumulate(sig_inf.begin(), sig_inf.end(), 0.0) / n;
+  s.propagated = std::accumulate(sig_inf.begin(), sig_inf.end(), 0.0) / n;
   s.sigma_neff = std::accumulate(sig_neff.begin(), sig_neff.end(), 0.0) / n;
   return s;
 }
@@ -77,13 +78,13 @@ TEST(IdentifySigmaExperiment, ShippedSyntheticLogOverSeeds) {
     for (int k = 0; k < 2; ++k) {
       est[k].push_back(r.parameters[k].value);
       sig[k].push_back(r.parameters[k].sigma);
-      sinf[k].push_back(r.parameters[k].sigma_sandwich);
+      sinf[k].push_back(r.parameters[k].sigma_propagated);
       sneff[k].push_back(r.parameters[k].sigma_inflated);
     }
     std::printf("seed %d: cg_x %.5f (%.5f, %.5f, %.5f) cg_y %.5f (%.5f, %.5f, %.5f) mm rho1 %.3f\n",
         seed, 1e3 * r.parameters[0].value, 1e3 * r.parameters[0].sigma,
-        1e3 * r.parameters[0].sigma_sandwich, 1e3 * r.parameters[0].sigma_inflated,
-        1e3 * r.parameters[1].value, 1e3 * r.parameters[1].sigma, 1e3 * r.parameters[1].sigma_sandwich,
+        1e3 * r.parameters[0].sigma_propagated, 1e3 * r.parameters[0].sigma_inflated,
+        1e3 * r.parameters[1].value, 1e3 * r.parameters[1].sigma, 1e3 * r.parameters[1].sigma_propagated,
         1e3 * r.parameters[1].sigma_inflated, r.rho1);
     std::printf("  rho1 per channel:");
     for (int c = 0; c < kNumLogChannels; ++c)
@@ -93,24 +94,25 @@ TEST(IdentifySigmaExperiment, ShippedSyntheticLogOverSeeds) {
   for (int k = 0; k < 2; ++k) {
     const Scatter s = Summarise(est[k], sig[k], sinf[k], sneff[k]);
     std::printf(
-        "%s: mean %.5f mm, scatter %.5f mm, sigma %.5f, sandwich %.5f, neff %.5f: "
-        "scatter/sigma %.2f, scatter/sandwich %.2f, scatter/neff %.2f\n",
-        defs[k].name.c_str(), 1e3 * s.mean, 1e3 * s.spread, 1e3 * s.sigma, 1e3 * s.sandwich,
-        1e3 * s.sigma_neff, s.spread / s.sigma, s.spread / s.sandwich, s.spread / s.sigma_neff);
+        "%s: mean %.5f mm, scatter %.5f mm, sigma %.5f, propagated %.5f, used %.5f: "
+        "scatter/sigma %.2f, scatter/propagated %.2f, scatter/used %.2f\n",
+        defs[k].name.c_str(), 1e3 * s.mean, 1e3 * s.spread, 1e3 * s.sigma, 1e3 * s.propagated,
+        1e3 * s.sigma_neff, s.spread / s.sigma, s.spread / s.propagated, s.spread / s.sigma_neff);
   }
 }
 
-// The fix tested: AR(1) sensor noise (phi 0.8 per 0.5 s sample, the realistic sigmas) and
-// white plane-angle noise, 20 seeds of one truth.  The white-noise sigma S^-1 understates
-// the scatter of the estimates; the sandwich sigma (sigma_sandwich) must match it within the
-// band a 20-seed sample sigma allows (relative sd 1/sqrt(38) = 16 %: 0.7-1.4).
-// DISABLED (session 5, B2): it fails and is too slow.  Measured at load 17, 539 s wall:
-// cg_x scatter 1.131e-05 m against white 3.77e-06 (ratio 3.00), pooled N_eff 9.79e-06 (1.15),
-// sandwich 8.64e-06 (1.31); cg_y scatter 1.88e-06 against 1.00e-06 (1.89), 2.59e-06 (0.73),
-// 2.93e-06 (0.64 < 0.7).  The AR(1) sandwich is no better than the pooled inflation here; kept
-// as a record of the experiment, out of the run until a correction passes it.
-TEST(IdentifyLogFitSigma, DISABLED_SandwichSigmaMatchesTheScatterOverSeedsUnderColouredNoise) {
-  constexpr int kSeeds = 20;
+// Issue 11: the propagated sigma (sigma_propagated: model-free AR(1) output noise plus the
+// logged inputs' noise propagated through the model) against the scatter of the estimates
+// over seeds of one truth.  AR(1) sensor noise (phi 0.8 per 0.5 s sample, the realistic
+// sigmas) on the outputs, white noise on the logged plane angles (0.05 deg) and rpm (0.2),
+// which the fit flies as exact inputs.  16 seeds: the sample sigma's relative sd is
+// 1/sqrt(30) = 18 %, so the band is 0.7-1.4.  Before (session 5, 20 seeds, load 17):
+// scatter / white sigma 3.00 (cg_x) and 1.89 (cg_y); / pooled N_eff 1.15, 0.73; / AR(1)
+// sandwich 1.31, 0.64 (that test was disabled).  The input-noise estimate is checked against
+// what was put in (within 25 %: the plane signal's own curvature adds a little).
+TEST(IdentifyLogFitSigma, PropagatedSigmaMatchesTheScatterOverSeedsUnderInputAndColouredNoise) {
+  SIMAUV_HEAVY_TEST();  // lighter: IdentifyInputNoise (input_noise_test)
+  const int kSeeds = std::getenv("SIMAUV_SEEDS") ? std::atoi(std::getenv("SIMAUV_SEEDS")) : 16;
   SyntheticLogOptions o;
   o.runs = {{1.5, 0, 50, 150}, {2.0, 120, 50, 150}, {1.8, 240, 50, 150}};
   o.noise = {};
@@ -120,29 +122,39 @@ TEST(IdentifyLogFitSigma, DISABLED_SandwichSigmaMatchesTheScatterOverSeedsUnderC
   ASSERT_TRUE(truth.ok) << truth.message;
   const std::vector<ParameterDef> defs = {
       ResolveParameter("cg_x", Theseus()), ResolveParameter("cg_y", Theseus())};
-  std::vector<std::vector<double>> est(2), sig(2), sinf(2), sneff(2);
+  constexpr double kPlaneSigmaRad = 0.05 / kDegPerRad;
+  std::vector<std::vector<double>> est(2), sig(2), sprop(2), sneff(2);
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const LogProblem P(Theseus(), Environment{},
-        test::WithAr1Noise(truth.clean, 0.8, RealisticNoise(), 0.05 / kDegPerRad, 300 + seed),
+        test::WithAr1Noise(truth.clean, 0.8, RealisticNoise(), kPlaneSigmaRad, 300 + seed),
         LogFitOptions{});
     const LogFitResult r = P.FitWithNoise(defs);
     ASSERT_TRUE(r.ok) << r.message;
+    EXPECT_NEAR(r.input_noise.rpm, 0.2, 0.05) << "seed " << seed;
+    for (double v : r.input_noise.plane_rad) EXPECT_NEAR(v, kPlaneSigmaRad, 0.25 * kPlaneSigmaRad);
+    std::printf(
+        "seed %d: cg_x %.6f (white %.6f, propagated %.6f) cg_y %.6f (%.6f, %.6f) mm; "
+        "input noise rpm %.3f, plane %.4f deg; %.1f s\n",
+        seed, 1e3 * r.parameters[0].value, 1e3 * r.parameters[0].sigma,
+        1e3 * r.parameters[0].sigma_propagated, 1e3 * r.parameters[1].value, 1e3 * r.parameters[1].sigma,
+        1e3 * r.parameters[1].sigma_propagated, r.input_noise.rpm,
+        r.input_noise.plane_rad.empty() ? 0.0 : r.input_noise.plane_rad[0] * kDegPerRad, r.wall_s);
     for (int k = 0; k < 2; ++k) {
       est[k].push_back(r.parameters[k].value);
       sig[k].push_back(r.parameters[k].sigma);
-      sinf[k].push_back(r.parameters[k].sigma_sandwich);
+      sprop[k].push_back(r.parameters[k].sigma_propagated);
       sneff[k].push_back(r.parameters[k].sigma_inflated);
     }
   }
   for (int k = 0; k < 2; ++k) {
-    const Scatter s = Summarise(est[k], sig[k], sinf[k], sneff[k]);
+    const Scatter s = Summarise(est[k], sig[k], sprop[k], sneff[k]);
     std::printf(
-        "%s: scatter %.4g, white sigma %.4g (ratio %.2f), pooled N_eff %.4g (%.2f), sandwich "
-        "%.4g (%.2f)\n",
+        "%s: scatter %.4g, white sigma %.4g (ratio %.2f), used (sigma_inflated) %.4g "
+        "(%.2f), propagated %.4g (%.2f)\n",
         defs[k].name.c_str(), s.spread, s.sigma, s.spread / s.sigma, s.sigma_neff,
-        s.spread / s.sigma_neff, s.sandwich, s.spread / s.sandwich);
-    EXPECT_GT(s.spread / s.sandwich, 0.7) << defs[k].name;
-    EXPECT_LT(s.spread / s.sandwich, 1.4) << defs[k].name;
+        s.spread / s.sigma_neff, s.propagated, s.spread / s.propagated);
+    EXPECT_GT(s.spread / s.propagated, 0.7) << defs[k].name;
+    EXPECT_LT(s.spread / s.propagated, 1.4) << defs[k].name;
   }
 }
 

@@ -150,6 +150,42 @@ TEST(InverseDynamics, ResidualIsTheMissingForceOfTheTruthVehicle) {
   }
 }
 
+// A speed log 5 % high, a depth sensor 3 % high and a tachometer 4 % high, declared in the
+// sensor model (as an accepted scale-factor effect puts them there): the inverse dynamics
+// takes them out, so each window's residual wrench is the one of the true readings (before,
+// the term search read the scaled channels as the vehicle's speed, depth and shaft speed).
+TEST(InverseDynamics, DeclaredSensorScaleFactorsAreTakenOutOfTheLoggedChannels) {
+  SyntheticLogOptions o = Runs();
+  o.runs = {{1.8, 0, 50, 60}};
+  const SyntheticLog log = MakeSyntheticLog(Theseus(), Gains(), o);
+  ASSERT_TRUE(log.ok) << log.message;
+  std::vector<LoggedRun> scaled = log.clean;
+  for (LoggedRun& r : scaled) {
+    for (int c : {kChU, kChV, kChW})
+      for (double& v : r.y[c]) v *= 1.05;
+    for (double& v : r.y[kChDepth]) v *= 1.03;
+    for (double& v : r.rpm) v *= 1.04;
+  }
+  SensorOffsets<double> sensors;
+  sensors.speed_scale = 1.05;
+  sensors.depth_scale = 1.03;
+  sensors.rpm_scale = 1.04;
+  const InverseData truth = SmoothTrajectory(log.clean, Theseus(), {}, InverseDynamicsOptions{});
+  const InverseData taken = SmoothTrajectory(scaled, Theseus(), sensors, InverseDynamicsOptions{});
+  const InverseData ignored = SmoothTrajectory(scaled, Theseus(), {}, InverseDynamicsOptions{});
+  ASSERT_EQ(truth.samples.size(), taken.samples.size());
+  ASSERT_GE(truth.samples.size(), 5u);
+  double worst_ignored = 0;
+  for (std::size_t i = 0; i < truth.samples.size(); ++i) {
+    const Vec6T<double> a = ResidualWrench(Theseus(), truth.samples[i]);
+    const Vec6T<double> b = ResidualWrench(Theseus(), taken.samples[i]);
+    const Vec6T<double> c = ResidualWrench(Theseus(), ignored.samples[i]);
+    for (int k = 0; k < 6; ++k) EXPECT_NEAR(b(k), a(k), 1e-6 * (1 + std::abs(a(k)))) << i << " " << k;
+    worst_ignored = std::max(worst_ignored, std::abs(c(0) - a(0)));
+  }
+  EXPECT_GT(worst_ignored, 5.0);  // N: ignoring them is a large axial force
+}
+
 TEST(TermSearch, ThrustLossIsNamedAsThrustOrItsConfusableDrag) {
   const Vehicle truth = TruthFolder("thrust", "propulsion.yaml",
       "thrust_factor: {value: 0.90, source: assumption, note: \"test truth: 10 % thrust loss\"}");

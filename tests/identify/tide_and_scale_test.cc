@@ -148,5 +148,31 @@ TEST(IdentifySensorScale, TachometerScaleIsFoundOrNamedWithTheThrustFactor) {
   EXPECT_LT(s.final.stats[kChU].rms, 1.25 * 0.01) << "before " << s.before.stats[kChU].rms;
 }
 
+// The depth sensor reads 3 % high (a pressure sensor's span error): on the four legs' 5 m
+// depth steps the logged change is 0.15 m larger than the pitch and speed give (noise 0.02 m).
+// With free segment starts a constant depth error is absorbed; the scale shows on the steps
+// and the depth rate.  Found with its value (within 2 sigma or 0.5 %), or named in a
+// confusable pair; the depth error falls to the noise.
+TEST(IdentifySensorScale, ThreePercentDepthScaleIsFound) {
+  SIMAUV_HEAVY_TEST();  // lighter: IdentifySensorScale.FivePercentSpeedLogScaleIsFound
+  std::vector<LoggedRun> runs = test::FlyFourLegs(Theseus(), Environment{}, 150);
+  for (LoggedRun& r : runs)
+    for (double& v : r.y[kChDepth]) v *= 1.03;
+  runs = Noisy(std::move(runs), 34);
+  const LogProblem P(Theseus(), Environment{}, runs, LogFitOptions{});
+  const LogEffectSearch s = SearchLogEffects(P, {}, EffectSearchOptions{});
+  Print(s, {kChDepth, kChPitch, kChW});
+  const AddedEffect* d = Find(s, "depth sensor scale factor");
+  bool named = d != nullptr;
+  for (const Confusion& c : s.confusions)
+    named = named || c.other == "depth sensor scale factor" || c.effect == "depth sensor scale factor";
+  ASSERT_TRUE(named) << Added(s);
+  if (d) {
+    const FittedParameter& p = d->parameters.at(0);
+    EXPECT_NEAR(p.value, 1.03, std::max(2 * p.sigma_inflated, 0.005)) << d->statement;
+  }
+  EXPECT_LT(s.final.stats[kChDepth].rms, 1.25 * 0.02) << "before " << s.before.stats[kChDepth].rms;
+}
+
 }  // namespace
 }  // namespace simauv::identify
