@@ -108,8 +108,11 @@ TEST(IdentifySigmaExperiment, ShippedSyntheticLogOverSeeds) {
 // which the fit flies as exact inputs.  16 seeds: the sample sigma's relative sd is
 // 1/sqrt(30) = 18 %, so the band is 0.7-1.4.  Before (session 5, 20 seeds, load 17):
 // scatter / white sigma 3.00 (cg_x) and 1.89 (cg_y); / pooled N_eff 1.15, 0.73; / AR(1)
-// sandwich 1.31, 0.64 (that test was disabled).  The input-noise estimate is checked against
-// what was put in (within 25 %: the plane signal's own curvature adds a little).
+// sandwich 1.31, 0.64 (that test was disabled).  Session 6 (load 12-16, 169 s wall):
+// scatter / propagated 0.84 (cg_x: 9.49e-06 m against 1.128e-05) and 1.12 (cg_y: 2.02e-06
+// against 1.80e-06); white 2.52 and 2.07.  The input-noise estimate is checked against what
+// was put in: rpm within 25 %; planes -10 % to +35 % (measured 7-25 % high at 2 Hz: the
+// planes' own motion leaks into the second differences, an overestimate on the safe side).
 TEST(IdentifyLogFitSigma, PropagatedSigmaMatchesTheScatterOverSeedsUnderInputAndColouredNoise) {
   SIMAUV_HEAVY_TEST();  // lighter: IdentifyInputNoise (input_noise_test)
   const int kSeeds = std::getenv("SIMAUV_SEEDS") ? std::atoi(std::getenv("SIMAUV_SEEDS")) : 16;
@@ -131,7 +134,10 @@ TEST(IdentifyLogFitSigma, PropagatedSigmaMatchesTheScatterOverSeedsUnderInputAnd
     const LogFitResult r = P.FitWithNoise(defs);
     ASSERT_TRUE(r.ok) << r.message;
     EXPECT_NEAR(r.input_noise.rpm, 0.2, 0.05) << "seed " << seed;
-    for (double v : r.input_noise.plane_rad) EXPECT_NEAR(v, kPlaneSigmaRad, 0.25 * kPlaneSigmaRad);
+    for (double v : r.input_noise.plane_rad) {
+      EXPECT_GT(v, 0.9 * kPlaneSigmaRad);
+      EXPECT_LT(v, 1.35 * kPlaneSigmaRad);  // measured 7-25 % high: the planes' own motion
+    }
     std::printf(
         "seed %d: cg_x %.6f (white %.6f, propagated %.6f) cg_y %.6f (%.6f, %.6f) mm; "
         "input noise rpm %.3f, plane %.4f deg; %.1f s\n",
