@@ -108,7 +108,7 @@ TEST(IdentifySigmaExperiment, ShippedSyntheticLogOverSeeds) {
 // which the fit flies as exact inputs.  16 seeds: the sample sigma's relative sd is
 // 1/sqrt(30) = 18 %, so the band is 0.7-1.4.  Before (session 5, 20 seeds, load 17):
 // scatter / white sigma 3.00 (cg_x) and 1.89 (cg_y); / pooled N_eff 1.15, 0.73; / AR(1)
-// sandwich 1.31, 0.64 (that test was disabled).  Session 6 (load 12-16, 169 s wall):
+// sandwich 1.31, 0.64 (that test was disabled).  Session 6 (load 12-16, 169-216 s wall):
 // scatter / propagated 0.84 (cg_x: 9.49e-06 m against 1.128e-05) and 1.12 (cg_y: 2.02e-06
 // against 1.80e-06); white 2.52 and 2.07.  The input-noise estimate is checked against what
 // was put in: rpm within 25 %; planes -10 % to +35 % (measured 7-25 % high at 2 Hz: the
