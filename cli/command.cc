@@ -79,6 +79,12 @@ std::string Suggestions(const CLI::App& app) {
   for (const std::string& arg : app.remaining(false)) {
     const bool flag = arg.size() >= 2 && arg[0] == '-';
     const std::string nearest = NearestName(flag ? FlagOf(arg) : arg, flag ? top_flags : subcommands);
+    if (nearest.empty() && !flag && given.empty()) {
+      std::string known;
+      for (const std::string& s : subcommands) known += (known.empty() ? "" : ", ") + s;
+      out += fmt::format("simauv: unknown subcommand '{}': expected one of {}\n", arg, known);
+      break;
+    }
     if (nearest.empty()) continue;
     out += flag ? fmt::format("simauv: unknown flag '{}': did you mean '{}'?\n", FlagOf(arg), nearest)
                 : fmt::format("simauv: unknown subcommand '{}': did you mean '{}'?\n", arg, nearest);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "missions/input_error.h"
+#include "missions/input_file.h"
 
 namespace simauv {
 
@@ -46,8 +47,7 @@ int CsvTable::Require(const std::string& name) const {
 CsvTable ReadCsvTable(const std::filesystem::path& path) {
   CsvTable t;
   t.file = path.string();
-  std::ifstream in(path);
-  if (!in) throw InputError(t.file, 0, "", "cannot open the file", "a readable CSV file");
+  std::ifstream in = OpenInputFile(path, "a readable CSV file");
   std::string line;
   int line_no = 0;
   bool have_header = false;

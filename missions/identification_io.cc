@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "missions/input_error.h"
+#include "missions/input_file.h"
 #include "missions/output_files.h"
 #include "missions/vehicle_writer.h"
 
@@ -610,9 +611,7 @@ std::vector<std::string> Strings(const json& j, const char* key) {
 
 StoredIdentification ReadIdentification(const fs::path& folder) {
   const fs::path file = folder / "report.json";
-  std::ifstream in(file);
-  if (!in)
-    throw InputError(file.string(), 0, "", "(missing)", "a report.json written by simauv identify");
+  std::ifstream in = OpenInputFile(file, "a report.json written by simauv identify");
   json j;
   try {
     in >> j;
@@ -679,9 +678,10 @@ StoredPredictions ReadPredictions(const fs::path& folder) {
   StoredPredictions p;
   const fs::path file = folder / "predictions.csv";
   if (!fs::is_regular_file(file)) return p;
-  std::ifstream in(file);
+  std::ifstream in = OpenInputFile(file, "a predictions.csv written by simauv identify");
   std::string line;
   std::getline(in, line);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
   const std::vector<std::string> header = Cells(line);
   if (header.size() < 2 || header[0] != "run" || header[1] != "t_s" || (header.size() - 2) % 3 != 0)
     throw InputError(file.string(), 1, "", line.substr(0, 72),

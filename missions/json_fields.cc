@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "missions/input_error.h"
+#include "missions/input_file.h"
 
 namespace simauv {
 
@@ -24,9 +25,7 @@ JsonFields::JsonFields(std::string file, std::shared_ptr<const nlohmann::json> r
     : file_(std::move(file)), root_(std::move(root)), node_(node), path_(std::move(path)) {}
 
 JsonFields JsonFields::Read(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in)
-    throw InputError(file.string(), 0, "", "cannot open the file", "a JSON file written by simauv");
+  std::ifstream in = OpenInputFile(file, "a JSON file written by simauv");
   std::stringstream text;
   text << in.rdbuf();
   auto root = std::make_shared<nlohmann::json>();

@@ -15,6 +15,7 @@
 #include "core/units.h"
 #include "missions/geo_frame.h"
 #include "missions/input_error.h"
+#include "missions/input_file.h"
 #include "missions/quantity_reader.h"
 
 namespace simauv {
@@ -244,8 +245,7 @@ void Add(Channel& c, const Mapping& m, double t, const std::string& text, const 
 }
 
 std::set<std::string> ReadAlog(const fs::path& file, Mapping& m) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), 0, "", "", "a readable alog file");
+  std::ifstream in = OpenInputFile(file, "a readable alog file");
   std::multimap<std::string, std::size_t> by_var;
   for (std::size_t i = 0; i < m.channels.size(); ++i) by_var.emplace(m.channels[i].variable, i);
   std::set<std::string> unmapped;
@@ -299,8 +299,7 @@ std::vector<std::string> SplitCsv(const std::string& line) {
 }
 
 std::set<std::string> ReadMappedCsv(const fs::path& file, Mapping& m) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), 0, "", "", "a readable CSV file");
+  std::ifstream in = OpenInputFile(file, "a readable CSV file");
   std::string line;
   std::vector<std::string> header;
   int n = 0;

@@ -284,6 +284,49 @@ void ReadStop(MapReader& st, MissionSpec* s) {
   st.Finish();
 }
 
+// A stop condition the mission contradicts from its start or by its own orders: the run would
+// end at once, fail by design, or never reach an order (issue 14: "a mission whose start
+// violates its own stop condition is refused").  Called after navigation, ballast and stop.
+void CheckStopAgainstStart(const MapReader& st, const Vehicle& v, const MissionSpec& s) {
+  const double max_depth = s.stop.max_depth_m;
+  if (st.Has("max_depth_m")) {
+    if (!(s.start_depth_m < max_depth))
+      st.Fail("max_depth_m",
+          fmt::format("a depth below the start's depth_m = {} m (the run would fail at its first step)",
+              s.start_depth_m));
+    for (std::size_t k = 0; k < s.schedule.size(); ++k)
+      if (s.schedule[k].set_points.depth_m >= max_depth)
+        st.Fail("max_depth_m",
+            fmt::format("a depth below every depth set point (navigation.schedule[{}].depth_m = {} m "
+                        "orders the vehicle past it)",
+                k, s.schedule[k].set_points.depth_m));
+    for (std::size_t k = 0; k < s.waypoints.size(); ++k)
+      if (s.waypoints[k].depth_m >= max_depth)
+        st.Fail("max_depth_m",
+            fmt::format("a depth below every waypoint (navigation.waypoints[{}].depth_m = {} m orders "
+                        "the vehicle past it)",
+                k, s.waypoints[k].depth_m));
+  }
+  if (st.Has("battery_reserve_soc") && !(s.stop.soc_reserve < v.power.initial_soc))
+    st.Fail("battery_reserve_soc",
+        fmt::format("a reserve below the vehicle's initial state of charge {} (power.yaml "
+                    "initial_soc): the run would stop at its first step",
+            v.power.initial_soc));
+  const char* time_key = st.Has("max_time_s") ? "max_time_s" : "max_time_h";
+  for (std::size_t k = 0; k < s.schedule.size(); ++k)
+    if (s.schedule[k].t_s >= s.stop.max_time_s)
+      st.Fail(
+          time_key, fmt::format("a time after every schedule entry (navigation.schedule[{}].t_s = {} s "
+                                "would never be flown; max_time is {} s)",
+                        k, s.schedule[k].t_s, s.stop.max_time_s));
+  for (std::size_t k = 0; k < s.ballast.size(); ++k)
+    if (s.ballast[k].t_s >= s.stop.max_time_s)
+      st.Fail(
+          time_key, fmt::format("a time after every ballast order (ballast[{}].t_s = {} s would never "
+                                "be carried out; max_time is {} s)",
+                        k, s.ballast[k].t_s, s.stop.max_time_s));
+}
+
 // The times the depth set point was ordered down, then back up.
 bool ScheduleDiveClimb(const MissionSpec& s, double* dive_s, double* climb_s) {
   std::size_t k = 1;
@@ -430,6 +473,7 @@ MissionFile ReadMission(const fs::path& path) {
   }
   MapReader stop = r.Sub("stop");
   ReadStop(stop, &s);
+  CheckStopAgainstStart(stop, v, s);
   if (std::optional<MapReader> a = r.OptionalSub("analysis")) ReadAnalysis(*a, &mf);
   r.Finish();
 

@@ -12,6 +12,7 @@
 
 #include "core/units.h"
 #include "missions/input_error.h"
+#include "missions/input_file.h"
 #include "missions/output_files.h"
 #include "missions/run_configuration.h"
 #include "missions/time_series_log.h"
@@ -223,8 +224,7 @@ class JsonFields {
 };
 
 json ParseFile(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), 0, "", "cannot open the file", "a readable summary.json");
+  std::ifstream in = OpenInputFile(file, "a readable summary.json");
   try {
     return json::parse(in);
   } catch (const json::parse_error& e) {

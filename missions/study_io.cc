@@ -8,6 +8,7 @@
 
 #include "core/units.h"
 #include "missions/input_error.h"
+#include "missions/input_file.h"
 #include "missions/json_fields.h"
 #include "missions/output_files.h"
 
@@ -326,10 +327,7 @@ std::vector<std::string> CsvCells(const std::string& line) {
 }
 
 std::vector<StudyCaseRow> ReadCaseRows(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in)
-    throw InputError(
-        file.string(), 0, "", "cannot open the file", "cases.csv written by simauv endurance");
+  std::ifstream in = OpenInputFile(file, "cases.csv written by simauv endurance");
   std::string header, line;
   std::getline(in, header);
   std::string expected;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "missions/input_error.h"
+#include "missions/input_file.h"
 #include "missions/quantity_reader.h"
 #include "missions/vehicle_locator.h"
 #include "missions/yaml_text.h"
@@ -381,8 +382,7 @@ StudyFile ReadStudy(const fs::path& path) {
   StudyFile sf;
   sf.file = path;
   const std::string file = path.string();
-  std::ifstream in(path);
-  if (!in) throw InputError(file, 0, "", "cannot open the file", "a readable study file (YAML)");
+  std::ifstream in = OpenInputFile(path, "a readable study file (YAML)");
   std::stringstream text;
   text << in.rdbuf();
   YAML::Node root;

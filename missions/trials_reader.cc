@@ -10,6 +10,7 @@
 
 #include "missions/csv_table.h"
 #include "missions/input_error.h"
+#include "missions/input_file.h"
 
 namespace simauv {
 namespace {
@@ -24,7 +25,7 @@ const std::set<std::string> kUnitSuffixes = {"rad", "deg", "m", "ft", "mps", "kn
 // Rereads `line_no` of `file` and names the first column a short row lacks.
 [[noreturn]] void ThrowShortRow(
     const CsvTable& header_only, const std::string& file, const InputError& e) {
-  std::ifstream in(file);
+  std::ifstream in = OpenInputFile(file, "a readable CSV file");
   std::string line;
   for (int k = 1; k <= e.line() && std::getline(in, line); ++k) {
   }
@@ -42,7 +43,7 @@ const std::set<std::string> kUnitSuffixes = {"rad", "deg", "m", "ft", "mps", "kn
 CsvTable ReadHeader(const std::string& file) {
   CsvTable t;
   t.file = file;
-  std::ifstream in(file);
+  std::ifstream in = OpenInputFile(file, "a readable CSV file");
   std::string line;
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();

@@ -16,6 +16,7 @@
 #include "missions/control_reader.h"
 #include "missions/csv_table.h"
 #include "missions/input_error.h"
+#include "missions/input_file.h"
 #include "missions/mission_reader.h"
 #include "missions/output_files.h"
 #include "missions/quantity_reader.h"
@@ -51,8 +52,7 @@ struct Table2 {
 };
 
 Table2 ReadTable2(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), 0, "", "", "a readable Table 2 CSV file");
+  std::ifstream in = OpenInputFile(file, "a readable Table 2 CSV file");
   Table2 t;
   std::string line;
   std::vector<std::string> header;

@@ -452,5 +452,59 @@ TEST(MissionReaderError, YamlSyntax) {
   EXPECT_EQ(o.message, o.at + "expected valid YAML (yaml-cpp: end of map flow not found, column 5)");
 }
 
+// --- A start or an order the mission's own stop condition contradicts (issue 14). --------
+
+TEST(MissionReaderError, StartBelowTheStopsMaxDepth) {
+  const Outcome o = ReadPilotEdited("max_depth_m: 50}", "max_depth_m: 8}");
+  EXPECT_EQ(o.message, o.at +
+                           "key 'stop.max_depth_m' = 8: expected a depth below the start's depth_m = "
+                           "10 m (the run would fail at its first step)");
+}
+
+TEST(MissionReaderError, StartAtTheStopsMaxDepth) {
+  const Outcome o = ReadPilotEdited("max_depth_m: 50}", "max_depth_m: 10}");
+  EXPECT_NE(o.message.find("key 'stop.max_depth_m' = 10: expected a depth below the start's"),
+      std::string::npos)
+      << o.message;
+}
+
+TEST(MissionReaderError, ScheduleOrdersPastTheStopsMaxDepth) {
+  const Outcome o = ReadPilotEdited("max_depth_m: 50}", "max_depth_m: 11}");
+  EXPECT_EQ(o.message, o.at +
+                           "key 'stop.max_depth_m' = 11: expected a depth below every depth set "
+                           "point (navigation.schedule[1].depth_m = 12 m orders the vehicle past it)");
+}
+
+TEST(MissionReaderError, WaypointPastTheStopsMaxDepth) {
+  const std::string text = Replace(WaypointMission(), "at_last_waypoint: false", "max_depth_m: 6");
+  const Outcome o = Read(text, "stop:");
+  EXPECT_EQ(o.message, o.at +
+                           "key 'stop.max_depth_m' = 6: expected a depth below every waypoint "
+                           "(navigation.waypoints[0].depth_m = 8 m orders the vehicle past it)");
+}
+
+TEST(MissionReaderError, ReserveAtOrAboveTheStartCharge) {
+  // tests/data/vehicles/minimal/power.yaml: initial_soc 0.95
+  const Outcome o = ReadPilotEdited("battery_reserve_soc: 0.2", "battery_reserve_soc: 0.95");
+  EXPECT_EQ(o.message, o.at +
+                           "key 'stop.battery_reserve_soc' = 0.95: expected a reserve below the "
+                           "vehicle's initial state of charge 0.95 (power.yaml initial_soc): the run "
+                           "would stop at its first step");
+}
+
+TEST(MissionReaderError, ScheduleEntryAfterTheStopTime) {
+  const Outcome o = ReadPilotEdited("max_time_s: 90", "max_time_s: 45");
+  EXPECT_EQ(o.message, o.at +
+                           "key 'stop.max_time_s' = 45: expected a time after every schedule entry "
+                           "(navigation.schedule[2].t_s = 60 s would never be flown; max_time is 45 s)");
+}
+
+TEST(MissionReaderError, BallastOrderAfterTheStopTime) {
+  const Outcome o = ReadPilotEdited("{t_s: 20, fore_kg: 0.5", "{t_s: 95, fore_kg: 0.5", "stop:");
+  EXPECT_EQ(o.message, o.at +
+                           "key 'stop.max_time_s' = 90: expected a time after every ballast order "
+                           "(ballast[1].t_s = 95 s would never be carried out; max_time is 90 s)");
+}
+
 }  // namespace
 }  // namespace simauv

@@ -219,7 +219,7 @@ TEST(MissionResultIoError, MissingFileIsNamed) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-        file.string() + ": cannot open the file: expected a readable summary.json");
+        file.string() + ": expected a readable summary.json (it does not exist)");
   }
 }
 
