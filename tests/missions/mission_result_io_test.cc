@@ -218,8 +218,8 @@ TEST(MissionResultIoError, MissingFileIsNamed) {
     ReadSimulationSummary(file);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-        file.string() + ": expected a readable summary.json (it does not exist)");
+    EXPECT_EQ(
+        std::string(e.what()), file.string() + ": expected a readable summary.json (it does not exist)");
   }
 }
 
