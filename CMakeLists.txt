@@ -19,6 +19,18 @@ if(SIMAUV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer harnesses (tests/fuzz/, scripts/fuzz.sh): clang++ only; every library is built with
+# coverage for the fuzzer and with ASan and UBSan, so a reader's crash or undefined behaviour
+# is a finding.
+option(SIMAUV_FUZZ "Build the libFuzzer harnesses in tests/fuzz/ (needs clang++)" OFF)
+if(SIMAUV_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SIMAUV_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 option(SIMAUV_WERROR "Treat compiler warnings as errors (CI turns it on)" OFF)
 if(SIMAUV_WERROR)
@@ -70,6 +82,9 @@ if(SIMAUV_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(SIMAUV_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 # Not under the sanitizers: an ASan-built extension needs libasan preloaded into python3.
 if(SIMAUV_PYTHON AND NOT SIMAUV_SANITIZE)

@@ -85,6 +85,10 @@ std::string Suggestions(const CLI::App& app) {
       out += fmt::format("simauv: unknown subcommand '{}': expected one of {}\n", arg, known);
       break;
     }
+    if (nearest.empty() && flag && given.empty()) {
+      out += fmt::format("simauv: unknown flag '{}' (see simauv --help)\n", FlagOf(arg));
+      continue;
+    }
     if (nearest.empty()) continue;
     out += flag ? fmt::format("simauv: unknown flag '{}': did you mean '{}'?\n", FlagOf(arg), nearest)
                 : fmt::format("simauv: unknown subcommand '{}': did you mean '{}'?\n", arg, nearest);

@@ -22,6 +22,11 @@ std::ifstream OpenInputFile(const std::filesystem::path& path, const std::string
 /// @throws InputError as OpenInputFile
 std::string ReadInputText(const std::filesystem::path& path, const std::string& expected);
 
+/// True if `text` is well-formed UTF-8 (no stray continuation byte, no truncated, overlong or
+/// surrogate sequence, nothing above U+10FFFF).  Text read from a file goes into JSON outputs,
+/// which must be UTF-8.
+bool IsValidUtf8(std::string_view text);
+
 /// `text` without a leading UTF-8 byte-order mark.
 std::string_view WithoutByteOrderMark(std::string_view text);
 

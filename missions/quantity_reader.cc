@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "missions/input_error.h"
+#include "missions/input_file.h"
 #include "missions/yaml_text.h"
 
 namespace simauv {
@@ -291,6 +292,12 @@ struct MapReader::Impl {
   std::string ReadText(const Entry& e, std::string_view key) const {
     if (!e.value.IsScalar()) {
       Throw(*doc, e.line, Path(key), ValueText(e.value), "text" + KindSuffix(e.value));
+    }
+    if (!IsValidUtf8(e.value.Scalar())) {
+      std::string shown = e.value.Scalar();
+      for (char& ch : shown)
+        if (static_cast<unsigned char>(ch) >= 0x80) ch = '?';
+      Throw(*doc, e.line, Path(key), shown, "UTF-8 text (a byte that is not UTF-8 is shown as ?)");
     }
     return e.value.Scalar();
   }

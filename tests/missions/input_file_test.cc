@@ -81,5 +81,27 @@ TEST(InputFile, MissingFileSaysItDoesNotExist) {
       file.string() + ": expected a readable CSV file (it does not exist)");
 }
 
+TEST(InputFile, Utf8ValidityFollowsRfc3629) {
+  EXPECT_TRUE(IsValidUtf8("plain ASCII"));
+  EXPECT_TRUE(IsValidUtf8("\xC3\xA9t\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x8C\x8A"));  // été € and a wave
+  EXPECT_FALSE(IsValidUtf8("bad\xC3\x28"));       // a lead byte without its continuation
+  EXPECT_FALSE(IsValidUtf8("\x80"));              // a stray continuation byte
+  EXPECT_FALSE(IsValidUtf8("\xC0\xAF"));          // overlong '/'
+  EXPECT_FALSE(IsValidUtf8("\xED\xA0\x80"));      // a UTF-16 surrogate
+  EXPECT_FALSE(IsValidUtf8("\xF4\x90\x80\x80"));  // above U+10FFFF
+  EXPECT_FALSE(IsValidUtf8("\xE2\x82"));          // cut short at the end
+}
+
+TEST(InputFile, YamlTextThatIsNotUtf8IsRefusedWithItsKey) {
+  ScratchFolder scratch;
+  const fs::path file = scratch.Write("v.yaml", "name: bad\xC3\x28input\n");
+  EXPECT_EQ(ErrorOf([&] {
+    MapReader r = OpenYamlMap(file);
+    r.String("name");
+  }),
+      file.string() +
+          ":1: key 'name' = bad?(input: expected UTF-8 text (a byte that is not UTF-8 is shown as ?)");
+}
+
 }  // namespace
 }  // namespace simauv
