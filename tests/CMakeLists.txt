@@ -49,3 +49,8 @@ if(NOT SIMAUV_SANITIZE)
   add_test(NAME cli.MappedLogIdentify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_mapped_log_test.sh $<TARGET_FILE:simauv> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.MappedLogIdentify PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 600)
 endif()
+
+# The bad-input suite: every reader and every kind of flag given bad input (issue 14); the
+# exit code, the message (file, line, key or flag, value) and no output folder left behind.
+add_test(NAME cli.BadInput COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.py $<TARGET_FILE:simauv> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.BadInput PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 900)

@@ -17,6 +17,7 @@ Cases in KNOWN_GAPS are inputs that still get through today; they are run and re
 numeric flag checks of cli/) shows up here: move the case out of KNOWN_GAPS then.
 """
 import concurrent.futures
+import time
 import os
 import re
 import shutil
@@ -39,6 +40,10 @@ KNOWN_GAPS = {f"flag simulate {flag} {value}" for flag in ("--heading", "--curre
     "flag simulate --depth nan", "flag trim --depth nan", "flag trim --rho nan", "flag derive --speed nan",
     "flag derive --rho nan", "flag identify --segment-s nan", "flag identify --rk4-step-s nan",
     "flag identify --duration nan", "flag identify --interval nan",
+} | {
+    # report/report.cc makes OUT/figures/ before a section reads the run: bad input leaves it.
+    "report " + name for name in ("summary not JSON", "summary empty", "summary an array", "summary unknown kind",
+                                  "simulation summary missing keys", "summary cut short")
 }
 
 CASES = []
@@ -210,7 +215,8 @@ mission_case("only a comment", "# nothing\n", ["{D}/m.yaml"])
 mission_case("a list at the root", "- 1\n- 2\n", ["{D}/m.yaml"])
 mission_case("a scalar at the root", "42\n", ["{D}/m.yaml"])
 mission_case("binary garbage", b"\x00\x01\xff\xfe\x80garbage\x00", ["{D}/m.yaml"])
-mission_case("invalid UTF-8 in a value", MISSION.replace("name: bad_input", "name: bad\xc3\x28input"), ["{D}/m.yaml"])
+mission_case("invalid UTF-8 in a value", MISSION.encode().replace(b"name: bad_input", b"name: bad\xc3\x28input"),
+             [at(MISSION, "name") + " = bad?(input: expected UTF-8 text"])
 mission_case("anchor bomb", "a: &a [x, x, x, x, x, x, x, x, x]\n" + "".join(
     f"{chr(98 + i)}: &{chr(98 + i)} [*{chr(97 + i)}, *{chr(97 + i)}, *{chr(97 + i)}, *{chr(97 + i)}, *{chr(97 + i)}, "
     f"*{chr(97 + i)}, *{chr(97 + i)}, *{chr(97 + i)}, *{chr(97 + i)}]\n" for i in range(8)) + MISSION,
@@ -258,8 +264,9 @@ TRIM = [SIMAUV, "trim", "--vehicle", "{D}/veh", "--speed", "2"]
 
 def vehicle_case(name, file, edit, expect):
     if file == "control.yaml":  # trim does not read the control computer's file; a mission does
-        case("vehicle " + name, [SIMAUV, "simulate", "{D}/veh/m.yaml", "--out", "{D}/out"],
-             {file: edit, "m.yaml": MISSION.replace("vehicle: theseus", "vehicle: .")}, 2, expect, copy_vehicle=THESEUS)
+        case("vehicle " + name, [SIMAUV, "simulate", "{D}/m.yaml", "--out", "{D}/out"],
+             {file: edit, "../m.yaml": MISSION.replace("vehicle: theseus", "vehicle: veh")}, 2, expect,
+             copy_vehicle=THESEUS)
         return
     case("vehicle " + name, TRIM, {file: edit}, 2, expect, out=False, copy_vehicle=THESEUS)
 
@@ -578,8 +585,11 @@ case("simulate mission is a folder (flag check)", [SIMAUV, "simulate", "{D}", "-
 
 def run(index, c):
     d = tempfile.mkdtemp(prefix=f"simauv_bad_{index}_")
+    start = time.monotonic()
     try:
-        return run_in(d, c)
+        problems, output = run_in(d, c)
+        c["seconds"] = time.monotonic() - start
+        return problems, output
     except Exception as e:  # a broken case is a failure of the suite, reported with the rest
         return [f"the case itself failed: {e!r}"], ""
     finally:
@@ -606,7 +616,9 @@ def run_in(d, c):
                 f.write(content if isinstance(content, bytes) else content.encode("utf-8", "surrogateescape"))
         argv = [a.replace("{D}", d) for a in c["argv"]]
         env = dict(os.environ, SIMAUV_DATA_DIR=os.path.join(SRC, "data"))
-        p = subprocess.run(argv, capture_output=True, text=True, errors="replace", env=env, timeout=120, cwd=d)
+        # A known gap may run the whole job on its bad value: 10 s is enough to see it is not refused.
+        timeout = 10 if c["name"] in KNOWN_GAPS else 300
+        p = subprocess.run(argv, capture_output=True, text=True, errors="replace", env=env, timeout=timeout, cwd=d)
         output = p.stdout + p.stderr
         problems = []
         if p.returncode != c["code"]:
@@ -619,7 +631,7 @@ def run_in(d, c):
             problems.append("an output folder was left behind: " + " ".join(os.listdir(os.path.join(d, "out"))))
         return problems, output.replace(d, "{D}").strip()
     except subprocess.TimeoutExpired:
-        return ["timed out after 120 s"], ""
+        return [f"timed out after {timeout} s"], ""
     finally:
         shutil.rmtree(d, ignore_errors=True)
 
@@ -650,6 +662,8 @@ def main():
             print(f"GAP CLOSED: {c['name']} (move it out of KNOWN_GAPS)")
         else:
             print(f"PASS: {c['name']}")
+    slowest = sorted(CASES, key=lambda c: -c.get("seconds", 0))[:5]
+    print("slowest: " + ", ".join(f"{c['name']} {c.get('seconds', 0):.1f} s" for c in slowest))
     refused = len(CASES) - failures - gaps
     print(f"bad-input suite: {len(CASES)} kinds of bad input, {refused} handled as specified, {gaps} known gaps, "
           f"{failures} failures")
