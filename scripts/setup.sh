@@ -5,7 +5,8 @@ PKGS=(g++ cmake ninja-build pkg-config
       libeigen3-dev libsundials-dev coinor-libipopt-dev libnlopt-cxx-dev libnlopt-dev
       libceres-dev libyaml-cpp-dev libcli11-dev libfmt-dev libgeographiclib-dev
       libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox nlohmann-json3-dev python3 clang-format
-      python3-dev pybind11-dev python3-numpy python3-pytest)
+      python3-dev pybind11-dev python3-numpy python3-pytest
+      clang libclang-rt-14-dev)  # libFuzzer and the sanitizer runtimes: scripts/fuzz.sh
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

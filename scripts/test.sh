@@ -20,3 +20,8 @@ if [ "${SIMAUV_SKIP_SANITIZERS:-0}" != 1 ]; then
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs"
 fi
+# The readers under libFuzzer (tests/fuzz/, scripts/fuzz.sh): a short run of each harness from
+# the shipped files, when clang++ is there; a crash or an exception other than InputError fails.
+if [ "${SIMAUV_SKIP_FUZZ:-0}" != 1 ] && command -v clang++ > /dev/null; then
+  FUZZ_JOBS=$jobs bash scripts/fuzz.sh "${SIMAUV_FUZZ_SECONDS:-15}"
+fi

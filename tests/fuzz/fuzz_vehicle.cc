@@ -23,7 +23,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   simauv::fuzz::Run([&] {
     simauv::FolderProvenance provenance;
     const simauv::Vehicle v = simauv::ReadVehicle(dir, &provenance);
-    simauv::ReadControllerGains(dir);
+    // With the vehicle just read: ReadControllerGains(dir) would parse the six vehicle files
+    // again for the mode names (half the time of an execution).
+    simauv::ReadControllerGains(dir, v);
   });
   return simauv::fuzz::Run([&] { simauv::ReadHullGeometry(dir); });
 }
