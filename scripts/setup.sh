@@ -7,7 +7,8 @@ PKGS=(g++ cmake ninja-build pkg-config
       libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox nlohmann-json3-dev python3 clang-format
       python3-dev pybind11-dev python3-numpy python3-pytest
       chromium  # tests/report/browser_check.sh
-      libopenmpi-dev openmpi-bin)  # MPI is optional (risk studies across ranks, issue 16)
+      libopenmpi-dev openmpi-bin  # MPI is optional (risk studies across ranks, issue 16)
+      clang libclang-rt-14-dev)  # libFuzzer and the sanitizer runtimes: scripts/fuzz.sh
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

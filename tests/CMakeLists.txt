@@ -69,3 +69,8 @@ if(SIMAUV_HAVE_MPI AND NOT SIMAUV_SANITIZE)  # Open MPI leaks by design under Le
   add_test(NAME cli.RiskMpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_risk_mpi_test.sh $<TARGET_FILE:simauv>)
   set_tests_properties(cli.RiskMpi PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 300)
 endif()
+
+# The bad-input suite: every reader and every kind of flag given bad input (issue 14); the
+# exit code, the message (file, line, key or flag, value) and no output folder left behind.
+add_test(NAME cli.BadInput COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.py $<TARGET_FILE:simauv> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.BadInput PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 900)

@@ -218,8 +218,8 @@ TEST(MissionResultIoError, MissingFileIsNamed) {
     ReadSimulationSummary(file);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-        file.string() + ": cannot open the file: expected a readable summary.json");
+    EXPECT_EQ(
+        std::string(e.what()), file.string() + ": expected a readable summary.json (it does not exist)");
   }
 }
 
