@@ -39,7 +39,27 @@ void SectionContext::WriteData(const std::string& name, const std::string& text)
   WriteFileAtomically(figures_dir / name, text);
 }
 
+namespace {
+ReportResult RenderReportInto(
+    const fs::path& run_dir, const fs::path& out_dir, const ReportOptions& options);
+}  // namespace
+
 ReportResult RenderReport(
+    const fs::path& run_dir, const fs::path& out_dir, const ReportOptions& options) {
+  // A report that fails (bad run folder, gnuplot error) leaves nothing behind in a folder it
+  // made itself.
+  const bool existed = fs::exists(out_dir);
+  try {
+    return RenderReportInto(run_dir, out_dir, options);
+  } catch (...) {
+    std::error_code ec;
+    if (!existed) fs::remove_all(out_dir, ec);
+    throw;
+  }
+}
+
+namespace {
+ReportResult RenderReportInto(
     const fs::path& run_dir, const fs::path& out_dir, const ReportOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("report options: " + why);
@@ -99,5 +119,6 @@ ReportResult RenderReport(
   WriteFileAtomically(result.markdown, page.Markdown(fs::absolute(out_dir)));
   return result;
 }
+}  // namespace
 
 }  // namespace simauv::report

@@ -32,19 +32,9 @@ THESEUS = os.path.join(SRC, "data", "vehicles", "theseus")
 
 # Names of cases (see below) that simauv does not refuse yet (issue 14, "Inputs still getting
 # through"); the numeric flag checks of cli/ close them.
-KNOWN_GAPS = {f"flag simulate {flag} {value}" for flag in ("--heading", "--current-north", "--current-east")
-              for value in ("nan", "inf", "1e300")} | {
-    # CLI11's range check lets NaN through; the run then fails with a message that names
-    # neither the flag nor the value, or not at all.
-    "flag simulate --duration nan", "flag simulate --interval nan", "flag simulate --start-speed nan",
-    "flag simulate --depth nan", "flag trim --depth nan", "flag trim --rho nan", "flag derive --speed nan",
-    "flag derive --rho nan", "flag identify --segment-s nan", "flag identify --rk4-step-s nan",
-    "flag identify --duration nan", "flag identify --interval nan",
-} | {
-    # report/report.cc makes OUT/figures/ before a section reads the run: bad input leaves it.
-    "report " + name for name in ("summary not JSON", "summary empty", "summary an array", "summary unknown kind",
-                                  "simulation summary missing keys", "summary cut short")
-}
+# Every gap the suite knew of is closed (session 6: the numeric flags are range-checked by
+# cli/flag_checks.h, and a failed report removes the folder it made); a new one goes here.
+KNOWN_GAPS = set()
 
 CASES = []
 
