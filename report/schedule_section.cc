@@ -82,9 +82,11 @@ std::vector<std::pair<std::string, std::string>> Glance(const ScheduleRecord& r)
   if (r.constant.feasible)
     g.push_back({"best constant speed",
         fmt::format("{:.3f} m/s: {:.2f} km{}", r.constant.stw_mps, r.constant.range_m / 1e3,
-            r.gain_measure.empty() ? std::string()
-                                   : fmt::format("; the schedule gains {:.3f} % ({})",
-                                         100 * r.gain_fraction, r.gain_measure))});
+            r.gain_measure.empty()
+                ? std::string()
+                : fmt::format("; the schedule gains {:.3f} % ({})",
+                      // below the last printed digit: 0, not "-0.000"
+                      std::abs(r.gain_fraction) < 5e-6 ? 0.0 : 100 * r.gain_fraction, r.gain_measure))});
   if (r.flight) {
     const optimize::FlightCheck& f = *r.flight;
     if (f.ok) {
