@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cli/command.h"
+#include "cli/flag_checks.h"
 #include "core/units.h"
 #include "design/closed_loop.h"
 #include "missions/control_reader.h"
@@ -65,7 +66,9 @@ int RunLinearise(const LineariseArgs& a) {
   const Vehicle v = ReadVehicle(folder);
   const ControllerGains gains = ReadControllerGains(folder, v);
   bool first = true;
-  for (double speed : ParseValueList(a.speed, "--speed")) {
+  const std::vector<double> speeds = ParseValueList(a.speed, "--speed");
+  for (double s : speeds) CheckFlagValue("--speed", s, StwRange());
+  for (double speed : speeds) {
     design::OperatingPoint p;
     p.stw_mps = speed;
     p.depth_m = a.depth_m;
@@ -97,13 +100,13 @@ void RegisterLinearise(CLI::App& app, Action* action) {
       ->capture_default_str();
   sub->add_option("--depth", args->depth_m, "depth, m")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 11000.0));
+      ->check(InRange(DepthRange()));
   sub->add_option("--settle", args->settle_s, "closed-loop flight from the trim before linearising, s")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e5));
+      ->check(InRange({0.0, 1e5, "a settling time", "s"}));
   sub->add_option("--min-damping", args->min_damping, "warn below this damping ratio")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.99));
+      ->check(InRange({0.0, 0.99, "a damping ratio", ""}));
   sub->callback([args, action] { *action = [args] { return RunLinearise(*args); }; });
 }
 

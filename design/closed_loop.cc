@@ -440,7 +440,6 @@ Linearisation Linearise(const Vehicle& vehicle, const ControllerGains& gains,
     OpenLoop ol;
     ol.name = ch == Controller::kBreakPropeller ? "propeller" : kVirtualCommandNames[ch];
     double y0 = 0;
-    f(c, -1, 0.0, nullptr);
     f(c, ch, 0.0, &y0);  // what the law computes at the equilibrium: the open loop's operating input
     Jacobian(f, c, ch, y0, &ol.A, &ol.B, &ol.C);
     lin.open_loops.push_back(ol);
