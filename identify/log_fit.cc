@@ -257,13 +257,14 @@ struct SegmentCost {
     const T n_factor = T(1.0) / off.rpm_scale;  // true shaft speed = logged / tachometer scale
     const std::size_t nodes = St.size() + 1;
     std::vector<RigidState<T>> X(nodes), F(nodes);
+    MassModelCache<T> mass;
     X[0] = RigidFromStart<T>(p[0]);
     for (std::size_t k = 0; k < St.size(); ++k) {
       const Step& st = St[k];
-      F[k] = RigidDerivative<T>(v, env, X[k], st.in0, n_factor);
-      X[k + 1] = Rk4Step<T>(v, env, X[k], F[k], st.in0, st.mid, st.in1, st.h, n_factor);
+      F[k] = RigidDerivative<T>(v, env, X[k], st.in0, n_factor, &mass);
+      X[k + 1] = Rk4Step<T>(v, env, X[k], F[k], st.in0, st.mid, st.in1, st.h, n_factor, &mass);
     }
-    F[nodes - 1] = RigidDerivative<T>(v, env, X[nodes - 1], St.back().in1, n_factor);
+    F[nodes - 1] = RigidDerivative<T>(v, env, X[nodes - 1], St.back().in1, n_factor, &mass);
     int r = 0;
     for (int j = 0; j < S.count; ++j) {
       const int nd = S.node[j];

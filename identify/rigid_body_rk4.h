@@ -52,12 +52,38 @@ RigidState<T> RigidFromStart(const T* x0) {
   return x;
 }
 
+/// The mass model (core/dynamics.h MassModelAt) of the last tank fills and payload asked for:
+/// they change only while a tank pumps, so one segment's RK4 stages share one factorisation.
+/// Valid for one vehicle and one water density (one cost evaluation).
+template <typename T>
+class MassModelCache {
+ public:
+  const MassModel<T>& At(const VehicleT<T>& v, double rho, const InputSample& in) {
+    const double payload = in.payload_kg >= 0 ? in.payload_kg : v.mass.payload_kg;
+    if (!valid_ || in.fore_kg != fore_kg_ || in.aft_kg != aft_kg_ || payload != payload_kg_) {
+      mm_ = MassModelAt<T>(v, rho, T(in.fore_kg), T(in.aft_kg), payload);
+      fore_kg_ = in.fore_kg;
+      aft_kg_ = in.aft_kg;
+      payload_kg_ = payload;
+      valid_ = true;
+    }
+    return mm_;
+  }
+
+ private:
+  bool valid_ = false;
+  double fore_kg_ = 0, aft_kg_ = 0, payload_kg_ = 0;
+  MassModel<T> mm_;
+};
+
 /// d/dt of the rigid-body states: StateDerivative with the actuator states set from the input,
 /// the current taken at the input's time (a tide, EnvironmentT::AtTime) and the shaft speed
-/// the logged one times `n_factor` (1 / the tachometer's scale factor).
+/// the logged one times `n_factor` (1 / the tachometer's scale factor).  `mass` (may be null)
+/// keeps the mass model between calls with the same tank fills.
 template <typename T>
 RigidState<T> RigidDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env_ref,
-    const RigidState<T>& x, const InputSample& in, const T& n_factor = T(1.0)) {
+    const RigidState<T>& x, const InputSample& in, const T& n_factor = T(1.0),
+    MassModelCache<T>* mass = nullptr) {
   using I = StateIndex;
   // Always re-referred (not only when the rate is non-zero): a Jet rate at 0 carries a derivative.
   const EnvironmentT<T> env = env_ref.AtTime(in.t_s);
@@ -73,7 +99,8 @@ RigidState<T> RigidDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env_r
   full(I::kAft) = T(in.aft_kg);
   cmd.rpm = in.n_rps * 60.0;
   cmd.payload_kg = in.payload_kg;
-  const StateVector<T> xd = StateDerivative<T>(v, env, full, cmd);
+  const StateVector<T> xd = mass ? StateDerivative<T>(v, env, full, cmd, mass->At(v, env.rho_kgpm3, in))
+                                 : StateDerivative<T>(v, env, full, cmd);
   return xd.template head<kRigidStates>();
 }
 
@@ -82,12 +109,12 @@ RigidState<T> RigidDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env_r
 template <typename T>
 RigidState<T> Rk4Step(const VehicleT<T>& v, const EnvironmentT<T>& env, const RigidState<T>& x,
     const RigidState<T>& f0, const InputSample& in0, const InputSample& in_mid, const InputSample& in1,
-    double h, const T& n_factor = T(1.0)) {
+    double h, const T& n_factor = T(1.0), MassModelCache<T>* mass = nullptr) {
   const RigidState<T> k2 =
-      RigidDerivative<T>(v, env, RigidState<T>(x + (0.5 * h) * f0), in_mid, n_factor);
+      RigidDerivative<T>(v, env, RigidState<T>(x + (0.5 * h) * f0), in_mid, n_factor, mass);
   const RigidState<T> k3 =
-      RigidDerivative<T>(v, env, RigidState<T>(x + (0.5 * h) * k2), in_mid, n_factor);
-  const RigidState<T> k4 = RigidDerivative<T>(v, env, RigidState<T>(x + h * k3), in1, n_factor);
+      RigidDerivative<T>(v, env, RigidState<T>(x + (0.5 * h) * k2), in_mid, n_factor, mass);
+  const RigidState<T> k4 = RigidDerivative<T>(v, env, RigidState<T>(x + h * k3), in1, n_factor, mass);
   (void)in0;
   return x + (h / 6.0) * (f0 + 2.0 * k2 + 2.0 * k3 + k4);
 }
