@@ -185,6 +185,156 @@ SUNLinearSolver NewFixedLu(SUNContext ctx) {
   return S;
 }
 
+// SUNDIALS' serial vector operations as packaged (Debian's libsundials 6.4.1) are compiled
+// without optimisation: every loop spills to the stack (perf annotate), and the weighted norm
+// alone was 11 % of the Alert mission.  These do the same arithmetic element by element in
+// the same order (the same special cases of N_VLinearSum, sums accumulated front to back; no
+// FMA contraction on this target), so every result is bit for bit the same; they are
+// installed on the integrator's vector before CVodeInit, whose clones copy them.
+// Loop over the NV_LENGTH_S entries of serial vectors.
+inline int Len(N_Vector v) { return static_cast<int>(NV_LENGTH_S(v)); }
+inline double* Dat(N_Vector v) { return NV_DATA_S(v); }
+
+void FastLinearSum(realtype a, N_Vector xv, realtype b, N_Vector yv, N_Vector zv) {
+  const int n = Len(xv);
+  const double* x = Dat(xv);
+  const double* y = Dat(yv);
+  double* z = Dat(zv);
+  auto axpy = [n](double c, const double* p, double* q) {  // q <- c p + q
+    if (c == 1.0) {
+      for (int i = 0; i < n; ++i) q[i] += p[i];
+    } else if (c == -1.0) {
+      for (int i = 0; i < n; ++i) q[i] -= p[i];
+    } else {
+      for (int i = 0; i < n; ++i) q[i] += c * p[i];
+    }
+  };
+  if (b == 1.0 && zv == yv) return axpy(a, x, z);
+  if (a == 1.0 && zv == xv) return axpy(b, y, z);
+  if (a == 1.0 && b == 1.0) {
+    for (int i = 0; i < n; ++i) z[i] = x[i] + y[i];
+    return;
+  }
+  if (a == 1.0 && b == -1.0) {
+    for (int i = 0; i < n; ++i) z[i] = x[i] - y[i];
+    return;
+  }
+  if (a == -1.0 && b == 1.0) {
+    for (int i = 0; i < n; ++i) z[i] = y[i] - x[i];
+    return;
+  }
+  if (a == 1.0 || b == 1.0) {  // z = c v1 + v2
+    const bool ta = a == 1.0;
+    const double c = ta ? b : a;
+    const double* v1 = ta ? y : x;
+    const double* v2 = ta ? x : y;
+    for (int i = 0; i < n; ++i) z[i] = c * v1[i] + v2[i];
+    return;
+  }
+  if (a == -1.0 || b == -1.0) {  // z = c v1 - v2
+    const bool ta = a == -1.0;
+    const double c = ta ? b : a;
+    const double* v1 = ta ? y : x;
+    const double* v2 = ta ? x : y;
+    for (int i = 0; i < n; ++i) z[i] = c * v1[i] - v2[i];
+    return;
+  }
+  if (a == b) {
+    for (int i = 0; i < n; ++i) z[i] = a * (x[i] + y[i]);
+    return;
+  }
+  if (a == -b) {
+    for (int i = 0; i < n; ++i) z[i] = a * (x[i] - y[i]);
+    return;
+  }
+  for (int i = 0; i < n; ++i) z[i] = (a * x[i]) + (b * y[i]);
+}
+
+void FastConst(realtype c, N_Vector zv) {
+  double* z = Dat(zv);
+  for (int i = 0, n = Len(zv); i < n; ++i) z[i] = c;
+}
+
+void FastProd(N_Vector xv, N_Vector yv, N_Vector zv) {
+  const double *x = Dat(xv), *y = Dat(yv);
+  double* z = Dat(zv);
+  for (int i = 0, n = Len(xv); i < n; ++i) z[i] = x[i] * y[i];
+}
+
+void FastDiv(N_Vector xv, N_Vector yv, N_Vector zv) {
+  const double *x = Dat(xv), *y = Dat(yv);
+  double* z = Dat(zv);
+  for (int i = 0, n = Len(xv); i < n; ++i) z[i] = x[i] / y[i];
+}
+
+void FastScale(realtype c, N_Vector xv, N_Vector zv) {
+  const double* x = Dat(xv);
+  double* z = Dat(zv);
+  const int n = Len(xv);
+  if (zv == xv) {
+    for (int i = 0; i < n; ++i) z[i] *= c;
+  } else if (c == 1.0) {
+    for (int i = 0; i < n; ++i) z[i] = x[i];
+  } else if (c == -1.0) {
+    for (int i = 0; i < n; ++i) z[i] = -x[i];
+  } else {
+    for (int i = 0; i < n; ++i) z[i] = c * x[i];
+  }
+}
+
+void FastAbs(N_Vector xv, N_Vector zv) {
+  const double* x = Dat(xv);
+  double* z = Dat(zv);
+  for (int i = 0, n = Len(xv); i < n; ++i) z[i] = std::fabs(x[i]);
+}
+
+void FastInv(N_Vector xv, N_Vector zv) {
+  const double* x = Dat(xv);
+  double* z = Dat(zv);
+  for (int i = 0, n = Len(xv); i < n; ++i) z[i] = 1.0 / x[i];
+}
+
+void FastAddConst(N_Vector xv, realtype b, N_Vector zv) {
+  const double* x = Dat(xv);
+  double* z = Dat(zv);
+  for (int i = 0, n = Len(xv); i < n; ++i) z[i] = x[i] + b;
+}
+
+realtype FastWSqrSum(N_Vector xv, N_Vector wv) {
+  const double *x = Dat(xv), *w = Dat(wv);
+  double sum = 0.0;
+  for (int i = 0, n = Len(xv); i < n; ++i) {
+    const double p = x[i] * w[i];
+    sum += p * p;
+  }
+  return sum;
+}
+
+realtype FastWrmsNorm(N_Vector xv, N_Vector wv) { return std::sqrt(FastWSqrSum(xv, wv) / Len(xv)); }
+
+realtype FastMin(N_Vector xv) {
+  const double* x = Dat(xv);
+  double m = x[0];
+  for (int i = 1, n = Len(xv); i < n; ++i)
+    if (x[i] < m) m = x[i];
+  return m;
+}
+
+void InstallFastVectorOps(N_Vector v) {
+  v->ops->nvlinearsum = FastLinearSum;
+  v->ops->nvconst = FastConst;
+  v->ops->nvprod = FastProd;
+  v->ops->nvdiv = FastDiv;
+  v->ops->nvscale = FastScale;
+  v->ops->nvabs = FastAbs;
+  v->ops->nvinv = FastInv;
+  v->ops->nvaddconst = FastAddConst;
+  v->ops->nvwrmsnorm = FastWrmsNorm;
+  v->ops->nvwsqrsumlocal = FastWSqrSum;
+  v->ops->nvmin = FastMin;
+  v->ops->nvminlocal = FastMin;
+}
+
 void ErrorHandler(int error_code, const char* module, const char* function, char* msg, void* eh_data) {
   auto* impl = static_cast<std::string*>(eh_data);
   *impl = std::string(module) + "::" + function + " (" + std::to_string(error_code) + "): " + msg;
@@ -201,6 +351,8 @@ Integrator::Integrator(const Vehicle& vehicle, const Environment& env, Integrato
   if (SUNContext_Create(nullptr, &impl_->ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
   impl_->y = N_VNew_Serial(StateIndex::kSize, impl_->ctx);
   impl_->abstol = N_VNew_Serial(StateIndex::kSize, impl_->ctx);
+  InstallFastVectorOps(impl_->y);
+  InstallFastVectorOps(impl_->abstol);
   double* a = N_VGetArrayPointer(impl_->abstol);
   using I = StateIndex;
   for (int i = 0; i < I::kSize; ++i) {
