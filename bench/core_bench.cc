@@ -73,7 +73,7 @@ void BM_AlertMission(benchmark::State& state) {
   simauv::ControllerGains gains = simauv::ReadControllerGains(mf.vehicle_folder, v);
   mf.controller.ApplyTo(&gains);
   simauv::MissionResult res;
-  for (auto _ : state) res = simauv::RunMission(v, gains, mf.spec);
+  for (auto _ : state) res = simauv::RunMission(v, gains, mf.spec, mf.integrator);
   const double t_end = res.samples.empty() ? 0.0 : res.samples.back().t_s;
   state.counters["sim_h"] = t_end / 3600;
   state.counters["cvode_steps"] = static_cast<double>(res.stats.steps);
@@ -108,7 +108,7 @@ void BM_RemusManoeuvre(benchmark::State& state) {
   }
   mf.controller.ApplyTo(&gains);
   simauv::MissionResult res;
-  for (auto _ : state) res = simauv::RunMission(v, gains, mf.spec);
+  for (auto _ : state) res = simauv::RunMission(v, gains, mf.spec, mf.integrator);
   const double t_end = res.samples.empty() ? 0.0 : res.samples.back().t_s;
   state.counters["sim_s"] = t_end;
   state.counters["cvode_steps"] = static_cast<double>(res.stats.steps);

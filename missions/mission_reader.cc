@@ -381,6 +381,25 @@ void ReadAnalysis(MapReader& a, MissionFile* mf) {
   a.Finish();
 }
 
+// The integrator's tolerances and step limit (IntegratorOptions), each optional over the
+// defaults.  The ranges keep CVODE meaningful: a relative tolerance near the double
+// precision or above 1 %, or an absolute one of zero, is refused.
+void ReadIntegrator(MapReader& r, IntegratorOptions* o) {
+  const Interval rel = Interval::Closed(1e-12, 1e-2), abs = Interval::OpenClosed(0.0, 1e6);
+  auto take = [&](const char* key, const Interval& range, double* v) {
+    if (std::optional<double> x = r.OptionalPlainNumber(key, range)) *v = *x;
+  };
+  take("relative_tolerance", rel, &o->relative_tolerance);
+  take("abs_tol_velocity", abs, &o->abs_tol_velocity);
+  take("abs_tol_position", abs, &o->abs_tol_position);
+  take("abs_tol_quaternion", abs, &o->abs_tol_quaternion);
+  take("abs_tol_actuator", abs, &o->abs_tol_actuator);
+  take("abs_tol_tank", abs, &o->abs_tol_tank);
+  take("abs_tol_energy", abs, &o->abs_tol_energy);
+  take("max_step_s", Interval::OpenClosed(0.0, 3600.0), &o->max_step_s);
+  r.Finish();
+}
+
 }  // namespace
 
 void ControllerOverrides::ApplyTo(ControllerGains* gains) const {
@@ -483,6 +502,7 @@ MissionFile ReadMission(const fs::path& path) {
     r.OptionalSub("faults");  // asked for, so that a misspelling is named
   }
   if (std::optional<MapReader> a = r.OptionalSub("analysis")) ReadAnalysis(*a, &mf);
+  if (std::optional<MapReader> in = r.OptionalSub("integrator")) ReadIntegrator(*in, &mf.integrator);
   r.Finish();
 
   std::string why;

@@ -33,6 +33,9 @@ struct MissionFile {
   std::optional<GeoPoint> origin;
   std::optional<DiveClimbRequest> dive_climb;
   std::optional<SteadyRequest> steady;
+  /// The `integrator:` block over IntegratorOptions' defaults (a per-run accuracy trade,
+  /// e.g. a looser actuator tolerance for a small vehicle with fast fins; bench/README.md).
+  IntegratorOptions integrator;
 };
 
 /// Reads `path`.  Reads the vehicle folder it names too (ReadVehicle), to check the control

@@ -24,7 +24,8 @@ MissionRun FlyMissionFile(const std::filesystem::path& mission_file, const Vehic
   Vehicle v = vehicle ? *vehicle : ReadVehicle(mf.vehicle_folder);
   ControllerGains gains = vehicle_gains ? *vehicle_gains : ReadControllerGains(mf.vehicle_folder, v);
   mf.controller.ApplyTo(&gains);
-  MissionRun run{std::move(mf), std::move(v), gains, IntegratorOptions{}, std::nullopt, {}, {}, 0, 0};
+  const IntegratorOptions options = mf.integrator;
+  MissionRun run{std::move(mf), std::move(v), gains, options, std::nullopt, {}, {}, 0, 0};
   if (run.mission.origin) run.frame.emplace(*run.mission.origin);
   const std::clock_t cpu0 = std::clock();
   run.result = RunMission(run.vehicle, run.gains, run.mission.spec, run.options, progress);

@@ -19,3 +19,9 @@ navigation:
     - {t_s: 850, depth_m: 15}
 output: {interval_s: 1.0}
 stop: {max_time_s: 1000, max_depth_m: 100}
+# The fins (15 rad/s, zeta 0.8) settle in 0.08 s after every 0.1 s tick: at the default
+# actuator tolerance (1e-4 rad, rad/s, rev/s) CVODE resolves each transient in 2.2 steps a
+# tick.  1e-2 halves the steps; against a tight reference run (rtol 1e-9, actuator 1e-7)
+# it moves the track by at most 3.5 mm and the energy by 5.6e-6 over the 1000 s, against
+# 0.7 mm and 3.1e-7 at the default (bench/README.md, issue 13).
+integrator: {abs_tol_actuator: 1.0e-2}

@@ -315,6 +315,30 @@ TEST(MissionReaderError, ViscosityInTheWrongUnit) {
                      "default))");
 }
 
+MissionFile ReadMissionText(const std::string& text) {
+  ScratchFolder scratch;
+  return ReadMission(scratch.Write("m.yaml", text));
+}
+
+// The `integrator:` block replaces the defaults it names and keeps the others; a mission
+// without it runs at the defaults (the pilot mission above has none).
+TEST(MissionReader, IntegratorBlockOverridesOnlyTheTolerancesItNames) {
+  const IntegratorOptions defaults;
+  EXPECT_EQ(ReadMissionText(PilotMission()).integrator.abs_tol_actuator, defaults.abs_tol_actuator);
+  const MissionFile mf = ReadMissionText(Replace(PilotMission(), "output: {interval_s: 0.5}",
+      "output: {interval_s: 0.5}\nintegrator: {abs_tol_actuator: 0.01, relative_tolerance: 1e-7}"));
+  EXPECT_EQ(mf.integrator.abs_tol_actuator, 0.01);
+  EXPECT_EQ(mf.integrator.relative_tolerance, 1e-7);
+  EXPECT_EQ(mf.integrator.abs_tol_velocity, defaults.abs_tol_velocity);
+  EXPECT_EQ(mf.integrator.max_step_s, defaults.max_step_s);
+}
+
+TEST(MissionReaderError, IntegratorToleranceOutOfRange) {
+  const Outcome o = ReadPilotEdited("output: {interval_s: 0.5}",
+      "output: {interval_s: 0.5}\nintegrator: {abs_tol_actuator: 0}", "integrator:");
+  EXPECT_EQ(o.message, o.at + "key 'integrator.abs_tol_actuator' = 0: expected a number in (0, 1e+06]");
+}
+
 TEST(MissionReader, TideRatePerHourBecomesSiAboutItsReferenceTime) {
   const std::string text = Replace(PilotMission(), "current: {speed_mps: 0.2, towards_deg: 90}",
       "current: {north_mps: 0.1, east_mps: 0, rate_north_mps_per_h: -0.36, reference_time_s: 600}");
