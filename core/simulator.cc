@@ -9,6 +9,7 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -102,12 +103,61 @@ int Rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
   return 0;
 }
 
-// CVODE's Newton matrix I - gamma J is 34 x 34 and dense: factored and solved by Eigen's
-// fixed-size partial-pivoting LU, which vectorises, instead of SUNDIALS' generic dense LU
-// (35 % of a closed-loop mission's time went to SUNDlsMat_denseGETRF/GETRS).  CVODE still
-// owns the matrix (SUNDenseMatrix) and fills it by its difference-quotient Jacobian.
+// CVODE's Newton matrix I - gamma J is 34 x 34 and dense: factored and solved here by a
+// plain partial-pivoting LU on fixed-size column-major storage (right-looking elimination,
+// the inner loops down contiguous columns so the compiler vectorises them), instead of
+// SUNDIALS' generic dense LU (35 % of a closed-loop mission in session 5) or Eigen's blocked
+// PartialPivLU, whose panel and matrix-product kernels were 23 % of the Alert mission at this
+// size.  CVODE still owns the matrix (SUNDenseMatrix) and fills it by its difference-quotient
+// Jacobian.  The pivots are the same as Eigen's (largest magnitude in the column); the
+// rounding of the elimination differs (tests/core/simulator_test.cc checks the integrator
+// against an independent RK4; bench/README.md gives the Alert mission before and after).
 struct FixedLu {
-  Eigen::PartialPivLU<Eigen::Matrix<double, StateIndex::kSize, StateIndex::kSize>> lu;
+  static constexpr int n = StateIndex::kSize;
+  alignas(16) double a[n * n];
+  int piv[n];
+
+  bool Factor(const double* m) {
+    std::copy(m, m + n * n, a);
+    for (int k = 0; k < n; ++k) {
+      double* ck = a + k * n;
+      int p = k;
+      double best = std::fabs(ck[k]);
+      for (int i = k + 1; i < n; ++i)
+        if (std::fabs(ck[i]) > best) best = std::fabs(ck[p = i]);
+      piv[k] = p;
+      if (!(best > 0)) return false;
+      if (p != k)
+        for (int j = 0; j < n; ++j) std::swap(a[j * n + k], a[j * n + p]);
+      const double inv = 1.0 / ck[k];
+      for (int i = k + 1; i < n; ++i) ck[i] *= inv;
+      for (int j = k + 1; j < n; ++j) {
+        double* cj = a + j * n;
+        const double f = cj[k];
+        if (f == 0.0) continue;
+        for (int i = k + 1; i < n; ++i) cj[i] -= ck[i] * f;
+      }
+    }
+    return true;
+  }
+
+  void Solve(double* b) const {
+    for (int k = 0; k < n; ++k)
+      if (piv[k] != k) std::swap(b[k], b[piv[k]]);
+    for (int k = 0; k < n; ++k) {  // unit lower triangle, by columns
+      const double bk = b[k];
+      if (bk == 0.0) continue;
+      const double* ck = a + k * n;
+      for (int i = k + 1; i < n; ++i) b[i] -= ck[i] * bk;
+    }
+    for (int k = n - 1; k >= 0; --k) {  // upper triangle, by columns
+      const double* ck = a + k * n;
+      b[k] /= ck[k];
+      const double bk = b[k];
+      if (bk == 0.0) continue;
+      for (int i = 0; i < k; ++i) b[i] -= ck[i] * bk;
+    }
+  }
 };
 
 // CVODE forms the Newton matrix from its saved Jacobian at every linear setup (copy, then
@@ -152,17 +202,17 @@ SUNLinearSolver_Type LuType(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
 
 int LuSetup(SUNLinearSolver S, SUNMatrix A) {
   auto* c = static_cast<FixedLu*>(S->content);
-  c->lu.compute(Eigen::Map<const Eigen::Matrix<double, StateIndex::kSize, StateIndex::kSize>>(
-      SUNDenseMatrix_Data(A)));
   // A zero pivot: recoverable, CVODE retries with a smaller step.
-  if (!(c->lu.matrixLU().diagonal().cwiseAbs().minCoeff() > 0)) return SUNLS_LUFACT_FAIL;
+  if (!c->Factor(SUNDenseMatrix_Data(A))) return SUNLS_LUFACT_FAIL;
   return SUNLS_SUCCESS;
 }
 
 int LuSolve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   auto* c = static_cast<FixedLu*>(S->content);
-  Eigen::Map<StateVector<double>>(N_VGetArrayPointer(x)) =
-      c->lu.solve(Eigen::Map<const StateVector<double>>(N_VGetArrayPointer(b)));
+  double* xd = N_VGetArrayPointer(x);
+  const double* bd = N_VGetArrayPointer(b);
+  if (xd != bd) std::copy(bd, bd + StateIndex::kSize, xd);
+  c->Solve(xd);
   return SUNLS_SUCCESS;
 }
 
