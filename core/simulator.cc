@@ -103,22 +103,30 @@ int Rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
   return 0;
 }
 
-// CVODE's Newton matrix I - gamma J is 34 x 34 and dense: factored and solved here by a
-// plain partial-pivoting LU on fixed-size column-major storage (right-looking elimination,
-// the inner loops down contiguous columns so the compiler vectorises them), instead of
-// SUNDIALS' generic dense LU (35 % of a closed-loop mission in session 5) or Eigen's blocked
-// PartialPivLU, whose panel and matrix-product kernels were 23 % of the Alert mission at this
-// size.  CVODE still owns the matrix (SUNDenseMatrix) and fills it by its difference-quotient
+// CVODE's Newton matrix I - gamma J is 34 x 34, stored dense: factored and solved here by a
+// plain partial-pivoting LU (right-looking elimination on the column-major storage, visiting
+// only the nonzero entries) instead of SUNDIALS' generic dense LU (35 % of a closed-loop
+// mission in session 5) or Eigen's blocked PartialPivLU, whose panel and matrix-product
+// kernels were 23 % of the Alert mission at this size.  CVODE still owns the matrix (SUNDenseMatrix) and fills it by its difference-quotient
 // Jacobian.  The pivots are the same as Eigen's (largest magnitude in the column); the
 // rounding of the elimination differs (tests/core/simulator_test.cc checks the integrator
 // against an independent RK4; bench/README.md gives the Alert mission before and after).
 struct FixedLu {
   static constexpr int n = StateIndex::kSize;
-  alignas(16) double a[n * n];
+  double a[n * n];
   int piv[n];
+  // The Newton matrix is mostly empty (about 200 of its 1156 entries: the north and east
+  // positions and the energy drive nothing, the unused plane slots are idle, each actuator
+  // couples only to itself and the velocities), and so are its factors (about 300 with the
+  // fill-in).  The elimination and the solves visit only the entries that are not exactly
+  // zero (a skipped term would subtract 0 and change nothing): per column, the rows of L
+  // below and of U above the diagonal.
+  int l_row[n * n], l_start[n + 1];
+  int u_row[n * n], u_start[n + 1];
 
   bool Factor(const double* m) {
     std::copy(m, m + n * n, a);
+    int nl = 0;
     for (int k = 0; k < n; ++k) {
       double* ck = a + k * n;
       int p = k;
@@ -130,14 +138,37 @@ struct FixedLu {
       if (p != k)
         for (int j = 0; j < n; ++j) std::swap(a[j * n + k], a[j * n + p]);
       const double inv = 1.0 / ck[k];
-      for (int i = k + 1; i < n; ++i) ck[i] *= inv;
+      l_start[k] = nl;
+      for (int i = k + 1; i < n; ++i) {
+        if (ck[i] == 0.0) continue;
+        ck[i] *= inv;
+        l_row[nl++] = i;
+      }
+      const int* rows = l_row + l_start[k];
+      const int nrows = nl - l_start[k];
+      if (nrows == 0) continue;
       for (int j = k + 1; j < n; ++j) {
         double* cj = a + j * n;
         const double f = cj[k];
         if (f == 0.0) continue;
-        for (int i = k + 1; i < n; ++i) cj[i] -= ck[i] * f;
+        for (int r = 0; r < nrows; ++r) cj[rows[r]] -= ck[rows[r]] * f;
       }
     }
+    l_start[n] = nl;
+    // The row swaps of later columns moved entries of L: its rows are found again.
+    nl = 0;
+    int nu = 0;
+    for (int k = 0; k < n; ++k) {
+      const double* ck = a + k * n;
+      l_start[k] = nl;
+      for (int i = k + 1; i < n; ++i)
+        if (ck[i] != 0.0) l_row[nl++] = i;
+      u_start[k] = nu;
+      for (int i = 0; i < k; ++i)
+        if (ck[i] != 0.0) u_row[nu++] = i;
+    }
+    l_start[n] = nl;
+    u_start[n] = nu;
     return true;
   }
 
@@ -148,14 +179,14 @@ struct FixedLu {
       const double bk = b[k];
       if (bk == 0.0) continue;
       const double* ck = a + k * n;
-      for (int i = k + 1; i < n; ++i) b[i] -= ck[i] * bk;
+      for (int r = l_start[k]; r < l_start[k + 1]; ++r) b[l_row[r]] -= ck[l_row[r]] * bk;
     }
     for (int k = n - 1; k >= 0; --k) {  // upper triangle, by columns
       const double* ck = a + k * n;
       b[k] /= ck[k];
       const double bk = b[k];
       if (bk == 0.0) continue;
-      for (int i = 0; i < k; ++i) b[i] -= ck[i] * bk;
+      for (int r = u_start[k]; r < u_start[k + 1]; ++r) b[u_row[r]] -= ck[u_row[r]] * bk;
     }
   }
 };
