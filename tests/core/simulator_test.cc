@@ -7,6 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
+#include "core/hydroplanes.h"
+#include "core/mission.h"
+#include "missions/control_reader.h"
+#include "missions/mission_reader.h"
+#include "missions/vehicle_reader.h"
 #include "tests/core/test_vehicle.h"
 
 namespace simauv {
@@ -77,6 +85,93 @@ TEST(Integrator, MatchesRk4WhileTanksFillAndThePayloadChanges) {
     x_light = Rk4(v, env, x_light, cmd, k * tick, (k + 1) * tick, 1e-3);
   }
   EXPECT_GT(std::abs(x_light(I::kDown) - x_rk(I::kDown)), 1e-3);
+}
+
+// A fast fin (REMUS 100's: 15 rad/s, zeta 0.8, 30 deg/s) under a command that flips by 4
+// deg at every 0.1 s tick, so each tick starts a new 0.08 s transient: the deflection CVODE
+// integrates with the whole vehicle against a fixed-step RK4 (h = 0.1 ms) of the fin's own
+// equation (PlaneAcceleration; the fin's motion does not depend on the flow), at the default
+// actuator tolerance and at the REMUS bench manoeuvre's 1e-2.  CVODE holds each step's local
+// error to about the tolerance and a transient takes several steps: the bound is five times
+// the tolerance (measured: 3.0e-4 rad at 1e-4, 3.0e-3 rad at 1e-2), and the loose run's error
+// is the larger, or the tolerance would not be what is felt.
+TEST(Integrator, FastFinMatchesRk4OfItsOwnEquationAtEachActuatorTolerance) {
+  Vehicle v = testing::MakeTestTorpedo();
+  for (PlaneT<double>& p : v.planes) {
+    p.natural_frequency_radps = 15;
+    p.damping_ratio = 0.8;
+    p.max_rate_radps = 30 * M_PI / 180;
+  }
+  const Environment env;
+  const StateVector<double> x0 = InitialState(v, 30.0, 2.0, 300.0);
+  const double tick = 0.1, h = 1e-4, step_rad = 4 * M_PI / 180;
+  double worst[2] = {0, 0};
+  const double tols[2] = {IntegratorOptions{}.abs_tol_actuator, 1e-2};
+  for (int run = 0; run < 2; ++run) {
+    IntegratorOptions opt;
+    opt.abs_tol_actuator = tols[run];
+    Integrator integ(v, env, opt);
+    integ.Reset(0.0, x0);
+    ActuatorCommand cmd;
+    cmd.rpm = 300;
+    double d = 0, dd = 0;  // the RK4 fin
+    for (int k = 0; k < 30; ++k) {
+      cmd.plane_rad[0] = (k % 2 == 0 ? 0.5 : -0.5) * step_rad;
+      integ.SetCommand(cmd);
+      ASSERT_TRUE(integ.AdvanceTo((k + 1) * tick).ok);
+      for (int i = 0; i < std::lround(tick / h); ++i) {
+        auto f = [&](double a, double b) {
+          return PlaneAcceleration<double>(v.planes[0], cmd.plane_rad[0], a, b);
+        };
+        const double k1d = dd, k1v = f(d, dd);
+        const double k2d = dd + 0.5 * h * k1v, k2v = f(d + 0.5 * h * k1d, k2d);
+        const double k3d = dd + 0.5 * h * k2v, k3v = f(d + 0.5 * h * k2d, k3d);
+        const double k4d = dd + h * k3v, k4v = f(d + h * k3d, k4d);
+        d += h / 6 * (k1d + 2 * k2d + 2 * k3d + k4d);
+        dd += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+      }
+      worst[run] = std::max(worst[run], std::abs(integ.state()(I::kDelta) - d));
+    }
+    EXPECT_LT(worst[run], 5 * tols[run]) << "actuator tolerance " << tols[run];
+  }
+  EXPECT_GT(worst[1], worst[0]);
+}
+
+// The REMUS 100 bench manoeuvre's integrator block (actuator tolerance 1e-2) against a tight
+// reference run (relative 1e-9; the actuator's 1e-7 is as tight as the shaft's torque-limit
+// kink lets CVODE go) over its first 200 s (a 10 m depth step at 100 s): the looser
+// tolerance moves the track by under 1 cm and the energy by under 2e-5 of itself (bench/
+// README.md has the 1000 s figures: 3.5 mm and 5.6e-6).
+TEST(Integrator, LooseActuatorToleranceKeepsTheRemusTrackAndEnergy) {
+  MissionFile mf =
+      ReadMission(std::string(SIMAUV_DATA_DIR) + "/../bench/missions/remus100_depth_heading_1000s.yaml");
+  mf.spec.stop.max_time_s = 200;
+  const Vehicle v = ReadVehicle(mf.vehicle_folder);
+  ControllerGains gains = ReadControllerGains(mf.vehicle_folder, v);
+  mf.controller.ApplyTo(&gains);
+  ASSERT_EQ(mf.integrator.abs_tol_actuator, 1e-2) << "the bench mission's integrator block";
+  IntegratorOptions tight;
+  tight.relative_tolerance = 1e-9;
+  tight.abs_tol_velocity = 1e-9;
+  tight.abs_tol_position = 1e-8;
+  tight.abs_tol_quaternion = 1e-11;
+  tight.abs_tol_actuator = 1e-7;
+  tight.abs_tol_tank = 1e-8;
+  tight.abs_tol_energy = 1e-4;
+  const MissionResult ref = RunMission(v, gains, mf.spec, tight);
+  const MissionResult loose = RunMission(v, gains, mf.spec, mf.integrator);
+  ASSERT_TRUE(ref.ok) << ref.message;
+  ASSERT_TRUE(loose.ok) << loose.message;
+  ASSERT_EQ(ref.samples.size(), loose.samples.size());
+  double worst_m = 0;
+  for (std::size_t k = 0; k < ref.samples.size(); ++k)
+    worst_m = std::max(worst_m,
+        (ref.samples[k].x.segment<3>(I::kNorth) - loose.samples[k].x.segment<3>(I::kNorth)).norm());
+  EXPECT_LT(worst_m, 0.01);
+  const double e_ref = ref.samples.back().x(I::kEnergy), e = loose.samples.back().x(I::kEnergy);
+  EXPECT_LT(std::abs(e - e_ref), 2e-5 * e_ref);
+  EXPECT_GT(ref.samples.back().x(I::kDown), 19.0) << "the depth step was flown";
+  EXPECT_LT(loose.stats.steps, ref.stats.steps / 5) << "the loose run is the cheap one";
 }
 
 }  // namespace
