@@ -104,7 +104,7 @@ TrialsFlight Fly(const fs::path& mission, const fs::path& vehicle_folder, double
   const Vehicle v = ReadVehicle(vehicle_folder);
   ControllerGains gains = ReadControllerGains(vehicle_folder, v);
   mf.controller.ApplyTo(&gains);
-  const MissionResult r = RunMission(v, gains, mf.spec);
+  const MissionResult r = RunMission(v, gains, mf.spec, mf.integrator);  // the file's tolerances
   TrialsFlight f;
   f.mission = mission.filename().string();
   f.summary = SummarizeMission(v, mf.spec, r, ManoeuvreRequests{mf.dive_climb, mf.steady});
