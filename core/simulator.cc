@@ -107,10 +107,11 @@ int Rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
 // plain partial-pivoting LU (right-looking elimination on the column-major storage, visiting
 // only the nonzero entries) instead of SUNDIALS' generic dense LU (35 % of a closed-loop
 // mission in session 5) or Eigen's blocked PartialPivLU, whose panel and matrix-product
-// kernels were 23 % of the Alert mission at this size.  CVODE still owns the matrix (SUNDenseMatrix) and fills it by its difference-quotient
-// Jacobian.  The pivots are the same as Eigen's (largest magnitude in the column); the
-// rounding of the elimination differs (tests/core/simulator_test.cc checks the integrator
-// against an independent RK4; bench/README.md gives the Alert mission before and after).
+// kernels were 23 % of the Alert mission at this size.  CVODE still owns the matrix
+// (SUNDenseMatrix) and fills it by its difference-quotient Jacobian.  The pivots are chosen
+// as Eigen's (largest magnitude in the column); the rounding of the elimination differs, so
+// the answers are not bit for bit those of Eigen's LU (bench/README.md, "Same answers";
+// tests/core/simulator_test.cc holds the integrator to independent RK4 runs).
 struct FixedLu {
   static constexpr int n = StateIndex::kSize;
   double a[n * n];
