@@ -9,6 +9,7 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -102,12 +103,93 @@ int Rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
   return 0;
 }
 
-// CVODE's Newton matrix I - gamma J is 34 x 34 and dense: factored and solved by Eigen's
-// fixed-size partial-pivoting LU, which vectorises, instead of SUNDIALS' generic dense LU
-// (35 % of a closed-loop mission's time went to SUNDlsMat_denseGETRF/GETRS).  CVODE still
-// owns the matrix (SUNDenseMatrix) and fills it by its difference-quotient Jacobian.
+// CVODE's Newton matrix I - gamma J is 34 x 34, stored dense: factored and solved here by a
+// plain partial-pivoting LU (right-looking elimination on the column-major storage, visiting
+// only the nonzero entries) instead of SUNDIALS' generic dense LU (35 % of a closed-loop
+// mission in session 5) or Eigen's blocked PartialPivLU, whose panel and matrix-product
+// kernels were 23 % of the Alert mission at this size.  CVODE still owns the matrix
+// (SUNDenseMatrix) and fills it by its difference-quotient Jacobian.  The pivots are chosen
+// as Eigen's (largest magnitude in the column); the rounding of the elimination differs, so
+// the answers are not bit for bit those of Eigen's LU (bench/README.md, "Same answers";
+// tests/core/simulator_test.cc holds the integrator to independent RK4 runs).
 struct FixedLu {
-  Eigen::PartialPivLU<Eigen::Matrix<double, StateIndex::kSize, StateIndex::kSize>> lu;
+  static constexpr int n = StateIndex::kSize;
+  double a[n * n];
+  int piv[n];
+  // The Newton matrix is mostly empty (about 200 of its 1156 entries: the north and east
+  // positions and the energy drive nothing, the unused plane slots are idle, each actuator
+  // couples only to itself and the velocities), and so are its factors (about 300 with the
+  // fill-in).  The elimination and the solves visit only the entries that are not exactly
+  // zero (a skipped term would subtract 0 and change nothing): per column, the rows of L
+  // below and of U above the diagonal.
+  int l_row[n * n], l_start[n + 1];
+  int u_row[n * n], u_start[n + 1];
+
+  bool Factor(const double* m) {
+    std::copy(m, m + n * n, a);
+    int nl = 0;
+    for (int k = 0; k < n; ++k) {
+      double* ck = a + k * n;
+      int p = k;
+      double best = std::fabs(ck[k]);
+      for (int i = k + 1; i < n; ++i)
+        if (std::fabs(ck[i]) > best) best = std::fabs(ck[p = i]);
+      piv[k] = p;
+      if (!(best > 0)) return false;
+      if (p != k)
+        for (int j = 0; j < n; ++j) std::swap(a[j * n + k], a[j * n + p]);
+      const double inv = 1.0 / ck[k];
+      l_start[k] = nl;
+      for (int i = k + 1; i < n; ++i) {
+        if (ck[i] == 0.0) continue;
+        ck[i] *= inv;
+        l_row[nl++] = i;
+      }
+      const int* rows = l_row + l_start[k];
+      const int nrows = nl - l_start[k];
+      if (nrows == 0) continue;
+      for (int j = k + 1; j < n; ++j) {
+        double* cj = a + j * n;
+        const double f = cj[k];
+        if (f == 0.0) continue;
+        for (int r = 0; r < nrows; ++r) cj[rows[r]] -= ck[rows[r]] * f;
+      }
+    }
+    l_start[n] = nl;
+    // The row swaps of later columns moved entries of L: its rows are found again.
+    nl = 0;
+    int nu = 0;
+    for (int k = 0; k < n; ++k) {
+      const double* ck = a + k * n;
+      l_start[k] = nl;
+      for (int i = k + 1; i < n; ++i)
+        if (ck[i] != 0.0) l_row[nl++] = i;
+      u_start[k] = nu;
+      for (int i = 0; i < k; ++i)
+        if (ck[i] != 0.0) u_row[nu++] = i;
+    }
+    l_start[n] = nl;
+    u_start[n] = nu;
+    return true;
+  }
+
+  void Solve(double* b) const {
+    for (int k = 0; k < n; ++k)
+      if (piv[k] != k) std::swap(b[k], b[piv[k]]);
+    for (int k = 0; k < n; ++k) {  // unit lower triangle, by columns
+      const double bk = b[k];
+      if (bk == 0.0) continue;
+      const double* ck = a + k * n;
+      for (int r = l_start[k]; r < l_start[k + 1]; ++r) b[l_row[r]] -= ck[l_row[r]] * bk;
+    }
+    for (int k = n - 1; k >= 0; --k) {  // upper triangle, by columns
+      const double* ck = a + k * n;
+      b[k] /= ck[k];
+      const double bk = b[k];
+      if (bk == 0.0) continue;
+      for (int r = u_start[k]; r < u_start[k + 1]; ++r) b[u_row[r]] -= ck[u_row[r]] * bk;
+    }
+  }
 };
 
 // CVODE forms the Newton matrix from its saved Jacobian at every linear setup (copy, then
@@ -152,17 +234,17 @@ SUNLinearSolver_Type LuType(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
 
 int LuSetup(SUNLinearSolver S, SUNMatrix A) {
   auto* c = static_cast<FixedLu*>(S->content);
-  c->lu.compute(Eigen::Map<const Eigen::Matrix<double, StateIndex::kSize, StateIndex::kSize>>(
-      SUNDenseMatrix_Data(A)));
   // A zero pivot: recoverable, CVODE retries with a smaller step.
-  if (!(c->lu.matrixLU().diagonal().cwiseAbs().minCoeff() > 0)) return SUNLS_LUFACT_FAIL;
+  if (!c->Factor(SUNDenseMatrix_Data(A))) return SUNLS_LUFACT_FAIL;
   return SUNLS_SUCCESS;
 }
 
 int LuSolve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   auto* c = static_cast<FixedLu*>(S->content);
-  Eigen::Map<StateVector<double>>(N_VGetArrayPointer(x)) =
-      c->lu.solve(Eigen::Map<const StateVector<double>>(N_VGetArrayPointer(b)));
+  double* xd = N_VGetArrayPointer(x);
+  const double* bd = N_VGetArrayPointer(b);
+  if (xd != bd) std::copy(bd, bd + StateIndex::kSize, xd);
+  c->Solve(xd);
   return SUNLS_SUCCESS;
 }
 
@@ -185,6 +267,156 @@ SUNLinearSolver NewFixedLu(SUNContext ctx) {
   return S;
 }
 
+// SUNDIALS' serial vector operations as packaged (Debian's libsundials 6.4.1) are compiled
+// without optimisation: every loop spills to the stack (perf annotate), and the weighted norm
+// alone was 11 % of the Alert mission.  These do the same arithmetic element by element in
+// the same order (the same special cases of N_VLinearSum, sums accumulated front to back; no
+// FMA contraction on this target), so every result is bit for bit the same; they are
+// installed on the integrator's vector before CVodeInit, whose clones copy them.
+// Loop over the NV_LENGTH_S entries of serial vectors.
+inline int Len(N_Vector v) { return static_cast<int>(NV_LENGTH_S(v)); }
+inline double* Dat(N_Vector v) { return NV_DATA_S(v); }
+
+void FastLinearSum(realtype a, N_Vector xv, realtype b, N_Vector yv, N_Vector zv) {
+  const int n = Len(xv);
+  const double* x = Dat(xv);
+  const double* y = Dat(yv);
+  double* z = Dat(zv);
+  auto axpy = [n](double c, const double* p, double* q) {  // q <- c p + q
+    if (c == 1.0) {
+      for (int i = 0; i < n; ++i) q[i] += p[i];
+    } else if (c == -1.0) {
+      for (int i = 0; i < n; ++i) q[i] -= p[i];
+    } else {
+      for (int i = 0; i < n; ++i) q[i] += c * p[i];
+    }
+  };
+  if (b == 1.0 && zv == yv) return axpy(a, x, z);
+  if (a == 1.0 && zv == xv) return axpy(b, y, z);
+  if (a == 1.0 && b == 1.0) {
+    for (int i = 0; i < n; ++i) z[i] = x[i] + y[i];
+    return;
+  }
+  if (a == 1.0 && b == -1.0) {
+    for (int i = 0; i < n; ++i) z[i] = x[i] - y[i];
+    return;
+  }
+  if (a == -1.0 && b == 1.0) {
+    for (int i = 0; i < n; ++i) z[i] = y[i] - x[i];
+    return;
+  }
+  if (a == 1.0 || b == 1.0) {  // z = c v1 + v2
+    const bool ta = a == 1.0;
+    const double c = ta ? b : a;
+    const double* v1 = ta ? y : x;
+    const double* v2 = ta ? x : y;
+    for (int i = 0; i < n; ++i) z[i] = c * v1[i] + v2[i];
+    return;
+  }
+  if (a == -1.0 || b == -1.0) {  // z = c v1 - v2
+    const bool ta = a == -1.0;
+    const double c = ta ? b : a;
+    const double* v1 = ta ? y : x;
+    const double* v2 = ta ? x : y;
+    for (int i = 0; i < n; ++i) z[i] = c * v1[i] - v2[i];
+    return;
+  }
+  if (a == b) {
+    for (int i = 0; i < n; ++i) z[i] = a * (x[i] + y[i]);
+    return;
+  }
+  if (a == -b) {
+    for (int i = 0; i < n; ++i) z[i] = a * (x[i] - y[i]);
+    return;
+  }
+  for (int i = 0; i < n; ++i) z[i] = (a * x[i]) + (b * y[i]);
+}
+
+void FastConst(realtype c, N_Vector zv) {
+  double* z = Dat(zv);
+  for (int i = 0, n = Len(zv); i < n; ++i) z[i] = c;
+}
+
+void FastProd(N_Vector xv, N_Vector yv, N_Vector zv) {
+  const double *x = Dat(xv), *y = Dat(yv);
+  double* z = Dat(zv);
+  for (int i = 0, n = Len(xv); i < n; ++i) z[i] = x[i] * y[i];
+}
+
+void FastDiv(N_Vector xv, N_Vector yv, N_Vector zv) {
+  const double *x = Dat(xv), *y = Dat(yv);
+  double* z = Dat(zv);
+  for (int i = 0, n = Len(xv); i < n; ++i) z[i] = x[i] / y[i];
+}
+
+void FastScale(realtype c, N_Vector xv, N_Vector zv) {
+  const double* x = Dat(xv);
+  double* z = Dat(zv);
+  const int n = Len(xv);
+  if (zv == xv) {
+    for (int i = 0; i < n; ++i) z[i] *= c;
+  } else if (c == 1.0) {
+    for (int i = 0; i < n; ++i) z[i] = x[i];
+  } else if (c == -1.0) {
+    for (int i = 0; i < n; ++i) z[i] = -x[i];
+  } else {
+    for (int i = 0; i < n; ++i) z[i] = c * x[i];
+  }
+}
+
+void FastAbs(N_Vector xv, N_Vector zv) {
+  const double* x = Dat(xv);
+  double* z = Dat(zv);
+  for (int i = 0, n = Len(xv); i < n; ++i) z[i] = std::fabs(x[i]);
+}
+
+void FastInv(N_Vector xv, N_Vector zv) {
+  const double* x = Dat(xv);
+  double* z = Dat(zv);
+  for (int i = 0, n = Len(xv); i < n; ++i) z[i] = 1.0 / x[i];
+}
+
+void FastAddConst(N_Vector xv, realtype b, N_Vector zv) {
+  const double* x = Dat(xv);
+  double* z = Dat(zv);
+  for (int i = 0, n = Len(xv); i < n; ++i) z[i] = x[i] + b;
+}
+
+realtype FastWSqrSum(N_Vector xv, N_Vector wv) {
+  const double *x = Dat(xv), *w = Dat(wv);
+  double sum = 0.0;
+  for (int i = 0, n = Len(xv); i < n; ++i) {
+    const double p = x[i] * w[i];
+    sum += p * p;
+  }
+  return sum;
+}
+
+realtype FastWrmsNorm(N_Vector xv, N_Vector wv) { return std::sqrt(FastWSqrSum(xv, wv) / Len(xv)); }
+
+realtype FastMin(N_Vector xv) {
+  const double* x = Dat(xv);
+  double m = x[0];
+  for (int i = 1, n = Len(xv); i < n; ++i)
+    if (x[i] < m) m = x[i];
+  return m;
+}
+
+void InstallFastVectorOps(N_Vector v) {
+  v->ops->nvlinearsum = FastLinearSum;
+  v->ops->nvconst = FastConst;
+  v->ops->nvprod = FastProd;
+  v->ops->nvdiv = FastDiv;
+  v->ops->nvscale = FastScale;
+  v->ops->nvabs = FastAbs;
+  v->ops->nvinv = FastInv;
+  v->ops->nvaddconst = FastAddConst;
+  v->ops->nvwrmsnorm = FastWrmsNorm;
+  v->ops->nvwsqrsumlocal = FastWSqrSum;
+  v->ops->nvmin = FastMin;
+  v->ops->nvminlocal = FastMin;
+}
+
 void ErrorHandler(int error_code, const char* module, const char* function, char* msg, void* eh_data) {
   auto* impl = static_cast<std::string*>(eh_data);
   *impl = std::string(module) + "::" + function + " (" + std::to_string(error_code) + "): " + msg;
@@ -201,6 +433,8 @@ Integrator::Integrator(const Vehicle& vehicle, const Environment& env, Integrato
   if (SUNContext_Create(nullptr, &impl_->ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
   impl_->y = N_VNew_Serial(StateIndex::kSize, impl_->ctx);
   impl_->abstol = N_VNew_Serial(StateIndex::kSize, impl_->ctx);
+  InstallFastVectorOps(impl_->y);
+  InstallFastVectorOps(impl_->abstol);
   double* a = N_VGetArrayPointer(impl_->abstol);
   using I = StateIndex;
   for (int i = 0; i < I::kSize; ++i) {
