@@ -213,6 +213,8 @@ bool ManoeuvreFitOptions::IsValid(std::string* why) const {
   if (!(function_tolerance > 0)) return fail("function_tolerance must be positive");
   if (!(min_relative_improvement >= 0 && min_relative_improvement < 1))
     return fail("min_relative_improvement must be in [0, 1)");
+  if (!(min_absolute_improvement >= 0 && std::isfinite(min_absolute_improvement)))
+    return fail("min_absolute_improvement must be finite and >= 0");
   return true;
 }
 
@@ -351,7 +353,8 @@ ManoeuvreCrossValidation CrossValidateManoeuvres(const Vehicle& vehicle, const C
   for (int round = 1;; ++round) {
     int best_k = -1;
     std::vector<ManoeuvreFold> best_folds;
-    double round_best = best * (1 - options.min_relative_improvement);
+    double round_best =
+        std::min(best * (1 - options.min_relative_improvement), best - options.min_absolute_improvement);
     for (std::size_t k = 0; k < pool.size(); ++k) {
       if (used[k]) continue;
       std::vector<ManoeuvreParameter> trial = kept;

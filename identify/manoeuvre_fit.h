@@ -95,6 +95,9 @@ struct ManoeuvreFitOptions {
   /// Cross-validation: a candidate is kept only if it lowers the mean held-out RMS by at
   /// least this fraction (a candidate with no effect moves it by the fits' path alone).
   double min_relative_improvement = 0.02;
+  /// ... and by at least this much in measurement sigmas: once the held-out error is well
+  /// inside the noise, a relative gain on it is the integrator's rounding, not evidence.
+  double min_absolute_improvement = 0.05;
   IdentifiabilityOptions identifiability;
   bool IsValid(std::string* why) const;
 };
@@ -158,8 +161,8 @@ struct ManoeuvreCrossValidation {
 
 /// Cross-validation over the cases (leave-all-but-one-out: fit on one, predict the others,
 /// for each choice), with forward selection over `candidates`: each round adds the
-/// candidate that lowers the mean held-out RMS most, by at least min_relative_improvement;
-/// it stops when none does.
+/// candidate that lowers the mean held-out RMS most, by at least min_relative_improvement
+/// and min_absolute_improvement; it stops when none does.
 /// `on_step` (may be empty) is called after each candidate is tried, for progress.
 ManoeuvreCrossValidation CrossValidateManoeuvres(const Vehicle& vehicle, const ControllerGains& gains,
     const std::vector<std::string>& candidates, const std::vector<ManoeuvreCase>& cases,
