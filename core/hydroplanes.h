@@ -15,26 +15,94 @@ inline Vec3 PlaneNormal(double dihedral_rad) {
   return {0.0, -std::sin(dihedral_rad), std::cos(dihedral_rad)};
 }
 
+/// Normal-force coefficient of a flat plate broadside to the flow, the plane's post-stall
+/// model: a square plate, Hoerner, Fluid-Dynamic Drag (1965), ch. 3, C_D = 1.17 (the
+/// planes' exposed aspect ratios, 0.34 to 1.2, are near that of a square plate).
+inline constexpr double kPlateNormalForceCoeff = 1.17;
+
+/// The scalar part of a double or a ceres::Jet (a Jet's value is its member a).
+inline double PlaneScalar(double x) { return x; }
+template <typename J>
+double PlaneScalar(const J& x) {
+  return PlaneScalar(x.a);
+}
+
+/// Angle of attack at which the flat plate has fully taken over from the attached-flow
+/// model (the blend starts at the plane's stall angle).
+inline double PlateTakeoverAngle(double stall_rad) {
+  return std::min(2.0 * stall_rad, 0.5 * (stall_rad + 0.5 * M_PI));
+}
+
+/// Lift and drag coefficients of a plane at angle of attack alpha (rad, any value):
+/// docs/equations.md, "Hydroplanes".  alpha is first reduced to the angle between the
+/// flow and the chord line, a in (-pi/2, pi/2] (a symmetric section in flow from its
+/// trailing edge is taken as the same section turned round).  Up to the stall angle the
+/// attached-flow model, C_L = C_Lalpha a_s tanh(a / a_s) with induced drag; from there to
+/// PlateTakeoverAngle a quintic blend (C2) to the flat plate, C_L = C_N sin a cos a,
+/// C_D = C_D0 + C_N sin^2 a, which holds alone beyond it.  Both pieces of the flat plate
+/// have period pi, so the reduction's jump at |a| = pi/2 is invisible.  Below stall the
+/// coefficients are exactly the attached-flow ones.
+template <typename T>
+void PlaneCoefficients(const PlaneT<T>& plane, const T& alpha, T* cl, T* cd) {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  using std::tanh;
+  const double turns = std::round(PlaneScalar(alpha) / M_PI);
+  const T a = turns == 0.0 ? alpha : T(alpha - turns * M_PI);
+  const double a1 = plane.stall_rad, a2 = PlateTakeoverAngle(plane.stall_rad);
+  const double a_abs = std::abs(PlaneScalar(a));
+  T cl_attached = T(0.0), cd_attached = T(0.0);
+  if (a_abs < a2) {
+    cl_attached = plane.lift_slope_per_rad * plane.stall_rad * tanh(a / plane.stall_rad);
+    // Induced drag with the hull as a reflection plane (effective aspect ratio 2 AR, the
+    // same assumption as the lift slope) and an Oswald factor of 0.9.
+    cd_attached = plane.cd0 + cl_attached * cl_attached / (M_PI * 0.9 * 2.0 * plane.aspect_ratio);
+    if (a_abs <= a1) {
+      *cl = cl_attached;
+      *cd = cd_attached;
+      return;
+    }
+  }
+  const T s = sin(a), c = cos(a);
+  const T cl_plate = kPlateNormalForceCoeff * s * c;
+  const T cd_plate = plane.cd0 + kPlateNormalForceCoeff * s * s;
+  if (a_abs >= a2) {
+    *cl = cl_plate;
+    *cd = cd_plate;
+    return;
+  }
+  const T t = (abs(a) - a1) / (a2 - a1);
+  const T w = t * t * t * (10.0 - 15.0 * t + 6.0 * t * t);
+  *cl = cl_attached + w * (cl_plate - cl_attached);
+  *cd = cd_attached + w * (cd_plate - cd_attached);
+}
+
 /// Force and moment of one plane at deflection delta (rad) for through-water body velocity nu.
-/// docs/equations.md, "Hydroplanes".
+/// docs/equations.md, "Hydroplanes".  The flow is the water's velocity relative to the
+/// plane in the plane's chord-normal plane (x_B, n); its spanwise part is neglected.  Lift
+/// acts at right angles to that flow, drag along it, in any direction of the flow: ahead,
+/// astern or broadside.
 template <typename T>
 Vec6T<T> PlaneWrench(const PlaneT<T>& plane, const T& delta, const Vec6T<T>& nu, double rho) {
   using std::atan2;
-  using std::tanh;
+  using std::sqrt;
   const Vec3T<T> r = plane.position_m.template cast<T>();
   const Vec3T<T> n = PlaneNormal(plane.dihedral_rad).template cast<T>();
   const Vec3T<T> v_plane = nu.template head<3>() + nu.template tail<3>().cross(r);
   const T va = v_plane(0);       // axial speed of the plane through the water
   const T vn = -v_plane.dot(n);  // water's velocity along +n relative to the plane
-  const T q = 0.5 * rho * (va * va + vn * vn) * plane.area_m2;
+  const T speed_sq = va * va + vn * vn;
+  Vec6T<T> out = Vec6T<T>::Zero();
+  // The force is homogeneous of degree 2 in (va, vn): it and its derivative vanish at rest.
+  if (PlaneScalar(speed_sq) < 1e-24) return out;
   const T alpha = plane.effectiveness * (delta + plane.offset_rad) + atan2(vn, va);
-  const T cl = plane.lift_slope_per_rad * plane.stall_rad * tanh(alpha / plane.stall_rad);
-  // Induced drag with the hull as a reflection plane (effective aspect ratio 2 AR, the same
-  // assumption as the lift slope) and an Oswald factor of 0.9.
-  const T cd = plane.cd0 + cl * cl / (M_PI * 0.9 * 2.0 * plane.aspect_ratio);
-  Vec3T<T> f = q * cl * n;
-  f(0) -= q * cd;
-  Vec6T<T> out;
+  T cl, cd;
+  PlaneCoefficients<T>(plane, alpha, &cl, &cd);
+  // q (cl e_L + cd e_D), e_L = (vn x + va n) / |V|, e_D = (-va x + vn n) / |V| (the flow).
+  const T half_rho_s_speed = 0.5 * rho * plane.area_m2 * sqrt(speed_sq);
+  const Vec3T<T> f =
+      half_rho_s_speed * ((cl * vn - cd * va) * Vec3T<T>::UnitX() + (cl * va + cd * vn) * n);
   out.template head<3>() = f;
   out.template tail<3>() = r.cross(f);
   return out;
