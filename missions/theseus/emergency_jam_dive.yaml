@@ -13,5 +13,6 @@ navigation:
     - {t_s: 0, depth_m: 100, heading_deg: 0, sog_mps: 2.0}
 faults:
   - {at_s: 60, kind: plane_jam, group: sternplane, angle_deg: 10}
+# Flown to the end: 1800 s, by when the vehicle floats at rest (README.md, "Emergencies").
 output: {interval_s: 1}
-stop: {max_time_s: 600, max_depth_m: 1200}
+stop: {max_time_s: 1800, max_depth_m: 1200}
