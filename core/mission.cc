@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/fault_runner.h"
+#include "core/stop_request.h"
 #include "core/trim.h"
 
 namespace simauv {
@@ -248,6 +249,8 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
       break;
     }
     if (progress && k % 2000 == 0) progress(static_cast<double>(k) / max_ticks);
+    // SIGINT / SIGTERM (core/stop_request.h): every mission, on any thread, stops here.
+    if (k % 20 == 0) ThrowIfStopRequested();
   }
   result.saturations = faults.saturations();
   if (progress) progress(1.0);

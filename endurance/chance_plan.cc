@@ -9,6 +9,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/parallel_for.h"
+#include "core/stop_request.h"
 #include "endurance/risk_statistics.h"
 #include "optimize/flight_check.h"
 
@@ -136,7 +138,9 @@ ChancePlanResult PlanWithChanceConstraint(const Vehicle& vehicle, const optimize
       r.steps.push_back(step);
       break;
     }
+    ThrowIfStopRequested();
     r.plan = optimize::PlanSchedule(vehicle, p, options);
+    ThrowIfStopRequested();  // the optimiser or its flight stopped early: not an answer
     const optimize::Schedule& s = r.plan.schedule;
     if (it == 0) {
       usable = s.budget_J;
@@ -207,35 +211,30 @@ ChancePlanResult PlanWithChanceConstraint(const Vehicle& vehicle, const optimize
     const int n = chance.full_samples;
     std::vector<double> margin(n);
     std::vector<char> failed(n, 0);
-    std::atomic<int> next{0};
     const optimize::Schedule& base = r.plan.schedule;
     optimize::SpeedProblem solved = p;  // the environment the optimiser planned in
     Environment env;
     env.rho_kgpm3 = solved.water_density_kgpm3;
-    auto worker = [&] {
-      for (int j = next.fetch_add(1); j < n; j = next.fetch_add(1)) {
-        const World w = DrawWorld(chance, legs, 1, j);
-        optimize::Schedule s = base;
-        for (optimize::ScheduleNode& node : s.nodes) {
-          const double sign = node.outbound ? 1.0 : -1.0;
-          node.hotel_W *= w.hotel_factor;
-          if (node.leg < legs) {
-            node.current_along_mps += sign * w.along[node.leg];
-            node.current_cross_mps += w.cross[node.leg];
-          }
+    auto sample = [&](int j) {
+      const World w = DrawWorld(chance, legs, 1, j);
+      optimize::Schedule s = base;
+      for (optimize::ScheduleNode& node : s.nodes) {
+        const double sign = node.outbound ? 1.0 : -1.0;
+        node.hotel_W *= w.hotel_factor;
+        if (node.leg < legs) {
+          node.current_along_mps += sign * w.along[node.leg];
+          node.current_cross_mps += w.cross[node.leg];
         }
-        const optimize::FlightCheck f =
-            optimize::FlyScheduleWithController(vehicle, *options.gains, env, r.plan.battery, s);
-        failed[j] = f.ok ? 0 : 1;
-        margin[j] = f.ok ? w.capacity_factor * usable - f.simulated_energy_J : -kInf;
       }
+      const optimize::FlightCheck f =
+          optimize::FlyScheduleWithController(vehicle, *options.gains, env, r.plan.battery, s);
+      failed[j] = f.ok ? 0 : 1;
+      margin[j] = f.ok ? w.capacity_factor * usable - f.simulated_energy_J : -kInf;
     };
     int threads =
         chance.threads > 0 ? chance.threads : static_cast<int>(std::thread::hardware_concurrency());
     threads = std::clamp(threads, 1, n);
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (std::thread& t : pool) t.join();
+    ParallelFor(n, threads, sample);  // Interrupted at SIGINT / SIGTERM
     r.full_samples = n;
     for (char c : failed) r.full_failed += c;
     r.p_kept_full = Kept(margin);

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/parallel_for.h"
 #include "core/quantity_table.h"
 #include "core/units.h"
 #include "endurance/risk_statistics.h"
@@ -364,29 +365,20 @@ std::vector<RiskSample> RunRiskSamples(const Vehicle& vehicle, const ControllerG
   int threads =
       options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   threads = std::clamp(threads, 1, std::max(1, n));
-  std::atomic<int> next{0};
   std::mutex progress_mutex;
   int done = 0;
-  auto worker = [&] {
-    for (int i = next.fetch_add(1); i < n; i = next.fetch_add(1)) {
-      const long long g = mine[i];
-      const int plan = static_cast<int>(g / per_plan);
-      const long long within = g % per_plan;
-      out[i] =
-          Evaluate(c, plan, static_cast<int>(within / u.samples), static_cast<int>(within % u.samples));
-      if (options.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        options.progress(++done, n);
-      }
+  // Stops at SIGINT / SIGTERM (then Interrupted here) and rethrows a sample's exception.
+  ParallelFor(n, threads, [&](int i) {
+    const long long g = mine[i];
+    const int plan = static_cast<int>(g / per_plan);
+    const long long within = g % per_plan;
+    out[i] =
+        Evaluate(c, plan, static_cast<int>(within / u.samples), static_cast<int>(within % u.samples));
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress(++done, n);
     }
-  };
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (std::thread& t : pool) t.join();
-  }
+  });
   return out;
 }
 

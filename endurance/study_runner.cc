@@ -11,6 +11,8 @@
 #include <thread>
 
 #include "core/battery.h"
+#include "core/parallel_for.h"
+#include "core/stop_request.h"
 #include "core/units.h"
 #include "endurance/steady_tables.h"
 
@@ -183,36 +185,28 @@ StudyResult RunStudy(const Vehicle& vehicle, const ControllerGains& gains, const
   StudyResult result;
   result.threads = threads;
   result.cases.resize(total);
-  std::atomic<int> next{0};
   std::mutex progress_mutex;
   int done = 0;
-  auto worker = [&] {
-    for (int i = next.fetch_add(1); i < total; i = next.fetch_add(1)) {
-      CaseResult r;
-      try {
-        r = RunCase(
-            vehicle, gains, study.options, study.cases[i], i, options.integrator, tables.ForCase(i));
-      } catch (const std::exception& e) {
-        r.index = i;
-        r.spec = study.cases[i];
-        r.status = CaseStatus::kFailed;
-        r.message = e.what();
-        r.range_difference = std::numeric_limits<double>::quiet_NaN();
-      }
-      result.cases[i] = std::move(r);
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      ++done;
-      if (options.progress) options.progress(done, total);
+  // Stops at SIGINT / SIGTERM (then Interrupted here); a case's own failure is its status.
+  ParallelFor(total, threads, [&](int i) {
+    CaseResult r;
+    try {
+      r = RunCase(
+          vehicle, gains, study.options, study.cases[i], i, options.integrator, tables.ForCase(i));
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const std::exception& e) {
+      r.index = i;
+      r.spec = study.cases[i];
+      r.status = CaseStatus::kFailed;
+      r.message = e.what();
+      r.range_difference = std::numeric_limits<double>::quiet_NaN();
     }
-  };
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    pool.reserve(threads);
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (std::thread& t : pool) t.join();
-  }
+    result.cases[i] = std::move(r);
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    ++done;
+    if (options.progress) options.progress(done, total);
+  });
   for (const CaseResult& r : result.cases) {
     if (r.status == CaseStatus::kOk) ++result.ok;
     if (r.status == CaseStatus::kInfeasible) ++result.infeasible;

@@ -10,6 +10,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/stop_request.h"
 #include "core/units.h"
 
 namespace simauv::identify {
@@ -553,6 +554,7 @@ LogEffectSearch SearchLogEffects(
       }
     }
   auto progress = [&](const std::string& line) {
+    ThrowIfStopRequested();  // between fits: SIGINT / SIGTERM (core/stop_request.h)
     if (o.progress) o.progress(line);
   };
   std::vector<ParameterDef> cur_defs = fit;

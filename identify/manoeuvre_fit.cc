@@ -10,6 +10,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/stop_request.h"
 #include "core/units.h"
 
 namespace simauv::identify {
@@ -189,6 +190,8 @@ ManoeuvrePrediction PredictManoeuvre(const Vehicle& vehicle, const ControllerGai
     }
     p.metrics = ToMetricVector(a.metrics);
     p.ok = true;
+  } catch (const Interrupted&) {
+    throw;  // SIGINT / SIGTERM: not a failed candidate
   } catch (const std::exception& e) {
     p.message = e.what();
   }

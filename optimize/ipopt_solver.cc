@@ -10,6 +10,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/stop_request.h"
+
 namespace simauv::optimize {
 
 namespace {
@@ -134,6 +136,14 @@ class CollocationTnlp : public Ipopt::TNLP {
     objective_ = obj_value;
   }
 
+  // Every iteration: false (SIGINT / SIGTERM received, core/stop_request.h) stops Ipopt with
+  // User_Requested_Stop; SolveIpopt then throws Interrupted.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number,
+      Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+      Ipopt::Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    return StopSignal() == 0;
+  }
+
   const std::vector<double>& x() const { return x_; }
   const std::vector<double>& g() const { return g_; }
   double objective() const { return objective_; }
@@ -220,6 +230,7 @@ IpoptOutcome SolveIpopt(const CollocationProblem& problem, const IpoptSettings& 
   Ipopt::SmartPtr<CollocationTnlp> tnlp = new CollocationTnlp(problem);
   const auto t0 = std::chrono::steady_clock::now();
   status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(tnlp)));
+  ThrowIfStopRequested();  // stopped by the intermediate callback (or during the last iteration)
   r.solve_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.status = StatusName(status);
   Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();

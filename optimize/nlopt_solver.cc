@@ -9,6 +9,7 @@
 #include <nlopt.hpp>
 #include <stdexcept>
 
+#include "core/stop_request.h"
 #include "core/units.h"
 #include "optimize/constant_speed.h"
 
@@ -192,7 +193,10 @@ struct Reduced {
   }
 };
 
+// At SIGINT / SIGTERM (core/stop_request.h) the next evaluation stops NLopt (forced_stop);
+// the solve then throws Interrupted.
 double ObjectiveThunk(unsigned, const double* x, double* grad, void* data) {
+  if (StopSignal() != 0) throw nlopt::forced_stop();
   return static_cast<Reduced*>(data)->Objective(x, grad);
 }
 void ConstraintThunk(unsigned, double* c, unsigned, const double* x, double* grad, void* data) {
@@ -358,6 +362,7 @@ NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& s
   } catch (const std::runtime_error&) {
     result = nlopt::FAILURE;
   }
+  ThrowIfStopRequested();
   rep.solve_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rep.status = ResultName(result);
   rep.evaluations = red.evaluations;
