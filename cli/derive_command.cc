@@ -1,6 +1,8 @@
 // simauv derive: estimate a vehicle's hull derivatives and plane lift slopes from geometry.
 #include <fmt/core.h>
 
+#include <optional>
+
 #include "cli/command.h"
 #include "cli/flag_checks.h"
 #include "core/units.h"
@@ -21,6 +23,9 @@ struct DeriveArgs {
 };
 
 int RunDerive(const DeriveArgs& a) {
+  // --out is checked (and locked) before the work and written whole or not at all.
+  std::optional<RunFolder> run_folder;
+  if (!a.out.empty()) run_folder.emplace(a.out);
   const auto folder = ResolveVehicle(a.vehicle);
   const Vehicle v = ReadVehicle(folder);
   const auto geometry = ReadHullGeometry(folder);
@@ -71,11 +76,10 @@ int RunDerive(const DeriveArgs& a) {
     for (const TotalDerivative& t : totals)
       fmt::print("  {:<7} {:>11.4g}  {}\n", t.name, t.value, t.method);
   }
-  if (!a.out.empty()) {
-    const std::filesystem::path file = std::filesystem::path(a.out) / "hydrodynamics.yaml";
-    std::filesystem::create_directories(a.out);
-    WriteHydrodynamicsYaml(est.hull, est.method, file);
-    if (!a.json) fmt::print("wrote {}\n", file.string());
+  if (run_folder) {
+    WriteHydrodynamicsYaml(est.hull, est.method, run_folder->staging() / "hydrodynamics.yaml");
+    run_folder->Commit();
+    if (!a.json) fmt::print("wrote {}\n", (run_folder->out() / "hydrodynamics.yaml").string());
   }
   return kDone;
 }

@@ -85,6 +85,7 @@ int RunOptimize(const OptimizeArgs& a) {
   if (tty) bar.Clear();
   const ScheduleRecord record = MakeScheduleRecord(file, folder, vehicle.name, p, r);
   WriteScheduleRun(run_folder.staging(), record);
+  if (chance) WriteChanceRun(run_folder.staging(), *file.chance, *chance);
   run_folder.Commit();
 
   if (a.json) {
@@ -93,10 +94,7 @@ int RunOptimize(const OptimizeArgs& a) {
     PrintPlan(r, file.problem.name, vehicle.name, file.problem.objective, o.solver);
     fmt::print("wrote {} and {}\n", (out / "schedule.csv").string(), (out / "summary.json").string());
   }
-  if (chance) {
-    WriteChanceRun(out, *file.chance, *chance);
-    if (!a.json) PrintChance(*file.chance, *chance);
-  }
+  if (chance && !a.json) PrintChance(*file.chance, *chance);
   const Schedule& s = r.schedule;
   if (s.status == PlanStatus::kSolverFailure)
     throw NumericalFailure(fmt::format("{}: {} ({} iterations, status {})", SolverName(o.solver),

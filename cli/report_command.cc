@@ -1,7 +1,10 @@
 // simauv report: renders a run folder's outputs as one HTML page and Markdown with figures.
 #include <fmt/core.h>
 
+#include <algorithm>
+
 #include "cli/command.h"
+#include "missions/input_error.h"
 #include "report/report.h"
 
 namespace simauv::cli {
@@ -22,12 +25,26 @@ int RunReport(const ReportArgs& a) {
   o.width_px = a.width_px;
   o.height_px = a.height_px;
   const fs::path out = a.out.empty() ? fs::path(a.run_dir) / "report" : fs::path(a.out);
+  // The report is written whole or not at all (missions/output_files.h): it must not replace
+  // the run folder it reads, nor a folder holding it.
+  const fs::path run = fs::weakly_canonical(a.run_dir), target = fs::weakly_canonical(out);
+  if (std::mismatch(target.begin(), target.end(), run.begin(), run.end()).first == target.end())
+    throw InputError("--out", 0, "", out.string() + ": holds the run folder " + a.run_dir,
+        "a folder of its own for the report (default: RUN_DIR/report)");
+  RunFolder folder(out);
   report::ReportResult r;
   try {
-    r = report::RenderReport(a.run_dir, out, o);
+    r = report::RenderReport(a.run_dir, folder.staging(), o);
   } catch (const report::GnuplotError& e) {
     throw NumericalFailure(std::string("gnuplot: ") + e.what());
   }
+  folder.Commit();
+  // The paths as they are now, in place.
+  const fs::path from = fs::absolute(folder.staging()), to = fs::absolute(folder.out());
+  auto moved = [&](const fs::path& p) { return to / fs::relative(p, from); };
+  r.html = moved(r.html);
+  r.markdown = moved(r.markdown);
+  r.figures_dir = moved(r.figures_dir);
   fmt::print("{} report of {}: {} figures\n", report::RunKindName(r.kind), a.run_dir, r.figures.size());
   for (const report::RenderedFigure& f : r.figures)
     fmt::print("  {:<24} {}\n", f.spec.name, f.spec.title);

@@ -76,9 +76,11 @@ RunFolder::RunFolder(const fs::path& out, const std::string& flag) {
   if (fs::exists(given, ec) && !fs::is_directory(given, ec)) refuse("is a file, not a folder");
   if (fs::is_directory(given, ec) && MarkedReadOnly(given)) refuse("is a read-only folder");
   // The run replaces the whole folder: only one a simauv run wrote (its marker, or from before
-  // the marker its summary.json / report.json), or an empty one.
+  // the marker its summary.json / report.json, or a report's figures/figures.json), or an
+  // empty one.
   if (fs::is_directory(given, ec) && !fs::is_empty(given, ec) && !fs::exists(given / kRunMarker, ec) &&
-      !fs::exists(given / "summary.json", ec) && !fs::exists(given / "report.json", ec))
+      !fs::exists(given / "summary.json", ec) && !fs::exists(given / "report.json", ec) &&
+      !fs::exists(given / "figures" / "figures.json", ec))
     refuse(std::string("holds files no simauv run wrote (no ") + kRunMarker +
            "), which the run would replace; give a new or empty folder");
   fs::create_directories(parent, ec);

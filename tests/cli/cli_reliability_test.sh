@@ -131,6 +131,76 @@ expect "--max-memory-gb nan" 2 "--max-memory-gb nan: expected a memory limit" \
   "$SIMAUV" simulate --hold-trim --max-memory-gb nan --out "$WORK/x"
 [ ! -e "$WORK/x" ] && pass "no output folder left by refused flags" || fail "a refused run left $WORK/x"
 
+# --- Every long loop stops (issue 14): optimize --fly with a full-model Monte Carlo (Ipopt's
+# iterations, the flight check and the Monte Carlo's worker threads check the stop flag) and
+# an endurance risk study (its workers and full simulations).  SIGTERM while the workers run:
+# exit 143 within seconds, nothing of the run kept, the previous run byte-identical, no
+# staging folder or lock.
+interrupt() {  # NAME COMMAND...: SIGTERM 0.5 s after its worker threads start (at most 60 s)
+  local name=$1
+  shift
+  digest "$OUT" > "$WORK/before2.txt"
+  "$@" --out "$OUT" > "$WORK/int.txt" 2>&1 &
+  local pid=$!
+  for _ in $(seq 1200); do
+    [ "$(ls "/proc/$pid/task" 2> /dev/null | wc -l)" -ge 3 ] && break
+    kill -0 $pid 2> /dev/null || break
+    sleep 0.05
+  done
+  sleep 0.5
+  if ! kill -0 $pid 2> /dev/null; then
+    wait $pid
+    fail "$name: ended (exit $?) before the signal: $(tail -c 400 "$WORK/int.txt")"
+    return
+  fi
+  local t0
+  t0=$(date +%s%N)
+  kill -TERM $pid
+  for _ in $(seq 500); do kill -0 $pid 2> /dev/null || break; sleep 0.02; done
+  if kill -0 $pid 2> /dev/null; then
+    fail "$name: still running 10 s after SIGTERM"
+    kill -KILL $pid
+    wait $pid
+    return
+  fi
+  wait $pid
+  local rc=$? ms=$((($(date +%s%N) - t0) / 1000000))
+  [ $rc -eq 143 ] && grep -q "interrupted by SIGTERM" "$WORK/int.txt" &&
+    pass "$name: SIGTERM while its workers run: exit 143, ${ms} ms after the signal" ||
+    fail "$name: exit $rc: $(tail -c 400 "$WORK/int.txt")"
+  digest "$OUT" | cmp -s - "$WORK/before2.txt" && pass "$name: the previous run is intact" ||
+    fail "$name: the previous run changed"
+  [ "$(leftovers)" -eq 0 ] && pass "$name: no temporary folder or lock left" ||
+    fail "$name: left $(find "$WORK" -maxdepth 1 -name '.run.*')"
+}
+# The chance problem on 2 km legs (its flights take a moment) with 100,000 full-model samples:
+# the Monte Carlo's pool starts about a second in and would run for hours.
+sed -e 's/seed: 16,/seed: 16, full_samples: 100000,/' -e 's/length_km: [0-9]*/length_km: 2/' \
+  -e "s|vehicle: theseus|vehicle: $SRC/data/vehicles/theseus|" \
+  "$SRC/missions/theseus/problem_alert_round_trip_chance.yaml" > "$WORK/chance.yaml"
+interrupt "optimize --fly, full-model Monte Carlo" "$SIMAUV" optimize "$WORK/chance.yaml" --fly
+interrupt "endurance risk study" "$SIMAUV" endurance "$SRC/missions/theseus/risk_study.yaml"
+
+# --- report and derive --out are staged as every run is (missions/output_files.h).
+"$SIMAUV" report "$OUT" --out "$WORK/rep" > "$WORK/rep.txt" 2>&1 || fail "report failed: $(tail -c 400 "$WORK/rep.txt")"
+[ -f "$WORK/rep/report.html" ] && [ -f "$WORK/rep/.simauv_run" ] && ! grep -q "tmp-" "$WORK/rep/report.md" &&
+  grep -q "wrote $WORK/rep/report.html" "$WORK/rep.txt" && pass "report: written whole, in place" ||
+  fail "report: $(ls -a "$WORK/rep" 2>&1) $(cat "$WORK/rep.txt")"
+[ "$(find "$WORK" -maxdepth 1 -name '.rep.*' | wc -l)" -eq 0 ] && pass "report: no staging folder or lock left" ||
+  fail "report: left $(find "$WORK" -maxdepth 1 -name '.rep.*')"
+expect "report --out the run folder itself is refused" 2 "holds the run folder" \
+  "$SIMAUV" report "$OUT" --out "$OUT"
+echo x > "$WORK/afile"
+expect "report --out a file is refused" 2 "afile: is a file, not a folder" "$SIMAUV" report "$OUT" --out "$WORK/afile"
+expect "derive --out a file is refused" 2 "afile: is a file, not a folder" \
+  "$SIMAUV" derive --vehicle theseus --out "$WORK/afile"
+"$SIMAUV" derive --vehicle theseus --out "$WORK/der" > /dev/null 2>&1 && [ -f "$WORK/der/hydrodynamics.yaml" ] &&
+  [ "$(find "$WORK" -maxdepth 1 -name '.der.*' | wc -l)" -eq 0 ] && pass "derive --out: written whole, nothing left beside it" ||
+  fail "derive --out: $(ls -a "$WORK/der" 2>&1)"
+mkdir -p "$WORK/mine" && echo mine > "$WORK/mine/notes.txt"
+expect "derive --out a folder of the user's own files is refused" 2 "holds files no simauv run wrote" \
+  "$SIMAUV" derive --vehicle theseus --out "$WORK/mine"
+
 if [ $failures -ne 0 ]; then
   echo "$failures check(s) failed"
   exit 1
