@@ -670,7 +670,8 @@ TEST(EstimateDerivatives, RemusTotalsAgainstPresteroTermByTerm) {
 // "added-mass cross terms"): Z_uq = -X_udot, Y_ur = X_udot, M_uw = -(Z_wdot - X_udot),
 // N_uv = -(X_udot - Y_vdot), M_uq = -Z_qdot, N_ur = Y_rdot; and a lone fin pair's terms
 // against the lift of its two fins at x_fin: Y_uudr = rho c_La S, N_uudr = x_fin Y_uudr,
-// Y_ur = x_fin Y_uv = -x_fin rho c_La S (local crossflow v + x_fin r), N_ur = -x_fin^2 rho c_La S.
+// Y_ur = x_fin Y_uv = -x_fin rho (c_La + C_D0) S (local crossflow v + x_fin r), N_ur =
+// -x_fin^2 rho (c_La + C_D0) S.
 TEST(TotalDerivatives, IdealFluidAndFinPartsHaveTheirClosedForms) {
   constexpr double kRho = 1030, kU = 1.5;
   DerivativeEstimate e = EstimateDerivatives(MyringRemusGeometry(), RemusFins(), EstimateOptions{});
@@ -704,9 +705,12 @@ TEST(TotalDerivatives, IdealFluidAndFinPartsHaveTheirClosedForms) {
   const double pair = kRho * 3.0 * 0.00665, x_fin = -0.638;
   EXPECT_NEAR(t["Y_uudr"], pair, 1e-6 * pair);
   EXPECT_NEAR(t["N_uudr"], x_fin * pair, 1e-6 * pair);
-  EXPECT_NEAR(t["Y_uv"], -pair, 1e-4 * pair);          // atan2 and tanh are linear to 1e-10 here
-  EXPECT_NEAR(t["Y_ur"], x_fin * -pair, 1e-4 * pair);  // Y = Y_uv u (v + x_fin r)
-  EXPECT_NEAR(t["N_ur"], -x_fin * x_fin * pair, 1e-4 * pair);
+  // A crossflow tilts the flow, and with it the profile drag, by the flow angle: the force
+  // normal to the fin grows as C_N = C_L cos a + C_D sin a, dC_N/da = c_La + C_D0 at a = 0.
+  const double cross = kRho * (3.0 + rudders[0].cd0) * 0.00665;
+  EXPECT_NEAR(t["Y_uv"], -cross, 1e-4 * pair);          // atan2 and tanh are linear to 1e-10 here
+  EXPECT_NEAR(t["Y_ur"], x_fin * -cross, 1e-4 * pair);  // Y = Y_uv u (v + x_fin r)
+  EXPECT_NEAR(t["N_ur"], -x_fin * x_fin * cross, 1e-4 * pair);
   EXPECT_EQ(t["Z_uuds"], 0.0);
 }
 
