@@ -90,6 +90,21 @@ void PrintMissionRun(const MissionRun& run, const std::filesystem::path& out) {
     if (!e.surfacings.empty()) fmt::print("  {}\n", SurfacingText(e));
     if (!s.fault_events.empty()) fmt::print("  {}\n", FaultText(s));
     if (const std::string l = LimitText(s); !l.empty()) fmt::print("  {}\n", l);
+    if (s.navigation) {
+      const NavigationOutcome& n = *s.navigation;
+      if (n.source == NavigationSource::kEstimated)
+        fmt::print(
+            "  navigation (estimated): final error {:.1f} m ({:.3f} % of distance), max {:.1f} m, "
+            "{} fixes\n",
+            n.final_error_m, 100 * n.final_error_fraction, n.max_error_m, n.fixes);
+      if (n.has_first_fix)
+        fmt::print(
+            "  first fix at {:.0f} s: error {:.1f} m before it (dead reckoning), {:.1f} m after\n",
+            n.first_fix_t_s, n.first_fix_error_before_m, n.first_fix_error_after_m);
+      if (n.has_recovery)
+        fmt::print("  recovery: {:.1f} m from the recovery point, {} (capture radius {:.1f} m)\n",
+            n.recovery_miss_m, n.captured ? "captured" : "NOT captured", n.capture_radius_m);
+    }
   }
   if (s.dive_climb) {
     const DiveClimbMetrics& d = s.dive_climb->metrics;

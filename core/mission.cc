@@ -46,6 +46,7 @@ bool MissionSpec::IsValid(std::string* why) const {
     if (!(ballast[i].t_s > ballast[i - 1].t_s)) return fail("ballast command times must increase");
   if (!(payload.initial_kg >= 0 && payload.rate_kg_per_m >= 0 && payload.until_m >= 0))
     return fail("payload mass, rate and distance must be >= 0");
+  if (!navigation_solution.IsValid(why)) return false;
   for (const Fault& f : faults) {
     const std::string k = FaultKindName(f.kind);
     if (!(f.at_s >= 0 && f.at_s <= stop.max_time_s))
@@ -136,11 +137,16 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
   double ground_m = 0, water_m = 0;
   GuidanceOutput g;
   FaultRunner faults(vehicle, gains.emergency, spec.faults, dt);
+  // `estimated`: the instruments and the filter; `truth`: nothing runs (core/navigation.h).
+  std::unique_ptr<Navigator> nav;
+  if (spec.navigation_solution.source == NavigationSource::kEstimated)
+    nav = std::make_unique<Navigator>(spec.navigation_solution, spec.start_north_m, spec.start_east_m);
 
   auto set_points_at = [&](double t, const StateVector<double>& xs, double step) {
     SetPoints sp;
     if (spec.mode == NavigationMode::kWaypoint) {
-      g = guidance->Update(xs(I::kNorth), xs(I::kEast), step);
+      g = nav ? guidance->Update(nav->north_m(), nav->east_m(), step)
+              : guidance->Update(xs(I::kNorth), xs(I::kEast), step);
       sp.depth_m = g.depth_m;
       sp.heading_rad = g.heading_rad;
       sp.speed_control = true;
@@ -180,6 +186,8 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
     s.leg = guidance ? g.leg : -1;
     s.distance_ground_m = ground_m;
     s.distance_water_m = water_m;
+    s.nav_north_m = nav ? nav->north_m() : s.x(I::kNorth);
+    s.nav_east_m = nav ? nav->east_m() : s.x(I::kEast);
     s.out = EvaluateOutputs(plant, water_env.AtTime(t), s.x, cmd);
     result.samples.push_back(std::move(s));
   };
@@ -188,8 +196,10 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
   auto control_tick = [&](double t, const StateVector<double>& xs, double step, bool first) {
     faults.Count(plant, water_env.rho_kgpm3, xs, cmd, step);
     bool restart = faults.FireDue(t, &plant, &result.fault_events);
+    const Measurements truth_or_nav =
+        nav ? nav->Tick(t, step, xs, water_env.AtTime(t)) : Measure(xs, water_env.AtTime(t));
     SetPoints sp = set_points_at(t, xs, step);
-    Measurements m = faults.Measured(Measure(xs, water_env.AtTime(t)));
+    Measurements m = faults.Measured(truth_or_nav);
     restart = faults.Emergency(t, m, cmd.rpm, &plant, &result.fault_events, &sp) || restart;
     if (first) controller.Reset(m, sp);
     controller.Update(m, sp, dt, &cmd);
@@ -250,6 +260,13 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
     if (progress && k % 2000 == 0) progress(static_cast<double>(k) / max_ticks);
   }
   result.saturations = faults.saturations();
+  result.navigation_source = spec.navigation_solution.source;
+  if (nav) {
+    result.navigation_fixes = nav->fixes();
+    result.first_fix_t_s = nav->first_fix_t_s();
+    result.first_fix_error_before_m = nav->first_fix_error_before_m();
+    result.first_fix_error_after_m = nav->first_fix_error_after_m();
+  }
   if (progress) progress(1.0);
   result.stats = integ.Stats();
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -9,6 +9,7 @@
 #include "core/controller.h"
 #include "core/faults.h"
 #include "core/guidance.h"
+#include "core/navigation.h"
 #include "core/simulator.h"
 
 namespace simauv {
@@ -62,6 +63,9 @@ struct MissionSpec {
   double output_interval_s = 1.0;
   StopConditions stop;
   std::vector<Fault> faults;  ///< scheduled faults (core/faults.h), any order
+  /// What the control computer and guidance see: the truth (default) or the instruments and
+  /// the navigation filter (core/navigation.h).
+  NavigationSolutionSpec navigation_solution;
 
   bool IsValid(std::string* why) const;
 };
@@ -77,6 +81,8 @@ struct MissionSample {
   double cross_track_m = 0;
   int leg = -1;
   double distance_ground_m = 0, distance_water_m = 0;
+  /// The navigation solution's north and east (m): the filter's estimate, or the truth.
+  double nav_north_m = 0, nav_east_m = 0;
   DynamicsOutputs<double> out;
 };
 
@@ -98,6 +104,11 @@ struct MissionResult {
   /// commanded to its stop, the motor at its torque limit, each tank empty or full with its
   /// set point at or past that end.
   std::vector<SaturationCount> saturations;
+  NavigationSource navigation_source = NavigationSource::kTruth;  ///< the spec's, as flown
+  long navigation_fixes = 0;  ///< position fixes blended by the filter (`estimated` only)
+  /// The first fix's time (-1: none) and the horizontal navigation error just before and
+  /// after it (core/navigation.h Navigator).
+  double first_fix_t_s = -1, first_fix_error_before_m = 0, first_fix_error_after_m = 0;
 };
 
 /// Flies the mission.  `progress` (may be empty) is called now and then with the fraction

@@ -132,7 +132,40 @@ RunSummary SummarizeMission(const Vehicle& vehicle, const MissionSpec& spec, con
         result.stop_reason == "last waypoint" ? static_cast<int>(spec.waypoints.size()) : last.leg;
   if (requests.dive_climb) s.dive_climb = AnalyseDiveClimb(result.samples, *requests.dive_climb);
   if (requests.steady) s.steady = AnalyseSteady(result.samples, spec.environment, *requests.steady);
+  s.navigation = MissionNavigation(spec, result);
   return s;
+}
+
+std::optional<NavigationOutcome> MissionNavigation(
+    const MissionSpec& spec, const MissionResult& result) {
+  const NavigationSolutionSpec& ns = spec.navigation_solution;
+  if (result.samples.empty() || (ns.source == NavigationSource::kTruth && !ns.recovery))
+    return std::nullopt;
+  NavigationOutcome n;
+  n.source = ns.source;
+  n.fixes = result.navigation_fixes;
+  n.has_first_fix = result.first_fix_t_s >= 0;
+  if (n.has_first_fix) {
+    n.first_fix_t_s = result.first_fix_t_s;
+    n.first_fix_error_before_m = result.first_fix_error_before_m;
+    n.first_fix_error_after_m = result.first_fix_error_after_m;
+  }
+  for (const MissionSample& s : result.samples)
+    n.max_error_m = std::max(
+        n.max_error_m, std::hypot(s.nav_north_m - s.x(I::kNorth), s.nav_east_m - s.x(I::kEast)));
+  const MissionSample& last = result.samples.back();
+  n.final_error_north_m = last.nav_north_m - last.x(I::kNorth);
+  n.final_error_east_m = last.nav_east_m - last.x(I::kEast);
+  n.final_error_m = std::hypot(n.final_error_north_m, n.final_error_east_m);
+  if (last.distance_ground_m > 0) n.final_error_fraction = n.final_error_m / last.distance_ground_m;
+  if (ns.recovery) {
+    n.has_recovery = true;
+    n.recovery_miss_m =
+        std::hypot(last.x(I::kNorth) - ns.recovery->north_m, last.x(I::kEast) - ns.recovery->east_m);
+    n.capture_radius_m = ns.recovery->capture_radius_m;
+    n.captured = n.recovery_miss_m <= n.capture_radius_m;
+  }
+  return n;
 }
 
 RunSummary SummarizePilot(const Vehicle& vehicle, const SimulationResult& result) {

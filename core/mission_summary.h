@@ -51,6 +51,26 @@ struct RunFinalState {
   double fore_kg = 0, aft_kg = 0;  ///< water in the trim tanks
 };
 
+/// The navigation solution at the end of a mission (core/navigation.h): what the vehicle
+/// believed against where it was, and whether it came back to its recovery point.
+struct NavigationOutcome {
+  NavigationSource source = NavigationSource::kTruth;
+  double final_error_north_m = 0, final_error_east_m = 0;  ///< estimated minus true
+  double final_error_m = 0;                                ///< horizontal length of the above
+  double max_error_m = 0;                                  ///< over the output samples
+  long fixes = 0;                                          ///< position fixes blended
+  /// The first fix (has_first_fix): its time and the error just before it (dead reckoning
+  /// alone) and just after it.
+  bool has_first_fix = false;
+  double first_fix_t_s = 0, first_fix_error_before_m = 0, first_fix_error_after_m = 0;
+  /// final_error_m per metre over ground (the paper's "0.5 % of distance traveled").
+  double final_error_fraction = 0;
+  bool has_recovery = false;   ///< the mission names a recovery point
+  double recovery_miss_m = 0;  ///< true end position to the recovery point, horizontal
+  double capture_radius_m = 0;
+  bool captured = false;  ///< recovery_miss_m <= capture_radius_m
+};
+
 /// The summary of a closed-loop mission or an open-loop pilot run (Ceres' Solver::Summary
 /// in spirit): every figure `simauv simulate` prints and stores, SI units and radians.
 struct RunSummary {
@@ -69,7 +89,9 @@ struct RunSummary {
   long controller_ticks = 0;                 ///< missions only
   std::vector<FaultEvent> fault_events;      ///< missions: faults fired, the emergency reaction
   std::vector<SaturationCount> saturations;  ///< missions: time and episodes at each limit
-  double wall_time_s = 0;                    ///< of the integration
+  /// Missions flown on the `estimated` solution or naming a recovery point.
+  std::optional<NavigationOutcome> navigation;
+  double wall_time_s = 0;  ///< of the integration
   /// Simulated seconds per wall-clock second (0 when the wall time is 0).
   double RealTimeFactor() const { return wall_time_s > 0 ? duration_s / wall_time_s : 0; }
 };
@@ -84,6 +106,10 @@ RunExtremes PilotExtremes(const Vehicle& vehicle, const std::vector<Sample>& sam
 /// `requests` asks for.
 RunSummary SummarizeMission(const Vehicle& vehicle, const MissionSpec& spec, const MissionResult& result,
     const ManoeuvreRequests& requests);
+
+/// The navigation outcome of a mission's samples, or nullopt when it flies on the truth
+/// and names no recovery point.
+std::optional<NavigationOutcome> MissionNavigation(const MissionSpec& spec, const MissionResult& result);
 
 /// Summarises an open-loop run; distances by the trapezoid rule over the output samples.
 RunSummary SummarizePilot(const Vehicle& vehicle, const SimulationResult& result);

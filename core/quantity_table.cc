@@ -230,6 +230,53 @@ std::vector<QuantityRow> MakeEmergencyTable() {
   return rows;
 }
 
+std::vector<QuantityRow> MakeSensorTable() {
+  const std::string file = "sensors.yaml";
+  const double deg = kDegPerRad, deg_per_h = kDegPerRad * 3600.0, deg_per_sqrt_h = kDegPerRad * 60.0;
+  struct Spec {
+    const char* key;
+    const char* unit;
+    double factor;
+    double max;
+    const char* why;
+  };
+  // In SensorRef's order.
+  const Spec specs[] = {
+      {"depth.noise_m", "m", 1, 10, "1-sigma per sample"},
+      {"depth.bias_m", "m", 1, 50, "1-sigma of the run's constant offset"},
+      {"depth.rate_noise_mps", "m/s", 1, 1, "1-sigma per sample of the INS's vertical velocity"},
+      {"attitude.roll_pitch_noise_deg", "deg", deg, 10, "1-sigma per sample"},
+      {"attitude.roll_pitch_bias_deg", "deg", deg, 10, "1-sigma of the run's constant offset"},
+      {"attitude.rate_noise_degps", "deg/s", deg, 10, "1-sigma per sample of p, q, r"},
+      {"attitude.heading_noise_deg", "deg", deg, 10, "1-sigma per sample"},
+      {"attitude.heading_bias_deg", "deg", deg, 20, "1-sigma of the initial heading offset"},
+      {"attitude.heading_drift_degph", "deg/h", deg_per_h, 100, "1-sigma of a constant drift rate"},
+      {"attitude.heading_random_walk_deg_per_sqrt_h", "deg/sqrt(h)", deg_per_sqrt_h, 10,
+          "angle random walk of the heading offset"},
+      {"dvl.max_altitude_m", "m", 1, 6000, "bottom lock up to this height above the sea floor"},
+      {"dvl.scale_error_pct", "%", 100, 10, "1-sigma of the scale factor error"},
+      {"dvl.misalignment_deg", "deg", deg, 10, "1-sigma of the yaw misalignment to the body axes"},
+      {"dvl.bottom_track_noise_mps", "m/s", 1, 1, "1-sigma per axis per sample"},
+      {"dvl.water_track_noise_mps", "m/s", 1, 1, "1-sigma per axis per sample"},
+      {"speed_log.noise_mps", "m/s", 1, 1, "1-sigma per sample"},
+      {"speed_log.scale_error_pct", "%", 100, 20, "1-sigma of the scale factor error"},
+      {"beacon.fix_noise_m", "m", 1, 1000, "1-sigma per axis of a fix"},
+      {"beacon.fix_interval_s", "s", 1, 3600, "time between fixes within range"},
+      {"gps.noise_m", "m", 1, 100, "1-sigma per axis of a fix"},
+      {"gps.max_depth_m", "m", 1, 10, "the antenna is clear of the water above this depth"},
+      {"gps.fix_interval_s", "s", 1, 3600, "time between fixes at the surface"},
+  };
+  std::vector<QuantityRow> rows;
+  int i = 0;
+  for (const Spec& q : specs) {
+    const bool interval = std::string(q.key).find("interval") != std::string::npos;
+    rows.push_back(Row(std::string("sensors.") + q.key, file, q.key, q.unit, q.factor,
+        interval ? Interval::OpenClosed(0, q.max) : Interval::Closed(0, q.max), 1e-3, F::kSensor, i++,
+        q.why));
+  }
+  return rows;
+}
+
 bool IsPattern(const QuantityRow& r) { return r.key.find('*') != std::string::npos; }
 
 std::string Replace(std::string s, const std::string& with) {
@@ -286,6 +333,8 @@ const QuantityRow& QuantityAt(std::string_view file, std::string_view key) {
   for (const QuantityRow& r : ControlQuantityRows())
     if (r.file == file && r.key == key) return r;
   for (const QuantityRow& r : EmergencyQuantityRows())
+    if (r.file == file && r.key == key) return r;
+  for (const QuantityRow& r : SensorQuantityRows())
     if (r.file == file && r.key == key) return r;
   throw std::logic_error(
       "core/quantity_table: no row for " + std::string(file) + " " + std::string(key));
@@ -369,6 +418,24 @@ double& EmergencyRef(EmergencyPlan& p, const QuantityRow& row) {
     }
   }
   throw std::invalid_argument("'" + row.name + "' is not a control.yaml emergency quantity");
+}
+
+const std::vector<QuantityRow>& SensorQuantityRows() {
+  static const std::vector<QuantityRow> table = MakeSensorTable();
+  return table;
+}
+
+double& SensorRef(SensorSpec& s, const QuantityRow& row) {
+  if (row.field == F::kSensor) {
+    double* fields[] = {&s.depth_noise_m, &s.depth_bias_m, &s.depth_rate_noise_mps,
+        &s.attitude_noise_rad, &s.attitude_bias_rad, &s.rate_noise_radps, &s.heading_noise_rad,
+        &s.heading_bias_rad, &s.heading_drift_radps, &s.heading_random_walk_rad_per_sqrt_s,
+        &s.dvl_max_altitude_m, &s.dvl_scale_error, &s.dvl_misalignment_rad, &s.dvl_noise_mps,
+        &s.dvl_water_track_noise_mps, &s.stw_noise_mps, &s.stw_scale_error, &s.beacon_fix_noise_m,
+        &s.beacon_fix_interval_s, &s.gps_noise_m, &s.gps_max_depth_m, &s.gps_fix_interval_s};
+    if (row.index >= 0 && row.index < static_cast<int>(std::size(fields))) return *fields[row.index];
+  }
+  throw std::invalid_argument("'" + row.name + "' is not a sensors.yaml quantity");
 }
 
 double ControlValue(const ControllerGains& gains, const QuantityRow& row) {

@@ -10,6 +10,7 @@
 
 #include "core/controller.h"
 #include "core/interval.h"
+#include "core/sensors.h"
 #include "core/vehicle.h"
 
 namespace simauv {
@@ -51,6 +52,8 @@ enum class QuantityField {
   kFeedforwardGain,  ///< feedforward(...), [F]
   // control.yaml `emergency:` (EmergencyPlan: EmergencyRef)
   kEmergency,  ///< index: EmergencyField
+  // sensors.yaml (SensorSpec: SensorRef)
+  kSensor,  ///< index: the row's position in SensorQuantityRows
 };
 
 /// One named vehicle quantity.  Pattern rows (index -1) stand for one row per hull
@@ -162,6 +165,15 @@ const std::vector<QuantityRow>& EmergencyQuantityRows();
 /// The plan's field of an EmergencyQuantityRows row (internal units).
 /// @throws std::invalid_argument for another row
 double& EmergencyRef(EmergencyPlan& plan, const QuantityRow& row);
+
+/// The instruments' error figures of the optional sensors.yaml (core/sensors.h SensorSpec),
+/// `sensors.<instrument>.<key>`: depth, attitude (and heading), dvl, speed_log, beacon, gps.
+/// Datasheet figures, not fitted: not in QuantityRows.
+const std::vector<QuantityRow>& SensorQuantityRows();
+
+/// The spec's field of a SensorQuantityRows row (internal units).
+/// @throws std::invalid_argument for another row
+double& SensorRef(SensorSpec& spec, const QuantityRow& row);
 
 /// The value of `row` in file units.
 inline double FileValue(const Vehicle& vehicle, const QuantityRow& row) {

@@ -14,6 +14,7 @@
 #include "missions/fault_reader.h"
 #include "missions/input_error.h"
 #include "missions/quantity_reader.h"
+#include "missions/sensor_reader.h"
 #include "missions/vehicle_locator.h"
 #include "missions/vehicle_reader.h"
 
@@ -381,6 +382,72 @@ void ReadAnalysis(MapReader& a, MissionFile* mf) {
   a.Finish();
 }
 
+// What the control computer sees: `navigation_solution` (truth or estimated), its seed and
+// aids (sea floor, beacon, GPS), and the recovery point (core/navigation.h).
+void ReadNavigationSolution(MapReader& r, const std::optional<LocalGeoFrame>& frame,
+    const fs::path& vehicle_folder, MissionSpec* s) {
+  NavigationSolutionSpec& n = s->navigation_solution;
+  if (r.Has("navigation_solution")) {
+    const std::string source = r.String("navigation_solution");
+    if (source == "estimated") n.source = NavigationSource::kEstimated;
+    else if (source != "truth")
+      r.Fail("navigation_solution",
+          "truth (the control computer sees the true state) or estimated (the instruments of "
+          "sensors.yaml and the navigation filter)");
+  } else {
+    r.OptionalString("navigation_solution");  // asked for, so that a misspelling is named
+  }
+  const bool estimated = n.source == NavigationSource::kEstimated;
+  for (const char* k : {"navigation_seed", "navigation_aids"})
+    if (!estimated && r.Has(k)) r.Fail(k, fmt::format("no {} unless navigation_solution: estimated", k));
+  if (estimated) {
+    if (!HasSensorsFile(vehicle_folder))
+      r.Fail("navigation_solution",
+          fmt::format("truth, or a vehicle with a sensors.yaml (there is no {})", (vehicle_folder / "sensors.yaml").string()));
+    n.sensors = ReadSensors(vehicle_folder);
+    if (std::optional<double> seed =
+            r.OptionalPlainNumber("navigation_seed", Interval::Closed(0, 4294967295.0),
+                "a whole number: the seed of the instruments' noise and biases")) {
+      if (*seed != std::floor(*seed)) r.Fail("navigation_seed", "a whole number");
+      n.seed = static_cast<std::uint64_t>(*seed);
+    }
+  }
+  if (std::optional<MapReader> a = r.OptionalSub("navigation_aids")) {
+    n.bottom_depth_m = a->OptionalPlainNumber("bottom_depth_m", Interval::OpenClosed(0, kMaxDepthM),
+                            "the sea floor's depth, for the DVL's bottom lock (absent: out of range)")
+                           .value_or(n.bottom_depth_m);
+    n.start_position_sigma_m =
+        a->OptionalPlainNumber("start_position_sigma_m", Interval::OpenClosed(0, 1e5),
+             "how well the start position is known, 1-sigma per axis")
+            .value_or(n.start_position_sigma_m);
+    if (std::optional<MapReader> b = a->OptionalSub("beacon")) {
+      n.fixes.beacon = true;
+      ReadPosition(*b, frame, &n.fixes.beacon_ned_m(0), &n.fixes.beacon_ned_m(1));
+      n.fixes.beacon_ned_m(2) = b->PlainNumber("depth_m", kDepthRange);
+      n.fixes.beacon_range_m =
+          b->PlainNumber("range_m", Interval::OpenClosed(0, 1e5), "the slant range of fixes");
+      b->Finish();
+      if (!(n.sensors.beacon_fix_noise_m > 0))
+        a->Fail("beacon",
+            "no beacon unless the vehicle's sensors.yaml has a beacon section with fix_noise_m > 0");
+    }
+    if (a->Has("gps")) {
+      n.fixes.gps = a->PlainBool("gps");
+      if (n.fixes.gps && !(n.sensors.gps_noise_m > 0))
+        a->Fail("gps", "false: the vehicle's sensors.yaml has no gps section with noise_m > 0");
+    }
+    a->Finish();
+  }
+  if (std::optional<MapReader> rc = r.OptionalSub("recovery")) {
+    RecoveryPoint p;
+    ReadPosition(*rc, frame, &p.north_m, &p.east_m);
+    p.capture_radius_m = rc->PlainNumber("capture_radius_m", Interval::OpenClosed(0, 1e5),
+        "how close to the recovery point counts as back");
+    rc->Finish();
+    n.recovery = p;
+  }
+}
+
 }  // namespace
 
 void ControllerOverrides::ApplyTo(ControllerGains* gains) const {
@@ -483,6 +550,7 @@ MissionFile ReadMission(const fs::path& path) {
     r.OptionalSub("faults");  // asked for, so that a misspelling is named
   }
   if (std::optional<MapReader> a = r.OptionalSub("analysis")) ReadAnalysis(*a, &mf);
+  ReadNavigationSolution(r, frame, *folder, &s);
   r.Finish();
 
   std::string why;

@@ -137,6 +137,23 @@ json SummaryJson(const MissionRun& run) {
   j["integrator"] = IntegratorJson(s.integrator, run.options);
   j["controller_ticks"] = s.controller_ticks;
   PutFaultsAndLimits(s, &j);
+  if (s.navigation) {
+    const NavigationOutcome& n = *s.navigation;
+    json nav = {{"source", NavigationSourceName(n.source)},
+        {"final_error_m", JsonNumber(n.final_error_m, 3)},
+        {"final_error_north_m", JsonNumber(n.final_error_north_m, 3)},
+        {"final_error_east_m", JsonNumber(n.final_error_east_m, 3)},
+        {"final_error_percent_of_distance", JsonNumber(100 * n.final_error_fraction, 4)},
+        {"max_error_m", JsonNumber(n.max_error_m, 3)}, {"fixes", n.fixes}};
+    if (n.has_first_fix)
+      nav["first_fix"] = {{"t_s", JsonNumber(n.first_fix_t_s, 3)},
+          {"error_before_m", JsonNumber(n.first_fix_error_before_m, 3)},
+          {"error_after_m", JsonNumber(n.first_fix_error_after_m, 3)}};
+    if (n.has_recovery)
+      nav["recovery"] = {{"miss_m", JsonNumber(n.recovery_miss_m, 3)},
+          {"capture_radius_m", JsonNumber(n.capture_radius_m, 3)}, {"captured", n.captured}};
+    j["navigation"] = nav;
+  }
   j["wall_time_s"] = JsonNumber(s.wall_time_s, 4);
   j["real_time_factor"] = JsonNumber(s.RealTimeFactor(), 1);
   j["cpu_time_s"] = JsonNumber(run.cpu_time_s, 4);

@@ -3,6 +3,7 @@
 
 #include <numbers>
 
+#include "core/quantity_table.h"
 #include "core/units.h"
 #include "missions/control_reader.h"
 #include "missions/output_files.h"
@@ -94,6 +95,23 @@ json SpecJson(const MissionFile& mf, const LocalGeoFrame* frame) {
   j["output_interval_s"] = s.output_interval_s;
   j["stop"] = {{"max_time_s", s.stop.max_time_s}, {"at_last_waypoint", s.stop.at_last_waypoint},
       {"battery_reserve_soc", s.stop.soc_reserve}, {"max_depth_m", JsonNumber(s.stop.max_depth_m)}};
+  // Only when the mission asks (a truth run's configuration is as before).
+  const NavigationSolutionSpec& n = s.navigation_solution;
+  if (n.source == NavigationSource::kEstimated) {
+    json nav = {{"source", NavigationSourceName(n.source)}, {"seed", n.seed},
+        {"bottom_depth_m", JsonNumber(n.bottom_depth_m)},
+        {"start_position_sigma_m", n.start_position_sigma_m}, {"gps", n.fixes.gps}};
+    if (n.fixes.beacon)
+      nav["beacon"] = {{"north_m", n.fixes.beacon_ned_m(0)}, {"east_m", n.fixes.beacon_ned_m(1)},
+          {"depth_m", n.fixes.beacon_ned_m(2)}, {"range_m", n.fixes.beacon_range_m}};
+    SensorSpec sensors = n.sensors;
+    for (const QuantityRow& q : SensorQuantityRows())
+      nav["sensors"][q.key] = SensorRef(sensors, q) * q.file_factor;
+    j["navigation_solution"] = nav;
+  }
+  if (n.recovery)
+    j["recovery"] = {{"north_m", n.recovery->north_m}, {"east_m", n.recovery->east_m},
+        {"capture_radius_m", n.recovery->capture_radius_m}};
   return j;
 }
 

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <iterator>
+#include <cmath>
 #include <numbers>
 
 #include "core/battery.h"
@@ -102,6 +103,21 @@ std::vector<Column> Columns(const Vehicle& v, const PowerT& power, const TimeSer
     c.push_back({"latitude_deg", 7, [](const RowView& r) { return r.geo.latitude_deg; }});
     c.push_back({"longitude_deg", 7, [](const RowView& r) { return r.geo.longitude_deg; }});
   }
+  if (layout.navigation) {
+    const std::vector<Column> nav = {
+        {"nav_north_m", 3, [](const RowView& r) { return r.mission->nav_north_m; }},
+        {"nav_east_m", 3, [](const RowView& r) { return r.mission->nav_east_m; }},
+        {"nav_error_north_m", 3,
+            [](const RowView& r) { return r.mission->nav_north_m - r.x(I::kNorth); }},
+        {"nav_error_east_m", 3, [](const RowView& r) { return r.mission->nav_east_m - r.x(I::kEast); }},
+        {"nav_error_m", 3,
+            [](const RowView& r) {
+              return std::hypot(
+                  r.mission->nav_north_m - r.x(I::kNorth), r.mission->nav_east_m - r.x(I::kEast));
+            }},
+    };
+    c.insert(c.end(), nav.begin(), nav.end());
+  }
   return c;
 }
 
@@ -153,7 +169,8 @@ std::string TimeSeriesCsv(
 
 std::string TimeSeriesCsv(const Vehicle& vehicle, const Environment& env, const MissionResult& result,
     const LocalGeoFrame* frame) {
-  const std::vector<Column> columns = Columns(vehicle, vehicle.power, {true, frame != nullptr});
+  const std::vector<Column> columns = Columns(vehicle, vehicle.power,
+      {true, frame != nullptr, result.navigation_source == NavigationSource::kEstimated});
   std::string s;
   AppendHeader(columns, &s);
   for (const MissionSample& smp : result.samples)
@@ -163,7 +180,8 @@ std::string TimeSeriesCsv(const Vehicle& vehicle, const Environment& env, const 
 
 TimeSeriesValues TimeSeriesColumnValues(const Vehicle& vehicle, const Environment& env,
     const MissionResult& result, const LocalGeoFrame* frame) {
-  const std::vector<Column> columns = Columns(vehicle, vehicle.power, {true, frame != nullptr});
+  const std::vector<Column> columns = Columns(vehicle, vehicle.power,
+      {true, frame != nullptr, result.navigation_source == NavigationSource::kEstimated});
   TimeSeriesValues v;
   for (const Column& c : columns) v.names.push_back(c.name);
   v.columns.assign(columns.size(), std::vector<double>(result.samples.size()));

@@ -21,10 +21,14 @@ namespace simauv {
 /// `<name>_deg`, `<name>_cmd_deg`.  The closed-loop group (missions) adds depth_sp_m,
 /// heading_sp_deg, pitch_sp_deg, sog_sp_mps, rudder_deg, sternplane_deg, bowplane_deg,
 /// roll_cmd_deg, fore_cmd_kg, aft_cmd_kg, payload_kg, cross_track_m, leg,
-/// distance_ground_m, distance_water_m; the geographic group latitude_deg, longitude_deg.
+/// distance_ground_m, distance_water_m; the geographic group latitude_deg, longitude_deg;
+/// the navigation group (missions flown on the `estimated` solution) nav_north_m,
+/// nav_east_m (the filter's estimate), nav_error_north_m, nav_error_east_m (estimated minus
+/// true) and nav_error_m (its horizontal length).
 struct TimeSeriesLayout {
   bool closed_loop = false;
   bool geographic = false;
+  bool navigation = false;
 };
 
 /// The column names, in order, for a vehicle (its planes name columns) and a layout.
