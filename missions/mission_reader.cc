@@ -402,8 +402,9 @@ void ReadNavigationSolution(MapReader& r, const std::optional<LocalGeoFrame>& fr
     if (!estimated && r.Has(k)) r.Fail(k, fmt::format("no {} unless navigation_solution: estimated", k));
   if (estimated) {
     if (!HasSensorsFile(vehicle_folder))
-      r.Fail("navigation_solution",
-          fmt::format("truth, or a vehicle with a sensors.yaml (there is no {})", (vehicle_folder / "sensors.yaml").string()));
+      r.Fail(
+          "navigation_solution", fmt::format("truth, or a vehicle with a sensors.yaml (there is no {})",
+                                     (vehicle_folder / "sensors.yaml").string()));
     n.sensors = ReadSensors(vehicle_folder);
     if (std::optional<double> seed =
             r.OptionalPlainNumber("navigation_seed", Interval::Closed(0, 4294967295.0),

@@ -245,6 +245,20 @@ mission_case("reserve above the start charge", insert_after(MISSION, "stop.max_t
              ["key 'stop.battery_reserve_soc' = 1.5"])
 mission_case("mission is a folder", "FOLDER", ["{D}/m.yaml", "is actually a directory"])
 mission_case("mission does not exist", None, ["{D}/m.yaml"])
+# The navigation solution (core/navigation.h): truth or estimated, its seed, aids and recovery.
+ESTIMATED = MISSION + "navigation_solution: estimated\n"
+mission_case("unknown navigation solution", MISSION + "navigation_solution: guessed\n",
+             ["key 'navigation_solution' = guessed: expected truth"])
+mission_case("navigation seed on the truth", MISSION + "navigation_seed: 3\n",
+             ["key 'navigation_seed' = 3: expected no navigation_seed unless navigation_solution: estimated"])
+mission_case("navigation seed not whole", ESTIMATED + "navigation_seed: 1.5\n",
+             ["key 'navigation_seed' = 1.5: expected a whole number"])
+mission_case("beacon range negative", ESTIMATED + "navigation_aids:\n  beacon: {north_m: 0, east_m: 0, depth_m: 5, range_m: -5}\n",
+             ["key 'navigation_aids.beacon.range_m' = -5"])
+mission_case("GPS without a GPS in sensors.yaml", ESTIMATED + "navigation_aids:\n  gps: true\n",
+             ["key 'navigation_aids.gps' = true: expected false"])
+mission_case("recovery capture radius zero", MISSION + "recovery: {north_m: 0, east_m: 0, capture_radius_m: 0}\n",
+             ["key 'recovery.capture_radius_m' = 0"])
 mission_case("CRLF line ends and a BOM are accepted", "\ufeff" + MISSION.replace("\n", "\r\n"), [], code=0)
 
 # --- The vehicle folder (simauv trim --vehicle FOLDER) ---------------------------------------
@@ -257,6 +271,11 @@ def vehicle_case(name, file, edit, expect):
         case("vehicle " + name, [SIMAUV, "simulate", "{D}/m.yaml", "--out", "{D}/out"],
              {file: edit, "../m.yaml": MISSION.replace("vehicle: theseus", "vehicle: veh")}, 2, expect,
              copy_vehicle=THESEUS)
+        return
+    if file == "sensors.yaml":  # read by a mission flown on the estimated navigation solution
+        case("vehicle " + name, [SIMAUV, "simulate", "{D}/m.yaml", "--out", "{D}/out"],
+             {file: edit, "../m.yaml": MISSION.replace("vehicle: theseus", "vehicle: veh") +
+              "navigation_solution: estimated\n"}, 2, expect, copy_vehicle=THESEUS)
         return
     case("vehicle " + name, TRIM, {file: edit}, 2, expect, out=False, copy_vehicle=THESEUS)
 
@@ -288,6 +307,7 @@ VEHICLE_KEYS = {  # file: quantity keys (flow style, one line each)
     "mass.yaml": ["mass_kg", "volume_m3", "cg_m"],
     "power.yaml": [],
     "control.yaml": ["rate_hz", "feedback.rudder"],
+    "sensors.yaml": ["depth.noise_m", "dvl.scale_error_pct"],
 }
 with open(os.path.join(THESEUS, "power.yaml")) as f:
     VEHICLE_KEYS["power.yaml"] = [k for k, n in key_lines(f.read()).items() if "." not in k][:2]
