@@ -3,11 +3,16 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "core/units.h"
+#include "missions/input_error.h"
 #include "missions/json_fields.h"
 #include "missions/output_files.h"
 
@@ -163,6 +168,11 @@ StoredRisk ReadRiskRun(const std::filesystem::path& dir) {
       s.range_p50_km = range.Object("p50").Number("value");
       s.range_p95_km = range.Object("p95").Number("value");
       s.range_mean_km = range.Object("mean").Number("value");
+      s.range_p5_error_km = range.Object("p5").Number("error");
+      s.range_p50_error_km = range.Object("p50").Number("error");
+      s.range_p95_error_km = range.Object("p95").Number("error");
+      s.range_mean_error_km = range.Object("mean").Number("error");
+      s.range_sd_km = range.Number("sd");
       s.p_reserve_kept = p.Object("p_reserve_kept").Number("value");
       s.p_reserve_kept_error = p.Object("p_reserve_kept").Number("error");
       s.p_stop = p.Object("p_stop").Number("value");
@@ -175,6 +185,16 @@ StoredRisk ReadRiskRun(const std::filesystem::path& dir) {
       }
       for (const JsonFields& e : p.Objects("sensitivity")) {
         s.ranking.push_back(e.Text("factor"));
+        StoredSensitivity x;
+        x.factor = e.Text("factor");
+        x.spearman = e.Number("spearman");
+        if (e.Has("sobol_first")) {
+          x.sobol_first = e.Object("sobol_first").Number("value");
+          x.sobol_first_error = e.Object("sobol_first").Number("error");
+          x.sobol_total = e.Object("sobol_total").Number("value");
+          x.sobol_total_error = e.Object("sobol_total").Number("error");
+        }
+        s.sensitivity.push_back(x);
         if (e.Has("sobol_first")) {
           s.score_kind = "sobol_first";
           s.ranking_score.push_back(e.Object("sobol_first").Number("value"));
@@ -187,6 +207,59 @@ StoredRisk ReadRiskRun(const std::filesystem::path& dir) {
     r.plans.push_back(s);
   }
   return r;
+}
+
+std::vector<StoredRiskSample> ReadRiskSamples(const std::filesystem::path& dir) {
+  std::vector<StoredRiskSample> out;
+  const std::filesystem::path path = dir / "risk_samples.csv";
+  if (!std::filesystem::exists(path)) return out;
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string(), 0, "", "", "a readable file");
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::stringstream ss(line);
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    return cells;
+  };
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path.string(), 1, "", "", "a header row");
+  const std::vector<std::string> header = split(line);
+  auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw InputError(path.string(), 1, name, "", "a column '" + name + "'");
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t c_case = column("case"), c_sample = column("sample"),
+                    c_feasible = column("feasible"), c_range = column("range_km"),
+                    c_kept = column("reserve_kept");
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split(line);
+    if (cells.size() != header.size())
+      throw InputError(path.string(), line_no, "", std::to_string(cells.size()) + " cells",
+          fmt::format("{} cells, as the header", header.size()));
+    auto number = [&](std::size_t c, bool empty_ok) {
+      const std::string& t = cells[c];
+      if (t.empty() && empty_ok) return static_cast<double>(NAN);
+      char* end = nullptr;
+      const double v = std::strtod(t.c_str(), &end);
+      if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(v))
+        throw InputError(path.string(), line_no, header[c], t, "a finite number");
+      return v;
+    };
+    StoredRiskSample s;
+    s.plan = static_cast<int>(number(c_case, false));
+    s.sample = static_cast<int>(number(c_sample, false));
+    s.feasible = number(c_feasible, false) != 0;
+    s.range_km = number(c_range, true);
+    s.reserve_kept = number(c_kept, false) != 0;
+    out.push_back(s);
+  }
+  return out;
 }
 
 std::string ChanceJson(const ChanceConstraint& c, const ChancePlanResult& r) {

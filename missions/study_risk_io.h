@@ -2,6 +2,7 @@
 // written from the typed result and read back (what the report renders).
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -28,6 +29,15 @@ std::string RiskSamplesCsv(
 void WriteRiskRun(const std::filesystem::path& dir, const StudyFile& file,
     const endurance::RiskResult& risk, const std::vector<endurance::RiskSample>& samples);
 
+/// One factor of a plan's sensitivity ranking as read back (NaN where the study did not
+/// estimate it: the Sobol indices need `sobol: true`).
+struct StoredSensitivity {
+  std::string factor;
+  double sobol_first = NAN, sobol_first_error = NAN;
+  double sobol_total = NAN, sobol_total_error = NAN;
+  double spearman = NAN;  ///< the factor's scalar of largest |rho| with the range, signed
+};
+
 /// One plan of risk.json as read back: what report/ draws (km, kWh as in the file).
 struct StoredRiskPlan {
   int plan = 0;
@@ -36,12 +46,15 @@ struct StoredRiskPlan {
   bool evaluated = false;
   int samples = 0;
   double range_p5_km = 0, range_p50_km = 0, range_p95_km = 0, range_mean_km = 0;
+  double range_p5_error_km = 0, range_p50_error_km = 0, range_p95_error_km = 0;
+  double range_mean_error_km = 0, range_sd_km = 0;
   double p_reserve_kept = 0, p_reserve_kept_error = 0, p_stop = 0, p_stop_error = 0;
   int full_samples = 0;
   double full_p_reserve_kept = 0, full_p_reserve_kept_error = 0;
-  std::vector<std::string> ranking;   ///< factor names, most influential first
-  std::vector<double> ranking_score;  ///< first-order Sobol index, or |Spearman|
-  std::string score_kind;             ///< "sobol_first" or "spearman"
+  std::vector<std::string> ranking;            ///< factor names, most influential first
+  std::vector<double> ranking_score;           ///< first-order Sobol index, or |Spearman|
+  std::string score_kind;                      ///< "sobol_first" or "spearman"
+  std::vector<StoredSensitivity> sensitivity;  ///< in the ranking's order
 };
 
 struct StoredRisk {
@@ -53,6 +66,17 @@ struct StoredRisk {
 /// Reads dir/risk.json; nullopt-like empty (no plans) when the run has none.
 /// @throws InputError for a malformed file
 StoredRisk ReadRiskRun(const std::filesystem::path& dir);
+
+/// One row of risk_samples.csv as read back (the columns report/ draws; NaN for an empty cell).
+struct StoredRiskSample {
+  int plan = 0, sample = 0;
+  bool feasible = false, reserve_kept = false;
+  double range_km = NAN;
+};
+
+/// Reads dir/risk_samples.csv; empty when the run has none.
+/// @throws InputError naming the file, line and column for a missing column or a bad cell
+std::vector<StoredRiskSample> ReadRiskSamples(const std::filesystem::path& dir);
 
 /// chance.json's text: the constraint, each backoff step, the answer's probability on the
 /// design samples and on the independent check (kWh in the keys' units).

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "report/risk_section.h"
 #include "report/sections.h"
 #include "missions/study_io.h"
 
@@ -176,6 +177,12 @@ void EnduranceSection(const SectionContext& ctx) {
                 rec.confirmed, Figure(100 * rec.max_abs_range_difference), Figure(100 * rec.requirement))
           : std::string("no case confirmed by the full simulation")});
   facts.push_back({"quick model", rec.quick_model});
+  // A study with an `uncertainty:` section: its risk figures (risk.json, risk_samples.csv).
+  const RiskRun risk = ReadRisk(ctx.run_dir);
+  const std::optional<double> design_speed =
+      design ? std::optional<double>(design->first) : std::optional<double>();
+  if (risk.present())
+    for (auto& row : RiskFacts(risk, route_km, design_speed)) facts.push_back(row);
   ctx.page->Summary(facts);
 
   if (design) {
@@ -198,6 +205,12 @@ void EnduranceSection(const SectionContext& ctx) {
     ctx.page->Table({"series", "usable (kWh)", "conditions", "v* (m/s)", "range at v* (km)",
                         "endurance at v* (h)", "energy at v* (Wh/km)"},
         rows);
+  }
+
+  // A risk study: what a planner asks first (how likely, what drives it), then the nominal plans.
+  if (risk.present()) {
+    RiskSection(ctx, risk, route_km, design_speed, vehicle);
+    ctx.page->Heading(2, "Nominal plans: every input at its planned value");
   }
 
   // --- Data files ----------------------------------------------------------------------

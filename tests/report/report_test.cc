@@ -24,6 +24,10 @@
 #include "missions/schedule_io.h"
 #include "missions/simulation_run.h"
 #include "missions/study_io.h"
+#include "missions/study_risk_io.h"
+#include "endurance/risk.h"
+#include "endurance/risk_statistics.h"
+#include "missions/control_reader.h"
 #include "tests/missions/sample_records.h"
 #include "missions/vehicle_reader.h"
 #include "tests/missions/scratch_folder.h"
@@ -118,6 +122,57 @@ void WriteIdentification(const ScratchFolder& f, const std::string& dir) {
 // batteries over four speeds, one optimal-speed case, one confirmed case).
 void WriteEndurance(const ScratchFolder& f, const std::string& dir) {
   WriteStudyRun(f.dir() / dir, testing::SampleStudyRecord());
+}
+
+// A risk study as `simauv endurance` writes it, run for real on Theseus: 2.0 m/s (and, with
+// `speeds`, more) through still water, 250 kWh nominal with a normal capacity (sd 10 kWh) and
+// a uniform state of health, Sobol on.  Returns the plans' quick-model range per kWh.
+std::vector<double> WriteRiskStudy(
+    const ScratchFolder& f, const std::string& dir, const std::vector<double>& speeds, double route_km) {
+  const fs::path theseus = fs::path(SIMAUV_DATA_DIR) / "vehicles" / "theseus";
+  const Vehicle v = ReadVehicle(theseus);
+  const ControllerGains gains = ReadControllerGains(theseus, v);
+  StudyFile sf;
+  sf.vehicle = "theseus";
+  sf.vehicle_folder = theseus;
+  sf.file = f.dir() / (dir + ".yaml");
+  endurance::Study& s = sf.study;
+  s.options.name = "risk report test";
+  s.options.route_length_m = route_km * 1e3;
+  for (double speed : speeds) {
+    endurance::CaseSpec c;
+    c.capacity_kWh = 250;
+    c.hotel_W = 2000;
+    c.stw_mps = speed;
+    c.label = fmt::format("{:.1f} m/s", speed);
+    c.series = "plan";
+    s.cases.push_back(c);
+  }
+  endurance::Uncertainty u;
+  u.seed = 5;
+  u.samples = 400;
+  u.sobol = true;
+  endurance::Distribution cap;
+  cap.sd = 10;
+  u.capacity_kWh = cap;
+  endurance::Distribution health;
+  health.law = endurance::Law::kUniform;
+  health.min = 0.9, health.max = 1.0;
+  u.capacity_fraction = health;
+  s.uncertainty = u;
+  endurance::RunOptions ro;
+  ro.threads = 1;
+  const endurance::StudyReport report = endurance::RunStudyReport(v, gains, s, ro);
+  endurance::RiskRunOptions rr;
+  rr.threads = 1;
+  const std::vector<endurance::RiskSample> samples =
+      endurance::RunRiskSamples(v, gains, s, report.result, rr);
+  const endurance::RiskResult risk = endurance::SummarizeRisk(s, report.result, samples);
+  WriteStudyRun(f.dir() / dir, MakeStudyRecord(sf, v, report));
+  WriteRiskRun(f.dir() / dir, sf, risk, samples);
+  std::vector<double> k;
+  for (const endurance::CaseResult& c : report.result.cases) k.push_back(c.quick.range_m / 1e3 / 250.0);
+  return k;
 }
 
 // --- Checks -----------------------------------------------------------------------------
@@ -469,6 +524,101 @@ TEST(Report, EnduranceShowsRangeAgainstSpeedAndTheEnduranceContour) {
           .find(fmt::format("met by {} of {} series", meets, rec.design_point->at_design_speed.size())),
       std::string::npos)
       << MdValue(md, "design point");
+}
+
+TEST(Report, EnduranceRiskShowsTheRangeDistributionTheRiskAgainstSpeedAndTheSensitivity) {
+  SKIP_WITHOUT_GNUPLOT();
+  ScratchFolder f;
+  const double route_km = 520;
+  const std::vector<double> k = WriteRiskStudy(f, "risk", {1.6, 2.0, 2.4}, route_km);
+  const ReportResult r = RenderReport(f.dir() / "risk", f.dir() / "risk" / "report");
+  std::set<std::string> names;
+  for (const RenderedFigure& g : r.figures) names.insert(g.spec.name);
+  for (const char* n : {"risk_range", "risk_histogram", "risk_reserve", "risk_sensitivity"})
+    EXPECT_TRUE(names.count(n)) << n;
+  const StoredRisk stored = ReadRiskRun(f.dir() / "risk");
+  ASSERT_EQ(stored.plans.size(), 3u);
+  // The histograms: every sample counted once (the shares add up to 100 %), and each one's
+  // mean is the analytic mean of the range, k 250 kWh x E[health] = k 250 x 0.95 (range is
+  // the product k C h of independent inputs), within 4 sampling errors and half a bin.
+  const std::string data = ReadText(r.figures_dir / "risk_histogram.dat");
+  std::istringstream in(data);
+  std::string line;
+  double width = 0;
+  std::vector<std::pair<double, double>> sums;  // per block: share, share x centre
+  std::vector<double> block_speed;
+  while (std::getline(in, line)) {
+    if (line.rfind("# range histograms", 0) == 0) {
+      width = std::stod(line.substr(line.find("in the ") + 7));
+    } else if (line.rfind("# index", 0) == 0) {
+      sums.push_back({0, 0});
+      block_speed.push_back(std::stod(line.substr(line.find(": ") + 2)));
+    } else if (!line.empty() && line[0] != '#') {
+      std::istringstream row(line);
+      double centre = 0, share = 0;
+      row >> centre >> share;
+      sums.back().first += share;
+      sums.back().second += share * centre;
+    }
+  }
+  ASSERT_GT(width, 0);
+  ASSERT_EQ(sums.size(), 3u);  // slowest, design (none: the most likely to keep the reserve), fastest
+  for (std::size_t b = 0; b < sums.size(); ++b) {
+    EXPECT_NEAR(sums[b].first, 100, 1e-6);
+    std::size_t plan = 0;
+    while (plan < stored.plans.size() && std::abs(stored.plans[plan].stw_mps - block_speed[b]) > 1e-6)
+      ++plan;
+    ASSERT_LT(plan, stored.plans.size());
+    const double cv_c = 10.0 / 250, cv_h = (0.1 / std::sqrt(12.0)) / 0.95;
+    const double mean = k[plan] * 250 * 0.95;
+    const double sd = mean * std::sqrt((1 + cv_c * cv_c) * (1 + cv_h * cv_h) - 1);
+    EXPECT_NEAR(sums[b].second / 100, mean, 4 * sd / std::sqrt(400.0) + width / 2) << block_speed[b];
+  }
+  // P(reserve kept) at each speed: P(k C h >= route) of the two independent laws, integrated
+  // over h ~ U(0.9, 1) by the midpoint rule, within 3 stated sampling errors.
+  for (std::size_t p = 0; p < stored.plans.size(); ++p) {
+    double expected = 0;
+    const int n = 2000;
+    for (int i = 0; i < n; ++i) {
+      const double h = 0.9 + 0.1 * (i + 0.5) / n;
+      expected += (1 - endurance::NormalCdf((route_km / (k[p] * h) - 250) / 10)) / n;
+    }
+    EXPECT_NEAR(
+        stored.plans[p].p_reserve_kept, expected, 3 * stored.plans[p].p_reserve_kept_error + 1e-3)
+        << stored.plans[p].stw_mps;
+  }
+  // The summary leads with the risk figures the files hold: the best speed's probability.
+  const StoredRiskPlan* best = &stored.plans[0];
+  for (const StoredRiskPlan& p : stored.plans)
+    if (p.p_reserve_kept > best->p_reserve_kept) best = &p;
+  const std::string md = ReadText(r.markdown);
+  const std::string row = MdValue(md, "risk: P(reserve kept), best speed");
+  EXPECT_EQ(row.rfind(fmt::format("{:.1f}\u00a0±\u00a0{:.1f}\u00a0% at {:.2f} m/s",
+                          100 * best->p_reserve_kept, 100 * best->p_reserve_kept_error, best->stw_mps),
+                0),
+      0u)
+      << row;
+  EXPECT_LT(md.find("risk: P(reserve kept)"), md.find("<details>"));
+  // The sensitivity bars are the focus plan's Sobol indices, capacity and health both ranked.
+  const std::string sens = ReadText(r.figures_dir / "risk_sensitivity.dat");
+  EXPECT_NE(sens.find("\"battery capacity\""), std::string::npos) << sens;
+  EXPECT_NE(sens.find("\"state of health\""), std::string::npos) << sens;
+  EXPECT_NE(
+      ReadText(r.figures_dir / "risk_sensitivity.gp").find("first-order Sobol S1"), std::string::npos);
+}
+
+TEST(Report, EnduranceRiskOfOneSpeedSaysThereIsNoCurveAgainstSpeed) {
+  SKIP_WITHOUT_GNUPLOT();
+  ScratchFolder f;
+  WriteRiskStudy(f, "one", {2.0}, 520);
+  const ReportResult r = RenderReport(f.dir() / "one", f.dir() / "one" / "report");
+  std::set<std::string> names;
+  for (const RenderedFigure& g : r.figures) names.insert(g.spec.name);
+  EXPECT_TRUE(names.count("risk_histogram"));
+  EXPECT_TRUE(names.count("risk_sensitivity"));
+  EXPECT_FALSE(names.count("risk_reserve"));
+  EXPECT_NE(MdValue(ReadText(r.markdown), "risk: P(reserve kept)").find("one speed in this study"),
+      std::string::npos);
 }
 
 TEST(Report, AFolderWithoutOutputsIsBadInput) {
