@@ -53,6 +53,7 @@ void RegisterEndurance(CLI::App& app, Action* action);
 void RegisterReport(CLI::App& app, Action* action);
 void RegisterTrials(CLI::App& app, Action* action);
 void RegisterLinearise(CLI::App& app, Action* action);
+void RegisterDesign(CLI::App& app, Action* action);
 
 /// Runs a parsed subcommand's action, printing any error to stderr as `simauv: KIND: what`
 /// and returning its exit code (above).

@@ -8,6 +8,7 @@
 #include "cli/flag_checks.h"
 #include "core/units.h"
 #include "design/closed_loop.h"
+#include "design/gain_design.h"
 #include "missions/control_reader.h"
 #include "missions/vehicle_reader.h"
 
@@ -21,6 +22,7 @@ struct LineariseArgs {
   double depth_m = 50.0;
   double settle_s = 900.0;
   double min_damping = 0.3;
+  bool steps = false;
 };
 
 std::string Figure(double v, const char* format) {
@@ -85,6 +87,19 @@ int RunLinearise(const LineariseArgs& a) {
     if (!first) fmt::print("\n");
     first = false;
     PrintLinearisation(v.name, lin);
+    if (a.steps)
+      for (const design::StepResponse& r : design::StepResponses(v, gains, lin)) {
+        const double f = r.loop == "heading" ? kDegPerRad : 1.0;
+        fmt::print(
+            "{} step of {:.3g} {} by the mission loop: wn {:.3f} rad/s, zeta {:.2f}, overshoot {:.1f} "
+            "%; linear "
+            "model: wn {:.3f} rad/s, zeta {:.2f}, overshoot {:.1f} %; largest difference {:.1f} % of "
+            "the step\n",
+            r.loop, r.step * f, r.loop == "heading" ? "deg" : "m",
+            r.fit_nonlinear.natural_frequency_radps, r.fit_nonlinear.damping_ratio,
+            100 * r.overshoot_nonlinear, r.fit_linear.natural_frequency_radps,
+            r.fit_linear.damping_ratio, 100 * r.overshoot_linear, 100 * r.max_difference);
+      }
   }
   return kDone;
 }
@@ -107,6 +122,9 @@ void RegisterLinearise(CLI::App& app, Action* action) {
   sub->add_option("--min-damping", args->min_damping, "warn below this damping ratio")
       ->capture_default_str()
       ->check(InRange({0.0, 0.99, "a damping ratio", ""}));
+  sub->add_flag("--steps", args->steps,
+      "also fly a small depth and heading step by the mission loop against the linear model's "
+      "prediction");
   sub->callback([args, action] { *action = [args] { return RunLinearise(*args); }; });
 }
 

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   RegisterReport(app, &action);
   RegisterTrials(app, &action);
   RegisterLinearise(app, &action);
+  RegisterDesign(app, &action);
   app.footer(BuiltinVehiclesFooter);
   for (CLI::App* sub : app.get_subcommands({}))
     if (sub->get_option_no_throw("--vehicle") != nullptr) sub->footer(BuiltinVehiclesFooter);

@@ -25,6 +25,7 @@ struct SimulateArgs {
   bool hold_trim = false;
   std::string out;  // default: out/<mission file stem>, or out/simulate in open loop
   bool json = false;
+  bool no_loop_check = false;
   ResourceFlags limits;
 };
 
@@ -71,7 +72,12 @@ int RunMissionFile(const SimulateArgs& a) {
         a.limits.Limits());
   }
   RunFolder folder(out);
-  const MissionRun run = FlyMissionFile(a.mission, progress);
+  // The loops linearised at the start (about a second): a warning before the flight, not a refusal.
+  LoopCheck check;
+  if (!a.no_loop_check) check = CheckMissionLoops(a.mission);
+  PrintLoopCheck(check);
+  MissionRun run = FlyMissionFile(a.mission, progress);
+  run.loop_check = check;
   if (tty) bar.Clear();
   WriteRunFolder(folder.staging(), run);
   folder.Commit();
@@ -137,6 +143,8 @@ void RegisterSimulate(CLI::App& app, Action* action) {
           ->check(InRange(CurrentRange()))};
   for (CLI::Option* o : open_loop) mission->excludes(o);
   sub->get_option("--pilot")->excludes("--hold-trim");
+  sub->add_flag("--no-loop-check", a->no_loop_check,
+      "do not linearise the control loops at the mission's start before flying (design/README.md §4)");
   sub->add_option(
       "--out", a->out, "output folder (default: out/<mission file name>, or out/simulate in open loop)");
   sub->add_flag("--json", a->json, "print the summary JSON");

@@ -3,6 +3,7 @@
 #include "core/units.h"
 
 #include <fmt/core.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
@@ -69,6 +70,16 @@ void ProgressBar::Clear() {
   if (drawn_) fmt::print(stderr, "\r{}\r", std::string(80, ' '));
 }
 
+void PrintLoopCheck(const LoopCheck& c) {
+  if (!c.run) return;
+  for (const std::string& w : c.warnings)
+    fmt::print(stderr, "simauv: warning: the control loops at the start ({:.2f} m/s, {:.0f} m): {}\n",
+        c.stw_mps, c.depth_m, w);
+  if (!c.failure.empty())
+    fmt::print(
+        stderr, "simauv: warning: the control loops could not be checked at the start: {}\n", c.failure);
+}
+
 void PrintMissionRun(const MissionRun& run, const std::filesystem::path& out) {
   const RunSummary& s = run.summary;
   const RunExtremes& e = s.extremes;
@@ -77,6 +88,13 @@ void PrintMissionRun(const MissionRun& run, const std::filesystem::path& out) {
       run.vehicle.name, NavigationModeName(run.mission.spec.mode), s.ok ? "done" : "FAILED",
       s.stop_reason, duration, duration / 3600);
   if (!s.message.empty()) fmt::print("  {}\n", s.message);
+  if (const LoopCheck& c = run.loop_check; c.run)
+    fmt::print("  loops at the start ({:.2f} m/s, {:.0f} m, linearised in {:.2f} s): {}\n", c.stw_mps,
+        c.depth_m, c.wall_time_s,
+        !c.failure.empty() ? "not checked: " + c.failure
+        : c.warnings.empty()
+            ? std::string("no warnings")
+            : fmt::format("{} WARNING(S): {}", c.warnings.size(), fmt::join(c.warnings, "; ")));
   if (s.has_samples) {
     fmt::print(
         "  distance {:.0f} m over ground, {:.0f} m through water; energy {:.1f} Wh; final SOC {:.4f}\n",

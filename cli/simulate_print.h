@@ -8,6 +8,8 @@
 namespace simauv::cli {
 
 void PrintMissionRun(const MissionRun& run, const std::filesystem::path& out);
+/// The loop check's warnings on stderr (before the flight).
+void PrintLoopCheck(const LoopCheck& check);
 void PrintPilotFlight(const PilotFlight& flight, const std::filesystem::path& out);
 
 /// A progress bar on stderr, redrawn in place.

@@ -146,6 +146,8 @@ class TickMap {
         controller_(v, g, std::move(ff_v), std::move(ff_rpm)),
         integ_(v, env, TightOptions()) {}
 
+  void set_set_points(const SetPoints& sp) { sp_ = sp; }
+
   void SetBase(const StateVector<double>& x, const Memory& m, const ActuatorCommand& cmd) {
     base_x_ = x;
     base_m_ = m;
@@ -212,6 +214,8 @@ void Jacobian(TickMap& f, const Eigen::VectorXd& c, int channel, double w, Eigen
   }
 }
 
+}  // namespace
+
 std::vector<Mode> ModesOf(const Eigen::MatrixXd& A, double dt, const std::vector<Coordinate>& coords) {
   Eigen::EigenSolver<Eigen::MatrixXd> es(A, true);
   const Eigen::VectorXcd z = es.eigenvalues();
@@ -245,6 +249,8 @@ std::vector<Mode> ModesOf(const Eigen::MatrixXd& A, double dt, const std::vector
   });
   return modes;
 }
+
+namespace {
 
 int UnstablePoles(const Eigen::MatrixXd& A) {
   const Eigen::VectorXcd z = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
@@ -294,7 +300,7 @@ int CoordinateIndex(const Linearisation& lin, const std::string& name) {
   return -1;
 }
 
-LoopMargins MarginsOf(const OpenLoop& loop, double dt) {
+LoopMargins MarginsOf(const OpenLoop& loop, double dt, int points) {
   LoopMargins out;
   out.name = loop.name;
   out.gain_margin_db = kInf;
@@ -302,7 +308,7 @@ LoopMargins MarginsOf(const OpenLoop& loop, double dt) {
   out.phase_margin_deg = kInf;
   out.open_loop_unstable_poles = UnstablePoles(loop.A);
   const double w_max = M_PI / dt * 0.9999, w_min = 1e-4;
-  constexpr int kPoints = 3000;
+  const int kPoints = std::max(points, 10);
   std::complex<double> prev_L;
   double prev_w = 0;
   for (int k = 0; k < kPoints; ++k) {
@@ -443,7 +449,7 @@ Linearisation Linearise(const Vehicle& vehicle, const ControllerGains& gains,
     f(c, ch, 0.0, &y0);  // what the law computes at the equilibrium: the open loop's operating input
     Jacobian(f, c, ch, y0, &ol.A, &ol.B, &ol.C);
     lin.open_loops.push_back(ol);
-    lin.margins.push_back(MarginsOf(ol, lin.dt_s));
+    lin.margins.push_back(MarginsOf(ol, lin.dt_s, point.margin_points));
   }
 
   // Warnings, with the figures they are judged against.
@@ -502,6 +508,78 @@ Linearisation Linearise(const Vehicle& vehicle, const ControllerGains& gains,
               mg.name, mg.phase_margin_deg, mg.gain_crossover_radps, kMinPhaseMarginDeg));
   }
   return lin;
+}
+
+Eigen::MatrixXd ErrorRows(const Vehicle& vehicle, const ControllerGains& gains, const Linearisation& lin,
+    const Environment& env_in) {
+  Environment env = env_in;
+  env.current_N_mps.setZero();
+  env.current_rate_N_mps2.setZero();
+  const Layout layout(vehicle, gains);  // the coordinates as linearised
+  SetPoints sp;
+  sp.depth_m = lin.point.depth_m;
+  sp.speed_control = true;
+  sp.sog_mps = lin.point.stw_mps;
+  std::vector<double> ff_v, ff_rpm;
+  SpeedFeedForward(vehicle, env, &ff_v, &ff_rpm);
+  const int n = static_cast<int>(lin.equilibrium.size());
+  Eigen::MatrixXd D(kNumChannels, n);
+  for (int ch = 0; ch < kNumChannels; ++ch) {
+    // The law with one unit entry: its rudder command is that channel's error.
+    ControllerGains unit = gains;
+    unit.feedback.setZero();
+    unit.integral.setZero();
+    unit.feedforward.setZero();
+    unit.pitch_correction_rad = 0;
+    unit.virtual_limit_rad = 10;  // no clamp on the error itself
+    unit.feedback(kRudder, ch) = 1;
+    Controller controller(vehicle, unit, ff_v, ff_rpm);
+    auto error = [&](const Eigen::VectorXd& c) {
+      StateVector<double> x = lin.base_state;
+      Memory m = lin.base_memory;
+      FromCoordinates(layout, c, &x, &m);
+      controller.set_memory(m);
+      ActuatorCommand cmd = lin.base_command;
+      controller.Update(Measure(x, env), sp, lin.dt_s, &cmd);
+      return controller.virtual_command()(kRudder);
+    };
+    for (int j = 0; j < n; ++j) {
+      const double h = Step(lin.equilibrium(j));
+      Eigen::VectorXd cp = lin.equilibrium, cm = lin.equilibrium;
+      cp(j) += h;
+      cm(j) -= h;
+      D(ch, j) = (error(cp) - error(cm)) / (2 * h);
+    }
+  }
+  return D;
+}
+
+Eigen::MatrixXd SetPointColumns(const Vehicle& vehicle, const ControllerGains& gains,
+    const Linearisation& lin, const Environment& env_in) {
+  Environment env = env_in;
+  env.current_N_mps.setZero();
+  env.current_rate_N_mps2.setZero();
+  SetPoints sp;
+  sp.depth_m = lin.point.depth_m;
+  sp.speed_control = true;
+  sp.sog_mps = lin.point.stw_mps;
+  std::vector<double> ff_v, ff_rpm;
+  SpeedFeedForward(vehicle, env, &ff_v, &ff_rpm);
+  TickMap f(vehicle, gains, env, sp, ff_v, ff_rpm);
+  f.SetBase(lin.base_state, lin.base_memory, lin.base_command);
+  Eigen::MatrixXd B(lin.equilibrium.size(), 2);
+  for (int col = 0; col < 2; ++col) {
+    const double h = col == 0 ? 1e-4 * std::max(1.0, sp.depth_m) : 1e-4;
+    SetPoints plus = sp, minus = sp;
+    (col == 0 ? plus.depth_m : plus.heading_rad) += h;
+    (col == 0 ? minus.depth_m : minus.heading_rad) -= h;
+    f.set_set_points(plus);
+    const Eigen::VectorXd fp = f(lin.equilibrium, -1, 0.0, nullptr);
+    f.set_set_points(minus);
+    const Eigen::VectorXd fm = f(lin.equilibrium, -1, 0.0, nullptr);
+    B.col(col) = (fp - fm) / (2 * h);
+  }
+  return B;
 }
 
 FreeResponse RespondFrom(const Vehicle& vehicle, const ControllerGains& gains, const Linearisation& lin,

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <complex>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct OperatingPoint {
   double depth_m = 50.0;
   double settle_s = 900.0;   ///< closed-loop flight from the trim to the loop's own equilibrium
   double min_damping = 0.3;  ///< oscillatory modes of the vehicle below this are a warning
+  int margin_points = 3000;  ///< frequencies the margins are read on (fewer: a quicker check)
   bool IsValid(std::string* why) const;
 };
 
@@ -111,13 +113,33 @@ struct FreeResponse {
   std::vector<double> t_s;
   Eigen::MatrixXd linear, nonlinear;
 };
+/// The tick map's response to the mission's set points at the equilibrium: column 0 is
+/// dF/d(depth order), column 1 dF/d(heading order), by central differences through the real
+/// tick (with the shaper unsaturated, a shaped set point s enters as an order of s).
+Eigen::MatrixXd SetPointColumns(const Vehicle& vehicle, const ControllerGains& gains,
+    const Linearisation& lin, const Environment& env = {});
+
 FreeResponse RespondFrom(const Vehicle& vehicle, const ControllerGains& gains, const Linearisation& lin,
     const Eigen::VectorXd& disturbance, int ticks, const Environment& env = {});
 
 /// Index of a coordinate by name (-1 if absent).
 int CoordinateIndex(const Linearisation& lin, const std::string& name);
 
-/// Margins of an open loop from its frequency response between 1e-4 rad/s and Nyquist.
-LoopMargins MarginsOf(const OpenLoop& loop, double dt_s);
+/// Margins of an open loop from its frequency response between 1e-4 rad/s and Nyquist, on
+/// `points` log-spaced frequencies (crossings interpolated linearly between them).
+LoopMargins MarginsOf(const OpenLoop& loop, double dt_s, int points = 3000);
+
+/// The modes of a one-tick map A (eigenvalues named by their participation factors), slowest
+/// first; dead-beat roots (|z| < 1e-6) left out.
+std::vector<Mode> ModesOf(
+    const Eigen::MatrixXd& A, double dt_s, const std::vector<Coordinate>& coordinates);
+
+/// The control law's error vector {dY} (core/controller.h: yaw, pitch, roll, their rates, depth,
+/// depth rate) differentiated with respect to the coordinates at the equilibrium: row ch is
+/// d dY_ch / dc, by central differences through the real law (Controller::Update with a unit
+/// gain in that channel alone), so a change dG of [G] changes the closed loop by
+/// sum_v B_v dG(v, :) D, with B_v the open loop v's input column (design/gain_design.h).
+Eigen::MatrixXd ErrorRows(const Vehicle& vehicle, const ControllerGains& gains, const Linearisation& lin,
+    const Environment& env = {});
 
 }  // namespace simauv::design

@@ -137,6 +137,13 @@ json SummaryJson(const MissionRun& run) {
   j["integrator"] = IntegratorJson(s.integrator, run.options);
   j["controller_ticks"] = s.controller_ticks;
   PutFaultsAndLimits(s, &j);
+  if (run.loop_check.run) {
+    // The loops linearised at the start before the flight (design/closed_loop.h): warnings only.
+    const LoopCheck& c = run.loop_check;
+    j["loop_check"] = {{"stw_mps", JsonNumber(c.stw_mps, 4)}, {"depth_m", JsonNumber(c.depth_m, 3)},
+        {"warnings", c.warnings}, {"notes", c.notes}};
+    if (!c.failure.empty()) j["loop_check"]["failure"] = c.failure;
+  }
   j["wall_time_s"] = JsonNumber(s.wall_time_s, 4);
   j["real_time_factor"] = JsonNumber(s.RealTimeFactor(), 1);
   j["cpu_time_s"] = JsonNumber(run.cpu_time_s, 4);

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/units.h"
+#include "design/closed_loop.h"
 #include "missions/control_reader.h"
 #include "missions/pilot_reader.h"
 #include "missions/vehicle_reader.h"
@@ -24,7 +25,8 @@ MissionRun FlyMissionFile(const std::filesystem::path& mission_file, const Vehic
   Vehicle v = vehicle ? *vehicle : ReadVehicle(mf.vehicle_folder);
   ControllerGains gains = vehicle_gains ? *vehicle_gains : ReadControllerGains(mf.vehicle_folder, v);
   mf.controller.ApplyTo(&gains);
-  MissionRun run{std::move(mf), std::move(v), gains, IntegratorOptions{}, std::nullopt, {}, {}, 0, 0};
+  MissionRun run{
+      std::move(mf), std::move(v), gains, IntegratorOptions{}, std::nullopt, {}, {}, 0, 0, {}};
   if (run.mission.origin) run.frame.emplace(*run.mission.origin);
   const std::clock_t cpu0 = std::clock();
   run.result = RunMission(run.vehicle, run.gains, run.mission.spec, run.options, progress);
@@ -34,6 +36,38 @@ MissionRun FlyMissionFile(const std::filesystem::path& mission_file, const Vehic
   run.total_wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return run;
+}
+
+LoopCheck CheckMissionLoops(const std::filesystem::path& mission_file, double min_damping) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const MissionFile mf = ReadMission(mission_file);
+  const Vehicle v = ReadVehicle(mf.vehicle_folder);
+  ControllerGains gains = ReadControllerGains(mf.vehicle_folder, v);
+  mf.controller.ApplyTo(&gains);
+  LoopCheck c;
+  c.run = true;
+  c.stw_mps = mf.spec.start_stw_mps;
+  c.depth_m = mf.spec.start_depth_m;
+  design::OperatingPoint p;
+  p.stw_mps = c.stw_mps;
+  p.depth_m = c.depth_m;
+  p.min_damping = min_damping;
+  p.settle_s = 300;       // Newton finds the fixed point from there (the figures agree with 900 s)
+  p.margin_points = 400;  // a warning's precision: crossings interpolated between 400 frequencies
+  std::string why;
+  if (!p.IsValid(&why)) {
+    c.failure = "not linearised: " + why;
+  } else {
+    try {
+      const design::Linearisation lin = design::Linearise(v, gains, p);
+      c.warnings = lin.warnings;
+      c.notes = lin.notes;
+    } catch (const std::exception& e) {
+      c.failure = e.what();
+    }
+  }
+  c.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return c;
 }
 
 PilotFlight FlyPilotInputs(const PilotInputs& in) {

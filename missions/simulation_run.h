@@ -17,6 +17,21 @@
 
 namespace simauv {
 
+/// The control loops linearised at a mission's start (design/closed_loop.h) before it is flown:
+/// an unstable or lightly damped loop, or a margin below its floor, is a warning, not a refusal.
+struct LoopCheck {
+  bool run = false;  ///< false: not asked for (--no-loop-check) or the mission has no loops to check
+  double stw_mps = 0, depth_m = 0;
+  std::vector<std::string> warnings, notes;
+  std::string failure;  ///< the linearisation itself failed (no trim): said, not fatal
+  double wall_time_s = 0;
+};
+
+/// Linearises the mission's vehicle with its control computer (the mission's overrides
+/// applied) at the start speed and depth, heading north in still water.
+/// @throws InputError for bad input files
+LoopCheck CheckMissionLoops(const std::filesystem::path& mission_file, double min_damping = 0.3);
+
 /// A mission file as flown: its inputs as used (the effective configuration) and the result.
 struct MissionRun {
   MissionFile mission;
@@ -28,6 +43,7 @@ struct MissionRun {
   RunSummary summary;
   double cpu_time_s = 0;         ///< of RunMission; below the wall time on a loaded machine
   double total_wall_time_s = 0;  ///< reading, flying and summarising
+  LoopCheck loop_check;          ///< set by the caller (simauv simulate) when it ran one
 };
 
 /// Reads the mission file and its vehicle, flies it (core/mission.h) and summarises it with

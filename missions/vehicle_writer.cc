@@ -89,7 +89,7 @@ std::string Indent(const std::string& line) { return line.substr(0, line.find_fi
 // The note of a calibrated quantity.  A control.yaml gain row holds 8 entries and one
 // source: when some are refit, the note keeps what the others came from.
 std::string Note(const CalibratedQuantity& q, const Provenance* before) {
-  if (q.file != "control.yaml" || before == nullptr || before->source == Source::kCalibration)
+  if (q.file != "control.yaml" || before == nullptr || SourceName(before->source) == q.source)
     return q.note;
   const std::optional<QuantityRow> gain = [&]() -> std::optional<QuantityRow> {
     for (const QuantityRow& r : ControlQuantityRows())
@@ -129,8 +129,8 @@ void WriteVehicleFolder(const fs::path& source, const Vehicle& vehicle,
     std::vector<std::string> lines = ReadLines(f);
     const auto& pm = prov[q.file];
     const auto it = pm.find(q.key);
-    const std::string text = fmt::format("{}: {{value: {}, source: calibration, note: {}}}", Leaf(q.key),
-        ValueText(vehicle, gains, q.file, q.key),
+    const std::string text = fmt::format("{}: {{value: {}, source: {}, note: {}}}", Leaf(q.key),
+        ValueText(vehicle, gains, q.file, q.key), q.source,
         Quote(Note(q, it == pm.end() ? nullptr : &it->second)));
     if (it != pm.end() && it->second.line > 0 && it->second.line <= static_cast<int>(lines.size())) {
       std::string& l = lines[it->second.line - 1];

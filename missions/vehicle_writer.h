@@ -19,6 +19,7 @@ struct CalibratedQuantity {
   std::string file;
   std::string key;
   std::string note;
+  std::string source = "calibration";  ///< as written: `calibration`, or `derived` (simauv design)
 };
 
 /// The file and key of a vehicle quantity by its quantity-table name (core/quantity_table.h):
