@@ -292,7 +292,6 @@ std::vector<StepResponse> StepResponses(const Vehicle& vehicle, const Controller
   env.current_rate_N_mps2.setZero();
   const double dt = lin.dt_s;
   const Eigen::MatrixXd D = ErrorRows(vehicle, gains, lin, env);
-  const Eigen::MatrixXd Bsp = SetPointColumns(vehicle, gains, lin, env);
   struct PlaneCoordinates {
     int angle, rate;
   };
@@ -328,24 +327,40 @@ std::vector<StepResponse> StepResponses(const Vehicle& vehicle, const Controller
     r.loop = which == 0 ? "depth" : "heading";
     const int i = which == 0 ? i_depth : i_yaw;
     const double rate_limit = which == 0 ? gains.depth_rate_limit_mps : gains.heading_rate_limit_radps;
-    // The linear prediction from the old equilibrium: the shaped order s_k (exactly what the
-    // controller's shaper makes of the step) drives d+ = A d + B_sp (s_k - s_0).
+    // The linear prediction.  A small order (the shaper unsaturated) is, shifted to the new
+    // set point, the free response from d0 = -(e_i + e_order): the vehicle and the shaper's
+    // memory one unit short of the order (the same map F, shift-invariant to first order; the
+    // diagnosis that a dF/d(order) column by differences is not accurate enough: its step
+    // drives the plane servo's tanh out of its linear range).  A rate-limited order is the
+    // sum of its ticks' increments a_j, each such a step from the tick it is ordered.
+    const int i_order = CoordinateIndex(lin, which == 0 ? "set_depth" : "set_heading");
     auto predict = [&](double step, int ticks, std::vector<double>* y, double* peak) {
-      Eigen::VectorXd d = Eigen::VectorXd::Zero(lin.A.rows());
-      double s = 0;
+      std::vector<double> a;  // the shaped order's increment ordered at each tick
+      for (double s = 0; std::abs(step - s) > 1e-15 * std::max(1.0, std::abs(step));) {
+        const double next = s + std::clamp(step - s, -rate_limit * dt, rate_limit * dt);
+        a.push_back(next - s);
+        s = next;
+      }
+      Eigen::VectorXd v0 = Eigen::VectorXd::Zero(lin.A.rows());
+      v0(i) = -1;
+      v0(i_order) = -1;
+      std::vector<Eigen::VectorXd> V;  // V[m] = A^m v0
+      V.push_back(v0);
+      for (int m = 1; m <= ticks; ++m) V.push_back(lin.A * V.back());
       *peak = 0;
       y->clear();
       for (int k = 0; k <= ticks; ++k) {
-        y->push_back(d(i) - step);
-        const double s_next = s + std::clamp(step - s, -rate_limit * dt, rate_limit * dt);
-        // The law's errors at this tick: the coordinates' part and the shaped order's.
-        Eigen::Matrix<double, kNumChannels, 1> dy = D * d;
-        if (which == 0) {
-          dy(kDepth) -= s_next;
-          dy(kDepthRate) -= s_next / dt;  // with D's +s/dt of the shaper's memory: -(s+ - s)/dt
-        } else {
-          dy(kYaw) -= s_next;
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(lin.A.rows());  // from the final set point
+        Eigen::Matrix<double, kNumChannels, 1> dy = Eigen::Matrix<double, kNumChannels, 1>::Zero();
+        for (int j = 0; j < static_cast<int>(a.size()); ++j) {
+          if (j <= k) {
+            x += a[j] * V[k - j];
+            dy += a[j] * (D * V[k - j]);
+          } else {
+            x += a[j] * v0;  // not yet ordered: short of it, and no error yet
+          }
         }
+        y->push_back(x(i));
         const Eigen::VectorXd virt = gains.feedback * dy;
         // How hard each plane is driven: the rate its servo asks for, (wn / 2 zeta)(cmd - delta),
         // passes a smooth saturation (core/hydroplanes.h), so keep it well inside the limit, and
@@ -355,14 +370,12 @@ std::vector<StepResponse> StepResponses(const Vehicle& vehicle, const Controller
           const auto& pl = vehicle.planes[p];
           const double cmd = vehicle.mixing[gains.mode].row(static_cast<int>(p)).dot(virt.transpose());
           const double wanted =
-              pl.natural_frequency_radps / (2 * pl.damping_ratio) * (cmd - d(planes[p].angle));
+              pl.natural_frequency_radps / (2 * pl.damping_ratio) * (cmd - x(planes[p].angle));
           const double room =
               std::max(pl.max_deflection_rad - std::abs(lin.equilibrium(planes[p].angle)), 1e-6);
           *peak = std::max(
               {*peak, std::abs(cmd) / (0.5 * room), std::abs(wanted) / (0.3 * pl.max_rate_radps)});
         }
-        s = s_next;
-        d = lin.A * d + Bsp.col(which) * s;
       }
     };
     // Window: until the linear response stays within 2 % of a unit step, and half as long again.
@@ -528,6 +541,11 @@ GainDesign DesignGains(const Vehicle& vehicle, const ControllerGains& gains, con
 
   out.gains = gains;
   out.gains.feedback = prob.Gains(x);
+  // Four significant digits, as written to control.yaml: the figures below are of these.
+  for (const GainChange& g : prob.entries) {
+    double& e = out.gains.feedback(g.command, g.channel);
+    e = std::stod(fmt::format("{:.4g}", e));
+  }
   for (LoopResult& r : out.loops)
     for (GainChange& g : r.changes) g.after = out.gains.feedback(g.command, g.channel);
   // The proposal checked by the exact linearisation and by the mission loop.

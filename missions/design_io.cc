@@ -113,9 +113,17 @@ void WriteGainDesign(const std::filesystem::path& dir, const std::filesystem::pa
     for (const GainChange& g : r.changes)
       if (g.after != g.before) rows.insert(g.command);
   std::vector<CalibratedQuantity> changed;
-  for (int v : rows)
-    changed.push_back(
-        {"control.yaml", std::string("feedback.") + kVirtualCommandNames[v], DesignNote(d), "derived"});
+  for (int v : rows) {
+    // The row as the file had it: the proposal's with the changed entries put back.
+    Eigen::Matrix<double, 1, kNumChannels> was = d.gains.feedback.row(v);
+    for (const LoopResult& r : d.loops)
+      for (const GainChange& g : r.changes)
+        if (g.command == v) was(g.channel) = g.before;
+    std::vector<std::string> text;
+    for (int c = 0; c < kNumChannels; ++c) text.push_back(fmt::format("{}", was(c)));
+    changed.push_back({"control.yaml", std::string("feedback.") + kVirtualCommandNames[v],
+        DesignNote(d) + fmt::format("; the file had [{}]", fmt::join(text, ", ")), "derived"});
+  }
   WriteVehicleFolder(vehicle_folder, vehicle, changed, dir / "vehicle", &d.gains);
   WriteFileAtomically(dir / "design.json", GainDesignJson(vehicle.name, d));
   WriteFileAtomically(dir / "step_responses.csv", StepResponsesCsv(d.steps));

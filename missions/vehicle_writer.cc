@@ -89,7 +89,9 @@ std::string Indent(const std::string& line) { return line.substr(0, line.find_fi
 // The note of a calibrated quantity.  A control.yaml gain row holds 8 entries and one
 // source: when some are refit, the note keeps what the others came from.
 std::string Note(const CalibratedQuantity& q, const Provenance* before) {
-  if (q.file != "control.yaml" || before == nullptr || SourceName(before->source) == q.source)
+  // A derived row (simauv design) says in its own note what it replaced.
+  if (q.file != "control.yaml" || before == nullptr || SourceName(before->source) == q.source ||
+      q.source == "derived")
     return q.note;
   const std::optional<QuantityRow> gain = [&]() -> std::optional<QuantityRow> {
     for (const QuantityRow& r : ControlQuantityRows())

@@ -34,6 +34,9 @@ run() { local name=$1; shift; "$@" > "$WORK/$name.log" 2>&1 || fail "$name: '$*'
 run simulation "$SIMAUV" simulate "$SRC/missions/theseus/combined_fig3.yaml" --out "$WORK/simulation"
 run schedule "$SIMAUV" optimize "$SRC/missions/theseus/problem_still_water.yaml" --out "$WORK/schedule"
 run endurance "$SIMAUV" endurance "$SRC/missions/theseus/endurance_study.yaml" --out "$WORK/endurance"
+# The risk study (issue 16): its page adds the range band, histograms, risk against speed and
+# sensitivity bars (about 25 s of Monte Carlo on a loaded machine).
+run risk "$SIMAUV" endurance "$SRC/missions/theseus/risk_study.yaml" --out "$WORK/risk"
 run synthetic "$SIMAUV" identify --vehicle theseus --make-synthetic "$WORK/synthetic.csv" --truth cg_x=0.008 \
   --duration 60 --seed 3
 run identification "$SIMAUV" identify --vehicle theseus --log "$WORK/synthetic.csv" --fit cg_x --no-effects \
@@ -52,7 +55,7 @@ var p=document.createElement("pre");p.id="browser-check";
 p.textContent="IMAGES "+im.length+" BROKEN "+bad.length+" OVERFLOW "+(w>v?w-v:0)+" | "+bad.join("; ");
 document.body.appendChild(p);});</script>'
 
-for kind in simulation schedule endurance identification identification_steady; do
+for kind in simulation schedule endurance risk identification identification_steady; do
   dir="$WORK/$kind"
   if ! "$SIMAUV" report "$dir" > "$WORK/$kind-report.txt" 2>&1; then
     fail "$kind: simauv report exited $?"; continue
