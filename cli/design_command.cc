@@ -7,6 +7,7 @@
 
 #include "cli/command.h"
 #include "cli/flag_checks.h"
+#include "core/stop_request.h"
 #include "core/units.h"
 #include "design/gain_design.h"
 #include "missions/control_reader.h"
@@ -91,6 +92,8 @@ int RunDesign(const DesignArgs& a) {
   design::GainDesign d;
   try {
     d = design::DesignGains(v, gains, p, t);
+  } catch (const Interrupted&) {
+    throw;  // a stop signal, not a numerical failure (exit 130/143)
   } catch (const std::runtime_error& e) {
     throw NumericalFailure(e.what());
   }

@@ -6,6 +6,7 @@
 
 #include "cli/command.h"
 #include "cli/flag_checks.h"
+#include "core/stop_request.h"
 #include "core/units.h"
 #include "design/closed_loop.h"
 #include "design/gain_design.h"
@@ -81,6 +82,8 @@ int RunLinearise(const LineariseArgs& a) {
     design::Linearisation lin;
     try {
       lin = design::Linearise(v, gains, p);
+    } catch (const Interrupted&) {
+      throw;  // a stop signal, not a numerical failure (exit 130/143)
     } catch (const std::runtime_error& e) {
       throw NumericalFailure(e.what());
     }
