@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -31,21 +32,29 @@ std::string Num(double x) { return fmt::format("{}", x); }
 
 // The value text of a file's key, in file units: from the gains for control.yaml, else from
 // the vehicle (a list key, a 3-vector or a gain row, from its component rows).
-std::string ValueText(
+// The values of a key as its file holds them (file units; several for a list).
+std::vector<double> FileValues(
     const Vehicle& v, const ControllerGains* gains, const std::string& file, const std::string& key) {
   if (file == "control.yaml") {
     if (gains == nullptr)
       throw std::invalid_argument("control.yaml: " + key + " needs the controller gains");
   }
-  std::vector<std::string> parts;
+  std::vector<double> values;
   if (file == "control.yaml") {
     for (const QuantityRow& r : ControlQuantityRows())
-      if (r.key == key) parts.push_back(Num(ControlValue(*gains, r) * r.file_factor));
+      if (r.key == key) values.push_back(ControlValue(*gains, r) * r.file_factor);
   } else {
     for (const QuantityRow& r : QuantityRows(v))
-      if (r.key == key) parts.push_back(Num(FileValue(v, r)));
+      if (r.key == key) values.push_back(FileValue(v, r));
   }
-  if (parts.empty()) throw std::invalid_argument("not a calibratable vehicle quantity: " + key);
+  if (values.empty()) throw std::invalid_argument("not a calibratable vehicle quantity: " + key);
+  return values;
+}
+
+std::string ValueText(
+    const Vehicle& v, const ControllerGains* gains, const std::string& file, const std::string& key) {
+  std::vector<std::string> parts;
+  for (double x : FileValues(v, gains, file, key)) parts.push_back(Num(x));
   if (parts.size() == 1) return parts[0];
   return fmt::format("[{}]", fmt::join(parts, ", "));
 }
@@ -175,10 +184,17 @@ void WriteVehicleFolder(const fs::path& source, const Vehicle& vehicle,
     throw std::runtime_error(
         std::string("the corrected vehicle folder does not read back: ") + e.what());
   }
+  // The file's value is printed exactly; a quantity in other file units (degrees) comes back
+  // through the conversion to SI and out again, which may move its last bit or two.
   for (const CalibratedQuantity& q : calibrated) {
+    const std::vector<double> a = FileValues(vehicle, gains, q.file, q.key),
+                              b = FileValues(back, &back_gains, q.file, q.key);
+    bool same = a.size() == b.size();
+    for (std::size_t k = 0; same && k < a.size(); ++k)
+      same = std::abs(a[k] - b[k]) <= 1e-12 * std::max(std::abs(a[k]), 1e-300);
     const std::string want = ValueText(vehicle, gains, q.file, q.key),
                       got = ValueText(back, &back_gains, q.file, q.key);
-    if (got != want)
+    if (!same)
       throw std::runtime_error(
           fmt::format("{}: {} reads back as {}, not {}", out.string(), q.key, got, want));
   }

@@ -17,7 +17,7 @@ constexpr const char* kStyle =
     "1em;color:#222;line-height:1.45}"
     "h1{font-size:1.6em;border-bottom:2px solid "
     "#446}h2{font-size:1.25em;margin-top:1.8em;border-bottom:1px solid #ccc}"
-    "table{border-collapse:collapse;margin:0.8em 0;font-size:0.9em}"
+    "div.wide{overflow-x:auto}table{border-collapse:collapse;margin:0.8em 0;font-size:0.9em}"
     "th,td{border:1px solid #ccc;padding:0.2em 0.5em;text-align:right}th{background:#eef}"
     "td:first-child,th:first-child{text-align:left}"
     "figure{margin:1.2em "
@@ -191,7 +191,9 @@ std::string Page::Html() const {
         o << "<p>" << HtmlEscape(b.text) << "</p>\n";
         break;
       case Kind::kTable:
-        o << (b.summary ? "<table class=\"summary\">" : "<table>") << "\n<thead><tr>";
+        // A wide table scrolls in its own box, so the page keeps the window's width.
+        o << "<div class=\"wide\">" << (b.summary ? "<table class=\"summary\">" : "<table>")
+          << "\n<thead><tr>";
         for (const std::string& h : b.header) o << "<th>" << HtmlEscape(h) << "</th>";
         o << "</tr></thead>\n<tbody>\n";
         for (const auto& r : b.rows) {
@@ -199,7 +201,7 @@ std::string Page::Html() const {
           for (const std::string& c : r) o << "<td>" << HtmlEscape(c) << "</td>";
           o << "</tr>\n";
         }
-        o << "</tbody>\n</table>\n";
+        o << "</tbody>\n</table></div>\n";
         break;
       case Kind::kPre:
         o << "<pre>" << HtmlEscape(b.text) << "</pre>\n";
