@@ -554,34 +554,6 @@ Eigen::MatrixXd ErrorRows(const Vehicle& vehicle, const ControllerGains& gains, 
   return D;
 }
 
-Eigen::MatrixXd SetPointColumns(const Vehicle& vehicle, const ControllerGains& gains,
-    const Linearisation& lin, const Environment& env_in) {
-  Environment env = env_in;
-  env.current_N_mps.setZero();
-  env.current_rate_N_mps2.setZero();
-  SetPoints sp;
-  sp.depth_m = lin.point.depth_m;
-  sp.speed_control = true;
-  sp.sog_mps = lin.point.stw_mps;
-  std::vector<double> ff_v, ff_rpm;
-  SpeedFeedForward(vehicle, env, &ff_v, &ff_rpm);
-  TickMap f(vehicle, gains, env, sp, ff_v, ff_rpm);
-  f.SetBase(lin.base_state, lin.base_memory, lin.base_command);
-  Eigen::MatrixXd B(lin.equilibrium.size(), 2);
-  for (int col = 0; col < 2; ++col) {
-    const double h = col == 0 ? 1e-4 * std::max(1.0, sp.depth_m) : 1e-4;
-    SetPoints plus = sp, minus = sp;
-    (col == 0 ? plus.depth_m : plus.heading_rad) += h;
-    (col == 0 ? minus.depth_m : minus.heading_rad) -= h;
-    f.set_set_points(plus);
-    const Eigen::VectorXd fp = f(lin.equilibrium, -1, 0.0, nullptr);
-    f.set_set_points(minus);
-    const Eigen::VectorXd fm = f(lin.equilibrium, -1, 0.0, nullptr);
-    B.col(col) = (fp - fm) / (2 * h);
-  }
-  return B;
-}
-
 FreeResponse RespondFrom(const Vehicle& vehicle, const ControllerGains& gains, const Linearisation& lin,
     const Eigen::VectorXd& disturbance, int ticks, const Environment& env_in) {
   if (disturbance.size() != lin.equilibrium.size())

@@ -113,12 +113,6 @@ struct FreeResponse {
   std::vector<double> t_s;
   Eigen::MatrixXd linear, nonlinear;
 };
-/// The tick map's response to the mission's set points at the equilibrium: column 0 is
-/// dF/d(depth order), column 1 dF/d(heading order), by central differences through the real
-/// tick (with the shaper unsaturated, a shaped set point s enters as an order of s).
-Eigen::MatrixXd SetPointColumns(const Vehicle& vehicle, const ControllerGains& gains,
-    const Linearisation& lin, const Environment& env = {});
-
 FreeResponse RespondFrom(const Vehicle& vehicle, const ControllerGains& gains, const Linearisation& lin,
     const Eigen::VectorXd& disturbance, int ticks, const Environment& env = {});
 

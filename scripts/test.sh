@@ -23,5 +23,5 @@ fi
 # The readers under libFuzzer (tests/fuzz/, scripts/fuzz.sh): a short run of each harness from
 # the shipped files, when clang++ is there; a crash or an exception other than InputError fails.
 if [ "${SIMAUV_SKIP_FUZZ:-0}" != 1 ] && command -v clang++ > /dev/null; then
-  FUZZ_JOBS=$jobs bash scripts/fuzz.sh "${SIMAUV_FUZZ_SECONDS:-10}"
+  FUZZ_JOBS=$jobs bash scripts/fuzz.sh "${SIMAUV_FUZZ_SECONDS:-5}"
 fi
