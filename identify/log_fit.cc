@@ -1,9 +1,10 @@
 // The time-series fit: segments, the Jet functor through RK4, Ceres, and the statistics.
 // The Jets' arithmetic: GCC leaves Eigen's unrolled 16- to 40-wide vector loops out of line
 // (a call per Jet operation); forced inline, the effect search takes 0.6 of the CPU time
-// (identify/README.md, Speed).  Not under the sanitizers, whose -O1 build gains nothing by it.
-#if defined(__GNUC__) && defined(__OPTIMIZE__) && !defined(__SANITIZE_ADDRESS__) && \
-    !defined(EIGEN_STRONG_INLINE)
+// (identify/README.md, Speed).  GCC only, and not under the sanitizers (whose -O1 build gains
+// nothing by it).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__OPTIMIZE__) && \
+    !defined(__SANITIZE_ADDRESS__) && !defined(EIGEN_STRONG_INLINE)
 #define EIGEN_STRONG_INLINE inline __attribute__((always_inline))
 #endif
 #include "identify/log_fit.h"
