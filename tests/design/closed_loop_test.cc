@@ -9,21 +9,10 @@
 #include "core/units.h"
 #include "missions/control_reader.h"
 #include "missions/vehicle_reader.h"
+#include "tests/design/built_in_vehicle.h"
 
 namespace simauv::design {
 namespace {
-
-struct Loaded {
-  Vehicle vehicle;
-  ControllerGains gains;
-};
-
-Loaded Load(const std::string& name) {
-  const std::filesystem::path folder = std::filesystem::path(SIMAUV_DATA_DIR) / "vehicles" / name;
-  Loaded l{ReadVehicle(folder), {}};
-  l.gains = ReadControllerGains(folder, l.vehicle);
-  return l;
-}
 
 // Period and decay of a free oscillation from its successive extrema (after the first):
 // period = twice the mean spacing of extrema, decay per second from the log ratio of

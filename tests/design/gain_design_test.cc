@@ -11,21 +11,10 @@
 #include "core/units.h"
 #include "missions/control_reader.h"
 #include "missions/vehicle_reader.h"
+#include "tests/design/built_in_vehicle.h"
 
 namespace simauv::design {
 namespace {
-
-struct Loaded {
-  Vehicle vehicle;
-  ControllerGains gains;
-};
-
-Loaded Load(const std::string& name) {
-  const std::filesystem::path folder = std::filesystem::path(SIMAUV_DATA_DIR) / "vehicles" / name;
-  Loaded l{ReadVehicle(folder), {}};
-  l.gains = ReadControllerGains(folder, l.vehicle);
-  return l;
-}
 
 TEST(GainDesign, SecondOrderFreeResponseMatchesItsOwnEquation) {
   // x'' + 2 zeta wn x' + wn^2 x = 0 from x = 1, x' = 0, by central differences of the formula,
