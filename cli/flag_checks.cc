@@ -59,6 +59,13 @@ void AddResourceFlags(CLI::App* sub, ResourceFlags* flags) {
       ->check(InRange({0.001, 1e6, "an output limit", "GB"}));
 }
 
+void AddStepLimitFlag(CLI::App* sub, ResourceFlags* flags) {
+  sub->add_option("--max-step-s", flags->max_step_s,
+         "refuse a solve whose estimated longest uninterruptible step is above this, s")
+      ->capture_default_str()
+      ->check(InRange({0.001, 1e6, "a step time limit", "s"}));
+}
+
 FlagRange StwRange() { return {0.05, 20.0, "a speed through the water", "m/s", true}; }
 FlagRange DepthRange() { return {0.0, 11000.0, "a depth", "m"}; }
 FlagRange DensityRange() { return {900.0, 1100.0, "a water density", "kg/m3"}; }

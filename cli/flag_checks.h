@@ -37,11 +37,14 @@ void CheckFlagValue(const std::string& flag, double value, const FlagRange& rang
 struct ResourceFlags {
   double max_memory_gb = ResourceLimits{}.max_memory_bytes / 1e9;
   double max_output_gb = ResourceLimits{}.max_output_bytes / 1e9;
-  ResourceLimits Limits() const { return {max_memory_gb * 1e9, max_output_gb * 1e9}; }
+  double max_step_s = ResourceLimits{}.max_step_s;
+  ResourceLimits Limits() const { return {max_memory_gb * 1e9, max_output_gb * 1e9, max_step_s}; }
 };
 
 /// Adds --max-memory-gb and --max-output-gb to `sub`, into `flags`.
 void AddResourceFlags(CLI::App* sub, ResourceFlags* flags);
+/// Adds --max-step-s (the longest uninterruptible solver step) to `sub`, into `flags`.
+void AddStepLimitFlag(CLI::App* sub, ResourceFlags* flags);
 
 /// CLI11's "--flag: VALUE: expected ..." (a failed InRange) as "--flag VALUE: expected ...";
 /// other messages as they are.

@@ -60,9 +60,6 @@ int RunIdentify(const IdentifyArgs& a) {
     const std::uintmax_t n = fs::file_size(log, ec);
     if (!ec) log_bytes += n;  // a missing log is the reader's error
   }
-  CheckResourceLimits(
-      EstimateLogs(log_bytes, fmt::format("identify: {:.3g} MB of --log files", log_bytes / 1e6)),
-      a.limits.Limits());
   const fs::path folder = ResolveVehicle(a.vehicle);
   const Vehicle v = ReadVehicle(folder);
   const ControllerGains gains = ReadControllerGains(folder, v);
@@ -85,6 +82,11 @@ int RunIdentify(const IdentifyArgs& a) {
       std::fflush(stderr);
     };
   o.mode = a.mode;
+  // The fit's Jacobian grows with the parameters: --fit's and one an effect the search may add.
+  const int parameters = static_cast<int>(o.defs.size()) + o.effects.max_effects;
+  CheckResourceLimits(EstimateLogs(log_bytes, parameters,
+                          fmt::format("identify: {:.3g} MB of --log files", log_bytes / 1e6)),
+      a.limits.Limits());
   const fs::path out(a.out);
   RunFolder run_folder(out);
   std::string found;

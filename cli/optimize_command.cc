@@ -19,7 +19,9 @@
 #include "missions/vehicle_reader.h"
 #include "endurance/chance_plan.h"
 #include "cli/risk_print.h"
+#include "optimize/nlopt_solver.h"
 #include "optimize/plan.h"
+#include "optimize/planning_problem.h"
 
 namespace simauv::cli {
 
@@ -66,6 +68,10 @@ int RunOptimize(const OptimizeArgs& a) {
   o.collocation.scheme = a.scheme == "trapezoidal" ? Scheme::kTrapezoidal : Scheme::kHermiteSimpson;
   o.ipopt.hessian = a.hessian == "limited-memory" ? HessianMode::kLimitedMemory : HessianMode::kExact;
   o.nlopt.pieces_per_segment = a.pieces;
+  if (o.solver == SolverKind::kNlopt) {  // SLSQP's QP steps grow as the pieces cubed
+    const NloptSize n = ReducedNloptSize(BuildPlanningProblem(vehicle, file.problem), o.nlopt);
+    CheckResourceLimits(EstimateSlsqp(n.variables, n.constraints), a.limits.Limits());
+  }
   p.fly = a.fly_open_loop ? FlightCheckChoice::kOpenLoop
           : a.fly         ? FlightCheckChoice::kController
                           : FlightCheckChoice::kNone;
@@ -136,6 +142,7 @@ void RegisterOptimize(CLI::App& app, Action* action) {
          "as --fly, by the open-loop pilot (trim rpm and planes) instead")
       ->excludes("--fly");
   AddResourceFlags(sub, &a->limits);
+  AddStepLimitFlag(sub, &a->limits);
   sub->callback([a, action] { *action = [a] { return RunOptimize(*a); }; });
 }
 

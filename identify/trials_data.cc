@@ -6,57 +6,69 @@
 
 namespace simauv::identify {
 
-LoggedRun LoggedRunFromColumns(std::string label,
-    const std::map<std::string, std::vector<double>>& columns, const Vehicle& vehicle, int mode,
-    std::vector<int> line) {
+LoggedRun LoggedRunFromColumns(std::string label, std::map<std::string, std::vector<double>> columns,
+    const Vehicle& vehicle, int mode, std::vector<int> line) {
   LoggedRun r;
   r.label = std::move(label);
-  auto get = [&](const std::string& name) -> const std::vector<double>* {
+  auto get = [&](const std::string& name) -> std::vector<double>* {
     const auto it = columns.find(name);
     return it == columns.end() ? nullptr : &it->second;
   };
-  const std::vector<double>* t = get("t_s");
-  const std::vector<double>* rpm = get("rpm");
+  // Moves a column out (its storage becomes the run's), converted to SI in place.
+  auto take = [](std::vector<double>* col, double divisor) {
+    std::vector<double> out = std::move(*col);
+    if (divisor != 1)
+      for (double& x : out) x /= divisor;
+    return out;
+  };
+  std::vector<double>* t = get("t_s");
+  std::vector<double>* rpm = get("rpm");
   if (!t || !rpm) throw std::invalid_argument(r.label + ": a log needs the columns t_s and rpm");
   const std::size_t n = t->size();
   for (const auto& [name, col] : columns)
     if (col.size() != n)
       throw std::invalid_argument(r.label + ": column '" + name + "' has a different length");
-  r.t_s = *t;
-  r.rpm = *rpm;
-  for (int c = 0; c < kNumLogChannels; ++c) {
-    if (const auto* col = get(kChannelColumns[c])) {
-      r.y[c].resize(n);
-      for (std::size_t k = 0; k < n; ++k) r.y[c][k] = (*col)[k] / kChannelFileFactor[c];
-    }
-  }
   const std::size_t np = vehicle.planes.size();
   bool any_plane = false;
   for (const auto& p : vehicle.planes) any_plane = any_plane || get(p.name + "_deg");
-  r.plane_rad.assign(np, std::vector<double>(n, 0.0));
-  if (any_plane) {
-    for (std::size_t i = 0; i < np; ++i)
-      if (const auto* col = get(vehicle.planes[i].name + "_deg"))
-        for (std::size_t k = 0; k < n; ++k) r.plane_rad[i][k] = (*col)[k] / kDegPerRad;
-  } else {
+  if (!any_plane) {
     static const char* kVirtual[kNumVirtualCommands] = {
         "rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg"};
     bool any_virtual = false;
-    for (int c = 0; c < kNumVirtualCommands; ++c) {
-      const auto* col = get(kVirtual[c]);
-      if (!col) continue;
-      any_virtual = true;
-      for (std::size_t i = 0; i < np; ++i)
-        for (std::size_t k = 0; k < n; ++k)
-          r.plane_rad[i][k] += vehicle.mixing[mode](static_cast<int>(i), c) * (*col)[k] / kDegPerRad;
-    }
+    for (const char* c : kVirtual) any_virtual = any_virtual || get(c);
     if (!any_virtual)
       throw std::invalid_argument(
           r.label + ": a log needs the plane angles (<plane>_deg) or the virtual commands");
   }
-  if (const auto* c = get("fore_kg")) r.fore_kg = *c;
-  if (const auto* c = get("aft_kg")) r.aft_kg = *c;
-  if (const auto* c = get("payload_kg")) r.payload_kg = *c;
+  r.t_s = take(t, 1);
+  r.rpm = take(rpm, 1);
+  for (int c = 0; c < kNumLogChannels; ++c)
+    if (auto* col = get(kChannelColumns[c])) r.y[c] = take(col, kChannelFileFactor[c]);
+  r.plane_rad.resize(np);
+  if (any_plane) {
+    for (std::size_t i = 0; i < np; ++i) {
+      if (auto* col = get(vehicle.planes[i].name + "_deg")) {
+        r.plane_rad[i] = take(col, kDegPerRad);
+      } else {
+        r.plane_rad[i].assign(n, 0.0);
+      }
+    }
+  } else {
+    static const char* kVirtual[kNumVirtualCommands] = {
+        "rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg"};
+    for (std::size_t i = 0; i < np; ++i) r.plane_rad[i].assign(n, 0.0);
+    for (int c = 0; c < kNumVirtualCommands; ++c) {
+      auto* col = get(kVirtual[c]);
+      if (!col) continue;
+      for (std::size_t i = 0; i < np; ++i)
+        for (std::size_t k = 0; k < n; ++k)
+          r.plane_rad[i][k] += vehicle.mixing[mode](static_cast<int>(i), c) * (*col)[k] / kDegPerRad;
+      std::vector<double>().swap(*col);  // done with it
+    }
+  }
+  if (auto* c = get("fore_kg")) r.fore_kg = take(c, 1);
+  if (auto* c = get("aft_kg")) r.aft_kg = take(c, 1);
+  if (auto* c = get("payload_kg")) r.payload_kg = take(c, 1);
   r.line = std::move(line);
   return r;
 }

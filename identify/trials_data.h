@@ -64,9 +64,10 @@ struct LoggedRun {
 /// vehicle's `mode`), `fore_kg`, `aft_kg`, `payload_kg`.  `line` may be empty.
 /// @throws std::invalid_argument if t_s, rpm or every plane input is missing, or the
 ///         columns differ in length
-LoggedRun LoggedRunFromColumns(std::string label,
-    const std::map<std::string, std::vector<double>>& columns, const Vehicle& vehicle, int mode,
-    std::vector<int> line = {});
+/// The columns are taken by value: a caller that moves them in (missions/log_inputs.cc) gives
+/// their storage to the run (converted in place) instead of copying it.
+LoggedRun LoggedRunFromColumns(std::string label, std::map<std::string, std::vector<double>> columns,
+    const Vehicle& vehicle, int mode, std::vector<int> line = {});
 
 /// One steady, straight, level run (or the mean of many): SI inside; a sigma <= 0 means
 /// "not given" (estimated from the residuals, or assumed, as the report says).

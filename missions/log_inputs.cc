@@ -21,19 +21,22 @@ std::vector<LoggedRun> ReadLoggedRuns(const std::vector<std::string>& logs, cons
     if (mapping.empty() && fs::path(f).extension() == ".alog")
       throw InputError(
           "--log", 0, "", f, "a simauv log CSV; an alog is read with --log-map MAPPING.yaml");
-    TrialsLog log;
+    const std::string name = fs::path(f).filename().string();
+    const std::size_t first = runs.size();
+    // Each run's columns are moved into its LoggedRun as soon as it is read: one copy of
+    // the data (missions/README.md, "Reading logs").
+    auto add = [&](TrialsLogRun&& r) {
+      runs.push_back(LoggedRunFromColumns(
+          fmt::format("{} run {}", name, r.run), std::move(r.columns), v, mode - 1, std::move(r.line)));
+    };
     if (mapping.empty()) {
-      log = ReadTrialsLog(f, v);
+      StreamTrialsLog(f, v, add);
     } else {
       MappedLog m = ReadMappedLog(f, mapping, v);
       if (found) *found += m.summary;
-      log = std::move(m.log);
+      for (TrialsLogRun& r : m.log.runs) add(std::move(r));
     }
-    const std::string name = fs::path(f).filename().string();
-    for (const TrialsLogRun& r : log.runs)
-      runs.push_back(
-          LoggedRunFromColumns(log.runs.size() > 1 ? fmt::format("{} run {}", name, r.run) : name,
-              r.columns, v, mode - 1, r.line));
+    if (runs.size() == first + 1) runs.back().label = name;  // one run: the file's name
   }
   return runs;
 }

@@ -3,6 +3,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/mission.h"
@@ -35,10 +36,23 @@ ResourceEstimate EstimateCollocation(long nodes) {
   return e;
 }
 
-ResourceEstimate EstimateLogs(std::uintmax_t file_bytes, const std::string& request) {
+ResourceEstimate EstimateSlsqp(int variables, int constraints) {
+  ResourceEstimate e;
+  e.request =
+      fmt::format("optimize --solver nlopt: {} speed variables, {} constraints", variables, constraints);
+  const double n = variables + 1.0;
+  e.memory_bytes = kSlsqpBaseBytes + kSlsqpBytesPerVariable2 * n * (n + constraints);
+  e.step_s = kSlsqpStepSecondsPerVariable3 * n * n * n;
+  e.output_bytes = 400.0 * n;  // schedule.csv: two rows a piece
+  return e;
+}
+
+ResourceEstimate EstimateLogs(std::uintmax_t file_bytes, int parameters, const std::string& request) {
   ResourceEstimate e;
   e.request = request;
-  e.memory_bytes = kLogBaseBytes + kLogMemoryPerByte * static_cast<double>(file_bytes);
+  const double bytes = static_cast<double>(file_bytes);
+  e.memory_bytes = kLogBaseBytes + kLogReadBytesPerByte * bytes +
+                   kLogFitBytesPerByte * (12.0 + std::max(0, parameters)) / 12.0 * bytes;
   return e;
 }
 
@@ -52,6 +66,13 @@ void CheckResourceLimits(const ResourceEstimate& e, const ResourceLimits& limits
     throw InputError(e.request, 0, "",
         fmt::format("would write about {} of files{}", Gb(e.output_bytes), rows),
         fmt::format("at most {} (--max-output-gb raises the limit)", Gb(limits.max_output_bytes)));
+  if (!(e.step_s <= limits.max_step_s))
+    throw InputError(e.request, 0, "",
+        fmt::format(
+            "one solver step takes about {:.3g} s, and a stop (Ctrl-C) is seen only between steps",
+            e.step_s),
+        fmt::format("at most {:.3g} s a step (--max-step-s raises the limit; fewer --pieces shrink it)",
+            limits.max_step_s));
 }
 
 }  // namespace simauv

@@ -3,7 +3,11 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <cctype>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -89,6 +93,57 @@ void CheckUnits(const CsvTable& t, const std::set<std::string>& known) {
   }
 }
 
+// The header's cells, trimmed.
+std::vector<std::string> SplitHeader(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t a = 0;
+  while (true) {
+    const std::size_t e = std::min(line.find(',', a), line.size());
+    const auto p = line.find_first_not_of(" \t\r", a);
+    const auto q = line.find_last_not_of(" \t\r", e == 0 ? 0 : e - 1);
+    cells.push_back(p == std::string::npos || p >= e || q == std::string::npos || q < p
+                        ? ""
+                        : line.substr(p, q - p + 1));
+    if (e == line.size()) break;
+    a = e + 1;
+  }
+  return cells;
+}
+
+// Parses every cell of a data row into `row` (as std::stod would, with the same errors as
+// ReadCsvTable: a short or long row, a cell that is not a finite number).
+void ParseRow(const std::string& line, const CsvTable& t, int line_no, std::vector<double>* row) {
+  const std::size_t n = t.columns.size();
+  std::size_t cells = 1;
+  for (char c : line) cells += c == ',';
+  if (cells < n)
+    throw InputError(t.file, line_no, t.columns[cells], "",
+        fmt::format("a value in every column: the row is cut short after {} of {} cells", cells, n));
+  if (cells > n)
+    throw InputError(t.file, line_no, "", "row has " + std::to_string(cells) + " cells",
+        std::to_string(n) + " cells, one per column of the header");
+  const char* s = line.c_str();
+  const char* end = s + line.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const char* e = static_cast<const char*>(std::memchr(s, ',', static_cast<std::size_t>(end - s)));
+    if (!e) e = end;
+    const char* a = s;
+    const char* z = e;
+    while (a < z && (*a == ' ' || *a == '\t' || *a == '\r')) ++a;
+    while (z > a && (z[-1] == ' ' || z[-1] == '\t' || z[-1] == '\r')) --z;
+    char* stop = nullptr;
+    errno = 0;
+    const double v = a < z && !std::isspace(static_cast<unsigned char>(*a)) ? std::strtod(a, &stop) : 0;
+    if (a == z || stop != z || errno == ERANGE || !std::isfinite(v)) {
+      const std::string cell(a, z);
+      throw InputError(t.file, line_no, t.columns[i], "'" + cell + "'",
+          "a finite number in column '" + t.columns[i] + "'");
+    }
+    (*row)[i] = v;
+    s = e + 1;
+  }
+}
+
 }  // namespace
 
 std::set<std::string> KnownLogColumns(const Vehicle& vehicle) {
@@ -105,12 +160,38 @@ bool KnownLogOutputColumn(const std::string& column) {
   return false;
 }
 
-TrialsLog ReadTrialsLog(const std::filesystem::path& path, const Vehicle& vehicle) {
-  const CsvTable t = ReadTable(path);
+TrialsLog StreamTrialsLog(const std::filesystem::path& path, const Vehicle& vehicle,
+    const std::function<void(TrialsLogRun&&)>& on_run) {
+  CsvTable t;  // the header only: its columns name the errors (CsvTable::Require)
+  t.file = path.string();
+  std::ifstream in = OpenInputFile(path, "a readable CSV file");
   TrialsLog log;
   log.file = t.file;
   std::set<std::string> known = KnownLogColumns(vehicle);
   known.insert("t_s");
+  std::string line;
+  int line_no = 0;
+  // The header: the first line that is not blank or a comment.
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto b = line.find_first_not_of(" \t");
+    if (b == std::string::npos || line[b] == '#') continue;
+    t.columns = SplitHeader(line);
+    t.header_line = line_no;
+    for (std::size_t i = 0; i < t.columns.size(); ++i) {
+      if (t.columns[i].empty())
+        throw InputError(t.file, line_no, "", "empty column name in column " + std::to_string(i + 1),
+            "a named column");
+      for (std::size_t j = 0; j < i; ++j)
+        if (t.columns[j] == t.columns[i])
+          throw InputError(
+              t.file, line_no, "", "column '" + t.columns[i] + "' appears twice", "unique column names");
+    }
+    break;
+  }
+  if (t.columns.empty())
+    throw InputError(t.file, 0, "", "the file is empty", "a header row and data rows");
   CheckUnits(t, known);
   const int it = t.Require("t_s");
   t.Require("rpm");
@@ -141,38 +222,70 @@ TrialsLog ReadTrialsLog(const std::filesystem::path& path, const Vehicle& vehicl
       log.ignored_columns.push_back(t.columns[c]);
     }
   }
+
+  // One pass over the rows: each cell parsed into `row`, the used ones appended to the
+  // current run's columns; a finished run is checked, trimmed to its size and handed on.
+  const std::size_t ncol = t.columns.size();
+  std::vector<double> row(ncol);
   std::set<int> seen;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    const auto& row = t.rows[r];
-    int run = 0;
+  TrialsLogRun run;
+  std::vector<std::vector<double>*> dest(used.size());
+  bool have_run = false;
+  std::size_t rows = 0;
+  auto finish = [&] {
+    if (!have_run) return;
+    if (run.line.size() < 3)
+      throw InputError(
+          t.file, run.line.front(), "t_s", "", fmt::format("at least 3 rows in run {}", run.run));
+    run.line.shrink_to_fit();
+    for (auto& [name, col] : run.columns) col.shrink_to_fit();
+    on_run(std::move(run));
+    run = TrialsLogRun{};
+    have_run = false;
+  };
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto b = line.find_first_not_of(" \t");
+    if (b == std::string::npos || line[b] == '#') continue;
+    ParseRow(line, t, line_no, &row);
+    ++rows;
+    int run_no = 0;
     if (irun >= 0) {
       const double v = row[irun];
       if (v != std::floor(v))
-        throw InputError(t.file, t.row_line[r], "run", fmt::format("{}", v), "an integer run number");
-      run = static_cast<int>(v);
+        throw InputError(t.file, line_no, "run", fmt::format("{}", v), "an integer run number");
+      run_no = static_cast<int>(v);
     }
-    if (log.runs.empty() || log.runs.back().run != run) {
-      if (seen.count(run))
-        throw InputError(t.file, t.row_line[r], "run", fmt::format("{}", run),
-            "the rows of one run together (run " + std::to_string(run) +
+    if (!have_run || run.run != run_no) {
+      finish();
+      if (seen.count(run_no))
+        throw InputError(t.file, line_no, "run", fmt::format("{}", run_no),
+            "the rows of one run together (run " + std::to_string(run_no) +
                 " appeared before another run)");
-      seen.insert(run);
-      log.runs.push_back({run, {}, {}});
-    }
-    TrialsLogRun& lr = log.runs.back();
-    if (!lr.line.empty()) {
-      const double prev = lr.columns["t_s"].back();
+      seen.insert(run_no);
+      run.run = run_no;
+      for (std::size_t k = 0; k < used.size(); ++k) dest[k] = &run.columns[t.columns[used[k]]];
+      have_run = true;
+    } else {
+      const double prev = run.columns["t_s"].back();
       if (!(row[it] > prev))
-        throw InputError(t.file, t.row_line[r], "t_s", fmt::format("{}", row[it]),
+        throw InputError(t.file, line_no, "t_s", fmt::format("{}", row[it]),
             fmt::format("a time after the previous row's {} s (time must increase within a run)", prev));
     }
-    lr.line.push_back(t.row_line[r]);
-    for (int c : used) lr.columns[t.columns[c]].push_back(row[c]);
+    run.line.push_back(line_no);
+    for (std::size_t k = 0; k < used.size(); ++k) dest[k]->push_back(row[used[k]]);
   }
-  for (const auto& lr : log.runs)
-    if (lr.line.size() < 3)
-      throw InputError(
-          t.file, lr.line.front(), "t_s", "", fmt::format("at least 3 rows in run {}", lr.run));
+  if (rows == 0) throw InputError(t.file, line_no, "", "no data rows", "at least one data row");
+  finish();
+  return log;
+}
+
+TrialsLog ReadTrialsLog(const std::filesystem::path& path, const Vehicle& vehicle) {
+  std::vector<TrialsLogRun> runs;
+  TrialsLog log =
+      StreamTrialsLog(path, vehicle, [&](TrialsLogRun&& r) { runs.push_back(std::move(r)); });
+  log.runs = std::move(runs);
   return log;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -40,6 +41,14 @@ bool KnownLogOutputColumn(const std::string& column);
 ///         non-number, a short or long row, time not increasing within a run, a run that
 ///         reappears after another, a non-integer run
 TrialsLog ReadTrialsLog(const std::filesystem::path& file, const Vehicle& vehicle);
+
+/// ReadTrialsLog in one pass without holding the file: the text is read a line at a time and
+/// parsed straight into the current run's columns (doubles); each run, once complete and
+/// checked, is trimmed to its size and handed to `on_run` (moved), so the reader holds one
+/// run besides what the caller keeps.  Returns the log without its runs (file and columns).
+/// @throws InputError as ReadTrialsLog (the first error in file order)
+TrialsLog StreamTrialsLog(const std::filesystem::path& file, const Vehicle& vehicle,
+    const std::function<void(TrialsLogRun&&)>& on_run);
 
 /// A steady-run table: one row per steady level run, columns by name in file units.
 struct SteadyRunTable {

@@ -247,6 +247,18 @@ bool NloptSettings::IsValid(std::string* why) const {
   return true;
 }
 
+NloptSize ReducedNloptSize(const PlanningProblem& plan, const NloptSettings& settings) {
+  // As SolveReducedNlopt counts its pieces and rows.
+  NloptSize size;
+  for (const Segment& s : plan.segments) {
+    size.variables += s.free ? 1 : settings.pieces_per_segment;
+    if (s.ends_leg) size.constraints += std::isfinite(s.arrive_by_s) + std::isfinite(s.arrive_after_s);
+  }
+  if (plan.HasFree()) ++size.variables;
+  size.constraints += plan.energy_capped + std::isfinite(plan.time_limit_s);
+  return size;
+}
+
 NloptOutcome SolveReducedNlopt(const PlanningProblem& plan, const SteadyModel& steady,
     const NloptSettings& settings, const CollocationGuess& guess) {
   std::string why;

@@ -31,6 +31,17 @@ struct NloptOutcome {
   Schedule schedule;  ///< nodes (two per piece, plus profile points), totals, interpolation
 };
 
+/// The size of the SLSQP problem SolveReducedNlopt builds for `plan`: one variable a piece
+/// (`pieces_per_segment` a fixed segment, one for the free segment) plus the free length,
+/// and one inequality row for the energy budget, each leg's arrival window end and the time
+/// limit.  Computed before the solve so that the CLI can refuse a problem whose QP steps
+/// would take too long to be interrupted (missions/run_limits.h EstimateSlsqp).
+struct NloptSize {
+  int variables = 0;
+  int constraints = 0;
+};
+NloptSize ReducedNloptSize(const PlanningProblem& plan, const NloptSettings& settings);
+
 /// Minimises the plan's goal over one speed per piece (plus the free length), the time and
 /// energy of each piece integrated exactly at its constant speed, with the budget, windows
 /// and time limit as inequalities and the motor and power limits as speed bounds.  SLSQP

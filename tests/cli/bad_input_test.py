@@ -537,6 +537,7 @@ NUMERIC_FLAGS = [  # (subcommand argv prefix, flag, a value out of its range)
     (["identify", "--vehicle", "theseus", "--make-synthetic", "{D}/syn.csv"], "--interval", "100"),
     (["optimize", os.path.join(SRC, "missions", "theseus", "problem_still_water.yaml")], "--nodes", "2"),
     (["optimize", os.path.join(SRC, "missions", "theseus", "problem_still_water.yaml")], "--pieces", "0"),
+    (["optimize", os.path.join(SRC, "missions", "theseus", "problem_still_water.yaml")], "--max-step-s", "0"),
     (["endurance", os.path.join(SRC, "missions", "theseus", "endurance_study.yaml")], "--threads", "-1"),
     (["report", "{D}"], "--width", "10"),
     (["report", "{D}"], "--height", "99999"),

@@ -125,8 +125,14 @@ expect "a mission beyond --max-output-gb is refused" 2 "would write about 0.05 G
 expect "optimize --nodes 1000000 is refused (16 GB)" 2 "1000000 collocation nodes: needs about 16 GB of memory" \
   "$SIMAUV" optimize "$SRC/missions/theseus/problem_still_water.yaml" --nodes 1000000 --out "$WORK/x"
 head -c 2000000 /dev/zero > "$WORK/log.csv"
-expect "identify: a log beyond the memory limit is refused" 2 "2 MB of --log files: needs about 0.07 GB of memory: expected at most 0.05 GB" \
+# 20 MB + 1.8 x 2 MB read + 24 x 2 MB x (12 + 4 effects) / 12 fit: 0.0876 GB.
+expect "identify: a log beyond the memory limit is refused" 2 "2 MB of --log files: needs about 0.0876 GB of memory: expected at most 0.05 GB" \
   "$SIMAUV" identify --log "$WORK/log.csv" --max-memory-gb 0.05 --out "$WORK/x"
+# SLSQP's QP step grows as the variables cubed: 1,000 pieces on each of the Alert round trip's
+# 6 segments is 6,000 speeds, 4e-9 x 6,001^3 = 864 s a step (measured: 3.2 s at 1,200).
+expect "optimize --solver nlopt --pieces 1000 is refused (864 s a QP step)" 2 \
+  "6000 variables, 1 inequality rows: one solver step takes about 864 s, and a stop (Ctrl-C) is seen only between steps: expected at most 10 s a step (--max-step-s raises the limit" \
+  "$SIMAUV" optimize "$SRC/missions/theseus/problem_alert_round_trip.yaml" --solver nlopt --pieces 1000 --out "$WORK/x"
 expect "--max-memory-gb nan" 2 "--max-memory-gb nan: expected a memory limit" \
   "$SIMAUV" simulate --hold-trim --max-memory-gb nan --out "$WORK/x"
 [ ! -e "$WORK/x" ] && pass "no output folder left by refused flags" || fail "a refused run left $WORK/x"
