@@ -84,7 +84,7 @@ int RunIdentify(const IdentifyArgs& a) {
   o.mode = a.mode;
   // The fit's Jacobian grows with the parameters: --fit's and one an effect the search may add.
   const int parameters = static_cast<int>(o.defs.size()) + o.effects.max_effects;
-  CheckResourceLimits(EstimateLogs(log_bytes, parameters,
+  CheckResourceLimits(EstimateLogs(log_bytes, parameters, !a.log_map.empty(),
                           fmt::format("identify: {:.3g} MB of --log files", log_bytes / 1e6)),
       a.limits.Limits());
   const fs::path out(a.out);

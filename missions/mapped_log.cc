@@ -354,6 +354,24 @@ std::set<std::string> ReadMappedCsv(const fs::path& file, Mapping& m) {
   return unmapped;
 }
 
+// A channel's samples in time order (a stable sort: equal stamps keep the file's order).
+void SortByTime(Channel* c) {
+  std::vector<std::size_t> idx(c->t.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::stable_sort(
+      idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return c->t[a] < c->t[b]; });
+  std::vector<double> t(idx.size()), v(idx.size());
+  std::vector<int> ln(idx.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) {
+    t[i] = c->t[idx[i]];
+    v[i] = c->v[idx[i]];
+    ln[i] = c->line[idx[i]];
+  }
+  c->t = std::move(t);
+  c->v = std::move(v);
+  c->line = std::move(ln);
+}
+
 double Median(std::vector<double> x) {
   if (x.empty()) return 0;
   std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
@@ -378,21 +396,8 @@ MappedLog ReadMappedLog(const fs::path& log_file, const fs::path& mapping_file, 
           fmt::format("a variable with at least two numeric samples in {} ({} found{})", lf, c.t.size(),
               c.source_filter.empty() ? "" : " from source " + c.source_filter));
     // Sort by the shifted time (a clock offset keeps the order within one channel, but
-    // equal stamps may come in any order).
-    std::vector<std::size_t> idx(c.t.size());
-    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-    std::stable_sort(
-        idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return c.t[a] < c.t[b]; });
-    std::vector<double> t(idx.size()), v(idx.size());
-    std::vector<int> ln(idx.size());
-    for (std::size_t i = 0; i < idx.size(); ++i) {
-      t[i] = c.t[idx[i]];
-      v[i] = c.v[idx[i]];
-      ln[i] = c.line[idx[i]];
-    }
-    c.t = std::move(t);
-    c.v = std::move(v);
-    c.line = std::move(ln);
+    // equal stamps may come in any order); most logs are in order already.
+    if (!std::is_sorted(c.t.begin(), c.t.end())) SortByTime(&c);
     if (c.column == "heading_deg")  // unwrap, so that 359 -> 1 interpolates through 0
       for (std::size_t i = 1; i < c.v.size(); ++i)
         c.v[i] += 360 * std::round((c.v[i - 1] - c.v[i]) / 360);
@@ -400,7 +405,8 @@ MappedLog ReadMappedLog(const fs::path& log_file, const fs::path& mapping_file, 
     t1 = std::min(t1, c.t.back());
     std::vector<double> dt;
     for (std::size_t i = 1; i < c.t.size(); ++i) dt.push_back(c.t[i] - c.t[i - 1]);
-    out.channels.push_back({c.column, c.variable, c.unit, c.t.size(), c.rejected, Median(dt)});
+    out.channels.push_back(
+        {c.column, c.variable, c.unit, c.t.size(), c.rejected, Median(std::move(dt))});
   }
   if (!(t1 > t0))
     throw InputError(
@@ -412,13 +418,14 @@ MappedLog ReadMappedLog(const fs::path& log_file, const fs::path& mapping_file, 
             kMaxGridPoints, t1 - t0, m.grid_s, points));
   const std::size_t n = static_cast<std::size_t>(points);
 
-  // Resample every channel; a grid point is valid when every channel brackets it with
-  // samples at most max_gap_s apart.
-  std::vector<std::vector<double>> value(m.channels.size(), std::vector<double>(n));
+  // Resample every channel, its samples freed once it is on the grid; a grid point is valid
+  // when every channel brackets it with samples at most max_gap_s apart.
+  std::vector<std::vector<double>> value(m.channels.size());
   std::vector<char> valid(n, 1);
   std::vector<int> line(n, 0);
   for (std::size_t ci = 0; ci < m.channels.size(); ++ci) {
-    const Channel& c = m.channels[ci];
+    Channel& c = m.channels[ci];
+    value[ci].assign(n, 0.0);
     std::size_t j = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const double t = t0 + static_cast<double>(k) * m.grid_s;
@@ -435,6 +442,9 @@ MappedLog ReadMappedLog(const fs::path& log_file, const fs::path& mapping_file, 
       value[ci][k] = c.v[j] + w * (c.v[j + 1] - c.v[j]);
       if (ci == 0) line[k] = w < 0.5 ? c.line[j] : c.line[j + 1];
     }
+    std::vector<double>().swap(c.t);
+    std::vector<double>().swap(c.v);
+    std::vector<int>().swap(c.line);
   }
 
   int lat = -1, lon = -1;
@@ -442,8 +452,8 @@ MappedLog ReadMappedLog(const fs::path& log_file, const fs::path& mapping_file, 
     if (m.channels[ci].column == "latitude_deg") lat = static_cast<int>(ci);
     if (m.channels[ci].column == "longitude_deg") lon = static_cast<int>(ci);
   }
-  std::optional<LocalGeoFrame> frame;
-  out.log.file = lf;
+  // The runs: stretches of at least 3 valid grid points.
+  std::vector<std::pair<std::size_t, std::size_t>> stretches;  // [first, end)
   std::string dropped;
   for (std::size_t k = 0; k < n;) {
     if (!valid[k]) {
@@ -454,27 +464,34 @@ MappedLog ReadMappedLog(const fs::path& log_file, const fs::path& mapping_file, 
     while (e < n && valid[e]) ++e;
     if (e - k < 3) {
       dropped += fmt::format(" {:.1f}-{:.1f} s", t0 + k * m.grid_s, t0 + (e - 1) * m.grid_s);
-      k = e;
-      continue;
+    } else {
+      stretches.emplace_back(k, e);
     }
-    TrialsLogRun run;
-    run.run = static_cast<int>(out.log.runs.size()) + 1;
+    k = e;
+  }
+  if (stretches.empty())
+    throw InputError(lf, 0, "", "no run",
+        fmt::format("a stretch of at least 3 grid points of {} s where every "
+                    "mapped channel has samples at most {} s apart",
+            m.grid_s, m.max_gap_s));
+  out.log.file = lf;
+  out.log.runs.resize(stretches.size());
+  for (std::size_t r = 0; r < stretches.size(); ++r) {
+    TrialsLogRun& run = out.log.runs[r];
+    run.run = static_cast<int>(r) + 1;
     auto& t = run.columns["t_s"];
-    for (std::size_t i = k; i < e; ++i) {
+    for (std::size_t i = stretches[r].first; i < stretches[r].second; ++i) {
       t.push_back(t0 + static_cast<double>(i) * m.grid_s);
       run.line.push_back(line[i]);
     }
-    for (std::size_t ci = 0; ci < m.channels.size(); ++ci) {
-      if (static_cast<int>(ci) == lat || static_cast<int>(ci) == lon) continue;
-      std::vector<double> col(value[ci].begin() + k, value[ci].begin() + e);
-      if (m.channels[ci].column == "heading_deg")
-        for (double& h : col) h = std::fmod(std::fmod(h, 360) + 360, 360);
-      run.columns[m.channels[ci].column] = std::move(col);
-    }
-    if (lat >= 0) {
-      auto& north = run.columns["north_m"];
-      auto& east = run.columns["east_m"];
-      for (std::size_t i = k; i < e; ++i) {
+  }
+  // Then the columns one channel at a time, each grid column freed once copied into the runs.
+  if (lat >= 0) {
+    std::optional<LocalGeoFrame> frame;
+    for (std::size_t r = 0; r < stretches.size(); ++r) {
+      auto& north = out.log.runs[r].columns["north_m"];
+      auto& east = out.log.runs[r].columns["east_m"];
+      for (std::size_t i = stretches[r].first; i < stretches[r].second; ++i) {
         const GeoPoint p{value[lat][i], value[lon][i]};
         if (!(std::abs(p.latitude_deg) <= 90))
           throw InputError(lf, line[i], m.channels[lat].variable, fmt::format("{}", p.latitude_deg),
@@ -486,14 +503,20 @@ MappedLog ReadMappedLog(const fs::path& log_file, const fs::path& mapping_file, 
         east.push_back(em);
       }
     }
-    out.log.runs.push_back(std::move(run));
-    k = e;
+    std::vector<double>().swap(value[lat]);
+    std::vector<double>().swap(value[lon]);
   }
-  if (out.log.runs.empty())
-    throw InputError(lf, 0, "", "no run",
-        fmt::format("a stretch of at least 3 grid points of {} s where every "
-                    "mapped channel has samples at most {} s apart",
-            m.grid_s, m.max_gap_s));
+  for (std::size_t ci = 0; ci < m.channels.size(); ++ci) {
+    if (static_cast<int>(ci) == lat || static_cast<int>(ci) == lon) continue;
+    for (std::size_t r = 0; r < stretches.size(); ++r) {
+      std::vector<double> col(
+          value[ci].begin() + stretches[r].first, value[ci].begin() + stretches[r].second);
+      if (m.channels[ci].column == "heading_deg")
+        for (double& h : col) h = std::fmod(std::fmod(h, 360) + 360, 360);
+      out.log.runs[r].columns[m.channels[ci].column] = std::move(col);
+    }
+    std::vector<double>().swap(value[ci]);
+  }
   for (const Channel& c : m.channels) out.log.used_columns.push_back(c.column);
   for (const std::string& u : out.unmapped_variables) out.log.ignored_columns.push_back(u);
 

@@ -47,11 +47,12 @@ ResourceEstimate EstimateSlsqp(int variables, int constraints) {
   return e;
 }
 
-ResourceEstimate EstimateLogs(std::uintmax_t file_bytes, int parameters, const std::string& request) {
+ResourceEstimate EstimateLogs(
+    std::uintmax_t file_bytes, int parameters, bool mapped, const std::string& request) {
   ResourceEstimate e;
   e.request = request;
   const double bytes = static_cast<double>(file_bytes);
-  e.memory_bytes = kLogBaseBytes + kLogReadBytesPerByte * bytes +
+  e.memory_bytes = kLogBaseBytes + (mapped ? kMappedLogReadBytesPerByte : kLogReadBytesPerByte) * bytes +
                    kLogFitBytesPerByte * (12.0 + std::max(0, parameters)) / 12.0 * bytes;
   return e;
 }

@@ -44,9 +44,11 @@ ResourceEstimate EstimateCollocation(long nodes);
 ResourceEstimate EstimateSlsqp(int variables, int constraints);
 
 /// Identifying from logs of `file_bytes` in all, fitting `parameters` besides the segment
-/// start states: the runs as read (kLogReadBytesPerByte) and the fit
-/// (kLogFitBytesPerByte x (12 + parameters) / 12: the Jacobian has 12 + p entries a residual).
-ResourceEstimate EstimateLogs(std::uintmax_t file_bytes, int parameters, const std::string& request);
+/// start states: the runs as read (kLogReadBytesPerByte; through a mapping file,
+/// `mapped`, kMappedLogReadBytesPerByte) and the fit (kLogFitBytesPerByte x (12 +
+/// parameters) / 12: the Jacobian has 12 + p entries a residual).
+ResourceEstimate EstimateLogs(
+    std::uintmax_t file_bytes, int parameters, bool mapped, const std::string& request);
 
 /// Ipopt's working set for a collocation schedule (exact Hessian, MUMPS): max RSS measured
 /// 44 MB at 2,000 nodes and 269 MB at 20,000 (problem_still_water), 115 MB at 10,000
@@ -65,6 +67,12 @@ inline constexpr double kCollocationBytesPerNode = 16e3;
 ///   --no-effects, p = 0), 23.4 B a byte in all, so 22 for the fit; here 24.
 inline constexpr double kLogBaseBytes = 20e6;
 inline constexpr double kLogReadBytesPerByte = 1.8;
+/// Through a mapping file (ReadMappedLog): each mapped value's time, value and line (20 B)
+/// until resampled, then the grid a channel at a time: max RSS growth 156.6 MB for the 51 MB
+/// CSV above with continuous time and an identity mapping (3.06 B a byte; 5.45 before
+/// session 8), 24.0 MB for a 52 MB alog (the shipped one repeated: 0.46 B a byte; 0.87
+/// before); here 4.
+inline constexpr double kMappedLogReadBytesPerByte = 4;
 inline constexpr double kLogFitBytesPerByte = 24;
 
 /// SLSQP (NLopt 2.7.1, Kraft's LSQ on the dense (n + 1)-square system): max RSS grows as

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -53,6 +54,43 @@ fs::path WriteRepeatedLog(int copies) {
       out << row.substr(0, bar) << ',' << run + 4 * k << row.substr(bar + 1) << '\n';
     }
   return p;
+}
+
+// The repeated log as a mapped CSV: one clock (each run starts 100 s after the previous one
+// ended: a gap that ends a run), the `run` column unmapped, every other column mapped to
+// itself; returns the mapping file.
+fs::path WriteMappedCsv(const fs::path& log, const fs::path& csv) {
+  std::ifstream in(log);
+  std::ofstream out(csv);
+  std::string line, header;
+  std::getline(in, header);
+  out << header << '\n';
+  std::string run;
+  double offset = 0, last = 0;
+  while (std::getline(in, line)) {
+    const std::size_t a = line.find(','), b = line.find(',', a + 1);
+    const std::string r = line.substr(a + 1, b - a - 1);
+    if (r != run) offset = last + 100, run = r;
+    last = std::stod(line.substr(0, a)) + offset;
+    char t[32];
+    std::snprintf(t, sizeof t, "%.2f", last);
+    out << t << line.substr(a) << '\n';
+  }
+  const fs::path map = csv.string() + ".map.yaml";
+  std::ofstream m(map);
+  m << "format: csv\ntime_column: t_s\ngrid_s: 0.5\nmax_gap_s: 1.5\nchannels:\n";
+  std::stringstream cells(header);
+  std::string c;
+  while (std::getline(cells, c, ',')) {
+    if (c == "t_s" || c == "run") continue;
+    const std::string suffix = c.substr(c.rfind('_') + 1);
+    const std::string unit = suffix == "mps"   ? "m/s"
+                             : suffix == "dps" ? "deg/s"
+                             : suffix == "rpm" ? "rpm"
+                                               : suffix;
+    m << "  " << c << ": {name: " << c << ", unit: " << (c == "rpm" ? "rpm" : unit) << "}\n";
+  }
+  return map;
 }
 
 long CurrentRssBytes() {
@@ -106,6 +144,29 @@ TEST(LogInputs, ReadingGrowsMemoryByAtMostTheEstimatesShare) {
       << "reading " << file_bytes / 1e6 << " MB grew the RSS by " << growth / 1e6 << " MB ("
       << growth / file_bytes << " a byte; the compact columns are " << columns / file_bytes << ")";
   fs::remove(p);
+}
+
+TEST(LogInputs, MappedReadingGrowsMemoryByAtMostTheEstimatesShare) {
+  SIMAUV_HEAVY_TEST();  // RSS under ASan means nothing
+  const fs::path log = WriteRepeatedLog(40);
+  const fs::path csv = fs::temp_directory_path() / "simauv_log_inputs_mapped.csv";
+  const fs::path map = WriteMappedCsv(log, csv);
+  fs::remove(log);
+  const double file_bytes = static_cast<double>(fs::file_size(csv));
+  Theseus();
+  const long before = CurrentRssBytes();
+  std::vector<identify::LoggedRun> runs = ReadLoggedRuns({csv.string()}, map.string(), Theseus(), 1);
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const double growth = static_cast<double>(u.ru_maxrss) * 1024.0 - static_cast<double>(before);
+  // Every 300 s run on the 0.5 s grid: 601 points, 160 runs (the 100 s gaps end them).
+  ASSERT_EQ(runs.size(), 160u);
+  for (const auto& r : runs) ASSERT_EQ(r.size(), 601u);
+  EXPECT_LE(growth, kMappedLogReadBytesPerByte * file_bytes)
+      << "reading " << file_bytes / 1e6 << " MB through a mapping grew the RSS by " << growth / 1e6
+      << " MB (" << growth / file_bytes << " a byte)";
+  fs::remove(csv);
+  fs::remove(map);
 }
 
 }  // namespace
