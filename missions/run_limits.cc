@@ -39,7 +39,7 @@ ResourceEstimate EstimateCollocation(long nodes) {
 ResourceEstimate EstimateSlsqp(int variables, int constraints) {
   ResourceEstimate e;
   e.request =
-      fmt::format("optimize --solver nlopt: {} speed variables, {} constraints", variables, constraints);
+      fmt::format("optimize --solver nlopt: {} variables, {} inequality rows", variables, constraints);
   const double n = variables + 1.0;
   e.memory_bytes = kSlsqpBaseBytes + kSlsqpBytesPerVariable2 * n * (n + constraints);
   e.step_s = kSlsqpStepSecondsPerVariable3 * n * n * n;
