@@ -3,11 +3,11 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <cctype>
 #include <fstream>
 #include <set>
 #include <sstream>
