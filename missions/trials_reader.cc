@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -192,26 +193,48 @@ TrialsLog StreamTrialsLog(const std::filesystem::path& path, const Vehicle& vehi
   }
   if (t.columns.empty())
     throw InputError(t.file, 0, "", "the file is empty", "a header row and data rows");
-  CheckUnits(t, known);
-  const int it = t.Require("t_s");
-  t.Require("rpm");
-  bool any_plane = false, any_virtual = false, any_output = false;
-  for (const auto& p : vehicle.planes) any_plane = any_plane || t.Find(p.name + "_deg") >= 0;
-  for (const char* v : {"rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg"})
-    any_virtual = any_virtual || t.Find(v) >= 0;
-  for (const std::string& c : t.columns) any_output = any_output || KnownLogOutputColumn(c);
-  if (!any_plane && !any_virtual) {
-    std::string planes;
-    for (const auto& p : vehicle.planes) planes += (planes.empty() ? "" : ", ") + p.name + "_deg";
-    throw InputError(t.file, 1, "", "no plane-angle column",
-        "the planes' measured angles (" + planes +
-            ") or the virtual commands rudder_deg, sternplane_deg, bowplane_deg, roll_cmd_deg");
+  // What the header lacks is reported after the rows' own errors (a cell that is not a
+  // number, a short row), as when the whole table was read first: the rows are still checked.
+  std::exception_ptr header_error;
+  int it = -1;
+  try {
+    CheckUnits(t, known);
+    it = t.Require("t_s");
+    t.Require("rpm");
+    bool any_plane = false, any_virtual = false, any_output = false;
+    for (const auto& p : vehicle.planes) any_plane = any_plane || t.Find(p.name + "_deg") >= 0;
+    for (const char* v : {"rudder_deg", "sternplane_deg", "bowplane_deg", "roll_cmd_deg"})
+      any_virtual = any_virtual || t.Find(v) >= 0;
+    for (const std::string& c : t.columns) any_output = any_output || KnownLogOutputColumn(c);
+    if (!any_plane && !any_virtual) {
+      std::string planes;
+      for (const auto& p : vehicle.planes) planes += (planes.empty() ? "" : ", ") + p.name + "_deg";
+      throw InputError(t.file, 1, "", "no plane-angle column",
+          "the planes' measured angles (" + planes +
+              ") or the virtual commands rudder_deg, sternplane_deg, bowplane_deg, roll_cmd_deg");
+    }
+    if (!any_output)
+      throw InputError(t.file, 1, "", "no measured output column",
+          "at least one of north_m, east_m, depth_m, roll_deg, pitch_deg, heading_deg, u_mps, v_mps, "
+          "w_mps, "
+          "p_dps, q_dps, r_dps, sog_mps, stw_mps");
+  } catch (const InputError&) {
+    header_error = std::current_exception();
   }
-  if (!any_output)
-    throw InputError(t.file, 1, "", "no measured output column",
-        "at least one of north_m, east_m, depth_m, roll_deg, pitch_deg, heading_deg, u_mps, v_mps, "
-        "w_mps, "
-        "p_dps, q_dps, r_dps, sog_mps, stw_mps");
+  if (header_error) {
+    std::vector<double> row(t.columns.size());
+    std::size_t rows = 0;
+    while (std::getline(in, line)) {
+      ++line_no;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      const auto b = line.find_first_not_of(" \t");
+      if (b == std::string::npos || line[b] == '#') continue;
+      ParseRow(line, t, line_no, &row);
+      ++rows;
+    }
+    if (rows == 0) throw InputError(t.file, line_no, "", "no data rows", "at least one data row");
+    std::rethrow_exception(header_error);
+  }
   const int irun = t.Find("run");
   std::vector<int> used;
   for (std::size_t c = 0; c < t.columns.size(); ++c) {

@@ -71,6 +71,16 @@ TEST(IdentifyTrialsReader, NanNamesLineAndColumn) {
   EXPECT_NE(e.find("depth_m"), std::string::npos) << e;
 }
 
+TEST(IdentifyTrialsReader, ABadCellIsReportedBeforeWhatTheHeaderLacks) {
+  // The streamed reader still checks every row before it reports the missing rpm column.
+  const fs::path p = Write("nan_and_no_rpm.csv", "t_s,depth_m,pitch_deg\n0,5,0\n0.5,5,nan\n");
+  const std::string e = ErrorOf(p);
+  EXPECT_NE(e.find(p.string() + ":3"), std::string::npos) << e;
+  EXPECT_NE(e.find("pitch_deg"), std::string::npos) << e;
+  const fs::path q = Write("no_rpm.csv", "t_s,depth_m,pitch_deg\n0,5,0\n0.5,5,0\n");
+  EXPECT_NE(ErrorOf(q).find("'rpm' is missing"), std::string::npos) << ErrorOf(q);
+}
+
 TEST(IdentifyTrialsReader, TimeNotIncreasingNamesLineAndColumn) {
   const fs::path p =
       Write("time.csv", std::string(kHeader) + "0,200,50,0,0\n1,200,50,0,0\n1,200,50,0,0\n");
