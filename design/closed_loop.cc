@@ -192,6 +192,16 @@ class TickMap {
 
 double Step(double value) { return 1e-4 * std::max(1.0, std::abs(value)); }
 
+// The step of coordinate j of the tick map.  1e-4 of its size (at least 1e-4), except the
+// shaped depth set point: the law sees it only through differences (the depth error, and the
+// depth-rate set point, its change over the tick / dt), so its size (50 m) is no scale for
+// it.  A 1e-4 x 50 m step moved the bowplane command by 2 / s x 5e-3 m = 0.01 rad in one tick,
+// where the planes' smooth rate limit (core/hydroplanes.h, tanh) is no longer linear: the
+// bowplane's open loop then closed back to the closed loop only to 0.7 % (design/README.md).
+double ColumnStep(const Layout& layout, int j, double value) {
+  return j == layout.Size() - 2 ? 1e-4 : Step(value);
+}
+
 // Central differences of the tick map at c (loop `channel` open at w): A, and B and C when
 // the loop is open.
 void Jacobian(TickMap& f, const Eigen::VectorXd& c, int channel, double w, Eigen::MatrixXd* A,
@@ -200,7 +210,7 @@ void Jacobian(TickMap& f, const Eigen::VectorXd& c, int channel, double w, Eigen
   A->resize(n, n);
   if (C) C->resize(n);
   for (int j = 0; j < n; ++j) {
-    const double h = Step(c(j));
+    const double h = ColumnStep(f.layout(), j, c(j));
     Eigen::VectorXd cp = c, cm = c;
     cp(j) += h;
     cm(j) -= h;

@@ -60,10 +60,17 @@ TEST(ClosedLoop, TheseusSettlesAndOpenLoopsCloseBackToTheClosedLoop) {
   EXPECT_TRUE(lin.settled) << lin.settle_residual;
   EXPECT_TRUE(lin.stable);
   ASSERT_FALSE(lin.open_loops.empty());
+  // Closing each loop (w = y) gives back the closed loop to the central differences'
+  // accuracy: about 1e-5 of the largest entry, 8e-5 for the rudder (its 6 s yaw-rate gain turns
+  // the 1e-4 rad/s step of r into a 6e-4 rad command, where the planes' tanh rate limit bends
+  // the secant by that much; half the steps give 6e-6).  Before the shaped depth set point got
+  // an absolute step (design/closed_loop.cc ColumnStep) the bowplane closed back only to 0.7 %.
   for (const OpenLoop& o : lin.open_loops) {
     const Eigen::MatrixXd closed = o.A + o.B * o.C;
-    EXPECT_LT((closed - lin.A).cwiseAbs().maxCoeff(), 1e-2 * std::max(1.0, lin.A.cwiseAbs().maxCoeff()))
-        << o.name;
+    Eigen::Index r = 0, c = 0;
+    const double worst = (closed - lin.A).cwiseAbs().maxCoeff(&r, &c);
+    EXPECT_LT(worst, 2e-4 * std::max(1.0, lin.A.cwiseAbs().maxCoeff()))
+        << o.name << " at (" << lin.coordinates[r].name << ", " << lin.coordinates[c].name << ")";
   }
 }
 
