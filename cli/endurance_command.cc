@@ -16,6 +16,7 @@
 #include "endurance/study_report.h"
 #include "missions/control_reader.h"
 #include "missions/study_io.h"
+#include "missions/study_navigation.h"
 #include "missions/study_reader.h"
 #include "missions/study_risk_io.h"
 #include "missions/vehicle_reader.h"
@@ -76,9 +77,13 @@ int RunEndurance(const EnduranceArgs& a) {
     if (rank == 0) risk = SummarizeRisk(sf.study, res, samples);
   }
   if (rank != 0) return kDone;
+  // The navigation worlds (endurance/README.md §11): rank 0 alone, on its threads.
+  std::optional<NavigationRisk> nav;
+  if (risk && sf.study.uncertainty->navigation)
+    nav = RunStudyNavigation(*sf.study.uncertainty->navigation, a.threads);
   const StudyRecord record = MakeStudyRecord(sf, v, report);
   WriteStudyRun(folder->staging(), record);
-  if (risk) WriteRiskRun(folder->staging(), sf, *risk, samples);
+  if (risk) WriteRiskRun(folder->staging(), sf, *risk, samples, nav ? &*nav : nullptr);
   folder->Commit();
   if (a.json) {
     fmt::print("{}\n", StudySummaryJson(record));
@@ -94,7 +99,11 @@ int RunEndurance(const EnduranceArgs& a) {
           risk->evaluations, risk_wall_s, ranks, risk_wall_s > 0 ? risk->evaluations / risk_wall_s : 0.0,
           (out / "risk.json").string(), (out / "risk_samples.csv").string());
     }
+    if (nav) PrintNavigationRisk(*nav);
   }
+  if (nav && !nav->flight_ok)
+    throw NumericalFailure(fmt::format("navigation: the mission {} flown on the truth stopped ({}): {}",
+        nav->spec.mission, nav->flight_stop_reason, nav->flight_message));
   for (const CaseResult& r : res.cases)
     if (r.status == CaseStatus::kFailed)
       throw NumericalFailure(fmt::format("{} of {} cases failed; case {} ({}): {}", res.failed,

@@ -89,4 +89,29 @@ void PrintChance(const ChanceConstraint& c, const ChancePlanResult& r) {
         r.full_samples, r.full_failed, Pct(r.p_kept_full), r.full_wall_s);
 }
 
+void PrintNavigationRisk(const NavigationRisk& nav) {
+  if (!nav.flight_ok) return;
+  fmt::print(
+      "\nnavigation: {} worlds replayed over {} ({:.1f} km, {:.1f} h, {} ticks, its true end {:.1f} m "
+      "from the recovery point; flight {:.1f} s CPU, replays {:.1f} s CPU)\n",
+      nav.spec.samples, nav.mission_name, nav.track_length_m / 1e3, nav.track_duration_s / 3600,
+      nav.track_ticks, nav.flight_end_to_recovery_m, nav.flight_cpu_s, nav.replay_cpu_s);
+  for (const NavigationScenario& s : nav.scenarios) {
+    fmt::print(
+        "  {:<15} return error m: mean {:.1f}, P5 {:.1f}, P50 {:.1f}±{:.1f}, P95 {:.1f}±{:.1f}, max "
+        "{:.1f}\n",
+        s.name, s.mean_error_m, s.error_m.p5.value, s.error_m.p50.value, s.error_m.p50.error,
+        s.error_m.p95.value, s.error_m.p95.error, s.max_error_m);
+    for (const WithinRadius& w : s.within)
+      fmt::print("  {:<15} P(return error <= {} m) = {:.1f} % ({} of {}; 95 % Wilson {:.1f}-{:.1f} %)\n",
+          "", w.radius_m, 100 * w.p, w.hits, w.worlds, 100 * w.interval.lo, 100 * w.interval.hi);
+    if (!s.captured.empty())
+      fmt::print("  {:<15} steering on the estimate, the end to the recovery point: P50 {:.1f} m\n", "",
+          s.end_to_recovery_p50_m.value);
+    for (const WithinRadius& w : s.captured)
+      fmt::print("  {:<15} P(captured within {} m) = {:.1f} % ({} of {}; 95 % Wilson {:.1f}-{:.1f} %)\n",
+          "", w.radius_m, 100 * w.p, w.hits, w.worlds, 100 * w.interval.lo, 100 * w.interval.hi);
+  }
+}
+
 }  // namespace simauv::cli

@@ -68,7 +68,8 @@ bool MissionSpec::IsValid(std::string* why) const {
 }
 
 MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, const MissionSpec& spec,
-    const IntegratorOptions& options, const std::function<void(double)>& progress) {
+    const IntegratorOptions& options, const std::function<void(double)>& progress,
+    const TickObserver& on_tick) {
   using I = StateIndex;
   const auto wall0 = std::chrono::steady_clock::now();
   std::string why;
@@ -197,6 +198,7 @@ MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, c
   auto control_tick = [&](double t, const StateVector<double>& xs, double step, bool first) {
     faults.Count(plant, water_env.rho_kgpm3, xs, cmd, step);
     bool restart = faults.FireDue(t, &plant, &result.fault_events);
+    if (on_tick) on_tick(t, xs, water_env.AtTime(t));
     const Measurements truth_or_nav =
         nav ? nav->Tick(t, step, xs, water_env.AtTime(t)) : Measure(xs, water_env.AtTime(t));
     SetPoints sp = set_points_at(t, xs, step);

@@ -111,9 +111,16 @@ struct MissionResult {
   double first_fix_t_s = -1, first_fix_error_before_m = 0, first_fix_error_after_m = 0;
 };
 
+/// Called at every controller tick (t = 0 first) with the true state the instruments read
+/// and the water at t: what core/navigation_replay.h records to replay the navigation.
+using TickObserver =
+    std::function<void(double t_s, const StateVector<double>& x, const Environment& env)>;
+
 /// Flies the mission.  `progress` (may be empty) is called now and then with the fraction
-/// done.  Invalid specs throw std::invalid_argument; numerical failure is in the result.
+/// done; `on_tick` (may be empty) at every controller tick.  Invalid specs throw
+/// std::invalid_argument; numerical failure is in the result.
 MissionResult RunMission(const Vehicle& vehicle, const ControllerGains& gains, const MissionSpec& spec,
-    const IntegratorOptions& options = {}, const std::function<void(double)>& progress = {});
+    const IntegratorOptions& options = {}, const std::function<void(double)>& progress = {},
+    const TickObserver& on_tick = {});
 
 }  // namespace simauv

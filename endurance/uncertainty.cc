@@ -105,6 +105,14 @@ bool Distribution::IsValid(std::string* why) const {
   return true;
 }
 
+bool NavigationUncertainty::IsValid(std::string* why) const {
+  if (mission.empty()) return Fail(why, "navigation: a mission file is needed");
+  if (samples < 1 || samples > 10000000) return Fail(why, "navigation: samples must be in [1, 1e7]");
+  for (double r : radii_m)
+    if (!(r > 0) || !std::isfinite(r)) return Fail(why, "navigation: radii must be positive");
+  return true;
+}
+
 bool Uncertainty::IsValid(std::string* why) const {
   if (samples < 2 || samples > 10000000) return Fail(why, "samples must be in [2, 1e7]");
   if (full_samples < 0 || full_samples > samples)
@@ -123,6 +131,7 @@ bool Uncertainty::IsValid(std::string* why) const {
         !(l.direction_sd_rad >= 0))
       return Fail(why, "legs[" + std::to_string(i) + "]: length > 0, current and spreads >= 0 expected");
   }
+  if (navigation && !navigation->IsValid(why)) return false;
   if (identified) {
     const IdentifiedParameters& p = *identified;
     const std::size_t n = p.names.size();

@@ -61,6 +61,20 @@ struct IdentifiedParameters {
   std::vector<std::vector<double>> correlation;  ///< n x n, identity when the result has none
 };
 
+/// The navigation errors of a study (endurance/README.md §11): a mission flown once on the
+/// truth and its navigation replayed over the flown track in `samples` worlds, world j's
+/// instruments drawn with navigation seed `seed + j` (the seed a closed-loop `estimated` run
+/// of the same mission would take), giving the return error at the recovery point.
+struct NavigationUncertainty {
+  std::string mission;  ///< the mission file (resolved), with navigation_solution and aids
+  int samples = 1000;
+  unsigned long long seed = 1;
+  /// The radii P(return error <= r) is reported for; empty: the mission's capture radius.
+  std::vector<double> radii_m;
+
+  bool IsValid(std::string* why) const;
+};
+
 /// The uncertainty section of a study (endurance/README.md §9).  Every input left out keeps
 /// the plan's value.
 struct Uncertainty {
@@ -77,6 +91,7 @@ struct Uncertainty {
   /// length in the plan's along-track current, without spread.
   std::vector<RouteLeg> legs;
   std::optional<IdentifiedParameters> identified;
+  std::optional<NavigationUncertainty> navigation;
 
   bool IsValid(std::string* why) const;
 };

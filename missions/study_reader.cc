@@ -18,6 +18,7 @@
 #include "missions/identification_io.h"
 #include "missions/input_error.h"
 #include "missions/input_file.h"
+#include "missions/mission_reader.h"
 #include "missions/quantity_reader.h"
 #include "missions/vehicle_locator.h"
 #include "missions/yaml_text.h"
@@ -409,10 +410,57 @@ endurance::Distribution ReadLaw(Map& parent, const std::string& key) {
   return d;
 }
 
+// uncertainty.navigation: the mission whose navigation is replayed (endurance/README.md §11).
+endurance::NavigationUncertainty ReadNavigation(
+    Map& m, const fs::path& study_path, unsigned long long seed) {
+  Map n = m.Sub("navigation");
+  const std::vector<std::string> keys = {"mission", "samples", "seed", "radii_m"};
+  n.RejectUnknown(keys);
+  endurance::NavigationUncertainty u;
+  u.seed = seed;
+  if (!n.Has("mission"))
+    n.Missing(
+        "mission", "a mission file flown with navigation_solution: estimated (its sensors and aids)");
+  const fs::path mission = study_path.parent_path() / n.String("mission");
+  u.mission = mission.lexically_normal().string();
+  if (!fs::is_regular_file(mission))
+    n.Fail(
+        "mission", "a mission file (relative to the study file; " + mission.string() + " is not one)");
+  const MissionFile mf = ReadMission(mission);  // its own errors name the mission file
+  if (mf.spec.navigation_solution.source != NavigationSource::kEstimated)
+    n.Fail("mission",
+        "a mission with navigation_solution: estimated (its sensors, aids and recovery point are "
+        "what the worlds replay)");
+  if (n.Has("samples")) {
+    const double x = n.Number("samples", 1, 1e7, false, "a whole number in [1, 1e7]");
+    if (x != std::floor(x)) n.Fail("samples", "a whole number in [1, 1e7]");
+    u.samples = static_cast<int>(x);
+  }
+  if (auto x = n.OptionalNumber("seed", 0, 4294967295.0, false, "a whole number in [0, 4294967295]")) {
+    if (*x != std::floor(*x)) n.Fail("seed", "a whole number in [0, 4294967295]");
+    u.seed = static_cast<unsigned long long>(*x);
+  }
+  if (n.Has("radii_m")) {
+    const YAML::Node list = n.Get("radii_m");
+    if (!list.IsSequence() || list.size() == 0)
+      n.Fail("radii_m", "a non-empty list of capture radii in m" + KindSuffix(list));
+    for (const YAML::Node& e : list) {
+      const std::optional<double> r = PlainFiniteNumber(e);
+      if (!r || !(*r > 0 && *r <= 1e6)) n.Fail("radii_m", "radii in (0, 1e6] m");
+      u.radii_m.push_back(*r);
+    }
+  } else if (!mf.spec.navigation_solution.recovery) {
+    n.Missing("radii_m", "capture radii in m (the mission has no recovery point)");
+  }
+  n.Finish(keys);
+  return u;
+}
+
 endurance::Uncertainty ReadUncertainty(Map& r, const fs::path& study_path, double route_m) {
   Map m = r.Sub("uncertainty");
   const std::vector<std::string> keys = {"seed", "samples", "full_samples", "sobol", "capacity_kWh",
-      "capacity_fraction", "temperature_factor", "hotel_W", "water_density_kgpm3", "legs", "identified"};
+      "capacity_fraction", "temperature_factor", "hotel_W", "water_density_kgpm3", "legs", "identified",
+      "navigation"};
   m.RejectUnknown(keys);
   endurance::Uncertainty u;
   if (auto x = m.OptionalNumber("seed", 0, 9007199254740992.0, false, "a whole number >= 0")) {
@@ -522,6 +570,7 @@ endurance::Uncertainty ReadUncertainty(Map& r, const fs::path& study_path, doubl
     id.Finish({"from", "parameters"});
     u.identified = ip;
   }
+  if (m.Has("navigation")) u.navigation = ReadNavigation(m, study_path, u.seed);
   m.Finish(keys);
   return u;
 }

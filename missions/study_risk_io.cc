@@ -42,9 +42,65 @@ json LawJson(const std::optional<Distribution>& d) {
 
 std::string Cell(double x) { return std::isfinite(x) ? fmt::format("{}", x) : ""; }
 
+json NavigationJson(const NavigationRisk& n) {
+  auto within = [](const std::vector<WithinRadius>& list) {
+    json out = json::array();
+    for (const WithinRadius& w : list)
+      out.push_back({{"radius_m", Num(w.radius_m)}, {"hits", w.hits}, {"worlds", w.worlds},
+          {"p", Num(w.p)}, {"wilson95_lo", Num(w.interval.lo)}, {"wilson95_hi", Num(w.interval.hi)}});
+    return out;
+  };
+  json scenarios = json::array();
+  for (const NavigationScenario& s : n.scenarios) {
+    json js = {{"name", s.name}, {"fixes", s.fixes}, {"mean_error_m", Num(s.mean_error_m)},
+        {"error_m", QuantilesJson(s.error_m, 1)}, {"max_error_m", Num(s.max_error_m)},
+        {"mean_fixes", Num(s.mean_fixes)}, {"within", within(s.within)}};
+    if (!s.captured.empty()) {
+      js["end_to_recovery_p50_m"] = Est(s.end_to_recovery_p50_m);
+      js["captured"] = within(s.captured);
+    }
+    scenarios.push_back(js);
+  }
+  return {{"mission", n.spec.mission}, {"mission_name", n.mission_name}, {"samples", n.spec.samples},
+      {"seed", n.spec.seed}, {"radii_m", n.spec.radii_m}, {"flight_ok", n.flight_ok},
+      {"flight_stop_reason", n.flight_stop_reason}, {"track_ticks", n.track_ticks},
+      {"track_length_km", Num(n.track_length_m / 1e3)},
+      {"track_duration_h", Num(n.track_duration_s / 3600)},
+      {"flight_end_to_recovery_m", Num(n.flight_end_to_recovery_m)}, {"scenarios", scenarios}};
+}
+
 }  // namespace
 
-std::string RiskJson(const StudyFile& file, const RiskResult& risk) {
+std::string NavigationSamplesCsv(const NavigationRisk& n) {
+  const bool fixes = n.scenarios.size() > 1;
+  const bool recovery = !n.scenarios.empty() && !n.scenarios[0].end_to_recovery_m.empty();
+  std::string csv =
+      "sample,seed,heading_bias_deg,heading_drift_degph,dvl_scale_error_pct,dvl_misalignment_deg,"
+      "dr_error_m,dr_error_north_m,dr_error_east_m,dr_max_error_m";
+  if (recovery) csv += ",dr_end_to_recovery_m";
+  if (fixes) csv += ",fix_error_m,fix_error_north_m,fix_error_east_m,fix_max_error_m,fix_count";
+  if (fixes && recovery) csv += ",fix_end_to_recovery_m";
+  csv += "\n";
+  for (std::size_t j = 0; j < n.seeds.size() && !n.scenarios.empty(); ++j) {
+    const SensorErrors& e = n.errors[j];
+    const NavigationReplay& d = n.scenarios[0].worlds[j];
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{}", j, n.seeds[j],
+        Cell(e.heading_bias_rad * kDegPerRad), Cell(e.heading_drift_radps * kDegPerRad * 3600),
+        Cell(100 * e.dvl_scale_error), Cell(e.dvl_misalignment_rad * kDegPerRad), Cell(d.error_m),
+        Cell(d.error_north_m), Cell(d.error_east_m), Cell(d.max_error_m));
+    if (recovery) csv += "," + Cell(n.scenarios[0].end_to_recovery_m[j]);
+    if (fixes) {
+      const NavigationReplay& f = n.scenarios[1].worlds[j];
+      csv += fmt::format(",{},{},{},{},{}", Cell(f.error_m), Cell(f.error_north_m), Cell(f.error_east_m),
+          Cell(f.max_error_m), f.fixes);
+      if (recovery) csv += "," + Cell(n.scenarios[1].end_to_recovery_m[j]);
+    }
+    csv += "\n";
+  }
+  return csv;
+}
+
+std::string RiskJson(const StudyFile& file, const RiskResult& risk, const NavigationRisk* navigation) {
   const Uncertainty& u = *file.study.uncertainty;
   json legs = json::array();
   for (const RouteLeg& l : u.legs)
@@ -104,7 +160,8 @@ std::string RiskJson(const StudyFile& file, const RiskResult& risk) {
   }
   json j = {{"kind", "endurance_risk"}, {"study", file.study.options.name}, {"uncertainty", uncertainty},
       {"factors", factors}, {"scalars", risk.inputs.scalars}, {"evaluations", risk.evaluations},
-      {"full_flights", risk.full_flights}, {"plans", plans}};
+      {"full_flights", risk.full_flights}, {"plans", plans},
+      {"navigation", navigation ? NavigationJson(*navigation) : json(nullptr)}};
   return j.dump(2) + "\n";
 }
 
@@ -141,10 +198,11 @@ std::string RiskSamplesCsv(const RiskResult& risk, const std::vector<RiskSample>
 }
 
 void WriteRiskRun(const std::filesystem::path& dir, const StudyFile& file, const RiskResult& risk,
-    const std::vector<RiskSample>& samples) {
+    const std::vector<RiskSample>& samples, const NavigationRisk* navigation) {
   std::filesystem::create_directories(dir);
-  WriteFileAtomically(dir / "risk.json", RiskJson(file, risk));
+  WriteFileAtomically(dir / "risk.json", RiskJson(file, risk, navigation));
   WriteFileAtomically(dir / "risk_samples.csv", RiskSamplesCsv(risk, samples));
+  if (navigation) WriteFileAtomically(dir / "navigation_samples.csv", NavigationSamplesCsv(*navigation));
 }
 
 StoredRisk ReadRiskRun(const std::filesystem::path& dir) {
@@ -205,6 +263,51 @@ StoredRisk ReadRiskRun(const std::filesystem::path& dir) {
       }
     }
     r.plans.push_back(s);
+  }
+  if (j.Has("navigation") && j.Dump("navigation", -1) != "null") {
+    const JsonFields n = j.Object("navigation");
+    StoredNavigation sn;
+    sn.mission = n.Text("mission");
+    sn.mission_name = n.Text("mission_name");
+    sn.samples = n.Integer("samples");
+    sn.seed = static_cast<unsigned long long>(n.Number("seed"));
+    sn.track_length_km = n.Number("track_length_km");
+    sn.track_duration_h = n.Number("track_duration_h");
+    sn.flight_end_to_recovery_m = n.Number("flight_end_to_recovery_m");  // null: NaN
+    for (const JsonFields& sc : n.Objects("scenarios")) {
+      StoredNavigationScenario x;
+      x.name = sc.Text("name");
+      x.mean_error_m = sc.Number("mean_error_m");
+      const JsonFields e = sc.Object("error_m");
+      x.p5_m = e.Object("p5").Number("value");
+      x.p50_m = e.Object("p50").Number("value");
+      x.p95_m = e.Object("p95").Number("value");
+      x.p50_error_m = e.Object("p50").Number("error");
+      x.p95_error_m = e.Object("p95").Number("error");
+      x.max_m = sc.Number("max_error_m");
+      x.mean_fixes = sc.Number("mean_fixes");
+      auto within = [](const std::vector<JsonFields>& list) {
+        std::vector<StoredWithin> out;
+        for (const JsonFields& w : list) {
+          StoredWithin sw;
+          sw.radius_m = w.Number("radius_m");
+          sw.p = w.Number("p");
+          sw.lo = w.Number("wilson95_lo");
+          sw.hi = w.Number("wilson95_hi");
+          sw.hits = w.Integer("hits");
+          sw.worlds = w.Integer("worlds");
+          out.push_back(sw);
+        }
+        return out;
+      };
+      x.within = within(sc.Objects("within"));
+      if (sc.Has("captured")) {
+        x.captured = within(sc.Objects("captured"));
+        x.end_to_recovery_p50_m = sc.Object("end_to_recovery_p50_m").Number("value");
+      }
+      sn.scenarios.push_back(x);
+    }
+    r.navigation = sn;
   }
   return r;
 }

@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "endurance/chance_plan.h"
+#include "endurance/navigation_risk.h"
 #include "endurance/risk.h"
 #include "missions/study_reader.h"
 
@@ -16,7 +18,19 @@ namespace simauv {
 /// risk.json's text: the uncertainty as run and each plan's figures (SI converted to the file
 /// units named in the keys: km, kWh), no wall times, so the same study writes the same bytes
 /// whatever the number of threads or processes.
-std::string RiskJson(const StudyFile& file, const endurance::RiskResult& risk);
+/// With `navigation` (the study's navigation worlds, endurance/navigation_risk.h) it also holds
+/// `navigation`: the mission, the flown track, per scenario the return error's quantiles,
+/// P(return error <= r) and, with a recovery point, P(end to it <= r) (`captured`), each with
+/// its 95 % Wilson interval per radius.
+std::string RiskJson(const StudyFile& file, const endurance::RiskResult& risk,
+    const endurance::NavigationRisk* navigation = nullptr);
+
+/// navigation_samples.csv's text: one row per world: `sample, seed`, the drawn constant errors
+/// (`heading_bias_deg, heading_drift_degph, dvl_scale_error_pct, dvl_misalignment_deg`), then per
+/// scenario its return error (m, north and east) and fixes: `dr_error_m, dr_error_north_m,
+/// dr_error_east_m, dr_max_error_m` (`dr_end_to_recovery_m` with a recovery point), and with
+/// fixes the same with `fix_` and `fix_count`.
+std::string NavigationSamplesCsv(const endurance::NavigationRisk& navigation);
 
 /// risk_samples.csv's text: one row per plan and Monte Carlo sample (Saltelli's extra
 /// matrices are not written): `case, sample, feasible, range_km, route_energy_kWh, usable_kWh,
@@ -25,9 +39,11 @@ std::string RiskJson(const StudyFile& file, const endurance::RiskResult& risk);
 std::string RiskSamplesCsv(
     const endurance::RiskResult& risk, const std::vector<endurance::RiskSample>& samples);
 
-/// Writes dir/risk.json and dir/risk_samples.csv atomically.
+/// Writes dir/risk.json and dir/risk_samples.csv atomically (and dir/navigation_samples.csv
+/// with `navigation`).
 void WriteRiskRun(const std::filesystem::path& dir, const StudyFile& file,
-    const endurance::RiskResult& risk, const std::vector<endurance::RiskSample>& samples);
+    const endurance::RiskResult& risk, const std::vector<endurance::RiskSample>& samples,
+    const endurance::NavigationRisk* navigation = nullptr);
 
 /// One factor of a plan's sensitivity ranking as read back (NaN where the study did not
 /// estimate it: the Sobol indices need `sobol: true`).
@@ -57,10 +73,38 @@ struct StoredRiskPlan {
   std::vector<StoredSensitivity> sensitivity;  ///< in the ranking's order
 };
 
+/// P(return error <= radius) as read back.
+struct StoredWithin {
+  double radius_m = 0, p = 0, lo = 0, hi = 0;
+  long hits = 0, worlds = 0;
+};
+
+/// One navigation scenario of risk.json as read back (m).
+struct StoredNavigationScenario {
+  std::string name;
+  double mean_error_m = 0, p5_m = 0, p50_m = 0, p95_m = 0, max_m = 0;
+  double p50_error_m = 0, p95_error_m = 0;
+  double mean_fixes = 0;
+  std::vector<StoredWithin> within;
+  double end_to_recovery_p50_m = NAN;  ///< with a recovery point
+  std::vector<StoredWithin> captured;  ///< with a recovery point: P(end to it <= r)
+};
+
+/// risk.json's `navigation` as read back.
+struct StoredNavigation {
+  std::string mission, mission_name;
+  int samples = 0;
+  unsigned long long seed = 0;
+  double track_length_km = 0, track_duration_h = 0;
+  double flight_end_to_recovery_m = NAN;
+  std::vector<StoredNavigationScenario> scenarios;
+};
+
 struct StoredRisk {
   int samples = 0;
   unsigned long long seed = 0;
   std::vector<StoredRiskPlan> plans;
+  std::optional<StoredNavigation> navigation;
 };
 
 /// Reads dir/risk.json; nullopt-like empty (no plans) when the run has none.

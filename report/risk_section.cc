@@ -158,6 +158,12 @@ std::vector<std::pair<std::string, std::string>> RiskFacts(
               "P(reserve kept) {} of {} full missions at {:.2f} m/s; quick model {} on {} samples",
               Percent(p.full_p_reserve_kept, p.full_p_reserve_kept_error), p.full_samples, p.stw_mps,
               Percent(p.p_reserve_kept, p.p_reserve_kept_error), p.samples)});
+  if (run.risk.navigation)
+    for (const StoredNavigationScenario& sc : run.risk.navigation->scenarios)
+      for (const StoredWithin& w : sc.within)
+        facts.push_back({fmt::format("risk: return error <= {} m ({})", w.radius_m, sc.name),
+            fmt::format("{:.1f} % (95 % Wilson {:.1f}-{:.1f} %; {} worlds, P50 return error {} m)",
+                100 * w.p, 100 * w.lo, 100 * w.hi, w.worlds, Num(sc.p50_m, 1))});
   return facts;
 }
 
@@ -464,6 +470,41 @@ void RiskSection(const SectionContext& ctx, const RiskRun& run, double route_km,
           PlusMinus(s.sobol_total, s.sobol_total_error, 3), fmt::format("{:+.3f}", s.spearman)});
     ctx.page->Heading(3, fmt::format("Sensitivity at {:.2f} m/s ({})", focus->stw_mps, focus->label));
     ctx.page->Table({"input", "Sobol S1", "Sobol ST", "Spearman rho"}, rows);
+  }
+
+  // --- Navigation: back to the recovery point ---------------------------------------------
+  if (run.risk.navigation) {
+    const StoredNavigation& n = *run.risk.navigation;
+    ctx.page->Heading(3, "Navigation: the return error at the recovery point");
+    ctx.page->Paragraph(fmt::format(
+        "{} worlds of the instruments' errors (sensors.yaml; world j has navigation seed {} + j), the "
+        "navigation filter replayed over {} flown once on the truth ({:.1f} km, {:.1f} h; its true end "
+        "{} m from the recovery point). The return error is the estimated minus the true position "
+        "at the end: a vehicle homing on its estimate comes back that far off. Steering on its "
+        "estimate, the vehicle's true end is the flight's less the return error (the last "
+        "waypoint's acceptance radius included). Probabilities with their 95 % Wilson interval.",
+        n.samples, n.seed, n.mission_name, n.track_length_km, n.track_duration_h,
+        Num(n.flight_end_to_recovery_m, 1)));
+    std::vector<std::vector<std::string>> rows;
+    for (const StoredNavigationScenario& sc : n.scenarios) {
+      std::string within;
+      for (const StoredWithin& w : sc.within)
+        within += fmt::format("{}{} m: {:.1f} % ({:.1f}-{:.1f} %)", within.empty() ? "" : "; ",
+            w.radius_m, 100 * w.p, 100 * w.lo, 100 * w.hi);
+      std::string captured;
+      for (const StoredWithin& w : sc.captured)
+        captured += fmt::format("{}{} m: {:.1f} % ({:.1f}-{:.1f} %)", captured.empty() ? "" : "; ",
+            w.radius_m, 100 * w.p, 100 * w.lo, 100 * w.hi);
+      rows.push_back({sc.name, Num(sc.mean_error_m, 1), Num(sc.p5_m, 1),
+          PlusMinus(sc.p50_m, sc.p50_error_m, 1), PlusMinus(sc.p95_m, sc.p95_error_m, 1),
+          Num(sc.max_m, 1), Num(sc.mean_fixes, 0), within,
+          captured.empty() ? "-"
+                           : fmt::format("P50 {} m; {}", Num(sc.end_to_recovery_p50_m, 1), captured)});
+    }
+    ctx.page->Table(
+        {"navigation", "mean (m)", "P5 (m)", "P50 (m)", "P95 (m)", "max (m)", "fixes",
+            "P(return error <= r)", "steering on the estimate: end to the recovery point, P(<= r)"},
+        rows);
   }
 }
 

@@ -1,6 +1,6 @@
 // The study reader's uncertainty section (issue 16): the shipped risk study, the identified
-// parameters read with their correlation from an identification's report.json, and one
-// located message per kind of bad input.
+// parameters read with their correlation from an identification's report.json, the navigation
+// worlds' mission (issue 17), and one located message per kind of bad input.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -98,6 +98,55 @@ TEST(StudyReaderUncertainty, BadInputNamesFileLineKeyAndExpectation) {
           "identified:", "uncertainty.identified.parameters", "'Zw' is not one"},
       {"{from: ident}", "{from: nowhere}", "identified:", "uncertainty.identified.from", "report.json"},
       {"seed: 9", "sed: 9", "sed: 9", "uncertainty.sed", "did you mean 'seed'"},
+  };
+  for (const Case& c : cases) {
+    const std::string text = Replace(good, c.from, c.to);
+    const fs::path file = dir.Write("bad.yaml", text);
+    ExpectError(file, LineOf(text, c.line_of), c.key, c.expected);
+  }
+}
+
+// The shipped Alert study: its navigation mission, worlds, seed and radii.
+TEST(StudyReaderUncertainty, ShippedAlertStudyNamesItsNavigationMission) {
+  const fs::path folder = fs::path(SIMAUV_DATA_DIR).parent_path() / "missions" / "theseus";
+  const StudyFile sf = ReadStudy(folder / "alert_risk_study.yaml");
+  ASSERT_TRUE(sf.study.uncertainty && sf.study.uncertainty->navigation);
+  const endurance::NavigationUncertainty& n = *sf.study.uncertainty->navigation;
+  EXPECT_EQ(fs::path(n.mission).filename(), "alert_1996_navigation.yaml");
+  EXPECT_TRUE(fs::exists(n.mission));
+  EXPECT_EQ(n.samples, 1000);
+  EXPECT_EQ(n.seed, 1u);
+  EXPECT_EQ(n.radii_m, (std::vector<double>{10, 1}));
+}
+
+TEST(StudyReaderUncertainty, BadNavigationNamesTheKey) {
+  ScratchFolder dir;
+  const fs::path folder = fs::path(SIMAUV_DATA_DIR).parent_path() / "missions" / "theseus";
+  const std::string mission = (folder / "alert_1996_navigation.yaml").string();
+  const std::string truth = (folder / "alert_1996.yaml").string();
+  const std::string good = std::string(R"(name: nav
+vehicle: theseus
+route_length_km: 300
+uncertainty:
+  navigation:
+    mission: )") + mission +
+                           R"(
+    samples: 20
+    radii_m: [10, 1]
+)";
+  const StudyFile sf = ReadStudy(dir.Write("nav.yaml", good));
+  ASSERT_TRUE(sf.study.uncertainty->navigation);
+  EXPECT_EQ(sf.study.uncertainty->navigation->seed, 1u);  // the uncertainty's seed by default
+  struct Case {
+    std::string from, to, line_of, key, expected;
+  };
+  const Case cases[] = {
+      {"samples: 20", "samples: 0", "samples: 0", "uncertainty.navigation.samples", "a whole number"},
+      {"radii_m: [10, 1]", "radii_m: [10, -1]", "radii_m", "uncertainty.navigation.radii_m", "radii in"},
+      {"radii_m: [10, 1]", "radius_m: 10", "radius_m", "uncertainty.navigation.radius_m",
+          "did you mean"},
+      {mission, truth, "mission:", "uncertainty.navigation.mission", "navigation_solution: estimated"},
+      {mission, "nowhere.yaml", "mission:", "uncertainty.navigation.mission", "a mission file"},
   };
   for (const Case& c : cases) {
     const std::string text = Replace(good, c.from, c.to);
