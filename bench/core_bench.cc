@@ -33,6 +33,16 @@ void BM_RightHandSide(benchmark::State& state) {
 }
 BENCHMARK(BM_RightHandSide);
 
+// One exact Jacobian (the right-hand side on dual numbers): compare with 34 right-hand sides.
+void BM_ExactJacobian(benchmark::State& state) {
+  const simauv::Vehicle& v = Theseus();
+  simauv::Environment env;
+  simauv::TrimOptions o;
+  const simauv::TrimResult r = simauv::SolveTrim(v, env, o);
+  for (auto _ : state) benchmark::DoNotOptimize(simauv::StateJacobian(v, env, r.state, r.command));
+}
+BENCHMARK(BM_ExactJacobian)->Unit(benchmark::kMicrosecond);
+
 void BM_TrimSolve(benchmark::State& state) {
   const simauv::Vehicle& v = Theseus();
   simauv::Environment env;
@@ -73,17 +83,23 @@ void BM_AlertMission(benchmark::State& state) {
   simauv::ControllerGains gains = simauv::ReadControllerGains(mf.vehicle_folder, v);
   mf.controller.ApplyTo(&gains);
   simauv::MissionResult res;
-  for (auto _ : state) res = simauv::RunMission(v, gains, mf.spec, mf.integrator);
+  simauv::IntegratorOptions options = mf.integrator;
+  options.jacobian = static_cast<simauv::JacobianMethod>(state.range(0));
+  state.SetLabel(simauv::JacobianMethodName(options.jacobian));
+  for (auto _ : state) res = simauv::RunMission(v, gains, mf.spec, options);
   const double t_end = res.samples.empty() ? 0.0 : res.samples.back().t_s;
   state.counters["sim_h"] = t_end / 3600;
   state.counters["cvode_steps"] = static_cast<double>(res.stats.steps);
   state.counters["rhs_evals"] = static_cast<double>(res.stats.rhs_evals);
   state.counters["jacobians"] = static_cast<double>(res.stats.jacobian_evals);
+  state.counters["jacobian_rhs_evals"] = static_cast<double>(res.stats.jacobian_rhs_evals);
+  state.counters["newton_fails"] = static_cast<double>(res.stats.convergence_fails);
   state.counters["ticks"] = static_cast<double>(res.controller_ticks);
   state.counters["sim_s_per_wall_s"] =
       benchmark::Counter(t_end * state.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_AlertMission)->Unit(benchmark::kSecond)->Iterations(3);
+// Argument: the Jacobian (0 CVODE's differences, 1 exact on dual numbers).
+BENCHMARK(BM_AlertMission)->Unit(benchmark::kSecond)->Iterations(3)->Arg(0)->Arg(1);
 
 // bench/missions/remus100_depth_heading_1000s.yaml: 1000 s of REMUS 100 depth and heading
 // steps under its 10 Hz control computer, fast fins (15 rad/s) on a 1.6 m vehicle (issue 13:
@@ -108,9 +124,15 @@ void BM_RemusManoeuvre(benchmark::State& state) {
   }
   mf.controller.ApplyTo(&gains);
   simauv::MissionResult res;
-  for (auto _ : state) res = simauv::RunMission(v, gains, mf.spec, mf.integrator);
+  simauv::IntegratorOptions options = mf.integrator;
+  options.jacobian = static_cast<simauv::JacobianMethod>(state.range(0));
+  state.SetLabel(simauv::JacobianMethodName(options.jacobian));
+  for (auto _ : state) res = simauv::RunMission(v, gains, mf.spec, options);
   const double t_end = res.samples.empty() ? 0.0 : res.samples.back().t_s;
   state.counters["sim_s"] = t_end;
+  state.counters["jacobians"] = static_cast<double>(res.stats.jacobian_evals);
+  state.counters["jacobian_rhs_evals"] = static_cast<double>(res.stats.jacobian_rhs_evals);
+  state.counters["newton_fails"] = static_cast<double>(res.stats.convergence_fails);
   state.counters["cvode_steps"] = static_cast<double>(res.stats.steps);
   state.counters["error_test_fails"] = static_cast<double>(res.stats.error_test_fails);
   state.counters["linear_setups"] = static_cast<double>(res.stats.linear_setups);
@@ -119,7 +141,7 @@ void BM_RemusManoeuvre(benchmark::State& state) {
   state.counters["sim_s_per_wall_s"] =
       benchmark::Counter(t_end * state.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_RemusManoeuvre)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RemusManoeuvre)->Unit(benchmark::kMillisecond)->Arg(0)->Arg(1);
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/battery.h"
@@ -76,12 +77,17 @@ Vec6T<T> PropellerWrench(
 
 /// What the right-hand side needs that changes only with the tank fills, the payload and
 /// the water density: the combined mass, the added mass M_A and the factored generalised
-/// mass matrix M = M_RB + M_A.  An integrator keeps one while the tanks stand still.
+/// mass matrix M = M_RB + M_A; with them the planes' constants (their unit normals and
+/// command limits, libm calls on fixed numbers).  An integrator keeps one while the tanks
+/// stand still, and while they move rebuilds only the mass part (MassModelAt with a model
+/// of the same vehicle and water).
 template <typename T>
 struct MassModel {
   MassProperties<T> mp;
   Mat6T<T> MA;
-  Eigen::PartialPivLU<Mat6T<T>> lu;  ///< of M_RB + M_A
+  Eigen::PartialPivLU<Mat6T<T>> lu;                      ///< of M_RB + M_A
+  std::array<Vec3, kMaxPlanes> plane_normal{};           ///< PlaneNormal of each plane
+  std::array<double, kMaxPlanes> plane_command_limit{};  ///< PlaneCommandLimit of each plane
 };
 
 /// The payload mass the right-hand side uses for a command (< 0: the vehicle file's).
@@ -90,13 +96,27 @@ double PayloadOf(const VehicleT<T>& v, const ActuatorCommand& cmd) {
   return cmd.payload_kg >= 0 ? cmd.payload_kg : v.mass.payload_kg;
 }
 
+/// Rebuilds the mass part of *mm (combined mass, factored mass matrix) at these tank fills
+/// and payload, keeping its added mass and planes' constants: *mm must be a model of the
+/// same vehicle in the same water (they are the same numbers computed the same way).
+template <typename T>
+void UpdateMassModel(
+    MassModel<T>* mm, const VehicleT<T>& v, const T& fore_kg, const T& aft_kg, double payload_kg) {
+  mm->mp = CombinedMass<T>(v, fore_kg, aft_kg, payload_kg);
+  mm->lu.compute(RigidBodyMassMatrix<T>(mm->mp) + mm->MA);
+}
+
 template <typename T>
 MassModel<T> MassModelAt(
     const VehicleT<T>& v, double rho, const T& fore_kg, const T& aft_kg, double payload_kg) {
   MassModel<T> mm;
-  mm.mp = CombinedMass<T>(v, fore_kg, aft_kg, payload_kg);
   mm.MA = AddedMassMatrix<T>(v.hull, rho);
-  mm.lu.compute(RigidBodyMassMatrix<T>(mm.mp) + mm.MA);
+  const int np = std::min(static_cast<int>(v.planes.size()), kMaxPlanes);
+  for (int i = 0; i < np; ++i) {
+    mm.plane_normal[i] = PlaneNormal(v.planes[i].dihedral_rad);
+    mm.plane_command_limit[i] = PlaneCommandLimit(v.planes[i]);
+  }
+  UpdateMassModel<T>(&mm, v, fore_kg, aft_kg, payload_kg);
   return mm;
 }
 
@@ -126,7 +146,7 @@ StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env,
   // every factor is exactly 1 and nothing is multiplied.
   const T depth = x(I::kDown);
   for (int i = 0; i < np; ++i) {
-    const Vec6T<T> f = PlaneWrench<T>(v.planes[i], x(I::kDelta + i), nu, rho);
+    const Vec6T<T> f = PlaneWrench<T>(v.planes[i], mass.plane_normal[i], x(I::kDelta + i), nu, rho);
     const T immersion = PlaneImmersion<T>(v.planes[i], depth, down_B);
     if (immersion < 1.0) {
       o.tau_planes += immersion * f;
@@ -166,8 +186,8 @@ StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env,
   // Actuators.
   for (int i = 0; i < np; ++i) {
     xd(I::kDelta + i) = x(I::kDeltaDot + i);
-    xd(I::kDeltaDot + i) =
-        PlaneAcceleration<T>(v.planes[i], cmd.plane_rad[i], x(I::kDelta + i), x(I::kDeltaDot + i));
+    xd(I::kDeltaDot + i) = PlaneAcceleration<T>(v.planes[i], mass.plane_command_limit[i],
+        cmd.plane_rad[i], x(I::kDelta + i), x(I::kDeltaDot + i));
   }
   const PropulsionT<T>& pr = v.propulsion;
   xd(I::kPropN) = x(I::kPropNDot);

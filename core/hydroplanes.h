@@ -48,7 +48,9 @@ void PlaneCoefficients(const PlaneT<T>& plane, const T& alpha, T* cl, T* cd) {
   using std::cos;
   using std::sin;
   using std::tanh;
-  const double turns = std::round(PlaneScalar(alpha) / M_PI);
+  // round(q) is 0 exactly when |q| < 0.5: the libm call only for a reversed flow.
+  const double q_turns = PlaneScalar(alpha) / M_PI;
+  const double turns = std::abs(q_turns) < 0.5 ? 0.0 : std::round(q_turns);
   const T a = turns == 0.0 ? alpha : T(alpha - turns * M_PI);
   const double a1 = plane.stall_rad, a2 = PlateTakeoverAngle(plane.stall_rad);
   const double a_abs = std::abs(PlaneScalar(a));
@@ -83,12 +85,14 @@ void PlaneCoefficients(const PlaneT<T>& plane, const T& alpha, T* cl, T* cd) {
 /// plane in the plane's chord-normal plane (x_B, n); its spanwise part is neglected.  Lift
 /// acts at right angles to that flow, drag along it, in any direction of the flow: ahead,
 /// astern or broadside.
+/// `normal` is PlaneNormal(plane.dihedral_rad), which an integrator computes once per plane.
 template <typename T>
-Vec6T<T> PlaneWrench(const PlaneT<T>& plane, const T& delta, const Vec6T<T>& nu, double rho) {
+Vec6T<T> PlaneWrench(
+    const PlaneT<T>& plane, const Vec3& normal, const T& delta, const Vec6T<T>& nu, double rho) {
   using std::atan2;
   using std::sqrt;
   const Vec3T<T> r = plane.position_m.template cast<T>();
-  const Vec3T<T> n = PlaneNormal(plane.dihedral_rad).template cast<T>();
+  const Vec3T<T> n = normal.template cast<T>();
   const Vec3T<T> v_plane = nu.template head<3>() + nu.template tail<3>().cross(r);
   const T va = v_plane(0);       // axial speed of the plane through the water
   const T vn = -v_plane.dot(n);  // water's velocity along +n relative to the plane
@@ -108,9 +112,20 @@ Vec6T<T> PlaneWrench(const PlaneT<T>& plane, const T& delta, const Vec6T<T>& nu,
   return out;
 }
 
+template <typename T>
+Vec6T<T> PlaneWrench(const PlaneT<T>& plane, const T& delta, const Vec6T<T>& nu, double rho) {
+  return PlaneWrench<T>(plane, PlaneNormal(plane.dihedral_rad), delta, nu, rho);
+}
+
 /// Overshoot of a second-order step response with damping ratio zeta (0 when zeta >= 1).
 inline double SecondOrderOvershoot(double zeta) {
   return zeta >= 1.0 ? 0.0 : std::exp(-zeta * M_PI / std::sqrt(1.0 - zeta * zeta));
+}
+
+/// The clamp of the plane's command: max_deflection / (1 + overshoot) (rad).
+template <typename T>
+double PlaneCommandLimit(const PlaneT<T>& plane) {
+  return plane.max_deflection_rad / (1.0 + SecondOrderOvershoot(plane.damping_ratio));
 }
 
 /// Second derivative of a plane's deflection.  For small signals this is exactly
@@ -119,16 +134,22 @@ inline double SecondOrderOvershoot(double zeta) {
 /// deflection rate never exceeds its limit; the command is clamped to max_deflection / (1 +
 /// overshoot) so the response never passes the stop.  Smooth, so implicit integrators and
 /// Jets see no switching.
+/// `lim` is PlaneCommandLimit(plane), which an integrator computes once per plane.
 template <typename T>
-T PlaneAcceleration(const PlaneT<T>& plane, double command_rad, const T& delta, const T& delta_dot) {
+T PlaneAcceleration(
+    const PlaneT<T>& plane, double lim, double command_rad, const T& delta, const T& delta_dot) {
   using std::tanh;
-  const double lim = plane.max_deflection_rad / (1.0 + SecondOrderOvershoot(plane.damping_ratio));
   const double cmd = std::clamp(command_rad, -lim, lim);
   const double wn = plane.natural_frequency_radps, zeta = plane.damping_ratio;
   const double rate = plane.max_rate_radps;
   const T rate_wanted = (wn / (2.0 * zeta)) * (cmd - delta);
   const T rate_target = rate * tanh(rate_wanted / rate);
   return 2.0 * zeta * wn * (rate_target - delta_dot);
+}
+
+template <typename T>
+T PlaneAcceleration(const PlaneT<T>& plane, double command_rad, const T& delta, const T& delta_dot) {
+  return PlaneAcceleration<T>(plane, PlaneCommandLimit(plane), command_rad, delta, delta_dot);
 }
 
 }  // namespace simauv

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 #include "core/bseries_table.h"
 
@@ -25,6 +26,27 @@ T BSeriesPolynomial(
   return sum;
 }
 
+/// The polynomial as a cubic in J for a fixed screw: c[k] sums the terms with J^k (each
+/// term's constant times its powers of area ratio, blade count and P/D).  The same sum as
+/// BSeriesPolynomial, regrouped, so equal to it to rounding (tests/core/propeller_test.cc).
+template <typename T, std::size_t N>
+std::array<T, 4> BSeriesCubic(
+    const std::array<bseries::Term, N>& terms, const T& pd, double area_ratio, int blades) {
+  T pd2 = pd * pd, pd3 = pd2 * pd;
+  std::array<T, 7> pp{T(1.0), pd, pd2, pd3, pd3 * pd, pd3 * pd2, pd3 * pd3};
+  std::array<double, 3> ap{1.0, area_ratio, area_ratio * area_ratio};
+  std::array<double, 3> zp{1.0, double(blades), double(blades) * blades};
+  std::array<T, 4> c{T(0.0), T(0.0), T(0.0), T(0.0)};
+  for (const bseries::Term& term : terms) c[term.s] += term.c * ap[term.u] * zp[term.v] * pp[term.t];
+  return c;
+}
+
+/// KT's and KQ's cubics in J of one screw.
+template <typename T>
+struct BSeriesCubics {
+  std::array<T, 4> kt, kq;
+};
+
 /// Open-water characteristics of one B-series screw (the four geometric numbers).
 template <typename T>
 struct BSeriesScrew {
@@ -32,8 +54,33 @@ struct BSeriesScrew {
   double area_ratio;
   int blades;
 
-  T KT(const T& J) const { return BSeriesPolynomial(bseries::kKT, J, pitch_ratio, area_ratio, blades); }
-  T KQ(const T& J) const { return BSeriesPolynomial(bseries::kKQ, J, pitch_ratio, area_ratio, blades); }
+  /// The cubics of this screw.  A double screw is asked again and again by the integrator
+  /// with the same numbers: the last one's are remembered (per thread); a Jet's pitch ratio
+  /// carries derivatives, so its cubics are formed at each call.
+  BSeriesCubics<T> Cubics() const {
+    if constexpr (std::is_same_v<T, double>) {
+      thread_local double last_pd = -1, last_ae = -1;
+      thread_local int last_z = -1;
+      thread_local BSeriesCubics<double> last;
+      if (!(pitch_ratio == last_pd && area_ratio == last_ae && blades == last_z)) {
+        last = {BSeriesCubic(bseries::kKT, pitch_ratio, area_ratio, blades),
+            BSeriesCubic(bseries::kKQ, pitch_ratio, area_ratio, blades)};
+        last_pd = pitch_ratio;
+        last_ae = area_ratio;
+        last_z = blades;
+      }
+      return last;
+    } else {
+      return {BSeriesCubic(bseries::kKT, pitch_ratio, area_ratio, blades),
+          BSeriesCubic(bseries::kKQ, pitch_ratio, area_ratio, blades)};
+    }
+  }
+  static T Horner(const std::array<T, 4>& c, const T& J) {
+    return ((c[3] * J + c[2]) * J + c[1]) * J + c[0];
+  }
+
+  T KT(const T& J) const { return Horner(Cubics().kt, J); }
+  T KQ(const T& J) const { return Horner(Cubics().kq, J); }
 
   /// dKT/dJ and dKQ/dJ by the polynomial's own derivative (a central difference of a cubic in
   /// J with step 1e-4 is exact to rounding; the polynomial is cubic in J).

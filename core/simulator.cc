@@ -1,10 +1,13 @@
 // CVODE integration of the vehicle dynamics.
 #include "core/simulator.h"
 
+#include "core/dual.h"
+
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <cvode/cvode_ls.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <Eigen/LU>
@@ -12,9 +15,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace simauv {
+
+const char* JacobianMethodName(JacobianMethod m) {
+  return m == JacobianMethod::kExact ? "exact" : "differences";
+}
 
 bool IntegratorOptions::IsValid(std::string* why) const {
   auto fail = [&](const std::string& s) {
@@ -45,13 +53,36 @@ struct MassCache {
 
   const MassModel<double>& At(const Vehicle& v, double rho, double fore, double aft, double payload) {
     if (!valid || fore != fore_kg || aft != aft_kg || payload != payload_kg) {
-      model = MassModelAt<double>(v, rho, fore, aft, payload);
+      // The added mass and the planes' constants depend on neither: kept (bit for bit the
+      // same numbers), the combined mass and the factors rebuilt.
+      if (valid) {
+        UpdateMassModel<double>(&model, v, fore, aft, payload);
+      } else {
+        model = MassModelAt<double>(v, rho, fore, aft, payload);
+      }
       fore_kg = fore;
       aft_kg = aft;
       payload_kg = payload;
       valid = true;
     }
     return model;
+  }
+};
+
+// The exact Jacobian's inputs: the vehicle with its refittable parameters as dual numbers
+// (a constant conversion, kept until the vehicle changes).
+using JacobianDual = Dual<StateIndex::kSize>;
+
+struct DualVehicleCache {
+  bool valid = false;
+  VehicleT<JacobianDual> vehicle;
+
+  const VehicleT<JacobianDual>& Of(const Vehicle& v) {
+    if (!valid) {
+      vehicle = v.Cast<JacobianDual>();
+      valid = true;
+    }
+    return vehicle;
   }
 };
 
@@ -67,6 +98,7 @@ struct Integrator::Impl {
   std::string last_error;
   bool initialised = false;
   MassCache mass;
+  DualVehicleCache dual;
 
   ~Impl() {
     if (mem) CVodeFree(&mem);
@@ -85,6 +117,7 @@ struct RhsData {
   const Environment* env;
   const ActuatorCommand* command;
   MassCache* mass;
+  DualVehicleCache* dual;
 };
 
 int Rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
@@ -101,6 +134,41 @@ int Rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
   if (!xd.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
   Eigen::Map<StateVector<double>>(N_VGetArrayPointer(ydot)) = xd;
   return 0;
+}
+
+// The exact Jacobian J = df/dx (CVodeSetJacFn): the same right-hand side as Rhs, evaluated
+// once on dual numbers seeded with the identity (x_i = y_i + eps_i), so column j of J is
+// the eps_j part of f.  The tank fills are duals too, so the mass model's dependence on
+// them is differentiated with the rest.  The saturations and branches (tank rate limits,
+// |.|, the free surface) take the derivative of the branch the state is on, as the
+// integrator's right-hand side does; tests/core/simulator_test.cc compares it with central
+// differences.
+// Column-major into J (34 x 34); false if an entry is not finite.
+bool JacobianInto(const VehicleT<JacobianDual>& v, const Vehicle& vd, const Environment& env_t,
+    const double* y, const ActuatorCommand& cmd, double* J) {
+  using I = StateIndex;
+  StateVector<JacobianDual> x;
+  for (int i = 0; i < I::kSize; ++i) x(i) = JacobianDual::Variable(y[i], i);
+  const EnvironmentT<JacobianDual> env = env_t.Cast<JacobianDual>();
+  const MassModel<JacobianDual> mm =
+      MassModelAt<JacobianDual>(v, env_t.rho_kgpm3, x(I::kFore), x(I::kAft), PayloadOf(vd, cmd));
+  const StateVector<JacobianDual> f = StateDerivative<JacobianDual>(v, env, x, cmd, mm);
+  for (int i = 0; i < I::kSize; ++i) {
+    if (!isfinite(f(i))) return false;
+    for (int j = 0; j < I::kSize; ++j) J[j * I::kSize + i] = f(i).v(j);
+  }
+  return true;
+}
+
+int ExactJacobian(
+    realtype t, N_Vector y, N_Vector, SUNMatrix jac, void* user_data, N_Vector, N_Vector, N_Vector) {
+  const auto* d = static_cast<const RhsData*>(user_data);
+  const Environment env = d->env->HasCurrentRate() ? d->env->AtTime(t) : *d->env;
+  // Not finite: recoverable, CVODE retries with a smaller step.
+  return JacobianInto(d->dual->Of(*d->vehicle), *d->vehicle, env, N_VGetArrayPointer(y), *d->command,
+             SUNDenseMatrix_Data(jac))
+             ? 0
+             : 1;
 }
 
 // CVODE's Newton matrix I - gamma J is 34 x 34, stored dense: factored and solved here by a
@@ -120,10 +188,17 @@ struct FixedLu {
   // positions and the energy drive nothing, the unused plane slots are idle, each actuator
   // couples only to itself and the velocities), and so are its factors (about 300 with the
   // fill-in).  The elimination and the solves visit only the entries that are not exactly
-  // zero (a skipped term would subtract 0 and change nothing): per column, the rows of L
-  // below and of U above the diagonal.
+  // zero (a skipped term would subtract 0 and change nothing): the elimination per column,
+  // the rows of L below the diagonal.
   int l_row[n * n], l_start[n + 1];
-  int u_row[n * n], u_start[n + 1];
+  // For the solves, the factors by rows, packed: row i of L (columns k < i, increasing) and
+  // of U (columns k > i, decreasing), with U's diagonal.  A solve by rows accumulates each
+  // b_i in a register, subtracting l_ik b_k (u_ik b_k) in the same order as the column
+  // sweeps did (k up for L, down for U), so every nonzero result is bit for bit the same;
+  // the column sweeps' skip of b_k = 0 (subtracting a zero) only settles the sign of a zero.
+  int lr_col[n * n], lr_start[n + 1];
+  int ur_col[n * n], ur_start[n + 1];
+  double lr_val[n * n], ur_val[n * n], diag[n];
 
   bool Factor(const double* m) {
     std::copy(m, m + n * n, a);
@@ -156,38 +231,45 @@ struct FixedLu {
       }
     }
     l_start[n] = nl;
-    // The row swaps of later columns moved entries of L: its rows are found again.
+    // The row swaps of later columns moved entries of L: the rows are read off the factors.
     nl = 0;
     int nu = 0;
-    for (int k = 0; k < n; ++k) {
-      const double* ck = a + k * n;
-      l_start[k] = nl;
-      for (int i = k + 1; i < n; ++i)
-        if (ck[i] != 0.0) l_row[nl++] = i;
-      u_start[k] = nu;
-      for (int i = 0; i < k; ++i)
-        if (ck[i] != 0.0) u_row[nu++] = i;
+    for (int i = 0; i < n; ++i) {
+      lr_start[i] = nl;
+      for (int k = 0; k < i; ++k) {
+        const double v = a[k * n + i];
+        if (v != 0.0) {
+          lr_val[nl] = v;
+          lr_col[nl++] = k;
+        }
+      }
+      ur_start[i] = nu;
+      for (int k = n - 1; k > i; --k) {
+        const double v = a[k * n + i];
+        if (v != 0.0) {
+          ur_val[nu] = v;
+          ur_col[nu++] = k;
+        }
+      }
+      diag[i] = a[i * n + i];
     }
-    l_start[n] = nl;
-    u_start[n] = nu;
+    lr_start[n] = nl;
+    ur_start[n] = nu;
     return true;
   }
 
   void Solve(double* b) const {
     for (int k = 0; k < n; ++k)
       if (piv[k] != k) std::swap(b[k], b[piv[k]]);
-    for (int k = 0; k < n; ++k) {  // unit lower triangle, by columns
-      const double bk = b[k];
-      if (bk == 0.0) continue;
-      const double* ck = a + k * n;
-      for (int r = l_start[k]; r < l_start[k + 1]; ++r) b[l_row[r]] -= ck[l_row[r]] * bk;
+    for (int i = 0; i < n; ++i) {  // unit lower triangle
+      double acc = b[i];
+      for (int r = lr_start[i]; r < lr_start[i + 1]; ++r) acc -= lr_val[r] * b[lr_col[r]];
+      b[i] = acc;
     }
-    for (int k = n - 1; k >= 0; --k) {  // upper triangle, by columns
-      const double* ck = a + k * n;
-      b[k] /= ck[k];
-      const double bk = b[k];
-      if (bk == 0.0) continue;
-      for (int r = u_start[k]; r < u_start[k + 1]; ++r) b[u_row[r]] -= ck[u_row[r]] * bk;
+    for (int i = n - 1; i >= 0; --i) {  // upper triangle
+      double acc = b[i];
+      for (int r = ur_start[i]; r < ur_start[i + 1]; ++r) acc -= ur_val[r] * b[ur_col[r]];
+      b[i] = acc / diag[i];
     }
   }
 };
@@ -461,6 +543,7 @@ void Integrator::Reset(double t, const StateVector<double>& x) {
     impl_->A = NewFastDense(impl_->ctx);
     impl_->LS = NewFixedLu(impl_->ctx);
     CVodeSetLinearSolver(impl_->mem, impl_->LS, impl_->A);
+    if (options_.jacobian == JacobianMethod::kExact) CVodeSetJacFn(impl_->mem, ExactJacobian);
     CVodeSetErrHandlerFn(impl_->mem, ErrorHandler, &impl_->last_error);
     CVodeSetMaxStep(impl_->mem, options_.max_step_s);
     CVodeSetMaxNumSteps(impl_->mem, options_.max_steps_per_call);
@@ -479,6 +562,7 @@ void Integrator::Reset(double t, const StateVector<double>& x) {
 
 void Integrator::VehicleChanged(bool restart) {
   impl_->mass.valid = false;
+  impl_->dual.valid = false;
   if (restart && impl_->initialised) Reset(t_, x_);
 }
 
@@ -489,7 +573,7 @@ AdvanceResult Integrator::AdvanceTo(double t_end) {
     res.t_reached = t_;
     return res;
   }
-  RhsData data{&vehicle_, &env_, &command_, &impl_->mass};
+  RhsData data{&vehicle_, &env_, &command_, &impl_->mass, &impl_->dual};
   CVodeSetUserData(impl_->mem, &data);
   CVodeSetStopTime(impl_->mem, t_end);
   realtype t_out = t_;
@@ -520,8 +604,17 @@ IntegratorStats Integrator::Stats() const {
   CVodeGetNumErrTestFails(impl_->mem, &s.error_test_fails);
   CVodeGetNumNonlinSolvConvFails(impl_->mem, &s.convergence_fails);
   CVodeGetNumLinSolvSetups(impl_->mem, &s.linear_setups);
+  CVodeGetNumLinRhsEvals(impl_->mem, &s.jacobian_rhs_evals);
   CVodeGetLastStep(impl_->mem, &s.last_step_s);
   return s;
+}
+
+StateJacobianMatrix StateJacobian(const Vehicle& vehicle, const Environment& env,
+    const StateVector<double>& x, const ActuatorCommand& cmd) {
+  StateJacobianMatrix J;
+  if (!JacobianInto(vehicle.Cast<JacobianDual>(), vehicle, env, x.data(), cmd, J.data()))
+    J.setConstant(std::numeric_limits<double>::quiet_NaN());
+  return J;
 }
 
 DynamicsOutputs<double> EvaluateOutputs(const Vehicle& vehicle, const Environment& env,

@@ -12,6 +12,13 @@
 
 namespace simauv {
 
+/// How CVODE's Newton iteration gets the Jacobian df/dx of the right-hand side.
+enum class JacobianMethod {
+  kDifferences,  ///< CVODE's difference quotients: 34 right-hand sides per Jacobian
+  kExact,        ///< the templated right-hand side on dual numbers (core/dual.h): exact
+};
+const char* JacobianMethodName(JacobianMethod m);
+
 /// Integrator settings.  The absolute tolerances are per state group (units of the state).
 struct IntegratorOptions {
   double relative_tolerance = 1e-6;
@@ -23,6 +30,7 @@ struct IntegratorOptions {
   double abs_tol_energy = 1.0;     ///< J
   double max_step_s = 5.0;
   long max_steps_per_call = 100000;
+  JacobianMethod jacobian = JacobianMethod::kDifferences;
 
   bool IsValid(std::string* why) const;
 };
@@ -31,6 +39,7 @@ struct IntegratorOptions {
 struct IntegratorStats {
   long steps = 0, rhs_evals = 0, jacobian_evals = 0, nonlinear_iters = 0, error_test_fails = 0,
        convergence_fails = 0, linear_setups = 0;  ///< Newton matrix factorisations
+  long jacobian_rhs_evals = 0;  ///< right-hand sides spent on difference Jacobians (0 if exact)
   double last_step_s = 0;
 };
 
@@ -105,6 +114,14 @@ struct SimulationResult {
 SimulationResult SimulatePilot(const Vehicle& vehicle, const Environment& env,
     const StateVector<double>& x0, const PilotSchedule& schedule, double duration_s,
     double output_interval_s, const IntegratorOptions& options = {});
+
+using StateJacobianMatrix = Eigen::Matrix<double, StateIndex::kSize, StateIndex::kSize>;
+
+/// df/dx of StateDerivative at (x, cmd), exact: the right-hand side on dual numbers
+/// (core/dual.h), the Jacobian the integrator gives CVODE with JacobianMethod::kExact.  All
+/// NaN if an entry is not finite.
+StateJacobianMatrix StateJacobian(const Vehicle& vehicle, const Environment& env,
+    const StateVector<double>& x, const ActuatorCommand& cmd);
 
 /// Evaluates the outputs (thrust, powers, ...) at a state.
 DynamicsOutputs<double> EvaluateOutputs(const Vehicle& vehicle, const Environment& env,

@@ -398,6 +398,14 @@ void ReadIntegrator(MapReader& r, IntegratorOptions* o) {
   take("abs_tol_tank", abs, &o->abs_tol_tank);
   take("abs_tol_energy", abs, &o->abs_tol_energy);
   take("max_step_s", Interval::OpenClosed(0.0, 3600.0), &o->max_step_s);
+  if (std::optional<std::string> j = r.OptionalString("jacobian")) {
+    if (*j == "exact") o->jacobian = JacobianMethod::kExact;
+    else if (*j == "differences") o->jacobian = JacobianMethod::kDifferences;
+    else
+      r.Fail("jacobian",
+          "exact (the right-hand side on dual numbers) or differences (CVODE's difference "
+          "quotients)");
+  }
   r.Finish();
 }
 

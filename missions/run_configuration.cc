@@ -120,7 +120,7 @@ json IntegratorOptionsJson(const IntegratorOptions& o) {
       {"abs_tol_position", o.abs_tol_position}, {"abs_tol_quaternion", o.abs_tol_quaternion},
       {"abs_tol_actuator", o.abs_tol_actuator}, {"abs_tol_tank", o.abs_tol_tank},
       {"abs_tol_energy", o.abs_tol_energy}, {"max_step_s", o.max_step_s},
-      {"max_steps_per_call", o.max_steps_per_call}};
+      {"max_steps_per_call", o.max_steps_per_call}, {"jacobian", JacobianMethodName(o.jacobian)}};
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -38,6 +39,28 @@ TEST(Propeller, CoefficientTableMatchesReferenceCsvTermByTerm) {
   }
   EXPECT_EQ(kt, 39u);
   EXPECT_EQ(kq, 47u);
+}
+
+// KT and KQ are evaluated as cubics in J (four coefficients per screw, remembered for the
+// last screw asked): against the published term-by-term sum over the table, for screws
+// asked in turn (so the remembered cubics must follow the screw) and across J.
+TEST(Propeller, CubicInAdvanceRatioEqualsTheTermByTermSum) {
+  const BSeriesScrew<double> screws[] = {
+      {1.0, 0.70, 4}, {0.6, 0.40, 2}, {1.06, 0.55, 4}, {1.4, 1.05, 7}, {1.0, 0.70, 3}, {1.0, 0.55, 4}};
+  int compared = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const BSeriesScrew<double>& s : screws) {
+      for (int k = 0; k <= 28; ++k) {
+        const double J = 0.05 * k;
+        const double kt = BSeriesPolynomial(bseries::kKT, J, s.pitch_ratio, s.area_ratio, s.blades);
+        const double kq = BSeriesPolynomial(bseries::kKQ, J, s.pitch_ratio, s.area_ratio, s.blades);
+        EXPECT_NEAR(s.KT(J), kt, 1e-14 * (1 + std::abs(kt))) << s.pitch_ratio << " J " << J;
+        EXPECT_NEAR(s.KQ(J), kq, 1e-14 * (1 + std::abs(kq))) << s.pitch_ratio << " J " << J;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 2 * 6 * 29);
 }
 
 TEST(Propeller, ThrustCoefficientMatchesPublishedB3Series) {

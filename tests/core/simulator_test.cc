@@ -7,10 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <string>
 
 #include "core/hydroplanes.h"
+#include "core/manoeuvre_metrics.h"
 #include "core/mission.h"
 #include "missions/control_reader.h"
 #include "missions/mission_reader.h"
@@ -57,25 +59,38 @@ TEST(Integrator, MatchesRk4WhileTanksFillAndThePayloadChanges) {
   opt.abs_tol_actuator = 1e-8;
   opt.abs_tol_tank = 1e-8;
   opt.abs_tol_energy = 1e-3;
-  Integrator integ(v, env, opt);
-  integ.Reset(0.0, x0);
+  // Both Jacobians (CVODE's differences, the exact one on dual numbers) fly the same.
   StateVector<double> x_rk = x0;
   const double tick = 0.5;
-  for (int k = 0; k < 40; ++k) {
-    const double t0 = k * tick, t1 = (k + 1) * tick;
-    cmd.payload_kg = t0 >= 10.0 ? 5.0 : 0.0;
-    cmd.plane_rad[0] = t0 >= 2.0 ? 3.0 * M_PI / 180 : 0.0;
-    integ.SetCommand(cmd);
-    const AdvanceResult r = integ.AdvanceTo(t1);
-    ASSERT_TRUE(r.ok) << r.message;
-    x_rk = Rk4(v, env, x_rk, cmd, t0, t1, 1e-3);
+  for (JacobianMethod method : {JacobianMethod::kDifferences, JacobianMethod::kExact}) {
+    SCOPED_TRACE(JacobianMethodName(method));
+    opt.jacobian = method;
+    Integrator integ(v, env, opt);
+    integ.Reset(0.0, x0);
+    x_rk = x0;
+    for (int k = 0; k < 40; ++k) {
+      const double t0 = k * tick, t1 = (k + 1) * tick;
+      cmd.payload_kg = t0 >= 10.0 ? 5.0 : 0.0;
+      cmd.plane_rad[0] = t0 >= 2.0 ? 3.0 * M_PI / 180 : 0.0;
+      integ.SetCommand(cmd);
+      const AdvanceResult r = integ.AdvanceTo(t1);
+      ASSERT_TRUE(r.ok) << r.message;
+      x_rk = Rk4(v, env, x_rk, cmd, t0, t1, 1e-3);
+    }
+    const StateVector<double>& x = integ.state();
+    EXPECT_NEAR(x(I::kFore), 3.0, 1e-6);  // 1 kg + 20 s x 0.1 kg/s: the pump-rate limit
+    EXPECT_NEAR(x(I::kFore), x_rk(I::kFore), 1e-6);
+    for (int i : {I::kU, I::kV, I::kW, I::kP, I::kQ, I::kR}) EXPECT_NEAR(x(i), x_rk(i), 1e-5) << i;
+    for (int i : {I::kNorth, I::kEast, I::kDown}) EXPECT_NEAR(x(i), x_rk(i), 1e-4) << i;
+    EXPECT_NEAR(x(I::kEnergy), x_rk(I::kEnergy), 1e-5 * std::abs(x_rk(I::kEnergy)));
+    const IntegratorStats st = integ.Stats();
+    EXPECT_GT(st.jacobian_evals, 0);
+    if (method == JacobianMethod::kExact) {
+      EXPECT_EQ(st.jacobian_rhs_evals, 0);
+    } else {
+      EXPECT_GT(st.jacobian_rhs_evals, 0);
+    }
   }
-  const StateVector<double>& x = integ.state();
-  EXPECT_NEAR(x(I::kFore), 3.0, 1e-6);  // 1 kg + 20 s x 0.1 kg/s: the pump-rate limit
-  EXPECT_NEAR(x(I::kFore), x_rk(I::kFore), 1e-6);
-  for (int i : {I::kU, I::kV, I::kW, I::kP, I::kQ, I::kR}) EXPECT_NEAR(x(i), x_rk(i), 1e-5) << i;
-  for (int i : {I::kNorth, I::kEast, I::kDown}) EXPECT_NEAR(x(i), x_rk(i), 1e-4) << i;
-  EXPECT_NEAR(x(I::kEnergy), x_rk(I::kEnergy), 1e-5 * std::abs(x_rk(I::kEnergy)));
   // The payload is felt: the same RK4 run without it ends measurably elsewhere, so the
   // agreement above is not between two runs that both ignore the payload change.
   StateVector<double> x_light = x0;
@@ -85,6 +100,71 @@ TEST(Integrator, MatchesRk4WhileTanksFillAndThePayloadChanges) {
     x_light = Rk4(v, env, x_light, cmd, k * tick, (k + 1) * tick, 1e-3);
   }
   EXPECT_GT(std::abs(x_light(I::kDown) - x_rk(I::kDown)), 1e-3);
+}
+
+// The exact Jacobian (the right-hand side on dual numbers) against central differences of
+// the double right-hand side (the plain StateDerivative, which rebuilds the mass model at
+// every call, so the tanks' effect through the mass matrix is differenced too), entry by
+// entry, on Theseus at states away from trim: every velocity and rate nonzero, the attitude
+// rolled, pitched and yawed with a quaternion off unit norm, the fins moving, the shaft
+// accelerating, the fore tank filling below its pump rate, and the planes (a) in attached
+// flow, (b) just below their stall angle and (c) in the blend past it (stall + 0.05 rad).
+TEST(Integrator, ExactJacobianMatchesCentralDifferences) {
+  const Vehicle v = ReadVehicle(std::string(SIMAUV_DATA_DIR) + "/vehicles/theseus");
+  Environment env;
+  env.current_N_mps = Vec3(0.3, -0.2, 0.0);
+  const int np = static_cast<int>(v.planes.size());
+  ASSERT_GE(np, 4);
+  for (int scenario = 0; scenario < 3; ++scenario) {
+    SCOPED_TRACE("scenario " + std::to_string(scenario));
+    StateVector<double> x = InitialState(v, 80.0, 1.9, 250.0, 0.4);
+    x(I::kV) = 0.12;
+    x(I::kW) = -0.07;
+    x(I::kP) = 0.02;
+    x(I::kQ) = -0.015;
+    x(I::kR) = 0.03;
+    x.segment<4>(I::kQw) = 1.0002 * QuaternionFromEuler(0.05, -0.08, 0.4);
+    x(I::kPropNDot) = 0.3;
+    x(I::kFore) = v.mass.fore.initial_fill_kg + 1.0;
+    x(I::kEnergy) = 1e6;
+    for (int i = 0; i < np; ++i) {
+      const double stall = v.planes[i].stall_rad;
+      const double base = scenario == 0 ? 0.05 : scenario == 1 ? stall - 0.03 : stall + 0.05;
+      x(I::kDelta + i) = (i % 2 ? -1.0 : 1.0) * base;
+      x(I::kDeltaDot + i) = 0.01 * (i + 1);
+    }
+    ActuatorCommand cmd;
+    cmd.rpm = 300;
+    for (int i = 0; i < np; ++i) cmd.plane_rad[i] = 0.02 * (i - 2);
+    cmd.fore_fill_kg = x(I::kFore) + 0.2;  // (0.2 kg / 10 s): below the pump's rate limit
+    cmd.aft_fill_kg = x(I::kAft);
+    cmd.payload_kg = 10.0;
+    const StateJacobianMatrix J = StateJacobian(v, env, x, cmd);
+    ASSERT_TRUE(J.allFinite());
+    StateJacobianMatrix Jd;
+    for (int j = 0; j < I::kSize; ++j) {
+      const double h = 1e-6 * std::max(1.0, std::abs(x(j)));
+      StateVector<double> up = x, dn = x;
+      up(j) += h;
+      dn(j) -= h;
+      Jd.col(j) = (StateDerivative<double>(v, env, up, cmd) - StateDerivative<double>(v, env, dn, cmd)) /
+                  (up(j) - dn(j));
+    }
+    int nonzero = 0;
+    for (int i = 0; i < I::kSize; ++i) {
+      const double row = Jd.row(i).cwiseAbs().maxCoeff();
+      for (int j = 0; j < I::kSize; ++j) {
+        EXPECT_NEAR(J(i, j), Jd(i, j), 1e-6 * std::abs(Jd(i, j)) + 1e-7 * row + 1e-9)
+            << "d f" << i << " / d x" << j;
+        if (std::abs(Jd(i, j)) > 1e-9) ++nonzero;
+      }
+    }
+    // The comparison has content: the couplings a wrong derivative would show in.
+    EXPECT_GT(nonzero, 150);
+    EXPECT_GT(std::abs(Jd(I::kW, I::kFore)), 1e-4) << "the tank's weight and mass";
+    EXPECT_GT(std::abs(Jd(I::kQ, I::kDelta + 2)), 1e-3) << "a tail plane's pitch moment";
+    EXPECT_GT(std::abs(Jd(I::kEnergy, I::kU)), 1e-3) << "the screw's load in the power drawn";
+  }
 }
 
 // A fast fin (REMUS 100's: 15 rad/s, zeta 0.8, 30 deg/s) under a command that flips by 4
@@ -172,6 +252,51 @@ TEST(Integrator, LooseActuatorToleranceKeepsTheRemusTrackAndEnergy) {
   EXPECT_LT(std::abs(e - e_ref), 2e-5 * e_ref);
   EXPECT_GT(ref.samples.back().x(I::kDown), 19.0) << "the depth step was flown";
   EXPECT_LT(loose.stats.steps, ref.stats.steps / 5) << "the loose run is the cheap one";
+}
+
+// Table 2's metrics are the extremes and crossings of a sampled closed-loop transient, so at
+// the default tolerances they carry the integration's error, about 1e-3 of themselves
+// (bench/README.md, "Same answers": rtol x (1 + 1e-13) moves them by as much).  Against an
+// independent reference, the same row flown at tight tolerances (relative 1e-11; the
+// actuator's 1e-7 is as tight as CVODE gets past the dive order), the defaults' metrics
+// are within the band bench/README.md states (measured worst over the three speeds: 1.1e-3,
+// the 2.0 m/s dive's transient pitch; rates and trajectories 4.9e-4); and at the tight
+// setting the same rounding change moves them by under 1e-5 (measured 1.9e-6), so there
+// the metrics are defined to the 1e-6 level the issue asks of them.
+TEST(Integrator, TableTwoRowAtDefaultTolerancesIsWithinItsBandOfATightRun) {
+  MissionFile mf =
+      ReadMission(std::string(SIMAUV_DATA_DIR) + "/../missions/theseus/dive_climb_2p0.yaml");
+  ASSERT_TRUE(mf.dive_climb.has_value());
+  const Vehicle v = ReadVehicle(mf.vehicle_folder);
+  ControllerGains gains = ReadControllerGains(mf.vehicle_folder, v);
+  mf.controller.ApplyTo(&gains);
+  IntegratorOptions tight;
+  tight.relative_tolerance = 1e-11;
+  tight.abs_tol_velocity = 1e-11;
+  tight.abs_tol_position = 1e-10;
+  tight.abs_tol_quaternion = 1e-13;
+  tight.abs_tol_actuator = 1e-7;
+  tight.abs_tol_tank = 1e-10;
+  tight.abs_tol_energy = 1e-6;
+  IntegratorOptions nudged = tight;
+  nudged.relative_tolerance *= 1 + 1e-13;
+  auto fly = [&](const IntegratorOptions& o) {
+    const MissionResult r = RunMission(v, gains, mf.spec, o);
+    EXPECT_TRUE(r.ok) << r.message;
+    const DiveClimbAnalysis a = AnalyseDiveClimb(r.samples, *mf.dive_climb);
+    EXPECT_TRUE(a.metrics.valid) << a.metrics.message;
+    const DiveClimbMetrics& m = a.metrics;
+    return std::array<double, 6>{m.dive_rate_mps, m.climb_rate_mps, m.dive_trajectory_rad,
+        m.climb_trajectory_rad, m.max_dive_pitch_rad, m.max_climb_pitch_rad};
+  };
+  const std::array<double, 6> ref = fly(tight), ref2 = fly(nudged), dflt = fly(IntegratorOptions{});
+  const char* names[] = {
+      "dive rate", "climb rate", "dive trajectory", "climb trajectory", "dive pitch", "climb pitch"};
+  for (int i = 0; i < 6; ++i) {
+    const double band = i < 4 ? 1e-3 : 2e-3;
+    EXPECT_NEAR(dflt[i], ref[i], band * std::abs(ref[i])) << names[i];
+    EXPECT_NEAR(ref2[i], ref[i], 1e-5 * std::abs(ref[i])) << names[i];
+  }
 }
 
 }  // namespace
