@@ -339,6 +339,20 @@ TEST(MissionReaderError, IntegratorToleranceOutOfRange) {
   EXPECT_EQ(o.message, o.at + "key 'integrator.abs_tol_actuator' = 0: expected a number in (0, 1e+06]");
 }
 
+// `jacobian:` picks CVODE's Jacobian: differences (the default) or exact; anything else is
+// named with what is expected.
+TEST(MissionReader, IntegratorJacobianIsExactOrDifferences) {
+  EXPECT_EQ(ReadMissionText(PilotMission()).integrator.jacobian, JacobianMethod::kDifferences);
+  const MissionFile mf = ReadMissionText(Replace(PilotMission(), "output: {interval_s: 0.5}",
+      "output: {interval_s: 0.5}\nintegrator: {jacobian: exact}"));
+  EXPECT_EQ(mf.integrator.jacobian, JacobianMethod::kExact);
+  const Outcome o = ReadPilotEdited("output: {interval_s: 0.5}",
+      "output: {interval_s: 0.5}\nintegrator: {jacobian: analytic}", "integrator:");
+  EXPECT_NE(o.message.find("integrator.jacobian"), std::string::npos) << o.message;
+  EXPECT_NE(o.message.find("analytic"), std::string::npos) << o.message;
+  EXPECT_NE(o.message.find("exact"), std::string::npos) << o.message;
+}
+
 TEST(MissionReader, TideRatePerHourBecomesSiAboutItsReferenceTime) {
   const std::string text = Replace(PilotMission(), "current: {speed_mps: 0.2, towards_deg: 90}",
       "current: {north_mps: 0.1, east_mps: 0, rate_north_mps_per_h: -0.36, reference_time_s: 600}");
