@@ -18,6 +18,7 @@
 #include "missions/mission_reader.h"
 #include "missions/vehicle_reader.h"
 #include "tests/core/test_vehicle.h"
+#include "tests/heavy_test.h"
 
 namespace simauv {
 namespace {
@@ -264,6 +265,9 @@ TEST(Integrator, LooseActuatorToleranceKeepsTheRemusTrackAndEnergy) {
 // setting the same rounding change moves them by under 1e-5 (measured 1.9e-6), so there
 // the metrics are defined to the 1e-6 level the issue asks of them.
 TEST(Integrator, TableTwoRowAtDefaultTolerancesIsWithinItsBandOfATightRun) {
+  // Three flights of 540 s, one at a tight tolerance (about 1 s optimised); the mission loop
+  // and the integrator run under the sanitizers in the other tests of this file.
+  SIMAUV_HEAVY_TEST();
   MissionFile mf =
       ReadMission(std::string(SIMAUV_DATA_DIR) + "/../missions/theseus/dive_climb_2p0.yaml");
   ASSERT_TRUE(mf.dive_climb.has_value());
