@@ -111,6 +111,18 @@ std::vector<std::string> SplitHeader(const std::string& line) {
   return cells;
 }
 
+// Reads the next line that is neither blank nor a comment into `line` (a CR at its end
+// dropped), counting every line read in `line_no`; false at the end of the stream.
+bool NextDataLine(std::istream& in, std::string* line, int* line_no) {
+  while (std::getline(in, *line)) {
+    ++*line_no;
+    if (!line->empty() && line->back() == '\r') line->pop_back();
+    const auto b = line->find_first_not_of(" \t");
+    if (b != std::string::npos && (*line)[b] != '#') return true;
+  }
+  return false;
+}
+
 // Parses every cell of a data row into `row` (as std::stod would, with the same errors as
 // ReadCsvTable: a short or long row, a cell that is not a finite number).
 void ParseRow(const std::string& line, const CsvTable& t, int line_no, std::vector<double>* row) {
@@ -173,11 +185,7 @@ TrialsLog StreamTrialsLog(const std::filesystem::path& path, const Vehicle& vehi
   std::string line;
   int line_no = 0;
   // The header: the first line that is not blank or a comment.
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto b = line.find_first_not_of(" \t");
-    if (b == std::string::npos || line[b] == '#') continue;
+  while (NextDataLine(in, &line, &line_no)) {
     t.columns = SplitHeader(line);
     t.header_line = line_no;
     for (std::size_t i = 0; i < t.columns.size(); ++i) {
@@ -224,11 +232,7 @@ TrialsLog StreamTrialsLog(const std::filesystem::path& path, const Vehicle& vehi
   if (header_error) {
     std::vector<double> row(t.columns.size());
     std::size_t rows = 0;
-    while (std::getline(in, line)) {
-      ++line_no;
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      const auto b = line.find_first_not_of(" \t");
-      if (b == std::string::npos || line[b] == '#') continue;
+    while (NextDataLine(in, &line, &line_no)) {
       ParseRow(line, t, line_no, &row);
       ++rows;
     }
@@ -266,11 +270,7 @@ TrialsLog StreamTrialsLog(const std::filesystem::path& path, const Vehicle& vehi
     run = TrialsLogRun{};
     have_run = false;
   };
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto b = line.find_first_not_of(" \t");
-    if (b == std::string::npos || line[b] == '#') continue;
+  while (NextDataLine(in, &line, &line_no)) {
     ParseRow(line, t, line_no, &row);
     ++rows;
     int run_no = 0;

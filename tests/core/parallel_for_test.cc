@@ -25,15 +25,20 @@ TEST(ParallelFor, EveryItemOnce) {
 }
 
 TEST(ParallelFor, AnExceptionIsRethrownAfterTheJoin) {
+  // Each other item takes 200 us, so the 10 000 items need about 0.7 s on 3 threads: they
+  // are not all done by the time the failure is seen even when the throwing thread is
+  // descheduled for a while on a loaded machine (with instant items, the other two threads
+  // finished all 1000 during one such pause in a parallel ctest run).
   for (int threads : {1, 3}) {
     std::atomic<int> ran{0};
-    EXPECT_THROW(ParallelFor(1000, threads,
+    EXPECT_THROW(ParallelFor(10000, threads,
                      [&](int i) {
                        ++ran;
                        if (i == 5) throw std::invalid_argument("item 5");
+                       std::this_thread::sleep_for(std::chrono::microseconds(200));
                      }),
         std::invalid_argument);
-    EXPECT_LT(ran.load(), 1000);  // no new item after the failure
+    EXPECT_LT(ran.load(), 10000);  // no new item after the failure
   }
 }
 

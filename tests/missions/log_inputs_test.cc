@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -29,6 +30,14 @@ const Vehicle& Theseus() {
   return v;
 }
 
+// A file name in the temporary folder of this test alone: ctest runs the tests of one
+// executable as parallel processes, so a shared name would be written and removed under
+// another test's feet.
+fs::path TempFile(const std::string& stem) {
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  return fs::temp_directory_path() / (stem + "_" + test + "_" + std::to_string(getpid()) + ".csv");
+}
+
 // The shipped log's data rows repeated `copies` times, each copy's runs renumbered after the
 // previous copy's (4 runs a copy), written row by row.
 fs::path WriteRepeatedLog(int copies) {
@@ -45,7 +54,7 @@ fs::path WriteRepeatedLog(int copies) {
     rows.emplace_back(
         std::stoi(line.substr(a + 1, b - a - 1)), line.substr(0, a) + "|" + line.substr(b));
   }
-  const fs::path p = fs::temp_directory_path() / "simauv_log_inputs_repeated.csv";
+  const fs::path p = TempFile("simauv_log_inputs_repeated");
   std::ofstream out(p);
   out << header << '\n';
   for (int k = 0; k < copies; ++k)
@@ -149,7 +158,7 @@ TEST(LogInputs, ReadingGrowsMemoryByAtMostTheEstimatesShare) {
 TEST(LogInputs, MappedReadingGrowsMemoryByAtMostTheEstimatesShare) {
   SIMAUV_HEAVY_TEST();  // RSS under ASan means nothing
   const fs::path log = WriteRepeatedLog(40);
-  const fs::path csv = fs::temp_directory_path() / "simauv_log_inputs_mapped.csv";
+  const fs::path csv = TempFile("simauv_log_inputs_mapped");
   const fs::path map = WriteMappedCsv(log, csv);
   fs::remove(log);
   const double file_bytes = static_cast<double>(fs::file_size(csv));
