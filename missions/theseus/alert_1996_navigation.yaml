@@ -9,9 +9,12 @@
 # - the homing beacon under the launch hole (the paper's "terminal acoustic homing"), 10 m
 #   below the ice, fixes within 3 km slant range;
 # - the recovery point at the hole with a 10 m capture radius (assumption: the hole is 2 m by
-#   13 m, and the vehicle is recovered when it surfaces under it), and the last waypoint's
-#   acceptance radius cut from 100 m to 10 m so that the run ends where the vehicle believes
-#   the hole is.
+#   13 m, and the vehicle is recovered when it surfaces under it), and the waypoints'
+#   acceptance radius cut from 100 m to 1 m so that the run ends where the vehicle believes
+#   the hole is: a leg also ends when the vehicle passes the perpendicular through its
+#   waypoint (core/guidance.h), so a small radius makes no orbit.  With 10 m (session 7) the
+#   run stopped on entering the circle, 9.6 m short of the hole on the truth, and the capture
+#   within 10 m was decided by tens of centimetres of guidance, not by the navigation.
 # Delete navigation_aids.beacon to see the return error without homing (core/README.md).
 name: alert_1996_navigation
 description: "Alert 1996 on the estimated navigation solution: INS + DVL dead reckoning, homing beacon at the hole"
@@ -22,7 +25,7 @@ environment:
   current: {north_mps: 0, east_mps: 0}
 navigation:
   mode: waypoint
-  acceptance_radius_m: 10
+  acceptance_radius_m: 1
   lookahead_m: 60
   waypoints:
     - {latitude_deg: 82.56206, longitude_deg: -62.41828, depth_m: 50, sog_mps: 2.0}
