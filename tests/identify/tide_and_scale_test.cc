@@ -69,7 +69,7 @@ const FittedParameter* Param(const AddedEffect& e, const std::string& label) {
 // rate for the day.  It must be found with the right rate (within 2 sigma), and the ground
 // channels' error must fall to the noise.
 TEST(IdentifyTide, LinearTideOverThirtyMinutesIsFoundWithItsRate) {
-  SIMAUV_HEAVY_TEST();  // lighter: IdentifySensorScale.FivePercentSpeedLogScaleIsFound
+  SIMAUV_HEAVY_TEST();  // lighter: IdentifyEffectsClean (effects_test.cc)
   const double rate_mps_per_h = 0.1, c_mid = 0.03, T = 300, gap = 200;
   Environment water;
   water.current_rate_N_mps2 = Eigen::Vector3d(rate_mps_per_h / kSecondsPerHour, 0, 0);
@@ -101,6 +101,9 @@ TEST(IdentifyTide, LinearTideOverThirtyMinutesIsFoundWithItsRate) {
 // vehicle's flight.  The scale factor must be found (or named in a confusable pair), and the
 // water-speed channels' error fall to the noise.
 TEST(IdentifySensorScale, FivePercentSpeedLogScaleIsFound) {
+  // lighter: IdentifyEffectsClean.CleanLogAddsNoEffect, whose search considers the speed-log
+  // scale candidate on the same machinery (CI's hour under the sanitizers)
+  SIMAUV_HEAVY_TEST();
   std::vector<LoggedRun> runs = test::FlyFourLegs(Theseus(), Environment{}, 150);
   for (LoggedRun& r : runs)
     for (int c : {kChU, kChV, kChW, kChStw})
@@ -127,7 +130,7 @@ TEST(IdentifySensorScale, FivePercentSpeedLogScaleIsFound) {
 // factor below 1 would make it.  Either is a right answer only if the pair is stated as
 // confusable, or the scale factor itself is found; nothing else may be added.
 TEST(IdentifySensorScale, TachometerScaleIsFoundOrNamedWithTheThrustFactor) {
-  SIMAUV_HEAVY_TEST();  // lighter: IdentifySensorScale.FivePercentSpeedLogScaleIsFound
+  SIMAUV_HEAVY_TEST();  // lighter: IdentifyEffectsClean (effects_test.cc)
   std::vector<LoggedRun> runs = test::FlyFourLegs(Theseus(), Environment{}, 150);
   for (LoggedRun& r : runs)
     for (double& v : r.rpm) v *= 1.04;
@@ -154,7 +157,7 @@ TEST(IdentifySensorScale, TachometerScaleIsFoundOrNamedWithTheThrustFactor) {
 // and the depth rate.  Found with its value (within 2 sigma or 0.5 %), or named in a
 // confusable pair; the depth error falls to the noise.
 TEST(IdentifySensorScale, ThreePercentDepthScaleIsFound) {
-  SIMAUV_HEAVY_TEST();  // lighter: IdentifySensorScale.FivePercentSpeedLogScaleIsFound
+  SIMAUV_HEAVY_TEST();  // lighter: IdentifyEffectsClean (effects_test.cc)
   std::vector<LoggedRun> runs = test::FlyFourLegs(Theseus(), Environment{}, 150);
   for (LoggedRun& r : runs)
     for (double& v : r.y[kChDepth]) v *= 1.03;
