@@ -40,6 +40,8 @@ struct Layout {
   int Size() const {
     return PlantSize() + static_cast<int>(integral_channels.size()) + 4 + (speed_derivative ? 1 : 0);
   }
+  /// The shaped depth set point: the last but one coordinate (ToCoordinates' order).
+  int SetDepthIndex() const { return Size() - 2; }
 };
 
 ModeKind ChannelKind(int c) {
@@ -199,7 +201,7 @@ double Step(double value) { return 1e-4 * std::max(1.0, std::abs(value)); }
 // where the planes' smooth rate limit (core/hydroplanes.h, tanh) is no longer linear: the
 // bowplane's open loop then closed back to the closed loop only to 0.7 % (design/README.md).
 double ColumnStep(const Layout& layout, int j, double value) {
-  return j == layout.Size() - 2 ? 1e-4 : Step(value);
+  return j == layout.SetDepthIndex() ? 1e-4 : Step(value);
 }
 
 // Central differences of the tick map at c (loop `channel` open at w): A, and B and C when
