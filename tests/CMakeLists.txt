@@ -72,5 +72,11 @@ endif()
 
 # The bad-input suite: every reader and every kind of flag given bad input (issue 14); the
 # exit code, the message (file, line, key or flag, value) and no output folder left behind.
+# Under the sanitizers every third case (each start of the instrumented binary takes half a
+# second, and the suite took 11 minutes of CI's hour there); the optimised build runs all.
+set(bad_input_env "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}")
+if(SIMAUV_SANITIZE)
+  list(APPEND bad_input_env "BAD_INPUT_EVERY=3")
+endif()
 add_test(NAME cli.BadInput COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.py $<TARGET_FILE:simauv> ${CMAKE_SOURCE_DIR})
-set_tests_properties(cli.BadInput PROPERTIES ENVIRONMENT "SIMAUV_DATA_DIR=${SIMAUV_DATA_DIR}" TIMEOUT 900)
+set_tests_properties(cli.BadInput PROPERTIES ENVIRONMENT "${bad_input_env}" TIMEOUT 900)

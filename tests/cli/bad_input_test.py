@@ -2,6 +2,8 @@
 """The bad-input suite: every reader and every kind of CLI flag given bad input, through `simauv`.
 
 Usage: bad_input_test.py SIMAUV SOURCE_DIR [--list]
+Environment: BAD_INPUT_JOBS (parallel cases), BAD_INPUT_EVERY=K (run every K-th case only: the
+sanitizer build sets 3, tests/CMakeLists.txt, for CI's hour; the optimised build runs them all).
 
 Each case writes its files into a fresh folder, runs one command and asserts
   - the exit code (2 for bad input, cli/command.h),
@@ -657,10 +659,16 @@ def main():
         print("\n".join(names))
         return 0
     jobs = int(os.environ.get("BAD_INPUT_JOBS", str(max(2, os.cpu_count() or 2))))
+    every = os.environ.get("BAD_INPUT_EVERY", "1")
+    if not every.isdigit() or int(every) < 1:
+        print(f"BAD_INPUT_EVERY={every!r}: expected a whole number >= 1")
+        return 2
+    every = int(every)
+    chosen = [(i, c) for i, c in enumerate(CASES) if i % every == 0]
     failures = gaps = closed = 0
     with concurrent.futures.ThreadPoolExecutor(jobs) as pool:
-        results = list(pool.map(lambda ic: run(*ic), enumerate(CASES)))
-    for c, (problems, output) in zip(CASES, results):
+        results = list(pool.map(lambda ic: run(*ic), chosen))
+    for (_, c), (problems, output) in zip(chosen, results):
         gap = c["name"] in KNOWN_GAPS
         if problems and gap:
             gaps += 1
@@ -675,9 +683,10 @@ def main():
             print(f"PASS: {c['name']}")
     slowest = sorted(CASES, key=lambda c: -c.get("seconds", 0))[:5]
     print("slowest: " + ", ".join(f"{c['name']} {c.get('seconds', 0):.1f} s" for c in slowest))
-    refused = len(CASES) - failures - gaps
-    print(f"bad-input suite: {len(CASES)} kinds of bad input, {refused} handled as specified, {gaps} known gaps, "
-          f"{failures} failures")
+    refused = len(chosen) - failures - gaps
+    subset = f" (one in {every} of {len(CASES)}: BAD_INPUT_EVERY)" if every > 1 else ""
+    print(f"bad-input suite: {len(chosen)} kinds of bad input{subset}, {refused} handled as specified, "
+          f"{gaps} known gaps, {failures} failures")
     return 1 if failures or closed else 0
 
 

@@ -16,6 +16,7 @@
 #include "missions/input_error.h"
 #include "missions/output_files.h"
 #include "missions/vehicle_reader.h"
+#include "tests/heavy_test.h"
 
 namespace simauv::identify {
 namespace {
@@ -59,6 +60,8 @@ const CbYCase& CbY() {
 }
 
 TEST(IdentifyQuantityTable, CbYAddedByOneRowIsRefitOnASyntheticLog) {
+  // The same fit (CbY()) runs under the sanitizers in IdentificationIo.WrittenFolderReadsBack.
+  SIMAUV_HEAVY_TEST();
   const ParameterDef d = ResolveParameter("cb_y", Theseus());
   EXPECT_EQ(d.kind, ParameterKind::kQuantity);
   EXPECT_EQ(d.unit, "m");
