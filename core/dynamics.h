@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "core/battery.h"
 #include "core/free_surface.h"
@@ -88,7 +89,29 @@ struct MassModel {
   Eigen::PartialPivLU<Mat6T<T>> lu;                      ///< of M_RB + M_A
   std::array<Vec3, kMaxPlanes> plane_normal{};           ///< PlaneNormal of each plane
   std::array<double, kMaxPlanes> plane_command_limit{};  ///< PlaneCommandLimit of each plane
+  /// DeepBelow of the vehicle: at or below this depth of the body origin the hull, the
+  /// screw and every plane are under water at any attitude (infinite: always test).
+  double deep_below_m = std::numeric_limits<double>::infinity();
 };
+
+/// A depth of the body origin below which every part the free surface acts on (the hull's
+/// station discs, the screw's disc, each plane's span) is under water whatever the
+/// attitude: the largest distance of any of their points from the origin, |x_k| + d_k / 2,
+/// |r_screw| + D / 2, |r_plane| + span / 2, plus 1 cm for rounding.  There the free
+/// surface's factors are exactly 1 (core/free_surface.h), so StateDerivative skips them.
+template <typename T>
+double DeepBelow(const VehicleT<T>& v) {
+  double r = 0;
+  const HullT<T>& h = v.hull;
+  for (std::size_t k = 0; k < h.station_x_m.size() && k < h.station_diameter_m.size(); ++k)
+    r = std::max(r, std::abs(h.station_x_m[k]) + 0.5 * std::abs(h.station_diameter_m[k]));
+  const PropulsionT<T>& p = v.propulsion;
+  r = std::max(r, PlaneScalar(p.position_m.norm()) + 0.5 * std::abs(PlaneScalar(p.diameter_m)));
+  for (const PlaneT<T>& pl : v.planes)
+    r = std::max(r, PlaneScalar(pl.position_m.norm()) +
+                        0.5 * std::sqrt(std::abs(PlaneScalar(pl.area_m2) * PlaneScalar(pl.aspect_ratio))));
+  return std::isfinite(r) ? r + 0.01 : std::numeric_limits<double>::infinity();
+}
 
 /// The payload mass the right-hand side uses for a command (< 0: the vehicle file's).
 template <typename T>
@@ -116,6 +139,7 @@ MassModel<T> MassModelAt(
     mm.plane_normal[i] = PlaneNormal(v.planes[i].dihedral_rad);
     mm.plane_command_limit[i] = PlaneCommandLimit(v.planes[i]);
   }
+  mm.deep_below_m = DeepBelow(v);
   UpdateMassModel<T>(&mm, v, fore_kg, aft_kg, payload_kg);
   return mm;
 }
@@ -145,9 +169,10 @@ StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env,
   // leave the water; buoyancy and its centre follow the submerged part of the hull.  Deep,
   // every factor is exactly 1 and nothing is multiplied.
   const T depth = x(I::kDown);
+  const bool deep = PlaneScalar(depth) >= mass.deep_below_m;  // every factor below is 1
   for (int i = 0; i < np; ++i) {
     const Vec6T<T> f = PlaneWrench<T>(v.planes[i], mass.plane_normal[i], x(I::kDelta + i), nu, rho);
-    const T immersion = PlaneImmersion<T>(v.planes[i], depth, down_B);
+    const T immersion = deep ? T(1.0) : PlaneImmersion<T>(v.planes[i], depth, down_B);
     if (immersion < 1.0) {
       o.tau_planes += immersion * f;
     } else {
@@ -156,13 +181,13 @@ StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env,
   }
   PropellerLoad<T> load;
   o.tau_prop = PropellerWrench<T>(v.propulsion, x(I::kPropN), nu, rho, &load);
-  const T prop_immersion = PropellerImmersion<T>(v.propulsion, depth, down_B);
+  const T prop_immersion = deep ? T(1.0) : PropellerImmersion<T>(v.propulsion, depth, down_B);
   if (prop_immersion < 1.0) {
     o.tau_prop = prop_immersion * o.tau_prop;
     load.thrust_N = prop_immersion * load.thrust_N;
     load.torque_Nm = prop_immersion * load.torque_Nm;
   }
-  const HullSubmergence<T> surface = SubmergedHull<T>(v.hull, depth, down_B);
+  const HullSubmergence<T> surface = deep ? HullSubmergence<T>{} : SubmergedHull<T>(v.hull, depth, down_B);
   o.tau_hydrostatic = HydrostaticWrench<T>(v, mp, down_B, env, depth, &surface);
   o.hull_immersion = surface.volume_fraction;
   o.propeller_immersion = prop_immersion;

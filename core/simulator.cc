@@ -86,6 +86,16 @@ struct DualVehicleCache {
   }
 };
 
+struct RhsData {
+  const Vehicle* vehicle = nullptr;
+  const Environment* env = nullptr;
+  const ActuatorCommand* command = nullptr;
+  MassCache* mass = nullptr;
+  DualVehicleCache* dual = nullptr;
+  double relative_tolerance = 0;    // for ErrorWeights
+  const double* abs_tol = nullptr;  // StateIndex::kSize entries
+};
+
 }  // namespace
 
 struct Integrator::Impl {
@@ -99,6 +109,9 @@ struct Integrator::Impl {
   bool initialised = false;
   MassCache mass;
   DualVehicleCache dual;
+  // CVODE's user data, set once: it hands the same pointer to the error-weight function
+  // (ErrorWeights), which it keeps from the first step after every (re)initialisation.
+  RhsData data;
 
   ~Impl() {
     if (mem) CVodeFree(&mem);
@@ -111,14 +124,6 @@ struct Integrator::Impl {
 };
 
 namespace {
-
-struct RhsData {
-  const Vehicle* vehicle;
-  const Environment* env;
-  const ActuatorCommand* command;
-  MassCache* mass;
-  DualVehicleCache* dual;
-};
 
 int Rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
   const auto* d = static_cast<const RhsData*>(user_data);
@@ -133,6 +138,23 @@ int Rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
           : StateDerivative<double>(*d->vehicle, *d->env, x, *d->command, mm);
   if (!xd.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
   Eigen::Map<StateVector<double>>(N_VGetArrayPointer(ydot)) = xd;
+  return 0;
+}
+
+// CVODE's error weights w_i = 1 / (rtol |y_i| + atol_i) (CVodeWFtolerances), in one pass:
+// CVODE's own (cvEwtSetSV, for CVodeSVtolerances) makes four passes through the vector
+// operations (|y|, the linear sum, the minimum, the inverse) at every step, 3 % of the
+// Alert mission.  The same operations in the same order, so bit for bit the same weights;
+// a weight that is not positive and finite fails as CVODE's does (-1: CVODE stops).
+int ErrorWeights(N_Vector y, N_Vector ewt, void* user_data) {
+  const auto* d = static_cast<const RhsData*>(user_data);
+  const double* yd = N_VGetArrayPointer(y);
+  double* w = N_VGetArrayPointer(ewt);
+  for (int i = 0; i < StateIndex::kSize; ++i) {
+    const double tol = d->relative_tolerance * std::fabs(yd[i]) + d->abs_tol[i];
+    if (!(tol > 0)) return -1;
+    w[i] = 1.0 / tol;
+  }
   return 0;
 }
 
@@ -517,6 +539,8 @@ Integrator::Integrator(const Vehicle& vehicle, const Environment& env, Integrato
   impl_->abstol = N_VNew_Serial(StateIndex::kSize, impl_->ctx);
   InstallFastVectorOps(impl_->y);
   InstallFastVectorOps(impl_->abstol);
+  impl_->data = {&vehicle_, &env_, &command_, &impl_->mass, &impl_->dual, options_.relative_tolerance,
+      N_VGetArrayPointer(impl_->abstol)};
   double* a = N_VGetArrayPointer(impl_->abstol);
   using I = StateIndex;
   for (int i = 0; i < I::kSize; ++i) {
@@ -539,7 +563,8 @@ void Integrator::Reset(double t, const StateVector<double>& x) {
   if (!impl_->initialised) {
     impl_->mem = CVodeCreate(CV_BDF, impl_->ctx);
     CVodeInit(impl_->mem, Rhs, t, impl_->y);
-    CVodeSVtolerances(impl_->mem, options_.relative_tolerance, impl_->abstol);
+    CVodeWFtolerances(impl_->mem, ErrorWeights);
+    CVodeSetUserData(impl_->mem, &impl_->data);
     impl_->A = NewFastDense(impl_->ctx);
     impl_->LS = NewFixedLu(impl_->ctx);
     CVodeSetLinearSolver(impl_->mem, impl_->LS, impl_->A);
@@ -547,13 +572,15 @@ void Integrator::Reset(double t, const StateVector<double>& x) {
     CVodeSetErrHandlerFn(impl_->mem, ErrorHandler, &impl_->last_error);
     CVodeSetMaxStep(impl_->mem, options_.max_step_s);
     CVodeSetMaxNumSteps(impl_->mem, options_.max_steps_per_call);
-    // A closed-loop mission stops CVODE at every controller tick (0.5 s), one step each: the
-    // Jacobian (34 right-hand sides by differences) and the Newton matrix are kept longer
-    // than CVODE's defaults (51 and 20 steps), which cuts the Alert mission's time by 13 %
-    // with the same answer; the error test, not these, controls accuracy, and a Newton
-    // convergence failure still forces a fresh Jacobian.
-    CVodeSetJacEvalFrequency(impl_->mem, 200);
-    CVodeSetLSetupFrequency(impl_->mem, 50);
+    // A closed-loop mission stops CVODE at every controller tick (0.5 s on Theseus), one
+    // step each, and Newton converges in one iteration from CVODE's predictor: the Jacobian
+    // (34 right-hand sides by differences) is kept 2000 steps and the Newton matrix 100
+    // (CVODE's defaults: 51 and 20).  The Alert mission: 204 instead of 1926 Jacobians and
+    // 7 % less time than with 200 and 50 (bench/README.md, session 9), its answer within
+    // CVODE's tolerance of the old one; the error test, not these, controls accuracy, and a
+    // Newton convergence failure still forces a fresh Jacobian.
+    CVodeSetJacEvalFrequency(impl_->mem, 2000);
+    CVodeSetLSetupFrequency(impl_->mem, 100);
     impl_->initialised = true;
   } else {
     CVodeReInit(impl_->mem, t, impl_->y);
@@ -573,12 +600,9 @@ AdvanceResult Integrator::AdvanceTo(double t_end) {
     res.t_reached = t_;
     return res;
   }
-  RhsData data{&vehicle_, &env_, &command_, &impl_->mass, &impl_->dual};
-  CVodeSetUserData(impl_->mem, &data);
   CVodeSetStopTime(impl_->mem, t_end);
   realtype t_out = t_;
   const int flag = CVode(impl_->mem, t_end, impl_->y, &t_out, CV_NORMAL);
-  CVodeSetUserData(impl_->mem, nullptr);
   t_ = t_out;
   x_ = Eigen::Map<const StateVector<double>>(N_VGetArrayPointer(impl_->y));
   res.t_reached = t_;

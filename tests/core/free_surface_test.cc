@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
 
 #include "core/dynamics.h"
@@ -172,6 +173,42 @@ TEST(FreeSurface, DeepHydrostaticsUnchanged) {
   EXPECT_GT(sub.centroid_shift_m(2), 0.0);
   // Out of the water altogether.
   EXPECT_EQ(SubmergedHull<double>(v.hull, -1.0, Vec3(0, 0, 1)).volume_fraction, 0.0);
+}
+
+// DeepBelow is a true bound: at that depth, in any attitude, every station disc, the screw
+// and every plane pass the free surface's own tests (whole, factor 1); and the right-hand
+// side that skips those tests there is bit for bit the one that makes them.
+TEST(FreeSurface, DeepBelowIsABoundAndItsShortcutChangesNothing) {
+  for (const char* name : {"theseus", "remus100"}) {
+    const Vehicle v = ReadVehicle(std::string(SIMAUV_DATA_DIR) + "/vehicles/" + name);
+    Environment env;
+    const double deep = DeepBelow(v);
+    ASSERT_TRUE(std::isfinite(deep)) << name;
+    EXPECT_LT(deep, 0.5 * v.hull.length_m + 1.5) << name;  // a bounding sphere, not a guess
+    for (double pitch = -90; pitch <= 90; pitch += 7.5) {
+      for (double roll = -180; roll < 180; roll += 22.5) {
+        const Eigen::Vector4d q = QuaternionFromEuler(roll * kRadPerDeg, pitch * kRadPerDeg, 0.3);
+        const Eigen::Matrix3d R = RotationFromQuaternion<double>(q(0), q(1), q(2), q(3));
+        const Vec3 down = R.transpose().col(2);
+        EXPECT_TRUE(SubmergedHull<double>(v.hull, deep, down).whole) << name << " " << pitch << " " << roll;
+        EXPECT_EQ(PropellerImmersion<double>(v.propulsion, deep, down), 1.0) << name;
+        for (const PlaneT<double>& pl : v.planes) EXPECT_EQ(PlaneImmersion<double>(pl, deep, down), 1.0) << name;
+      }
+    }
+    // The shortcut: the same state just below the bound with the tests forced (an infinite
+    // bound) and skipped.
+    StateVector<double> x = InitialState(v, deep + 1e-9, 1.5, 600, 0.4);
+    x.segment<6>(I::kU) << 1.5, 0.1, -0.2, 0.03, -0.02, 0.05;
+    x.segment<4>(I::kQw) = QuaternionFromEuler(0.2, -0.5, 0.4);
+    for (int i = 0; i < static_cast<int>(v.planes.size()); ++i) x(I::kDelta + i) = 0.05 * (i + 1);
+    ActuatorCommand cmd;
+    cmd.rpm = 600;
+    MassModel<double> skip = MassModelAt<double>(v, env.rho_kgpm3, x(I::kFore), x(I::kAft), v.mass.payload_kg);
+    MassModel<double> test = skip;
+    test.deep_below_m = std::numeric_limits<double>::infinity();
+    ASSERT_LE(skip.deep_below_m, x(I::kDown));
+    EXPECT_EQ(StateDerivative<double>(v, env, x, cmd, skip), StateDerivative<double>(v, env, x, cmd, test)) << name;
+  }
 }
 
 // The surface terms carry derivatives: Jets against central differences at a state where
