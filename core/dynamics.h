@@ -108,8 +108,9 @@ double DeepBelow(const VehicleT<T>& v) {
   const PropulsionT<T>& p = v.propulsion;
   r = std::max(r, PlaneScalar(p.position_m.norm()) + 0.5 * std::abs(PlaneScalar(p.diameter_m)));
   for (const PlaneT<T>& pl : v.planes)
-    r = std::max(r, PlaneScalar(pl.position_m.norm()) +
-                        0.5 * std::sqrt(std::abs(PlaneScalar(pl.area_m2) * PlaneScalar(pl.aspect_ratio))));
+    r = std::max(
+        r, PlaneScalar(pl.position_m.norm()) +
+               0.5 * std::sqrt(std::abs(PlaneScalar(pl.area_m2) * PlaneScalar(pl.aspect_ratio))));
   return std::isfinite(r) ? r + 0.01 : std::numeric_limits<double>::infinity();
 }
 
@@ -187,7 +188,8 @@ StateVector<T> StateDerivative(const VehicleT<T>& v, const EnvironmentT<T>& env,
     load.thrust_N = prop_immersion * load.thrust_N;
     load.torque_Nm = prop_immersion * load.torque_Nm;
   }
-  const HullSubmergence<T> surface = deep ? HullSubmergence<T>{} : SubmergedHull<T>(v.hull, depth, down_B);
+  const HullSubmergence<T> surface =
+      deep ? HullSubmergence<T>{} : SubmergedHull<T>(v.hull, depth, down_B);
   o.tau_hydrostatic = HydrostaticWrench<T>(v, mp, down_B, env, depth, &surface);
   o.hull_immersion = surface.volume_fraction;
   o.propeller_immersion = prop_immersion;

@@ -190,9 +190,11 @@ TEST(FreeSurface, DeepBelowIsABoundAndItsShortcutChangesNothing) {
         const Eigen::Vector4d q = QuaternionFromEuler(roll * kRadPerDeg, pitch * kRadPerDeg, 0.3);
         const Eigen::Matrix3d R = RotationFromQuaternion<double>(q(0), q(1), q(2), q(3));
         const Vec3 down = R.transpose().col(2);
-        EXPECT_TRUE(SubmergedHull<double>(v.hull, deep, down).whole) << name << " " << pitch << " " << roll;
+        EXPECT_TRUE(SubmergedHull<double>(v.hull, deep, down).whole)
+            << name << " " << pitch << " " << roll;
         EXPECT_EQ(PropellerImmersion<double>(v.propulsion, deep, down), 1.0) << name;
-        for (const PlaneT<double>& pl : v.planes) EXPECT_EQ(PlaneImmersion<double>(pl, deep, down), 1.0) << name;
+        for (const PlaneT<double>& pl : v.planes)
+          EXPECT_EQ(PlaneImmersion<double>(pl, deep, down), 1.0) << name;
       }
     }
     // The shortcut: the same state just below the bound with the tests forced (an infinite
@@ -203,11 +205,14 @@ TEST(FreeSurface, DeepBelowIsABoundAndItsShortcutChangesNothing) {
     for (int i = 0; i < static_cast<int>(v.planes.size()); ++i) x(I::kDelta + i) = 0.05 * (i + 1);
     ActuatorCommand cmd;
     cmd.rpm = 600;
-    MassModel<double> skip = MassModelAt<double>(v, env.rho_kgpm3, x(I::kFore), x(I::kAft), v.mass.payload_kg);
+    MassModel<double> skip =
+        MassModelAt<double>(v, env.rho_kgpm3, x(I::kFore), x(I::kAft), v.mass.payload_kg);
     MassModel<double> test = skip;
     test.deep_below_m = std::numeric_limits<double>::infinity();
     ASSERT_LE(skip.deep_below_m, x(I::kDown));
-    EXPECT_EQ(StateDerivative<double>(v, env, x, cmd, skip), StateDerivative<double>(v, env, x, cmd, test)) << name;
+    EXPECT_EQ(
+        StateDerivative<double>(v, env, x, cmd, skip), StateDerivative<double>(v, env, x, cmd, test))
+        << name;
   }
 }
 
