@@ -202,6 +202,41 @@ int ExactJacobian(
 // as Eigen's (largest magnitude in the column); the rounding of the elimination differs, so
 // the answers are not bit for bit those of Eigen's LU (bench/README.md, "Same answers";
 // tests/core/simulator_test.cc holds the integrator to independent RK4 runs).
+//
+// The states are eliminated in an order that keeps the factors sparse (kEliminationOrder):
+// first those no velocity depends on or that couple only to themselves and the velocities
+// (positions, energy; each plane's rate then its angle; the shaft; the tanks), last the
+// attitude and the velocities, which couple to everything.  A row of the velocities then
+// lands in L and nothing fills in outside the last 10 x 10 block: on the Theseus Newton
+// matrix at trim (204 nonzeros) 170 off-diagonal entries in the factors and 202 updates,
+// against 277 and 886 in the states' own order, which also needed 9 row swaps (each plane's
+// angle against its rate) where this order needs none.  The LU is of P M P^T, partial
+// pivoting as before; the solve permutes b in and x out.
+constexpr std::array<int, StateIndex::kSize> EliminationOrder() {
+  using I = StateIndex;
+  std::array<int, I::kSize> o{};
+  int k = 0;
+  for (int i : {I::kNorth, I::kEast, I::kDown, I::kEnergy}) o[k++] = i;
+  for (int i = 0; i < kMaxPlanes; ++i) {
+    o[k++] = I::kDeltaDot + i;
+    o[k++] = I::kDelta + i;
+  }
+  for (int i : {I::kPropNDot, I::kPropN, I::kFore, I::kAft, I::kQw, I::kQx, I::kQy, I::kQz, I::kU, I::kV,
+           I::kW, I::kP, I::kQ, I::kR})
+    o[k++] = i;
+  return o;
+}
+constexpr std::array<int, StateIndex::kSize> kEliminationOrder = EliminationOrder();
+constexpr bool IsPermutation(const std::array<int, StateIndex::kSize>& o) {
+  std::array<bool, StateIndex::kSize> seen{};
+  for (int i : o) {
+    if (i < 0 || i >= StateIndex::kSize || seen[i]) return false;
+    seen[i] = true;
+  }
+  return true;
+}
+static_assert(IsPermutation(kEliminationOrder), "every state once");
+
 struct FixedLu {
   static constexpr int n = StateIndex::kSize;
   double a[n * n];
@@ -223,7 +258,13 @@ struct FixedLu {
   double lr_val[n * n], ur_val[n * n], diag[n];
 
   bool Factor(const double* m) {
-    std::copy(m, m + n * n, a);
+    // a = P m P^T: entry (i, j) of a is entry (o_i, o_j) of m (both column-major).
+    const std::array<int, n>& o = kEliminationOrder;
+    for (int j = 0; j < n; ++j) {
+      const double* mj = m + o[j] * n;
+      double* aj = a + j * n;
+      for (int i = 0; i < n; ++i) aj[i] = mj[o[i]];
+    }
     int nl = 0;
     for (int k = 0; k < n; ++k) {
       double* ck = a + k * n;
@@ -280,7 +321,15 @@ struct FixedLu {
     return true;
   }
 
-  void Solve(double* b) const {
+  void Solve(double* x) const {
+    const std::array<int, n>& o = kEliminationOrder;
+    double b[n];
+    for (int i = 0; i < n; ++i) b[i] = x[o[i]];
+    SolvePermuted(b);
+    for (int i = 0; i < n; ++i) x[o[i]] = b[i];
+  }
+
+  void SolvePermuted(double* b) const {
     for (int k = 0; k < n; ++k)
       if (piv[k] != k) std::swap(b[k], b[piv[k]]);
     for (int i = 0; i < n; ++i) {  // unit lower triangle
