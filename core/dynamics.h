@@ -56,22 +56,31 @@ template <typename T>
 Vec6T<T> PropellerWrench(
     const PropulsionT<T>& p, const T& n_rps, const Vec6T<T>& nu, double rho, PropellerLoad<T>* load) {
   using std::sqrt;
-  const Vec3T<T> r = p.position_m.template cast<T>();
-  const Vec3T<T> v_screw = nu.template head<3>() + nu.template tail<3>().cross(r);
-  const T va = (1.0 - p.wake_fraction) * v_screw(0);
+  // Component by component, the same operations as v = nu_v + omega x r and r x f (vector
+  // temporaries stall a store-to-load forward in the integrator; core/hydroplanes.h).
+  const double r0 = p.position_m(0), r1 = p.position_m(1), r2 = p.position_m(2);
+  const T &wp = nu(3), &wq = nu(4), &wr = nu(5);
+  const T v0 = nu(0) + (wq * r2 - wr * r1);
+  const T v1 = nu(1) + (wr * r0 - wp * r2);
+  const T v2 = nu(2) + (wp * r1 - wq * r0);
+  const T va = (1.0 - p.wake_fraction) * v0;
   const BSeriesScrew<T> screw{p.pitch_ratio, p.area_ratio, p.blades};
   *load = PropellerThrustTorque<T>(screw, p.diameter_m, n_rps, va, rho);
   load->thrust_N = load->thrust_N * p.thrust_factor;
   load->torque_Nm = load->torque_Nm * p.torque_factor;
-  const T cross2 = v_screw(1) * v_screw(1) + v_screw(2) * v_screw(2);
-  const T speed2 = cross2 + v_screw(0) * v_screw(0) + 1e-6;
+  const T cross2 = v1 * v1 + v2 * v2;
+  const T speed2 = cross2 + v0 * v0 + 1e-6;
   const T sin2beta = cross2 / speed2;
   const T thrust = load->thrust_N * (1.0 + p.crossflow_thrust_coeff * sin2beta);
   load->thrust_N = thrust;
   Vec6T<T> tau = Vec6T<T>::Zero();
-  const Vec3T<T> f(thrust * (1.0 - p.thrust_deduction), T(0.0), T(0.0));
-  tau.template head<3>() = f;
-  tau.template tail<3>() = r.cross(f);
+  const T f0 = thrust * (1.0 - p.thrust_deduction), f1(0.0), f2(0.0);
+  tau(0) = f0;
+  tau(1) = f1;
+  tau(2) = f2;
+  tau(3) = r1 * f2 - r2 * f1;
+  tau(4) = r2 * f0 - r0 * f2;
+  tau(5) = r0 * f1 - r1 * f0;
   tau(3) -= double(p.rotation) * load->torque_Nm;
   return tau;
 }

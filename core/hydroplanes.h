@@ -91,11 +91,17 @@ Vec6T<T> PlaneWrench(
     const PlaneT<T>& plane, const Vec3& normal, const T& delta, const Vec6T<T>& nu, double rho) {
   using std::atan2;
   using std::sqrt;
-  const Vec3T<T> r = plane.position_m.template cast<T>();
-  const Vec3T<T> n = normal.template cast<T>();
-  const Vec3T<T> v_plane = nu.template head<3>() + nu.template tail<3>().cross(r);
-  const T va = v_plane(0);       // axial speed of the plane through the water
-  const T vn = -v_plane.dot(n);  // water's velocity along +n relative to the plane
+  // Written out component by component (the same operations in the same order as the
+  // vector form v = nu_v + omega x r, va = v_x, vn = -v . n, f = h (A x + B n), r x f): the
+  // vector temporaries cost a stalled store-to-load forward per plane in the integrator.
+  const double r0 = plane.position_m(0), r1 = plane.position_m(1), r2 = plane.position_m(2);
+  const double n0 = normal(0), n1 = normal(1), n2 = normal(2);
+  const T &p = nu(3), &q = nu(4), &w = nu(5);
+  const T v0 = nu(0) + (q * r2 - w * r1);
+  const T v1 = nu(1) + (w * r0 - p * r2);
+  const T v2 = nu(2) + (p * r1 - q * r0);
+  const T va = v0;                                // axial speed of the plane through the water
+  const T vn = -((v0 * n0 + v1 * n1) + v2 * n2);  // water's velocity along +n relative to the plane
   const T speed_sq = va * va + vn * vn;
   Vec6T<T> out = Vec6T<T>::Zero();
   // The force is homogeneous of degree 2 in (va, vn): it and its derivative vanish at rest.
@@ -105,10 +111,16 @@ Vec6T<T> PlaneWrench(
   PlaneCoefficients<T>(plane, alpha, &cl, &cd);
   // q (cl e_L + cd e_D), e_L = (vn x + va n) / |V|, e_D = (-va x + vn n) / |V| (the flow).
   const T half_rho_s_speed = 0.5 * rho * plane.area_m2 * sqrt(speed_sq);
-  const Vec3T<T> f =
-      half_rho_s_speed * ((cl * vn - cd * va) * Vec3T<T>::UnitX() + (cl * va + cd * vn) * n);
-  out.template head<3>() = f;
-  out.template tail<3>() = r.cross(f);
+  const T A = cl * vn - cd * va, B = cl * va + cd * vn;
+  const T f0 = half_rho_s_speed * (A * 1.0 + B * n0);
+  const T f1 = half_rho_s_speed * (A * 0.0 + B * n1);
+  const T f2 = half_rho_s_speed * (A * 0.0 + B * n2);
+  out(0) = f0;
+  out(1) = f1;
+  out(2) = f2;
+  out(3) = r1 * f2 - r2 * f1;
+  out(4) = r2 * f0 - r0 * f2;
+  out(5) = r0 * f1 - r1 * f0;
   return out;
 }
 

@@ -256,6 +256,8 @@ struct FixedLu {
   int lr_col[n * n], lr_start[n + 1];
   int ur_col[n * n], ur_start[n + 1];
   double lr_val[n * n], ur_val[n * n], diag[n];
+  int swaps[n], lrows[n], urows[n], uplain[n];
+  int n_swaps = 0, n_lrows = 0, n_urows = 0, n_uplain = 0;
 
   bool Factor(const double* m) {
     // a = P m P^T: entry (i, j) of a is entry (o_i, o_j) of m (both column-major).
@@ -318,6 +320,21 @@ struct FixedLu {
     }
     lr_start[n] = nl;
     ur_start[n] = nu;
+    // What a solve visits: the row swaps made, the rows of L with entries, and the rows of U
+    // with entries (the others only divide by their diagonal, which depends on nothing).
+    // At trim 13 of L's 34 rows and 22 of U's have entries.
+    n_swaps = n_lrows = n_urows = n_uplain = 0;
+    for (int k = 0; k < n; ++k)
+      if (piv[k] != k) swaps[n_swaps++] = k;
+    for (int i = 0; i < n; ++i)
+      if (lr_start[i + 1] > lr_start[i]) lrows[n_lrows++] = i;
+    for (int i = n - 1; i >= 0; --i) {
+      if (ur_start[i + 1] > ur_start[i]) {
+        urows[n_urows++] = i;
+      } else {
+        uplain[n_uplain++] = i;
+      }
+    }
     return true;
   }
 
@@ -330,14 +347,16 @@ struct FixedLu {
   }
 
   void SolvePermuted(double* b) const {
-    for (int k = 0; k < n; ++k)
-      if (piv[k] != k) std::swap(b[k], b[piv[k]]);
-    for (int i = 0; i < n; ++i) {  // unit lower triangle
+    for (int s = 0; s < n_swaps; ++s) std::swap(b[swaps[s]], b[piv[swaps[s]]]);
+    for (int q = 0; q < n_lrows; ++q) {  // unit lower triangle, rows increasing
+      const int i = lrows[q];
       double acc = b[i];
       for (int r = lr_start[i]; r < lr_start[i + 1]; ++r) acc -= lr_val[r] * b[lr_col[r]];
       b[i] = acc;
     }
-    for (int i = n - 1; i >= 0; --i) {  // upper triangle
+    for (int q = 0; q < n_uplain; ++q) b[uplain[q]] /= diag[uplain[q]];
+    for (int q = 0; q < n_urows; ++q) {  // upper triangle, rows decreasing
+      const int i = urows[q];
       double acc = b[i];
       for (int r = ur_start[i]; r < ur_start[i + 1]; ++r) acc -= ur_val[r] * b[ur_col[r]];
       b[i] = acc / diag[i];
