@@ -73,14 +73,7 @@ Vec6T<T> PropellerWrench(
   const T sin2beta = cross2 / speed2;
   const T thrust = load->thrust_N * (1.0 + p.crossflow_thrust_coeff * sin2beta);
   load->thrust_N = thrust;
-  Vec6T<T> tau = Vec6T<T>::Zero();
-  const T f0 = thrust * (1.0 - p.thrust_deduction), f1(0.0), f2(0.0);
-  tau(0) = f0;
-  tau(1) = f1;
-  tau(2) = f2;
-  tau(3) = r1 * f2 - r2 * f1;
-  tau(4) = r2 * f0 - r0 * f2;
-  tau(5) = r0 * f1 - r1 * f0;
+  Vec6T<T> tau = ForceAt<T>(r0, r1, r2, thrust * (1.0 - p.thrust_deduction), T(0.0), T(0.0));
   tau(3) -= double(p.rotation) * load->torque_Nm;
   return tau;
 }

@@ -103,25 +103,16 @@ Vec6T<T> PlaneWrench(
   const T va = v0;                                // axial speed of the plane through the water
   const T vn = -((v0 * n0 + v1 * n1) + v2 * n2);  // water's velocity along +n relative to the plane
   const T speed_sq = va * va + vn * vn;
-  Vec6T<T> out = Vec6T<T>::Zero();
   // The force is homogeneous of degree 2 in (va, vn): it and its derivative vanish at rest.
-  if (PlaneScalar(speed_sq) < 1e-24) return out;
+  if (PlaneScalar(speed_sq) < 1e-24) return Vec6T<T>::Zero();
   const T alpha = plane.effectiveness * (delta + plane.offset_rad) + atan2(vn, va);
   T cl, cd;
   PlaneCoefficients<T>(plane, alpha, &cl, &cd);
   // q (cl e_L + cd e_D), e_L = (vn x + va n) / |V|, e_D = (-va x + vn n) / |V| (the flow).
   const T half_rho_s_speed = 0.5 * rho * plane.area_m2 * sqrt(speed_sq);
   const T A = cl * vn - cd * va, B = cl * va + cd * vn;
-  const T f0 = half_rho_s_speed * (A * 1.0 + B * n0);
-  const T f1 = half_rho_s_speed * (A * 0.0 + B * n1);
-  const T f2 = half_rho_s_speed * (A * 0.0 + B * n2);
-  out(0) = f0;
-  out(1) = f1;
-  out(2) = f2;
-  out(3) = r1 * f2 - r2 * f1;
-  out(4) = r2 * f0 - r0 * f2;
-  out(5) = r0 * f1 - r1 * f0;
-  return out;
+  return ForceAt<T>(r0, r1, r2, half_rho_s_speed * (A * 1.0 + B * n0),
+      half_rho_s_speed * (A * 0.0 + B * n1), half_rho_s_speed * (A * 0.0 + B * n2));
 }
 
 template <typename T>

@@ -34,6 +34,21 @@ using Vec6T = Eigen::Matrix<T, 6, 1>;
 template <typename T>
 using Mat6T = Eigen::Matrix<T, 6, 6>;
 
+/// The wrench [f; r x f] of a force f applied at r (body frame), component by component:
+/// the same operations as Eigen's cross product, without 3-vector temporaries (in the
+/// integrator's hot path those stall a store-to-load forward; core/hydroplanes.h).
+template <typename T>
+Vec6T<T> ForceAt(double r0, double r1, double r2, const T& f0, const T& f1, const T& f2) {
+  Vec6T<T> out;
+  out(0) = f0;
+  out(1) = f1;
+  out(2) = f2;
+  out(3) = r1 * f2 - r2 * f1;
+  out(4) = r2 * f0 - r0 * f2;
+  out(5) = r0 * f1 - r1 * f0;
+  return out;
+}
+
 /// What the vehicle's actuators are told to do (after the controller, before the actuators).
 struct ActuatorCommand {
   double rpm = 0;                              ///< propeller shaft rpm
