@@ -104,16 +104,17 @@ struct MassModel {
 template <typename T>
 double DeepBelow(const VehicleT<T>& v) {
   double r = 0;
+  bool finite = true;
+  auto reach = [&](double d) {
+    finite = finite && std::isfinite(d);
+    r = std::max(r, d);
+  };
   const HullT<T>& h = v.hull;
   for (std::size_t k = 0; k < h.station_x_m.size() && k < h.station_diameter_m.size(); ++k)
-    r = std::max(r, std::abs(h.station_x_m[k]) + 0.5 * std::abs(h.station_diameter_m[k]));
-  const PropulsionT<T>& p = v.propulsion;
-  r = std::max(r, PlaneScalar(p.position_m.norm()) + 0.5 * std::abs(PlaneScalar(p.diameter_m)));
-  for (const PlaneT<T>& pl : v.planes)
-    r = std::max(
-        r, PlaneScalar(pl.position_m.norm()) +
-               0.5 * std::sqrt(std::abs(PlaneScalar(pl.area_m2) * PlaneScalar(pl.aspect_ratio))));
-  return std::isfinite(r) ? r + 0.01 : std::numeric_limits<double>::infinity();
+    reach(std::abs(h.station_x_m[k]) + 0.5 * std::abs(h.station_diameter_m[k]));
+  reach(v.propulsion.position_m.norm() + 0.5 * std::abs(PlaneScalar(v.propulsion.diameter_m)));
+  for (const PlaneT<T>& pl : v.planes) reach(pl.position_m.norm() + PlaneHalfSpan(pl));
+  return finite ? r + 0.01 : std::numeric_limits<double>::infinity();
 }
 
 /// The payload mass the right-hand side uses for a command (< 0: the vehicle file's).

@@ -137,8 +137,13 @@ T PropellerImmersion(const PropulsionT<T>& p, const T& depth_m, const Vec3T<T>& 
 /// the depth of its centre of pressure over +-half its span, so the force fades as it leaves
 /// the water without a kick to the integrator).  Exactly 1 deeper than half a span.
 template <typename T>
+double PlaneHalfSpan(const PlaneT<T>& plane) {
+  return 0.5 * std::sqrt(plane.area_m2 * plane.aspect_ratio);
+}
+
+template <typename T>
 T PlaneImmersion(const PlaneT<T>& plane, const T& depth_m, const Vec3T<T>& down_B) {
-  const double half_span = 0.5 * std::sqrt(plane.area_m2 * plane.aspect_ratio);
+  const double half_span = PlaneHalfSpan(plane);
   const T z = depth_m + down_B.dot(plane.position_m.template cast<T>());
   if (z >= half_span) return T(1.0);
   if (z <= -half_span) return T(0.0);

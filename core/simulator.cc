@@ -145,7 +145,8 @@ int Rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
 // CVODE's own (cvEwtSetSV, for CVodeSVtolerances) makes four passes through the vector
 // operations (|y|, the linear sum, the minimum, the inverse) at every step, 3 % of the
 // Alert mission.  The same operations in the same order, so bit for bit the same weights;
-// a weight that is not positive and finite fails as CVODE's does (-1: CVODE stops).
+// a tolerance rtol |y_i| + atol_i that is not positive fails as CVODE's does (-1: CVODE
+// stops), and so does a NaN one (CVODE's minimum test would let a NaN through).
 int ErrorWeights(N_Vector y, N_Vector ewt, void* user_data) {
   const auto* d = static_cast<const RhsData*>(user_data);
   const double* yd = N_VGetArrayPointer(y);
